@@ -1,0 +1,271 @@
+"""Town source specs: a small YAML description of nodes and roads, built into a SUMO network.
+
+A spec lists nodes (``id: [x, y]`` or ``[x, y, z]``), roads between them (two-way unless
+``oneway``), optional roundabouts (a centre, a radius and the ring's nodes with their
+angles), the signalised nodes, and how many spawn points and evaluation routes the built
+town gets. :func:`build_town` writes SUMO plain-XML files and runs ``netconvert`` with a fixed
+option set, so the same spec always gives the same network.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from drivevlm_sumo.errors import ConfigError
+
+
+@dataclass(frozen=True)
+class RoadSpec:
+    """One road between two nodes. Two-way roads become two SUMO edges."""
+
+    src: str
+    dst: str
+    lanes: int
+    speed_kmh: float
+    oneway: bool = False
+    sidewalk: bool = True
+    priority: int = 1
+    shape: tuple[tuple[float, ...], ...] = ()
+    back_lanes: int | None = None  # lanes of the reverse direction, when they differ
+
+
+@dataclass(frozen=True)
+class RoundaboutSpec:
+    center: tuple[float, float]
+    radius: float
+    nodes: tuple[tuple[str, float], ...]  # (node id, angle in degrees, CCW from east)
+    lanes: int = 1
+    speed_kmh: float = 25.0
+
+
+@dataclass(frozen=True)
+class TownSpec:
+    """A parsed town source spec (see the module docstring for the YAML layout)."""
+
+    name: str
+    description: str
+    nodes: dict[str, tuple[float, float, float]]
+    roads: tuple[RoadSpec, ...]
+    traffic_lights: tuple[str, ...] = ()
+    roundabouts: tuple[RoundaboutSpec, ...] = ()
+    spawn_points: int = 60
+    routes: int = 10
+    route_min_m: float = 150.0
+    route_max_m: float = 500.0
+    lane_width_m: float = 3.2
+    sidewalk_width_m: float = 2.0
+    seed: int = 0
+    character: dict[str, Any] = field(default_factory=dict)
+
+
+def _num(value: Any, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ConfigError(f"{where}: expected a number, got {value!r}")
+    return float(value)
+
+
+def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
+    """Validate a spec dictionary (as loaded from YAML) into a :class:`TownSpec`."""
+    if not isinstance(data, dict):
+        raise ConfigError(f"{source}: a town spec must be a mapping, got {type(data).__name__}")
+    allowed = {
+        "name", "description", "nodes", "roads", "traffic_lights", "roundabouts", "spawn_points",
+        "routes", "route_min_m", "route_max_m", "lane_width_m", "sidewalk_width_m", "seed",
+        "defaults", "character",
+    }
+    unknown = sorted(set(data) - allowed)
+    if unknown:
+        raise ConfigError(f"{source}: unknown key(s) {unknown}; allowed: {sorted(allowed)}")
+    for key in ("name", "nodes", "roads"):
+        if key not in data:
+            raise ConfigError(f"{source}: missing required key {key!r}")
+    defaults = {"lanes": 1, "speed_kmh": 30.0, "sidewalk": True, **(data.get("defaults") or {})}
+
+    nodes: dict[str, tuple[float, float, float]] = {}
+    for nid, xy in (data["nodes"] or {}).items():
+        if not isinstance(xy, list | tuple) or len(xy) not in (2, 3):
+            raise ConfigError(f"{source}: node {nid!r} must be [x, y] or [x, y, z], got {xy!r}")
+        coords = [_num(v, f"{source}: node {nid!r}") for v in xy]
+        nodes[str(nid)] = (coords[0], coords[1], coords[2] if len(coords) == 3 else 0.0)
+
+    roundabouts = []
+    for i, rb in enumerate(data.get("roundabouts") or []):
+        where = f"{source}: roundabouts[{i}]"
+        cx, cy = (_num(v, where) for v in rb["center"])
+        radius = _num(rb["radius"], where)
+        ring = tuple((str(n), _num(a, where)) for n, a in rb["nodes"])
+        for nid, ang in ring:
+            nodes[nid] = (cx + radius * math.cos(math.radians(ang)),
+                          cy + radius * math.sin(math.radians(ang)), 0.0)
+        roundabouts.append(RoundaboutSpec((cx, cy), radius, ring, int(rb.get("lanes", 1)),
+                                          float(rb.get("speed_kmh", 25.0))))
+
+    roads = []
+    for i, road in enumerate(data["roads"] or []):
+        where = f"{source}: roads[{i}]"
+        if isinstance(road, list | tuple):
+            road = {"from": road[0], "to": road[1]}
+        for end in ("from", "to"):
+            if str(road.get(end)) not in nodes:
+                raise ConfigError(f"{where}: unknown node {road.get(end)!r} in {end!r}; "
+                                  f"known nodes: {sorted(nodes)}")
+        lanes = int(road.get("lanes", defaults["lanes"]))
+        if lanes < 1:
+            raise ConfigError(f"{where}: lanes must be >= 1, got {lanes}")
+        shape = tuple(tuple(_num(v, where) for v in p) for p in road.get("shape", ()))
+        roads.append(RoadSpec(
+            src=str(road["from"]), dst=str(road["to"]), lanes=lanes,
+            speed_kmh=_num(road.get("speed_kmh", defaults["speed_kmh"]), where),
+            oneway=bool(road.get("oneway", False)),
+            sidewalk=bool(road.get("sidewalk", defaults["sidewalk"])),
+            priority=int(road.get("priority", 1)), shape=shape,
+            back_lanes=road.get("back_lanes"),
+        ))
+    for tl in data.get("traffic_lights") or []:
+        if str(tl) not in nodes:
+            raise ConfigError(f"{source}: traffic light at unknown node {tl!r}")
+    return TownSpec(
+        name=str(data["name"]), description=str(data.get("description", "")), nodes=nodes,
+        roads=tuple(roads), traffic_lights=tuple(str(t) for t in data.get("traffic_lights") or []),
+        roundabouts=tuple(roundabouts), spawn_points=int(data.get("spawn_points", 60)),
+        routes=int(data.get("routes", 10)),
+        route_min_m=float(data.get("route_min_m", 150.0)),
+        route_max_m=float(data.get("route_max_m", 500.0)),
+        lane_width_m=float(data.get("lane_width_m", 3.2)),
+        sidewalk_width_m=float(data.get("sidewalk_width_m", 2.0)),
+        seed=int(data.get("seed", 0)), character=dict(data.get("character") or {}),
+    )
+
+
+def load_spec(path: str | Path) -> TownSpec:
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise ConfigError(f"town spec {str(path)!r} does not exist") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"town spec {str(path)!r} is not valid YAML: {exc}") from None
+    return parse_spec(data, str(path))
+
+
+def _arc(center: tuple[float, float], radius: float, a0: float, a1: float) -> list[tuple]:
+    """Interior points of a counter-clockwise arc from angle a0 to a1 (degrees)."""
+    if a1 <= a0:
+        a1 += 360.0
+    n = max(2, int((a1 - a0) / 10))
+    pts = []
+    for k in range(1, n):
+        a = math.radians(a0 + (a1 - a0) * k / n)
+        pts.append((center[0] + radius * math.cos(a), center[1] + radius * math.sin(a)))
+    return pts
+
+
+def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
+    """Write ``.nod.xml`` and ``.edg.xml`` for ``spec`` into ``out_dir``."""
+    nodes = ET.Element("nodes")
+    for nid in sorted(spec.nodes):
+        x, y, z = spec.nodes[nid]
+        kind = "traffic_light" if nid in spec.traffic_lights else "priority"
+        attrs = {"id": nid, "x": f"{x:.2f}", "y": f"{y:.2f}", "type": kind}
+        if z:
+            attrs["z"] = f"{z:.2f}"
+        ET.SubElement(nodes, "node", attrs)
+
+    edges = ET.Element("edges")
+
+    def add_edge(eid: str, src: str, dst: str, lanes: int, speed_kmh: float, sidewalk: bool,
+                 priority: int, shape: list[tuple] | None) -> None:
+        attrs = {"id": eid, "from": src, "to": dst, "numLanes": str(lanes),
+                 "speed": f"{speed_kmh / 3.6:.3f}", "priority": str(priority),
+                 "width": f"{spec.lane_width_m:.2f}"}
+        if sidewalk:
+            attrs["sidewalkWidth"] = f"{spec.sidewalk_width_m:.2f}"
+        if shape:
+            if any(len(p) == 3 for p in shape):  # an elevated road: keep z everywhere
+                pts = [spec.nodes[src], *(tuple(p) + (0.0,) * (3 - len(p)) for p in shape),
+                       spec.nodes[dst]]
+            else:
+                pts = [spec.nodes[src][:2], *shape, spec.nodes[dst][:2]]
+            attrs["shape"] = " ".join(",".join(f"{v:.2f}" for v in p) for p in pts)
+        ET.SubElement(edges, "edge", attrs)
+
+    for road in spec.roads:
+        shape = list(road.shape) or None
+        add_edge(f"{road.src}_{road.dst}", road.src, road.dst, road.lanes, road.speed_kmh,
+                 road.sidewalk, road.priority, shape)
+        if not road.oneway:
+            back = list(reversed(shape)) if shape else None
+            add_edge(f"{road.dst}_{road.src}", road.dst, road.src, road.back_lanes or road.lanes,
+                     road.speed_kmh, road.sidewalk, road.priority, back)
+    for rb in spec.roundabouts:
+        ring_edges = []
+        for k, (nid, ang) in enumerate(rb.nodes):
+            nxt, nang = rb.nodes[(k + 1) % len(rb.nodes)]
+            eid = f"{nid}_{nxt}"
+            ring_edges.append(eid)
+            add_edge(eid, nid, nxt, rb.lanes, rb.speed_kmh, True, 3,
+                     _arc(rb.center, rb.radius, ang, nang))
+        ET.SubElement(edges, "roundabout", {"nodes": " ".join(n for n, _ in rb.nodes),
+                                            "edges": " ".join(ring_edges)})
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    nod = out_dir / f"{spec.name}.nod.xml"
+    edg = out_dir / f"{spec.name}.edg.xml"
+    for tree, path in ((nodes, nod), (edges, edg)):
+        ET.indent(tree)
+        ET.ElementTree(tree).write(path, encoding="utf-8", xml_declaration=True)
+    return nod, edg
+
+
+NETCONVERT_OPTIONS = (
+    "--crossings.guess", "true",
+    "--walkingareas", "true",
+    "--no-turnarounds", "true",
+    "--junctions.corner-detail", "5",
+    "--tls.default-type", "static",
+    "--offset.disable-normalization", "true",
+    "--geometry.remove", "false",
+    "--no-warnings", "true",
+)
+
+
+def netconvert_binary() -> str:
+    import sumo
+
+    return str(Path(sumo.SUMO_HOME) / "bin" / "netconvert")
+
+
+def build_net(spec: TownSpec, net_path: Path) -> Path:
+    """Build ``net_path`` from ``spec`` with netconvert; strips the run-specific header."""
+    with tempfile.TemporaryDirectory() as tmp:
+        nod, edg = write_plain_xml(spec, Path(tmp))
+        raw = Path(tmp) / "out.net.xml"
+        cmd = [netconvert_binary(), "-n", str(nod), "-e", str(edg), "-o", str(raw),
+               *NETCONVERT_OPTIONS]
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        if res.returncode != 0:
+            raise ConfigError(f"netconvert failed for town {spec.name!r}: {res.stderr.strip()}")
+        text = raw.read_text()
+    # netconvert writes the date and its input paths into a leading comment: drop it so
+    # that the built file depends on the spec alone.
+    if text.lstrip().startswith("<?xml"):
+        head, _, rest = text.partition("?>")
+        head += "?>"
+    else:
+        head, rest = "", text
+    rest = rest.lstrip()
+    if rest.startswith("<!--"):
+        rest = rest[rest.index("-->") + 3:].lstrip()
+    net_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp_out = net_path.with_suffix(".tmp")
+    tmp_out.write_text(f"{head}\n{rest}")
+    tmp_out.replace(net_path)
+    return net_path
