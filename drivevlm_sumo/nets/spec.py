@@ -35,6 +35,7 @@ class RoadSpec:
     priority: int = 1
     shape: tuple[tuple[float, ...], ...] = ()
     back_lanes: int | None = None  # lanes of the reverse direction, when they differ
+    disallow: str = ""  # SUMO vehicle classes kept off this road
 
 
 @dataclass(frozen=True)
@@ -127,7 +128,7 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
             oneway=bool(road.get("oneway", False)),
             sidewalk=bool(road.get("sidewalk", defaults["sidewalk"])),
             priority=int(road.get("priority", 1)), shape=shape,
-            back_lanes=road.get("back_lanes"),
+            back_lanes=road.get("back_lanes"), disallow=str(road.get("disallow", "")),
         ))
     for tl in data.get("traffic_lights") or []:
         if str(tl) not in nodes:
@@ -182,10 +183,12 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
     edges = ET.Element("edges")
 
     def add_edge(eid: str, src: str, dst: str, lanes: int, speed_kmh: float, sidewalk: bool,
-                 priority: int, shape: list[tuple] | None) -> None:
+                 priority: int, shape: list[tuple] | None, disallow: str = "") -> None:
         attrs = {"id": eid, "from": src, "to": dst, "numLanes": str(lanes),
                  "speed": f"{speed_kmh / 3.6:.3f}", "priority": str(priority),
                  "width": f"{spec.lane_width_m:.2f}"}
+        if disallow:
+            attrs["disallow"] = disallow
         if sidewalk:
             attrs["sidewalkWidth"] = f"{spec.sidewalk_width_m:.2f}"
         if shape:
@@ -200,11 +203,11 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
     for road in spec.roads:
         shape = list(road.shape) or None
         add_edge(f"{road.src}_{road.dst}", road.src, road.dst, road.lanes, road.speed_kmh,
-                 road.sidewalk, road.priority, shape)
+                 road.sidewalk, road.priority, shape, road.disallow)
         if not road.oneway:
             back = list(reversed(shape)) if shape else None
             add_edge(f"{road.dst}_{road.src}", road.dst, road.src, road.back_lanes or road.lanes,
-                     road.speed_kmh, road.sidewalk, road.priority, back)
+                     road.speed_kmh, road.sidewalk, road.priority, back, road.disallow)
     for rb in spec.roundabouts:
         ring_edges = []
         for k, (nid, ang) in enumerate(rb.nodes):

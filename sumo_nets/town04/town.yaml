@@ -29,18 +29,18 @@ nodes:
   g22: [760, 380]
 traffic_lights: [g11]
 roads:
-  - {from: h0, to: h1, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h1, to: h2, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h2, to: h3, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h3, to: h4, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h4, to: h5, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h5, to: h6, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h6, to: h7, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h7, to: h0, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5}
-  - {from: h1, to: g02, oneway: true, speed_kmh: 60, sidewalk: false, priority: 2, shape: [[560, 420]]}
-  - {from: g00, to: h7, oneway: true, speed_kmh: 60, sidewalk: false, priority: 2, shape: [[560, 180]]}
-  - {from: h0, to: g01, oneway: true, speed_kmh: 60, sidewalk: false, priority: 2, shape: [[560, 296]]}
-  - {from: g01, to: h0, oneway: true, speed_kmh: 60, sidewalk: false, priority: 2, shape: [[560, 304]]}
+  - {from: h0, to: h1, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h1, to: h2, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h2, to: h3, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h3, to: h4, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h4, to: h5, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h5, to: h6, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h6, to: h7, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h7, to: h0, lanes: 3, speed_kmh: 90, sidewalk: false, priority: 5, disallow: "pedestrian bicycle"}
+  - {from: h1, to: g02, oneway: true, speed_kmh: 60, sidewalk: false, disallow: "pedestrian bicycle", priority: 2, shape: [[560, 420]]}
+  - {from: g00, to: h7, oneway: true, speed_kmh: 60, sidewalk: false, disallow: "pedestrian bicycle", priority: 2, shape: [[560, 180]]}
+  - {from: h0, to: g01, oneway: true, speed_kmh: 60, sidewalk: false, disallow: "pedestrian bicycle", priority: 2, shape: [[560, 296]]}
+  - {from: g01, to: h0, oneway: true, speed_kmh: 60, sidewalk: false, disallow: "pedestrian bicycle", priority: 2, shape: [[560, 304]]}
   - {from: g00, to: g10}
   - {from: g00, to: g01}
   - {from: g01, to: g11}

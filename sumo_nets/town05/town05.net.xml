@@ -22,21 +22,33 @@
         <lane id=":bn_5_1" index="1" disallow="pedestrian" speed="9.01" length="18.26" width="3.20" shape="166.60,206.40 166.18,213.05 164.90,217.80 162.77,220.65 159.80,221.60"/>
     </edge>
     <edge id=":bn_7" function="internal">
-        <lane id=":bn_7_0" index="0" disallow="pedestrian" speed="5.99" length="7.49" width="3.20" shape="159.80,212.00 161.38,211.65 162.50,210.60 163.18,208.85 163.40,206.40"/>
+        <lane id=":bn_7_0" index="0" disallow="pedestrian" speed="5.99" length="3.38" width="3.20" shape="159.80,212.00 161.38,211.65 162.50,210.60 162.58,210.38"/>
     </edge>
     <edge id=":bn_8" function="internal">
         <lane id=":bn_8_0" index="0" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,212.00 170.20,212.00"/>
         <lane id=":bn_8_1" index="1" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,215.20 170.20,215.20"/>
         <lane id=":bn_8_2" index="2" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,218.40 170.20,218.40"/>
     </edge>
+    <edge id=":bn_12" function="internal">
+        <lane id=":bn_12_0" index="0" disallow="pedestrian" speed="5.99" length="4.10" width="3.20" shape="162.58,210.38 163.18,208.85 163.40,206.40"/>
+    </edge>
     <edge id=":bn_c0" function="crossing" crossingEdges="bn_n22 n22_bn">
-        <lane id=":bn_c0_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="168.20,210.40 168.20,229.60" outlineShape="170.20,210.30 170.20,229.70 166.20,231.60 170.20,231.60 170.20,229.60 166.20,229.60 166.20,210.40"/>
+        <lane id=":bn_c0_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="168.20,210.40 168.20,229.60" outlineShape="170.20,210.30 170.20,229.70 166.20,231.60 170.20,231.60 170.20,229.60 166.20,229.60 166.20,210.40 168.32,208.01 168.42,208.62 168.70,209.40 169.09,209.96 169.59,210.29"/>
+    </edge>
+    <edge id=":bn_c1" function="crossing" crossingEdges="bn_bs bs_bn">
+        <lane id=":bn_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="161.80,208.38,-0.25 168.20,208.38,-0.25" outlineShape="161.70,206.38,-0.25 168.30,206.38,-0.25 170.20,210.40 170.20,208.40 168.21,206.39,-0.25 170.11,210.38,-0.25 159.89,210.38,-0.25 159.80,210.37 160.41,210.29 160.91,209.96 161.30,209.40 161.58,208.62 161.74,207.62"/>
+    </edge>
+    <edge id=":bn_c2" function="crossing" crossingEdges="bn_n12 n12_bn">
+        <lane id=":bn_c2_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="161.80,229.60 161.80,210.40" outlineShape="159.80,229.70 159.80,210.30 160.41,210.29 160.91,209.96 161.30,209.40 161.58,208.62 161.67,208.06 163.80,210.40 163.80,229.60"/>
     </edge>
     <edge id=":bn_w0" function="walkingarea">
-        <lane id=":bn_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.03" width="4.00" shape="159.80,229.60 159.80,231.60 170.20,231.60 170.20,229.60 166.20,229.60"/>
+        <lane id=":bn_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.37" width="4.00" shape="163.80,229.60 159.80,229.60 159.80,231.60 170.20,231.60 170.20,229.60 166.20,229.60"/>
     </edge>
     <edge id=":bn_w1" function="walkingarea">
-        <lane id=":bn_w1_0" index="0" allow="pedestrian" speed="2.78" length="5.91" width="4.00" shape="166.20,210.40 170.20,210.40 170.20,208.40 168.20,206.40 165.00,206.40 161.80,206.40 159.80,208.40 159.80,210.40"/>
+        <lane id=":bn_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="170.20,210.40 170.20,208.40 168.20,206.38,-0.25 168.26,207.62 168.42,208.62 168.70,209.40 169.09,209.96 169.59,210.29"/>
+    </edge>
+    <edge id=":bn_w2" function="walkingarea">
+        <lane id=":bn_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="161.80,206.38,-0.25 159.80,208.40 159.80,210.40 160.41,210.29 160.91,209.96 161.30,209.40 161.58,208.62 161.74,207.62"/>
     </edge>
     <edge id=":bs_0" function="internal">
         <lane id=":bs_0_0" index="0" disallow="pedestrian" speed="5.99" length="7.49" width="3.20" shape="163.40,10.40 163.18,7.95 162.50,6.20 161.38,5.15 159.80,4.80"/>
@@ -45,11 +57,14 @@
         <lane id=":bs_1_0" index="0" disallow="pedestrian" speed="8.31" length="15.39" width="3.20" shape="163.40,10.40 163.82,5.15 165.10,1.40 167.23,-0.85 170.20,-1.60"/>
     </edge>
     <edge id=":bs_2" function="internal">
-        <lane id=":bs_2_0" index="0" disallow="pedestrian" speed="5.99" length="7.49" width="3.20" shape="170.20,4.80 168.62,5.15 167.50,6.20 166.82,7.95 166.60,10.40"/>
+        <lane id=":bs_2_0" index="0" disallow="pedestrian" speed="5.99" length="3.38" width="3.20" shape="170.20,4.80 168.62,5.15 167.50,6.20 167.42,6.41"/>
     </edge>
     <edge id=":bs_3" function="internal">
         <lane id=":bs_3_0" index="0" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="170.20,4.80 159.80,4.80"/>
         <lane id=":bs_3_1" index="1" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="170.20,1.60 159.80,1.60"/>
+    </edge>
+    <edge id=":bs_8" function="internal">
+        <lane id=":bs_8_0" index="0" disallow="pedestrian" speed="5.99" length="4.11" width="3.20" shape="167.42,6.41 166.82,7.95 166.60,10.40"/>
     </edge>
     <edge id=":bs_5" function="internal">
         <lane id=":bs_5_0" index="0" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,-4.80 170.20,-4.80"/>
@@ -58,17 +73,26 @@
     <edge id=":bs_7" function="internal">
         <lane id=":bs_7_0" index="0" disallow="pedestrian" speed="8.31" length="2.86" width="3.20" shape="159.80,-1.60 162.58,-0.90"/>
     </edge>
-    <edge id=":bs_8" function="internal">
-        <lane id=":bs_8_0" index="0" disallow="pedestrian" speed="8.31" length="12.53" width="3.20" shape="162.58,-0.90 162.78,-0.85 164.90,1.40 166.18,5.15 166.60,10.40"/>
+    <edge id=":bs_9" function="internal">
+        <lane id=":bs_9_0" index="0" disallow="pedestrian" speed="8.31" length="12.53" width="3.20" shape="162.58,-0.90 162.78,-0.85 164.90,1.40 166.18,5.15 166.60,10.40"/>
     </edge>
-    <edge id=":bs_c0" function="crossing" crossingEdges="bs_n20 n20_bs">
-        <lane id=":bs_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="168.20,-6.40 168.20,6.40" outlineShape="170.20,-6.50 170.20,6.50 166.20,6.40 166.20,-6.40"/>
+    <edge id=":bs_c0" function="crossing" crossingEdges="bs_bn bn_bs">
+        <lane id=":bs_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="168.20,8.41,-0.24 161.80,8.41,-0.24" outlineShape="168.30,10.41,-0.24 161.70,10.41,-0.24 159.80,6.40 159.80,8.40 161.79,10.41,-0.24 159.88,6.41,-0.24 170.12,6.41,-0.24 170.20,6.42 169.59,6.51 169.09,6.84 168.70,7.40 168.42,8.18 168.26,9.18"/>
+    </edge>
+    <edge id=":bs_c1" function="crossing" crossingEdges="bs_n20 n20_bs">
+        <lane id=":bs_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="168.20,-6.40 168.20,6.40" outlineShape="170.20,-6.50 170.20,6.50 169.59,6.51 169.09,6.84 168.70,7.40 168.42,8.18 168.33,8.74 166.20,6.40 166.20,-6.40"/>
+    </edge>
+    <edge id=":bs_c2" function="crossing" crossingEdges="bs_n10 n10_bs">
+        <lane id=":bs_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="161.80,6.40 161.80,-6.40" outlineShape="159.80,6.50 159.80,-6.50 163.80,-8.40 159.80,-8.40 159.80,-6.40 163.80,-6.40 163.80,6.40 161.68,8.79 161.58,8.18 161.30,7.40 160.91,6.84 160.41,6.51"/>
     </edge>
     <edge id=":bs_w0" function="walkingarea">
-        <lane id=":bs_w0_0" index="0" allow="pedestrian" speed="2.78" length="5.91" width="4.00" shape="159.80,6.40 159.80,8.40 161.80,10.40 165.00,10.40 168.20,10.40 170.20,8.40 170.20,6.40 166.20,6.40"/>
+        <lane id=":bs_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="168.20,10.41,-0.24 170.20,8.40 170.20,6.40 169.59,6.51 169.09,6.84 168.70,7.40 168.42,8.18 168.26,9.18"/>
     </edge>
     <edge id=":bs_w1" function="walkingarea">
-        <lane id=":bs_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.03" width="4.00" shape="166.20,-6.40 170.20,-6.40 170.20,-8.40 159.80,-8.40 159.80,-6.40"/>
+        <lane id=":bs_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.37" width="4.00" shape="166.20,-6.40 170.20,-6.40 170.20,-8.40 159.80,-8.40 159.80,-6.40 163.80,-6.40"/>
+    </edge>
+    <edge id=":bs_w2" function="walkingarea">
+        <lane id=":bs_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="159.80,6.40 159.80,8.40 161.80,10.41,-0.24 161.74,9.18 161.58,8.18 161.30,7.40 160.91,6.84 160.41,6.51"/>
     </edge>
     <edge id=":n00_0" function="internal">
         <lane id=":n00_0_0" index="0" disallow="pedestrian" speed="9.69" length="21.29" width="3.20" shape="-4.80,8.40 -3.97,2.62 -1.50,-1.50 2.63,-3.98 8.40,-4.80"/>
@@ -862,7 +886,7 @@
     </edge>
 
     <edge id="bn_bs" from="bn" to="bs" priority="1" shape="165.00,220.00 165.00,180.00,3.31 165.00,166.40,5.02 165.00,140.00,7.00 165.00,80.00,7.00 165.00,50.40,4.78 165.00,40.00,3.54 165.00,0.00">
-        <lane id="bn_bs_0" index="0" speed="8.33" length="196.76" width="3.20" shape="163.40,206.40 163.40,180.00,3.31 163.40,166.40,5.02 163.40,140.00,7.00 163.40,80.00,7.00 163.40,50.40,4.78 163.40,40.00,3.54 163.40,10.40"/>
+        <lane id="bn_bs_0" index="0" disallow="pedestrian" speed="8.33" length="196.76" width="3.20" shape="163.40,206.40 163.40,180.00,3.31 163.40,166.40,5.02 163.40,140.00,7.00 163.40,80.00,7.00 163.40,50.40,4.78 163.40,40.00,3.54 163.40,10.40"/>
     </edge>
     <edge id="bn_n12" from="bn" to="n12" priority="3">
         <lane id="bn_n12_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="159.80,230.60 120.40,230.60"/>
@@ -877,7 +901,7 @@
         <lane id="bn_n22_3" index="3" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="170.20,218.40 209.60,218.40"/>
     </edge>
     <edge id="bs_bn" from="bs" to="bn" priority="1" shape="165.00,0.00 165.00,40.00,3.54 165.00,50.40,4.78 165.00,80.00,7.00 165.00,140.00,7.00 165.00,166.40,5.02 165.00,180.00,3.31 165.00,220.00">
-        <lane id="bs_bn_0" index="0" speed="8.33" length="196.76" width="3.20" shape="166.60,10.40 166.60,40.00,3.54 166.60,50.40,4.78 166.60,80.00,7.00 166.60,140.00,7.00 166.60,166.40,5.02 166.60,180.00,3.31 166.60,206.40"/>
+        <lane id="bs_bn_0" index="0" disallow="pedestrian" speed="8.33" length="196.76" width="3.20" shape="166.60,10.40 166.60,40.00,3.54 166.60,50.40,4.78 166.60,80.00,7.00 166.60,140.00,7.00 166.60,166.40,5.02 166.60,180.00,3.31 166.60,206.40"/>
     </edge>
     <edge id="bs_n10" from="bs" to="n10" priority="3">
         <lane id="bs_n10_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="159.80,7.40 120.40,7.40"/>
@@ -1175,30 +1199,34 @@
         <phase duration="3"  state="yyyyrrrrryyyyrrrrrrrrr"/>
     </tlLogic>
 
-    <junction id="bn" type="priority" x="165.00" y="220.00" incLanes="n22_bn_0 n22_bn_1 n22_bn_2 n22_bn_3 bs_bn_0 n12_bn_0 n12_bn_1 n12_bn_2 n12_bn_3 :bn_w1_0" intLanes=":bn_0_0 :bn_0_1 :bn_0_2 :bn_11_0 :bn_4_0 :bn_5_0 :bn_5_1 :bn_7_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0" shape="170.20,231.60 170.20,208.40 169.09,208.18 168.70,207.90 168.42,207.51 168.26,207.01 168.20,206.40 161.80,206.40 161.58,207.51 161.30,207.90 160.91,208.18 160.41,208.34 159.80,208.40 159.80,231.60">
-        <request index="0"  response="000000000000" foes="100001100000" cont="0"/>
-        <request index="1"  response="000000000000" foes="100001100000" cont="0"/>
-        <request index="2"  response="000000000000" foes="100001100000" cont="0"/>
-        <request index="3"  response="011110000000" foes="111111100000" cont="1"/>
-        <request index="4"  response="111100000000" foes="111100000000" cont="0"/>
-        <request index="5"  response="011100001111" foes="011100001111" cont="0"/>
-        <request index="6"  response="011100001111" foes="011100001111" cont="0"/>
-        <request index="7"  response="000000000000" foes="000000001000" cont="0"/>
-        <request index="8"  response="000000000000" foes="100001111000" cont="0"/>
-        <request index="9"  response="000000000000" foes="100001111000" cont="0"/>
-        <request index="10" response="000000000000" foes="100001111000" cont="0"/>
-        <request index="11" response="011100001111" foes="011100011111" cont="0"/>
+    <junction id="bn" type="priority" x="165.00" y="220.00" incLanes="n22_bn_0 n22_bn_1 n22_bn_2 n22_bn_3 bs_bn_0 n12_bn_0 n12_bn_1 n12_bn_2 n12_bn_3 :bn_w1_0 :bn_w2_0 :bn_w0_0" intLanes=":bn_0_0 :bn_0_1 :bn_0_2 :bn_11_0 :bn_4_0 :bn_5_0 :bn_5_1 :bn_12_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0 :bn_c1_0 :bn_c2_0" shape="170.20,231.60 170.20,208.40 169.09,208.18 168.70,207.90 168.42,207.51 168.26,207.01 168.20,206.40 161.80,206.40 161.58,207.51 161.30,207.90 160.91,208.18 160.41,208.34 159.80,208.40 159.80,231.60">
+        <request index="0"  response="00000000000000" foes="10100001100000" cont="0"/>
+        <request index="1"  response="00000000000000" foes="10100001100000" cont="0"/>
+        <request index="2"  response="00000000000000" foes="10100001100000" cont="0"/>
+        <request index="3"  response="01011110000000" foes="01111111100000" cont="1"/>
+        <request index="4"  response="00111100000000" foes="01111100000000" cont="0"/>
+        <request index="5"  response="10011100001111" foes="11011100001111" cont="0"/>
+        <request index="6"  response="10011100001111" foes="11011100001111" cont="0"/>
+        <request index="7"  response="01000000000000" foes="11000000001000" cont="1"/>
+        <request index="8"  response="00000000000000" foes="10100001111000" cont="0"/>
+        <request index="9"  response="00000000000000" foes="10100001111000" cont="0"/>
+        <request index="10" response="00000000000000" foes="10100001111000" cont="0"/>
+        <request index="11" response="00011100001111" foes="00011100011111" cont="0"/>
+        <request index="12" response="00000001110000" foes="00000011111000" cont="0"/>
+        <request index="13" response="00011110000111" foes="00011111100111" cont="0"/>
     </junction>
-    <junction id="bs" type="priority" x="165.00" y="0.00" incLanes="bn_bs_0 n20_bs_0 n20_bs_1 n20_bs_2 n10_bs_0 n10_bs_1 n10_bs_2 :bs_w1_0" intLanes=":bs_0_0 :bs_1_0 :bs_2_0 :bs_3_0 :bs_3_1 :bs_5_0 :bs_5_1 :bs_8_0 :bs_c0_0" shape="161.80,10.40 168.20,10.40 168.42,9.29 168.70,8.90 169.09,8.62 169.59,8.46 170.20,8.40 170.20,-8.40 159.80,-8.40 159.80,8.40 160.91,8.62 161.30,8.90 161.58,9.29 161.74,9.79">
-        <request index="0" response="000011000" foes="000011000" cont="0"/>
-        <request index="1" response="111111000" foes="111111000" cont="0"/>
-        <request index="2" response="000000000" foes="110000000" cont="0"/>
-        <request index="3" response="000000000" foes="110000011" cont="0"/>
-        <request index="4" response="000000000" foes="110000011" cont="0"/>
-        <request index="5" response="000000000" foes="100000010" cont="0"/>
-        <request index="6" response="000000000" foes="100000010" cont="0"/>
-        <request index="7" response="000011100" foes="000011110" cont="1"/>
-        <request index="8" response="001111100" foes="001111110" cont="0"/>
+    <junction id="bs" type="priority" x="165.00" y="0.00" incLanes="bn_bs_0 n20_bs_0 n20_bs_1 n20_bs_2 n10_bs_0 n10_bs_1 n10_bs_2 :bs_w0_0 :bs_w1_0 :bs_w2_0" intLanes=":bs_0_0 :bs_1_0 :bs_8_0 :bs_3_0 :bs_3_1 :bs_5_0 :bs_5_1 :bs_9_0 :bs_c0_0 :bs_c1_0 :bs_c2_0" shape="161.80,10.40 168.20,10.40 168.42,9.29 168.70,8.90 169.09,8.62 169.59,8.46 170.20,8.40 170.20,-8.40 159.80,-8.40 159.80,8.40 160.91,8.62 161.30,8.90 161.58,9.29 161.74,9.79">
+        <request index="0"  response="10000011000" foes="10100011000" cont="0"/>
+        <request index="1"  response="01011111000" foes="01111111000" cont="0"/>
+        <request index="2"  response="00100000000" foes="01110000000" cont="1"/>
+        <request index="3"  response="00000000000" foes="11010000011" cont="0"/>
+        <request index="4"  response="00000000000" foes="11010000011" cont="0"/>
+        <request index="5"  response="00000000000" foes="11000000010" cont="0"/>
+        <request index="6"  response="00000000000" foes="11000000010" cont="0"/>
+        <request index="7"  response="00100011100" foes="10100011110" cont="1"/>
+        <request index="8"  response="00000000011" foes="00010000111" cont="0"/>
+        <request index="9"  response="00001111100" foes="00001111110" cont="0"/>
+        <request index="10" response="00011111000" foes="00011111001" cont="0"/>
     </junction>
     <junction id="n00" type="priority" x="0.00" y="0.00" incLanes="n01_n00_0 n01_n00_1 n01_n00_2 n10_n00_0 n10_n00_1 n10_n00_2 :n00_w1_0" intLanes=":n00_0_0 :n00_0_1 :n00_2_0 :n00_4_0 :n00_c0_0" shape="-8.40,8.40 8.40,8.40 8.40,-8.40 3.27,-7.93 -0.93,-6.53 -4.20,-4.20 -6.53,-0.93 -7.93,3.27">
         <request index="0" response="00000" foes="10000" cont="0"/>
@@ -1441,8 +1469,10 @@
         <request index="4" response="00011" foes="01111" cont="0"/>
     </junction>
 
-    <junction id=":bn_11_0" type="internal" x="167.87" y="220.86" incLanes=":bn_3_0 n12_bn_1 n12_bn_2 n12_bn_3" intLanes=":bn_5_0 :bn_5_1 :bn_7_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0"/>
-    <junction id=":bs_8_0" type="internal" x="162.58" y="-0.90" incLanes=":bs_7_0 n20_bs_1 n20_bs_2" intLanes=":bs_1_0 :bs_2_0 :bs_3_0 :bs_3_1"/>
+    <junction id=":bn_11_0" type="internal" x="167.87" y="220.86" incLanes=":bn_3_0 n12_bn_1 n12_bn_2 n12_bn_3" intLanes=":bn_5_0 :bn_5_1 :bn_7_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0 :bn_c1_0"/>
+    <junction id=":bn_12_0" type="internal" x="162.58" y="210.38" incLanes=":bn_7_0" intLanes=":bn_3_0 :bn_c1_0 :bn_c2_0"/>
+    <junction id=":bs_8_0" type="internal" x="167.42" y="6.41" incLanes=":bs_2_0" intLanes=":bs_7_0 :bs_c0_0 :bs_c1_0"/>
+    <junction id=":bs_9_0" type="internal" x="162.58" y="-0.90" incLanes=":bs_7_0 n20_bs_1 n20_bs_2" intLanes=":bs_1_0 :bs_2_0 :bs_3_0 :bs_3_1 :bs_c0_0 :bs_c2_0"/>
     <junction id=":n00_4_0" type="internal" x="2.64" y="4.40" incLanes=":n00_2_1" intLanes=":n00_c0_0"/>
     <junction id=":n01_11_0" type="internal" x="6.08" y="119.60" incLanes=":n01_4_0" intLanes=":n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0"/>
     <junction id=":n01_11_1" type="internal" x="2.24" y="119.60" incLanes=":n01_4_1" intLanes=":n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0"/>
@@ -1574,7 +1604,7 @@
     <connection from="n11_n21" to="n21_n31" fromLane="2" toLane="2" via=":n21_14_1" tl="n21" linkIndex="15" dir="s" state="o"/>
     <connection from="n11_n21" to="n21_n31" fromLane="3" toLane="3" via=":n21_14_2" tl="n21" linkIndex="16" dir="s" state="o"/>
     <connection from="n11_n21" to="n21_n22" fromLane="3" toLane="2" via=":n21_17_0" tl="n21" linkIndex="17" dir="l" state="o"/>
-    <connection from="n12_bn" to="bn_bs" fromLane="1" toLane="0" via=":bn_7_0" dir="r" state="M"/>
+    <connection from="n12_bn" to="bn_bs" fromLane="1" toLane="0" via=":bn_7_0" dir="r" state="m"/>
     <connection from="n12_bn" to="bn_n22" fromLane="1" toLane="1" via=":bn_8_0" dir="s" state="M"/>
     <connection from="n12_bn" to="bn_n22" fromLane="2" toLane="2" via=":bn_8_1" dir="s" state="M"/>
     <connection from="n12_bn" to="bn_n22" fromLane="3" toLane="3" via=":bn_8_2" dir="s" state="M"/>
@@ -1596,7 +1626,7 @@
     <connection from="n13_n23" to="n23_n22" fromLane="1" toLane="1" via=":n23_5_0" dir="r" state="m"/>
     <connection from="n13_n23" to="n23_n33" fromLane="1" toLane="1" via=":n23_6_0" dir="s" state="M"/>
     <connection from="n13_n23" to="n23_n33" fromLane="2" toLane="2" via=":n23_6_1" dir="s" state="M"/>
-    <connection from="n20_bs" to="bs_bn" fromLane="1" toLane="0" via=":bs_2_0" dir="r" state="M"/>
+    <connection from="n20_bs" to="bs_bn" fromLane="1" toLane="0" via=":bs_2_0" dir="r" state="m"/>
     <connection from="n20_bs" to="bs_n10" fromLane="1" toLane="1" via=":bs_3_0" dir="s" state="M"/>
     <connection from="n20_bs" to="bs_n10" fromLane="2" toLane="2" via=":bs_3_1" dir="s" state="M"/>
     <connection from="n20_n21" to="n21_n31" fromLane="1" toLane="1" via=":n21_9_0" tl="n21" linkIndex="9" dir="r" state="o"/>
@@ -1682,23 +1712,25 @@
     <connection from=":bn_0" to="bn_n12" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":bn_0" to="bn_n12" fromLane="2" toLane="3" dir="s" state="M"/>
     <connection from=":bn_3" to="bn_bs" fromLane="0" toLane="0" via=":bn_11_0" dir="l" state="m"/>
-    <connection from=":bn_11" to="bn_bs" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":bn_11" to="bn_bs" fromLane="0" toLane="0" dir="l" state="m"/>
     <connection from=":bn_4" to="bn_n22" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":bn_5" to="bn_n12" fromLane="0" toLane="2" dir="l" state="M"/>
     <connection from=":bn_5" to="bn_n12" fromLane="1" toLane="3" dir="l" state="M"/>
-    <connection from=":bn_7" to="bn_bs" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":bn_7" to="bn_bs" fromLane="0" toLane="0" via=":bn_12_0" dir="r" state="m"/>
+    <connection from=":bn_12" to="bn_bs" fromLane="0" toLane="0" dir="r" state="m"/>
     <connection from=":bn_8" to="bn_n22" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":bn_8" to="bn_n22" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":bn_8" to="bn_n22" fromLane="2" toLane="3" dir="s" state="M"/>
     <connection from=":bs_0" to="bs_n10" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":bs_1" to="bs_n20" fromLane="0" toLane="2" dir="l" state="M"/>
-    <connection from=":bs_2" to="bs_bn" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":bs_2" to="bs_bn" fromLane="0" toLane="0" via=":bs_8_0" dir="r" state="m"/>
+    <connection from=":bs_8" to="bs_bn" fromLane="0" toLane="0" dir="r" state="m"/>
     <connection from=":bs_3" to="bs_n10" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":bs_3" to="bs_n10" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":bs_5" to="bs_n20" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":bs_5" to="bs_n20" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":bs_7" to="bs_bn" fromLane="0" toLane="0" via=":bs_8_0" dir="l" state="m"/>
-    <connection from=":bs_8" to="bs_bn" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":bs_7" to="bs_bn" fromLane="0" toLane="0" via=":bs_9_0" dir="l" state="m"/>
+    <connection from=":bs_9" to="bs_bn" fromLane="0" toLane="0" dir="l" state="m"/>
     <connection from=":n00_0" to="n00_n10" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n00_0" to="n00_n10" fromLane="1" toLane="2" dir="l" state="M"/>
     <connection from=":n00_2" to="n00_n01" fromLane="0" toLane="1" dir="r" state="M"/>
@@ -1915,21 +1947,25 @@
     <connection from=":n33_4" to="n33_n32" fromLane="0" toLane="2" dir="r" state="m"/>
 
     <connection from=":bn_c0" to=":bn_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bn_c1" to=":bn_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bn_c2" to=":bn_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bn_w0" to=":bn_c2" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":bn_w0" to="bn_n12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n22_bn" to=":bn_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":bn_w1" to=":bn_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":bn_w1" to="bn_n22" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":bn_w1" to="bn_bs" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="bs_bn" to=":bn_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n12_bn" to=":bn_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":bs_c0" to=":bs_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":bs_w0" to="bs_n10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":bs_w0" to="bs_bn" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="bn_bs" to=":bs_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bn_w2" to=":bn_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from="n12_bn" to=":bn_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bs_c0" to=":bs_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bs_c1" to=":bs_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bs_c2" to=":bs_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bs_w0" to=":bs_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from="n20_bs" to=":bs_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":bs_w1" to=":bs_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":bs_w1" to=":bs_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":bs_w1" to="bs_n20" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n10_bs" to=":bs_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bs_w2" to=":bs_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":bs_w2" to="bs_n10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n00_c0" to=":n00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n00_w0" to="n00_n10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n01_n00" to=":n00_w0" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -1,0 +1,153 @@
+"""Typed configuration: frozen dataclasses with defaults in one place, validated on creation.
+
+Densities (SPEC §3) are a registry of named per-class counts; ``resolve_density`` also
+accepts a dict of counts. Every error names the field, the bad value and what is allowed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+from drivevlm_sumo.errors import ConfigError, unknown_choice
+
+ACTOR_CLASSES = ("vehicle", "motorcycle", "bicycle", "pedestrian")
+
+
+@dataclass(frozen=True)
+class TrafficCounts:
+    """Target population of each class, kept constant during an episode."""
+
+    vehicle: int = 20
+    pedestrian: int = 20
+    motorcycle: int = 20
+    bicycle: int = 20
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 0 or v > 500:
+                raise ConfigError(f"traffic count {f.name}={v!r} must be an integer in 0..500")
+
+    def as_dict(self) -> dict[str, int]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+DENSITIES: dict[str, TrafficCounts] = {
+    "empty": TrafficCounts(0, 0, 0, 0),
+    "regular": TrafficCounts(),
+    "dense": TrafficCounts(vehicle=40),
+}
+
+
+def resolve_density(density: str | dict[str, int] | TrafficCounts) -> TrafficCounts:
+    """A density preset name, a dict of per-class counts (others as regular), or counts."""
+    if isinstance(density, TrafficCounts):
+        return density
+    if isinstance(density, str):
+        if density not in DENSITIES:
+            raise unknown_choice("density", density, [*DENSITIES, "a dict of per-class counts"])
+        return DENSITIES[density]
+    if isinstance(density, dict):
+        bad = sorted(set(density) - set(ACTOR_CLASSES))
+        if bad:
+            raise ConfigError(f"unknown traffic class(es) {bad} in density; "
+                              f"allowed: {', '.join(ACTOR_CLASSES)}")
+        return TrafficCounts(**{**DENSITIES["regular"].as_dict(), **density})
+    raise ConfigError(f"density must be a preset name or a dict of counts, got {density!r}")
+
+
+def _check_positive(obj: Any, *names: str) -> None:
+    for name in names:
+        v = getattr(obj, name)
+        if not isinstance(v, int | float) or not math.isfinite(v) or v <= 0:
+            raise ConfigError(f"{type(obj).__name__}.{name}={v!r} must be a positive number")
+
+
+@dataclass(frozen=True)
+class EgoConfig:
+    """Kinematic bicycle model of the ego (SPEC §4)."""
+
+    length_m: float = 4.6
+    width_m: float = 1.9
+    wheelbase_m: float = 2.7
+    max_steer_deg: float = 35.0
+    max_accel: float = 3.0  # m/s^2 at full throttle
+    max_brake: float = 8.0  # m/s^2 at full brake
+    drag: float = 4e-4  # quadratic drag, 1/m
+    rolling: float = 0.05  # m/s^2
+    max_speed_kmh: float = 120.0
+
+    def __post_init__(self) -> None:
+        _check_positive(self, "length_m", "width_m", "wheelbase_m", "max_steer_deg",
+                        "max_accel", "max_brake", "max_speed_kmh")
+
+
+@dataclass(frozen=True)
+class BEVConfig:
+    """Bird's-eye view raster (SPEC §5): ego-centred, heading-up."""
+
+    size: int = 224
+    pixels_per_m: float = 4.0
+    route_points: int = 40  # route points drawn ahead of the ego (1 m apart)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.size, int) or not 32 <= self.size <= 2048:
+            raise ConfigError(f"BEVConfig.size={self.size!r} must be an integer in 32..2048")
+        _check_positive(self, "pixels_per_m")
+
+
+@dataclass(frozen=True)
+class TerminationConfig:
+    """When an episode ends (§4.1.4)."""
+
+    stuck_speed_kmh: float = 1.0
+    stuck_time_s: float = 90.0
+    max_lateral_m: float = 3.0
+    max_distance_m: float = 3000.0
+    max_steps: int | None = None
+    terminate_on_collision: bool = True
+    sidewalk_is_drivable: bool = False
+
+    def __post_init__(self) -> None:
+        _check_positive(self, "stuck_time_s", "max_lateral_m", "max_distance_m")
+        if self.max_steps is not None and (not isinstance(self.max_steps, int)
+                                           or self.max_steps < 1):
+            raise ConfigError(f"TerminationConfig.max_steps={self.max_steps!r} must be a "
+                              "positive integer or None")
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """SUMO options of one simulation."""
+
+    step_length_s: float = 0.1
+    lateral_resolution_m: float = 0.8  # sublane model, for motorcycles and bicycles
+    warmup_steps: int = 20
+    pedestrian_radius_m: float = 80.0  # pedestrians are routed around the ego
+    time_to_teleport_s: float = 60.0
+
+    def __post_init__(self) -> None:
+        _check_positive(self, "step_length_s", "lateral_resolution_m", "pedestrian_radius_m",
+                        "time_to_teleport_s")
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Everything ``gym.make("DriveVLMSumo-v0", ...)`` accepts besides town and density."""
+
+    ego: EgoConfig = field(default_factory=EgoConfig)
+    bev: BEVConfig = field(default_factory=BEVConfig)
+    termination: TerminationConfig = field(default_factory=TerminationConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+
+
+def build(cls: type, values: dict[str, Any] | None, where: str) -> Any:
+    """Build a config dataclass from a dict, naming unknown keys."""
+    values = dict(values or {})
+    names = {f.name for f in fields(cls)}
+    bad = sorted(set(values) - names)
+    if bad:
+        raise ConfigError(f"unknown {where} option(s) {bad}; allowed: {sorted(names)}")
+    return cls(**values)

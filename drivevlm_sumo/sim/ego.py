@@ -1,0 +1,118 @@
+"""The ego vehicle (SPEC §4): a kinematic bicycle model integrated here, its pose written
+into SUMO every step so that the traffic reacts to it."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import libsumo
+import numpy as np
+
+from drivevlm_sumo.config import EgoConfig
+from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.sim.snapshot import EGO_ID
+
+
+@dataclass
+class EgoState:
+    x: float  # footprint centre, metres
+    y: float
+    yaw: float  # radians, counter-clockwise from east
+    speed: float  # m/s, never negative (no reverse gear)
+    steer: float = 0.0  # last applied action, [-1, 1]
+    throttle: float = 0.0
+
+    @property
+    def xy(self) -> np.ndarray:
+        return np.array([self.x, self.y])
+
+
+def validate_action(action) -> tuple[float, float]:
+    """A finite (steer, throttle/brake) pair in [-1, 1]^2, or a ConfigError naming it."""
+    a = np.asarray(action, dtype=float).reshape(-1)
+    if a.shape != (2,):
+        raise ConfigError(f"action must have 2 entries (steer, throttle/brake), got {action!r}")
+    if not np.all(np.isfinite(a)):
+        raise ConfigError(f"action {a.tolist()} contains NaN or inf; both entries must be "
+                          "finite numbers in [-1, 1]")
+    if np.any(np.abs(a) > 1.0 + 1e-6):
+        raise ConfigError(f"action {a.tolist()} is out of range; steer and throttle/brake "
+                          "must lie in [-1, 1]")
+    return float(np.clip(a[0], -1, 1)), float(np.clip(a[1], -1, 1))
+
+
+def bicycle_step(state: EgoState, steer: float, throttle: float, dt: float,
+                 cfg: EgoConfig) -> EgoState:
+    """Advance the kinematic bicycle model (centre of gravity at mid-wheelbase) by dt.
+
+    steer +1 is full right (a clockwise turn), throttle > 0 accelerates, < 0 brakes.
+    """
+    delta = -steer * math.radians(cfg.max_steer_deg)
+    accel = throttle * (cfg.max_accel if throttle >= 0 else cfg.max_brake)
+    resist = cfg.rolling + cfg.drag * state.speed * state.speed if state.speed > 0 else 0.0
+    v = min(max(state.speed + (accel - resist) * dt, 0.0), cfg.max_speed_kmh / 3.6)
+    v_mid = 0.5 * (state.speed + v)
+    beta = math.atan(0.5 * math.tan(delta))
+    yaw = state.yaw + v_mid / (0.5 * cfg.wheelbase_m) * math.sin(beta) * dt
+    heading = 0.5 * (state.yaw + yaw) + beta
+    x = state.x + v_mid * math.cos(heading) * dt
+    y = state.y + v_mid * math.sin(heading) * dt
+    yaw = (yaw + math.pi) % (2 * math.pi) - math.pi
+    return EgoState(x, y, yaw, v, steer, throttle)
+
+
+class EgoVehicle:
+    """Keeps the ego's SUMO counterpart at the integrated pose."""
+
+    def __init__(self, cfg: EgoConfig):
+        self.cfg = cfg
+        self.state = EgoState(0.0, 0.0, 0.0, 0.0)
+
+    def front(self, state: EgoState) -> tuple[float, float]:
+        h = 0.5 * self.cfg.length_m
+        return state.x + h * math.cos(state.yaw), state.y + h * math.sin(state.yaw)
+
+    def insert(self, state: EgoState, edges: list[str], lane_index: int, pos: float) -> None:
+        """Add the ego to SUMO on ``edges`` at its spawn pose."""
+        self.state = state
+        libsumo.route.add("ego_route", edges)
+        libsumo.vehicle.add(EGO_ID, "ego_route", typeID="ego", depart="now",
+                            departLane=str(lane_index),
+                            departPos=str(pos + 0.5 * self.cfg.length_m), departSpeed="0")
+        libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+        libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        self.sync()
+
+    def sync(self) -> None:
+        """Write pose and speed into SUMO (free placement, keepRoute=2)."""
+        fx, fy = self.front(self.state)
+        angle = 90.0 - math.degrees(self.state.yaw)
+        libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=2)
+        libsumo.vehicle.setSpeed(EGO_ID, self.state.speed)
+
+    def apply(self, steer: float, throttle: float, dt: float) -> EgoState:
+        self.state = bicycle_step(self.state, steer, throttle, dt, self.cfg)
+        self.sync()
+        return self.state
+
+    def footprint(self) -> np.ndarray:
+        """(4, 2) corners of the ego rectangle."""
+        return rectangles(np.array([[self.state.x, self.state.y]]), np.array([self.state.yaw]),
+                          np.array([[self.cfg.length_m, self.cfg.width_m]]))[0]
+
+
+def rectangles(xy: np.ndarray, yaw: np.ndarray, size: np.ndarray) -> np.ndarray:
+    """(N, 4, 2) corners of N oriented rectangles (front-left, front-right, rear-right,
+    rear-left) from centres, headings and (length, width)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    hl, hw = size[:, 0] * 0.5, size[:, 1] * 0.5
+    fx, fy = c * hl, s * hl  # forward half-length vector
+    lx, ly = -s * hw, c * hw  # left half-width vector
+    x, y = xy[:, 0], xy[:, 1]
+    return np.stack([
+        np.stack([x + fx + lx, y + fy + ly], axis=1),
+        np.stack([x + fx - lx, y + fy - ly], axis=1),
+        np.stack([x - fx - lx, y - fy - ly], axis=1),
+        np.stack([x - fx + lx, y - fy + ly], axis=1),
+    ], axis=1)

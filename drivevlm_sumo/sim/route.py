@@ -1,0 +1,143 @@
+"""The ego's route: A* between spawn points (SUMO's router), its centre line, progress along
+it, the 15 waypoints of the observation, and routes chained on arrival (SPEC §4)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import libsumo
+import numpy as np
+
+from drivevlm_sumo.nets.geometry import RoadNetwork
+from drivevlm_sumo.nets.points import SpawnPoint
+
+ARRIVAL_RADIUS_M = 5.0  # §4.2: the destination counts as reached within 5 m
+N_WAYPOINTS = 15
+WAYPOINT_SPACING_M = 2.0
+LINE_SPACING_M = 1.0
+
+
+@dataclass(frozen=True)
+class Route:
+    start: int  # spawn-point indices
+    end: int
+    edges: tuple[str, ...]
+    points: np.ndarray  # (N, 2) centre line every LINE_SPACING_M metres
+    stops: tuple[tuple[float, str, int], ...]  # (arc length, tls id, link index) of stop lines
+
+    @property
+    def length(self) -> float:
+        return float(np.linalg.norm(np.diff(self.points, axis=0), axis=1).sum())
+
+
+def lane_index(lane_id: str) -> int:
+    return int(lane_id.rsplit("_", 1)[1])
+
+
+class RoutePlanner:
+    """Plans routes between spawn points with SUMO's A* router (``--routing-algorithm astar``)."""
+
+    def __init__(self, network: RoadNetwork, points: list[SpawnPoint]):
+        self.network = network
+        self.points = points
+
+    def plan(self, start: int, end: int) -> Route | None:
+        a, b = self.points[start], self.points[end]
+        if a.edge == b.edge and b.pos > a.pos:
+            edges: tuple[str, ...] = (a.edge,)
+        else:
+            edges = tuple(libsumo.simulation.findRoute(a.edge, b.edge, "ego").edges)
+            if not edges:
+                return None
+        line = self.network.route_centerline(list(edges), a.lane, a.pos, b.lane, b.pos,
+                                             LINE_SPACING_M)
+        return Route(start, end, edges, line.points, self._stops(edges, line.points, a.lane,
+                                                                 b.lane))
+
+    def random(self, rng: np.random.Generator, start: int, min_length: float = 60.0) -> Route:
+        """A route from ``start`` to a random other spawn point at least min_length long."""
+        for _ in range(100):
+            end = int(rng.integers(len(self.points)))
+            if end == start:
+                continue
+            route = self.plan(start, end)
+            if route is not None and route.length >= min_length:
+                return route
+        raise RuntimeError(f"no route of {min_length} m or more from spawn point {start}")
+
+    def _stops(self, edges, points, start_lane, end_lane) -> tuple:
+        """Signalised stop lines on the route, as arc lengths along ``points``."""
+        lanes = self.network.route_lanes(list(edges), start_lane, end_lane)
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+        stops = []
+        for lane, nxt in zip(lanes, lanes[1:], strict=False):
+            for conn in lane.getOutgoing():
+                if conn.getToLane() is nxt and conn.getTLSID():
+                    end = np.asarray(lane.getShape()[-1])
+                    i = int(np.argmin(np.linalg.norm(points - end, axis=1)))
+                    stops.append((float(s[i]), conn.getTLSID(), conn.getTLLinkIndex()))
+        return tuple(stops)
+
+
+class RouteTracker:
+    """Where the ego is along its current route (and the chained next one)."""
+
+    def __init__(self, route: Route, chained: Route | None):
+        self.route = route
+        self.next = chained
+        self._set_line()
+        self.index = 0
+
+    def _set_line(self) -> None:
+        parts = [self.route.points]
+        if self.next is not None:
+            parts.append(self.next.points[1:])
+        self.line = np.vstack(parts)
+        seg = np.diff(self.line, axis=0)
+        self.seg_len = np.maximum(np.linalg.norm(seg, axis=1), 1e-9)
+        self.seg_dir = seg / self.seg_len[:, None]
+        self.s = np.concatenate([[0.0], np.cumsum(self.seg_len)])
+        self.route_len = float(self.s[len(self.route.points) - 1])
+
+    def advance(self, new_next: Route | None) -> None:
+        """The current route is done: the chained one becomes current."""
+        assert self.next is not None
+        offset = len(self.route.points) - 1
+        self.route, self.next = self.next, new_next
+        self._set_line()
+        self.index = max(0, self.index - offset)
+
+    def update(self, xy: np.ndarray) -> tuple[float, float, float]:
+        """Project ``xy``; returns (signed lateral deviation, route heading, arc length)."""
+        lo = max(0, self.index - 3)
+        hi = min(len(self.seg_len), self.index + 40)
+        rel = xy - self.line[lo:hi]
+        t = np.clip(np.einsum("ij,ij->i", rel, self.seg_dir[lo:hi]), 0.0, self.seg_len[lo:hi])
+        foot = self.line[lo:hi] + self.seg_dir[lo:hi] * t[:, None]
+        d = np.linalg.norm(xy - foot, axis=1)
+        k = int(np.argmin(d))
+        i = lo + k
+        self.index = i
+        dx, dy = self.seg_dir[i]
+        r = rel[k]
+        lateral = math.copysign(float(d[k]), dx * r[1] - dy * r[0])  # + left of the route
+        return lateral, math.atan2(dy, dx), float(self.s[i] + t[k])
+
+    def distance_to_end(self, xy: np.ndarray) -> float:
+        return float(np.linalg.norm(self.route.points[-1] - xy))
+
+    def waypoints(self, s_now: float, xy: np.ndarray, yaw: float) -> np.ndarray:
+        """The next 15 points at 2 m spacing, (x forward, y left) in the ego frame."""
+        s_q = s_now + WAYPOINT_SPACING_M * np.arange(1, N_WAYPOINTS + 1)
+        end = self.s[-1]
+        inside = np.minimum(s_q, end)
+        px = np.interp(inside, self.s, self.line[:, 0])
+        py = np.interp(inside, self.s, self.line[:, 1])
+        # past the end of the known line: extend straight along its last heading
+        extra = np.maximum(s_q - end, 0.0)
+        ex, ey = self.seg_dir[-1]
+        px, py = px + extra * ex, py + extra * ey
+        c, s = math.cos(yaw), math.sin(yaw)
+        rx, ry = px - xy[0], py - xy[1]
+        return np.stack([c * rx + s * ry, -s * rx + c * ry], axis=1)

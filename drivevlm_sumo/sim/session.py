@@ -1,0 +1,70 @@
+"""The libsumo session: one simulation per process, reloaded (not restarted) on reset."""
+
+from __future__ import annotations
+
+import atexit
+from pathlib import Path
+
+import libsumo
+
+from drivevlm_sumo.config import SimConfig
+
+VTYPES = Path(__file__).with_name("vtypes.add.xml")
+_active: SumoSession | None = None
+
+
+def sumo_args(net: Path, seed: int, sim: SimConfig) -> list[str]:
+    return [
+        "sumo", "-n", str(net), "--additional-files", str(VTYPES),
+        "--step-length", str(sim.step_length_s), "--seed", str(seed),
+        "--lateral-resolution", str(sim.lateral_resolution_m),
+        "--routing-algorithm", "astar", "--collision.action", "none",
+        "--time-to-teleport", str(sim.time_to_teleport_s), "--max-depart-delay", "2",
+        "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+    ]
+
+
+class SumoSession:
+    """Owns the process's libsumo simulation.
+
+    libsumo allows one simulation per process, so a second session in the same process
+    takes it over; parallel environments must run in subprocesses.
+    """
+
+    def __init__(self, net: Path, sim: SimConfig):
+        self.net = Path(net)
+        self.sim = sim
+        self.running = False
+
+    def load(self, seed: int) -> None:
+        """Start, or reload for a new episode, with ``seed``; clears all actors."""
+        global _active
+        args = sumo_args(self.net, seed, self.sim)
+        if _active is not None and _active is not self:
+            _active.running = False
+        if libsumo.isLoaded():
+            libsumo.load(args[1:])
+        else:
+            libsumo.start(args)
+        _active = self
+        self.running = True
+
+    def step(self) -> None:
+        libsumo.simulationStep()
+
+    @property
+    def time_s(self) -> float:
+        return libsumo.simulation.getTime()
+
+    def close(self) -> None:
+        global _active
+        if self.running and _active is self and libsumo.isLoaded():
+            libsumo.close()
+            _active = None
+        self.running = False
+
+
+@atexit.register
+def _close_at_exit() -> None:
+    if _active is not None:
+        _active.close()
