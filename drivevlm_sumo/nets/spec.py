@@ -61,7 +61,7 @@ class TownSpec:
     routes: int = 10
     route_min_m: float = 150.0
     route_max_m: float = 500.0
-    lane_width_m: float = 3.2
+    lane_width_m: float = 3.5
     sidewalk_width_m: float = 2.0
     seed: int = 0
     character: dict[str, Any] = field(default_factory=dict)
@@ -140,7 +140,7 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
         routes=int(data.get("routes", 10)),
         route_min_m=float(data.get("route_min_m", 150.0)),
         route_max_m=float(data.get("route_max_m", 500.0)),
-        lane_width_m=float(data.get("lane_width_m", 3.2)),
+        lane_width_m=float(data.get("lane_width_m", 3.5)),
         sidewalk_width_m=float(data.get("sidewalk_width_m", 2.0)),
         seed=int(data.get("seed", 0)), character=dict(data.get("character") or {}),
     )
@@ -233,6 +233,7 @@ NETCONVERT_OPTIONS = (
     "--walkingareas", "true",
     "--no-turnarounds", "true",
     "--junctions.corner-detail", "5",
+    "--default.junctions.radius", "9",
     "--tls.default-type", "static",
     "--offset.disable-normalization", "true",
     "--geometry.remove", "false",

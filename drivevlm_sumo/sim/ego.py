@@ -97,9 +97,13 @@ class EgoVehicle:
         return self.state
 
     def footprint(self) -> np.ndarray:
-        """(4, 2) corners of the ego rectangle."""
-        return rectangles(np.array([[self.state.x, self.state.y]]), np.array([self.state.yaw]),
-                          np.array([[self.cfg.length_m, self.cfg.width_m]]))[0]
+        """(4, 2) corners of the ego rectangle (front-left, front-right, rear-right, rear-left)."""
+        st = self.state
+        c, s = math.cos(st.yaw), math.sin(st.yaw)
+        hl, hw = 0.5 * self.cfg.length_m, 0.5 * self.cfg.width_m
+        fx, fy, lx, ly = c * hl, s * hl, -s * hw, c * hw
+        return np.array([[st.x + fx + lx, st.y + fy + ly], [st.x + fx - lx, st.y + fy - ly],
+                         [st.x - fx - lx, st.y - fy - ly], [st.x - fx + lx, st.y - fy + ly]])
 
 
 def rectangles(xy: np.ndarray, yaw: np.ndarray, size: np.ndarray) -> np.ndarray:

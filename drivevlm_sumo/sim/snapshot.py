@@ -47,22 +47,17 @@ def read_snapshot(tls_ids: tuple[str, ...]) -> Snapshot:
     per = libsumo.person
     vids = [v for v in veh.getIDList() if v != EGO_ID]
     pids = list(per.getIDList())
-    n = len(vids) + len(pids)
-    data = np.empty((n, 5))
-    for i, v in enumerate(vids):
-        x, y, z = veh.getPosition3D(v)
-        data[i] = (x, y, z, veh.getAngle(v), veh.getSpeed(v))
-    k = len(vids)
-    for i, p in enumerate(pids):
-        x, y, z = per.getPosition3D(p)
-        data[k + i] = (x, y, z, per.getAngle(p), per.getSpeed(p))
-    cls = np.fromiter((PREFIX_CLASS.get(v[0], VEHICLE) for v in vids), dtype=np.int8,
-                      count=len(vids))
-    cls = np.concatenate([cls, np.full(len(pids), PEDESTRIAN, dtype=np.int8)])
+    vp, va, vs = veh.getPosition3D, veh.getAngle, veh.getSpeed
+    pp, pa, ps = per.getPosition3D, per.getAngle, per.getSpeed
+    rows = [(*vp(v), va(v), vs(v)) for v in vids]
+    rows += [(*pp(p), pa(p), ps(p)) for p in pids]
+    data = np.array(rows, dtype=float).reshape(-1, 5)
+    cls = np.array([PREFIX_CLASS.get(v[0], VEHICLE) for v in vids] + [PEDESTRIAN] * len(pids),
+                   dtype=np.int8)
     yaw = np.radians(90.0 - data[:, 3])
     # SUMO reports a vehicle's front bumper; move to the footprint centre
     half = CLASS_SIZE[cls, 0] * 0.5
-    half[k:] = 0.0
+    half[len(vids):] = 0.0
     xy = data[:, :2] - half[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
     tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in tls_ids}
     return Snapshot(libsumo.simulation.getTime(), vids + pids, cls, xy, data[:, 2].copy(), yaw,

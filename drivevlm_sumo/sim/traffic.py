@@ -14,7 +14,7 @@ from drivevlm_sumo.nets.points import strongly_connected_drivable
 VEHICLE_KINDS = {
     "vehicle": ("car", "c", "best"),
     "motorcycle": ("motorcycle", "m", "random"),
-    "bicycle": ("bicycle", "b", "0"),
+    "bicycle": ("bicycle", "b", "first"),  # rightmost lane it may use
 }
 PED_SPEED_RANGE = (0.8, 1.5)  # m/s
 

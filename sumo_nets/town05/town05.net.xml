@@ -4,1202 +4,1206 @@
     <location netOffset="0.00,0.00" convBoundary="0.00,0.00,330.00,330.00" origBoundary="0.00,0.00,330.00,330.00" projParameter="!"/>
 
     <edge id=":bn_0" function="internal">
-        <lane id=":bn_0_0" index="0" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="170.20,228.00 159.80,228.00"/>
-        <lane id=":bn_0_1" index="1" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="170.20,224.80 159.80,224.80"/>
-        <lane id=":bn_0_2" index="2" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="170.20,221.60 159.80,221.60"/>
+        <lane id=":bn_0_0" index="0" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="175.50,228.75 154.50,228.75"/>
+        <lane id=":bn_0_1" index="1" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="175.50,225.25 154.50,225.25"/>
+        <lane id=":bn_0_2" index="2" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="175.50,221.75 154.50,221.75"/>
     </edge>
     <edge id=":bn_3" function="internal">
-        <lane id=":bn_3_0" index="0" disallow="pedestrian" speed="9.01" length="2.44" width="3.20" shape="170.20,221.60 167.87,220.86"/>
+        <lane id=":bn_3_0" index="0" disallow="pedestrian" speed="9.72" length="3.64" width="3.50" shape="175.50,221.75 171.96,220.87"/>
     </edge>
     <edge id=":bn_11" function="internal">
-        <lane id=":bn_11_0" index="0" disallow="pedestrian" speed="9.01" length="15.82" width="3.20" shape="167.87,220.86 167.22,220.65 165.10,217.80 163.83,213.05 163.40,206.40"/>
+        <lane id=":bn_11_0" index="0" disallow="pedestrian" speed="9.72" length="23.76" width="3.50" shape="171.96,220.87 170.14,220.42 166.31,216.44 164.02,209.80 163.25,200.50"/>
     </edge>
     <edge id=":bn_4" function="internal">
-        <lane id=":bn_4_0" index="0" disallow="pedestrian" speed="5.99" length="7.49" width="3.20" shape="166.60,206.40 166.82,208.85 167.50,210.60 168.62,211.65 170.20,212.00"/>
+        <lane id=":bn_4_0" index="0" disallow="pedestrian" speed="8.43" length="15.76" width="3.50" shape="166.75,200.50 167.30,205.20 168.94,208.56 171.67,210.58 175.50,211.25"/>
     </edge>
     <edge id=":bn_5" function="internal">
-        <lane id=":bn_5_0" index="0" disallow="pedestrian" speed="9.67" length="21.19" width="3.20" shape="166.60,206.40 166.18,214.45 164.90,220.20 162.77,223.65 159.80,224.80"/>
-        <lane id=":bn_5_1" index="1" disallow="pedestrian" speed="9.01" length="18.26" width="3.20" shape="166.60,206.40 166.18,213.05 164.90,217.80 162.77,220.65 159.80,221.60"/>
+        <lane id=":bn_5_0" index="0" disallow="pedestrian" speed="9.72" length="30.52" width="3.50" shape="166.75,200.50 165.98,211.33 163.69,219.06 159.86,223.70 154.50,225.25"/>
+        <lane id=":bn_5_1" index="1" disallow="pedestrian" speed="9.72" length="27.40" width="3.50" shape="166.75,200.50 165.98,209.80 163.69,216.44 159.86,220.42 154.50,221.75"/>
     </edge>
     <edge id=":bn_7" function="internal">
-        <lane id=":bn_7_0" index="0" disallow="pedestrian" speed="5.99" length="3.38" width="3.20" shape="159.80,212.00 161.38,211.65 162.50,210.60 162.58,210.38"/>
+        <lane id=":bn_7_0" index="0" disallow="pedestrian" speed="8.43" length="11.75" width="3.50" shape="154.50,211.25 158.33,210.58 161.06,208.56 162.70,205.20 162.79,204.48"/>
     </edge>
     <edge id=":bn_8" function="internal">
-        <lane id=":bn_8_0" index="0" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,212.00 170.20,212.00"/>
-        <lane id=":bn_8_1" index="1" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,215.20 170.20,215.20"/>
-        <lane id=":bn_8_2" index="2" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,218.40 170.20,218.40"/>
+        <lane id=":bn_8_0" index="0" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="154.50,211.25 175.50,211.25"/>
+        <lane id=":bn_8_1" index="1" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="154.50,214.75 175.50,214.75"/>
+        <lane id=":bn_8_2" index="2" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="154.50,218.25 175.50,218.25"/>
     </edge>
     <edge id=":bn_12" function="internal">
-        <lane id=":bn_12_0" index="0" disallow="pedestrian" speed="5.99" length="4.10" width="3.20" shape="162.58,210.38 163.18,208.85 163.40,206.40"/>
+        <lane id=":bn_12_0" index="0" disallow="pedestrian" speed="8.43" length="4.01" width="3.50" shape="162.79,204.48 163.25,200.50"/>
     </edge>
     <edge id=":bn_c0" function="crossing" crossingEdges="bn_n22 n22_bn">
-        <lane id=":bn_c0_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="168.20,210.40 168.20,229.60" outlineShape="170.20,210.30 170.20,229.70 166.20,231.60 170.20,231.60 170.20,229.60 166.20,229.60 166.20,210.40 168.32,208.01 168.42,208.62 168.70,209.40 169.09,209.96 169.59,210.29"/>
+        <lane id=":bn_c0_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="173.50,209.50 173.50,230.50" outlineShape="175.50,209.40 175.50,230.60 171.50,230.50 171.50,208.40 171.61,208.50 173.36,209.25"/>
     </edge>
     <edge id=":bn_c1" function="crossing" crossingEdges="bn_bs bs_bn">
-        <lane id=":bn_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="161.80,208.38,-0.25 168.20,208.38,-0.25" outlineShape="161.70,206.38,-0.25 168.30,206.38,-0.25 170.20,210.40 170.20,208.40 168.21,206.39,-0.25 170.11,210.38,-0.25 159.89,210.38,-0.25 159.80,210.37 160.41,210.29 160.91,209.96 161.30,209.40 161.58,208.62 161.74,207.62"/>
+        <lane id=":bn_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="161.50,202.48,-0.27 168.50,202.48,-0.27" outlineShape="161.40,200.48,-0.27 168.60,200.48,-0.27 168.69,203.25 169.01,204.47 169.01,204.48,-0.27 160.99,204.48,-0.27 160.99,204.49 161.31,203.25"/>
     </edge>
     <edge id=":bn_c2" function="crossing" crossingEdges="bn_n12 n12_bn">
-        <lane id=":bn_c2_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="161.80,229.60 161.80,210.40" outlineShape="159.80,229.70 159.80,210.30 160.41,210.29 160.91,209.96 161.30,209.40 161.58,208.62 161.67,208.06 163.80,210.40 163.80,229.60"/>
+        <lane id=":bn_c2_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="156.50,230.50 156.50,209.50" outlineShape="154.50,230.60 154.50,209.40 156.64,209.25 158.39,208.50 158.50,208.40 158.50,230.50"/>
     </edge>
     <edge id=":bn_w0" function="walkingarea">
-        <lane id=":bn_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.37" width="4.00" shape="163.80,229.60 159.80,229.60 159.80,231.60 170.20,231.60 170.20,229.60 166.20,229.60"/>
+        <lane id=":bn_w0_0" index="0" allow="pedestrian" speed="2.78" length="13.42" width="4.00" shape="158.50,230.50 154.50,230.50 154.50,232.50 175.50,232.50 175.50,230.50 171.50,230.50"/>
     </edge>
     <edge id=":bn_w1" function="walkingarea">
-        <lane id=":bn_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="170.20,210.40 170.20,208.40 168.20,206.38,-0.25 168.26,207.62 168.42,208.62 168.70,209.40 169.09,209.96 169.59,210.29"/>
+        <lane id=":bn_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.69" width="4.00" shape="175.50,209.50 175.50,207.50 168.50,200.48,-0.27 168.69,203.25 169.28,205.50 170.25,207.25 171.61,208.50 173.36,209.25"/>
     </edge>
     <edge id=":bn_w2" function="walkingarea">
-        <lane id=":bn_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="161.80,206.38,-0.25 159.80,208.40 159.80,210.40 160.41,210.29 160.91,209.96 161.30,209.40 161.58,208.62 161.74,207.62"/>
+        <lane id=":bn_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.69" width="4.00" shape="161.50,200.48,-0.27 154.50,207.50 154.50,209.50 156.64,209.25 158.39,208.50 159.75,207.25 160.72,205.50 161.31,203.25"/>
     </edge>
     <edge id=":bs_0" function="internal">
-        <lane id=":bs_0_0" index="0" disallow="pedestrian" speed="5.99" length="7.49" width="3.20" shape="163.40,10.40 163.18,7.95 162.50,6.20 161.38,5.15 159.80,4.80"/>
+        <lane id=":bs_0_0" index="0" disallow="pedestrian" speed="8.43" length="15.76" width="3.50" shape="163.25,16.00 162.70,11.30 161.06,7.94 158.33,5.92 154.50,5.25"/>
     </edge>
     <edge id=":bs_1" function="internal">
-        <lane id=":bs_1_0" index="0" disallow="pedestrian" speed="8.31" length="15.39" width="3.20" shape="163.40,10.40 163.82,5.15 165.10,1.40 167.23,-0.85 170.20,-1.60"/>
+        <lane id=":bs_1_0" index="0" disallow="pedestrian" speed="9.72" length="24.35" width="3.50" shape="163.25,16.00 164.02,8.23 166.31,2.69 170.14,-0.64 175.50,-1.75"/>
     </edge>
     <edge id=":bs_2" function="internal">
-        <lane id=":bs_2_0" index="0" disallow="pedestrian" speed="5.99" length="3.38" width="3.20" shape="170.20,4.80 168.62,5.15 167.50,6.20 167.42,6.41"/>
+        <lane id=":bs_2_0" index="0" disallow="pedestrian" speed="8.43" length="11.75" width="3.50" shape="175.50,5.25 171.67,5.92 168.94,7.94 167.30,11.30 167.21,12.02"/>
     </edge>
     <edge id=":bs_3" function="internal">
-        <lane id=":bs_3_0" index="0" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="170.20,4.80 159.80,4.80"/>
-        <lane id=":bs_3_1" index="1" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="170.20,1.60 159.80,1.60"/>
+        <lane id=":bs_3_0" index="0" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="175.50,5.25 154.50,5.25"/>
+        <lane id=":bs_3_1" index="1" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="175.50,1.75 154.50,1.75"/>
     </edge>
     <edge id=":bs_8" function="internal">
-        <lane id=":bs_8_0" index="0" disallow="pedestrian" speed="5.99" length="4.11" width="3.20" shape="167.42,6.41 166.82,7.95 166.60,10.40"/>
+        <lane id=":bs_8_0" index="0" disallow="pedestrian" speed="8.43" length="4.01" width="3.50" shape="167.21,12.02 166.75,16.00"/>
     </edge>
     <edge id=":bs_5" function="internal">
-        <lane id=":bs_5_0" index="0" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,-4.80 170.20,-4.80"/>
-        <lane id=":bs_5_1" index="1" disallow="pedestrian" speed="11.11" length="10.40" width="3.20" shape="159.80,-1.60 170.20,-1.60"/>
+        <lane id=":bs_5_0" index="0" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="154.50,-5.25 175.50,-5.25"/>
+        <lane id=":bs_5_1" index="1" disallow="pedestrian" speed="11.11" length="21.00" width="3.50" shape="154.50,-1.75 175.50,-1.75"/>
     </edge>
     <edge id=":bs_7" function="internal">
-        <lane id=":bs_7_0" index="0" disallow="pedestrian" speed="8.31" length="2.86" width="3.20" shape="159.80,-1.60 162.58,-0.90"/>
+        <lane id=":bs_7_0" index="0" disallow="pedestrian" speed="9.72" length="4.29" width="3.50" shape="154.50,-1.75 158.70,-0.88"/>
     </edge>
     <edge id=":bs_9" function="internal">
-        <lane id=":bs_9_0" index="0" disallow="pedestrian" speed="8.31" length="12.53" width="3.20" shape="162.58,-0.90 162.78,-0.85 164.90,1.40 166.18,5.15 166.60,10.40"/>
+        <lane id=":bs_9_0" index="0" disallow="pedestrian" speed="9.72" length="20.07" width="3.50" shape="158.70,-0.88 159.86,-0.64 163.69,2.69 165.98,8.23 166.75,16.00"/>
     </edge>
     <edge id=":bs_c0" function="crossing" crossingEdges="bs_bn bn_bs">
-        <lane id=":bs_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="168.20,8.41,-0.24 161.80,8.41,-0.24" outlineShape="168.30,10.41,-0.24 161.70,10.41,-0.24 159.80,6.40 159.80,8.40 161.79,10.41,-0.24 159.88,6.41,-0.24 170.12,6.41,-0.24 170.20,6.42 169.59,6.51 169.09,6.84 168.70,7.40 168.42,8.18 168.26,9.18"/>
+        <lane id=":bs_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="168.50,14.02,-0.26 161.50,14.02,-0.26" outlineShape="168.60,16.02,-0.26 161.40,16.02,-0.26 161.31,13.25 160.99,12.03 160.99,12.02,-0.26 169.01,12.02,-0.26 169.02,12.01 168.69,13.25"/>
     </edge>
     <edge id=":bs_c1" function="crossing" crossingEdges="bs_n20 n20_bs">
-        <lane id=":bs_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="168.20,-6.40 168.20,6.40" outlineShape="170.20,-6.50 170.20,6.50 169.59,6.51 169.09,6.84 168.70,7.40 168.42,8.18 168.33,8.74 166.20,6.40 166.20,-6.40"/>
+        <lane id=":bs_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="173.50,-7.00 173.50,7.00" outlineShape="175.50,-7.10 175.50,7.10 173.36,7.25 171.61,8.00 171.50,8.10 171.50,-7.00"/>
     </edge>
     <edge id=":bs_c2" function="crossing" crossingEdges="bs_n10 n10_bs">
-        <lane id=":bs_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="161.80,6.40 161.80,-6.40" outlineShape="159.80,6.50 159.80,-6.50 163.80,-8.40 159.80,-8.40 159.80,-6.40 163.80,-6.40 163.80,6.40 161.68,8.79 161.58,8.18 161.30,7.40 160.91,6.84 160.41,6.51"/>
+        <lane id=":bs_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="156.50,7.00 156.50,-7.00" outlineShape="154.50,7.10 154.50,-7.10 158.50,-7.00 158.50,8.10 158.39,8.00 156.64,7.25"/>
     </edge>
     <edge id=":bs_w0" function="walkingarea">
-        <lane id=":bs_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="168.20,10.41,-0.24 170.20,8.40 170.20,6.40 169.59,6.51 169.09,6.84 168.70,7.40 168.42,8.18 168.26,9.18"/>
+        <lane id=":bs_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.69" width="4.00" shape="168.50,16.02,-0.26 175.50,9.00 175.50,7.00 173.36,7.25 171.61,8.00 170.25,9.25 169.28,11.00 168.69,13.25"/>
     </edge>
     <edge id=":bs_w1" function="walkingarea">
-        <lane id=":bs_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.37" width="4.00" shape="166.20,-6.40 170.20,-6.40 170.20,-8.40 159.80,-8.40 159.80,-6.40 163.80,-6.40"/>
+        <lane id=":bs_w1_0" index="0" allow="pedestrian" speed="2.78" length="13.42" width="4.00" shape="171.50,-7.00 175.50,-7.00 175.50,-9.00 154.50,-9.00 154.50,-7.00 158.50,-7.00"/>
     </edge>
     <edge id=":bs_w2" function="walkingarea">
-        <lane id=":bs_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="159.80,6.40 159.80,8.40 161.80,10.41,-0.24 161.74,9.18 161.58,8.18 161.30,7.40 160.91,6.84 160.41,6.51"/>
+        <lane id=":bs_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.69" width="4.00" shape="154.50,7.00 154.50,9.00 161.50,16.02,-0.26 161.31,13.25 160.72,11.00 159.75,9.25 158.39,8.00 156.64,7.25"/>
     </edge>
     <edge id=":n00_0" function="internal">
-        <lane id=":n00_0_0" index="0" disallow="pedestrian" speed="9.69" length="21.29" width="3.20" shape="-4.80,8.40 -3.97,2.62 -1.50,-1.50 2.63,-3.98 8.40,-4.80"/>
-        <lane id=":n00_0_1" index="1" disallow="pedestrian" speed="8.49" length="16.13" width="3.20" shape="-1.60,8.40 -0.97,4.02 0.90,0.90 4.03,-0.98 8.40,-1.60"/>
+        <lane id=":n00_0_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="-5.25,9.00 -4.36,2.77 -1.69,-1.69 2.77,-4.36 9.00,-5.25"/>
+        <lane id=":n00_0_1" index="1" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="-1.75,9.00 -1.08,4.30 0.94,0.94 4.30,-1.08 9.00,-1.75"/>
     </edge>
     <edge id=":n00_2" function="internal">
-        <lane id=":n00_2_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" width="3.20" shape="8.40,4.80 6.83,5.02 5.70,5.70 5.02,6.82 4.80,8.40"/>
-        <lane id=":n00_2_1" index="1" disallow="pedestrian" speed="7.10" length="6.77" width="3.20" shape="8.40,1.60 5.42,2.02 3.30,3.30 2.64,4.40"/>
+        <lane id=":n00_2_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="9.00,5.25 7.36,5.48 6.19,6.19 5.48,7.36 5.25,9.00"/>
+        <lane id=":n00_2_1" index="1" disallow="pedestrian" speed="7.34" length="7.52" width="3.50" shape="9.00,1.75 5.83,2.20 3.56,3.56 2.70,5.00"/>
     </edge>
     <edge id=":n00_4" function="internal">
-        <lane id=":n00_4_0" index="0" disallow="pedestrian" speed="7.10" length="4.20" width="3.20" shape="2.64,4.40 2.02,5.42 1.60,8.40"/>
+        <lane id=":n00_4_0" index="0" disallow="pedestrian" speed="7.34" length="4.17" width="3.50" shape="2.70,5.00 2.20,5.83 1.75,9.00"/>
     </edge>
     <edge id=":n00_c0" function="crossing" crossingEdges="n00_n01 n01_n00">
-        <lane id=":n00_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="6.40,6.40 -6.40,6.40" outlineShape="6.50,8.40 -6.50,8.40 -8.04,4.40 -8.40,8.40 -6.40,8.40 -6.40,4.40 6.40,4.40 8.40,6.40 7.79,6.46 7.29,6.62 6.90,6.90 6.62,7.29 6.46,7.79"/>
+        <lane id=":n00_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="7.00,7.00 -7.00,7.00" outlineShape="7.00,9.00 -7.10,9.00 -8.64,5.00 -9.00,9.00 -7.00,9.00 -7.00,5.00 7.00,5.00 9.00,7.00 8.39,7.06 7.89,7.22 7.50,7.50 7.22,7.89 7.06,8.39"/>
     </edge>
     <edge id=":n00_w0" function="walkingarea">
-        <lane id=":n00_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.94" width="4.00" shape="8.40,-6.40 8.40,-8.40 3.27,-7.93 -0.93,-6.53 -4.20,-4.20 -6.53,-0.93 -7.93,3.27 -8.40,8.40 -6.40,8.40 -5.99,3.88 -4.76,0.18 -2.70,-2.70 0.18,-4.76 3.88,-5.99"/>
+        <lane id=":n00_w0_0" index="0" allow="pedestrian" speed="2.78" length="16.07" width="4.00" shape="9.00,-7.00 9.00,-9.00 3.50,-8.50 -1.00,-7.00 -4.50,-4.50 -7.00,-1.00 -8.50,3.50 -9.00,9.00 -7.00,9.00 -6.56,4.11 -5.22,0.11 -3.00,-3.00 0.11,-5.22 4.11,-6.56"/>
     </edge>
     <edge id=":n00_w1" function="walkingarea">
-        <lane id=":n00_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="6.40,8.40 8.40,8.40 8.40,6.40 7.79,6.46 7.29,6.62 6.90,6.90 6.62,7.29 6.46,7.79"/>
+        <lane id=":n00_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="7.00,9.00 9.00,9.00 9.00,7.00 8.39,7.06 7.89,7.22 7.50,7.50 7.22,7.89 7.06,8.39"/>
     </edge>
     <edge id=":n01_0" function="internal">
-        <lane id=":n01_0_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="-4.80,123.60 -4.80,96.40"/>
-        <lane id=":n01_0_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="-1.60,123.60 -1.60,96.40"/>
+        <lane id=":n01_0_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="-5.25,129.50 -5.25,90.50"/>
+        <lane id=":n01_0_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="-1.75,129.50 -1.75,90.50"/>
     </edge>
     <edge id=":n01_2" function="internal">
-        <lane id=":n01_2_0" index="0" disallow="pedestrian" speed="10.41" length="24.73" width="3.20" shape="-1.60,123.60 -0.85,115.55 1.40,109.80 5.15,106.35 10.40,105.20"/>
-        <lane id=":n01_2_1" index="1" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="-1.60,123.60 -0.85,116.95 1.40,112.20 5.15,109.35 10.40,108.40"/>
+        <lane id=":n01_2_0" index="0" disallow="pedestrian" speed="11.11" length="34.46" width="3.50" shape="-1.75,129.50 -0.64,118.67 2.69,110.94 8.23,106.30 16.00,104.75"/>
+        <lane id=":n01_2_1" index="1" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="-1.75,129.50 -0.64,120.20 2.69,113.56 8.23,109.58 16.00,108.25"/>
     </edge>
     <edge id=":n01_4" function="internal">
-        <lane id=":n01_4_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="10.40,118.00 7.95,118.35 6.20,119.40 6.08,119.60"/>
-        <lane id=":n01_4_1" index="1" disallow="pedestrian" speed="8.00" length="10.13" width="3.20" shape="10.40,114.80 6.55,115.35 3.80,117.00 2.24,119.60"/>
+        <lane id=":n01_4_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="16.00,118.75 11.30,119.42 7.94,121.44 5.92,124.80 5.82,125.50"/>
+        <lane id=":n01_4_1" index="1" disallow="pedestrian" speed="10.07" length="18.94" width="3.50" shape="16.00,115.25 9.77,116.14 5.31,118.81 2.64,123.27 2.32,125.50"/>
     </edge>
     <edge id=":n01_6" function="internal">
-        <lane id=":n01_6_0" index="0" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="10.40,111.60 5.15,110.65 1.40,107.80 -0.85,103.05 -1.60,96.40"/>
+        <lane id=":n01_6_0" index="0" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="16.00,111.75 8.23,110.42 2.69,106.44 -0.64,99.80 -1.75,90.50"/>
     </edge>
     <edge id=":n01_11" function="internal">
-        <lane id=":n01_11_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="6.08,119.60 5.15,121.15 4.80,123.60"/>
-        <lane id=":n01_11_1" index="1" disallow="pedestrian" speed="8.00" length="4.06" width="3.20" shape="2.24,119.60 2.15,119.75 1.60,123.60"/>
+        <lane id=":n01_11_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="5.82,125.50 5.25,129.50"/>
+        <lane id=":n01_11_1" index="1" disallow="pedestrian" speed="10.07" length="4.04" width="3.50" shape="2.32,125.50 1.75,129.50"/>
     </edge>
     <edge id=":n01_7" function="internal">
-        <lane id=":n01_7_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="4.80,96.40 5.15,98.85 6.20,100.60 7.95,101.65 10.40,102.00"/>
-        <lane id=":n01_7_1" index="1" disallow="pedestrian" speed="8.00" length="14.19" width="3.20" shape="1.60,96.40 2.15,100.25 3.80,103.00 6.55,104.65 10.40,105.20"/>
+        <lane id=":n01_7_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="5.25,90.50 5.92,95.20 7.94,98.56 11.30,100.58 16.00,101.25"/>
+        <lane id=":n01_7_1" index="1" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="1.75,90.50 2.64,96.73 5.31,101.19 9.77,103.86 16.00,104.75"/>
     </edge>
     <edge id=":n01_9" function="internal">
-        <lane id=":n01_9_0" index="0" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="1.60,96.40 2.10,104.50 3.20,110.00 4.30,115.50 4.80,123.60"/>
-        <lane id=":n01_9_1" index="1" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="1.60,96.40 1.60,123.60"/>
+        <lane id=":n01_9_0" index="0" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="1.75,90.50 2.30,100.81 3.50,110.00 4.70,119.19 5.25,129.50"/>
+        <lane id=":n01_9_1" index="1" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="1.75,90.50 1.75,129.50"/>
     </edge>
     <edge id=":n01_c0" function="crossing" crossingEdges="n01_n02 n02_n01">
-        <lane id=":n01_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="6.40,121.60 -6.40,121.60" outlineShape="6.50,123.60 -6.50,123.60 -6.40,119.60 10.40,119.60 9.18,119.71 8.18,120.04 7.40,120.60 6.84,121.38 6.51,122.38"/>
+        <lane id=":n01_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="7.00,127.50 -7.00,127.50" outlineShape="7.10,129.50 -7.10,129.50 -7.00,125.50 7.67,125.50 7.25,126.75"/>
     </edge>
     <edge id=":n01_c1" function="crossing" crossingEdges="n01_n11 n11_n01">
-        <lane id=":n01_c1_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="8.40,100.40 8.40,119.60" outlineShape="10.40,100.30 10.40,119.70 9.18,119.71 8.18,120.04 7.40,120.60 6.84,121.38 6.73,121.71 6.40,119.60 6.40,100.40 6.73,98.29 6.84,98.62 7.40,99.40 8.18,99.96 9.18,100.29"/>
+        <lane id=":n01_c1_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="14.00,99.50 14.00,120.50" outlineShape="16.00,99.40 16.00,120.60 13.25,120.75 12.00,121.17 12.00,98.83 13.25,99.25"/>
     </edge>
     <edge id=":n01_c2" function="crossing" crossingEdges="n01_n00 n00_n01">
-        <lane id=":n01_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-6.40,98.40 6.40,98.40" outlineShape="-6.50,96.40 6.50,96.40 10.40,100.40 10.40,98.40 8.40,96.40 6.40,96.40 10.40,100.40 -6.40,100.40"/>
+        <lane id=":n01_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="-7.00,92.50 7.00,92.50" outlineShape="-7.10,90.50 7.10,90.50 7.25,93.25 7.67,94.50 -7.00,94.50"/>
     </edge>
     <edge id=":n01_w0" function="walkingarea">
-        <lane id=":n01_w0_0" index="0" allow="pedestrian" speed="2.78" length="17.55" width="4.00" shape="-6.40,100.40 -6.40,96.40 -8.40,96.40 -8.40,123.60 -6.40,123.60 -6.40,119.60"/>
+        <lane id=":n01_w0_0" index="0" allow="pedestrian" speed="2.78" length="25.42" width="4.00" shape="-7.00,94.50 -7.00,90.50 -9.00,90.50 -9.00,129.50 -7.00,129.50 -7.00,125.50"/>
     </edge>
     <edge id=":n01_w1" function="walkingarea">
-        <lane id=":n01_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="6.40,123.60 8.40,123.60 10.40,121.60 10.40,119.60 9.18,119.71 8.18,120.04 7.40,120.60 6.84,121.38 6.51,122.38"/>
+        <lane id=":n01_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="7.00,129.50 9.00,129.50 16.00,122.50 16.00,120.50 13.25,120.75 11.00,121.50 9.25,122.75 8.00,124.50 7.25,126.75"/>
     </edge>
     <edge id=":n01_w2" function="walkingarea">
-        <lane id=":n01_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="10.40,100.40 10.40,98.40 8.40,96.40 6.40,96.40 6.51,97.62 6.84,98.62 7.40,99.40 8.18,99.96 9.18,100.29"/>
+        <lane id=":n01_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="16.00,99.50 16.00,97.50 9.00,90.50 7.00,90.50 7.25,93.25 8.00,95.50 9.25,97.25 11.00,98.50 13.25,99.25"/>
     </edge>
     <edge id=":n02_0" function="internal">
-        <lane id=":n02_0_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="-4.80,233.60 -4.80,206.40"/>
-        <lane id=":n02_0_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="-1.60,233.60 -1.60,206.40"/>
+        <lane id=":n02_0_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="-5.25,239.50 -5.25,200.50"/>
+        <lane id=":n02_0_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="-1.75,239.50 -1.75,200.50"/>
     </edge>
     <edge id=":n02_2" function="internal">
-        <lane id=":n02_2_0" index="0" disallow="pedestrian" speed="10.41" length="24.73" width="3.20" shape="-1.60,233.60 -0.85,225.55 1.40,219.80 5.15,216.35 10.40,215.20"/>
-        <lane id=":n02_2_1" index="1" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="-1.60,233.60 -0.85,226.95 1.40,222.20 5.15,219.35 10.40,218.40"/>
+        <lane id=":n02_2_0" index="0" disallow="pedestrian" speed="11.11" length="34.46" width="3.50" shape="-1.75,239.50 -0.64,228.67 2.69,220.94 8.23,216.30 16.00,214.75"/>
+        <lane id=":n02_2_1" index="1" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="-1.75,239.50 -0.64,230.20 2.69,223.56 8.23,219.58 16.00,218.25"/>
     </edge>
     <edge id=":n02_4" function="internal">
-        <lane id=":n02_4_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="10.40,228.00 7.95,228.35 6.20,229.40 6.08,229.60"/>
-        <lane id=":n02_4_1" index="1" disallow="pedestrian" speed="8.00" length="10.13" width="3.20" shape="10.40,224.80 6.55,225.35 3.80,227.00 2.24,229.60"/>
+        <lane id=":n02_4_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="16.00,228.75 11.30,229.42 7.94,231.44 5.92,234.80 5.82,235.50"/>
+        <lane id=":n02_4_1" index="1" disallow="pedestrian" speed="10.07" length="18.94" width="3.50" shape="16.00,225.25 9.77,226.14 5.31,228.81 2.64,233.27 2.32,235.50"/>
     </edge>
     <edge id=":n02_6" function="internal">
-        <lane id=":n02_6_0" index="0" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="10.40,221.60 5.15,220.65 1.40,217.80 -0.85,213.05 -1.60,206.40"/>
+        <lane id=":n02_6_0" index="0" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="16.00,221.75 8.23,220.42 2.69,216.44 -0.64,209.80 -1.75,200.50"/>
     </edge>
     <edge id=":n02_11" function="internal">
-        <lane id=":n02_11_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="6.08,229.60 5.15,231.15 4.80,233.60"/>
-        <lane id=":n02_11_1" index="1" disallow="pedestrian" speed="8.00" length="4.06" width="3.20" shape="2.24,229.60 2.15,229.75 1.60,233.60"/>
+        <lane id=":n02_11_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="5.82,235.50 5.25,239.50"/>
+        <lane id=":n02_11_1" index="1" disallow="pedestrian" speed="10.07" length="4.04" width="3.50" shape="2.32,235.50 1.75,239.50"/>
     </edge>
     <edge id=":n02_7" function="internal">
-        <lane id=":n02_7_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="4.80,206.40 5.15,208.85 6.20,210.60 7.95,211.65 10.40,212.00"/>
-        <lane id=":n02_7_1" index="1" disallow="pedestrian" speed="8.00" length="14.19" width="3.20" shape="1.60,206.40 2.15,210.25 3.80,213.00 6.55,214.65 10.40,215.20"/>
+        <lane id=":n02_7_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="5.25,200.50 5.92,205.20 7.94,208.56 11.30,210.58 16.00,211.25"/>
+        <lane id=":n02_7_1" index="1" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="1.75,200.50 2.64,206.73 5.31,211.19 9.77,213.86 16.00,214.75"/>
     </edge>
     <edge id=":n02_9" function="internal">
-        <lane id=":n02_9_0" index="0" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="1.60,206.40 2.10,214.50 3.20,220.00 4.30,225.50 4.80,233.60"/>
-        <lane id=":n02_9_1" index="1" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="1.60,206.40 1.60,233.60"/>
+        <lane id=":n02_9_0" index="0" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="1.75,200.50 2.30,210.81 3.50,220.00 4.70,229.19 5.25,239.50"/>
+        <lane id=":n02_9_1" index="1" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="1.75,200.50 1.75,239.50"/>
     </edge>
     <edge id=":n02_c0" function="crossing" crossingEdges="n02_n03 n03_n02">
-        <lane id=":n02_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="6.40,231.60 -6.40,231.60" outlineShape="6.50,233.60 -6.50,233.60 -6.40,229.60 10.40,229.60 9.18,229.71 8.18,230.04 7.40,230.60 6.84,231.38 6.51,232.38"/>
+        <lane id=":n02_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="7.00,237.50 -7.00,237.50" outlineShape="7.10,239.50 -7.10,239.50 -7.00,235.50 7.67,235.50 7.25,236.75"/>
     </edge>
     <edge id=":n02_c1" function="crossing" crossingEdges="n02_n12 n12_n02">
-        <lane id=":n02_c1_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="8.40,210.40 8.40,229.60" outlineShape="10.40,210.30 10.40,229.70 9.18,229.71 8.18,230.04 7.40,230.60 6.84,231.38 6.73,231.71 6.40,229.60 6.40,210.40 6.73,208.29 6.84,208.62 7.40,209.40 8.18,209.96 9.18,210.29"/>
+        <lane id=":n02_c1_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="14.00,209.50 14.00,230.50" outlineShape="16.00,209.40 16.00,230.60 13.25,230.75 12.00,231.17 12.00,208.83 13.25,209.25"/>
     </edge>
     <edge id=":n02_c2" function="crossing" crossingEdges="n02_n01 n01_n02">
-        <lane id=":n02_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-6.40,208.40 6.40,208.40" outlineShape="-6.50,206.40 6.50,206.40 10.40,210.40 10.40,208.40 8.40,206.40 6.40,206.40 10.40,210.40 -6.40,210.40"/>
+        <lane id=":n02_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="-7.00,202.50 7.00,202.50" outlineShape="-7.10,200.50 7.00,200.50 7.25,203.25 7.67,204.50 -7.00,204.50"/>
     </edge>
     <edge id=":n02_w0" function="walkingarea">
-        <lane id=":n02_w0_0" index="0" allow="pedestrian" speed="2.78" length="17.55" width="4.00" shape="-6.40,210.40 -6.40,206.40 -8.40,206.40 -8.40,233.60 -6.40,233.60 -6.40,229.60"/>
+        <lane id=":n02_w0_0" index="0" allow="pedestrian" speed="2.78" length="25.42" width="4.00" shape="-7.00,204.50 -7.00,200.50 -9.00,200.50 -9.00,239.50 -7.00,239.50 -7.00,235.50"/>
     </edge>
     <edge id=":n02_w1" function="walkingarea">
-        <lane id=":n02_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="6.40,233.60 8.40,233.60 10.40,231.60 10.40,229.60 9.18,229.71 8.18,230.04 7.40,230.60 6.84,231.38 6.51,232.38"/>
+        <lane id=":n02_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="7.00,239.50 9.00,239.50 16.00,232.50 16.00,230.50 13.25,230.75 11.00,231.50 9.25,232.75 8.00,234.50 7.25,236.75"/>
     </edge>
     <edge id=":n02_w2" function="walkingarea">
-        <lane id=":n02_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="10.40,210.40 10.40,208.40 8.40,206.40 6.40,206.40 6.51,207.62 6.84,208.62 7.40,209.40 8.18,209.96 9.18,210.29"/>
+        <lane id=":n02_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="16.00,209.50 16.00,207.50 9.00,200.50 7.00,200.50 7.25,203.25 8.00,205.50 9.25,207.25 11.00,208.50 13.25,209.25"/>
     </edge>
     <edge id=":n03_0" function="internal">
-        <lane id=":n03_0_0" index="0" disallow="pedestrian" speed="9.69" length="21.29" width="3.20" shape="8.40,334.80 2.63,333.98 -1.50,331.50 -3.97,327.38 -4.80,321.60"/>
-        <lane id=":n03_0_1" index="1" disallow="pedestrian" speed="8.49" length="16.13" width="3.20" shape="8.40,331.60 4.03,330.98 0.90,329.10 -0.97,325.98 -1.60,321.60"/>
+        <lane id=":n03_0_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="9.00,335.25 2.77,334.36 -1.69,331.69 -4.36,327.23 -5.25,321.00"/>
+        <lane id=":n03_0_1" index="1" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="9.00,331.75 4.30,331.08 0.94,329.06 -1.08,325.70 -1.75,321.00"/>
     </edge>
     <edge id=":n03_2" function="internal">
-        <lane id=":n03_2_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" width="3.20" shape="4.80,321.60 5.03,323.18 5.70,324.30 6.83,324.97 8.40,325.20"/>
-        <lane id=":n03_2_1" index="1" disallow="pedestrian" speed="7.10" length="10.97" width="3.20" shape="1.60,321.60 2.03,324.57 3.30,326.70 5.43,327.98 8.40,328.40"/>
+        <lane id=":n03_2_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="5.25,321.00 5.48,322.64 6.19,323.81 7.36,324.52 9.00,324.75"/>
+        <lane id=":n03_2_1" index="1" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="1.75,321.00 2.20,324.17 3.56,326.44 5.83,327.80 9.00,328.25"/>
     </edge>
     <edge id=":n03_c0" function="crossing" crossingEdges="n03_n13 n13_n03">
-        <lane id=":n03_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="6.40,323.60 6.40,336.40" outlineShape="8.40,323.60 8.40,336.50 4.40,338.04 8.40,338.40 8.40,336.60 4.40,336.40 4.40,323.60 6.40,321.60 6.46,322.21 6.62,322.71 6.90,323.10 7.29,323.38 7.79,323.54"/>
+        <lane id=":n03_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="7.00,323.00 7.00,337.00" outlineShape="9.00,323.00 9.00,337.00 5.00,338.64 9.00,339.00 9.00,337.00 5.00,337.00 5.00,323.00 7.00,321.00 7.06,321.61 7.22,322.11 7.50,322.50 7.89,322.78 8.39,322.94"/>
     </edge>
     <edge id=":n03_w0" function="walkingarea">
-        <lane id=":n03_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.94" width="4.00" shape="-6.40,321.60 -8.40,321.60 -7.93,326.73 -6.53,330.93 -4.20,334.20 -0.93,336.53 3.27,337.93 8.40,338.40 8.40,336.40 3.88,335.99 0.18,334.76 -2.70,332.70 -4.76,329.82 -5.99,326.12"/>
+        <lane id=":n03_w0_0" index="0" allow="pedestrian" speed="2.78" length="16.07" width="4.00" shape="-7.00,321.00 -9.00,321.00 -8.50,326.50 -7.00,331.00 -4.50,334.50 -1.00,337.00 3.50,338.50 9.00,339.00 9.00,337.00 4.11,336.56 0.11,335.22 -3.00,333.00 -5.22,329.89 -6.56,325.89"/>
     </edge>
     <edge id=":n03_w1" function="walkingarea">
-        <lane id=":n03_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="8.40,323.60 8.40,321.60 6.40,321.60 6.46,322.21 6.62,322.71 6.90,323.10 7.29,323.38 7.79,323.54"/>
+        <lane id=":n03_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="9.00,323.00 9.00,321.00 7.00,321.00 7.06,321.61 7.22,322.11 7.50,322.50 7.89,322.78 8.39,322.94"/>
     </edge>
     <edge id=":n10_0" function="internal">
-        <lane id=":n10_0_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="105.20,10.40 104.85,7.95 103.80,6.20 102.05,5.15 99.60,4.80"/>
+        <lane id=":n10_0_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="104.75,16.00 104.08,11.30 102.06,7.94 98.70,5.92 94.00,5.25"/>
     </edge>
     <edge id=":n10_1" function="internal">
-        <lane id=":n10_1_0" index="0" disallow="pedestrian" speed="9.26" length="19.35" width="3.20" shape="108.40,10.40 109.15,5.15 111.40,1.40 115.15,-0.85 120.40,-1.60"/>
+        <lane id=":n10_1_0" index="0" disallow="pedestrian" speed="11.11" length="28.63" width="3.50" shape="108.25,16.00 109.36,8.23 112.69,2.69 118.23,-0.64 126.00,-1.75"/>
     </edge>
     <edge id=":n10_2" function="internal">
-        <lane id=":n10_2_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="120.40,4.80 117.95,5.15 116.20,6.20 116.08,6.40"/>
+        <lane id=":n10_2_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="126.00,5.25 121.30,5.92 117.94,7.94 115.92,11.30 115.82,12.00"/>
     </edge>
     <edge id=":n10_3" function="internal">
-        <lane id=":n10_3_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,4.80 99.60,4.80"/>
-        <lane id=":n10_3_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,1.60 99.60,1.60"/>
+        <lane id=":n10_3_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,5.25 94.00,5.25"/>
+        <lane id=":n10_3_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,1.75 94.00,1.75"/>
     </edge>
     <edge id=":n10_8" function="internal">
-        <lane id=":n10_8_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="116.08,6.40 115.15,7.95 114.80,10.40"/>
+        <lane id=":n10_8_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="115.82,12.00 115.25,16.00"/>
     </edge>
     <edge id=":n10_5" function="internal">
-        <lane id=":n10_5_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,-4.80 120.40,-4.80"/>
-        <lane id=":n10_5_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,-1.60 120.40,-1.60"/>
+        <lane id=":n10_5_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,-5.25 126.00,-5.25"/>
+        <lane id=":n10_5_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,-1.75 126.00,-1.75"/>
     </edge>
     <edge id=":n10_7" function="internal">
-        <lane id=":n10_7_0" index="0" disallow="pedestrian" speed="9.26" length="5.01" width="3.20" shape="99.60,-1.60 104.56,-0.89"/>
+        <lane id=":n10_7_0" index="0" disallow="pedestrian" speed="11.11" length="6.07" width="3.50" shape="94.00,-1.75 100.01,-0.89"/>
     </edge>
     <edge id=":n10_9" function="internal">
-        <lane id=":n10_9_0" index="0" disallow="pedestrian" speed="9.26" length="14.34" width="3.20" shape="104.56,-0.89 104.85,-0.85 108.60,1.40 110.85,5.15 111.60,10.40"/>
+        <lane id=":n10_9_0" index="0" disallow="pedestrian" speed="11.11" length="22.55" width="3.50" shape="100.01,-0.89 101.77,-0.64 107.31,2.69 110.64,8.23 111.75,16.00"/>
     </edge>
     <edge id=":n10_c0" function="crossing" crossingEdges="n10_n11 n11_n10">
-        <lane id=":n10_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="116.40,8.40 103.60,8.40" outlineShape="116.50,10.40 103.50,10.40 103.49,9.18 103.16,8.18 102.60,7.40 101.82,6.84 101.49,6.73 103.60,6.40 116.40,6.40 118.51,6.73 118.18,6.84 117.40,7.40 116.84,8.18 116.51,9.18"/>
+        <lane id=":n10_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="117.00,14.00 103.00,14.00" outlineShape="117.10,16.00 102.90,16.00 102.75,13.25 102.33,12.00 117.67,12.00 117.25,13.25"/>
     </edge>
     <edge id=":n10_c1" function="crossing" crossingEdges="n10_bs bs_n10">
-        <lane id=":n10_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="118.40,-6.40 118.40,6.40" outlineShape="120.40,-6.50 120.40,6.50 116.40,10.40 118.40,10.40 120.40,8.40 120.40,6.40 116.40,10.40 116.40,-6.40"/>
+        <lane id=":n10_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="124.00,-7.00 124.00,7.00" outlineShape="126.00,-7.10 126.00,7.10 123.25,7.25 122.00,7.67 122.00,-7.00"/>
     </edge>
     <edge id=":n10_c2" function="crossing" crossingEdges="n10_n00 n00_n10">
-        <lane id=":n10_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="101.60,6.40 101.60,-6.40" outlineShape="99.60,6.50 99.60,-6.50 103.60,-6.40 103.60,10.40 103.49,9.18 103.16,8.18 102.60,7.40 101.82,6.84 100.82,6.51"/>
+        <lane id=":n10_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="96.00,7.00 96.00,-7.00" outlineShape="94.00,7.10 94.00,-7.10 98.00,-7.00 98.00,7.67 96.75,7.25"/>
     </edge>
     <edge id=":n10_w0" function="walkingarea">
-        <lane id=":n10_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="99.60,6.40 99.60,8.40 101.60,10.40 103.60,10.40 103.49,9.18 103.16,8.18 102.60,7.40 101.82,6.84 100.82,6.51"/>
+        <lane id=":n10_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="94.00,7.00 94.00,9.00 101.00,16.00 103.00,16.00 102.75,13.25 102.00,11.00 100.75,9.25 99.00,8.00 96.75,7.25"/>
     </edge>
     <edge id=":n10_w1" function="walkingarea">
-        <lane id=":n10_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="116.40,10.40 118.40,10.40 120.40,8.40 120.40,6.40 119.18,6.51 118.18,6.84 117.40,7.40 116.84,8.18 116.51,9.18"/>
+        <lane id=":n10_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="117.00,16.00 119.00,16.00 126.00,9.00 126.00,7.00 123.25,7.25 121.00,8.00 119.25,9.25 118.00,11.00 117.25,13.25"/>
     </edge>
     <edge id=":n10_w2" function="walkingarea">
-        <lane id=":n10_w2_0" index="0" allow="pedestrian" speed="2.78" length="13.29" width="4.00" shape="116.40,-6.40 120.40,-6.40 120.40,-8.40 99.60,-8.40 99.60,-6.40 103.60,-6.40"/>
+        <lane id=":n10_w2_0" index="0" allow="pedestrian" speed="2.78" length="20.75" width="4.00" shape="122.00,-7.00 126.00,-7.00 126.00,-9.00 94.00,-9.00 94.00,-7.00 98.00,-7.00"/>
     </edge>
     <edge id=":n11_0" function="internal">
-        <lane id=":n11_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="105.20,123.60 104.85,121.15 103.80,119.40 103.60,119.28"/>
+        <lane id=":n11_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="104.75,129.50 104.08,124.80 102.06,121.44 98.70,119.42 98.00,119.32"/>
     </edge>
     <edge id=":n11_1" function="internal">
-        <lane id=":n11_1_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="105.20,123.60 105.20,96.40"/>
-        <lane id=":n11_1_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="108.40,123.60 108.40,96.40"/>
+        <lane id=":n11_1_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="104.75,129.50 104.75,90.50"/>
+        <lane id=":n11_1_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="108.25,129.50 108.25,90.50"/>
     </edge>
     <edge id=":n11_3" function="internal">
-        <lane id=":n11_3_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="108.40,123.60 109.11,117.34"/>
+        <lane id=":n11_3_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="108.25,129.50 109.11,122.32"/>
     </edge>
     <edge id=":n11_18" function="internal">
-        <lane id=":n11_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="103.60,119.28 102.05,118.35 99.60,118.00"/>
+        <lane id=":n11_18_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="98.00,119.32 94.00,118.75"/>
     </edge>
     <edge id=":n11_19" function="internal">
-        <lane id=":n11_19_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="109.11,117.34 109.15,116.95 111.40,112.20 115.15,109.35 120.40,108.40"/>
+        <lane id=":n11_19_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="109.11,122.32 109.36,120.20 112.69,113.56 118.23,109.58 126.00,108.25"/>
     </edge>
     <edge id=":n11_4" function="internal">
-        <lane id=":n11_4_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="120.40,118.00 117.95,118.35 116.20,119.40 116.08,119.60"/>
+        <lane id=":n11_4_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="126.00,118.75 121.30,119.42 117.94,121.44 115.92,124.80 115.82,125.50"/>
     </edge>
     <edge id=":n11_5" function="internal">
-        <lane id=":n11_5_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,118.00 99.60,118.00"/>
-        <lane id=":n11_5_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,114.80 99.60,114.80"/>
-        <lane id=":n11_5_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,111.60 99.60,111.60"/>
+        <lane id=":n11_5_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,118.75 94.00,118.75"/>
+        <lane id=":n11_5_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,115.25 94.00,115.25"/>
+        <lane id=":n11_5_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,111.75 94.00,111.75"/>
     </edge>
     <edge id=":n11_8" function="internal">
-        <lane id=":n11_8_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="120.40,111.60 116.45,110.89"/>
+        <lane id=":n11_8_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="126.00,111.75 120.95,110.89"/>
     </edge>
     <edge id=":n11_20" function="internal">
-        <lane id=":n11_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="116.08,119.60 115.15,121.15 114.80,123.60"/>
+        <lane id=":n11_20_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="115.82,125.50 115.25,129.50"/>
     </edge>
     <edge id=":n11_21" function="internal">
-        <lane id=":n11_21_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="116.45,110.89 115.15,110.65 111.40,107.80 109.15,103.05 108.40,96.40"/>
+        <lane id=":n11_21_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="120.95,110.89 118.23,110.42 112.69,106.44 109.36,99.80 108.25,90.50"/>
     </edge>
     <edge id=":n11_9" function="internal">
-        <lane id=":n11_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="114.80,96.40 115.15,98.85 116.20,100.60 116.40,100.72"/>
+        <lane id=":n11_9_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="115.25,90.50 115.92,95.20 117.94,98.56 121.30,100.58 122.00,100.68"/>
     </edge>
     <edge id=":n11_10" function="internal">
-        <lane id=":n11_10_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="114.80,96.40 114.80,123.60"/>
-        <lane id=":n11_10_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="111.60,96.40 111.60,123.60"/>
+        <lane id=":n11_10_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="115.25,90.50 115.25,129.50"/>
+        <lane id=":n11_10_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="111.75,90.50 111.75,129.50"/>
     </edge>
     <edge id=":n11_12" function="internal">
-        <lane id=":n11_12_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="111.60,96.40 110.89,102.66"/>
+        <lane id=":n11_12_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="111.75,90.50 110.89,97.68"/>
     </edge>
     <edge id=":n11_22" function="internal">
-        <lane id=":n11_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="116.40,100.72 117.95,101.65 120.40,102.00"/>
+        <lane id=":n11_22_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="122.00,100.68 126.00,101.25"/>
     </edge>
     <edge id=":n11_23" function="internal">
-        <lane id=":n11_23_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="110.89,102.66 110.85,103.05 108.60,107.80 104.85,110.65 99.60,111.60"/>
+        <lane id=":n11_23_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="110.89,97.68 110.64,99.80 107.31,106.44 101.77,110.42 94.00,111.75"/>
     </edge>
     <edge id=":n11_13" function="internal">
-        <lane id=":n11_13_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="99.60,102.00 102.05,101.65 103.80,100.60 103.92,100.40"/>
+        <lane id=":n11_13_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="94.00,101.25 98.70,100.58 102.06,98.56 104.08,95.20 104.18,94.50"/>
     </edge>
     <edge id=":n11_14" function="internal">
-        <lane id=":n11_14_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,102.00 120.40,102.00"/>
-        <lane id=":n11_14_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,105.20 120.40,105.20"/>
-        <lane id=":n11_14_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,108.40 120.40,108.40"/>
+        <lane id=":n11_14_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,101.25 126.00,101.25"/>
+        <lane id=":n11_14_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,104.75 126.00,104.75"/>
+        <lane id=":n11_14_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,108.25 126.00,108.25"/>
     </edge>
     <edge id=":n11_17" function="internal">
-        <lane id=":n11_17_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="99.60,108.40 103.55,109.11"/>
+        <lane id=":n11_17_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="94.00,108.25 99.05,109.11"/>
     </edge>
     <edge id=":n11_24" function="internal">
-        <lane id=":n11_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="103.92,100.40 104.85,98.85 105.20,96.40"/>
+        <lane id=":n11_24_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="104.18,94.50 104.75,90.50"/>
     </edge>
     <edge id=":n11_25" function="internal">
-        <lane id=":n11_25_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="103.55,109.11 104.85,109.35 108.60,112.20 110.85,116.95 111.60,123.60"/>
+        <lane id=":n11_25_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="99.05,109.11 101.77,109.58 107.31,113.56 110.64,120.20 111.75,129.50"/>
     </edge>
     <edge id=":n11_c0" function="crossing" crossingEdges="n11_n12 n12_n11">
-        <lane id=":n11_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="116.40,121.60 103.60,121.60" outlineShape="116.50,123.60 103.50,123.60 103.49,122.38 103.16,121.38 102.60,120.60 101.82,120.04 101.49,119.93 103.60,119.60 116.40,119.60 118.51,119.93 118.18,120.04 117.40,120.60 116.84,121.38 116.51,122.38"/>
+        <lane id=":n11_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="117.00,127.50 103.00,127.50" outlineShape="117.10,129.50 102.90,129.50 102.75,126.75 102.33,125.50 117.67,125.50 117.25,126.75"/>
     </edge>
     <edge id=":n11_c1" function="crossing" crossingEdges="n11_n21 n21_n11">
-        <lane id=":n11_c1_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="118.40,100.40 118.40,119.60" outlineShape="120.40,100.30 120.40,119.70 116.40,123.60 118.40,123.60 120.40,121.60 120.40,119.60 116.40,123.60 116.40,96.40 116.51,97.62 116.84,98.62 117.40,99.40 118.18,99.96 119.18,100.29"/>
+        <lane id=":n11_c1_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="124.00,99.50 124.00,120.50" outlineShape="126.00,99.40 126.00,120.60 123.25,120.75 122.00,121.17 122.00,98.83 123.25,99.25"/>
     </edge>
     <edge id=":n11_c2" function="crossing" crossingEdges="n11_n10 n10_n11">
-        <lane id=":n11_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="103.60,98.40 116.40,98.40" outlineShape="103.50,96.40 116.50,96.40 116.51,97.62 116.84,98.62 117.40,99.40 118.18,99.96 118.51,100.07 116.40,100.40 103.60,100.40 101.49,100.07 101.82,99.96 102.60,99.40 103.16,98.62 103.49,97.62"/>
+        <lane id=":n11_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="103.00,92.50 117.00,92.50" outlineShape="102.90,90.50 117.10,90.50 117.25,93.25 117.67,94.50 102.33,94.50 102.75,93.25"/>
     </edge>
     <edge id=":n11_c3" function="crossing" crossingEdges="n11_n01 n01_n11">
-        <lane id=":n11_c3_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="101.60,119.60 101.60,100.40" outlineShape="99.60,119.70 99.60,100.30 103.60,96.40 101.60,96.40 99.60,98.40 99.60,100.40 103.60,96.40 103.60,123.60 103.49,122.38 103.16,121.38 102.60,120.60 101.82,120.04 100.82,119.71"/>
+        <lane id=":n11_c3_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="96.00,120.50 96.00,99.50" outlineShape="94.00,120.60 94.00,99.40 96.75,99.25 98.00,98.83 98.00,121.17 96.75,120.75"/>
     </edge>
     <edge id=":n11_w0" function="walkingarea">
-        <lane id=":n11_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="99.60,119.60 99.60,121.60 101.60,123.60 103.60,123.60 103.49,122.38 103.16,121.38 102.60,120.60 101.82,120.04 100.82,119.71"/>
+        <lane id=":n11_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="94.00,120.50 94.00,122.50 101.00,129.50 103.00,129.50 102.75,126.75 102.00,124.50 100.75,122.75 99.00,121.50 96.75,120.75"/>
     </edge>
     <edge id=":n11_w1" function="walkingarea">
-        <lane id=":n11_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="116.40,123.60 118.40,123.60 120.40,121.60 120.40,119.60 119.18,119.71 118.18,120.04 117.40,120.60 116.84,121.38 116.51,122.38"/>
+        <lane id=":n11_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="117.00,129.50 119.00,129.50 126.00,122.50 126.00,120.50 123.25,120.75 121.00,121.50 119.25,122.75 118.00,124.50 117.25,126.75"/>
     </edge>
     <edge id=":n11_w2" function="walkingarea">
-        <lane id=":n11_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="120.40,100.40 120.40,98.40 118.40,96.40 116.40,96.40 116.51,97.62 116.84,98.62 117.40,99.40 118.18,99.96 119.18,100.29"/>
+        <lane id=":n11_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="126.00,99.50 126.00,97.50 119.00,90.50 117.00,90.50 117.25,93.25 118.00,95.50 119.25,97.25 121.00,98.50 123.25,99.25"/>
     </edge>
     <edge id=":n11_w3" function="walkingarea">
-        <lane id=":n11_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="103.60,96.40 101.60,96.40 99.60,98.40 99.60,100.40 100.82,100.29 101.82,99.96 102.60,99.40 103.16,98.62 103.49,97.62"/>
+        <lane id=":n11_w3_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="103.00,90.50 101.00,90.50 94.00,97.50 94.00,99.50 96.75,99.25 99.00,98.50 100.75,97.25 102.00,95.50 102.75,93.25"/>
     </edge>
     <edge id=":n12_0" function="internal">
-        <lane id=":n12_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="105.20,233.60 104.85,231.15 103.80,229.40 103.60,229.28"/>
+        <lane id=":n12_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="104.75,239.50 104.08,234.80 102.06,231.44 98.70,229.42 98.00,229.32"/>
     </edge>
     <edge id=":n12_1" function="internal">
-        <lane id=":n12_1_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="105.20,233.60 105.20,206.40"/>
-        <lane id=":n12_1_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="108.40,233.60 108.40,206.40"/>
+        <lane id=":n12_1_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="104.75,239.50 104.75,200.50"/>
+        <lane id=":n12_1_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="108.25,239.50 108.25,200.50"/>
     </edge>
     <edge id=":n12_3" function="internal">
-        <lane id=":n12_3_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="108.40,233.60 109.11,227.34"/>
+        <lane id=":n12_3_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="108.25,239.50 109.11,232.32"/>
     </edge>
     <edge id=":n12_18" function="internal">
-        <lane id=":n12_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="103.60,229.28 102.05,228.35 99.60,228.00"/>
+        <lane id=":n12_18_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="98.00,229.32 94.00,228.75"/>
     </edge>
     <edge id=":n12_19" function="internal">
-        <lane id=":n12_19_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="109.11,227.34 109.15,226.95 111.40,222.20 115.15,219.35 120.40,218.40"/>
+        <lane id=":n12_19_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="109.11,232.32 109.36,230.20 112.69,223.56 118.23,219.58 126.00,218.25"/>
     </edge>
     <edge id=":n12_4" function="internal">
-        <lane id=":n12_4_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="120.40,228.00 117.95,228.35 116.20,229.40 116.08,229.60"/>
+        <lane id=":n12_4_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="126.00,228.75 121.30,229.42 117.94,231.44 115.92,234.80 115.82,235.50"/>
     </edge>
     <edge id=":n12_5" function="internal">
-        <lane id=":n12_5_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,228.00 99.60,228.00"/>
-        <lane id=":n12_5_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,224.80 99.60,224.80"/>
-        <lane id=":n12_5_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,221.60 99.60,221.60"/>
+        <lane id=":n12_5_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,228.75 94.00,228.75"/>
+        <lane id=":n12_5_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,225.25 94.00,225.25"/>
+        <lane id=":n12_5_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,221.75 94.00,221.75"/>
     </edge>
     <edge id=":n12_8" function="internal">
-        <lane id=":n12_8_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="120.40,221.60 116.45,220.89"/>
+        <lane id=":n12_8_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="126.00,221.75 120.95,220.89"/>
     </edge>
     <edge id=":n12_20" function="internal">
-        <lane id=":n12_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="116.08,229.60 115.15,231.15 114.80,233.60"/>
+        <lane id=":n12_20_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="115.82,235.50 115.25,239.50"/>
     </edge>
     <edge id=":n12_21" function="internal">
-        <lane id=":n12_21_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="116.45,220.89 115.15,220.65 111.40,217.80 109.15,213.05 108.40,206.40"/>
+        <lane id=":n12_21_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="120.95,220.89 118.23,220.42 112.69,216.44 109.36,209.80 108.25,200.50"/>
     </edge>
     <edge id=":n12_9" function="internal">
-        <lane id=":n12_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="114.80,206.40 115.15,208.85 116.20,210.60 116.40,210.72"/>
+        <lane id=":n12_9_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="115.25,200.50 115.92,205.20 117.94,208.56 121.30,210.58 122.00,210.68"/>
     </edge>
     <edge id=":n12_10" function="internal">
-        <lane id=":n12_10_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="114.80,206.40 114.80,233.60"/>
-        <lane id=":n12_10_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="111.60,206.40 111.60,233.60"/>
+        <lane id=":n12_10_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="115.25,200.50 115.25,239.50"/>
+        <lane id=":n12_10_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="111.75,200.50 111.75,239.50"/>
     </edge>
     <edge id=":n12_12" function="internal">
-        <lane id=":n12_12_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="111.60,206.40 110.89,212.66"/>
+        <lane id=":n12_12_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="111.75,200.50 110.89,207.68"/>
     </edge>
     <edge id=":n12_22" function="internal">
-        <lane id=":n12_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="116.40,210.72 117.95,211.65 120.40,212.00"/>
+        <lane id=":n12_22_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="122.00,210.68 126.00,211.25"/>
     </edge>
     <edge id=":n12_23" function="internal">
-        <lane id=":n12_23_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="110.89,212.66 110.85,213.05 108.60,217.80 104.85,220.65 99.60,221.60"/>
+        <lane id=":n12_23_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="110.89,207.68 110.64,209.80 107.31,216.44 101.77,220.42 94.00,221.75"/>
     </edge>
     <edge id=":n12_13" function="internal">
-        <lane id=":n12_13_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="99.60,212.00 102.05,211.65 103.80,210.60 103.92,210.40"/>
+        <lane id=":n12_13_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="94.00,211.25 98.70,210.58 102.06,208.56 104.08,205.20 104.18,204.50"/>
     </edge>
     <edge id=":n12_14" function="internal">
-        <lane id=":n12_14_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,212.00 120.40,212.00"/>
-        <lane id=":n12_14_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,215.20 120.40,215.20"/>
-        <lane id=":n12_14_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,218.40 120.40,218.40"/>
+        <lane id=":n12_14_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,211.25 126.00,211.25"/>
+        <lane id=":n12_14_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,214.75 126.00,214.75"/>
+        <lane id=":n12_14_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,218.25 126.00,218.25"/>
     </edge>
     <edge id=":n12_17" function="internal">
-        <lane id=":n12_17_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="99.60,218.40 103.55,219.11"/>
+        <lane id=":n12_17_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="94.00,218.25 99.05,219.11"/>
     </edge>
     <edge id=":n12_24" function="internal">
-        <lane id=":n12_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="103.92,210.40 104.85,208.85 105.20,206.40"/>
+        <lane id=":n12_24_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="104.18,204.50 104.75,200.50"/>
     </edge>
     <edge id=":n12_25" function="internal">
-        <lane id=":n12_25_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="103.55,219.11 104.85,219.35 108.60,222.20 110.85,226.95 111.60,233.60"/>
+        <lane id=":n12_25_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="99.05,219.11 101.77,219.58 107.31,223.56 110.64,230.20 111.75,239.50"/>
     </edge>
     <edge id=":n12_c0" function="crossing" crossingEdges="n12_n13 n13_n12">
-        <lane id=":n12_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="116.40,231.60 103.60,231.60" outlineShape="116.50,233.60 103.50,233.60 103.49,232.38 103.16,231.38 102.60,230.60 101.82,230.04 101.49,229.93 103.60,229.60 116.40,229.60 118.51,229.93 118.18,230.04 117.40,230.60 116.84,231.38 116.51,232.38"/>
+        <lane id=":n12_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="117.00,237.50 103.00,237.50" outlineShape="117.10,239.50 102.90,239.50 102.75,236.75 102.33,235.50 117.67,235.50 117.25,236.75"/>
     </edge>
     <edge id=":n12_c1" function="crossing" crossingEdges="n12_bn bn_n12">
-        <lane id=":n12_c1_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="118.40,210.40 118.40,229.60" outlineShape="120.40,210.30 120.40,229.70 116.40,233.60 118.40,233.60 120.40,231.60 120.40,229.60 116.40,233.60 116.40,206.40 116.51,207.62 116.84,208.62 117.40,209.40 118.18,209.96 119.18,210.29"/>
+        <lane id=":n12_c1_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="124.00,209.50 124.00,230.50" outlineShape="126.00,209.40 126.00,230.60 123.25,230.75 122.00,231.17 122.00,208.83 123.25,209.25"/>
     </edge>
     <edge id=":n12_c2" function="crossing" crossingEdges="n12_n11 n11_n12">
-        <lane id=":n12_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="103.60,208.40 116.40,208.40" outlineShape="103.50,206.40 116.50,206.40 116.51,207.62 116.84,208.62 117.40,209.40 118.18,209.96 118.51,210.07 116.40,210.40 103.60,210.40 101.49,210.07 101.82,209.96 102.60,209.40 103.16,208.62 103.49,207.62"/>
+        <lane id=":n12_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="103.00,202.50 117.00,202.50" outlineShape="102.90,200.50 117.10,200.50 117.25,203.25 117.67,204.50 102.33,204.50 102.75,203.25"/>
     </edge>
     <edge id=":n12_c3" function="crossing" crossingEdges="n12_n02 n02_n12">
-        <lane id=":n12_c3_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="101.60,229.60 101.60,210.40" outlineShape="99.60,229.70 99.60,210.30 103.60,206.40 101.60,206.40 99.60,208.40 99.60,210.40 103.60,206.40 103.60,233.60 103.49,232.38 103.16,231.38 102.60,230.60 101.82,230.04 100.82,229.71"/>
+        <lane id=":n12_c3_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="96.00,230.50 96.00,209.50" outlineShape="94.00,230.60 94.00,209.40 96.75,209.25 98.00,208.83 98.00,231.17 96.75,230.75"/>
     </edge>
     <edge id=":n12_w0" function="walkingarea">
-        <lane id=":n12_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="99.60,229.60 99.60,231.60 101.60,233.60 103.60,233.60 103.49,232.38 103.16,231.38 102.60,230.60 101.82,230.04 100.82,229.71"/>
+        <lane id=":n12_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="94.00,230.50 94.00,232.50 101.00,239.50 103.00,239.50 102.75,236.75 102.00,234.50 100.75,232.75 99.00,231.50 96.75,230.75"/>
     </edge>
     <edge id=":n12_w1" function="walkingarea">
-        <lane id=":n12_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="116.40,233.60 118.40,233.60 120.40,231.60 120.40,229.60 119.18,229.71 118.18,230.04 117.40,230.60 116.84,231.38 116.51,232.38"/>
+        <lane id=":n12_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="117.00,239.50 119.00,239.50 126.00,232.50 126.00,230.50 123.25,230.75 121.00,231.50 119.25,232.75 118.00,234.50 117.25,236.75"/>
     </edge>
     <edge id=":n12_w2" function="walkingarea">
-        <lane id=":n12_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="120.40,210.40 120.40,208.40 118.40,206.40 116.40,206.40 116.51,207.62 116.84,208.62 117.40,209.40 118.18,209.96 119.18,210.29"/>
+        <lane id=":n12_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="126.00,209.50 126.00,207.50 119.00,200.50 117.00,200.50 117.25,203.25 118.00,205.50 119.25,207.25 121.00,208.50 123.25,209.25"/>
     </edge>
     <edge id=":n12_w3" function="walkingarea">
-        <lane id=":n12_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="103.60,206.40 101.60,206.40 99.60,208.40 99.60,210.40 100.82,210.29 101.82,209.96 102.60,209.40 103.16,208.62 103.49,207.62"/>
+        <lane id=":n12_w3_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="103.00,200.50 101.00,200.50 94.00,207.50 94.00,209.50 96.75,209.25 99.00,208.50 100.75,207.25 102.00,205.50 102.75,203.25"/>
     </edge>
     <edge id=":n13_0" function="internal">
-        <lane id=":n13_0_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,334.80 99.60,334.80"/>
-        <lane id=":n13_0_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="120.40,331.60 99.60,331.60"/>
+        <lane id=":n13_0_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,335.25 94.00,335.25"/>
+        <lane id=":n13_0_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="126.00,331.75 94.00,331.75"/>
     </edge>
     <edge id=":n13_2" function="internal">
-        <lane id=":n13_2_0" index="0" disallow="pedestrian" speed="9.26" length="5.01" width="3.20" shape="120.40,331.60 115.44,330.89"/>
+        <lane id=":n13_2_0" index="0" disallow="pedestrian" speed="11.11" length="6.07" width="3.50" shape="126.00,331.75 119.99,330.89"/>
     </edge>
     <edge id=":n13_8" function="internal">
-        <lane id=":n13_8_0" index="0" disallow="pedestrian" speed="9.26" length="14.34" width="3.20" shape="115.44,330.89 115.15,330.85 111.40,328.60 109.15,324.85 108.40,319.60"/>
+        <lane id=":n13_8_0" index="0" disallow="pedestrian" speed="11.11" length="22.55" width="3.50" shape="119.99,330.89 118.23,330.64 112.69,327.31 109.36,321.77 108.25,314.00"/>
     </edge>
     <edge id=":n13_3" function="internal">
-        <lane id=":n13_3_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="114.80,319.60 115.15,322.05 116.20,323.80 117.95,324.85 120.40,325.20"/>
+        <lane id=":n13_3_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="115.25,314.00 115.92,318.70 117.94,322.06 121.30,324.08 126.00,324.75"/>
     </edge>
     <edge id=":n13_4" function="internal">
-        <lane id=":n13_4_0" index="0" disallow="pedestrian" speed="9.26" length="19.35" width="3.20" shape="111.60,319.60 110.85,324.85 108.60,328.60 104.85,330.85 99.60,331.60"/>
+        <lane id=":n13_4_0" index="0" disallow="pedestrian" speed="11.11" length="28.63" width="3.50" shape="111.75,314.00 110.64,321.77 107.31,327.31 101.77,330.64 94.00,331.75"/>
     </edge>
     <edge id=":n13_5" function="internal">
-        <lane id=":n13_5_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="99.60,325.20 102.05,324.85 103.80,323.80 103.92,323.60"/>
+        <lane id=":n13_5_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="94.00,324.75 98.70,324.08 102.06,322.06 104.08,318.70 104.18,318.00"/>
     </edge>
     <edge id=":n13_6" function="internal">
-        <lane id=":n13_6_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,325.20 120.40,325.20"/>
-        <lane id=":n13_6_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="99.60,328.40 120.40,328.40"/>
+        <lane id=":n13_6_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,324.75 126.00,324.75"/>
+        <lane id=":n13_6_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="94.00,328.25 126.00,328.25"/>
     </edge>
     <edge id=":n13_9" function="internal">
-        <lane id=":n13_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="103.92,323.60 104.85,322.05 105.20,319.60"/>
+        <lane id=":n13_9_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="104.18,318.00 104.75,314.00"/>
     </edge>
     <edge id=":n13_c0" function="crossing" crossingEdges="n13_n23 n23_n13">
-        <lane id=":n13_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="118.40,323.60 118.40,336.40" outlineShape="120.40,323.60 120.40,336.40 116.40,336.40 116.40,319.60 116.51,320.82 116.84,321.82 117.40,322.60 118.18,323.16 119.18,323.49"/>
+        <lane id=":n13_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="124.00,323.00 124.00,337.00" outlineShape="126.00,323.00 126.00,337.00 122.00,337.00 122.00,322.33 123.25,322.75"/>
     </edge>
     <edge id=":n13_c1" function="crossing" crossingEdges="n13_n12 n12_n13">
-        <lane id=":n13_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="103.60,321.60 116.40,321.60" outlineShape="103.50,319.60 116.50,319.60 116.51,320.82 116.84,321.82 117.40,322.60 118.18,323.16 118.51,323.27 116.40,323.60 103.60,323.60 101.49,323.27 101.82,323.16 102.60,322.60 103.16,321.82 103.49,320.82"/>
+        <lane id=":n13_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="103.00,316.00 117.00,316.00" outlineShape="102.90,314.00 117.10,314.00 117.25,316.75 117.67,318.00 102.33,318.00 102.75,316.75"/>
     </edge>
     <edge id=":n13_c2" function="crossing" crossingEdges="n13_n03 n03_n13">
-        <lane id=":n13_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="101.60,336.40 101.60,323.60" outlineShape="99.60,336.40 99.60,323.60 103.60,319.60 101.60,319.60 99.60,321.60 99.60,323.60 103.60,319.60 103.60,336.40"/>
+        <lane id=":n13_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="96.00,337.00 96.00,323.00" outlineShape="94.00,337.00 94.00,323.00 96.75,322.75 98.00,322.33 98.00,337.00"/>
     </edge>
     <edge id=":n13_w0" function="walkingarea">
-        <lane id=":n13_w0_0" index="0" allow="pedestrian" speed="2.78" length="13.29" width="4.00" shape="103.60,336.40 99.60,336.40 99.60,338.40 120.40,338.40 120.40,336.40 116.40,336.40"/>
+        <lane id=":n13_w0_0" index="0" allow="pedestrian" speed="2.78" length="20.75" width="4.00" shape="98.00,337.00 94.00,337.00 94.00,339.00 126.00,339.00 126.00,337.00 122.00,337.00"/>
     </edge>
     <edge id=":n13_w1" function="walkingarea">
-        <lane id=":n13_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="120.40,323.60 120.40,321.60 118.40,319.60 116.40,319.60 116.51,320.82 116.84,321.82 117.40,322.60 118.18,323.16 119.18,323.49"/>
+        <lane id=":n13_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="126.00,323.00 126.00,321.00 119.00,314.00 117.00,314.00 117.25,316.75 118.00,319.00 119.25,320.75 121.00,322.00 123.25,322.75"/>
     </edge>
     <edge id=":n13_w2" function="walkingarea">
-        <lane id=":n13_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="103.60,319.60 101.60,319.60 99.60,321.60 99.60,323.60 100.82,323.49 101.82,323.16 102.60,322.60 103.16,321.82 103.49,320.82"/>
+        <lane id=":n13_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="103.00,314.00 101.00,314.00 94.00,321.00 94.00,323.00 96.75,322.75 99.00,322.00 100.75,320.75 102.00,319.00 102.75,316.75"/>
     </edge>
     <edge id=":n20_0" function="internal">
-        <lane id=":n20_0_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="215.20,10.40 214.85,7.95 213.80,6.20 212.05,5.15 209.60,4.80"/>
+        <lane id=":n20_0_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="214.75,16.00 214.08,11.30 212.06,7.94 208.70,5.92 204.00,5.25"/>
     </edge>
     <edge id=":n20_1" function="internal">
-        <lane id=":n20_1_0" index="0" disallow="pedestrian" speed="9.26" length="19.35" width="3.20" shape="218.40,10.40 219.15,5.15 221.40,1.40 225.15,-0.85 230.40,-1.60"/>
+        <lane id=":n20_1_0" index="0" disallow="pedestrian" speed="11.11" length="28.63" width="3.50" shape="218.25,16.00 219.36,8.23 222.69,2.69 228.23,-0.64 236.00,-1.75"/>
     </edge>
     <edge id=":n20_2" function="internal">
-        <lane id=":n20_2_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="230.40,4.80 227.95,5.15 226.20,6.20 226.08,6.40"/>
+        <lane id=":n20_2_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="236.00,5.25 231.30,5.92 227.94,7.94 225.92,11.30 225.82,12.00"/>
     </edge>
     <edge id=":n20_3" function="internal">
-        <lane id=":n20_3_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,4.80 209.60,4.80"/>
-        <lane id=":n20_3_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,1.60 209.60,1.60"/>
+        <lane id=":n20_3_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,5.25 204.00,5.25"/>
+        <lane id=":n20_3_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,1.75 204.00,1.75"/>
     </edge>
     <edge id=":n20_8" function="internal">
-        <lane id=":n20_8_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="226.08,6.40 225.15,7.95 224.80,10.40"/>
+        <lane id=":n20_8_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="225.82,12.00 225.25,16.00"/>
     </edge>
     <edge id=":n20_5" function="internal">
-        <lane id=":n20_5_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,-4.80 230.40,-4.80"/>
-        <lane id=":n20_5_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,-1.60 230.40,-1.60"/>
+        <lane id=":n20_5_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,-5.25 236.00,-5.25"/>
+        <lane id=":n20_5_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,-1.75 236.00,-1.75"/>
     </edge>
     <edge id=":n20_7" function="internal">
-        <lane id=":n20_7_0" index="0" disallow="pedestrian" speed="9.26" length="5.01" width="3.20" shape="209.60,-1.60 214.56,-0.89"/>
+        <lane id=":n20_7_0" index="0" disallow="pedestrian" speed="11.11" length="6.07" width="3.50" shape="204.00,-1.75 210.01,-0.89"/>
     </edge>
     <edge id=":n20_9" function="internal">
-        <lane id=":n20_9_0" index="0" disallow="pedestrian" speed="9.26" length="14.34" width="3.20" shape="214.56,-0.89 214.85,-0.85 218.60,1.40 220.85,5.15 221.60,10.40"/>
+        <lane id=":n20_9_0" index="0" disallow="pedestrian" speed="11.11" length="22.55" width="3.50" shape="210.01,-0.89 211.77,-0.64 217.31,2.69 220.64,8.23 221.75,16.00"/>
     </edge>
     <edge id=":n20_c0" function="crossing" crossingEdges="n20_n21 n21_n20">
-        <lane id=":n20_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="226.40,8.40 213.60,8.40" outlineShape="226.50,10.40 213.50,10.40 213.49,9.18 213.16,8.18 212.60,7.40 211.82,6.84 211.49,6.73 213.60,6.40 226.40,6.40 228.51,6.73 228.18,6.84 227.40,7.40 226.84,8.18 226.51,9.18"/>
+        <lane id=":n20_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="227.00,14.00 213.00,14.00" outlineShape="227.10,16.00 212.90,16.00 212.75,13.25 212.33,12.00 227.67,12.00 227.25,13.25"/>
     </edge>
     <edge id=":n20_c1" function="crossing" crossingEdges="n20_n30 n30_n20">
-        <lane id=":n20_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="228.40,-6.40 228.40,6.40" outlineShape="230.40,-6.40 230.40,6.50 226.40,10.40 228.40,10.40 230.40,8.40 230.40,6.40 226.40,10.40 226.40,-6.40"/>
+        <lane id=":n20_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="234.00,-7.00 234.00,7.00" outlineShape="236.00,-7.10 236.00,7.10 233.25,7.25 232.00,7.67 232.00,-7.00"/>
     </edge>
     <edge id=":n20_c2" function="crossing" crossingEdges="n20_bs bs_n20">
-        <lane id=":n20_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="211.60,6.40 211.60,-6.40" outlineShape="209.60,6.50 209.60,-6.50 213.60,-6.40 213.60,10.40 213.49,9.18 213.16,8.18 212.60,7.40 211.82,6.84 210.82,6.51"/>
+        <lane id=":n20_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="206.00,7.00 206.00,-7.00" outlineShape="204.00,7.10 204.00,-7.10 208.00,-7.00 208.00,7.67 206.75,7.25"/>
     </edge>
     <edge id=":n20_w0" function="walkingarea">
-        <lane id=":n20_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="209.60,6.40 209.60,8.40 211.60,10.40 213.60,10.40 213.49,9.18 213.16,8.18 212.60,7.40 211.82,6.84 210.82,6.51"/>
+        <lane id=":n20_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="204.00,7.00 204.00,9.00 211.00,16.00 213.00,16.00 212.75,13.25 212.00,11.00 210.75,9.25 209.00,8.00 206.75,7.25"/>
     </edge>
     <edge id=":n20_w1" function="walkingarea">
-        <lane id=":n20_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="226.40,10.40 228.40,10.40 230.40,8.40 230.40,6.40 229.18,6.51 228.18,6.84 227.40,7.40 226.84,8.18 226.51,9.18"/>
+        <lane id=":n20_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="227.00,16.00 229.00,16.00 236.00,9.00 236.00,7.00 233.25,7.25 231.00,8.00 229.25,9.25 228.00,11.00 227.25,13.25"/>
     </edge>
     <edge id=":n20_w2" function="walkingarea">
-        <lane id=":n20_w2_0" index="0" allow="pedestrian" speed="2.78" length="13.29" width="4.00" shape="226.40,-6.40 230.40,-6.40 230.40,-8.40 209.60,-8.40 209.60,-6.40 213.60,-6.40"/>
+        <lane id=":n20_w2_0" index="0" allow="pedestrian" speed="2.78" length="20.75" width="4.00" shape="232.00,-7.00 236.00,-7.00 236.00,-9.00 204.00,-9.00 204.00,-7.00 208.00,-7.00"/>
     </edge>
     <edge id=":n21_0" function="internal">
-        <lane id=":n21_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="215.20,123.60 214.85,121.15 213.80,119.40 213.60,119.28"/>
+        <lane id=":n21_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="214.75,129.50 214.08,124.80 212.06,121.44 208.70,119.42 208.00,119.32"/>
     </edge>
     <edge id=":n21_1" function="internal">
-        <lane id=":n21_1_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="215.20,123.60 215.20,96.40"/>
-        <lane id=":n21_1_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="218.40,123.60 218.40,96.40"/>
+        <lane id=":n21_1_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="214.75,129.50 214.75,90.50"/>
+        <lane id=":n21_1_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="218.25,129.50 218.25,90.50"/>
     </edge>
     <edge id=":n21_3" function="internal">
-        <lane id=":n21_3_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="218.40,123.60 219.11,117.34"/>
+        <lane id=":n21_3_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="218.25,129.50 219.11,122.32"/>
     </edge>
     <edge id=":n21_18" function="internal">
-        <lane id=":n21_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="213.60,119.28 212.05,118.35 209.60,118.00"/>
+        <lane id=":n21_18_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="208.00,119.32 204.00,118.75"/>
     </edge>
     <edge id=":n21_19" function="internal">
-        <lane id=":n21_19_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="219.11,117.34 219.15,116.95 221.40,112.20 225.15,109.35 230.40,108.40"/>
+        <lane id=":n21_19_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="219.11,122.32 219.36,120.20 222.69,113.56 228.23,109.58 236.00,108.25"/>
     </edge>
     <edge id=":n21_4" function="internal">
-        <lane id=":n21_4_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="230.40,118.00 227.95,118.35 226.20,119.40 226.08,119.60"/>
+        <lane id=":n21_4_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="236.00,118.75 231.30,119.42 227.94,121.44 225.92,124.80 225.82,125.50"/>
     </edge>
     <edge id=":n21_5" function="internal">
-        <lane id=":n21_5_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,118.00 209.60,118.00"/>
-        <lane id=":n21_5_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,114.80 209.60,114.80"/>
-        <lane id=":n21_5_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,111.60 209.60,111.60"/>
+        <lane id=":n21_5_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,118.75 204.00,118.75"/>
+        <lane id=":n21_5_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,115.25 204.00,115.25"/>
+        <lane id=":n21_5_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,111.75 204.00,111.75"/>
     </edge>
     <edge id=":n21_8" function="internal">
-        <lane id=":n21_8_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="230.40,111.60 226.45,110.89"/>
+        <lane id=":n21_8_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="236.00,111.75 230.95,110.89"/>
     </edge>
     <edge id=":n21_20" function="internal">
-        <lane id=":n21_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="226.08,119.60 225.15,121.15 224.80,123.60"/>
+        <lane id=":n21_20_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="225.82,125.50 225.25,129.50"/>
     </edge>
     <edge id=":n21_21" function="internal">
-        <lane id=":n21_21_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="226.45,110.89 225.15,110.65 221.40,107.80 219.15,103.05 218.40,96.40"/>
+        <lane id=":n21_21_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="230.95,110.89 228.23,110.42 222.69,106.44 219.36,99.80 218.25,90.50"/>
     </edge>
     <edge id=":n21_9" function="internal">
-        <lane id=":n21_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="224.80,96.40 225.15,98.85 226.20,100.60 226.40,100.72"/>
+        <lane id=":n21_9_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="225.25,90.50 225.92,95.20 227.94,98.56 231.30,100.58 232.00,100.68"/>
     </edge>
     <edge id=":n21_10" function="internal">
-        <lane id=":n21_10_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="224.80,96.40 224.80,123.60"/>
-        <lane id=":n21_10_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="221.60,96.40 221.60,123.60"/>
+        <lane id=":n21_10_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="225.25,90.50 225.25,129.50"/>
+        <lane id=":n21_10_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="221.75,90.50 221.75,129.50"/>
     </edge>
     <edge id=":n21_12" function="internal">
-        <lane id=":n21_12_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="221.60,96.40 220.89,102.66"/>
+        <lane id=":n21_12_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="221.75,90.50 220.89,97.68"/>
     </edge>
     <edge id=":n21_22" function="internal">
-        <lane id=":n21_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="226.40,100.72 227.95,101.65 230.40,102.00"/>
+        <lane id=":n21_22_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="232.00,100.68 236.00,101.25"/>
     </edge>
     <edge id=":n21_23" function="internal">
-        <lane id=":n21_23_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="220.89,102.66 220.85,103.05 218.60,107.80 214.85,110.65 209.60,111.60"/>
+        <lane id=":n21_23_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="220.89,97.68 220.64,99.80 217.31,106.44 211.77,110.42 204.00,111.75"/>
     </edge>
     <edge id=":n21_13" function="internal">
-        <lane id=":n21_13_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="209.60,102.00 212.05,101.65 213.80,100.60 213.92,100.40"/>
+        <lane id=":n21_13_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="204.00,101.25 208.70,100.58 212.06,98.56 214.08,95.20 214.18,94.50"/>
     </edge>
     <edge id=":n21_14" function="internal">
-        <lane id=":n21_14_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,102.00 230.40,102.00"/>
-        <lane id=":n21_14_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,105.20 230.40,105.20"/>
-        <lane id=":n21_14_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,108.40 230.40,108.40"/>
+        <lane id=":n21_14_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,101.25 236.00,101.25"/>
+        <lane id=":n21_14_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,104.75 236.00,104.75"/>
+        <lane id=":n21_14_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,108.25 236.00,108.25"/>
     </edge>
     <edge id=":n21_17" function="internal">
-        <lane id=":n21_17_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="209.60,108.40 213.55,109.11"/>
+        <lane id=":n21_17_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="204.00,108.25 209.05,109.11"/>
     </edge>
     <edge id=":n21_24" function="internal">
-        <lane id=":n21_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="213.92,100.40 214.85,98.85 215.20,96.40"/>
+        <lane id=":n21_24_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="214.18,94.50 214.75,90.50"/>
     </edge>
     <edge id=":n21_25" function="internal">
-        <lane id=":n21_25_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="213.55,109.11 214.85,109.35 218.60,112.20 220.85,116.95 221.60,123.60"/>
+        <lane id=":n21_25_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="209.05,109.11 211.77,109.58 217.31,113.56 220.64,120.20 221.75,129.50"/>
     </edge>
     <edge id=":n21_c0" function="crossing" crossingEdges="n21_n22 n22_n21">
-        <lane id=":n21_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="226.40,121.60 213.60,121.60" outlineShape="226.50,123.60 213.50,123.60 209.60,119.60 209.60,121.60 211.60,123.60 213.60,123.60 209.60,119.60 230.40,119.60 229.18,119.71 228.18,120.04 227.40,120.60 226.84,121.38 226.51,122.38"/>
+        <lane id=":n21_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="227.00,127.50 213.00,127.50" outlineShape="227.10,129.50 212.90,129.50 212.75,126.75 212.33,125.50 227.67,125.50 227.25,126.75"/>
     </edge>
     <edge id=":n21_c1" function="crossing" crossingEdges="n21_n31 n31_n21">
-        <lane id=":n21_c1_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="228.40,100.40 228.40,119.60" outlineShape="230.40,100.30 230.40,119.70 226.40,123.60 228.40,123.60 230.40,121.60 230.40,119.60 226.40,123.60 226.40,96.40 226.51,97.62 226.84,98.62 227.40,99.40 228.18,99.96 229.18,100.29"/>
+        <lane id=":n21_c1_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="234.00,99.50 234.00,120.50" outlineShape="236.00,99.40 236.00,120.60 233.25,120.75 232.00,121.17 232.00,98.83 233.25,99.25"/>
     </edge>
     <edge id=":n21_c2" function="crossing" crossingEdges="n21_n20 n20_n21">
-        <lane id=":n21_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="213.60,98.40 226.40,98.40" outlineShape="213.50,96.40 226.50,96.40 230.40,100.40 230.40,98.40 228.40,96.40 226.40,96.40 230.40,100.40 209.60,100.40 210.82,100.29 211.82,99.96 212.60,99.40 213.16,98.62 213.49,97.62"/>
+        <lane id=":n21_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="213.00,92.50 227.00,92.50" outlineShape="212.90,90.50 227.10,90.50 227.25,93.25 227.67,94.50 212.33,94.50 212.75,93.25"/>
     </edge>
     <edge id=":n21_c3" function="crossing" crossingEdges="n21_n11 n11_n21">
-        <lane id=":n21_c3_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="211.60,119.60 211.60,100.40" outlineShape="209.60,119.70 209.60,100.30 213.60,96.40 211.60,96.40 209.60,98.40 209.60,100.40 213.60,96.40 213.60,123.60 213.49,122.38 213.16,121.38 212.60,120.60 211.82,120.04 210.82,119.71"/>
+        <lane id=":n21_c3_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="206.00,120.50 206.00,99.50" outlineShape="204.00,120.60 204.00,99.40 206.75,99.25 208.00,98.83 208.00,121.17 206.75,120.75"/>
     </edge>
     <edge id=":n21_w0" function="walkingarea">
-        <lane id=":n21_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="209.60,119.60 209.60,121.60 211.60,123.60 213.60,123.60 213.49,122.38 213.16,121.38 212.60,120.60 211.82,120.04 210.82,119.71"/>
+        <lane id=":n21_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="204.00,120.50 204.00,122.50 211.00,129.50 213.00,129.50 212.75,126.75 212.00,124.50 210.75,122.75 209.00,121.50 206.75,120.75"/>
     </edge>
     <edge id=":n21_w1" function="walkingarea">
-        <lane id=":n21_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="226.40,123.60 228.40,123.60 230.40,121.60 230.40,119.60 229.18,119.71 228.18,120.04 227.40,120.60 226.84,121.38 226.51,122.38"/>
+        <lane id=":n21_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="227.00,129.50 229.00,129.50 236.00,122.50 236.00,120.50 233.25,120.75 231.00,121.50 229.25,122.75 228.00,124.50 227.25,126.75"/>
     </edge>
     <edge id=":n21_w2" function="walkingarea">
-        <lane id=":n21_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="230.40,100.40 230.40,98.40 228.40,96.40 226.40,96.40 226.51,97.62 226.84,98.62 227.40,99.40 228.18,99.96 229.18,100.29"/>
+        <lane id=":n21_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="236.00,99.50 236.00,97.50 229.00,90.50 227.00,90.50 227.25,93.25 228.00,95.50 229.25,97.25 231.00,98.50 233.25,99.25"/>
     </edge>
     <edge id=":n21_w3" function="walkingarea">
-        <lane id=":n21_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="213.60,96.40 211.60,96.40 209.60,98.40 209.60,100.40 210.82,100.29 211.82,99.96 212.60,99.40 213.16,98.62 213.49,97.62"/>
+        <lane id=":n21_w3_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="213.00,90.50 211.00,90.50 204.00,97.50 204.00,99.50 206.75,99.25 209.00,98.50 210.75,97.25 212.00,95.50 212.75,93.25"/>
     </edge>
     <edge id=":n22_0" function="internal">
-        <lane id=":n22_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="215.20,233.60 214.85,231.15 213.80,229.40 213.60,229.28"/>
+        <lane id=":n22_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="214.75,239.50 214.08,234.80 212.06,231.44 208.70,229.42 208.00,229.32"/>
     </edge>
     <edge id=":n22_1" function="internal">
-        <lane id=":n22_1_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="215.20,233.60 215.20,206.40"/>
-        <lane id=":n22_1_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="218.40,233.60 218.40,206.40"/>
+        <lane id=":n22_1_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="214.75,239.50 214.75,200.50"/>
+        <lane id=":n22_1_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="218.25,239.50 218.25,200.50"/>
     </edge>
     <edge id=":n22_3" function="internal">
-        <lane id=":n22_3_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="218.40,233.60 219.11,227.34"/>
+        <lane id=":n22_3_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="218.25,239.50 219.11,232.32"/>
     </edge>
     <edge id=":n22_18" function="internal">
-        <lane id=":n22_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="213.60,229.28 212.05,228.35 209.60,228.00"/>
+        <lane id=":n22_18_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="208.00,229.32 204.00,228.75"/>
     </edge>
     <edge id=":n22_19" function="internal">
-        <lane id=":n22_19_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="219.11,227.34 219.15,226.95 221.40,222.20 225.15,219.35 230.40,218.40"/>
+        <lane id=":n22_19_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="219.11,232.32 219.36,230.20 222.69,223.56 228.23,219.58 236.00,218.25"/>
     </edge>
     <edge id=":n22_4" function="internal">
-        <lane id=":n22_4_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="230.40,228.00 227.95,228.35 226.20,229.40 226.08,229.60"/>
+        <lane id=":n22_4_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="236.00,228.75 231.30,229.42 227.94,231.44 225.92,234.80 225.82,235.50"/>
     </edge>
     <edge id=":n22_5" function="internal">
-        <lane id=":n22_5_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,228.00 209.60,228.00"/>
-        <lane id=":n22_5_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,224.80 209.60,224.80"/>
-        <lane id=":n22_5_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,221.60 209.60,221.60"/>
+        <lane id=":n22_5_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,228.75 204.00,228.75"/>
+        <lane id=":n22_5_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,225.25 204.00,225.25"/>
+        <lane id=":n22_5_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,221.75 204.00,221.75"/>
     </edge>
     <edge id=":n22_8" function="internal">
-        <lane id=":n22_8_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="230.40,221.60 226.45,220.89"/>
+        <lane id=":n22_8_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="236.00,221.75 230.95,220.89"/>
     </edge>
     <edge id=":n22_20" function="internal">
-        <lane id=":n22_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="226.08,229.60 225.15,231.15 224.80,233.60"/>
+        <lane id=":n22_20_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="225.82,235.50 225.25,239.50"/>
     </edge>
     <edge id=":n22_21" function="internal">
-        <lane id=":n22_21_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="226.45,220.89 225.15,220.65 221.40,217.80 219.15,213.05 218.40,206.40"/>
+        <lane id=":n22_21_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="230.95,220.89 228.23,220.42 222.69,216.44 219.36,209.80 218.25,200.50"/>
     </edge>
     <edge id=":n22_9" function="internal">
-        <lane id=":n22_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="224.80,206.40 225.15,208.85 226.20,210.60 226.40,210.72"/>
+        <lane id=":n22_9_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="225.25,200.50 225.92,205.20 227.94,208.56 231.30,210.58 232.00,210.68"/>
     </edge>
     <edge id=":n22_10" function="internal">
-        <lane id=":n22_10_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="224.80,206.40 224.80,233.60"/>
-        <lane id=":n22_10_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="221.60,206.40 221.60,233.60"/>
+        <lane id=":n22_10_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="225.25,200.50 225.25,239.50"/>
+        <lane id=":n22_10_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="221.75,200.50 221.75,239.50"/>
     </edge>
     <edge id=":n22_12" function="internal">
-        <lane id=":n22_12_0" index="0" disallow="pedestrian" speed="9.84" length="6.30" width="3.20" shape="221.60,206.40 220.89,212.66"/>
+        <lane id=":n22_12_0" index="0" disallow="pedestrian" speed="11.11" length="7.23" width="3.50" shape="221.75,200.50 220.89,207.68"/>
     </edge>
     <edge id=":n22_22" function="internal">
-        <lane id=":n22_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="226.40,210.72 227.95,211.65 230.40,212.00"/>
+        <lane id=":n22_22_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="232.00,210.68 236.00,211.25"/>
     </edge>
     <edge id=":n22_23" function="internal">
-        <lane id=":n22_23_0" index="0" disallow="pedestrian" speed="9.84" length="15.70" width="3.20" shape="220.89,212.66 220.85,213.05 218.60,217.80 214.85,220.65 209.60,221.60"/>
+        <lane id=":n22_23_0" index="0" disallow="pedestrian" speed="11.11" length="24.27" width="3.50" shape="220.89,207.68 220.64,209.80 217.31,216.44 211.77,220.42 204.00,221.75"/>
     </edge>
     <edge id=":n22_13" function="internal">
-        <lane id=":n22_13_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="209.60,212.00 212.05,211.65 213.80,210.60 213.92,210.40"/>
+        <lane id=":n22_13_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="204.00,211.25 208.70,210.58 212.06,208.56 214.08,205.20 214.18,204.50"/>
     </edge>
     <edge id=":n22_14" function="internal">
-        <lane id=":n22_14_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,212.00 230.40,212.00"/>
-        <lane id=":n22_14_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,215.20 230.40,215.20"/>
-        <lane id=":n22_14_2" index="2" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,218.40 230.40,218.40"/>
+        <lane id=":n22_14_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,211.25 236.00,211.25"/>
+        <lane id=":n22_14_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,214.75 236.00,214.75"/>
+        <lane id=":n22_14_2" index="2" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,218.25 236.00,218.25"/>
     </edge>
     <edge id=":n22_17" function="internal">
-        <lane id=":n22_17_0" index="0" disallow="pedestrian" speed="9.84" length="4.01" width="3.20" shape="209.60,218.40 213.55,219.11"/>
+        <lane id=":n22_17_0" index="0" disallow="pedestrian" speed="11.11" length="5.12" width="3.50" shape="204.00,218.25 209.05,219.11"/>
     </edge>
     <edge id=":n22_24" function="internal">
-        <lane id=":n22_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="213.92,210.40 214.85,208.85 215.20,206.40"/>
+        <lane id=":n22_24_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="214.18,204.50 214.75,200.50"/>
     </edge>
     <edge id=":n22_25" function="internal">
-        <lane id=":n22_25_0" index="0" disallow="pedestrian" speed="9.84" length="17.98" width="3.20" shape="213.55,219.11 214.85,219.35 218.60,222.20 220.85,226.95 221.60,233.60"/>
+        <lane id=":n22_25_0" index="0" disallow="pedestrian" speed="11.11" length="26.38" width="3.50" shape="209.05,219.11 211.77,219.58 217.31,223.56 220.64,230.20 221.75,239.50"/>
     </edge>
     <edge id=":n22_c0" function="crossing" crossingEdges="n22_n23 n23_n22">
-        <lane id=":n22_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="226.40,231.60 213.60,231.60" outlineShape="226.50,233.60 213.50,233.60 209.60,229.60 209.60,231.60 211.60,233.60 213.60,233.60 209.60,229.60 230.40,229.60 229.18,229.71 228.18,230.04 227.40,230.60 226.84,231.38 226.51,232.38"/>
+        <lane id=":n22_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="227.00,237.50 213.00,237.50" outlineShape="227.10,239.50 212.90,239.50 212.75,236.75 212.33,235.50 227.67,235.50 227.25,236.75"/>
     </edge>
     <edge id=":n22_c1" function="crossing" crossingEdges="n22_n32 n32_n22">
-        <lane id=":n22_c1_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="228.40,210.40 228.40,229.60" outlineShape="230.40,210.30 230.40,229.70 226.40,233.60 228.40,233.60 230.40,231.60 230.40,229.60 226.40,233.60 226.40,206.40 226.51,207.62 226.84,208.62 227.40,209.40 228.18,209.96 229.18,210.29"/>
+        <lane id=":n22_c1_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="234.00,209.50 234.00,230.50" outlineShape="236.00,209.40 236.00,230.60 233.25,230.75 232.00,231.17 232.00,208.83 233.25,209.25"/>
     </edge>
     <edge id=":n22_c2" function="crossing" crossingEdges="n22_n21 n21_n22">
-        <lane id=":n22_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="213.60,208.40 226.40,208.40" outlineShape="213.50,206.40 226.50,206.40 230.40,210.40 230.40,208.40 228.40,206.40 226.40,206.40 230.40,210.40 209.60,210.40 210.82,210.29 211.82,209.96 212.60,209.40 213.16,208.62 213.49,207.62"/>
+        <lane id=":n22_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="213.00,202.50 227.00,202.50" outlineShape="212.90,200.50 227.10,200.50 227.25,203.25 227.67,204.50 212.33,204.50 212.75,203.25"/>
     </edge>
     <edge id=":n22_c3" function="crossing" crossingEdges="n22_bn bn_n22">
-        <lane id=":n22_c3_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="211.60,229.60 211.60,210.40" outlineShape="209.60,229.70 209.60,210.30 213.60,206.40 211.60,206.40 209.60,208.40 209.60,210.40 213.60,206.40 213.60,233.60 213.49,232.38 213.16,231.38 212.60,230.60 211.82,230.04 210.82,229.71"/>
+        <lane id=":n22_c3_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="206.00,230.50 206.00,209.50" outlineShape="204.00,230.60 204.00,209.40 206.75,209.25 208.00,208.83 208.00,231.17 206.75,230.75"/>
     </edge>
     <edge id=":n22_w0" function="walkingarea">
-        <lane id=":n22_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="209.60,229.60 209.60,231.60 211.60,233.60 213.60,233.60 213.49,232.38 213.16,231.38 212.60,230.60 211.82,230.04 210.82,229.71"/>
+        <lane id=":n22_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="204.00,230.50 204.00,232.50 211.00,239.50 213.00,239.50 212.75,236.75 212.00,234.50 210.75,232.75 209.00,231.50 206.75,230.75"/>
     </edge>
     <edge id=":n22_w1" function="walkingarea">
-        <lane id=":n22_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="226.40,233.60 228.40,233.60 230.40,231.60 230.40,229.60 229.18,229.71 228.18,230.04 227.40,230.60 226.84,231.38 226.51,232.38"/>
+        <lane id=":n22_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="227.00,239.50 229.00,239.50 236.00,232.50 236.00,230.50 233.25,230.75 231.00,231.50 229.25,232.75 228.00,234.50 227.25,236.75"/>
     </edge>
     <edge id=":n22_w2" function="walkingarea">
-        <lane id=":n22_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="230.40,210.40 230.40,208.40 228.40,206.40 226.40,206.40 226.51,207.62 226.84,208.62 227.40,209.40 228.18,209.96 229.18,210.29"/>
+        <lane id=":n22_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="236.00,209.50 236.00,207.50 229.00,200.50 227.00,200.50 227.25,203.25 228.00,205.50 229.25,207.25 231.00,208.50 233.25,209.25"/>
     </edge>
     <edge id=":n22_w3" function="walkingarea">
-        <lane id=":n22_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="213.60,206.40 211.60,206.40 209.60,208.40 209.60,210.40 210.82,210.29 211.82,209.96 212.60,209.40 213.16,208.62 213.49,207.62"/>
+        <lane id=":n22_w3_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="213.00,200.50 211.00,200.50 204.00,207.50 204.00,209.50 206.75,209.25 209.00,208.50 210.75,207.25 212.00,205.50 212.75,203.25"/>
     </edge>
     <edge id=":n23_0" function="internal">
-        <lane id=":n23_0_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,334.80 209.60,334.80"/>
-        <lane id=":n23_0_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="230.40,331.60 209.60,331.60"/>
+        <lane id=":n23_0_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,335.25 204.00,335.25"/>
+        <lane id=":n23_0_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="236.00,331.75 204.00,331.75"/>
     </edge>
     <edge id=":n23_2" function="internal">
-        <lane id=":n23_2_0" index="0" disallow="pedestrian" speed="9.26" length="5.01" width="3.20" shape="230.40,331.60 225.44,330.89"/>
+        <lane id=":n23_2_0" index="0" disallow="pedestrian" speed="11.11" length="6.07" width="3.50" shape="236.00,331.75 229.99,330.89"/>
     </edge>
     <edge id=":n23_8" function="internal">
-        <lane id=":n23_8_0" index="0" disallow="pedestrian" speed="9.26" length="14.34" width="3.20" shape="225.44,330.89 225.15,330.85 221.40,328.60 219.15,324.85 218.40,319.60"/>
+        <lane id=":n23_8_0" index="0" disallow="pedestrian" speed="11.11" length="22.55" width="3.50" shape="229.99,330.89 228.23,330.64 222.69,327.31 219.36,321.77 218.25,314.00"/>
     </edge>
     <edge id=":n23_3" function="internal">
-        <lane id=":n23_3_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="224.80,319.60 225.15,322.05 226.20,323.80 227.95,324.85 230.40,325.20"/>
+        <lane id=":n23_3_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="225.25,314.00 225.92,318.70 227.94,322.06 231.30,324.08 236.00,324.75"/>
     </edge>
     <edge id=":n23_4" function="internal">
-        <lane id=":n23_4_0" index="0" disallow="pedestrian" speed="9.26" length="19.35" width="3.20" shape="221.60,319.60 220.85,324.85 218.60,328.60 214.85,330.85 209.60,331.60"/>
+        <lane id=":n23_4_0" index="0" disallow="pedestrian" speed="11.11" length="28.63" width="3.50" shape="221.75,314.00 220.64,321.77 217.31,327.31 211.77,330.64 204.00,331.75"/>
     </edge>
     <edge id=":n23_5" function="internal">
-        <lane id=":n23_5_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="209.60,325.20 212.05,324.85 213.80,323.80 213.92,323.60"/>
+        <lane id=":n23_5_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="204.00,324.75 208.70,324.08 212.06,322.06 214.08,318.70 214.18,318.00"/>
     </edge>
     <edge id=":n23_6" function="internal">
-        <lane id=":n23_6_0" index="0" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,325.20 230.40,325.20"/>
-        <lane id=":n23_6_1" index="1" disallow="pedestrian" speed="11.11" length="20.80" width="3.20" shape="209.60,328.40 230.40,328.40"/>
+        <lane id=":n23_6_0" index="0" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,324.75 236.00,324.75"/>
+        <lane id=":n23_6_1" index="1" disallow="pedestrian" speed="11.11" length="32.00" width="3.50" shape="204.00,328.25 236.00,328.25"/>
     </edge>
     <edge id=":n23_9" function="internal">
-        <lane id=":n23_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="213.92,323.60 214.85,322.05 215.20,319.60"/>
+        <lane id=":n23_9_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="214.18,318.00 214.75,314.00"/>
     </edge>
     <edge id=":n23_c0" function="crossing" crossingEdges="n23_n33 n33_n23">
-        <lane id=":n23_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="228.40,323.60 228.40,336.40" outlineShape="230.40,323.60 230.40,336.40 226.40,336.40 226.40,319.60 226.51,320.82 226.84,321.82 227.40,322.60 228.18,323.16 229.18,323.49"/>
+        <lane id=":n23_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="234.00,323.00 234.00,337.00" outlineShape="236.00,323.00 236.00,337.00 232.00,337.00 232.00,322.33 233.25,322.75"/>
     </edge>
     <edge id=":n23_c1" function="crossing" crossingEdges="n23_n22 n22_n23">
-        <lane id=":n23_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="213.60,321.60 226.40,321.60" outlineShape="213.50,319.60 226.50,319.60 230.40,323.60 230.40,321.60 228.40,319.60 226.40,319.60 230.40,323.60 209.60,323.60 210.82,323.49 211.82,323.16 212.60,322.60 213.16,321.82 213.49,320.82"/>
+        <lane id=":n23_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="213.00,316.00 227.00,316.00" outlineShape="212.90,314.00 227.10,314.00 227.25,316.75 227.67,318.00 212.33,318.00 212.75,316.75"/>
     </edge>
     <edge id=":n23_c2" function="crossing" crossingEdges="n23_n13 n13_n23">
-        <lane id=":n23_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="211.60,336.40 211.60,323.60" outlineShape="209.60,336.40 209.60,323.60 213.60,319.60 211.60,319.60 209.60,321.60 209.60,323.60 213.60,319.60 213.60,336.40"/>
+        <lane id=":n23_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="206.00,337.00 206.00,323.00" outlineShape="204.00,337.00 204.00,323.00 206.75,322.75 208.00,322.33 208.00,337.00"/>
     </edge>
     <edge id=":n23_w0" function="walkingarea">
-        <lane id=":n23_w0_0" index="0" allow="pedestrian" speed="2.78" length="13.29" width="4.00" shape="213.60,336.40 209.60,336.40 209.60,338.40 230.40,338.40 230.40,336.40 226.40,336.40"/>
+        <lane id=":n23_w0_0" index="0" allow="pedestrian" speed="2.78" length="20.75" width="4.00" shape="208.00,337.00 204.00,337.00 204.00,339.00 236.00,339.00 236.00,337.00 232.00,337.00"/>
     </edge>
     <edge id=":n23_w1" function="walkingarea">
-        <lane id=":n23_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="230.40,323.60 230.40,321.60 228.40,319.60 226.40,319.60 226.51,320.82 226.84,321.82 227.40,322.60 228.18,323.16 229.18,323.49"/>
+        <lane id=":n23_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="236.00,323.00 236.00,321.00 229.00,314.00 227.00,314.00 227.25,316.75 228.00,319.00 229.25,320.75 231.00,322.00 233.25,322.75"/>
     </edge>
     <edge id=":n23_w2" function="walkingarea">
-        <lane id=":n23_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="213.60,319.60 211.60,319.60 209.60,321.60 209.60,323.60 210.82,323.49 211.82,323.16 212.60,322.60 213.16,321.82 213.49,320.82"/>
+        <lane id=":n23_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="213.00,314.00 211.00,314.00 204.00,321.00 204.00,323.00 206.75,322.75 209.00,322.00 210.75,320.75 212.00,319.00 212.75,316.75"/>
     </edge>
     <edge id=":n30_0" function="internal">
-        <lane id=":n30_0_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" width="3.20" shape="325.20,8.40 324.98,6.82 324.30,5.70 323.17,5.02 321.60,4.80"/>
-        <lane id=":n30_0_1" index="1" disallow="pedestrian" speed="7.10" length="10.97" width="3.20" shape="328.40,8.40 327.98,5.42 326.70,3.30 324.57,2.02 321.60,1.60"/>
+        <lane id=":n30_0_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="324.75,9.00 324.52,7.36 323.81,6.19 322.64,5.48 321.00,5.25"/>
+        <lane id=":n30_0_1" index="1" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="328.25,9.00 327.80,5.83 326.44,3.56 324.17,2.20 321.00,1.75"/>
     </edge>
     <edge id=":n30_2" function="internal">
-        <lane id=":n30_2_0" index="0" disallow="pedestrian" speed="9.69" length="21.29" width="3.20" shape="321.60,-4.80 327.38,-3.98 331.50,-1.50 333.98,2.62 334.80,8.40"/>
-        <lane id=":n30_2_1" index="1" disallow="pedestrian" speed="8.49" length="16.13" width="3.20" shape="321.60,-1.60 325.98,-0.98 329.10,0.90 330.98,4.02 331.60,8.40"/>
+        <lane id=":n30_2_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="321.00,-5.25 327.23,-4.36 331.69,-1.69 334.36,2.77 335.25,9.00"/>
+        <lane id=":n30_2_1" index="1" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="321.00,-1.75 325.70,-1.08 329.06,0.94 331.08,4.30 331.75,9.00"/>
     </edge>
     <edge id=":n30_c0" function="crossing" crossingEdges="n30_n31 n31_n30">
-        <lane id=":n30_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="336.40,6.40 323.60,6.40" outlineShape="336.40,8.40 323.60,8.40 321.60,6.40 321.60,8.40 323.60,8.40 323.60,4.40 336.40,4.40 338.04,4.40 337.93,3.27 336.53,-0.93 334.20,-4.20 330.93,-6.53 326.73,-7.93 321.60,-8.40 321.60,-6.40 326.12,-5.99 329.82,-4.76 332.70,-2.70 334.76,0.18 335.99,3.88"/>
+        <lane id=":n30_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="337.00,7.00 323.00,7.00" outlineShape="337.00,9.00 323.00,9.00 321.00,7.00 321.00,9.00 322.95,9.00 323.00,5.00 337.00,5.00 336.64,5.00"/>
     </edge>
     <edge id=":n30_w0" function="walkingarea">
-        <lane id=":n30_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="321.60,6.40 321.60,8.40 323.60,8.40 323.54,7.79 323.38,7.29 323.10,6.90 322.71,6.62 322.21,6.46"/>
+        <lane id=":n30_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="321.00,7.00 321.00,9.00 323.00,9.00 322.94,8.39 322.78,7.89 322.50,7.50 322.11,7.22 321.61,7.06"/>
     </edge>
     <edge id=":n30_w1" function="walkingarea">
-        <lane id=":n30_w1_0" index="0" allow="pedestrian" speed="2.78" length="14.94" width="4.00" shape="336.40,8.40 338.40,8.40 337.93,3.27 336.53,-0.93 334.20,-4.20 330.93,-6.53 326.73,-7.93 321.60,-8.40 321.60,-6.40 326.12,-5.99 329.82,-4.76 332.70,-2.70 334.76,0.18 335.99,3.88"/>
+        <lane id=":n30_w1_0" index="0" allow="pedestrian" speed="2.78" length="16.07" width="4.00" shape="337.00,9.00 339.00,9.00 338.50,3.50 337.00,-1.00 334.50,-4.50 331.00,-7.00 326.50,-8.50 321.00,-9.00 321.00,-7.00 325.89,-6.56 329.89,-5.22 333.00,-3.00 335.22,0.11 336.56,4.11"/>
     </edge>
     <edge id=":n31_0" function="internal">
-        <lane id=":n31_0_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="325.20,123.60 324.85,121.15 323.80,119.40 322.05,118.35 319.60,118.00"/>
-        <lane id=":n31_0_1" index="1" disallow="pedestrian" speed="8.00" length="14.19" width="3.20" shape="328.40,123.60 327.85,119.75 326.20,117.00 323.45,115.35 319.60,114.80"/>
+        <lane id=":n31_0_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="324.75,129.50 324.08,124.80 322.06,121.44 318.70,119.42 314.00,118.75"/>
+        <lane id=":n31_0_1" index="1" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="328.25,129.50 327.36,123.27 324.69,118.81 320.23,116.14 314.00,115.25"/>
     </edge>
     <edge id=":n31_2" function="internal">
-        <lane id=":n31_2_0" index="0" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="328.40,123.60 327.90,115.50 326.80,110.00 325.70,104.50 325.20,96.40"/>
-        <lane id=":n31_2_1" index="1" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="328.40,123.60 328.40,96.40"/>
+        <lane id=":n31_2_0" index="0" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="328.25,129.50 327.70,119.19 326.50,110.00 325.30,100.81 324.75,90.50"/>
+        <lane id=":n31_2_1" index="1" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="328.25,129.50 328.25,90.50"/>
     </edge>
     <edge id=":n31_4" function="internal">
-        <lane id=":n31_4_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="334.80,96.40 334.80,123.60"/>
-        <lane id=":n31_4_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="331.60,96.40 331.60,123.60"/>
+        <lane id=":n31_4_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="335.25,90.50 335.25,129.50"/>
+        <lane id=":n31_4_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="331.75,90.50 331.75,129.50"/>
     </edge>
     <edge id=":n31_6" function="internal">
-        <lane id=":n31_6_0" index="0" disallow="pedestrian" speed="10.41" length="24.73" width="3.20" shape="331.60,96.40 330.85,104.45 328.60,110.20 324.85,113.65 319.60,114.80"/>
-        <lane id=":n31_6_1" index="1" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="331.60,96.40 330.85,103.05 328.60,107.80 324.85,110.65 319.60,111.60"/>
+        <lane id=":n31_6_0" index="0" disallow="pedestrian" speed="11.11" length="34.46" width="3.50" shape="331.75,90.50 330.64,101.33 327.31,109.06 321.77,113.70 314.00,115.25"/>
+        <lane id=":n31_6_1" index="1" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="331.75,90.50 330.64,99.80 327.31,106.44 321.77,110.42 314.00,111.75"/>
     </edge>
     <edge id=":n31_8" function="internal">
-        <lane id=":n31_8_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="319.60,102.00 322.05,101.65 323.80,100.60 323.92,100.40"/>
-        <lane id=":n31_8_1" index="1" disallow="pedestrian" speed="8.00" length="10.13" width="3.20" shape="319.60,105.20 323.45,104.65 326.20,103.00 327.76,100.40"/>
+        <lane id=":n31_8_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="314.00,101.25 318.70,100.58 322.06,98.56 324.08,95.20 324.18,94.50"/>
+        <lane id=":n31_8_1" index="1" disallow="pedestrian" speed="10.07" length="18.94" width="3.50" shape="314.00,104.75 320.23,103.86 324.69,101.19 327.36,96.73 327.68,94.50"/>
     </edge>
     <edge id=":n31_10" function="internal">
-        <lane id=":n31_10_0" index="0" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="319.60,108.40 324.85,109.35 328.60,112.20 330.85,116.95 331.60,123.60"/>
+        <lane id=":n31_10_0" index="0" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="314.00,108.25 321.77,109.58 327.31,113.56 330.64,120.20 331.75,129.50"/>
     </edge>
     <edge id=":n31_11" function="internal">
-        <lane id=":n31_11_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="323.92,100.40 324.85,98.85 325.20,96.40"/>
-        <lane id=":n31_11_1" index="1" disallow="pedestrian" speed="8.00" length="4.06" width="3.20" shape="327.76,100.40 327.85,100.25 328.40,96.40"/>
+        <lane id=":n31_11_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="324.18,94.50 324.75,90.50"/>
+        <lane id=":n31_11_1" index="1" disallow="pedestrian" speed="10.07" length="4.04" width="3.50" shape="327.68,94.50 328.25,90.50"/>
     </edge>
     <edge id=":n31_c0" function="crossing" crossingEdges="n31_n32 n32_n31">
-        <lane id=":n31_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="336.40,121.60 323.60,121.60" outlineShape="336.40,123.60 323.60,123.60 319.60,119.60 319.60,121.60 321.60,123.60 323.60,123.60 319.60,119.60 336.40,119.60"/>
+        <lane id=":n31_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="337.00,127.50 323.00,127.50" outlineShape="337.00,129.50 323.00,129.50 322.75,126.75 322.33,125.50 337.00,125.50"/>
     </edge>
     <edge id=":n31_c1" function="crossing" crossingEdges="n31_n30 n30_n31">
-        <lane id=":n31_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="323.60,98.40 336.40,98.40" outlineShape="323.60,96.40 336.40,96.40 336.40,100.40 319.60,100.40 320.82,100.29 321.82,99.96 322.60,99.40 323.16,98.62 323.49,97.62"/>
+        <lane id=":n31_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="323.00,92.50 337.00,92.50" outlineShape="323.00,90.50 337.00,90.50 337.00,94.50 322.33,94.50 322.75,93.25"/>
     </edge>
     <edge id=":n31_c2" function="crossing" crossingEdges="n31_n21 n21_n31">
-        <lane id=":n31_c2_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="321.60,119.60 321.60,100.40" outlineShape="319.60,119.70 319.60,100.30 323.60,96.40 321.60,96.40 319.60,98.40 319.60,100.40 323.60,96.40 323.60,123.60 323.49,122.38 323.16,121.38 322.60,120.60 321.82,120.04 320.82,119.71"/>
+        <lane id=":n31_c2_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="316.00,120.50 316.00,99.50" outlineShape="314.00,120.60 314.00,99.40 316.75,99.25 318.00,98.83 318.00,121.17 316.75,120.75"/>
     </edge>
     <edge id=":n31_w0" function="walkingarea">
-        <lane id=":n31_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="319.60,119.60 319.60,121.60 321.60,123.60 323.60,123.60 323.49,122.38 323.16,121.38 322.60,120.60 321.82,120.04 320.82,119.71"/>
+        <lane id=":n31_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="314.00,120.50 314.00,122.50 321.00,129.50 323.00,129.50 322.75,126.75 322.00,124.50 320.75,122.75 319.00,121.50 316.75,120.75"/>
     </edge>
     <edge id=":n31_w1" function="walkingarea">
-        <lane id=":n31_w1_0" index="0" allow="pedestrian" speed="2.78" length="17.55" width="4.00" shape="336.40,119.60 336.40,123.60 338.40,123.60 338.40,96.40 336.40,96.40 336.40,100.40"/>
+        <lane id=":n31_w1_0" index="0" allow="pedestrian" speed="2.78" length="25.42" width="4.00" shape="337.00,125.50 337.00,129.50 339.00,129.50 339.00,90.50 337.00,90.50 337.00,94.50"/>
     </edge>
     <edge id=":n31_w2" function="walkingarea">
-        <lane id=":n31_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="323.60,96.40 321.60,96.40 319.60,98.40 319.60,100.40 320.82,100.29 321.82,99.96 322.60,99.40 323.16,98.62 323.49,97.62"/>
+        <lane id=":n31_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="323.00,90.50 321.00,90.50 314.00,97.50 314.00,99.50 316.75,99.25 319.00,98.50 320.75,97.25 322.00,95.50 322.75,93.25"/>
     </edge>
     <edge id=":n32_0" function="internal">
-        <lane id=":n32_0_0" index="0" disallow="pedestrian" speed="6.51" length="9.03" width="3.20" shape="325.20,233.60 324.85,231.15 323.80,229.40 322.05,228.35 319.60,228.00"/>
-        <lane id=":n32_0_1" index="1" disallow="pedestrian" speed="8.00" length="14.19" width="3.20" shape="328.40,233.60 327.85,229.75 326.20,227.00 323.45,225.35 319.60,224.80"/>
+        <lane id=":n32_0_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="324.75,239.50 324.08,234.80 322.06,231.44 318.70,229.42 314.00,228.75"/>
+        <lane id=":n32_0_1" index="1" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="328.25,239.50 327.36,233.27 324.69,228.81 320.23,226.14 314.00,225.25"/>
     </edge>
     <edge id=":n32_2" function="internal">
-        <lane id=":n32_2_0" index="0" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="328.40,233.60 327.90,225.50 326.80,220.00 325.70,214.50 325.20,206.40"/>
-        <lane id=":n32_2_1" index="1" disallow="pedestrian" speed="11.11" length="27.32" width="3.20" shape="328.40,233.60 328.40,206.40"/>
+        <lane id=":n32_2_0" index="0" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="328.25,239.50 327.70,229.19 326.50,220.00 325.30,210.81 324.75,200.50"/>
+        <lane id=":n32_2_1" index="1" disallow="pedestrian" speed="11.11" length="39.09" width="3.50" shape="328.25,239.50 328.25,200.50"/>
     </edge>
     <edge id=":n32_4" function="internal">
-        <lane id=":n32_4_0" index="0" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="334.80,206.40 334.80,233.60"/>
-        <lane id=":n32_4_1" index="1" disallow="pedestrian" speed="11.11" length="27.20" width="3.20" shape="331.60,206.40 331.60,233.60"/>
+        <lane id=":n32_4_0" index="0" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="335.25,200.50 335.25,239.50"/>
+        <lane id=":n32_4_1" index="1" disallow="pedestrian" speed="11.11" length="39.00" width="3.50" shape="331.75,200.50 331.75,239.50"/>
     </edge>
     <edge id=":n32_6" function="internal">
-        <lane id=":n32_6_0" index="0" disallow="pedestrian" speed="10.41" length="24.73" width="3.20" shape="331.60,206.40 330.85,214.45 328.60,220.20 324.85,223.65 319.60,224.80"/>
-        <lane id=":n32_6_1" index="1" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="331.60,206.40 330.85,213.05 328.60,217.80 324.85,220.65 319.60,221.60"/>
+        <lane id=":n32_6_0" index="0" disallow="pedestrian" speed="11.11" length="34.46" width="3.50" shape="331.75,200.50 330.64,211.33 327.31,219.06 321.77,223.70 314.00,225.25"/>
+        <lane id=":n32_6_1" index="1" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="331.75,200.50 330.64,209.80 327.31,216.44 321.77,220.42 314.00,221.75"/>
     </edge>
     <edge id=":n32_8" function="internal">
-        <lane id=":n32_8_0" index="0" disallow="pedestrian" speed="6.51" length="4.75" width="3.20" shape="319.60,212.00 322.05,211.65 323.80,210.60 323.92,210.40"/>
-        <lane id=":n32_8_1" index="1" disallow="pedestrian" speed="8.00" length="10.13" width="3.20" shape="319.60,215.20 323.45,214.65 326.20,213.00 327.76,210.40"/>
+        <lane id=":n32_8_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="314.00,211.25 318.70,210.58 322.06,208.56 324.08,205.20 324.18,204.50"/>
+        <lane id=":n32_8_1" index="1" disallow="pedestrian" speed="10.07" length="18.94" width="3.50" shape="314.00,214.75 320.23,213.86 324.69,211.19 327.36,206.73 327.68,204.50"/>
     </edge>
     <edge id=":n32_10" function="internal">
-        <lane id=":n32_10_0" index="0" disallow="pedestrian" speed="9.84" length="21.99" width="3.20" shape="319.60,218.40 324.85,219.35 328.60,222.20 330.85,226.95 331.60,233.60"/>
+        <lane id=":n32_10_0" index="0" disallow="pedestrian" speed="11.11" length="31.50" width="3.50" shape="314.00,218.25 321.77,219.58 327.31,223.56 330.64,230.20 331.75,239.50"/>
     </edge>
     <edge id=":n32_11" function="internal">
-        <lane id=":n32_11_0" index="0" disallow="pedestrian" speed="6.51" length="4.28" width="3.20" shape="323.92,210.40 324.85,208.85 325.20,206.40"/>
-        <lane id=":n32_11_1" index="1" disallow="pedestrian" speed="8.00" length="4.06" width="3.20" shape="327.76,210.40 327.85,210.25 328.40,206.40"/>
+        <lane id=":n32_11_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="324.18,204.50 324.75,200.50"/>
+        <lane id=":n32_11_1" index="1" disallow="pedestrian" speed="10.07" length="4.04" width="3.50" shape="327.68,204.50 328.25,200.50"/>
     </edge>
     <edge id=":n32_c0" function="crossing" crossingEdges="n32_n33 n33_n32">
-        <lane id=":n32_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="336.40,231.60 323.60,231.60" outlineShape="336.40,233.60 323.60,233.60 319.60,229.60 319.60,231.60 321.60,233.60 323.60,233.60 319.60,229.60 336.40,229.60"/>
+        <lane id=":n32_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="337.00,237.50 323.00,237.50" outlineShape="337.00,239.50 323.00,239.50 322.75,236.75 322.33,235.50 337.00,235.50"/>
     </edge>
     <edge id=":n32_c1" function="crossing" crossingEdges="n32_n31 n31_n32">
-        <lane id=":n32_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="323.60,208.40 336.40,208.40" outlineShape="323.60,206.40 336.40,206.40 336.40,210.40 319.60,210.40 320.82,210.29 321.82,209.96 322.60,209.40 323.16,208.62 323.49,207.62"/>
+        <lane id=":n32_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="323.00,202.50 337.00,202.50" outlineShape="323.00,200.50 337.00,200.50 337.00,204.50 322.33,204.50 322.75,203.25"/>
     </edge>
     <edge id=":n32_c2" function="crossing" crossingEdges="n32_n22 n22_n32">
-        <lane id=":n32_c2_0" index="0" allow="pedestrian" speed="2.78" length="19.20" width="4.00" shape="321.60,229.60 321.60,210.40" outlineShape="319.60,229.70 319.60,210.30 323.60,206.40 321.60,206.40 319.60,208.40 319.60,210.40 323.60,206.40 323.60,233.60 323.49,232.38 323.16,231.38 322.60,230.60 321.82,230.04 320.82,229.71"/>
+        <lane id=":n32_c2_0" index="0" allow="pedestrian" speed="2.78" length="21.00" width="4.00" shape="316.00,230.50 316.00,209.50" outlineShape="314.00,230.60 314.00,209.40 316.75,209.25 318.00,208.83 318.00,231.17 316.75,230.75"/>
     </edge>
     <edge id=":n32_w0" function="walkingarea">
-        <lane id=":n32_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="319.60,229.60 319.60,231.60 321.60,233.60 323.60,233.60 323.49,232.38 323.16,231.38 322.60,230.60 321.82,230.04 320.82,229.71"/>
+        <lane id=":n32_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="314.00,230.50 314.00,232.50 321.00,239.50 323.00,239.50 322.75,236.75 322.00,234.50 320.75,232.75 319.00,231.50 316.75,230.75"/>
     </edge>
     <edge id=":n32_w1" function="walkingarea">
-        <lane id=":n32_w1_0" index="0" allow="pedestrian" speed="2.78" length="17.55" width="4.00" shape="336.40,229.60 336.40,233.60 338.40,233.60 338.40,206.40 336.40,206.40 336.40,210.40"/>
+        <lane id=":n32_w1_0" index="0" allow="pedestrian" speed="2.78" length="25.42" width="4.00" shape="337.00,235.50 337.00,239.50 339.00,239.50 339.00,200.50 337.00,200.50 337.00,204.50"/>
     </edge>
     <edge id=":n32_w2" function="walkingarea">
-        <lane id=":n32_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="323.60,206.40 321.60,206.40 319.60,208.40 319.60,210.40 320.82,210.29 321.82,209.96 322.60,209.40 323.16,208.62 323.49,207.62"/>
+        <lane id=":n32_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="323.00,200.50 321.00,200.50 314.00,207.50 314.00,209.50 316.75,209.25 319.00,208.50 320.75,207.25 322.00,205.50 322.75,203.25"/>
     </edge>
     <edge id=":n33_0" function="internal">
-        <lane id=":n33_0_0" index="0" disallow="pedestrian" speed="9.69" length="21.29" width="3.20" shape="334.80,321.60 333.98,327.38 331.50,331.50 327.38,333.98 321.60,334.80"/>
-        <lane id=":n33_0_1" index="1" disallow="pedestrian" speed="8.49" length="16.13" width="3.20" shape="331.60,321.60 330.98,325.98 329.10,329.10 325.98,330.98 321.60,331.60"/>
+        <lane id=":n33_0_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="335.25,321.00 334.36,327.23 331.69,331.69 327.23,334.36 321.00,335.25"/>
+        <lane id=":n33_0_1" index="1" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="331.75,321.00 331.08,325.70 329.06,329.06 325.70,331.08 321.00,331.75"/>
     </edge>
     <edge id=":n33_2" function="internal">
-        <lane id=":n33_2_0" index="0" disallow="pedestrian" speed="5.37" length="5.81" width="3.20" shape="321.60,325.20 323.18,324.98 324.30,324.30 324.97,323.17 325.20,321.60"/>
-        <lane id=":n33_2_1" index="1" disallow="pedestrian" speed="7.10" length="6.77" width="3.20" shape="321.60,328.40 324.57,327.98 326.70,326.70 327.36,325.60"/>
+        <lane id=":n33_2_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="321.00,324.75 322.64,324.52 323.81,323.81 324.52,322.64 324.75,321.00"/>
+        <lane id=":n33_2_1" index="1" disallow="pedestrian" speed="7.34" length="7.52" width="3.50" shape="321.00,328.25 324.17,327.80 326.44,326.44 327.30,325.00"/>
     </edge>
     <edge id=":n33_4" function="internal">
-        <lane id=":n33_4_0" index="0" disallow="pedestrian" speed="7.10" length="4.20" width="3.20" shape="327.36,325.60 327.98,324.57 328.40,321.60"/>
+        <lane id=":n33_4_0" index="0" disallow="pedestrian" speed="7.34" length="4.17" width="3.50" shape="327.30,325.00 327.80,324.17 328.25,321.00"/>
     </edge>
     <edge id=":n33_c0" function="crossing" crossingEdges="n33_n32 n32_n33">
-        <lane id=":n33_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="323.60,323.60 336.40,323.60" outlineShape="323.60,321.60 336.40,321.60 338.04,325.60 338.40,321.60 336.40,321.60 336.40,325.60 323.60,325.60 321.60,323.60 322.21,323.54 322.71,323.38 323.10,323.10 323.38,322.71 323.54,322.21"/>
+        <lane id=":n33_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="323.00,323.00 337.00,323.00" outlineShape="323.00,321.00 337.00,321.00 338.64,325.00 339.00,321.00 337.00,321.00 337.00,325.00 323.00,325.00 321.00,323.00 321.61,322.94 322.11,322.78 322.50,322.50 322.78,322.11 322.94,321.61"/>
     </edge>
     <edge id=":n33_w0" function="walkingarea">
-        <lane id=":n33_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.94" width="4.00" shape="321.60,336.40 321.60,338.40 326.73,337.93 330.93,336.53 334.20,334.20 336.53,330.93 337.93,326.73 338.40,321.60 336.40,321.60 335.99,326.12 334.76,329.82 332.70,332.70 329.82,334.76 326.12,335.99"/>
+        <lane id=":n33_w0_0" index="0" allow="pedestrian" speed="2.78" length="16.07" width="4.00" shape="321.00,337.00 321.00,339.00 326.50,338.50 331.00,337.00 334.50,334.50 337.00,331.00 338.50,326.50 339.00,321.00 337.00,321.00 336.56,325.89 335.22,329.89 333.00,333.00 329.89,335.22 325.89,336.56"/>
     </edge>
     <edge id=":n33_w1" function="walkingarea">
-        <lane id=":n33_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="323.60,321.60 321.60,321.60 321.60,323.60 322.21,323.54 322.71,323.38 323.10,323.10 323.38,322.71 323.54,322.21"/>
+        <lane id=":n33_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="323.00,321.00 321.00,321.00 321.00,323.00 321.61,322.94 322.11,322.78 322.50,322.50 322.78,322.11 322.94,321.61"/>
     </edge>
 
-    <edge id="bn_bs" from="bn" to="bs" priority="1" shape="165.00,220.00 165.00,180.00,3.31 165.00,166.40,5.02 165.00,140.00,7.00 165.00,80.00,7.00 165.00,50.40,4.78 165.00,40.00,3.54 165.00,0.00">
-        <lane id="bn_bs_0" index="0" disallow="pedestrian" speed="8.33" length="196.76" width="3.20" shape="163.40,206.40 163.40,180.00,3.31 163.40,166.40,5.02 163.40,140.00,7.00 163.40,80.00,7.00 163.40,50.40,4.78 163.40,40.00,3.54 163.40,10.40"/>
+    <edge id="bn_bs" from="bn" to="bs" priority="1" shape="165.00,220.00 165.00,180.00,2.80 165.00,160.50,5.46 165.00,140.00,7.00 165.00,80.00,7.00 165.00,56.00,5.20 165.00,40.00,3.12 165.00,0.00">
+        <lane id="bn_bs_0" index="0" disallow="pedestrian" speed="8.33" length="185.33" width="3.50" shape="163.25,200.50 163.25,180.00,2.80 163.25,160.50,5.46 163.25,140.00,7.00 163.25,80.00,7.00 163.25,56.00,5.20 163.25,40.00,3.12 163.25,16.00"/>
     </edge>
     <edge id="bn_n12" from="bn" to="n12" priority="3">
-        <lane id="bn_n12_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="159.80,230.60 120.40,230.60"/>
-        <lane id="bn_n12_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="159.80,228.00 120.40,228.00"/>
-        <lane id="bn_n12_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="159.80,224.80 120.40,224.80"/>
-        <lane id="bn_n12_3" index="3" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="159.80,221.60 120.40,221.60"/>
+        <lane id="bn_n12_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="154.50,231.50 126.00,231.50"/>
+        <lane id="bn_n12_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="154.50,228.75 126.00,228.75"/>
+        <lane id="bn_n12_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="154.50,225.25 126.00,225.25"/>
+        <lane id="bn_n12_3" index="3" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="154.50,221.75 126.00,221.75"/>
     </edge>
     <edge id="bn_n22" from="bn" to="n22" priority="3">
-        <lane id="bn_n22_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="170.20,209.40 209.60,209.40"/>
-        <lane id="bn_n22_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="170.20,212.00 209.60,212.00"/>
-        <lane id="bn_n22_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="170.20,215.20 209.60,215.20"/>
-        <lane id="bn_n22_3" index="3" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="170.20,218.40 209.60,218.40"/>
+        <lane id="bn_n22_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="175.50,208.50 204.00,208.50"/>
+        <lane id="bn_n22_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="175.50,211.25 204.00,211.25"/>
+        <lane id="bn_n22_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="175.50,214.75 204.00,214.75"/>
+        <lane id="bn_n22_3" index="3" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="175.50,218.25 204.00,218.25"/>
     </edge>
-    <edge id="bs_bn" from="bs" to="bn" priority="1" shape="165.00,0.00 165.00,40.00,3.54 165.00,50.40,4.78 165.00,80.00,7.00 165.00,140.00,7.00 165.00,166.40,5.02 165.00,180.00,3.31 165.00,220.00">
-        <lane id="bs_bn_0" index="0" disallow="pedestrian" speed="8.33" length="196.76" width="3.20" shape="166.60,10.40 166.60,40.00,3.54 166.60,50.40,4.78 166.60,80.00,7.00 166.60,140.00,7.00 166.60,166.40,5.02 166.60,180.00,3.31 166.60,206.40"/>
+    <edge id="bs_bn" from="bs" to="bn" priority="1" shape="165.00,0.00 165.00,40.00,3.12 165.00,56.00,5.20 165.00,80.00,7.00 165.00,140.00,7.00 165.00,160.50,5.46 165.00,180.00,2.80 165.00,220.00">
+        <lane id="bs_bn_0" index="0" disallow="pedestrian" speed="8.33" length="185.33" width="3.50" shape="166.75,16.00 166.75,40.00,3.12 166.75,56.00,5.20 166.75,80.00,7.00 166.75,140.00,7.00 166.75,160.50,5.46 166.75,180.00,2.80 166.75,200.50"/>
     </edge>
     <edge id="bs_n10" from="bs" to="n10" priority="3">
-        <lane id="bs_n10_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="159.80,7.40 120.40,7.40"/>
-        <lane id="bs_n10_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="159.80,4.80 120.40,4.80"/>
-        <lane id="bs_n10_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="159.80,1.60 120.40,1.60"/>
+        <lane id="bs_n10_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="154.50,8.00 126.00,8.00"/>
+        <lane id="bs_n10_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="154.50,5.25 126.00,5.25"/>
+        <lane id="bs_n10_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="154.50,1.75 126.00,1.75"/>
     </edge>
     <edge id="bs_n20" from="bs" to="n20" priority="3">
-        <lane id="bs_n20_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="170.20,-7.40 209.60,-7.40"/>
-        <lane id="bs_n20_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="170.20,-4.80 209.60,-4.80"/>
-        <lane id="bs_n20_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="170.20,-1.60 209.60,-1.60"/>
+        <lane id="bs_n20_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="175.50,-8.00 204.00,-8.00"/>
+        <lane id="bs_n20_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="175.50,-5.25 204.00,-5.25"/>
+        <lane id="bs_n20_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="175.50,-1.75 204.00,-1.75"/>
     </edge>
     <edge id="n00_n01" from="n00" to="n01" priority="2">
-        <lane id="n00_n01_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="7.40,8.40 7.40,96.40"/>
-        <lane id="n00_n01_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="4.80,8.40 4.80,96.40"/>
-        <lane id="n00_n01_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="1.60,8.40 1.60,96.40"/>
+        <lane id="n00_n01_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="8.00,9.00 8.00,90.50"/>
+        <lane id="n00_n01_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="5.25,9.00 5.25,90.50"/>
+        <lane id="n00_n01_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="1.75,9.00 1.75,90.50"/>
     </edge>
     <edge id="n00_n10" from="n00" to="n10" priority="3">
-        <lane id="n00_n10_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="8.40,-7.40 99.60,-7.40"/>
-        <lane id="n00_n10_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="8.40,-4.80 99.60,-4.80"/>
-        <lane id="n00_n10_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="8.40,-1.60 99.60,-1.60"/>
+        <lane id="n00_n10_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="9.00,-8.00 94.00,-8.00"/>
+        <lane id="n00_n10_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="9.00,-5.25 94.00,-5.25"/>
+        <lane id="n00_n10_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="9.00,-1.75 94.00,-1.75"/>
     </edge>
     <edge id="n01_n00" from="n01" to="n00" priority="2">
-        <lane id="n01_n00_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="-7.40,96.40 -7.40,8.40"/>
-        <lane id="n01_n00_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="-4.80,96.40 -4.80,8.40"/>
-        <lane id="n01_n00_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="-1.60,96.40 -1.60,8.40"/>
+        <lane id="n01_n00_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="-8.00,90.50 -8.00,9.00"/>
+        <lane id="n01_n00_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="-5.25,90.50 -5.25,9.00"/>
+        <lane id="n01_n00_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="-1.75,90.50 -1.75,9.00"/>
     </edge>
     <edge id="n01_n02" from="n01" to="n02" priority="2">
-        <lane id="n01_n02_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="7.40,123.60 7.40,206.40"/>
-        <lane id="n01_n02_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="4.80,123.60 4.80,206.40"/>
-        <lane id="n01_n02_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="1.60,123.60 1.60,206.40"/>
+        <lane id="n01_n02_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="8.00,129.50 8.00,200.50"/>
+        <lane id="n01_n02_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="5.25,129.50 5.25,200.50"/>
+        <lane id="n01_n02_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="1.75,129.50 1.75,200.50"/>
     </edge>
     <edge id="n01_n11" from="n01" to="n11" priority="3">
-        <lane id="n01_n11_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="10.40,99.40 99.60,99.40"/>
-        <lane id="n01_n11_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="10.40,102.00 99.60,102.00"/>
-        <lane id="n01_n11_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="10.40,105.20 99.60,105.20"/>
-        <lane id="n01_n11_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="10.40,108.40 99.60,108.40"/>
+        <lane id="n01_n11_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="16.00,98.50 94.00,98.50"/>
+        <lane id="n01_n11_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="16.00,101.25 94.00,101.25"/>
+        <lane id="n01_n11_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="16.00,104.75 94.00,104.75"/>
+        <lane id="n01_n11_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="16.00,108.25 94.00,108.25"/>
     </edge>
     <edge id="n02_n01" from="n02" to="n01" priority="2">
-        <lane id="n02_n01_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="-7.40,206.40 -7.40,123.60"/>
-        <lane id="n02_n01_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="-4.80,206.40 -4.80,123.60"/>
-        <lane id="n02_n01_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="-1.60,206.40 -1.60,123.60"/>
+        <lane id="n02_n01_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="-8.00,200.50 -8.00,129.50"/>
+        <lane id="n02_n01_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="-5.25,200.50 -5.25,129.50"/>
+        <lane id="n02_n01_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="-1.75,200.50 -1.75,129.50"/>
     </edge>
     <edge id="n02_n03" from="n02" to="n03" priority="2">
-        <lane id="n02_n03_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="7.40,233.60 7.40,321.60"/>
-        <lane id="n02_n03_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="4.80,233.60 4.80,321.60"/>
-        <lane id="n02_n03_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="1.60,233.60 1.60,321.60"/>
+        <lane id="n02_n03_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="8.00,239.50 8.00,321.00"/>
+        <lane id="n02_n03_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="5.25,239.50 5.25,321.00"/>
+        <lane id="n02_n03_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="1.75,239.50 1.75,321.00"/>
     </edge>
     <edge id="n02_n12" from="n02" to="n12" priority="3">
-        <lane id="n02_n12_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="10.40,209.40 99.60,209.40"/>
-        <lane id="n02_n12_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="10.40,212.00 99.60,212.00"/>
-        <lane id="n02_n12_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="10.40,215.20 99.60,215.20"/>
-        <lane id="n02_n12_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="10.40,218.40 99.60,218.40"/>
+        <lane id="n02_n12_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="16.00,208.50 94.00,208.50"/>
+        <lane id="n02_n12_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="16.00,211.25 94.00,211.25"/>
+        <lane id="n02_n12_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="16.00,214.75 94.00,214.75"/>
+        <lane id="n02_n12_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="16.00,218.25 94.00,218.25"/>
     </edge>
     <edge id="n03_n02" from="n03" to="n02" priority="2">
-        <lane id="n03_n02_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="-7.40,321.60 -7.40,233.60"/>
-        <lane id="n03_n02_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="-4.80,321.60 -4.80,233.60"/>
-        <lane id="n03_n02_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="-1.60,321.60 -1.60,233.60"/>
+        <lane id="n03_n02_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="-8.00,321.00 -8.00,239.50"/>
+        <lane id="n03_n02_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="-5.25,321.00 -5.25,239.50"/>
+        <lane id="n03_n02_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="-1.75,321.00 -1.75,239.50"/>
     </edge>
     <edge id="n03_n13" from="n03" to="n13" priority="3">
-        <lane id="n03_n13_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="8.40,322.60 99.60,322.60"/>
-        <lane id="n03_n13_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="8.40,325.20 99.60,325.20"/>
-        <lane id="n03_n13_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="8.40,328.40 99.60,328.40"/>
+        <lane id="n03_n13_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="9.00,322.00 94.00,322.00"/>
+        <lane id="n03_n13_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="9.00,324.75 94.00,324.75"/>
+        <lane id="n03_n13_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="9.00,328.25 94.00,328.25"/>
     </edge>
     <edge id="n10_bs" from="n10" to="bs" priority="3">
-        <lane id="n10_bs_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="120.40,-7.40 159.80,-7.40"/>
-        <lane id="n10_bs_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="120.40,-4.80 159.80,-4.80"/>
-        <lane id="n10_bs_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="120.40,-1.60 159.80,-1.60"/>
+        <lane id="n10_bs_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="126.00,-8.00 154.50,-8.00"/>
+        <lane id="n10_bs_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="126.00,-5.25 154.50,-5.25"/>
+        <lane id="n10_bs_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="126.00,-1.75 154.50,-1.75"/>
     </edge>
     <edge id="n10_n00" from="n10" to="n00" priority="3">
-        <lane id="n10_n00_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="99.60,7.40 8.40,7.40"/>
-        <lane id="n10_n00_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="99.60,4.80 8.40,4.80"/>
-        <lane id="n10_n00_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="99.60,1.60 8.40,1.60"/>
+        <lane id="n10_n00_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="94.00,8.00 9.00,8.00"/>
+        <lane id="n10_n00_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="94.00,5.25 9.00,5.25"/>
+        <lane id="n10_n00_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="94.00,1.75 9.00,1.75"/>
     </edge>
     <edge id="n10_n11" from="n10" to="n11" priority="2">
-        <lane id="n10_n11_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="117.40,10.40 117.40,96.40"/>
-        <lane id="n10_n11_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="114.80,10.40 114.80,96.40"/>
-        <lane id="n10_n11_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="111.60,10.40 111.60,96.40"/>
+        <lane id="n10_n11_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="118.00,16.00 118.00,90.50"/>
+        <lane id="n10_n11_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="115.25,16.00 115.25,90.50"/>
+        <lane id="n10_n11_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="111.75,16.00 111.75,90.50"/>
     </edge>
     <edge id="n11_n01" from="n11" to="n01" priority="3">
-        <lane id="n11_n01_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="99.60,120.60 10.40,120.60"/>
-        <lane id="n11_n01_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="99.60,118.00 10.40,118.00"/>
-        <lane id="n11_n01_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="99.60,114.80 10.40,114.80"/>
-        <lane id="n11_n01_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="99.60,111.60 10.40,111.60"/>
+        <lane id="n11_n01_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="94.00,121.50 16.00,121.50"/>
+        <lane id="n11_n01_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="94.00,118.75 16.00,118.75"/>
+        <lane id="n11_n01_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="94.00,115.25 16.00,115.25"/>
+        <lane id="n11_n01_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="94.00,111.75 16.00,111.75"/>
     </edge>
     <edge id="n11_n10" from="n11" to="n10" priority="2">
-        <lane id="n11_n10_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="102.60,96.40 102.60,10.40"/>
-        <lane id="n11_n10_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="105.20,96.40 105.20,10.40"/>
-        <lane id="n11_n10_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="108.40,96.40 108.40,10.40"/>
+        <lane id="n11_n10_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="102.00,90.50 102.00,16.00"/>
+        <lane id="n11_n10_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="104.75,90.50 104.75,16.00"/>
+        <lane id="n11_n10_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="108.25,90.50 108.25,16.00"/>
     </edge>
     <edge id="n11_n12" from="n11" to="n12" priority="2">
-        <lane id="n11_n12_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="117.40,123.60 117.40,206.40"/>
-        <lane id="n11_n12_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="114.80,123.60 114.80,206.40"/>
-        <lane id="n11_n12_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="111.60,123.60 111.60,206.40"/>
+        <lane id="n11_n12_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="118.00,129.50 118.00,200.50"/>
+        <lane id="n11_n12_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="115.25,129.50 115.25,200.50"/>
+        <lane id="n11_n12_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="111.75,129.50 111.75,200.50"/>
     </edge>
     <edge id="n11_n21" from="n11" to="n21" priority="3">
-        <lane id="n11_n21_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="120.40,99.40 209.60,99.40"/>
-        <lane id="n11_n21_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="120.40,102.00 209.60,102.00"/>
-        <lane id="n11_n21_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="120.40,105.20 209.60,105.20"/>
-        <lane id="n11_n21_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="120.40,108.40 209.60,108.40"/>
+        <lane id="n11_n21_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="126.00,98.50 204.00,98.50"/>
+        <lane id="n11_n21_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="126.00,101.25 204.00,101.25"/>
+        <lane id="n11_n21_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="126.00,104.75 204.00,104.75"/>
+        <lane id="n11_n21_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="126.00,108.25 204.00,108.25"/>
     </edge>
     <edge id="n12_bn" from="n12" to="bn" priority="3">
-        <lane id="n12_bn_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="120.40,209.40 159.80,209.40"/>
-        <lane id="n12_bn_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="120.40,212.00 159.80,212.00"/>
-        <lane id="n12_bn_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="120.40,215.20 159.80,215.20"/>
-        <lane id="n12_bn_3" index="3" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="120.40,218.40 159.80,218.40"/>
+        <lane id="n12_bn_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="126.00,208.50 154.50,208.50"/>
+        <lane id="n12_bn_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="126.00,211.25 154.50,211.25"/>
+        <lane id="n12_bn_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="126.00,214.75 154.50,214.75"/>
+        <lane id="n12_bn_3" index="3" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="126.00,218.25 154.50,218.25"/>
     </edge>
     <edge id="n12_n02" from="n12" to="n02" priority="3">
-        <lane id="n12_n02_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="99.60,230.60 10.40,230.60"/>
-        <lane id="n12_n02_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="99.60,228.00 10.40,228.00"/>
-        <lane id="n12_n02_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="99.60,224.80 10.40,224.80"/>
-        <lane id="n12_n02_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="99.60,221.60 10.40,221.60"/>
+        <lane id="n12_n02_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="94.00,231.50 16.00,231.50"/>
+        <lane id="n12_n02_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="94.00,228.75 16.00,228.75"/>
+        <lane id="n12_n02_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="94.00,225.25 16.00,225.25"/>
+        <lane id="n12_n02_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="94.00,221.75 16.00,221.75"/>
     </edge>
     <edge id="n12_n11" from="n12" to="n11" priority="2">
-        <lane id="n12_n11_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="102.60,206.40 102.60,123.60"/>
-        <lane id="n12_n11_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="105.20,206.40 105.20,123.60"/>
-        <lane id="n12_n11_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="108.40,206.40 108.40,123.60"/>
+        <lane id="n12_n11_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="102.00,200.50 102.00,129.50"/>
+        <lane id="n12_n11_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="104.75,200.50 104.75,129.50"/>
+        <lane id="n12_n11_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="108.25,200.50 108.25,129.50"/>
     </edge>
     <edge id="n12_n13" from="n12" to="n13" priority="2">
-        <lane id="n12_n13_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="117.40,233.60 117.40,319.60"/>
-        <lane id="n12_n13_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="114.80,233.60 114.80,319.60"/>
-        <lane id="n12_n13_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="111.60,233.60 111.60,319.60"/>
+        <lane id="n12_n13_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="118.00,239.50 118.00,314.00"/>
+        <lane id="n12_n13_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="115.25,239.50 115.25,314.00"/>
+        <lane id="n12_n13_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="111.75,239.50 111.75,314.00"/>
     </edge>
     <edge id="n13_n03" from="n13" to="n03" priority="3">
-        <lane id="n13_n03_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="99.60,337.40 8.40,337.40"/>
-        <lane id="n13_n03_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="99.60,334.80 8.40,334.80"/>
-        <lane id="n13_n03_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="99.60,331.60 8.40,331.60"/>
+        <lane id="n13_n03_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="94.00,338.00 9.00,338.00"/>
+        <lane id="n13_n03_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="94.00,335.25 9.00,335.25"/>
+        <lane id="n13_n03_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="94.00,331.75 9.00,331.75"/>
     </edge>
     <edge id="n13_n12" from="n13" to="n12" priority="2">
-        <lane id="n13_n12_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="102.60,319.60 102.60,233.60"/>
-        <lane id="n13_n12_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="105.20,319.60 105.20,233.60"/>
-        <lane id="n13_n12_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="108.40,319.60 108.40,233.60"/>
+        <lane id="n13_n12_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="102.00,314.00 102.00,239.50"/>
+        <lane id="n13_n12_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="104.75,314.00 104.75,239.50"/>
+        <lane id="n13_n12_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="108.25,314.00 108.25,239.50"/>
     </edge>
     <edge id="n13_n23" from="n13" to="n23" priority="3">
-        <lane id="n13_n23_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="120.40,322.60 209.60,322.60"/>
-        <lane id="n13_n23_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="120.40,325.20 209.60,325.20"/>
-        <lane id="n13_n23_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="120.40,328.40 209.60,328.40"/>
+        <lane id="n13_n23_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="126.00,322.00 204.00,322.00"/>
+        <lane id="n13_n23_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="126.00,324.75 204.00,324.75"/>
+        <lane id="n13_n23_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="126.00,328.25 204.00,328.25"/>
     </edge>
     <edge id="n20_bs" from="n20" to="bs" priority="3">
-        <lane id="n20_bs_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="209.60,7.40 170.20,7.40"/>
-        <lane id="n20_bs_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="209.60,4.80 170.20,4.80"/>
-        <lane id="n20_bs_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="209.60,1.60 170.20,1.60"/>
+        <lane id="n20_bs_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="204.00,8.00 175.50,8.00"/>
+        <lane id="n20_bs_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="204.00,5.25 175.50,5.25"/>
+        <lane id="n20_bs_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="204.00,1.75 175.50,1.75"/>
     </edge>
     <edge id="n20_n21" from="n20" to="n21" priority="2">
-        <lane id="n20_n21_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="227.40,10.40 227.40,96.40"/>
-        <lane id="n20_n21_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="224.80,10.40 224.80,96.40"/>
-        <lane id="n20_n21_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="221.60,10.40 221.60,96.40"/>
+        <lane id="n20_n21_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="228.00,16.00 228.00,90.50"/>
+        <lane id="n20_n21_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="225.25,16.00 225.25,90.50"/>
+        <lane id="n20_n21_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="221.75,16.00 221.75,90.50"/>
     </edge>
     <edge id="n20_n30" from="n20" to="n30" priority="3">
-        <lane id="n20_n30_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="230.40,-7.40 321.60,-7.40"/>
-        <lane id="n20_n30_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="230.40,-4.80 321.60,-4.80"/>
-        <lane id="n20_n30_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="230.40,-1.60 321.60,-1.60"/>
+        <lane id="n20_n30_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="236.00,-8.00 321.00,-8.00"/>
+        <lane id="n20_n30_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="236.00,-5.25 321.00,-5.25"/>
+        <lane id="n20_n30_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="236.00,-1.75 321.00,-1.75"/>
     </edge>
     <edge id="n21_n11" from="n21" to="n11" priority="3">
-        <lane id="n21_n11_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="209.60,120.60 120.40,120.60"/>
-        <lane id="n21_n11_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="209.60,118.00 120.40,118.00"/>
-        <lane id="n21_n11_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="209.60,114.80 120.40,114.80"/>
-        <lane id="n21_n11_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="209.60,111.60 120.40,111.60"/>
+        <lane id="n21_n11_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="204.00,121.50 126.00,121.50"/>
+        <lane id="n21_n11_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="204.00,118.75 126.00,118.75"/>
+        <lane id="n21_n11_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="204.00,115.25 126.00,115.25"/>
+        <lane id="n21_n11_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="204.00,111.75 126.00,111.75"/>
     </edge>
     <edge id="n21_n20" from="n21" to="n20" priority="2">
-        <lane id="n21_n20_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="212.60,96.40 212.60,10.40"/>
-        <lane id="n21_n20_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="215.20,96.40 215.20,10.40"/>
-        <lane id="n21_n20_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="218.40,96.40 218.40,10.40"/>
+        <lane id="n21_n20_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="212.00,90.50 212.00,16.00"/>
+        <lane id="n21_n20_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="214.75,90.50 214.75,16.00"/>
+        <lane id="n21_n20_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="218.25,90.50 218.25,16.00"/>
     </edge>
     <edge id="n21_n22" from="n21" to="n22" priority="2">
-        <lane id="n21_n22_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="227.40,123.60 227.40,206.40"/>
-        <lane id="n21_n22_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="224.80,123.60 224.80,206.40"/>
-        <lane id="n21_n22_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="221.60,123.60 221.60,206.40"/>
+        <lane id="n21_n22_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="228.00,129.50 228.00,200.50"/>
+        <lane id="n21_n22_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="225.25,129.50 225.25,200.50"/>
+        <lane id="n21_n22_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="221.75,129.50 221.75,200.50"/>
     </edge>
     <edge id="n21_n31" from="n21" to="n31" priority="3">
-        <lane id="n21_n31_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="230.40,99.40 319.60,99.40"/>
-        <lane id="n21_n31_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="230.40,102.00 319.60,102.00"/>
-        <lane id="n21_n31_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="230.40,105.20 319.60,105.20"/>
-        <lane id="n21_n31_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="230.40,108.40 319.60,108.40"/>
+        <lane id="n21_n31_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="236.00,98.50 314.00,98.50"/>
+        <lane id="n21_n31_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="236.00,101.25 314.00,101.25"/>
+        <lane id="n21_n31_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="236.00,104.75 314.00,104.75"/>
+        <lane id="n21_n31_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="236.00,108.25 314.00,108.25"/>
     </edge>
     <edge id="n22_bn" from="n22" to="bn" priority="3">
-        <lane id="n22_bn_0" index="0" allow="pedestrian" speed="11.11" length="39.40" width="2.00" shape="209.60,230.60 170.20,230.60"/>
-        <lane id="n22_bn_1" index="1" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="209.60,228.00 170.20,228.00"/>
-        <lane id="n22_bn_2" index="2" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="209.60,224.80 170.20,224.80"/>
-        <lane id="n22_bn_3" index="3" disallow="pedestrian" speed="11.11" length="39.40" width="3.20" shape="209.60,221.60 170.20,221.60"/>
+        <lane id="n22_bn_0" index="0" allow="pedestrian" speed="11.11" length="28.50" width="2.00" shape="204.00,231.50 175.50,231.50"/>
+        <lane id="n22_bn_1" index="1" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="204.00,228.75 175.50,228.75"/>
+        <lane id="n22_bn_2" index="2" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="204.00,225.25 175.50,225.25"/>
+        <lane id="n22_bn_3" index="3" disallow="pedestrian" speed="11.11" length="28.50" width="3.50" shape="204.00,221.75 175.50,221.75"/>
     </edge>
     <edge id="n22_n21" from="n22" to="n21" priority="2">
-        <lane id="n22_n21_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="212.60,206.40 212.60,123.60"/>
-        <lane id="n22_n21_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="215.20,206.40 215.20,123.60"/>
-        <lane id="n22_n21_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="218.40,206.40 218.40,123.60"/>
+        <lane id="n22_n21_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="212.00,200.50 212.00,129.50"/>
+        <lane id="n22_n21_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="214.75,200.50 214.75,129.50"/>
+        <lane id="n22_n21_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="218.25,200.50 218.25,129.50"/>
     </edge>
     <edge id="n22_n23" from="n22" to="n23" priority="2">
-        <lane id="n22_n23_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="227.40,233.60 227.40,319.60"/>
-        <lane id="n22_n23_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="224.80,233.60 224.80,319.60"/>
-        <lane id="n22_n23_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="221.60,233.60 221.60,319.60"/>
+        <lane id="n22_n23_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="228.00,239.50 228.00,314.00"/>
+        <lane id="n22_n23_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="225.25,239.50 225.25,314.00"/>
+        <lane id="n22_n23_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="221.75,239.50 221.75,314.00"/>
     </edge>
     <edge id="n22_n32" from="n22" to="n32" priority="3">
-        <lane id="n22_n32_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="230.40,209.40 319.60,209.40"/>
-        <lane id="n22_n32_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="230.40,212.00 319.60,212.00"/>
-        <lane id="n22_n32_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="230.40,215.20 319.60,215.20"/>
-        <lane id="n22_n32_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="230.40,218.40 319.60,218.40"/>
+        <lane id="n22_n32_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="236.00,208.50 314.00,208.50"/>
+        <lane id="n22_n32_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="236.00,211.25 314.00,211.25"/>
+        <lane id="n22_n32_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="236.00,214.75 314.00,214.75"/>
+        <lane id="n22_n32_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="236.00,218.25 314.00,218.25"/>
     </edge>
     <edge id="n23_n13" from="n23" to="n13" priority="3">
-        <lane id="n23_n13_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="209.60,337.40 120.40,337.40"/>
-        <lane id="n23_n13_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="209.60,334.80 120.40,334.80"/>
-        <lane id="n23_n13_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="209.60,331.60 120.40,331.60"/>
+        <lane id="n23_n13_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="204.00,338.00 126.00,338.00"/>
+        <lane id="n23_n13_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="204.00,335.25 126.00,335.25"/>
+        <lane id="n23_n13_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="204.00,331.75 126.00,331.75"/>
     </edge>
     <edge id="n23_n22" from="n23" to="n22" priority="2">
-        <lane id="n23_n22_0" index="0" allow="pedestrian" speed="11.11" length="86.00" width="2.00" shape="212.60,319.60 212.60,233.60"/>
-        <lane id="n23_n22_1" index="1" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="215.20,319.60 215.20,233.60"/>
-        <lane id="n23_n22_2" index="2" disallow="pedestrian" speed="11.11" length="86.00" width="3.20" shape="218.40,319.60 218.40,233.60"/>
+        <lane id="n23_n22_0" index="0" allow="pedestrian" speed="11.11" length="74.50" width="2.00" shape="212.00,314.00 212.00,239.50"/>
+        <lane id="n23_n22_1" index="1" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="214.75,314.00 214.75,239.50"/>
+        <lane id="n23_n22_2" index="2" disallow="pedestrian" speed="11.11" length="74.50" width="3.50" shape="218.25,314.00 218.25,239.50"/>
     </edge>
     <edge id="n23_n33" from="n23" to="n33" priority="3">
-        <lane id="n23_n33_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="230.40,322.60 321.60,322.60"/>
-        <lane id="n23_n33_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="230.40,325.20 321.60,325.20"/>
-        <lane id="n23_n33_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="230.40,328.40 321.60,328.40"/>
+        <lane id="n23_n33_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="236.00,322.00 321.00,322.00"/>
+        <lane id="n23_n33_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="236.00,324.75 321.00,324.75"/>
+        <lane id="n23_n33_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="236.00,328.25 321.00,328.25"/>
     </edge>
     <edge id="n30_n20" from="n30" to="n20" priority="3">
-        <lane id="n30_n20_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="321.60,7.40 230.40,7.40"/>
-        <lane id="n30_n20_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="321.60,4.80 230.40,4.80"/>
-        <lane id="n30_n20_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="321.60,1.60 230.40,1.60"/>
+        <lane id="n30_n20_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="321.00,8.00 236.00,8.00"/>
+        <lane id="n30_n20_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="321.00,5.25 236.00,5.25"/>
+        <lane id="n30_n20_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="321.00,1.75 236.00,1.75"/>
     </edge>
     <edge id="n30_n31" from="n30" to="n31" priority="2">
-        <lane id="n30_n31_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="337.40,8.40 337.40,96.40"/>
-        <lane id="n30_n31_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="334.80,8.40 334.80,96.40"/>
-        <lane id="n30_n31_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="331.60,8.40 331.60,96.40"/>
+        <lane id="n30_n31_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="338.00,9.00 338.00,90.50"/>
+        <lane id="n30_n31_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="335.25,9.00 335.25,90.50"/>
+        <lane id="n30_n31_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="331.75,9.00 331.75,90.50"/>
     </edge>
     <edge id="n31_n21" from="n31" to="n21" priority="3">
-        <lane id="n31_n21_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="319.60,120.60 230.40,120.60"/>
-        <lane id="n31_n21_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="319.60,118.00 230.40,118.00"/>
-        <lane id="n31_n21_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="319.60,114.80 230.40,114.80"/>
-        <lane id="n31_n21_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="319.60,111.60 230.40,111.60"/>
+        <lane id="n31_n21_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="314.00,121.50 236.00,121.50"/>
+        <lane id="n31_n21_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="314.00,118.75 236.00,118.75"/>
+        <lane id="n31_n21_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="314.00,115.25 236.00,115.25"/>
+        <lane id="n31_n21_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="314.00,111.75 236.00,111.75"/>
     </edge>
     <edge id="n31_n30" from="n31" to="n30" priority="2">
-        <lane id="n31_n30_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="322.60,96.40 322.60,8.40"/>
-        <lane id="n31_n30_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="325.20,96.40 325.20,8.40"/>
-        <lane id="n31_n30_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="328.40,96.40 328.40,8.40"/>
+        <lane id="n31_n30_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="322.00,90.50 322.00,9.00"/>
+        <lane id="n31_n30_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="324.75,90.50 324.75,9.00"/>
+        <lane id="n31_n30_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="328.25,90.50 328.25,9.00"/>
     </edge>
     <edge id="n31_n32" from="n31" to="n32" priority="2">
-        <lane id="n31_n32_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="337.40,123.60 337.40,206.40"/>
-        <lane id="n31_n32_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="334.80,123.60 334.80,206.40"/>
-        <lane id="n31_n32_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="331.60,123.60 331.60,206.40"/>
+        <lane id="n31_n32_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="338.00,129.50 338.00,200.50"/>
+        <lane id="n31_n32_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="335.25,129.50 335.25,200.50"/>
+        <lane id="n31_n32_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="331.75,129.50 331.75,200.50"/>
     </edge>
     <edge id="n32_n22" from="n32" to="n22" priority="3">
-        <lane id="n32_n22_0" index="0" allow="pedestrian" speed="11.11" length="89.20" width="2.00" shape="319.60,230.60 230.40,230.60"/>
-        <lane id="n32_n22_1" index="1" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="319.60,228.00 230.40,228.00"/>
-        <lane id="n32_n22_2" index="2" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="319.60,224.80 230.40,224.80"/>
-        <lane id="n32_n22_3" index="3" disallow="pedestrian" speed="11.11" length="89.20" width="3.20" shape="319.60,221.60 230.40,221.60"/>
+        <lane id="n32_n22_0" index="0" allow="pedestrian" speed="11.11" length="78.00" width="2.00" shape="314.00,231.50 236.00,231.50"/>
+        <lane id="n32_n22_1" index="1" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="314.00,228.75 236.00,228.75"/>
+        <lane id="n32_n22_2" index="2" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="314.00,225.25 236.00,225.25"/>
+        <lane id="n32_n22_3" index="3" disallow="pedestrian" speed="11.11" length="78.00" width="3.50" shape="314.00,221.75 236.00,221.75"/>
     </edge>
     <edge id="n32_n31" from="n32" to="n31" priority="2">
-        <lane id="n32_n31_0" index="0" allow="pedestrian" speed="11.11" length="82.80" width="2.00" shape="322.60,206.40 322.60,123.60"/>
-        <lane id="n32_n31_1" index="1" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="325.20,206.40 325.20,123.60"/>
-        <lane id="n32_n31_2" index="2" disallow="pedestrian" speed="11.11" length="82.80" width="3.20" shape="328.40,206.40 328.40,123.60"/>
+        <lane id="n32_n31_0" index="0" allow="pedestrian" speed="11.11" length="71.00" width="2.00" shape="322.00,200.50 322.00,129.50"/>
+        <lane id="n32_n31_1" index="1" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="324.75,200.50 324.75,129.50"/>
+        <lane id="n32_n31_2" index="2" disallow="pedestrian" speed="11.11" length="71.00" width="3.50" shape="328.25,200.50 328.25,129.50"/>
     </edge>
     <edge id="n32_n33" from="n32" to="n33" priority="2">
-        <lane id="n32_n33_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="337.40,233.60 337.40,321.60"/>
-        <lane id="n32_n33_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="334.80,233.60 334.80,321.60"/>
-        <lane id="n32_n33_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="331.60,233.60 331.60,321.60"/>
+        <lane id="n32_n33_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="338.00,239.50 338.00,321.00"/>
+        <lane id="n32_n33_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="335.25,239.50 335.25,321.00"/>
+        <lane id="n32_n33_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="331.75,239.50 331.75,321.00"/>
     </edge>
     <edge id="n33_n23" from="n33" to="n23" priority="3">
-        <lane id="n33_n23_0" index="0" allow="pedestrian" speed="11.11" length="91.20" width="2.00" shape="321.60,337.40 230.40,337.40"/>
-        <lane id="n33_n23_1" index="1" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="321.60,334.80 230.40,334.80"/>
-        <lane id="n33_n23_2" index="2" disallow="pedestrian" speed="11.11" length="91.20" width="3.20" shape="321.60,331.60 230.40,331.60"/>
+        <lane id="n33_n23_0" index="0" allow="pedestrian" speed="11.11" length="85.00" width="2.00" shape="321.00,338.00 236.00,338.00"/>
+        <lane id="n33_n23_1" index="1" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="321.00,335.25 236.00,335.25"/>
+        <lane id="n33_n23_2" index="2" disallow="pedestrian" speed="11.11" length="85.00" width="3.50" shape="321.00,331.75 236.00,331.75"/>
     </edge>
     <edge id="n33_n32" from="n33" to="n32" priority="2">
-        <lane id="n33_n32_0" index="0" allow="pedestrian" speed="11.11" length="88.00" width="2.00" shape="322.60,321.60 322.60,233.60"/>
-        <lane id="n33_n32_1" index="1" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="325.20,321.60 325.20,233.60"/>
-        <lane id="n33_n32_2" index="2" disallow="pedestrian" speed="11.11" length="88.00" width="3.20" shape="328.40,321.60 328.40,233.60"/>
+        <lane id="n33_n32_0" index="0" allow="pedestrian" speed="11.11" length="81.50" width="2.00" shape="322.00,321.00 322.00,239.50"/>
+        <lane id="n33_n32_1" index="1" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="324.75,321.00 324.75,239.50"/>
+        <lane id="n33_n32_2" index="2" disallow="pedestrian" speed="11.11" length="81.50" width="3.50" shape="328.25,321.00 328.25,239.50"/>
     </edge>
 
     <tlLogic id="n11" type="static" programID="0" offset="0">
         <phase duration="37" state="rrrrgGGGgrrrrgGGGgGrGr"/>
         <phase duration="5"  state="rrrrgGGGgrrrrgGGGgrrrr"/>
         <phase duration="3"  state="rrrryyyyyrrrryyyyyrrrr"/>
-        <phase duration="37" state="gGGgrrrrrgGGgrrrrrrGrG"/>
+        <phase duration="36" state="gGGgrrrrrgGGgrrrrrrGrG"/>
         <phase duration="5"  state="gGGgrrrrrgGGgrrrrrrrrr"/>
         <phase duration="3"  state="yyyyrrrrryyyyrrrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrrrrrrrrrrrrrrr"/>
     </tlLogic>
     <tlLogic id="n12" type="static" programID="0" offset="0">
         <phase duration="37" state="rrrrgGGGgrrrrgGGGgGrGr"/>
         <phase duration="5"  state="rrrrgGGGgrrrrgGGGgrrrr"/>
         <phase duration="3"  state="rrrryyyyyrrrryyyyyrrrr"/>
-        <phase duration="37" state="gGGgrrrrrgGGgrrrrrrGrG"/>
+        <phase duration="36" state="gGGgrrrrrgGGgrrrrrrGrG"/>
         <phase duration="5"  state="gGGgrrrrrgGGgrrrrrrrrr"/>
         <phase duration="3"  state="yyyyrrrrryyyyrrrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrrrrrrrrrrrrrrr"/>
     </tlLogic>
     <tlLogic id="n21" type="static" programID="0" offset="0">
         <phase duration="37" state="rrrrgGGGgrrrrgGGGgGrGr"/>
         <phase duration="5"  state="rrrrgGGGgrrrrgGGGgrrrr"/>
         <phase duration="3"  state="rrrryyyyyrrrryyyyyrrrr"/>
-        <phase duration="37" state="gGGgrrrrrgGGgrrrrrrGrG"/>
+        <phase duration="36" state="gGGgrrrrrgGGgrrrrrrGrG"/>
         <phase duration="5"  state="gGGgrrrrrgGGgrrrrrrrrr"/>
         <phase duration="3"  state="yyyyrrrrryyyyrrrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrrrrrrrrrrrrrrr"/>
     </tlLogic>
     <tlLogic id="n22" type="static" programID="0" offset="0">
         <phase duration="37" state="rrrrgGGGgrrrrgGGGgGrGr"/>
         <phase duration="5"  state="rrrrgGGGgrrrrgGGGgrrrr"/>
         <phase duration="3"  state="rrrryyyyyrrrryyyyyrrrr"/>
-        <phase duration="37" state="gGGgrrrrrgGGgrrrrrrGrG"/>
+        <phase duration="36" state="gGGgrrrrrgGGgrrrrrrGrG"/>
         <phase duration="5"  state="gGGgrrrrrgGGgrrrrrrrrr"/>
         <phase duration="3"  state="yyyyrrrrryyyyrrrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrrrrrrrrrrrrrrr"/>
     </tlLogic>
 
-    <junction id="bn" type="priority" x="165.00" y="220.00" incLanes="n22_bn_0 n22_bn_1 n22_bn_2 n22_bn_3 bs_bn_0 n12_bn_0 n12_bn_1 n12_bn_2 n12_bn_3 :bn_w1_0 :bn_w2_0 :bn_w0_0" intLanes=":bn_0_0 :bn_0_1 :bn_0_2 :bn_11_0 :bn_4_0 :bn_5_0 :bn_5_1 :bn_12_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0 :bn_c1_0 :bn_c2_0" shape="170.20,231.60 170.20,208.40 169.09,208.18 168.70,207.90 168.42,207.51 168.26,207.01 168.20,206.40 161.80,206.40 161.58,207.51 161.30,207.90 160.91,208.18 160.41,208.34 159.80,208.40 159.80,231.60">
+    <junction id="bn" type="priority" x="165.00" y="220.00" incLanes="n22_bn_0 n22_bn_1 n22_bn_2 n22_bn_3 bs_bn_0 n12_bn_0 n12_bn_1 n12_bn_2 n12_bn_3 :bn_w1_0 :bn_w2_0 :bn_w0_0" intLanes=":bn_0_0 :bn_0_1 :bn_0_2 :bn_11_0 :bn_4_0 :bn_5_0 :bn_5_1 :bn_12_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0 :bn_c1_0 :bn_c2_0" shape="175.50,232.50 175.50,207.50 173.36,207.31 171.61,206.72 170.25,205.75 169.28,204.39 168.69,202.64 168.50,200.50 161.50,200.50 161.31,202.64 160.72,204.39 159.75,205.75 158.39,206.72 156.64,207.31 154.50,207.50 154.50,232.50" radius="7.00">
         <request index="0"  response="00000000000000" foes="10100001100000" cont="0"/>
         <request index="1"  response="00000000000000" foes="10100001100000" cont="0"/>
         <request index="2"  response="00000000000000" foes="10100001100000" cont="0"/>
@@ -1215,7 +1219,7 @@
         <request index="12" response="00000001110000" foes="00000011111000" cont="0"/>
         <request index="13" response="00011110000111" foes="00011111100111" cont="0"/>
     </junction>
-    <junction id="bs" type="priority" x="165.00" y="0.00" incLanes="bn_bs_0 n20_bs_0 n20_bs_1 n20_bs_2 n10_bs_0 n10_bs_1 n10_bs_2 :bs_w0_0 :bs_w1_0 :bs_w2_0" intLanes=":bs_0_0 :bs_1_0 :bs_8_0 :bs_3_0 :bs_3_1 :bs_5_0 :bs_5_1 :bs_9_0 :bs_c0_0 :bs_c1_0 :bs_c2_0" shape="161.80,10.40 168.20,10.40 168.42,9.29 168.70,8.90 169.09,8.62 169.59,8.46 170.20,8.40 170.20,-8.40 159.80,-8.40 159.80,8.40 160.91,8.62 161.30,8.90 161.58,9.29 161.74,9.79">
+    <junction id="bs" type="priority" x="165.00" y="0.00" incLanes="bn_bs_0 n20_bs_0 n20_bs_1 n20_bs_2 n10_bs_0 n10_bs_1 n10_bs_2 :bs_w0_0 :bs_w1_0 :bs_w2_0" intLanes=":bs_0_0 :bs_1_0 :bs_8_0 :bs_3_0 :bs_3_1 :bs_5_0 :bs_5_1 :bs_9_0 :bs_c0_0 :bs_c1_0 :bs_c2_0" shape="161.50,16.00 168.50,16.00 168.69,13.86 169.28,12.11 170.25,10.75 171.61,9.78 173.36,9.19 175.50,9.00 175.50,-9.00 154.50,-9.00 154.50,9.00 156.64,9.19 158.39,9.78 159.75,10.75 160.72,12.11 161.31,13.86" radius="7.00">
         <request index="0"  response="10000011000" foes="10100011000" cont="0"/>
         <request index="1"  response="01011111000" foes="01111111000" cont="0"/>
         <request index="2"  response="00100000000" foes="01110000000" cont="1"/>
@@ -1228,14 +1232,14 @@
         <request index="9"  response="00001111100" foes="00001111110" cont="0"/>
         <request index="10" response="00011111000" foes="00011111001" cont="0"/>
     </junction>
-    <junction id="n00" type="priority" x="0.00" y="0.00" incLanes="n01_n00_0 n01_n00_1 n01_n00_2 n10_n00_0 n10_n00_1 n10_n00_2 :n00_w1_0" intLanes=":n00_0_0 :n00_0_1 :n00_2_0 :n00_4_0 :n00_c0_0" shape="-8.40,8.40 8.40,8.40 8.40,-8.40 3.27,-7.93 -0.93,-6.53 -4.20,-4.20 -6.53,-0.93 -7.93,3.27">
+    <junction id="n00" type="priority" x="0.00" y="0.00" incLanes="n01_n00_0 n01_n00_1 n01_n00_2 n10_n00_0 n10_n00_1 n10_n00_2 :n00_w1_0" intLanes=":n00_0_0 :n00_0_1 :n00_2_0 :n00_4_0 :n00_c0_0" shape="-9.00,9.00 9.00,9.00 9.00,-9.00 3.50,-8.50 -1.00,-7.00 -4.50,-4.50 -7.00,-1.00 -8.50,3.50" radius="7.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="10000" foes="10000" cont="0"/>
         <request index="3" response="10000" foes="10000" cont="1"/>
         <request index="4" response="00011" foes="01111" cont="0"/>
     </junction>
-    <junction id="n01" type="priority" x="0.00" y="110.00" incLanes="n02_n01_0 n02_n01_1 n02_n01_2 n11_n01_0 n11_n01_1 n11_n01_2 n11_n01_3 n00_n01_0 n00_n01_1 n00_n01_2 :n01_w1_0 :n01_w2_0 :n01_w0_0" intLanes=":n01_0_0 :n01_0_1 :n01_2_0 :n01_2_1 :n01_11_0 :n01_11_1 :n01_6_0 :n01_7_0 :n01_7_1 :n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0 :n01_c2_0" shape="-8.40,123.60 8.40,123.60 8.62,122.49 8.90,122.10 9.29,121.82 9.79,121.66 10.40,121.60 10.40,98.40 9.29,98.18 8.90,97.90 8.62,97.51 8.46,97.01 8.40,96.40 -8.40,96.40">
+    <junction id="n01" type="priority" x="0.00" y="110.00" incLanes="n02_n01_0 n02_n01_1 n02_n01_2 n11_n01_0 n11_n01_1 n11_n01_2 n11_n01_3 n00_n01_0 n00_n01_1 n00_n01_2 :n01_w1_0 :n01_w2_0 :n01_w0_0" intLanes=":n01_0_0 :n01_0_1 :n01_2_0 :n01_2_1 :n01_11_0 :n01_11_1 :n01_6_0 :n01_7_0 :n01_7_1 :n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0 :n01_c2_0" shape="-9.00,129.50 9.00,129.50 9.19,127.36 9.78,125.61 10.75,124.25 12.11,123.28 13.86,122.69 16.00,122.50 16.00,97.50 13.86,97.31 12.11,96.72 10.75,95.75 9.78,94.39 9.19,92.64 9.00,90.50 -9.00,90.50" radius="7.00">
         <request index="0"  response="00000001000000" foes="10100001000000" cont="0"/>
         <request index="1"  response="00000001000000" foes="10100001000000" cont="0"/>
         <request index="2"  response="01011111000000" foes="01111111000000" cont="0"/>
@@ -1251,7 +1255,7 @@
         <request index="12" response="00000001110000" foes="00000111111100" cont="0"/>
         <request index="13" response="00011110000011" foes="00011111000011" cont="0"/>
     </junction>
-    <junction id="n02" type="priority" x="0.00" y="220.00" incLanes="n03_n02_0 n03_n02_1 n03_n02_2 n12_n02_0 n12_n02_1 n12_n02_2 n12_n02_3 n01_n02_0 n01_n02_1 n01_n02_2 :n02_w1_0 :n02_w2_0 :n02_w0_0" intLanes=":n02_0_0 :n02_0_1 :n02_2_0 :n02_2_1 :n02_11_0 :n02_11_1 :n02_6_0 :n02_7_0 :n02_7_1 :n02_9_0 :n02_9_1 :n02_c0_0 :n02_c1_0 :n02_c2_0" shape="-8.40,233.60 8.40,233.60 8.62,232.49 8.90,232.10 9.29,231.82 9.79,231.66 10.40,231.60 10.40,208.40 9.29,208.18 8.90,207.90 8.62,207.51 8.46,207.01 8.40,206.40 -8.40,206.40">
+    <junction id="n02" type="priority" x="0.00" y="220.00" incLanes="n03_n02_0 n03_n02_1 n03_n02_2 n12_n02_0 n12_n02_1 n12_n02_2 n12_n02_3 n01_n02_0 n01_n02_1 n01_n02_2 :n02_w1_0 :n02_w2_0 :n02_w0_0" intLanes=":n02_0_0 :n02_0_1 :n02_2_0 :n02_2_1 :n02_11_0 :n02_11_1 :n02_6_0 :n02_7_0 :n02_7_1 :n02_9_0 :n02_9_1 :n02_c0_0 :n02_c1_0 :n02_c2_0" shape="-9.00,239.50 9.00,239.50 9.19,237.36 9.78,235.61 10.75,234.25 12.11,233.28 13.86,232.69 16.00,232.50 16.00,207.50 13.86,207.31 12.11,206.72 10.75,205.75 9.78,204.39 9.19,202.64 9.00,200.50 -9.00,200.50" radius="7.00">
         <request index="0"  response="00000001000000" foes="10100001000000" cont="0"/>
         <request index="1"  response="00000001000000" foes="10100001000000" cont="0"/>
         <request index="2"  response="01011111000000" foes="01111111000000" cont="0"/>
@@ -1267,14 +1271,14 @@
         <request index="12" response="00000001110000" foes="00000111111100" cont="0"/>
         <request index="13" response="00011110000011" foes="00011111000011" cont="0"/>
     </junction>
-    <junction id="n03" type="priority" x="0.00" y="330.00" incLanes="n13_n03_0 n13_n03_1 n13_n03_2 n02_n03_0 n02_n03_1 n02_n03_2 :n03_w1_0" intLanes=":n03_0_0 :n03_0_1 :n03_2_0 :n03_2_1 :n03_c0_0" shape="8.40,338.40 8.40,321.60 -8.40,321.60 -7.93,326.73 -6.53,330.93 -4.20,334.20 -0.93,336.53 3.27,337.93">
+    <junction id="n03" type="priority" x="0.00" y="330.00" incLanes="n13_n03_0 n13_n03_1 n13_n03_2 n02_n03_0 n02_n03_1 n02_n03_2 :n03_w1_0" intLanes=":n03_0_0 :n03_0_1 :n03_2_0 :n03_2_1 :n03_c0_0" shape="9.00,339.00 9.00,321.00 -9.00,321.00 -8.50,326.50 -7.00,331.00 -4.50,334.50 -1.00,337.00 3.50,338.50" radius="7.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="10000" foes="10000" cont="0"/>
         <request index="3" response="10000" foes="10000" cont="0"/>
         <request index="4" response="00011" foes="01111" cont="0"/>
     </junction>
-    <junction id="n10" type="priority" x="110.00" y="0.00" incLanes="n11_n10_0 n11_n10_1 n11_n10_2 bs_n10_0 bs_n10_1 bs_n10_2 n00_n10_0 n00_n10_1 n00_n10_2 :n10_w1_0 :n10_w2_0 :n10_w0_0" intLanes=":n10_0_0 :n10_1_0 :n10_8_0 :n10_3_0 :n10_3_1 :n10_5_0 :n10_5_1 :n10_9_0 :n10_c0_0 :n10_c1_0 :n10_c2_0" shape="101.60,10.40 118.40,10.40 118.62,9.29 118.90,8.90 119.29,8.62 119.79,8.46 120.40,8.40 120.40,-8.40 99.60,-8.40 99.60,8.40 100.71,8.62 101.10,8.90 101.38,9.29 101.54,9.79">
+    <junction id="n10" type="priority" x="110.00" y="0.00" incLanes="n11_n10_0 n11_n10_1 n11_n10_2 bs_n10_0 bs_n10_1 bs_n10_2 n00_n10_0 n00_n10_1 n00_n10_2 :n10_w1_0 :n10_w2_0 :n10_w0_0" intLanes=":n10_0_0 :n10_1_0 :n10_8_0 :n10_3_0 :n10_3_1 :n10_5_0 :n10_5_1 :n10_9_0 :n10_c0_0 :n10_c1_0 :n10_c2_0" shape="101.00,16.00 119.00,16.00 119.19,13.86 119.78,12.11 120.75,10.75 122.11,9.78 123.86,9.19 126.00,9.00 126.00,-9.00 94.00,-9.00 94.00,9.00 96.14,9.19 97.89,9.78 99.25,10.75 100.22,12.11 100.81,13.86" radius="7.00">
         <request index="0"  response="10000011000" foes="10100011000" cont="0"/>
         <request index="1"  response="01011111000" foes="01111111000" cont="0"/>
         <request index="2"  response="00100000000" foes="01100000000" cont="1"/>
@@ -1287,7 +1291,7 @@
         <request index="9"  response="00001111100" foes="00001111110" cont="0"/>
         <request index="10" response="00011111000" foes="00011111001" cont="0"/>
     </junction>
-    <junction id="n11" type="traffic_light" x="110.00" y="110.00" incLanes="n12_n11_0 n12_n11_1 n12_n11_2 n21_n11_0 n21_n11_1 n21_n11_2 n21_n11_3 n10_n11_0 n10_n11_1 n10_n11_2 n01_n11_0 n01_n11_1 n01_n11_2 n01_n11_3 :n11_w1_0 :n11_w2_0 :n11_w3_0 :n11_w0_0" intLanes=":n11_18_0 :n11_1_0 :n11_1_1 :n11_19_0 :n11_20_0 :n11_5_0 :n11_5_1 :n11_5_2 :n11_21_0 :n11_22_0 :n11_10_0 :n11_10_1 :n11_23_0 :n11_24_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_25_0 :n11_c0_0 :n11_c1_0 :n11_c2_0 :n11_c3_0" shape="101.60,123.60 118.40,123.60 118.62,122.49 118.90,122.10 119.29,121.82 119.79,121.66 120.40,121.60 120.40,98.40 119.29,98.18 118.90,97.90 118.62,97.51 118.46,97.01 118.40,96.40 101.60,96.40 101.38,97.51 101.10,97.90 100.71,98.18 100.21,98.34 99.60,98.40 99.60,121.60 100.71,121.82 101.10,122.10 101.38,122.49 101.54,122.99">
+    <junction id="n11" type="traffic_light" x="110.00" y="110.00" incLanes="n12_n11_0 n12_n11_1 n12_n11_2 n21_n11_0 n21_n11_1 n21_n11_2 n21_n11_3 n10_n11_0 n10_n11_1 n10_n11_2 n01_n11_0 n01_n11_1 n01_n11_2 n01_n11_3 :n11_w1_0 :n11_w2_0 :n11_w3_0 :n11_w0_0" intLanes=":n11_18_0 :n11_1_0 :n11_1_1 :n11_19_0 :n11_20_0 :n11_5_0 :n11_5_1 :n11_5_2 :n11_21_0 :n11_22_0 :n11_10_0 :n11_10_1 :n11_23_0 :n11_24_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_25_0 :n11_c0_0 :n11_c1_0 :n11_c2_0 :n11_c3_0" shape="101.00,129.50 119.00,129.50 119.19,127.36 119.78,125.61 120.75,124.25 122.11,123.28 123.86,122.69 126.00,122.50 126.00,97.50 123.86,97.31 122.11,96.72 120.75,95.75 119.78,94.39 119.19,92.64 119.00,90.50 101.00,90.50 100.81,92.64 100.22,94.39 99.25,95.75 97.89,96.72 96.14,97.31 94.00,97.50 94.00,122.50 96.14,122.69 97.89,123.28 99.25,124.25 100.22,125.61 100.81,127.36" radius="7.00">
         <request index="0"  response="1001000000000011100000" foes="1001000000000011100000" cont="1"/>
         <request index="1"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
         <request index="2"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
@@ -1311,7 +1315,7 @@
         <request index="20" response="0000000000000000000000" foes="0000000011111100000110" cont="0"/>
         <request index="21" response="0000000000000000000000" foes="0000111111000011100001" cont="0"/>
     </junction>
-    <junction id="n12" type="traffic_light" x="110.00" y="220.00" incLanes="n13_n12_0 n13_n12_1 n13_n12_2 bn_n12_0 bn_n12_1 bn_n12_2 bn_n12_3 n11_n12_0 n11_n12_1 n11_n12_2 n02_n12_0 n02_n12_1 n02_n12_2 n02_n12_3 :n12_w1_0 :n12_w2_0 :n12_w3_0 :n12_w0_0" intLanes=":n12_18_0 :n12_1_0 :n12_1_1 :n12_19_0 :n12_20_0 :n12_5_0 :n12_5_1 :n12_5_2 :n12_21_0 :n12_22_0 :n12_10_0 :n12_10_1 :n12_23_0 :n12_24_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_25_0 :n12_c0_0 :n12_c1_0 :n12_c2_0 :n12_c3_0" shape="101.60,233.60 118.40,233.60 118.62,232.49 118.90,232.10 119.29,231.82 119.79,231.66 120.40,231.60 120.40,208.40 119.29,208.18 118.90,207.90 118.62,207.51 118.46,207.01 118.40,206.40 101.60,206.40 101.38,207.51 101.10,207.90 100.71,208.18 100.21,208.34 99.60,208.40 99.60,231.60 100.71,231.82 101.10,232.10 101.38,232.49 101.54,232.99">
+    <junction id="n12" type="traffic_light" x="110.00" y="220.00" incLanes="n13_n12_0 n13_n12_1 n13_n12_2 bn_n12_0 bn_n12_1 bn_n12_2 bn_n12_3 n11_n12_0 n11_n12_1 n11_n12_2 n02_n12_0 n02_n12_1 n02_n12_2 n02_n12_3 :n12_w1_0 :n12_w2_0 :n12_w3_0 :n12_w0_0" intLanes=":n12_18_0 :n12_1_0 :n12_1_1 :n12_19_0 :n12_20_0 :n12_5_0 :n12_5_1 :n12_5_2 :n12_21_0 :n12_22_0 :n12_10_0 :n12_10_1 :n12_23_0 :n12_24_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_25_0 :n12_c0_0 :n12_c1_0 :n12_c2_0 :n12_c3_0" shape="101.00,239.50 119.00,239.50 119.19,237.36 119.78,235.61 120.75,234.25 122.11,233.28 123.86,232.69 126.00,232.50 126.00,207.50 123.86,207.31 122.11,206.72 120.75,205.75 119.78,204.39 119.19,202.64 119.00,200.50 101.00,200.50 100.81,202.64 100.22,204.39 99.25,205.75 97.89,206.72 96.14,207.31 94.00,207.50 94.00,232.50 96.14,232.69 97.89,233.28 99.25,234.25 100.22,235.61 100.81,237.36" radius="7.00">
         <request index="0"  response="1001000000000011100000" foes="1001000000000011100000" cont="1"/>
         <request index="1"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
         <request index="2"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
@@ -1335,7 +1339,7 @@
         <request index="20" response="0000000000000000000000" foes="0000000011111100000110" cont="0"/>
         <request index="21" response="0000000000000000000000" foes="0000111111000011100001" cont="0"/>
     </junction>
-    <junction id="n13" type="priority" x="110.00" y="330.00" incLanes="n23_n13_0 n23_n13_1 n23_n13_2 n12_n13_0 n12_n13_1 n12_n13_2 n03_n13_0 n03_n13_1 n03_n13_2 :n13_w1_0 :n13_w2_0 :n13_w0_0" intLanes=":n13_0_0 :n13_0_1 :n13_8_0 :n13_3_0 :n13_4_0 :n13_9_0 :n13_6_0 :n13_6_1 :n13_c0_0 :n13_c1_0 :n13_c2_0" shape="120.40,338.40 120.40,321.60 119.29,321.38 118.90,321.10 118.62,320.71 118.46,320.21 118.40,319.60 101.60,319.60 101.38,320.71 101.10,321.10 100.71,321.38 100.21,321.54 99.60,321.60 99.60,338.40">
+    <junction id="n13" type="priority" x="110.00" y="330.00" incLanes="n23_n13_0 n23_n13_1 n23_n13_2 n12_n13_0 n12_n13_1 n12_n13_2 n03_n13_0 n03_n13_1 n03_n13_2 :n13_w1_0 :n13_w2_0 :n13_w0_0" intLanes=":n13_0_0 :n13_0_1 :n13_8_0 :n13_3_0 :n13_4_0 :n13_9_0 :n13_6_0 :n13_6_1 :n13_c0_0 :n13_c1_0 :n13_c2_0" shape="126.00,339.00 126.00,321.00 123.86,320.81 122.11,320.22 120.75,319.25 119.78,317.89 119.19,316.14 119.00,314.00 101.00,314.00 100.81,316.14 100.22,317.89 99.25,319.25 97.89,320.22 96.14,320.81 94.00,321.00 94.00,339.00" radius="7.00">
         <request index="0"  response="00000000000" foes="10100010000" cont="0"/>
         <request index="1"  response="00000000000" foes="10100010000" cont="0"/>
         <request index="2"  response="01011000000" foes="01111010000" cont="1"/>
@@ -1348,7 +1352,7 @@
         <request index="9"  response="00000011000" foes="00000111100" cont="0"/>
         <request index="10" response="00011100011" foes="00011110011" cont="0"/>
     </junction>
-    <junction id="n20" type="priority" x="220.00" y="0.00" incLanes="n21_n20_0 n21_n20_1 n21_n20_2 n30_n20_0 n30_n20_1 n30_n20_2 bs_n20_0 bs_n20_1 bs_n20_2 :n20_w1_0 :n20_w2_0 :n20_w0_0" intLanes=":n20_0_0 :n20_1_0 :n20_8_0 :n20_3_0 :n20_3_1 :n20_5_0 :n20_5_1 :n20_9_0 :n20_c0_0 :n20_c1_0 :n20_c2_0" shape="211.60,10.40 228.40,10.40 228.62,9.29 228.90,8.90 229.29,8.62 229.79,8.46 230.40,8.40 230.40,-8.40 209.60,-8.40 209.60,8.40 210.71,8.62 211.10,8.90 211.38,9.29 211.54,9.79">
+    <junction id="n20" type="priority" x="220.00" y="0.00" incLanes="n21_n20_0 n21_n20_1 n21_n20_2 n30_n20_0 n30_n20_1 n30_n20_2 bs_n20_0 bs_n20_1 bs_n20_2 :n20_w1_0 :n20_w2_0 :n20_w0_0" intLanes=":n20_0_0 :n20_1_0 :n20_8_0 :n20_3_0 :n20_3_1 :n20_5_0 :n20_5_1 :n20_9_0 :n20_c0_0 :n20_c1_0 :n20_c2_0" shape="211.00,16.00 229.00,16.00 229.19,13.86 229.78,12.11 230.75,10.75 232.11,9.78 233.86,9.19 236.00,9.00 236.00,-9.00 204.00,-9.00 204.00,9.00 206.14,9.19 207.89,9.78 209.25,10.75 210.22,12.11 210.81,13.86" radius="7.00">
         <request index="0"  response="10000011000" foes="10100011000" cont="0"/>
         <request index="1"  response="01011111000" foes="01111111000" cont="0"/>
         <request index="2"  response="00100000000" foes="01100000000" cont="1"/>
@@ -1361,7 +1365,7 @@
         <request index="9"  response="00001111100" foes="00001111110" cont="0"/>
         <request index="10" response="00011111000" foes="00011111001" cont="0"/>
     </junction>
-    <junction id="n21" type="traffic_light" x="220.00" y="110.00" incLanes="n22_n21_0 n22_n21_1 n22_n21_2 n31_n21_0 n31_n21_1 n31_n21_2 n31_n21_3 n20_n21_0 n20_n21_1 n20_n21_2 n11_n21_0 n11_n21_1 n11_n21_2 n11_n21_3 :n21_w1_0 :n21_w2_0 :n21_w3_0 :n21_w0_0" intLanes=":n21_18_0 :n21_1_0 :n21_1_1 :n21_19_0 :n21_20_0 :n21_5_0 :n21_5_1 :n21_5_2 :n21_21_0 :n21_22_0 :n21_10_0 :n21_10_1 :n21_23_0 :n21_24_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_25_0 :n21_c0_0 :n21_c1_0 :n21_c2_0 :n21_c3_0" shape="211.60,123.60 228.40,123.60 228.62,122.49 228.90,122.10 229.29,121.82 229.79,121.66 230.40,121.60 230.40,98.40 229.29,98.18 228.90,97.90 228.62,97.51 228.46,97.01 228.40,96.40 211.60,96.40 211.38,97.51 211.10,97.90 210.71,98.18 210.21,98.34 209.60,98.40 209.60,121.60 210.71,121.82 211.10,122.10 211.38,122.49 211.54,122.99">
+    <junction id="n21" type="traffic_light" x="220.00" y="110.00" incLanes="n22_n21_0 n22_n21_1 n22_n21_2 n31_n21_0 n31_n21_1 n31_n21_2 n31_n21_3 n20_n21_0 n20_n21_1 n20_n21_2 n11_n21_0 n11_n21_1 n11_n21_2 n11_n21_3 :n21_w1_0 :n21_w2_0 :n21_w3_0 :n21_w0_0" intLanes=":n21_18_0 :n21_1_0 :n21_1_1 :n21_19_0 :n21_20_0 :n21_5_0 :n21_5_1 :n21_5_2 :n21_21_0 :n21_22_0 :n21_10_0 :n21_10_1 :n21_23_0 :n21_24_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_25_0 :n21_c0_0 :n21_c1_0 :n21_c2_0 :n21_c3_0" shape="211.00,129.50 229.00,129.50 229.19,127.36 229.78,125.61 230.75,124.25 232.11,123.28 233.86,122.69 236.00,122.50 236.00,97.50 233.86,97.31 232.11,96.72 230.75,95.75 229.78,94.39 229.19,92.64 229.00,90.50 211.00,90.50 210.81,92.64 210.22,94.39 209.25,95.75 207.89,96.72 206.14,97.31 204.00,97.50 204.00,122.50 206.14,122.69 207.89,123.28 209.25,124.25 210.22,125.61 210.81,127.36" radius="7.00">
         <request index="0"  response="1001000000000011100000" foes="1001000000000011100000" cont="1"/>
         <request index="1"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
         <request index="2"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
@@ -1385,7 +1389,7 @@
         <request index="20" response="0000000000000000000000" foes="0000000011111100000110" cont="0"/>
         <request index="21" response="0000000000000000000000" foes="0000111111000011100001" cont="0"/>
     </junction>
-    <junction id="n22" type="traffic_light" x="220.00" y="220.00" incLanes="n23_n22_0 n23_n22_1 n23_n22_2 n32_n22_0 n32_n22_1 n32_n22_2 n32_n22_3 n21_n22_0 n21_n22_1 n21_n22_2 bn_n22_0 bn_n22_1 bn_n22_2 bn_n22_3 :n22_w1_0 :n22_w2_0 :n22_w3_0 :n22_w0_0" intLanes=":n22_18_0 :n22_1_0 :n22_1_1 :n22_19_0 :n22_20_0 :n22_5_0 :n22_5_1 :n22_5_2 :n22_21_0 :n22_22_0 :n22_10_0 :n22_10_1 :n22_23_0 :n22_24_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_25_0 :n22_c0_0 :n22_c1_0 :n22_c2_0 :n22_c3_0" shape="211.60,233.60 228.40,233.60 228.62,232.49 228.90,232.10 229.29,231.82 229.79,231.66 230.40,231.60 230.40,208.40 229.29,208.18 228.90,207.90 228.62,207.51 228.46,207.01 228.40,206.40 211.60,206.40 211.38,207.51 211.10,207.90 210.71,208.18 210.21,208.34 209.60,208.40 209.60,231.60 210.71,231.82 211.10,232.10 211.38,232.49 211.54,232.99">
+    <junction id="n22" type="traffic_light" x="220.00" y="220.00" incLanes="n23_n22_0 n23_n22_1 n23_n22_2 n32_n22_0 n32_n22_1 n32_n22_2 n32_n22_3 n21_n22_0 n21_n22_1 n21_n22_2 bn_n22_0 bn_n22_1 bn_n22_2 bn_n22_3 :n22_w1_0 :n22_w2_0 :n22_w3_0 :n22_w0_0" intLanes=":n22_18_0 :n22_1_0 :n22_1_1 :n22_19_0 :n22_20_0 :n22_5_0 :n22_5_1 :n22_5_2 :n22_21_0 :n22_22_0 :n22_10_0 :n22_10_1 :n22_23_0 :n22_24_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_25_0 :n22_c0_0 :n22_c1_0 :n22_c2_0 :n22_c3_0" shape="211.00,239.50 229.00,239.50 229.19,237.36 229.78,235.61 230.75,234.25 232.11,233.28 233.86,232.69 236.00,232.50 236.00,207.50 233.86,207.31 232.11,206.72 230.75,205.75 229.78,204.39 229.19,202.64 229.00,200.50 211.00,200.50 210.81,202.64 210.22,204.39 209.25,205.75 207.89,206.72 206.14,207.31 204.00,207.50 204.00,232.50 206.14,232.69 207.89,233.28 209.25,234.25 210.22,235.61 210.81,237.36" radius="7.00">
         <request index="0"  response="1001000000000011100000" foes="1001000000000011100000" cont="1"/>
         <request index="1"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
         <request index="2"  response="0101111110000111100000" foes="0101111111000111100000" cont="0"/>
@@ -1409,7 +1413,7 @@
         <request index="20" response="0000000000000000000000" foes="0000000011111100000110" cont="0"/>
         <request index="21" response="0000000000000000000000" foes="0000111111000011100001" cont="0"/>
     </junction>
-    <junction id="n23" type="priority" x="220.00" y="330.00" incLanes="n33_n23_0 n33_n23_1 n33_n23_2 n22_n23_0 n22_n23_1 n22_n23_2 n13_n23_0 n13_n23_1 n13_n23_2 :n23_w1_0 :n23_w2_0 :n23_w0_0" intLanes=":n23_0_0 :n23_0_1 :n23_8_0 :n23_3_0 :n23_4_0 :n23_9_0 :n23_6_0 :n23_6_1 :n23_c0_0 :n23_c1_0 :n23_c2_0" shape="230.40,338.40 230.40,321.60 229.29,321.38 228.90,321.10 228.62,320.71 228.46,320.21 228.40,319.60 211.60,319.60 211.38,320.71 211.10,321.10 210.71,321.38 210.21,321.54 209.60,321.60 209.60,338.40">
+    <junction id="n23" type="priority" x="220.00" y="330.00" incLanes="n33_n23_0 n33_n23_1 n33_n23_2 n22_n23_0 n22_n23_1 n22_n23_2 n13_n23_0 n13_n23_1 n13_n23_2 :n23_w1_0 :n23_w2_0 :n23_w0_0" intLanes=":n23_0_0 :n23_0_1 :n23_8_0 :n23_3_0 :n23_4_0 :n23_9_0 :n23_6_0 :n23_6_1 :n23_c0_0 :n23_c1_0 :n23_c2_0" shape="236.00,339.00 236.00,321.00 233.86,320.81 232.11,320.22 230.75,319.25 229.78,317.89 229.19,316.14 229.00,314.00 211.00,314.00 210.81,316.14 210.22,317.89 209.25,319.25 207.89,320.22 206.14,320.81 204.00,321.00 204.00,339.00" radius="7.00">
         <request index="0"  response="00000000000" foes="10100010000" cont="0"/>
         <request index="1"  response="00000000000" foes="10100010000" cont="0"/>
         <request index="2"  response="01011000000" foes="01111010000" cont="1"/>
@@ -1422,14 +1426,14 @@
         <request index="9"  response="00000011000" foes="00000111100" cont="0"/>
         <request index="10" response="00011100011" foes="00011110011" cont="0"/>
     </junction>
-    <junction id="n30" type="priority" x="330.00" y="0.00" incLanes="n31_n30_0 n31_n30_1 n31_n30_2 n20_n30_0 n20_n30_1 n20_n30_2 :n30_w1_0" intLanes=":n30_0_0 :n30_0_1 :n30_2_0 :n30_2_1 :n30_c0_0" shape="321.60,8.40 338.40,8.40 337.93,3.27 336.53,-0.93 334.20,-4.20 330.93,-6.53 326.73,-7.93 321.60,-8.40">
+    <junction id="n30" type="priority" x="330.00" y="0.00" incLanes="n31_n30_0 n31_n30_1 n31_n30_2 n20_n30_0 n20_n30_1 n20_n30_2 :n30_w1_0" intLanes=":n30_0_0 :n30_0_1 :n30_2_0 :n30_2_1 :n30_c0_0" shape="321.00,9.00 339.00,9.00 338.50,3.50 337.00,-1.00 334.50,-4.50 331.00,-7.00 326.50,-8.50 321.00,-9.00" radius="7.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="10000" foes="10000" cont="0"/>
         <request index="3" response="10000" foes="10000" cont="0"/>
         <request index="4" response="00011" foes="01111" cont="0"/>
     </junction>
-    <junction id="n31" type="priority" x="330.00" y="110.00" incLanes="n32_n31_0 n32_n31_1 n32_n31_2 n30_n31_0 n30_n31_1 n30_n31_2 n21_n31_0 n21_n31_1 n21_n31_2 n21_n31_3 :n31_w1_0 :n31_w2_0 :n31_w0_0" intLanes=":n31_0_0 :n31_0_1 :n31_2_0 :n31_2_1 :n31_4_0 :n31_4_1 :n31_6_0 :n31_6_1 :n31_11_0 :n31_11_1 :n31_10_0 :n31_c0_0 :n31_c1_0 :n31_c2_0" shape="321.60,123.60 338.40,123.60 338.40,96.40 321.60,96.40 321.38,97.51 321.10,97.90 320.71,98.18 320.21,98.34 319.60,98.40 319.60,121.60 320.71,121.82 321.10,122.10 321.38,122.49 321.54,122.99">
+    <junction id="n31" type="priority" x="330.00" y="110.00" incLanes="n32_n31_0 n32_n31_1 n32_n31_2 n30_n31_0 n30_n31_1 n30_n31_2 n21_n31_0 n21_n31_1 n21_n31_2 n21_n31_3 :n31_w1_0 :n31_w2_0 :n31_w0_0" intLanes=":n31_0_0 :n31_0_1 :n31_2_0 :n31_2_1 :n31_4_0 :n31_4_1 :n31_6_0 :n31_6_1 :n31_11_0 :n31_11_1 :n31_10_0 :n31_c0_0 :n31_c1_0 :n31_c2_0" shape="321.00,129.50 339.00,129.50 339.00,90.50 321.00,90.50 320.81,92.64 320.22,94.39 319.25,95.75 317.89,96.72 316.14,97.31 314.00,97.50 314.00,122.50 316.14,122.69 317.89,123.28 319.25,124.25 320.22,125.61 320.81,127.36" radius="7.00">
         <request index="0"  response="10000000000000" foes="10100011000000" cont="0"/>
         <request index="1"  response="10000000000000" foes="10100011000000" cont="0"/>
         <request index="2"  response="00011100000000" foes="01111111000000" cont="0"/>
@@ -1445,7 +1449,7 @@
         <request index="12" response="00000011111100" foes="00001111111100" cont="0"/>
         <request index="13" response="00011100000000" foes="00011111000011" cont="0"/>
     </junction>
-    <junction id="n32" type="priority" x="330.00" y="220.00" incLanes="n33_n32_0 n33_n32_1 n33_n32_2 n31_n32_0 n31_n32_1 n31_n32_2 n22_n32_0 n22_n32_1 n22_n32_2 n22_n32_3 :n32_w1_0 :n32_w2_0 :n32_w0_0" intLanes=":n32_0_0 :n32_0_1 :n32_2_0 :n32_2_1 :n32_4_0 :n32_4_1 :n32_6_0 :n32_6_1 :n32_11_0 :n32_11_1 :n32_10_0 :n32_c0_0 :n32_c1_0 :n32_c2_0" shape="321.60,233.60 338.40,233.60 338.40,206.40 321.60,206.40 321.38,207.51 321.10,207.90 320.71,208.18 320.21,208.34 319.60,208.40 319.60,231.60 320.71,231.82 321.10,232.10 321.38,232.49 321.54,232.99">
+    <junction id="n32" type="priority" x="330.00" y="220.00" incLanes="n33_n32_0 n33_n32_1 n33_n32_2 n31_n32_0 n31_n32_1 n31_n32_2 n22_n32_0 n22_n32_1 n22_n32_2 n22_n32_3 :n32_w1_0 :n32_w2_0 :n32_w0_0" intLanes=":n32_0_0 :n32_0_1 :n32_2_0 :n32_2_1 :n32_4_0 :n32_4_1 :n32_6_0 :n32_6_1 :n32_11_0 :n32_11_1 :n32_10_0 :n32_c0_0 :n32_c1_0 :n32_c2_0" shape="321.00,239.50 339.00,239.50 339.00,200.50 321.00,200.50 320.81,202.64 320.22,204.39 319.25,205.75 317.89,206.72 316.14,207.31 314.00,207.50 314.00,232.50 316.14,232.69 317.89,233.28 319.25,234.25 320.22,235.61 320.81,237.36" radius="7.00">
         <request index="0"  response="10000000000000" foes="10100011000000" cont="0"/>
         <request index="1"  response="10000000000000" foes="10100011000000" cont="0"/>
         <request index="2"  response="00011100000000" foes="01111111000000" cont="0"/>
@@ -1461,7 +1465,7 @@
         <request index="12" response="00000011111100" foes="00001111111100" cont="0"/>
         <request index="13" response="00011100000000" foes="00011111000011" cont="0"/>
     </junction>
-    <junction id="n33" type="priority" x="330.00" y="330.00" incLanes="n32_n33_0 n32_n33_1 n32_n33_2 n23_n33_0 n23_n33_1 n23_n33_2 :n33_w1_0" intLanes=":n33_0_0 :n33_0_1 :n33_2_0 :n33_4_0 :n33_c0_0" shape="338.40,321.60 321.60,321.60 321.60,338.40 326.73,337.93 330.93,336.53 334.20,334.20 336.53,330.93 337.93,326.73">
+    <junction id="n33" type="priority" x="330.00" y="330.00" incLanes="n32_n33_0 n32_n33_1 n32_n33_2 n23_n33_0 n23_n33_1 n23_n33_2 :n33_w1_0" intLanes=":n33_0_0 :n33_0_1 :n33_2_0 :n33_4_0 :n33_c0_0" shape="339.00,321.00 321.00,321.00 321.00,339.00 326.50,338.50 331.00,337.00 334.50,334.50 337.00,331.00 338.50,326.50" radius="7.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="10000" foes="10000" cont="0"/>
@@ -1469,60 +1473,60 @@
         <request index="4" response="00011" foes="01111" cont="0"/>
     </junction>
 
-    <junction id=":bn_11_0" type="internal" x="167.87" y="220.86" incLanes=":bn_3_0 n12_bn_1 n12_bn_2 n12_bn_3" intLanes=":bn_5_0 :bn_5_1 :bn_7_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0 :bn_c1_0"/>
-    <junction id=":bn_12_0" type="internal" x="162.58" y="210.38" incLanes=":bn_7_0" intLanes=":bn_3_0 :bn_c1_0 :bn_c2_0"/>
-    <junction id=":bs_8_0" type="internal" x="167.42" y="6.41" incLanes=":bs_2_0" intLanes=":bs_7_0 :bs_c0_0 :bs_c1_0"/>
-    <junction id=":bs_9_0" type="internal" x="162.58" y="-0.90" incLanes=":bs_7_0 n20_bs_1 n20_bs_2" intLanes=":bs_1_0 :bs_2_0 :bs_3_0 :bs_3_1 :bs_c0_0 :bs_c2_0"/>
-    <junction id=":n00_4_0" type="internal" x="2.64" y="4.40" incLanes=":n00_2_1" intLanes=":n00_c0_0"/>
-    <junction id=":n01_11_0" type="internal" x="6.08" y="119.60" incLanes=":n01_4_0" intLanes=":n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0"/>
-    <junction id=":n01_11_1" type="internal" x="2.24" y="119.60" incLanes=":n01_4_1" intLanes=":n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0"/>
-    <junction id=":n02_11_0" type="internal" x="6.08" y="229.60" incLanes=":n02_4_0" intLanes=":n02_9_0 :n02_9_1 :n02_c0_0 :n02_c1_0"/>
-    <junction id=":n02_11_1" type="internal" x="2.24" y="229.60" incLanes=":n02_4_1" intLanes=":n02_9_0 :n02_9_1 :n02_c0_0 :n02_c1_0"/>
-    <junction id=":n10_8_0" type="internal" x="116.08" y="6.40" incLanes=":n10_2_0" intLanes=":n10_c0_0 :n10_c1_0"/>
-    <junction id=":n10_9_0" type="internal" x="104.56" y="-0.89" incLanes=":n10_7_0 bs_n10_1 bs_n10_2" intLanes=":n10_1_0 :n10_3_0 :n10_3_1 :n10_c0_0 :n10_c2_0"/>
-    <junction id=":n11_18_0" type="internal" x="103.60" y="119.28" incLanes=":n11_0_0" intLanes=":n11_5_0 :n11_5_1 :n11_5_2 :n11_12_0 :n11_c0_0 :n11_c3_0"/>
-    <junction id=":n11_19_0" type="internal" x="109.11" y="117.34" incLanes=":n11_3_0 n10_n11_1 n10_n11_2" intLanes=":n11_5_0 :n11_5_1 :n11_5_2 :n11_8_0 :n11_9_0 :n11_10_0 :n11_10_1 :n11_14_0 :n11_14_1 :n11_14_2 :n11_17_0 :n11_c0_0 :n11_c1_0"/>
-    <junction id=":n11_20_0" type="internal" x="116.08" y="119.60" incLanes=":n11_4_0" intLanes=":n11_10_0 :n11_10_1 :n11_17_0 :n11_c0_0 :n11_c1_0"/>
-    <junction id=":n11_21_0" type="internal" x="116.45" y="110.89" incLanes=":n11_8_0 n01_n11_1 n01_n11_2 n01_n11_3" intLanes=":n11_1_0 :n11_1_1 :n11_3_0 :n11_10_0 :n11_10_1 :n11_12_0 :n11_13_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_c1_0 :n11_c2_0"/>
-    <junction id=":n11_22_0" type="internal" x="116.40" y="100.72" incLanes=":n11_9_0" intLanes=":n11_3_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_c1_0 :n11_c2_0"/>
-    <junction id=":n11_23_0" type="internal" x="110.89" y="102.66" incLanes=":n11_12_0 n12_n11_1 n12_n11_2" intLanes=":n11_0_0 :n11_1_0 :n11_1_1 :n11_5_0 :n11_5_1 :n11_5_2 :n11_8_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_17_0 :n11_c2_0 :n11_c3_0"/>
-    <junction id=":n11_24_0" type="internal" x="103.92" y="100.40" incLanes=":n11_13_0" intLanes=":n11_1_0 :n11_1_1 :n11_8_0 :n11_c2_0 :n11_c3_0"/>
-    <junction id=":n11_25_0" type="internal" x="103.55" y="109.11" incLanes=":n11_17_0 n21_n11_1 n21_n11_2 n21_n11_3" intLanes=":n11_1_0 :n11_1_1 :n11_3_0 :n11_4_0 :n11_5_0 :n11_5_1 :n11_5_2 :n11_10_0 :n11_10_1 :n11_12_0 :n11_c0_0 :n11_c3_0"/>
-    <junction id=":n12_18_0" type="internal" x="103.60" y="229.28" incLanes=":n12_0_0" intLanes=":n12_5_0 :n12_5_1 :n12_5_2 :n12_12_0 :n12_c0_0 :n12_c3_0"/>
-    <junction id=":n12_19_0" type="internal" x="109.11" y="227.34" incLanes=":n12_3_0 n11_n12_1 n11_n12_2" intLanes=":n12_5_0 :n12_5_1 :n12_5_2 :n12_8_0 :n12_9_0 :n12_10_0 :n12_10_1 :n12_14_0 :n12_14_1 :n12_14_2 :n12_17_0 :n12_c0_0 :n12_c1_0"/>
-    <junction id=":n12_20_0" type="internal" x="116.08" y="229.60" incLanes=":n12_4_0" intLanes=":n12_10_0 :n12_10_1 :n12_17_0 :n12_c0_0 :n12_c1_0"/>
-    <junction id=":n12_21_0" type="internal" x="116.45" y="220.89" incLanes=":n12_8_0 n02_n12_1 n02_n12_2 n02_n12_3" intLanes=":n12_1_0 :n12_1_1 :n12_3_0 :n12_10_0 :n12_10_1 :n12_12_0 :n12_13_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_c1_0 :n12_c2_0"/>
-    <junction id=":n12_22_0" type="internal" x="116.40" y="210.72" incLanes=":n12_9_0" intLanes=":n12_3_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_c1_0 :n12_c2_0"/>
-    <junction id=":n12_23_0" type="internal" x="110.89" y="212.66" incLanes=":n12_12_0 n13_n12_1 n13_n12_2" intLanes=":n12_0_0 :n12_1_0 :n12_1_1 :n12_5_0 :n12_5_1 :n12_5_2 :n12_8_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_17_0 :n12_c2_0 :n12_c3_0"/>
-    <junction id=":n12_24_0" type="internal" x="103.92" y="210.40" incLanes=":n12_13_0" intLanes=":n12_1_0 :n12_1_1 :n12_8_0 :n12_c2_0 :n12_c3_0"/>
-    <junction id=":n12_25_0" type="internal" x="103.55" y="219.11" incLanes=":n12_17_0 bn_n12_1 bn_n12_2 bn_n12_3" intLanes=":n12_1_0 :n12_1_1 :n12_3_0 :n12_4_0 :n12_5_0 :n12_5_1 :n12_5_2 :n12_10_0 :n12_10_1 :n12_12_0 :n12_c0_0 :n12_c3_0"/>
-    <junction id=":n13_8_0" type="internal" x="115.44" y="330.89" incLanes=":n13_2_0 n03_n13_1 n03_n13_2" intLanes=":n13_4_0 :n13_6_0 :n13_6_1 :n13_c0_0 :n13_c1_0"/>
-    <junction id=":n13_9_0" type="internal" x="103.92" y="323.60" incLanes=":n13_5_0" intLanes=":n13_c1_0 :n13_c2_0"/>
-    <junction id=":n20_8_0" type="internal" x="226.08" y="6.40" incLanes=":n20_2_0" intLanes=":n20_c0_0 :n20_c1_0"/>
-    <junction id=":n20_9_0" type="internal" x="214.56" y="-0.89" incLanes=":n20_7_0 n30_n20_1 n30_n20_2" intLanes=":n20_1_0 :n20_3_0 :n20_3_1 :n20_c0_0 :n20_c2_0"/>
-    <junction id=":n21_18_0" type="internal" x="213.60" y="119.28" incLanes=":n21_0_0" intLanes=":n21_5_0 :n21_5_1 :n21_5_2 :n21_12_0 :n21_c0_0 :n21_c3_0"/>
-    <junction id=":n21_19_0" type="internal" x="219.11" y="117.34" incLanes=":n21_3_0 n20_n21_1 n20_n21_2" intLanes=":n21_5_0 :n21_5_1 :n21_5_2 :n21_8_0 :n21_9_0 :n21_10_0 :n21_10_1 :n21_14_0 :n21_14_1 :n21_14_2 :n21_17_0 :n21_c0_0 :n21_c1_0"/>
-    <junction id=":n21_20_0" type="internal" x="226.08" y="119.60" incLanes=":n21_4_0" intLanes=":n21_10_0 :n21_10_1 :n21_17_0 :n21_c0_0 :n21_c1_0"/>
-    <junction id=":n21_21_0" type="internal" x="226.45" y="110.89" incLanes=":n21_8_0 n11_n21_1 n11_n21_2 n11_n21_3" intLanes=":n21_1_0 :n21_1_1 :n21_3_0 :n21_10_0 :n21_10_1 :n21_12_0 :n21_13_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_c1_0 :n21_c2_0"/>
-    <junction id=":n21_22_0" type="internal" x="226.40" y="100.72" incLanes=":n21_9_0" intLanes=":n21_3_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_c1_0 :n21_c2_0"/>
-    <junction id=":n21_23_0" type="internal" x="220.89" y="102.66" incLanes=":n21_12_0 n22_n21_1 n22_n21_2" intLanes=":n21_0_0 :n21_1_0 :n21_1_1 :n21_5_0 :n21_5_1 :n21_5_2 :n21_8_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_17_0 :n21_c2_0 :n21_c3_0"/>
-    <junction id=":n21_24_0" type="internal" x="213.92" y="100.40" incLanes=":n21_13_0" intLanes=":n21_1_0 :n21_1_1 :n21_8_0 :n21_c2_0 :n21_c3_0"/>
-    <junction id=":n21_25_0" type="internal" x="213.55" y="109.11" incLanes=":n21_17_0 n31_n21_1 n31_n21_2 n31_n21_3" intLanes=":n21_1_0 :n21_1_1 :n21_3_0 :n21_4_0 :n21_5_0 :n21_5_1 :n21_5_2 :n21_10_0 :n21_10_1 :n21_12_0 :n21_c0_0 :n21_c3_0"/>
-    <junction id=":n22_18_0" type="internal" x="213.60" y="229.28" incLanes=":n22_0_0" intLanes=":n22_5_0 :n22_5_1 :n22_5_2 :n22_12_0 :n22_c0_0 :n22_c3_0"/>
-    <junction id=":n22_19_0" type="internal" x="219.11" y="227.34" incLanes=":n22_3_0 n21_n22_1 n21_n22_2" intLanes=":n22_5_0 :n22_5_1 :n22_5_2 :n22_8_0 :n22_9_0 :n22_10_0 :n22_10_1 :n22_14_0 :n22_14_1 :n22_14_2 :n22_17_0 :n22_c0_0 :n22_c1_0"/>
-    <junction id=":n22_20_0" type="internal" x="226.08" y="229.60" incLanes=":n22_4_0" intLanes=":n22_10_0 :n22_10_1 :n22_17_0 :n22_c0_0 :n22_c1_0"/>
-    <junction id=":n22_21_0" type="internal" x="226.45" y="220.89" incLanes=":n22_8_0 bn_n22_1 bn_n22_2 bn_n22_3" intLanes=":n22_1_0 :n22_1_1 :n22_3_0 :n22_10_0 :n22_10_1 :n22_12_0 :n22_13_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_c1_0 :n22_c2_0"/>
-    <junction id=":n22_22_0" type="internal" x="226.40" y="210.72" incLanes=":n22_9_0" intLanes=":n22_3_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_c1_0 :n22_c2_0"/>
-    <junction id=":n22_23_0" type="internal" x="220.89" y="212.66" incLanes=":n22_12_0 n23_n22_1 n23_n22_2" intLanes=":n22_0_0 :n22_1_0 :n22_1_1 :n22_5_0 :n22_5_1 :n22_5_2 :n22_8_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_17_0 :n22_c2_0 :n22_c3_0"/>
-    <junction id=":n22_24_0" type="internal" x="213.92" y="210.40" incLanes=":n22_13_0" intLanes=":n22_1_0 :n22_1_1 :n22_8_0 :n22_c2_0 :n22_c3_0"/>
-    <junction id=":n22_25_0" type="internal" x="213.55" y="219.11" incLanes=":n22_17_0 n32_n22_1 n32_n22_2 n32_n22_3" intLanes=":n22_1_0 :n22_1_1 :n22_3_0 :n22_4_0 :n22_5_0 :n22_5_1 :n22_5_2 :n22_10_0 :n22_10_1 :n22_12_0 :n22_c0_0 :n22_c3_0"/>
-    <junction id=":n23_8_0" type="internal" x="225.44" y="330.89" incLanes=":n23_2_0 n13_n23_1 n13_n23_2" intLanes=":n23_4_0 :n23_6_0 :n23_6_1 :n23_c0_0 :n23_c1_0"/>
-    <junction id=":n23_9_0" type="internal" x="213.92" y="323.60" incLanes=":n23_5_0" intLanes=":n23_c1_0 :n23_c2_0"/>
-    <junction id=":n31_11_0" type="internal" x="323.92" y="100.40" incLanes=":n31_8_0" intLanes=":n31_2_0 :n31_2_1 :n31_c1_0 :n31_c2_0"/>
-    <junction id=":n31_11_1" type="internal" x="327.76" y="100.40" incLanes=":n31_8_1" intLanes=":n31_2_0 :n31_2_1 :n31_c1_0 :n31_c2_0"/>
-    <junction id=":n32_11_0" type="internal" x="323.92" y="210.40" incLanes=":n32_8_0" intLanes=":n32_2_0 :n32_2_1 :n32_c1_0 :n32_c2_0"/>
-    <junction id=":n32_11_1" type="internal" x="327.76" y="210.40" incLanes=":n32_8_1" intLanes=":n32_2_0 :n32_2_1 :n32_c1_0 :n32_c2_0"/>
-    <junction id=":n33_4_0" type="internal" x="327.36" y="325.60" incLanes=":n33_2_1" intLanes=":n33_c0_0"/>
+    <junction id=":bn_11_0" type="internal" x="171.96" y="220.87" incLanes=":bn_3_0 n12_bn_1 n12_bn_2 n12_bn_3" intLanes=":bn_5_0 :bn_5_1 :bn_7_0 :bn_8_0 :bn_8_1 :bn_8_2 :bn_c0_0 :bn_c1_0"/>
+    <junction id=":bn_12_0" type="internal" x="162.79" y="204.48" incLanes=":bn_7_0" intLanes=":bn_3_0 :bn_c1_0 :bn_c2_0"/>
+    <junction id=":bs_8_0" type="internal" x="167.21" y="12.02" incLanes=":bs_2_0" intLanes=":bs_7_0 :bs_c0_0 :bs_c1_0"/>
+    <junction id=":bs_9_0" type="internal" x="158.70" y="-0.88" incLanes=":bs_7_0 n20_bs_1 n20_bs_2" intLanes=":bs_1_0 :bs_2_0 :bs_3_0 :bs_3_1 :bs_c0_0 :bs_c2_0"/>
+    <junction id=":n00_4_0" type="internal" x="2.70" y="5.00" incLanes=":n00_2_1" intLanes=":n00_c0_0"/>
+    <junction id=":n01_11_0" type="internal" x="5.82" y="125.50" incLanes=":n01_4_0" intLanes=":n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0"/>
+    <junction id=":n01_11_1" type="internal" x="2.32" y="125.50" incLanes=":n01_4_1" intLanes=":n01_9_0 :n01_9_1 :n01_c0_0 :n01_c1_0"/>
+    <junction id=":n02_11_0" type="internal" x="5.82" y="235.50" incLanes=":n02_4_0" intLanes=":n02_9_0 :n02_9_1 :n02_c0_0 :n02_c1_0"/>
+    <junction id=":n02_11_1" type="internal" x="2.32" y="235.50" incLanes=":n02_4_1" intLanes=":n02_9_0 :n02_9_1 :n02_c0_0 :n02_c1_0"/>
+    <junction id=":n10_8_0" type="internal" x="115.82" y="12.00" incLanes=":n10_2_0" intLanes=":n10_c0_0 :n10_c1_0"/>
+    <junction id=":n10_9_0" type="internal" x="100.01" y="-0.89" incLanes=":n10_7_0 bs_n10_1 bs_n10_2" intLanes=":n10_1_0 :n10_3_0 :n10_3_1 :n10_c0_0 :n10_c2_0"/>
+    <junction id=":n11_18_0" type="internal" x="98.00" y="119.32" incLanes=":n11_0_0" intLanes=":n11_5_0 :n11_5_1 :n11_5_2 :n11_12_0 :n11_c0_0 :n11_c3_0"/>
+    <junction id=":n11_19_0" type="internal" x="109.11" y="122.32" incLanes=":n11_3_0 n10_n11_1 n10_n11_2" intLanes=":n11_5_0 :n11_5_1 :n11_5_2 :n11_8_0 :n11_9_0 :n11_10_0 :n11_10_1 :n11_14_0 :n11_14_1 :n11_14_2 :n11_17_0 :n11_c0_0 :n11_c1_0"/>
+    <junction id=":n11_20_0" type="internal" x="115.82" y="125.50" incLanes=":n11_4_0" intLanes=":n11_10_0 :n11_10_1 :n11_17_0 :n11_c0_0 :n11_c1_0"/>
+    <junction id=":n11_21_0" type="internal" x="120.95" y="110.89" incLanes=":n11_8_0 n01_n11_1 n01_n11_2 n01_n11_3" intLanes=":n11_1_0 :n11_1_1 :n11_3_0 :n11_10_0 :n11_10_1 :n11_12_0 :n11_13_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_c1_0 :n11_c2_0"/>
+    <junction id=":n11_22_0" type="internal" x="122.00" y="100.68" incLanes=":n11_9_0" intLanes=":n11_3_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_c1_0 :n11_c2_0"/>
+    <junction id=":n11_23_0" type="internal" x="110.89" y="97.68" incLanes=":n11_12_0 n12_n11_1 n12_n11_2" intLanes=":n11_0_0 :n11_1_0 :n11_1_1 :n11_5_0 :n11_5_1 :n11_5_2 :n11_8_0 :n11_14_0 :n11_14_1 :n11_14_2 :n11_17_0 :n11_c2_0 :n11_c3_0"/>
+    <junction id=":n11_24_0" type="internal" x="104.18" y="94.50" incLanes=":n11_13_0" intLanes=":n11_1_0 :n11_1_1 :n11_8_0 :n11_c2_0 :n11_c3_0"/>
+    <junction id=":n11_25_0" type="internal" x="99.05" y="109.11" incLanes=":n11_17_0 n21_n11_1 n21_n11_2 n21_n11_3" intLanes=":n11_1_0 :n11_1_1 :n11_3_0 :n11_4_0 :n11_5_0 :n11_5_1 :n11_5_2 :n11_10_0 :n11_10_1 :n11_12_0 :n11_c0_0 :n11_c3_0"/>
+    <junction id=":n12_18_0" type="internal" x="98.00" y="229.32" incLanes=":n12_0_0" intLanes=":n12_5_0 :n12_5_1 :n12_5_2 :n12_12_0 :n12_c0_0 :n12_c3_0"/>
+    <junction id=":n12_19_0" type="internal" x="109.11" y="232.32" incLanes=":n12_3_0 n11_n12_1 n11_n12_2" intLanes=":n12_5_0 :n12_5_1 :n12_5_2 :n12_8_0 :n12_9_0 :n12_10_0 :n12_10_1 :n12_14_0 :n12_14_1 :n12_14_2 :n12_17_0 :n12_c0_0 :n12_c1_0"/>
+    <junction id=":n12_20_0" type="internal" x="115.82" y="235.50" incLanes=":n12_4_0" intLanes=":n12_10_0 :n12_10_1 :n12_17_0 :n12_c0_0 :n12_c1_0"/>
+    <junction id=":n12_21_0" type="internal" x="120.95" y="220.89" incLanes=":n12_8_0 n02_n12_1 n02_n12_2 n02_n12_3" intLanes=":n12_1_0 :n12_1_1 :n12_3_0 :n12_10_0 :n12_10_1 :n12_12_0 :n12_13_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_c1_0 :n12_c2_0"/>
+    <junction id=":n12_22_0" type="internal" x="122.00" y="210.68" incLanes=":n12_9_0" intLanes=":n12_3_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_c1_0 :n12_c2_0"/>
+    <junction id=":n12_23_0" type="internal" x="110.89" y="207.68" incLanes=":n12_12_0 n13_n12_1 n13_n12_2" intLanes=":n12_0_0 :n12_1_0 :n12_1_1 :n12_5_0 :n12_5_1 :n12_5_2 :n12_8_0 :n12_14_0 :n12_14_1 :n12_14_2 :n12_17_0 :n12_c2_0 :n12_c3_0"/>
+    <junction id=":n12_24_0" type="internal" x="104.18" y="204.50" incLanes=":n12_13_0" intLanes=":n12_1_0 :n12_1_1 :n12_8_0 :n12_c2_0 :n12_c3_0"/>
+    <junction id=":n12_25_0" type="internal" x="99.05" y="219.11" incLanes=":n12_17_0 bn_n12_1 bn_n12_2 bn_n12_3" intLanes=":n12_1_0 :n12_1_1 :n12_3_0 :n12_4_0 :n12_5_0 :n12_5_1 :n12_5_2 :n12_10_0 :n12_10_1 :n12_12_0 :n12_c0_0 :n12_c3_0"/>
+    <junction id=":n13_8_0" type="internal" x="119.99" y="330.89" incLanes=":n13_2_0 n03_n13_1 n03_n13_2" intLanes=":n13_4_0 :n13_6_0 :n13_6_1 :n13_c0_0 :n13_c1_0"/>
+    <junction id=":n13_9_0" type="internal" x="104.18" y="318.00" incLanes=":n13_5_0" intLanes=":n13_c1_0 :n13_c2_0"/>
+    <junction id=":n20_8_0" type="internal" x="225.82" y="12.00" incLanes=":n20_2_0" intLanes=":n20_c0_0 :n20_c1_0"/>
+    <junction id=":n20_9_0" type="internal" x="210.01" y="-0.89" incLanes=":n20_7_0 n30_n20_1 n30_n20_2" intLanes=":n20_1_0 :n20_3_0 :n20_3_1 :n20_c0_0 :n20_c2_0"/>
+    <junction id=":n21_18_0" type="internal" x="208.00" y="119.32" incLanes=":n21_0_0" intLanes=":n21_5_0 :n21_5_1 :n21_5_2 :n21_12_0 :n21_c0_0 :n21_c3_0"/>
+    <junction id=":n21_19_0" type="internal" x="219.11" y="122.32" incLanes=":n21_3_0 n20_n21_1 n20_n21_2" intLanes=":n21_5_0 :n21_5_1 :n21_5_2 :n21_8_0 :n21_9_0 :n21_10_0 :n21_10_1 :n21_14_0 :n21_14_1 :n21_14_2 :n21_17_0 :n21_c0_0 :n21_c1_0"/>
+    <junction id=":n21_20_0" type="internal" x="225.82" y="125.50" incLanes=":n21_4_0" intLanes=":n21_10_0 :n21_10_1 :n21_17_0 :n21_c0_0 :n21_c1_0"/>
+    <junction id=":n21_21_0" type="internal" x="230.95" y="110.89" incLanes=":n21_8_0 n11_n21_1 n11_n21_2 n11_n21_3" intLanes=":n21_1_0 :n21_1_1 :n21_3_0 :n21_10_0 :n21_10_1 :n21_12_0 :n21_13_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_c1_0 :n21_c2_0"/>
+    <junction id=":n21_22_0" type="internal" x="232.00" y="100.68" incLanes=":n21_9_0" intLanes=":n21_3_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_c1_0 :n21_c2_0"/>
+    <junction id=":n21_23_0" type="internal" x="220.89" y="97.68" incLanes=":n21_12_0 n22_n21_1 n22_n21_2" intLanes=":n21_0_0 :n21_1_0 :n21_1_1 :n21_5_0 :n21_5_1 :n21_5_2 :n21_8_0 :n21_14_0 :n21_14_1 :n21_14_2 :n21_17_0 :n21_c2_0 :n21_c3_0"/>
+    <junction id=":n21_24_0" type="internal" x="214.18" y="94.50" incLanes=":n21_13_0" intLanes=":n21_1_0 :n21_1_1 :n21_8_0 :n21_c2_0 :n21_c3_0"/>
+    <junction id=":n21_25_0" type="internal" x="209.05" y="109.11" incLanes=":n21_17_0 n31_n21_1 n31_n21_2 n31_n21_3" intLanes=":n21_1_0 :n21_1_1 :n21_3_0 :n21_4_0 :n21_5_0 :n21_5_1 :n21_5_2 :n21_10_0 :n21_10_1 :n21_12_0 :n21_c0_0 :n21_c3_0"/>
+    <junction id=":n22_18_0" type="internal" x="208.00" y="229.32" incLanes=":n22_0_0" intLanes=":n22_5_0 :n22_5_1 :n22_5_2 :n22_12_0 :n22_c0_0 :n22_c3_0"/>
+    <junction id=":n22_19_0" type="internal" x="219.11" y="232.32" incLanes=":n22_3_0 n21_n22_1 n21_n22_2" intLanes=":n22_5_0 :n22_5_1 :n22_5_2 :n22_8_0 :n22_9_0 :n22_10_0 :n22_10_1 :n22_14_0 :n22_14_1 :n22_14_2 :n22_17_0 :n22_c0_0 :n22_c1_0"/>
+    <junction id=":n22_20_0" type="internal" x="225.82" y="235.50" incLanes=":n22_4_0" intLanes=":n22_10_0 :n22_10_1 :n22_17_0 :n22_c0_0 :n22_c1_0"/>
+    <junction id=":n22_21_0" type="internal" x="230.95" y="220.89" incLanes=":n22_8_0 bn_n22_1 bn_n22_2 bn_n22_3" intLanes=":n22_1_0 :n22_1_1 :n22_3_0 :n22_10_0 :n22_10_1 :n22_12_0 :n22_13_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_c1_0 :n22_c2_0"/>
+    <junction id=":n22_22_0" type="internal" x="232.00" y="210.68" incLanes=":n22_9_0" intLanes=":n22_3_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_c1_0 :n22_c2_0"/>
+    <junction id=":n22_23_0" type="internal" x="220.89" y="207.68" incLanes=":n22_12_0 n23_n22_1 n23_n22_2" intLanes=":n22_0_0 :n22_1_0 :n22_1_1 :n22_5_0 :n22_5_1 :n22_5_2 :n22_8_0 :n22_14_0 :n22_14_1 :n22_14_2 :n22_17_0 :n22_c2_0 :n22_c3_0"/>
+    <junction id=":n22_24_0" type="internal" x="214.18" y="204.50" incLanes=":n22_13_0" intLanes=":n22_1_0 :n22_1_1 :n22_8_0 :n22_c2_0 :n22_c3_0"/>
+    <junction id=":n22_25_0" type="internal" x="209.05" y="219.11" incLanes=":n22_17_0 n32_n22_1 n32_n22_2 n32_n22_3" intLanes=":n22_1_0 :n22_1_1 :n22_3_0 :n22_4_0 :n22_5_0 :n22_5_1 :n22_5_2 :n22_10_0 :n22_10_1 :n22_12_0 :n22_c0_0 :n22_c3_0"/>
+    <junction id=":n23_8_0" type="internal" x="229.99" y="330.89" incLanes=":n23_2_0 n13_n23_1 n13_n23_2" intLanes=":n23_4_0 :n23_6_0 :n23_6_1 :n23_c0_0 :n23_c1_0"/>
+    <junction id=":n23_9_0" type="internal" x="214.18" y="318.00" incLanes=":n23_5_0" intLanes=":n23_c1_0 :n23_c2_0"/>
+    <junction id=":n31_11_0" type="internal" x="324.18" y="94.50" incLanes=":n31_8_0" intLanes=":n31_2_0 :n31_2_1 :n31_c1_0 :n31_c2_0"/>
+    <junction id=":n31_11_1" type="internal" x="327.68" y="94.50" incLanes=":n31_8_1" intLanes=":n31_2_0 :n31_2_1 :n31_c1_0 :n31_c2_0"/>
+    <junction id=":n32_11_0" type="internal" x="324.18" y="204.50" incLanes=":n32_8_0" intLanes=":n32_2_0 :n32_2_1 :n32_c1_0 :n32_c2_0"/>
+    <junction id=":n32_11_1" type="internal" x="327.68" y="204.50" incLanes=":n32_8_1" intLanes=":n32_2_0 :n32_2_1 :n32_c1_0 :n32_c2_0"/>
+    <junction id=":n33_4_0" type="internal" x="327.30" y="325.00" incLanes=":n33_2_1" intLanes=":n33_c0_0"/>
 
     <connection from="bn_bs" to="bs_n10" fromLane="0" toLane="1" via=":bs_0_0" dir="r" state="m"/>
     <connection from="bn_bs" to="bs_n20" fromLane="0" toLane="2" via=":bs_1_0" dir="l" state="m"/>

@@ -1,0 +1,322 @@
+"""The gymnasium environment ``DriveVLMSumo-v0`` (SPEC §4, §5, §10).
+
+One step flows one way: action -> ego dynamics -> SUMO step -> snapshot -> collisions,
+route progress and termination -> observation and info.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import libsumo
+import numpy as np
+from gymnasium import spaces
+
+from drivevlm_sumo.config import (
+    ACTOR_CLASSES,
+    BEVConfig,
+    EgoConfig,
+    EnvConfig,
+    SimConfig,
+    TerminationConfig,
+    build,
+    resolve_density,
+)
+from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.nets.registry import town_files
+from drivevlm_sumo.render.bev import BEVRenderer
+from drivevlm_sumo.render.town_map import _network, town_map
+from drivevlm_sumo.sim.collision import actor_collision, static_collision
+from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, validate_action
+from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lane_index
+from drivevlm_sumo.sim.session import SumoSession
+from drivevlm_sumo.sim.snapshot import EGO_ID, Snapshot, read_snapshot
+from drivevlm_sumo.sim.traffic import TrafficManager
+
+OBSERVATION_KEYS = ("bev", "ego_state", "waypoints")
+COLLISION_GRID_PPM = 5.0  # resolution of the static-collision surface raster
+WAYPOINT_LIMIT_M = 60.0
+STAGES = ("ego_update", "sumo_step", "state_read", "collision_check", "bev")
+
+
+class DriveVLMSumoEnv(gym.Env):
+    """Urban driving on a SUMO town with mixed traffic.
+
+    :param town: ``town01`` … ``town05`` or a path to a ``.net.xml`` made by ``make-nets``
+    :param density: ``empty`` | ``regular`` | ``dense`` or a dict of per-class counts
+    :param reward: reward name; ``"none"`` gives 0 (reward wrappers add the rest)
+    :param observations: subset of ``("bev", "ego_state", "waypoints")``
+    :param route: ``"random"`` (random spawn points, routes chained on arrival) or the index
+        of one of the town's fixed evaluation routes (the episode ends on arrival)
+    :param max_steps: truncate after this many steps (None: only the 3000 m limit)
+    :param ego, bev, termination, sim: dicts or config dataclasses overriding the defaults
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(self, town: str | Path = "town02", density: Any = "regular",
+                 reward: str = "none", observations: tuple[str, ...] = OBSERVATION_KEYS,
+                 render_mode: str | None = None, route: str | int = "random",
+                 max_steps: int | None = None, ego: Any = None, bev: Any = None,
+                 termination: Any = None, sim: Any = None):
+        self.files = town_files(town)
+        self.town = self.files.name
+        self.counts = resolve_density(density)
+        self.density = density if isinstance(density, str) else "custom"
+        if reward not in ("none",):
+            raise unknown_choice("reward", reward, ["none"])
+        self.reward_name = reward
+        observations = tuple(observations)
+        bad = [o for o in observations if o not in OBSERVATION_KEYS]
+        if bad or not observations:
+            raise unknown_choice("observation", bad[0] if bad else observations, OBSERVATION_KEYS)
+        self.observation_keys = observations
+        if render_mode not in (None, "rgb_array"):
+            raise unknown_choice("render_mode", render_mode, [None, "rgb_array"])
+        self.render_mode = render_mode
+        self.cfg = EnvConfig(
+            ego=ego if isinstance(ego, EgoConfig) else build(EgoConfig, ego, "ego"),
+            bev=bev if isinstance(bev, BEVConfig) else build(BEVConfig, bev, "bev"),
+            termination=termination if isinstance(termination, TerminationConfig)
+            else build(TerminationConfig, termination, "termination"),
+            sim=sim if isinstance(sim, SimConfig) else build(SimConfig, sim, "sim"),
+        )
+        if max_steps is not None:
+            self.cfg = replace(self.cfg, termination=replace(self.cfg.termination,
+                                                             max_steps=max_steps))
+        self.network = _network(self.files.net)
+        self.points = self.files.load_points()
+        self.routes = self.files.load_routes()
+        if route != "random":
+            if isinstance(route, bool) or not isinstance(route, int) \
+                    or not 0 <= route < len(self.routes):
+                raise ConfigError(f"route {route!r} is not 'random' or a test-route index in "
+                                  f"0..{len(self.routes) - 1}")
+        self.route_mode = route
+        self.surfaces = town_map(self.files.net, COLLISION_GRID_PPM)
+        self.bev_renderer = BEVRenderer(town_map(self.files.net, self.cfg.bev.pixels_per_m),
+                                        self.cfg.bev, (self.cfg.ego.length_m, self.cfg.ego.width_m))
+        self.tls_ids = tuple(sorted(t.getID() for t in self.network.net.getTrafficLights()))
+        self.session = SumoSession(self.files.net, self.cfg.sim)
+        self.planner = RoutePlanner(self.network, self.points)
+        self.ego = EgoVehicle(self.cfg.ego)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        self.observation_space = spaces.Dict(self._obs_spaces())
+        self.timings = dict.fromkeys(STAGES, 0.0)
+        self.snapshot: Snapshot | None = None
+        self._last_obs: dict[str, np.ndarray] | None = None
+
+    def _obs_spaces(self) -> dict[str, spaces.Space]:
+        size = self.cfg.bev.size
+        all_spaces = {
+            "bev": spaces.Box(0, 255, shape=(size, size, 3), dtype=np.uint8),
+            "ego_state": spaces.Box(np.array([-1.0, -1.0, 0.0], np.float32),
+                                    np.array([1.0, 1.0, self.cfg.ego.max_speed_kmh], np.float32),
+                                    dtype=np.float32),
+            "waypoints": spaces.Box(-WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M, shape=(N_WAYPOINTS, 2),
+                                    dtype=np.float32),
+        }
+        return {k: all_spaces[k] for k in self.observation_keys}
+
+    # ------------------------------------------------------------------ episode control
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        rng = self.np_random
+        self.session.load(int(rng.integers(1, 2**31 - 1)))
+        self.traffic = TrafficManager(self.network, self.counts,
+                                      np.random.default_rng(int(rng.integers(2**63))),
+                                      self.cfg.sim.pedestrian_radius_m)
+        self.route_rng = np.random.default_rng(int(rng.integers(2**63)))
+        if self.route_mode == "random":
+            start = int(self.route_rng.integers(len(self.points)))
+            first = self.planner.random(self.route_rng, start)
+            chained = self.planner.random(self.route_rng, first.end)
+        else:
+            test = self.routes[self.route_mode]
+            first = self.planner.plan(test.start, test.end)
+            if first is None:
+                raise ConfigError(f"test route {self.route_mode} of {self.town} has no path")
+            chained = None
+        self.tracker = RouteTracker(first, chained)
+        sp = self.points[first.start]
+        state = EgoState(sp.x, sp.y, math.radians(90.0 - sp.angle), 0.0)
+        self.ego.insert(state, list(first.edges), lane_index(sp.lane), sp.pos)
+        self.step_count = 0
+        self.distance_m = 0.0
+        self.routes_done = 0
+        self.stuck_s = 0.0
+        self.collisions = 0
+        self.last_collision: dict | None = None
+        for _ in range(max(1, self.cfg.sim.warmup_steps)):
+            self.traffic.maintain(self.ego.state.xy)
+            self.ego.sync()
+            self.session.step()
+        self.time0 = self.session.time_s
+        self.snapshot = read_snapshot(self.tls_ids)
+        self.ego_z = libsumo.vehicle.getPosition3D(EGO_ID)[2]
+        lateral, heading, self.s_now = self.tracker.update(self.ego.state.xy)
+        info = self._info(lateral, heading, None, None)
+        return self._observation(), info
+
+    def step(self, action):
+        steer, throttle = validate_action(action)
+        if self.snapshot is None:
+            raise RuntimeError("call reset() before step()")
+        dt = self.cfg.sim.step_length_s
+        tm = self.timings
+        t0 = time.perf_counter()
+        prev = self.ego.state.xy
+        self._apply(steer, throttle, dt)
+        t1 = time.perf_counter()
+        self.traffic.maintain(self.ego.state.xy)
+        self.session.step()
+        t2 = time.perf_counter()
+        self.snapshot = snap = read_snapshot(self.tls_ids)
+        self.ego_z = libsumo.vehicle.getPosition3D(EGO_ID)[2]
+        t3 = time.perf_counter()
+        collision = self._check_collision(snap)
+        t4 = time.perf_counter()
+        tm["ego_update"] += t1 - t0
+        tm["sumo_step"] += t2 - t1
+        tm["state_read"] += t3 - t2
+        tm["collision_check"] += t4 - t3
+
+        self.step_count += 1
+        state = self.ego.state
+        self.distance_m += float(np.linalg.norm(state.xy - prev))
+        lateral, heading, self.s_now = self.tracker.update(state.xy)
+        arrived = self._check_arrival()
+        reason = self._termination(collision, lateral, arrived)
+        terminated = reason in ("collision", "off_lane", "stuck", "arrived")
+        truncated = reason in ("route_distance", "time_limit")
+        obs = self._observation()
+        info = self._info(lateral, heading, collision, reason)
+        return obs, self._reward(info), terminated, truncated, info
+
+    def _apply(self, steer: float, throttle: float, dt: float) -> None:
+        try:
+            self.ego.apply(steer, throttle, dt)
+        except libsumo.TraCIException:
+            # SUMO let the ego arrive at the end of its SUMO route: put it back
+            st = self.ego.state
+            self.ego.insert(st, [self.tracker.route.edges[-1]], 0, 0.0)
+
+    def _check_collision(self, snap: Snapshot) -> dict | None:
+        corners = self.ego.footprint()
+        speed_kmh = self.ego.state.speed * 3.6
+        hit = actor_collision(corners, self.ego.state.xy, self.ego_z, snap)
+        if hit is not None:
+            return {"other_id": snap.ids[hit], "other_class": snap.class_name(hit),
+                    "ego_speed_kmh": speed_kmh}
+        where = static_collision(corners, self.surfaces,
+                                 self.cfg.termination.sidewalk_is_drivable)
+        if where is not None:
+            return {"other_id": where, "other_class": "static", "ego_speed_kmh": speed_kmh}
+        return None
+
+    def _check_arrival(self) -> bool:
+        if self.tracker.distance_to_end(self.ego.state.xy) > 5.0 or \
+                self.s_now < self.tracker.route_len - 15.0:
+            return False
+        self.routes_done += 1
+        if self.route_mode != "random":
+            return True
+        nxt = self.tracker.next
+        self.tracker.advance(self.planner.random(self.route_rng, nxt.end))
+        try:
+            libsumo.vehicle.setRoute(EGO_ID, _route_from_current(nxt.edges))
+        except libsumo.TraCIException:
+            pass  # on a junction: keepRoute=2 re-maps the ego at the next step anyway
+        return False
+
+    def _termination(self, collision: dict | None, lateral: float, arrived: bool) -> str | None:
+        tc = self.cfg.termination
+        dt = self.cfg.sim.step_length_s
+        speed_kmh = self.ego.state.speed * 3.6
+        self.stuck_s = self.stuck_s + dt if speed_kmh < tc.stuck_speed_kmh else 0.0
+        if collision is not None:
+            self.collisions += 1
+            if tc.terminate_on_collision:
+                return "collision"
+        if abs(lateral) > tc.max_lateral_m:
+            return "off_lane"
+        if self.stuck_s > tc.stuck_time_s:
+            return "stuck"
+        if arrived:
+            return "arrived"
+        if self.distance_m >= tc.max_distance_m:
+            return "route_distance"
+        if tc.max_steps is not None and self.step_count >= tc.max_steps:
+            return "time_limit"
+        return None
+
+    def _reward(self, info: dict) -> float:
+        return 0.0
+
+    # --------------------------------------------------------------- observation, info
+    def _observation(self) -> dict[str, np.ndarray]:
+        st = self.ego.state
+        obs: dict[str, np.ndarray] = {}
+        if "bev" in self.observation_keys or self.render_mode == "rgb_array":
+            t0 = time.perf_counter()
+            i = self.tracker.index
+            ahead = self.tracker.line[i: i + self.cfg.bev.route_points]
+            bev = self.bev_renderer.render(st.xy, st.yaw, self.snapshot, ahead)
+            self.timings["bev"] += time.perf_counter() - t0
+            if "bev" in self.observation_keys:
+                obs["bev"] = bev
+            self._last_bev = bev
+        if "ego_state" in self.observation_keys:
+            obs["ego_state"] = np.array([st.steer, st.throttle,
+                                         min(st.speed * 3.6, self.cfg.ego.max_speed_kmh)],
+                                        np.float32)
+        self.waypoints = self.tracker.waypoints(self.s_now, st.xy, st.yaw)
+        if "waypoints" in self.observation_keys:
+            obs["waypoints"] = np.clip(self.waypoints, -WAYPOINT_LIMIT_M,
+                                       WAYPOINT_LIMIT_M).astype(np.float32)
+        self._last_obs = obs
+        return obs
+
+    def _info(self, lateral: float, route_heading: float, collision: dict | None,
+              reason: str | None) -> dict[str, Any]:
+        st = self.ego.state
+        heading_error = (st.yaw - route_heading + math.pi) % (2 * math.pi) - math.pi
+        frac = min(max(self.s_now / max(self.tracker.route_len, 1e-6), 0.0), 1.0)
+        return {
+            "step": self.step_count,
+            "time_s": round(self.session.time_s - self.time0, 6),
+            "speed_kmh": st.speed * 3.6,
+            "distance_m": self.distance_m,
+            "routes_completed": self.routes_done + (0.0 if reason == "arrived" else frac),
+            "lateral_deviation_m": lateral,
+            "heading_error_rad": heading_error,
+            "collision": collision,
+            "termination_reason": reason,
+            "route": self.route_mode if self.route_mode != "random" else None,
+            "ego_pose": (st.x, st.y, st.yaw),
+            "actors": {c: self.snapshot.count(i) for i, c in enumerate(ACTOR_CLASSES)},
+        }
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        if self._last_obs is None:
+            raise RuntimeError("call reset() before render()")
+        return self._last_bev.copy()
+
+    def close(self) -> None:
+        self.session.close()
+        self.snapshot = None
+
+
+def _route_from_current(edges: tuple[str, ...]) -> list[str]:
+    """The SUMO route of the ego after chaining: it must start at the edge it is on."""
+    current = libsumo.vehicle.getRoadID(EGO_ID)
+    if current in edges:
+        return list(edges[edges.index(current):])
+    return list(edges) if not current or current.startswith(":") else [current, *edges]

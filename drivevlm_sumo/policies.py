@@ -1,0 +1,117 @@
+"""Reference policies: the autopilot (a lane-following controller on the waypoints that brakes
+for actors ahead and for red lights), a stationary ego and uniform random actions."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from drivevlm_sumo.errors import unknown_choice
+
+POLICIES = ("autopilot", "stationary", "random")
+
+
+class Autopilot:
+    """Pure pursuit on the route waypoints with a speed profile limited by curvature, the
+    gap to actors in the path ahead and red or yellow lights at the next stop line.
+
+    It reads the env's own state (waypoints, snapshot, route stops), like CARLA's
+    autopilot reads the world: it is a reference driver, not a learner.
+    """
+
+    def __init__(self, cruise_kmh: float = 30.0, decel: float = 3.5, stop_gap_m: float = 3.0,
+                 lateral_accel: float = 2.0):
+        self.cruise = cruise_kmh / 3.6
+        self.decel = decel
+        self.stop_gap = stop_gap_m
+        self.lateral_accel = lateral_accel
+
+    def __call__(self, env) -> np.ndarray:
+        env = env.unwrapped
+        st = env.ego.state
+        wp = env.waypoints  # (15, 2) ego frame, 2 m apart
+        cfg = env.cfg.ego
+        v = st.speed
+        # steering: pure pursuit on a speed-dependent look-ahead point
+        look = float(np.clip(0.4 * v + 3.0, 3.0, 12.0))
+        dist = np.hypot(wp[:, 0], wp[:, 1])
+        j = int(min(np.searchsorted(dist, look), len(wp) - 1))
+        tx, ty = wp[j]
+        curvature = 2.0 * ty / max(tx * tx + ty * ty, 1e-6)
+        delta = math.atan(curvature * cfg.wheelbase_m)
+        steer = float(np.clip(-delta / math.radians(cfg.max_steer_deg), -1.0, 1.0))
+        # speed: cruise, limited by the curvature at each waypoint ahead (reachable by
+        # braking at `decel` from here), by obstacles and by lights
+        path = np.vstack([[0.0, 0.0], wp])
+        step = np.hypot(*np.diff(path, axis=0).T)
+        heading = np.arctan2(*np.diff(path, axis=0)[:, ::-1].T)
+        kappa = np.abs(np.diff(np.unwrap(heading))) / np.maximum(step[1:], 1e-3)
+        v_curve = np.sqrt(self.lateral_accel / np.maximum(kappa, 1e-4))
+        s_ahead = np.cumsum(step)[:-1]
+        target = min(self.cruise, float(np.min(np.sqrt(v_curve**2 + 2 * self.decel * s_ahead))))
+        gap = min(self._actor_gap(env, wp), self._light_gap(env))
+        if gap < math.inf:
+            target = min(target, math.sqrt(max(0.0, 2.0 * self.decel * (gap - self.stop_gap))))
+        accel = 2.0 * (target - v)
+        if target < 0.5 and gap - self.stop_gap < 2.0:
+            accel = -cfg.max_brake
+        throttle = accel / cfg.max_accel if accel >= 0 else accel / cfg.max_brake
+        return np.array([steer, float(np.clip(throttle, -1.0, 1.0))], dtype=np.float32)
+
+    def _actor_gap(self, env, wp: np.ndarray) -> float:
+        """Free distance to the nearest actor in the ego's path (metres along the path)."""
+        snap = env.snapshot
+        if snap is None or len(snap.ids) == 0:
+            return math.inf
+        st = env.ego.state
+        c, s = math.cos(st.yaw), math.sin(st.yaw)
+        d = snap.xy - st.xy
+        xe = c * d[:, 0] + s * d[:, 1]
+        ye = -s * d[:, 0] + c * d[:, 1]
+        ahead = np.flatnonzero((xe > 0) & (xe < 32) & (np.abs(ye) < 18)
+                               & (np.abs(snap.z - env.ego_z) < 3.0))
+        if len(ahead) == 0:
+            return math.inf
+        path = np.vstack([[0.0, 0.0], wp])
+        seg_s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+        best = math.inf
+        for i in ahead:
+            p = np.array([xe[i], ye[i]])
+            k = int(np.argmin(np.hypot(path[:, 0] - p[0], path[:, 1] - p[1])))
+            lateral = float(np.hypot(*(path[k] - p)))
+            half_w = 0.5 * snap.size[i, 1] + 0.5 * env.cfg.ego.width_m + 0.4
+            if snap.cls[i] == 3:  # pedestrians may step into the lane
+                half_w += 1.0
+            if lateral < half_w:
+                gap = seg_s[k] - 0.5 * env.cfg.ego.length_m - 0.5 * snap.size[i, 0]
+                best = min(best, gap)
+        return best
+
+    def _light_gap(self, env) -> float:
+        """Distance to the next stop line whose signal is red or yellow."""
+        tracker, snap = env.tracker, env.snapshot
+        for s_stop, tls, link in tracker.route.stops:
+            ahead = s_stop - env.s_now - 0.5 * env.cfg.ego.length_m
+            if ahead < -1.0:
+                continue
+            state = snap.tls.get(tls, "G")
+            if link < len(state) and state[link] in "rRyYu":
+                # past the point of no return on yellow: keep going
+                if state[link] in "yY" and ahead < env.ego.state.speed ** 2 / (2 * self.decel):
+                    return math.inf
+                return ahead + self.stop_gap - 1.0
+            return math.inf
+        return math.inf
+
+
+def make_policy(name: str, env, seed: int = 0):
+    """A callable ``policy(env) -> action`` by name."""
+    if name == "autopilot":
+        return Autopilot()
+    if name == "stationary":
+        return lambda _env: np.array([0.0, -1.0], dtype=np.float32)
+    if name == "random":
+        rng = np.random.default_rng(seed)
+        return lambda _env: rng.uniform(-1.0, 1.0, size=2).astype(np.float32)
+    raise unknown_choice("policy", name, POLICIES)
