@@ -169,13 +169,66 @@ def _arc(center: tuple[float, float], radius: float, a0: float, a1: float) -> li
     return pts
 
 
+BEND_RADIUS_M = 14.0  # corners of two-road nodes are rounded into arcs of this radius
+
+
+def _fillets(spec: TownSpec) -> tuple[dict[str, tuple[float, float, float]],
+                                      dict[tuple[str, str], list[tuple]]]:
+    """Round the corners where exactly two straight roads meet.
+
+    netconvert would join them at a sharp corner with a tiny turning radius. Instead the
+    node moves to the middle of a tangent arc and each road gets its half of the arc as
+    shape points. Returns moved nodes and, per (edge end node, other node), arc points
+    ordered from the node outwards.
+    """
+    neighbours: dict[str, set[str]] = {n: set() for n in spec.nodes}
+    shaped: set[str] = set()
+    for road in spec.roads:
+        neighbours[road.src].add(road.dst)
+        neighbours[road.dst].add(road.src)
+        if road.shape:
+            shaped |= {road.src, road.dst}
+    ring = {n for rb in spec.roundabouts for n, _ in rb.nodes}
+    moved: dict[str, tuple[float, float, float]] = {}
+    arcs: dict[tuple[str, str], list[tuple]] = {}
+    for nid, nbrs in neighbours.items():
+        if len(nbrs) != 2 or nid in shaped or nid in ring or nid in spec.traffic_lights:
+            continue
+        p_id, q_id = sorted(nbrs)
+        n = spec.nodes[nid]
+        p, q = spec.nodes[p_id], spec.nodes[q_id]
+        u1 = ((n[0] - p[0]), (n[1] - p[1]))
+        u2 = ((q[0] - n[0]), (q[1] - n[1]))
+        l1, l2 = math.hypot(*u1), math.hypot(*u2)
+        u1, u2 = (u1[0] / l1, u1[1] / l1), (u2[0] / l2, u2[1] / l2)
+        cross = u1[0] * u2[1] - u1[1] * u2[0]
+        theta = math.atan2(cross, u1[0] * u2[0] + u1[1] * u2[1])
+        if abs(theta) < math.radians(10):
+            continue
+        t = min(BEND_RADIUS_M * math.tan(abs(theta) / 2), 0.4 * min(l1, l2))
+        radius = t / math.tan(abs(theta) / 2)
+        t1 = (n[0] - u1[0] * t, n[1] - u1[1] * t)
+        side = 1.0 if theta > 0 else -1.0  # centre to the left on a left turn
+        c = (t1[0] - u1[1] * radius * side, t1[1] + u1[0] * radius * side)
+        a0 = math.atan2(t1[1] - c[1], t1[0] - c[0])
+        pts = [(c[0] + radius * math.cos(a0 + theta * k / 8),
+                c[1] + radius * math.sin(a0 + theta * k / 8)) for k in range(9)]
+        moved[nid] = (pts[4][0], pts[4][1], n[2])
+        arcs[(nid, p_id)] = list(reversed(pts[:4]))  # from the node back towards p
+        arcs[(nid, q_id)] = pts[5:]  # from the node on towards q
+    return moved, arcs
+
+
 def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
     """Write ``.nod.xml`` and ``.edg.xml`` for ``spec`` into ``out_dir``."""
+    moved, arcs = _fillets(spec)
+    spec_nodes = {**spec.nodes, **moved}
     nodes = ET.Element("nodes")
-    for nid in sorted(spec.nodes):
-        x, y, z = spec.nodes[nid]
+    for nid in sorted(spec_nodes):
+        x, y, z = spec_nodes[nid]
         kind = "traffic_light" if nid in spec.traffic_lights else "priority"
-        attrs = {"id": nid, "x": f"{x:.2f}", "y": f"{y:.2f}", "type": kind}
+        attrs = {"id": nid, "x": f"{x:.2f}", "y": f"{y:.2f}", "type": kind,
+                 "radius": f"{JUNCTION_RADIUS_M:.1f}"}
         if z:
             attrs["z"] = f"{z:.2f}"
         ET.SubElement(nodes, "node", attrs)
@@ -191,12 +244,14 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
             attrs["disallow"] = disallow
         if sidewalk:
             attrs["sidewalkWidth"] = f"{spec.sidewalk_width_m:.2f}"
-        if shape:
-            if any(len(p) == 3 for p in shape):  # an elevated road: keep z everywhere
-                pts = [spec.nodes[src], *(tuple(p) + (0.0,) * (3 - len(p)) for p in shape),
-                       spec.nodes[dst]]
+        head = arcs.get((src, dst), [])
+        tail = list(reversed(arcs.get((dst, src), [])))
+        if shape or head or tail:
+            if shape and any(len(p) == 3 for p in shape):  # elevated road: keep z everywhere
+                pts = [spec_nodes[src], *(tuple(p) + (0.0,) * (3 - len(p)) for p in shape),
+                       spec_nodes[dst]]
             else:
-                pts = [spec.nodes[src][:2], *shape, spec.nodes[dst][:2]]
+                pts = [spec_nodes[src][:2], *head, *(shape or []), *tail, spec_nodes[dst][:2]]
             attrs["shape"] = " ".join(",".join(f"{v:.2f}" for v in p) for p in pts)
         ET.SubElement(edges, "edge", attrs)
 
@@ -228,11 +283,13 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
     return nod, edg
 
 
+JUNCTION_RADIUS_M = 9.0  # kerb radius: turns an ego can take without mounting the kerb
 NETCONVERT_OPTIONS = (
     "--crossings.guess", "true",
     "--walkingareas", "true",
     "--no-turnarounds", "true",
     "--junctions.corner-detail", "5",
+    "--junctions.small-radius", "9",
     "--default.junctions.radius", "9",
     "--tls.default-type", "static",
     "--offset.disable-normalization", "true",
