@@ -146,6 +146,7 @@ class DriveVLMSumoEnv(gym.Env):
         sp = self.points[first.start]
         state = EgoState(sp.x, sp.y, math.radians(90.0 - sp.angle), 0.0)
         self.ego.insert(state, list(first.edges), lane_index(sp.lane), sp.pos)
+        self.session.step()  # the ego takes its place before any traffic is inserted
         self.step_count = 0
         self.distance_m = 0.0
         self.routes_done = 0

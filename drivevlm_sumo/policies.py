@@ -8,6 +8,8 @@ import math
 import numpy as np
 
 from drivevlm_sumo.errors import unknown_choice
+from drivevlm_sumo.render.town_map import CROSSWALK, SIDEWALK
+from drivevlm_sumo.sim.snapshot import PEDESTRIAN
 
 POLICIES = ("autopilot", "stationary", "random")
 
@@ -38,6 +40,7 @@ class Autopilot:
         dist = np.hypot(wp[:, 0], wp[:, 1])
         j = int(min(np.searchsorted(dist, look), len(wp) - 1))
         tx, ty = wp[j]
+        tx += 0.5 * cfg.wheelbase_m  # pure pursuit steers the rear axle onto the path
         curvature = 2.0 * ty / max(tx * tx + ty * ty, 1e-6)
         delta = math.atan(curvature * cfg.wheelbase_m)
         steer = float(np.clip(-delta / math.radians(cfg.max_steer_deg), -1.0, 1.0))
@@ -75,16 +78,23 @@ class Autopilot:
             return math.inf
         path = np.vstack([[0.0, 0.0], wp])
         seg_s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+        surface = env.surfaces.label_at(snap.xy[ahead])
         best = math.inf
-        for i in ahead:
+        for i, label in zip(ahead, surface, strict=True):
             p = np.array([xe[i], ye[i]])
             k = int(np.argmin(np.hypot(path[:, 0] - p[0], path[:, 1] - p[1])))
             lateral = float(np.hypot(*(path[k] - p)))
-            half_w = 0.5 * snap.size[i, 1] + 0.5 * env.cfg.ego.width_m + 0.4
-            if snap.cls[i] == 3:  # pedestrians may step into the lane
-                half_w += 1.0
+            half_w = 0.5 * snap.size[i, 1] + 0.5 * env.cfg.ego.width_m + 0.5
+            gap = seg_s[k] - 0.5 * env.cfg.ego.length_m - 0.5 * snap.size[i, 0]
+            if snap.cls[i] == PEDESTRIAN:
+                if label == SIDEWALK:
+                    continue  # on the kerb: no conflict
+                if label == CROSSWALK and lateral < 6.0:
+                    # someone on the crossing: wait before it, never on it (SUMO pedestrians
+                    # have priority there and walk on)
+                    best = min(best, gap - 2.5)
+                    continue
             if lateral < half_w:
-                gap = seg_s[k] - 0.5 * env.cfg.ego.length_m - 0.5 * snap.size[i, 0]
                 best = min(best, gap)
         return best
 
