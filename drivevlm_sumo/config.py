@@ -126,11 +126,10 @@ class SimConfig:
     lateral_resolution_m: float = 0.8  # sublane model, for motorcycles and bicycles
     warmup_steps: int = 20
     pedestrian_radius_m: float = 80.0  # pedestrians are routed around the ego
-    time_to_teleport_s: float = 60.0
+    time_to_teleport_s: float = -1.0  # never: SUMO would teleport a waiting ego away
 
     def __post_init__(self) -> None:
-        _check_positive(self, "step_length_s", "lateral_resolution_m", "pedestrian_radius_m",
-                        "time_to_teleport_s")
+        _check_positive(self, "step_length_s", "lateral_resolution_m", "pedestrian_radius_m")
 
 
 @dataclass(frozen=True)

@@ -32,7 +32,7 @@ from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.render.bev import BEVRenderer
 from drivevlm_sumo.render.town_map import _network, town_map
 from drivevlm_sumo.sim.collision import actor_collision, static_collision
-from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, validate_action
+from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
 from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lane_index
 from drivevlm_sumo.sim.session import SumoSession
 from drivevlm_sumo.sim.snapshot import EGO_ID, Snapshot, read_snapshot
@@ -159,7 +159,8 @@ class DriveVLMSumoEnv(gym.Env):
             self.session.step()
         self.time0 = self.session.time_s
         self.snapshot = read_snapshot(self.tls_ids)
-        self.ego_z = libsumo.vehicle.getPosition3D(EGO_ID)[2]
+        self._ego_missing = False
+        self._read_ego_z()
         lateral, heading, self.s_now = self.tracker.update(self.ego.state.xy)
         info = self._info(lateral, heading, None, None)
         return self._observation(), info
@@ -178,7 +179,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.session.step()
         t2 = time.perf_counter()
         self.snapshot = snap = read_snapshot(self.tls_ids)
-        self.ego_z = libsumo.vehicle.getPosition3D(EGO_ID)[2]
+        self._read_ego_z()
         t3 = time.perf_counter()
         collision = self._check_collision(snap)
         t4 = time.perf_counter()
@@ -200,12 +201,26 @@ class DriveVLMSumoEnv(gym.Env):
         return obs, self._reward(info), terminated, truncated, info
 
     def _apply(self, steer: float, throttle: float, dt: float) -> None:
-        try:
+        if self._ego_missing:
+            self.ego.state = bicycle_step(self.ego.state, steer, throttle, dt, self.cfg.ego)
+            self._reinsert_ego()
+        else:
             self.ego.apply(steer, throttle, dt)
+
+    def _read_ego_z(self) -> None:
+        try:
+            self.ego_z = libsumo.vehicle.getPosition3D(EGO_ID)[2]
+            self._ego_missing = False
         except libsumo.TraCIException:
-            # SUMO let the ego arrive at the end of its SUMO route: put it back
-            st = self.ego.state
-            self.ego.insert(st, [self.tracker.route.edges[-1]], 0, 0.0)
+            # SUMO let the ego arrive at the end of its SUMO route; it is put back at its
+            # integrated pose before the next step
+            self._ego_missing = True
+
+    def _reinsert_ego(self) -> None:
+        st = self.ego.state
+        edge, pos, lane = libsumo.simulation.convertRoad(st.x, st.y, False, "passenger")
+        self.ego.insert(st, [edge], lane, max(0.0, pos - 0.5 * self.cfg.ego.length_m))
+        self._ego_missing = False
 
     def _check_collision(self, snap: Snapshot) -> dict | None:
         corners = self.ego.footprint()
