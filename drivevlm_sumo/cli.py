@@ -1,0 +1,177 @@
+"""The ``drivevlm-sumo`` command line (SPEC §10)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pandas as pd
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from drivevlm_sumo.errors import ConfigError, unknown_choice
+
+app = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="drivevlm-sumo: the DriveVLM-RL testbed on Eclipse SUMO.")
+console = Console()
+SUMMARY = ("episode", "route", "termination_reason", "steps", "TD", "AS", "RC", "AC", "CS", "SR")
+
+
+def _fail(exc: Exception) -> None:
+    console.print(f"[red]error:[/red] {exc}")
+    raise typer.Exit(2)
+
+
+def _density(text: str):
+    """A preset name or a JSON dict of per-class counts."""
+    if text.strip().startswith("{"):
+        try:
+            return json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise ConfigError(f"density {text!r} is not valid JSON: {exc}") from None
+    return text
+
+
+@app.command("make-nets")
+def make_nets(
+    town: str = typer.Option(None, help="build one built-in town (town01 … town05)"),
+    all_towns: bool = typer.Option(False, "--all", help="build all five built-in towns"),
+    generate: str = typer.Option(None, help="make a new town: grid | radial | random"),
+    seed: int = typer.Option(0, help="generator seed"),
+    out: Path = typer.Option(None, help="output folder for --generate"),
+    name: str = typer.Option(None, help="name of the generated town (default: its folder)"),
+    rows: int = typer.Option(None, help="grid/random: nodes per column"),
+    cols: int = typer.Option(None, help="grid/random: nodes per row"),
+    block_m: float = typer.Option(None, help="grid/random: block length in metres"),
+    arms: int = typer.Option(None, help="radial: number of spokes"),
+    rings: int = typer.Option(None, help="radial: number of ring roads"),
+    lanes: int = typer.Option(None, help="lanes per direction"),
+) -> None:
+    """Build town networks, spawn points and evaluation routes from their source specs."""
+    from drivevlm_sumo.nets.generate import generate_spec
+    from drivevlm_sumo.nets.registry import TOWNS, make_builtin, make_town, write_spec
+    from drivevlm_sumo.nets.spec import parse_spec
+
+    try:
+        if generate:
+            if out is None:
+                raise ConfigError("--generate needs --out DIR")
+            params = {"rows": rows, "cols": cols, "block_m": block_m, "arms": arms,
+                      "rings": rings, "lanes": lanes}
+            if generate == "radial":
+                params = {k: params[k] for k in ("arms", "rings", "lanes")}
+            else:
+                params.pop("arms"), params.pop("rings")
+            spec_dict = generate_spec(generate, name or out.name, seed=seed, **params)
+            write_spec(spec_dict, out / "town.yaml")
+            files = make_town(parse_spec(spec_dict, str(out / "town.yaml")), out)
+            console.print(f"built {files.net} ({len(files.load_points())} spawn points, "
+                          f"{len(files.load_routes())} routes)")
+            return
+        names = list(TOWNS) if all_towns else [town] if town else []
+        if not names:
+            raise ConfigError("give --town NAME, --all or --generate grid|radial|random")
+        for t in names:
+            if t not in TOWNS:
+                raise unknown_choice("town", t, TOWNS)
+            files = make_builtin(t)
+            console.print(f"built {files.net} ({len(files.load_points())} spawn points, "
+                          f"{len(files.load_routes())} routes)")
+    except ConfigError as exc:
+        _fail(exc)
+
+
+def _summary(episodes: pd.DataFrame) -> None:
+    table = Table(title="episodes")
+    cols = [c for c in SUMMARY if c in episodes]
+    for c in cols:
+        table.add_column(c, justify="right")
+    for _, row in episodes.iterrows():
+        table.add_row(*[_fmt(row[c]) for c in cols])
+    console.print(table)
+
+
+def _fmt(v) -> str:
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.2f}"
+    return str(v)
+
+
+def _drive(policy: str, town: str, density: str, episodes: int, out: Path, seed: int,
+           routes: str, max_steps: int | None, strip: bool) -> pd.DataFrame:
+    from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
+    from drivevlm_sumo.policies import POLICIES
+
+    if policy not in POLICIES:
+        raise unknown_choice("policy", policy, POLICIES)
+    if routes not in ("random", "test"):
+        raise unknown_choice("routes", routes, ["random", "test"])
+    if episodes < 1:
+        raise ConfigError(f"--episodes must be >= 1, got {episodes}")
+    job = DriveJob(policy=policy, town=town, density=_density(density), episodes=episodes,
+                   seed=seed, routes=routes, max_steps=max_steps)
+    frames: list = []
+    steps, eps = run_job(job, frames=frames if strip else None)
+    out.mkdir(parents=True, exist_ok=True)
+    write_parquet(steps, out / "steps.parquet")
+    write_parquet(eps, out / "episodes.parquet")
+    _summary(eps)
+    if strip and frames:
+        path = out / "bev_strip.png"
+        write_strip(frames, path)
+        console.print(f"BEV strip: {path}")
+    errors = eps[eps["termination_reason"] == "error"]
+    for _, row in errors.iterrows():
+        console.print(f"[red]episode {row['episode']} failed:[/red] {row['error']}")
+    console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")
+    return eps
+
+
+def write_strip(frames: list, path: Path, count: int = 8) -> None:
+    """A row of BEV frames sampled evenly over the run, separated by white bars."""
+    idx = np.linspace(0, len(frames) - 1, min(count, len(frames))).round().astype(int)
+    tiles = []
+    for i in idx:
+        ep, step, img = frames[i]
+        tile = img.copy()
+        cv2.putText(tile, f"ep{ep} t={step}", (4, 14), cv2.FONT_HERSHEY_SIMPLEX, 0.4,
+                    (255, 255, 255), 1, cv2.LINE_AA)
+        tiles += [tile, np.full((img.shape[0], 4, 3), 255, np.uint8)]
+    cv2.imwrite(str(path), np.hstack(tiles[:-1])[:, :, ::-1])
+
+
+@app.command()
+def drive(
+    policy: str = typer.Option("autopilot", help="autopilot | stationary | random"),
+    town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),
+    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    episodes: int = typer.Option(2, help="number of episodes"),
+    out: Path = typer.Option(Path("runs/drive"), help="output folder"),
+    seed: int = typer.Option(0, help="seed of the first episode (then +1 per episode)"),
+    routes: str = typer.Option("random", help="random | test (the town's 10 fixed routes)"),
+    max_steps: int = typer.Option(3000, help="step limit per episode"),
+) -> None:
+    """Run a reference policy; writes steps.parquet and episodes.parquet."""
+    try:
+        _drive(policy, town, density, episodes, out, seed, routes, max_steps, strip=False)
+    except ConfigError as exc:
+        _fail(exc)
+
+
+@app.command()
+def quickstart(out: Path = typer.Option(Path("quickstart_out"), help="output folder")) -> None:
+    """The autopilot on town02 at regular density for two episodes, with a BEV strip."""
+    try:
+        _drive("autopilot", "town02", "regular", 2, out, 0, "test", 3000, strip=True)
+    except ConfigError as exc:
+        _fail(exc)
+
+
+if __name__ == "__main__":
+    app()
