@@ -15,19 +15,20 @@ POLICIES = ("autopilot", "stationary", "random")
 
 
 class Autopilot:
-    """Pure pursuit on the route waypoints with a speed profile limited by curvature, the
+    """Stanley steering on the route centre line with a speed profile limited by curvature, the
     gap to actors in the path ahead and red or yellow lights at the next stop line.
 
     It reads the env's own state (waypoints, snapshot, route stops), like CARLA's
     autopilot reads the world: it is a reference driver, not a learner.
     """
 
-    def __init__(self, cruise_kmh: float = 30.0, decel: float = 3.5, stop_gap_m: float = 3.0,
-                 lateral_accel: float = 2.0):
+    def __init__(self, cruise_kmh: float = 30.0, decel: float = 2.5, stop_gap_m: float = 3.0,
+                 lateral_accel: float = 1.5):
         self.cruise = cruise_kmh / 3.6
         self.decel = decel
         self.stop_gap = stop_gap_m
         self.lateral_accel = lateral_accel
+        self.stanley_gain = 1.5
 
     def __call__(self, env) -> np.ndarray:
         env = env.unwrapped
@@ -35,30 +36,36 @@ class Autopilot:
         wp = env.waypoints  # (15, 2) ego frame, 2 m apart
         cfg = env.cfg.ego
         v = st.speed
-        # steering: pure pursuit on a speed-dependent look-ahead point
-        look = float(np.clip(0.4 * v + 3.0, 3.0, 12.0))
-        dist = np.hypot(wp[:, 0], wp[:, 1])
-        j = int(min(np.searchsorted(dist, look), len(wp) - 1))
-        tx, ty = wp[j]
-        tx += 0.5 * cfg.wheelbase_m  # pure pursuit steers the rear axle onto the path
-        curvature = 2.0 * ty / max(tx * tx + ty * ty, 1e-6)
-        delta = math.atan(curvature * cfg.wheelbase_m)
+        # steering: Stanley on the front axle (heading error + cross-track term), which keeps
+        # the front of the car on the path through tight junction turns
+        half_wb = 0.5 * cfg.wheelbase_m
+        p = env.tracker.waypoints(env.s_now + half_wb - 2.0, st.xy, st.yaw)[:2]
+        path_heading = math.atan2(p[1, 1] - p[0, 1], p[1, 0] - p[0, 0])
+        cross = p[0, 1] * math.cos(path_heading) - (p[0, 0] - half_wb) * math.sin(path_heading)
+        delta = path_heading + math.atan2(self.stanley_gain * cross, v + 1.0)
         steer = float(np.clip(-delta / math.radians(cfg.max_steer_deg), -1.0, 1.0))
-        # speed: cruise, limited by the curvature at each waypoint ahead (reachable by
-        # braking at `decel` from here), by obstacles and by lights
+        # speed: cruise, limited by the curvature at each waypoint ahead, by obstacles and by
+        # lights; brake at the deceleration the tightest of those constraints needs
         path = np.vstack([[0.0, 0.0], wp])
         step = np.hypot(*np.diff(path, axis=0).T)
         heading = np.arctan2(*np.diff(path, axis=0)[:, ::-1].T)
         kappa = np.abs(np.diff(np.unwrap(heading))) / np.maximum(step[1:], 1e-3)
-        v_curve = np.sqrt(self.lateral_accel / np.maximum(kappa, 1e-4))
-        s_ahead = np.cumsum(step)[:-1]
-        target = min(self.cruise, float(np.min(np.sqrt(v_curve**2 + 2 * self.decel * s_ahead))))
+        v_lim = list(np.sqrt(self.lateral_accel / np.maximum(kappa, 1e-4)))
+        s_lim = list(np.cumsum(step)[:-1])
         gap = min(self._actor_gap(env, wp), self._light_gap(env))
         if gap < math.inf:
-            target = min(target, math.sqrt(max(0.0, 2.0 * self.decel * (gap - self.stop_gap))))
+            v_lim.append(0.0)
+            s_lim.append(gap - self.stop_gap)
+        v_lim_a, s_lim_a = np.array(v_lim), np.array(s_lim)
+        target = min(self.cruise, float(np.min(np.sqrt(
+            v_lim_a**2 + 2 * self.decel * np.maximum(s_lim_a, 0.0)))))
+        need = (v * v - v_lim_a**2) / (2 * np.maximum(s_lim_a, 0.3))
+        need = float(need[v_lim_a < v].max()) if np.any(v_lim_a < v) else 0.0
         accel = 2.0 * (target - v)
-        if target < 0.5 and gap - self.stop_gap < 2.0:
-            accel = -cfg.max_brake
+        if need > 0.5 * self.decel:
+            accel = min(accel, -1.2 * need)
+        if gap - self.stop_gap < 0.5 and v < 1.0:
+            accel = -cfg.max_brake  # hold still at the stop point
         throttle = accel / cfg.max_accel if accel >= 0 else accel / cfg.max_brake
         return np.array([steer, float(np.clip(throttle, -1.0, 1.0))], dtype=np.float32)
 

@@ -12,6 +12,7 @@ import sumolib
 from drivevlm_sumo.errors import ConfigError
 
 PASSENGER = "passenger"
+LANE_CHANGE_M = 30.0
 
 
 def resample(points: np.ndarray, spacing: float) -> np.ndarray:
@@ -125,7 +126,9 @@ class RoadNetwork:
         for k, lane in enumerate(lanes):
             shape = np.asarray(lane.getShape(), dtype=float)
             if k == 0 and lane is not first:
-                shape = _blend(np.asarray(first.getShape(), dtype=float), shape)
+                # change lanes over the 30 m after the start (or what is left of the edge)
+                s_to = min(start_pos + LANE_CHANGE_M, max(start_pos, lane.getLength() - 5.0))
+                shape = _blend(np.asarray(first.getShape(), dtype=float), shape, start_pos, s_to)
             s0 = start_pos if k == 0 else 0.0
             s1 = end_pos if k == len(lanes) - 1 else 1e9
             # lane positions are measured along the lane's own (possibly shorter) shape
@@ -148,9 +151,11 @@ def _shape_length(shape: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(shape, axis=0), axis=1).sum())
 
 
-def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Move smoothly from polyline a to parallel polyline b over their common length."""
+def _blend(a: np.ndarray, b: np.ndarray, s_from: float, s_to: float) -> np.ndarray:
+    """Follow polyline a until arc length s_from, move over to parallel b until s_to."""
     ra, rb = resample(a, 1.0), resample(b, 1.0)
     n = min(len(ra), len(rb))
-    w = np.clip((np.arange(n) / max(n - 1, 1) - 0.2) / 0.6, 0.0, 1.0)[:, None]
+    s = np.arange(n, dtype=float)
+    w = np.clip((s - s_from) / max(s_to - s_from, 1e-6), 0.0, 1.0)
+    w = (3 * w**2 - 2 * w**3)[:, None]  # smooth start and end of the lane change
     return (1 - w) * ra[:n] + w * rb[:n]
