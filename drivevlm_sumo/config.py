@@ -108,7 +108,9 @@ class TerminationConfig:
     max_distance_m: float = 3000.0
     max_steps: int | None = None
     terminate_on_collision: bool = True
-    sidewalk_is_drivable: bool = False
+    # static infrastructure is whatever lies beyond the road, junction and sidewalk surfaces;
+    # True also counts mounting the sidewalk as a static collision
+    sidewalk_collision: bool = False
 
     def __post_init__(self) -> None:
         _check_positive(self, "stuck_time_s", "max_lateral_m", "max_distance_m")

@@ -230,7 +230,7 @@ class DriveVLMSumoEnv(gym.Env):
             return {"other_id": snap.ids[hit], "other_class": snap.class_name(hit),
                     "ego_speed_kmh": speed_kmh}
         where = static_collision(corners, self.surfaces,
-                                 self.cfg.termination.sidewalk_is_drivable)
+                                 self.cfg.termination.sidewalk_collision)
         if where is not None:
             return {"other_id": where, "other_class": "static", "ego_speed_kmh": speed_kmh}
         return None

@@ -43,8 +43,9 @@ def actor_collision(ego_corners: np.ndarray, ego_xy: np.ndarray, ego_z: float,
 
 
 def static_collision(ego_corners: np.ndarray, surfaces: TownMap,
-                     sidewalk_is_drivable: bool) -> str | None:
-    """'offroad' or 'sidewalk' when part of the footprint leaves the drivable surface.
+                     sidewalk_collision: bool) -> str | None:
+    """'offroad' when part of the footprint leaves the road, junction and sidewalk surfaces;
+    'sidewalk' when it is on a sidewalk and ``sidewalk_collision`` is set.
 
     Checks the four corners and the four side midpoints (plain Python: 8 points are too
     few for numpy to pay off on the hot path).
@@ -60,6 +61,6 @@ def static_collision(ego_corners: np.ndarray, surfaces: TownMap,
         label = labels[row, col] if 0 <= col < w and 0 <= row < h else OFFROAD
         if label == OFFROAD:
             return "offroad"
-        if label == SIDEWALK and not sidewalk_is_drivable:
+        if label == SIDEWALK and sidewalk_collision:
             found = "sidewalk"
     return found
