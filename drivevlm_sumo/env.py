@@ -35,7 +35,7 @@ from drivevlm_sumo.sim.collision import actor_collision, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
 from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lane_index
 from drivevlm_sumo.sim.session import SumoSession
-from drivevlm_sumo.sim.snapshot import EGO_ID, Snapshot, read_snapshot
+from drivevlm_sumo.sim.snapshot import EGO_ID, Snapshot, read_snapshot, subscribe_around_ego
 from drivevlm_sumo.sim.traffic import TrafficManager
 
 OBSERVATION_KEYS = ("bev", "ego_state", "waypoints")
@@ -146,6 +146,7 @@ class DriveVLMSumoEnv(gym.Env):
         sp = self.points[first.start]
         state = EgoState(sp.x, sp.y, math.radians(90.0 - sp.angle), 0.0)
         self.ego.insert(state, list(first.edges), lane_index(sp.lane), sp.pos)
+        subscribe_around_ego(self.cfg.sim.snapshot_radius_m)
         self.session.step()  # the ego takes its place before any traffic is inserted
         self.step_count = 0
         self.distance_m = 0.0
@@ -154,7 +155,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.collisions = 0
         self.last_collision: dict | None = None
         for _ in range(max(1, self.cfg.sim.warmup_steps)):
-            self.traffic.maintain(self.ego.state.xy)
+            self.traffic.maintain(self.ego.state.xy, others=1)
             self.ego.sync()
             self.session.step()
         self.time0 = self.session.time_s
@@ -175,7 +176,7 @@ class DriveVLMSumoEnv(gym.Env):
         prev = self.ego.state.xy
         self._apply(steer, throttle, dt)
         t1 = time.perf_counter()
-        self.traffic.maintain(self.ego.state.xy)
+        self.traffic.maintain(self.ego.state.xy, others=1)
         self.session.step()
         t2 = time.perf_counter()
         self.snapshot = snap = read_snapshot(self.tls_ids)
@@ -220,6 +221,7 @@ class DriveVLMSumoEnv(gym.Env):
         st = self.ego.state
         edge, pos, lane = libsumo.simulation.convertRoad(st.x, st.y, False, "passenger")
         self.ego.insert(st, [edge], lane, max(0.0, pos - 0.5 * self.cfg.ego.length_m))
+        subscribe_around_ego(self.cfg.sim.snapshot_radius_m)
         self._ego_missing = False
 
     def _check_collision(self, snap: Snapshot) -> dict | None:

@@ -62,10 +62,12 @@ class BEVRenderer:
         u, v = int((xy[0] - t.x0) * ppm) - self.half_win, int((t.y1 - xy[1]) * ppm) - self.half_win
         u0, v0 = max(u, 0), max(v, 0)
         window = t.image[v0: v + 2 * self.half_win, u0: u + 2 * self.half_win]
+        if window.size == 0:  # far outside the town
+            window = t.image[:1, :1]
         ax, ay = ppm * (t.x0 - xy[0]) + u0, ppm * (t.y1 - xy[1]) - v0
         m = np.array([[s, c, self.centre + s * ax - c * ay],
                       [-c, s, self.centre - c * ax - s * ay]])
-        img = cv2.warpAffine(np.ascontiguousarray(window), m, (cfg.size, cfg.size),
+        img = cv2.warpAffine(window, m, (cfg.size, cfg.size),
                              flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT,
                              borderValue=PALETTE["offroad"])
         # world -> fixed-point BEV pixels, as one affine map

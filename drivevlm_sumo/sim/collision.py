@@ -7,9 +7,10 @@ import numpy as np
 
 from drivevlm_sumo.render.town_map import OFFROAD, SIDEWALK, TownMap
 from drivevlm_sumo.sim.ego import rectangles
-from drivevlm_sumo.sim.snapshot import Snapshot
+from drivevlm_sumo.sim.snapshot import CLASS_SIZE, Snapshot
 
 LEVEL_GAP_M = 3.0  # actors this far above/below (bridges) cannot touch the ego
+HALF_DIAGONAL = [float(np.hypot(*(size / 2))) for size in CLASS_SIZE]
 
 
 def overlapping(ego_corners: np.ndarray, corners: np.ndarray) -> np.ndarray:
@@ -27,19 +28,27 @@ def overlapping(ego_corners: np.ndarray, corners: np.ndarray) -> np.ndarray:
 
 def actor_collision(ego_corners: np.ndarray, ego_xy: np.ndarray, ego_z: float,
                     snap: Snapshot) -> int | None:
-    """Index of the nearest actor whose footprint overlaps the ego's, or None."""
-    if len(snap.ids) == 0:
+    """Index of the nearest actor whose footprint overlaps the ego's, or None.
+
+    A distance filter over the snapshot (plain Python: a few dozen actors cost less than
+    numpy's per-call overhead), then the exact test on the one or two close enough to touch.
+    """
+    ex, ey = float(ego_xy[0]), float(ego_xy[1])
+    reach = float(np.hypot(*(ego_corners[0] - ego_xy)))  # the ego's half-diagonal
+    cls = snap.cls.tolist()
+    # bounding circles first: only actors whose circle meets the ego's get the exact test
+    near = [i for i, (x, y) in enumerate(snap.xy.tolist())
+            if (x - ex) ** 2 + (y - ey) ** 2 < (reach + HALF_DIAGONAL[cls[i]]) ** 2
+            and abs(snap.z[i] - ego_z) < LEVEL_GAP_M]
+    if not near:
         return None
-    d2 = np.square(snap.xy - ego_xy).sum(axis=1)
-    near = np.flatnonzero(d2 < 36.0)  # no footprint here reaches past 6 m
-    if len(near) == 0:
-        return None
-    near = near[np.abs(snap.z[near] - ego_z) < LEVEL_GAP_M]
-    corners = rectangles(snap.xy[near], snap.yaw[near], snap.size[near])
-    hit = near[overlapping(ego_corners, corners)]
+    idx = np.array(near)
+    corners = rectangles(snap.xy[idx], snap.yaw[idx], snap.size[idx])
+    hit = idx[overlapping(ego_corners, corners)]
     if len(hit) == 0:
         return None
-    return int(hit[np.argmin(d2[hit])])
+    d2 = np.square(snap.xy[hit] - ego_xy).sum(axis=1)
+    return int(hit[np.argmin(d2)])
 
 
 def static_collision(ego_corners: np.ndarray, surfaces: TownMap,

@@ -13,6 +13,8 @@ from drivevlm_sumo.config import EgoConfig
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.sim.snapshot import EGO_ID
 
+MATCH_RADIUS_M = 10.0  # SUMO looks for the ego's lane this close (default 100 m: slower)
+
 
 @dataclass
 class EgoState:
@@ -29,17 +31,23 @@ class EgoState:
 
 
 def validate_action(action) -> tuple[float, float]:
-    """A finite (steer, throttle/brake) pair in [-1, 1]^2, or a ConfigError naming it."""
-    a = np.asarray(action, dtype=float).reshape(-1)
-    if a.shape != (2,):
-        raise ConfigError(f"action must have 2 entries (steer, throttle/brake), got {action!r}")
-    if not np.all(np.isfinite(a)):
-        raise ConfigError(f"action {a.tolist()} contains NaN or inf; both entries must be "
-                          "finite numbers in [-1, 1]")
-    if np.any(np.abs(a) > 1.0 + 1e-6):
-        raise ConfigError(f"action {a.tolist()} is out of range; steer and throttle/brake "
-                          "must lie in [-1, 1]")
-    return float(np.clip(a[0], -1, 1)), float(np.clip(a[1], -1, 1))
+    """A finite (steer, throttle/brake) pair in [-1, 1]^2, or a ConfigError naming it.
+
+    Plain Python on purpose: this runs every step on two numbers.
+    """
+    try:
+        if len(action) != 2:
+            raise TypeError
+        steer, throttle = float(action[0]), float(action[1])
+    except (TypeError, ValueError):
+        raise ConfigError(f"action must be 2 numbers (steer, throttle/brake), got {action!r}")
+    if not (math.isfinite(steer) and math.isfinite(throttle)):
+        raise ConfigError(f"action [{steer}, {throttle}] contains NaN or inf; both entries "
+                          "must be finite numbers in [-1, 1]")
+    if abs(steer) > 1.0 + 1e-6 or abs(throttle) > 1.0 + 1e-6:
+        raise ConfigError(f"action [{steer}, {throttle}] is out of range; steer and "
+                          "throttle/brake must lie in [-1, 1]")
+    return min(max(steer, -1.0), 1.0), min(max(throttle, -1.0), 1.0)
 
 
 def bicycle_step(state: EgoState, steer: float, throttle: float, dt: float,
@@ -88,7 +96,8 @@ class EgoVehicle:
         """Write pose and speed into SUMO (free placement, keepRoute=2)."""
         fx, fy = self.front(self.state)
         angle = 90.0 - math.degrees(self.state.yaw)
-        libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=2)
+        libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=2,
+                                 matchThreshold=MATCH_RADIUS_M)
         libsumo.vehicle.setSpeed(EGO_ID, self.state.speed)
 
     def apply(self, steer: float, throttle: float, dt: float) -> EgoState:

@@ -17,6 +17,7 @@ def sumo_args(net: Path, seed: int, sim: SimConfig) -> list[str]:
     return [
         "sumo", "-n", str(net), "--additional-files", str(VTYPES),
         "--step-length", str(sim.step_length_s), "--seed", str(seed),
+        "--default.action-step-length", str(sim.action_step_s),
         "--lateral-resolution", str(sim.lateral_resolution_m),
         "--routing-algorithm", "astar", "--collision.action", "none",
         "--time-to-teleport", str(sim.time_to_teleport_s), "--max-depart-delay", "2",

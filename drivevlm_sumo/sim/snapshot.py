@@ -6,20 +6,25 @@ from dataclasses import dataclass
 
 import libsumo
 import numpy as np
+from libsumo import constants as tc
 
 from drivevlm_sumo.config import ACTOR_CLASSES
 
 EGO_ID = "ego"
 VEHICLE, MOTORCYCLE, BICYCLE, PEDESTRIAN = range(4)
-# vehicle ids start with a class letter (see traffic.py); persons are pedestrians
-PREFIX_CLASS = {"c": VEHICLE, "m": MOTORCYCLE, "b": BICYCLE}
+# vehicle ids start with a class letter (see traffic.py); persons ("p…") are pedestrians
+PREFIX_CLASS = {"c": VEHICLE, "m": MOTORCYCLE, "b": BICYCLE, "p": PEDESTRIAN}
 # footprint (length, width) per class, as in vtypes.add.xml
 CLASS_SIZE = np.array([[4.5, 1.8], [2.2, 0.8], [1.8, 0.65], [0.3, 0.5]])
+HALF_OFFSET = np.array([2.25, 1.1, 0.9, 0.0])  # front bumper to centre, per class
 
 
 @dataclass
 class Snapshot:
-    """Actors other than the ego at one step. Positions are footprint centres."""
+    """Actors other than the ego within the snapshot radius at one step.
+
+    Positions are footprint centres.
+    """
 
     time_s: float
     ids: list[str]
@@ -41,24 +46,32 @@ class Snapshot:
         return int(np.count_nonzero(self.cls == cls))
 
 
-def read_snapshot(tls_ids: tuple[str, ...]) -> Snapshot:
-    """Read every vehicle and person (libsumo getters beat subscriptions here)."""
+CONTEXT_VARS = (tc.VAR_POSITION3D, tc.VAR_ANGLE, tc.VAR_SPEED)
+
+
+def subscribe_around_ego(radius_m: float) -> None:
+    """Ask SUMO for every vehicle and person within ``radius_m`` of the ego each step.
+
+    A context subscription does the range query in C++ during the step, so the snapshot
+    holds the actors that matter to the ego rather than the whole town.
+    """
     veh = libsumo.vehicle
-    per = libsumo.person
-    vids = [v for v in veh.getIDList() if v != EGO_ID]
-    pids = list(per.getIDList())
-    vp, va, vs = veh.getPosition3D, veh.getAngle, veh.getSpeed
-    pp, pa, ps = per.getPosition3D, per.getAngle, per.getSpeed
-    rows = [(*vp(v), va(v), vs(v)) for v in vids]
-    rows += [(*pp(p), pa(p), ps(p)) for p in pids]
-    data = np.array(rows, dtype=float).reshape(-1, 5)
-    cls = np.array([PREFIX_CLASS.get(v[0], VEHICLE) for v in vids] + [PEDESTRIAN] * len(pids),
-                   dtype=np.int8)
+    veh.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, CONTEXT_VARS)
+    veh.subscribeContext(EGO_ID, tc.CMD_GET_PERSON_VARIABLE, radius_m, CONTEXT_VARS)
+
+
+def read_snapshot(tls_ids: tuple[str, ...]) -> Snapshot:
+    """The actors around the ego from its context subscriptions, plus light states."""
+    found = libsumo.vehicle.getContextSubscriptionResults(EGO_ID)
+    ids = [k for k in found if k != EGO_ID]
+    pos, ang, spd = CONTEXT_VARS
+    data = np.array([(*found[k][pos], found[k][ang], found[k][spd]) for k in ids],
+                    dtype=float).reshape(-1, 5)
+    cls = np.array([PREFIX_CLASS.get(k[0], VEHICLE) for k in ids], dtype=np.int8)
     yaw = np.radians(90.0 - data[:, 3])
-    # SUMO reports a vehicle's front bumper; move to the footprint centre
-    half = CLASS_SIZE[cls, 0] * 0.5
-    half[len(vids):] = 0.0
+    # SUMO reports a vehicle's front bumper (a person's centre): move to the footprint centre
+    half = HALF_OFFSET[cls]
     xy = data[:, :2] - half[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
     tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in tls_ids}
-    return Snapshot(libsumo.simulation.getTime(), vids + pids, cls, xy, data[:, 2].copy(), yaw,
+    return Snapshot(libsumo.simulation.getTime(), ids, cls, xy, data[:, 2].copy(), yaw,
                     data[:, 4].copy(), tls)

@@ -86,17 +86,24 @@ class TrafficManager:
             libsumo.person.appendStage(pid, stage)
         libsumo.person.setSpeed(pid, float(self.rng.uniform(*PED_SPEED_RANGE)))
 
-    def maintain(self, focus: np.ndarray | None = None) -> None:
-        """Top every class up to its target (present in the network or waiting to enter)."""
-        present = {"c": 0, "m": 0, "b": 0}
-        for v in libsumo.vehicle.getIDList():
-            if v[0] in present:
-                present[v[0]] += 1
-        for v in libsumo.simulation.getPendingVehicles():
-            if v[0] in present:
-                present[v[0]] += 1
-        for kind, (_, prefix, _) in VEHICLE_KINDS.items():
-            for _ in range(getattr(self.counts, kind) - present[prefix]):
-                self.add_vehicle(kind)
-        for _ in range(self.counts.pedestrian - libsumo.person.getIDCount()):
+    def maintain(self, focus: np.ndarray | None = None, others: int = 0) -> None:
+        """Top every class up to its target (present in the network or waiting to enter).
+
+        ``others`` counts vehicles in the network that are not background traffic (the ego).
+        """
+        counts = self.counts
+        pending = libsumo.simulation.getPendingVehicles()
+        if libsumo.vehicle.getIDCount() + len(pending) < self._vehicle_target + others:
+            present = {"c": 0, "m": 0, "b": 0}
+            for v in (*libsumo.vehicle.getIDList(), *pending):
+                if v[0] in present:
+                    present[v[0]] += 1
+            for kind, (_, prefix, _) in VEHICLE_KINDS.items():
+                for _ in range(getattr(counts, kind) - present[prefix]):
+                    self.add_vehicle(kind)
+        for _ in range(counts.pedestrian - libsumo.person.getIDCount()):
             self.add_pedestrian(focus)
+
+    @property
+    def _vehicle_target(self) -> int:
+        return self.counts.vehicle + self.counts.motorcycle + self.counts.bicycle

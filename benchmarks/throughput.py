@@ -1,0 +1,111 @@
+"""Env throughput next to the raw SUMO step rate of the same simulation.
+
+    python benchmarks/throughput.py [--town town02] [--density regular] [--steps 3000]
+
+Raw SUMO: the same network and background traffic (the same TrafficManager keeping the
+same counts), stepped without the env. Env: ``gym.make("DriveVLMSumo-v0")`` with the BEV
+observation, driven by the autopilot; only ``env.step`` is timed (the policy and resets are
+not), and the time is split per stage. Runs pinned to one core by default.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import time
+
+import gymnasium as gym
+import numpy as np
+
+import drivevlm_sumo  # noqa: F401  (registers the env)
+from drivevlm_sumo.config import SimConfig, resolve_density
+from drivevlm_sumo.nets.registry import town_files
+from drivevlm_sumo.policies import Autopilot
+from drivevlm_sumo.render.town_map import _network
+from drivevlm_sumo.sim.session import SumoSession
+from drivevlm_sumo.sim.traffic import TrafficManager
+
+
+def raw_sumo_rate(town: str, density: str, steps: int, seed: int) -> float:
+    files = town_files(town)
+    network = _network(files.net)
+    session = SumoSession(files.net, SimConfig())
+    session.load(seed)
+    traffic = TrafficManager(network, resolve_density(density), np.random.default_rng(seed))
+    xmin, ymin, xmax, ymax = network.net.getBoundary()
+    focus = np.array([(xmin + xmax) / 2, (ymin + ymax) / 2])
+    for _ in range(50):
+        traffic.maintain(focus)
+        session.step()
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        traffic.maintain(focus)
+        session.step()
+    rate = steps / (time.perf_counter() - t0)
+    session.close()
+    return rate
+
+
+def env_rate(town: str, density: str, steps: int, seed: int) -> dict:
+    env = gym.make("DriveVLMSumo-v0", town=town, density=density,
+                   observations=("bev", "ego_state", "waypoints"))
+    policy = Autopilot()
+    env.reset(seed=seed)
+    inner = env.unwrapped
+    inner.timings = dict.fromkeys(inner.timings, 0.0)
+    stepped, spent, resets, reset_time = 0, 0.0, 0, 0.0
+    episode = seed
+    while stepped < steps:
+        action = policy(env)
+        t0 = time.perf_counter()
+        _, _, terminated, truncated, _ = env.step(action)
+        spent += time.perf_counter() - t0
+        stepped += 1
+        if terminated or truncated:
+            episode += 1
+            t1 = time.perf_counter()
+            env.reset(seed=episode)
+            reset_time += time.perf_counter() - t1
+            resets += 1
+    stages = {k: v / stepped * 1e6 for k, v in inner.timings.items()}
+    env.close()
+    return {"steps_per_s": stepped / spent, "us_per_step": spent / stepped * 1e6,
+            "stage_us": stages, "resets": resets,
+            "reset_ms": reset_time / max(resets, 1) * 1e3}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--town", default="town02")
+    ap.add_argument("--density", default="regular")
+    ap.add_argument("--steps", type=int, default=3000)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--all-cores", action="store_true", help="do not pin to one core")
+    ap.add_argument("--json", help="also write the figures to this file")
+    args = ap.parse_args()
+    if not args.all_cores and hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    raw = raw_sumo_rate(args.town, args.density, args.steps, args.seed)
+    env = env_rate(args.town, args.density, args.steps, args.seed)
+    other = env["us_per_step"] - sum(env["stage_us"].values())
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"python {platform.python_version()}")
+    print(f"{args.town} / {args.density}, {args.steps} steps of 0.1 s, BEV observation")
+    print(f"raw SUMO step rate      : {raw:8.0f} steps/s")
+    print(f"env step rate (BEV)     : {env['steps_per_s']:8.0f} steps/s "
+          f"({env['steps_per_s'] / raw:.0%} of raw SUMO)")
+    print(f"time per env step       : {env['us_per_step']:8.0f} us")
+    for k, v in env["stage_us"].items():
+        print(f"  {k:22s}: {v:8.0f} us")
+    print(f"  {'other (obs, info, wrappers)':22s}: {other:8.0f} us")
+    print(f"resets: {env['resets']} at {env['reset_ms']:.0f} ms each")
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump({"raw_sumo_steps_per_s": raw, **env, "town": args.town,
+                       "density": args.density}, fh, indent=1)
+
+
+if __name__ == "__main__":
+    main()
