@@ -2,10 +2,17 @@
 
     python benchmarks/throughput.py [--town town02] [--density regular] [--steps 3000]
 
-Raw SUMO: the same network and background traffic (the same TrafficManager keeping the
-same counts), stepped without the env. Env: ``gym.make("DriveVLMSumo-v0")`` with the BEV
-observation, driven by the autopilot; only ``env.step`` is timed (the policy and resets are
-not), and the time is split per stage. Runs pinned to one core by default.
+Env: ``gym.make("DriveVLMSumo-v0")`` with the BEV observation, driven by the autopilot;
+only ``env.step`` is timed (the policy and resets are not), split per stage.
+
+Raw SUMO, two ways:
+- same simulation: the env's episodes replayed without the env: the same seeds, traffic
+  and ego actions, but each step only integrates the ego, tops up traffic and steps SUMO
+  (no snapshot, collisions, route tracking, BEV or info). The env/raw ratio is the env's
+  own overhead.
+- traffic only: the same network and traffic counts with no ego at all.
+
+Runs pinned to one core by default.
 """
 
 from __future__ import annotations
@@ -55,25 +62,43 @@ def env_rate(town: str, density: str, steps: int, seed: int) -> dict:
     env.reset(seed=seed)
     inner = env.unwrapped
     inner.timings = dict.fromkeys(inner.timings, 0.0)
-    stepped, spent, resets, reset_time = 0, 0.0, 0, 0.0
-    episode = seed
-    while stepped < steps:
+    spent, reset_time = 0.0, 0.0
+    episodes: list[tuple[int, list]] = [(seed, [])]
+    for _ in range(steps):
         action = policy(env)
+        episodes[-1][1].append(action)
         t0 = time.perf_counter()
         _, _, terminated, truncated, _ = env.step(action)
         spent += time.perf_counter() - t0
-        stepped += 1
         if terminated or truncated:
-            episode += 1
+            nxt = episodes[-1][0] + 1
             t1 = time.perf_counter()
-            env.reset(seed=episode)
+            env.reset(seed=nxt)
             reset_time += time.perf_counter() - t1
-            resets += 1
-    stages = {k: v / stepped * 1e6 for k, v in inner.timings.items()}
+            episodes.append((nxt, []))
+    stages = {k: v / steps * 1e6 for k, v in inner.timings.items()}
     env.close()
-    return {"steps_per_s": stepped / spent, "us_per_step": spent / stepped * 1e6,
-            "stage_us": stages, "resets": resets,
-            "reset_ms": reset_time / max(resets, 1) * 1e3}
+    return {"steps_per_s": steps / spent, "us_per_step": spent / steps * 1e6,
+            "stage_us": stages, "resets": len(episodes) - 1,
+            "reset_ms": reset_time / max(len(episodes) - 1, 1) * 1e3, "episodes": episodes}
+
+
+def replay_rate(town: str, density: str, episodes: list[tuple[int, list]]) -> float:
+    """The env's episodes again, with only the ego, traffic and SUMO stepped."""
+    env = gym.make("DriveVLMSumo-v0", town=town, density=density).unwrapped
+    dt = env.cfg.sim.step_length_s
+    spent, steps = 0.0, 0
+    for ep_seed, actions in episodes:
+        env.reset(seed=ep_seed)
+        t0 = time.perf_counter()
+        for steer, throttle in actions:
+            env.ego.apply(float(steer), float(throttle), dt)
+            env.traffic.maintain(env.ego.state.xy, others=1)
+            env.session.step()
+        spent += time.perf_counter() - t0
+        steps += len(actions)
+    env.close()
+    return steps / spent
 
 
 def main() -> None:
@@ -87,13 +112,15 @@ def main() -> None:
     args = ap.parse_args()
     if not args.all_cores and hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
-    raw = raw_sumo_rate(args.town, args.density, args.steps, args.seed)
+    traffic_only = raw_sumo_rate(args.town, args.density, args.steps, args.seed)
     env = env_rate(args.town, args.density, args.steps, args.seed)
+    raw = replay_rate(args.town, args.density, env.pop("episodes"))
     other = env["us_per_step"] - sum(env["stage_us"].values())
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"python {platform.python_version()}")
     print(f"{args.town} / {args.density}, {args.steps} steps of 0.1 s, BEV observation")
-    print(f"raw SUMO step rate      : {raw:8.0f} steps/s")
+    print(f"raw SUMO, traffic only  : {traffic_only:8.0f} steps/s")
+    print(f"raw SUMO, same sim.     : {raw:8.0f} steps/s (the env's episodes, no env work)")
     print(f"env step rate (BEV)     : {env['steps_per_s']:8.0f} steps/s "
           f"({env['steps_per_s'] / raw:.0%} of raw SUMO)")
     print(f"time per env step       : {env['us_per_step']:8.0f} us")
@@ -103,7 +130,8 @@ def main() -> None:
     print(f"resets: {env['resets']} at {env['reset_ms']:.0f} ms each")
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump({"raw_sumo_steps_per_s": raw, **env, "town": args.town,
+            json.dump({"raw_sumo_steps_per_s": raw, "raw_traffic_only_steps_per_s": traffic_only,
+                       **env, "town": args.town,
                        "density": args.density}, fh, indent=1)
 
 

@@ -126,7 +126,7 @@ class SimConfig:
 
     step_length_s: float = 0.1
     lateral_resolution_m: float = 0.8  # sublane model, for motorcycles and bicycles
-    action_step_s: float = 0.1  # how often SUMO drivers decide (their reaction time)
+    action_step_s: float = 0.2  # how often SUMO drivers decide (their reaction time)
     warmup_steps: int = 20
     pedestrian_radius_m: float = 80.0  # pedestrians are routed around the ego
     snapshot_radius_m: float = 60.0  # actors farther from the ego are not read each step

@@ -151,7 +151,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.step_count = 0
         self.distance_m = 0.0
         self.routes_done = 0
-        self.stuck_s = 0.0
+        self.stuck_steps = 0
         self.collisions = 0
         self.last_collision: dict | None = None
         for _ in range(max(1, self.cfg.sim.warmup_steps)):
@@ -227,7 +227,7 @@ class DriveVLMSumoEnv(gym.Env):
     def _check_collision(self, snap: Snapshot) -> dict | None:
         corners = self.ego.footprint()
         speed_kmh = self.ego.state.speed * 3.6
-        hit = actor_collision(corners, self.ego.state.xy, self.ego_z, snap)
+        hit = actor_collision(corners, (self.ego.state.x, self.ego.state.y), self.ego_z, snap)
         if hit is not None:
             return {"other_id": snap.ids[hit], "other_class": snap.class_name(hit),
                     "ego_speed_kmh": speed_kmh}
@@ -256,14 +256,15 @@ class DriveVLMSumoEnv(gym.Env):
         tc = self.cfg.termination
         dt = self.cfg.sim.step_length_s
         speed_kmh = self.ego.state.speed * 3.6
-        self.stuck_s = self.stuck_s + dt if speed_kmh < tc.stuck_speed_kmh else 0.0
+        # count steps, not summed seconds: 900 x 0.1 s must be exactly 90 s
+        self.stuck_steps = self.stuck_steps + 1 if speed_kmh < tc.stuck_speed_kmh else 0
         if collision is not None:
             self.collisions += 1
             if tc.terminate_on_collision:
                 return "collision"
         if abs(lateral) > tc.max_lateral_m:
             return "off_lane"
-        if self.stuck_s > tc.stuck_time_s:
+        if self.stuck_steps > round(tc.stuck_time_s / dt):
             return "stuck"
         if arrived:
             return "arrived"
@@ -295,8 +296,8 @@ class DriveVLMSumoEnv(gym.Env):
                                         np.float32)
         self.waypoints = self.tracker.waypoints(self.s_now, st.xy, st.yaw)
         if "waypoints" in self.observation_keys:
-            obs["waypoints"] = np.clip(self.waypoints, -WAYPOINT_LIMIT_M,
-                                       WAYPOINT_LIMIT_M).astype(np.float32)
+            wp = self.waypoints.astype(np.float32)
+            obs["waypoints"] = np.clip(wp, -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M, out=wp)
         self._last_obs = obs
         return obs
 
@@ -317,8 +318,17 @@ class DriveVLMSumoEnv(gym.Env):
             "termination_reason": reason,
             "route": self.route_mode if self.route_mode != "random" else None,
             "ego_pose": (st.x, st.y, st.yaw),
-            "actors": {c: self.snapshot.count(i) for i, c in enumerate(ACTOR_CLASSES)},
         }
+
+    def actor_counts(self) -> dict[str, int]:
+        """How many actors of each class are in the whole network now (ego excluded)."""
+        counts = dict.fromkeys(ACTOR_CLASSES, 0)
+        names = {"c": "vehicle", "m": "motorcycle", "b": "bicycle"}
+        for v in libsumo.vehicle.getIDList():
+            if v[0] in names:
+                counts[names[v[0]]] += 1
+        counts["pedestrian"] = libsumo.person.getIDCount()
+        return counts
 
     def render(self):
         if self.render_mode != "rgb_array":

@@ -15,13 +15,12 @@ import numpy as np
 
 from drivevlm_sumo.config import ACTOR_CLASSES, BEVConfig
 from drivevlm_sumo.render.town_map import PALETTE, TownMap
-from drivevlm_sumo.sim.snapshot import Snapshot
+from drivevlm_sumo.sim.snapshot import CLASS_SIZE, Snapshot
 
 SHIFT = 2  # cv2 fixed-point bits for sub-pixel drawing
 cv2.setNumThreads(1)  # per-call thread wake-ups cost more than 224 x 224 images gain
 TL_COLOURS = {"r": PALETTE["tl_red"], "y": PALETTE["tl_yellow"], "g": PALETTE["tl_green"]}
 CLASS_COLOURS = [PALETTE[c] for c in ACTOR_CLASSES]
-CORNER_SIGNS = np.array([1 + 1j, 1 - 1j, -1 - 1j, -1 + 1j])  # FL, FR, RR, RL
 MIN_DRAWN_M = 0.8  # pedestrians would be a pixel wide otherwise
 
 
@@ -34,10 +33,10 @@ class BEVRenderer:
         self.centre = cfg.size / 2.0
         self.radius = cfg.size / cfg.pixels_per_m * 0.75  # half-diagonal, metres
         self.half_win = int(np.ceil(cfg.size * 0.7072)) + 2  # pixels, covers any rotation
-        st = town.stop_lines
-        self.stop_ab = np.array([[s.a, s.b] for s in st]).reshape(-1, 2, 2)
-        self.stop_mid = self.stop_ab.mean(axis=1) if len(st) else np.zeros((0, 2))
-        self.stop_keys = [(s.tls, s.link) for s in st]
+        self.stop_rows = [(sl.tls, sl.link, *sl.a, *sl.b) for sl in town.stop_lines]
+        # half (length, width) drawn per class: pedestrians get a visible minimum
+        self.half_size = [(max(length, MIN_DRAWN_M) / 2, max(width, MIN_DRAWN_M) / 2)
+                          for length, width in CLASS_SIZE.tolist()]
         h = cfg.size / 2.0
         L, W = ego_size[0] * cfg.pixels_per_m / 2, ego_size[1] * cfg.pixels_per_m / 2
         self.ego_poly = np.round(np.array([[h - W, h - L], [h + W, h - L], [h + W, h + L],
@@ -54,56 +53,64 @@ class BEVRenderer:
 
     def render(self, xy: np.ndarray, yaw: float, snap: Snapshot,
                route_ahead: np.ndarray | None) -> np.ndarray:
+        """The BEV at ego pose (xy, yaw). Per-actor work is plain Python: a few dozen
+        actors cost less that way than numpy's per-call overhead."""
         cfg, t = self.cfg, self.town
+        ex, ey = float(xy[0]), float(xy[1])
         c, s = math.cos(yaw), math.sin(yaw)
         ppm = cfg.pixels_per_m
-        # crop the window around the ego first: a contiguous copy stays cache-friendly,
-        # where rotating straight out of the whole town raster misses the cache per pixel
-        u, v = int((xy[0] - t.x0) * ppm) - self.half_win, int((t.y1 - xy[1]) * ppm) - self.half_win
+        # crop the window around the ego, then rotate it into the heading-up frame
+        u, v = int((ex - t.x0) * ppm) - self.half_win, int((t.y1 - ey) * ppm) - self.half_win
         u0, v0 = max(u, 0), max(v, 0)
         window = t.image[v0: v + 2 * self.half_win, u0: u + 2 * self.half_win]
         if window.size == 0:  # far outside the town
             window = t.image[:1, :1]
-        ax, ay = ppm * (t.x0 - xy[0]) + u0, ppm * (t.y1 - xy[1]) - v0
+        ax, ay = ppm * (t.x0 - ex) + u0, ppm * (t.y1 - ey) - v0
         m = np.array([[s, c, self.centre + s * ax - c * ay],
                       [-c, s, self.centre - c * ax - s * ay]])
-        img = cv2.warpAffine(window, m, (cfg.size, cfg.size),
-                             flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT,
-                             borderValue=PALETTE["offroad"])
-        # world -> fixed-point BEV pixels, as one affine map
+        img = cv2.warpAffine(window, m, (cfg.size, cfg.size), flags=cv2.INTER_NEAREST,
+                             borderMode=cv2.BORDER_CONSTANT, borderValue=PALETTE["offroad"])
+        # world -> fixed-point pixels: col = cx - k * y_ego, row = cx - k * x_ego
         k = ppm * (1 << SHIFT)
         cx = self.centre * (1 << SHIFT)
-        a = np.array([[k * s, -k * c], [-k * c, -k * s]])
-        b = np.array([cx - k * (s * xy[0] - c * xy[1]), cx + k * (c * xy[0] + s * xy[1])])
+        radius = self.radius
         width = max(1, int(ppm * 0.5))
-        if len(self.stop_mid) and snap.tls:
-            near = np.flatnonzero(np.abs(self.stop_mid - xy).max(axis=1) < self.radius)
-            if len(near):
-                seg = (self.stop_ab[near] @ a.T + b).astype(np.int32)
-                for j, i in enumerate(near.tolist()):
-                    tls, link = self.stop_keys[i]
-                    state = snap.tls.get(tls, "")
-                    colour = TL_COLOURS.get(state[link].lower() if link < len(state) else "")
-                    if colour is not None:
-                        cv2.line(img, tuple(seg[j, 0]), tuple(seg[j, 1]), colour, width,
-                                 cv2.LINE_8, SHIFT)
+        if snap.tls:
+            for tls, link, x1, y1, x2, y2 in self.stop_rows:
+                if abs(x1 - ex) > radius or abs(y1 - ey) > radius:
+                    continue
+                state = snap.tls.get(tls, "")
+                colour = TL_COLOURS.get(state[link].lower() if link < len(state) else "")
+                if colour is None:
+                    continue
+                d1x, d1y, d2x, d2y = x1 - ex, y1 - ey, x2 - ex, y2 - ey
+                p1 = (int(cx - k * (c * d1y - s * d1x)), int(cx - k * (c * d1x + s * d1y)))
+                p2 = (int(cx - k * (c * d2y - s * d2x)), int(cx - k * (c * d2x + s * d2y)))
+                cv2.line(img, p1, p2, colour, width, cv2.LINE_8, SHIFT)
         if route_ahead is not None and len(route_ahead) > 1:
+            a = np.array([[k * s, -k * c], [-k * c, -k * s]])
+            b = np.array([cx - k * (s * ex - c * ey), cx + k * (c * ex + s * ey)])
             px = (route_ahead @ a.T + b).astype(np.int32)
             cv2.polylines(img, [px], False, PALETTE["route"], width, cv2.LINE_8, SHIFT)
-        if len(snap.ids):
-            near = np.flatnonzero(np.abs(snap.xy - xy).max(axis=1) < self.radius)
-            if len(near):
-                # corners as complex numbers: centre + heading * (half-length, half-width)
-                size = np.maximum(snap.size[near], MIN_DRAWN_M) * 0.5
-                local = (size[:, :1] * CORNER_SIGNS.real + 1j * size[:, 1:] * CORNER_SIGNS.imag)
-                centre = snap.xy[near, 0] + 1j * snap.xy[near, 1]
-                corners = centre[:, None] + np.exp(1j * snap.yaw[near])[:, None] * local
-                pts = np.stack([corners.real, corners.imag], axis=-1) @ a.T + b
-                polys = pts.astype(np.int32)
-                cls = snap.cls[near]
-                for kls in range(len(CLASS_COLOURS)):
-                    sel = cls == kls
-                    if sel.any():
-                        cv2.fillPoly(img, list(polys[sel]), CLASS_COLOURS[kls], cv2.LINE_8, SHIFT)
+        polys: list[list] = [[], [], [], []]
+        for x, y, _, ayaw, _, kls in snap.rows:
+            dx, dy = x - ex, y - ey
+            if abs(dx) > radius or abs(dy) > radius:
+                continue
+            xe, ye = c * dx + s * dy, c * dy - s * dx
+            rel = ayaw - yaw
+            hl, hw = self.half_size[kls]
+            cr, sr = math.cos(rel), math.sin(rel)
+            fx, fy, lx, ly = cr * hl, sr * hl, -sr * hw, cr * hw
+            polys[kls].append([
+                (int(cx - k * (ye + fy + ly)), int(cx - k * (xe + fx + lx))),
+                (int(cx - k * (ye + fy - ly)), int(cx - k * (xe + fx - lx))),
+                (int(cx - k * (ye - fy - ly)), int(cx - k * (xe - fx - lx))),
+                (int(cx - k * (ye - fy + ly)), int(cx - k * (xe - fx + lx))),
+            ])
+        for kls, quads in enumerate(polys):
+            if quads:
+                cv2.fillPoly(img, np.array(quads, np.int32), CLASS_COLOURS[kls], cv2.LINE_8,
+                             SHIFT)
         cv2.fillPoly(img, [self.ego_poly], PALETTE["ego"], cv2.LINE_8, SHIFT)
         return img

@@ -11,6 +11,7 @@ import numpy as np
 
 from drivevlm_sumo.config import EgoConfig
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.sim.geometry2d import corners
 from drivevlm_sumo.sim.snapshot import EGO_ID
 
 MATCH_RADIUS_M = 10.0  # SUMO looks for the ego's lane this close (default 100 m: slower)
@@ -105,27 +106,7 @@ class EgoVehicle:
         self.sync()
         return self.state
 
-    def footprint(self) -> np.ndarray:
-        """(4, 2) corners of the ego rectangle (front-left, front-right, rear-right, rear-left)."""
+    def footprint(self) -> list[tuple[float, float]]:
+        """Corners of the ego rectangle (front-left, front-right, rear-right, rear-left)."""
         st = self.state
-        c, s = math.cos(st.yaw), math.sin(st.yaw)
-        hl, hw = 0.5 * self.cfg.length_m, 0.5 * self.cfg.width_m
-        fx, fy, lx, ly = c * hl, s * hl, -s * hw, c * hw
-        return np.array([[st.x + fx + lx, st.y + fy + ly], [st.x + fx - lx, st.y + fy - ly],
-                         [st.x - fx - lx, st.y - fy - ly], [st.x - fx + lx, st.y - fy + ly]])
-
-
-def rectangles(xy: np.ndarray, yaw: np.ndarray, size: np.ndarray) -> np.ndarray:
-    """(N, 4, 2) corners of N oriented rectangles (front-left, front-right, rear-right,
-    rear-left) from centres, headings and (length, width)."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    hl, hw = size[:, 0] * 0.5, size[:, 1] * 0.5
-    fx, fy = c * hl, s * hl  # forward half-length vector
-    lx, ly = -s * hw, c * hw  # left half-width vector
-    x, y = xy[:, 0], xy[:, 1]
-    return np.stack([
-        np.stack([x + fx + lx, y + fy + ly], axis=1),
-        np.stack([x + fx - lx, y + fy - ly], axis=1),
-        np.stack([x - fx - lx, y - fy - ly], axis=1),
-        np.stack([x - fx + lx, y - fy + ly], axis=1),
-    ], axis=1)
+        return corners(st.x, st.y, st.yaw, self.cfg.length_m, self.cfg.width_m)

@@ -3,6 +3,7 @@ it, the 15 waypoints of the observation, and routes chained on arrival (SPEC §4
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -81,7 +82,13 @@ class RoutePlanner:
 
 
 class RouteTracker:
-    """Where the ego is along its current route (and the chained next one)."""
+    """Where the ego is along its current route (and the chained next one).
+
+    The centre line is kept as plain Python lists: each step looks at a handful of
+    segments around the last position, where numpy's per-call overhead would dominate.
+    """
+
+    BACK, AHEAD = 2, 8  # segments searched around the last projection (1 m each)
 
     def __init__(self, route: Route, chained: Route | None):
         self.route = route
@@ -95,10 +102,15 @@ class RouteTracker:
             parts.append(self.next.points[1:])
         self.line = np.vstack(parts)
         seg = np.diff(self.line, axis=0)
-        self.seg_len = np.maximum(np.linalg.norm(seg, axis=1), 1e-9)
-        self.seg_dir = seg / self.seg_len[:, None]
-        self.s = np.concatenate([[0.0], np.cumsum(self.seg_len)])
+        seg_len = np.maximum(np.linalg.norm(seg, axis=1), 1e-9)
+        self.seg_len = seg_len
+        self.seg_dir = seg / seg_len[:, None]
+        self.s = np.concatenate([[0.0], np.cumsum(seg_len)])
         self.route_len = float(self.s[len(self.route.points) - 1])
+        self._pts = self.line.tolist()
+        self._dir = self.seg_dir.tolist()
+        self._len = seg_len.tolist()
+        self._s = self.s.tolist()
 
     def advance(self, new_next: Route | None) -> None:
         """The current route is done: the chained one becomes current."""
@@ -108,36 +120,48 @@ class RouteTracker:
         self._set_line()
         self.index = max(0, self.index - offset)
 
-    def update(self, xy: np.ndarray) -> tuple[float, float, float]:
+    def update(self, xy) -> tuple[float, float, float]:
         """Project ``xy``; returns (signed lateral deviation, route heading, arc length)."""
-        lo = max(0, self.index - 3)
-        hi = min(len(self.seg_len), self.index + 40)
-        rel = xy - self.line[lo:hi]
-        t = np.clip(np.einsum("ij,ij->i", rel, self.seg_dir[lo:hi]), 0.0, self.seg_len[lo:hi])
-        foot = self.line[lo:hi] + self.seg_dir[lo:hi] * t[:, None]
-        d = np.linalg.norm(xy - foot, axis=1)
-        k = int(np.argmin(d))
-        i = lo + k
+        x, y = float(xy[0]), float(xy[1])
+        pts, dirs, lens = self._pts, self._dir, self._len
+        best = (math.inf, 0, 0.0, 0.0, 0.0)
+        for i in range(max(0, self.index - self.BACK), min(len(lens), self.index + self.AHEAD)):
+            px, py = pts[i]
+            dx, dy = dirs[i]
+            rx, ry = x - px, y - py
+            t = min(max(rx * dx + ry * dy, 0.0), lens[i])
+            ox, oy = rx - dx * t, ry - dy * t
+            d2 = ox * ox + oy * oy
+            if d2 < best[0]:
+                best = (d2, i, t, dx * ry - dy * rx, math.atan2(dy, dx))
+        d2, i, t, side, heading = best
         self.index = i
-        dx, dy = self.seg_dir[i]
-        r = rel[k]
-        lateral = math.copysign(float(d[k]), dx * r[1] - dy * r[0])  # + left of the route
-        return lateral, math.atan2(dy, dx), float(self.s[i] + t[k])
+        return math.copysign(math.sqrt(d2), side), heading, self._s[i] + t
 
-    def distance_to_end(self, xy: np.ndarray) -> float:
-        return float(np.linalg.norm(self.route.points[-1] - xy))
+    def distance_to_end(self, xy) -> float:
+        ex, ey = self.route.points[-1]
+        return math.hypot(float(xy[0]) - ex, float(xy[1]) - ey)
 
-    def waypoints(self, s_now: float, xy: np.ndarray, yaw: float) -> np.ndarray:
+    def waypoints(self, s_now: float, xy, yaw: float) -> np.ndarray:
         """The next 15 points at 2 m spacing, (x forward, y left) in the ego frame."""
-        s_q = s_now + WAYPOINT_SPACING_M * np.arange(1, N_WAYPOINTS + 1)
-        end = self.s[-1]
-        inside = np.minimum(s_q, end)
-        px = np.interp(inside, self.s, self.line[:, 0])
-        py = np.interp(inside, self.s, self.line[:, 1])
-        # past the end of the known line: extend straight along its last heading
-        extra = np.maximum(s_q - end, 0.0)
-        ex, ey = self.seg_dir[-1]
-        px, py = px + extra * ex, py + extra * ey
+        svals, pts = self._s, self._pts
+        end = svals[-1]
+        ex, ey = self._dir[-1]
         c, s = math.cos(yaw), math.sin(yaw)
-        rx, ry = px - xy[0], py - xy[1]
-        return np.stack([c * rx + s * ry, -s * rx + c * ry], axis=1)
+        x0, y0 = float(xy[0]), float(xy[1])
+        out = []
+        j = max(0, bisect.bisect_right(svals, s_now) - 1)
+        for n in range(1, N_WAYPOINTS + 1):
+            sq = s_now + WAYPOINT_SPACING_M * n
+            if sq >= end:  # past the end of the known line: straight on along its heading
+                px, py = pts[-1]
+                px, py = px + (sq - end) * ex, py + (sq - end) * ey
+            else:
+                while svals[j + 1] < sq:
+                    j += 1
+                f = (sq - svals[j]) / max(svals[j + 1] - svals[j], 1e-9)
+                (ax, ay), (bx, by) = pts[j], pts[j + 1]
+                px, py = ax + f * (bx - ax), ay + f * (by - ay)
+            rx, ry = px - x0, py - y0
+            out.append((c * rx + s * ry, c * ry - s * rx))
+        return np.array(out)

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 
 import libsumo
 import numpy as np
@@ -16,14 +17,15 @@ VEHICLE, MOTORCYCLE, BICYCLE, PEDESTRIAN = range(4)
 PREFIX_CLASS = {"c": VEHICLE, "m": MOTORCYCLE, "b": BICYCLE, "p": PEDESTRIAN}
 # footprint (length, width) per class, as in vtypes.add.xml
 CLASS_SIZE = np.array([[4.5, 1.8], [2.2, 0.8], [1.8, 0.65], [0.3, 0.5]])
-HALF_OFFSET = np.array([2.25, 1.1, 0.9, 0.0])  # front bumper to centre, per class
+HALF_OFFSET = (2.25, 1.1, 0.9, 0.0)  # front bumper to centre, per class
 
 
 @dataclass
 class Snapshot:
     """Actors other than the ego within the snapshot radius at one step.
 
-    Positions are footprint centres.
+    Positions are footprint centres. ``rows`` holds the same data as plain tuples
+    (x, y, z, yaw, speed, class) for the per-actor Python loops of the hot path.
     """
 
     time_s: float
@@ -34,6 +36,7 @@ class Snapshot:
     yaw: np.ndarray  # (N,) radians, counter-clockwise from east
     speed: np.ndarray  # (N,) m/s
     tls: dict[str, str]  # traffic light id -> red/yellow/green state string
+    rows: list[tuple] = field(default_factory=list)
 
     @property
     def size(self) -> np.ndarray:
@@ -63,15 +66,19 @@ def subscribe_around_ego(radius_m: float) -> None:
 def read_snapshot(tls_ids: tuple[str, ...]) -> Snapshot:
     """The actors around the ego from its context subscriptions, plus light states."""
     found = libsumo.vehicle.getContextSubscriptionResults(EGO_ID)
-    ids = [k for k in found if k != EGO_ID]
     pos, ang, spd = CONTEXT_VARS
-    data = np.array([(*found[k][pos], found[k][ang], found[k][spd]) for k in ids],
-                    dtype=float).reshape(-1, 5)
-    cls = np.array([PREFIX_CLASS.get(k[0], VEHICLE) for k in ids], dtype=np.int8)
-    yaw = np.radians(90.0 - data[:, 3])
-    # SUMO reports a vehicle's front bumper (a person's centre): move to the footprint centre
-    half = HALF_OFFSET[cls]
-    xy = data[:, :2] - half[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
+    ids, rows = [], []
+    cos, sin, rad = math.cos, math.sin, math.radians
+    for key, d in found.items():
+        if key == EGO_ID:
+            continue
+        x, y, z = d[pos]
+        yaw = rad(90.0 - d[ang])
+        c = PREFIX_CLASS.get(key[0], VEHICLE)
+        h = HALF_OFFSET[c]  # SUMO reports a vehicle's front bumper, a person's centre
+        ids.append(key)
+        rows.append((x - h * cos(yaw), y - h * sin(yaw), z, yaw, d[spd], c))
+    data = np.array(rows, dtype=float).reshape(-1, 6)
     tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in tls_ids}
-    return Snapshot(libsumo.simulation.getTime(), ids, cls, xy, data[:, 2].copy(), yaw,
-                    data[:, 4].copy(), tls)
+    return Snapshot(libsumo.simulation.getTime(), ids, data[:, 5].astype(np.int8), data[:, :2],
+                    data[:, 2], data[:, 3], data[:, 4], tls, rows)
