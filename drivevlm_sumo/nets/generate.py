@@ -76,7 +76,7 @@ def random_spec(name: str, rows: int = 4, cols: int = 4, block_m: float = 100.0,
     spec["description"] = f"generated random town (seed {seed})"
     for nid, (x, y) in spec["nodes"].items():
         jx, jy = rng.uniform(-0.2, 0.2, size=2) * block_m
-        spec["nodes"][nid] = [round(x + jx, 2), round(y + jy, 2)]
+        spec["nodes"][nid] = [round(float(x + jx), 2), round(float(y + jy), 2)]
     roads = list(spec["roads"])
     for k in rng.permutation(len(roads)):
         if len(roads) <= len(spec["nodes"]) or rng.random() > drop * 2:

@@ -1,0 +1,139 @@
+"""The five towns: each loads, has its CARLA character, spawn points and routes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from shapely.geometry import LineString
+
+from drivevlm_sumo.nets.geometry import RoadNetwork
+from drivevlm_sumo.nets.registry import TOWNS, town_files
+
+
+def load(town: str) -> RoadNetwork:
+    return RoadNetwork(town_files(town).net)
+
+
+def arms(node) -> int:
+    """Distinct neighbouring nodes joined to ``node`` by car roads."""
+    def road(e) -> bool:
+        return not e.getFunction() and e.allows("passenger")
+
+    nbrs = {e.getToNode().getID() for e in node.getOutgoing() if road(e)}
+    nbrs |= {e.getFromNode().getID() for e in node.getIncoming() if road(e)}
+    nbrs.discard(node.getID())
+    return len(nbrs)
+
+
+def car_lanes(edge) -> int:
+    return sum(1 for lane in edge.getLanes() if lane.allows("passenger"))
+
+
+def junction_arms(net) -> list[int]:
+    return [arms(n) for n in net.net.getNodes() if arms(n) >= 3]
+
+
+@pytest.mark.parametrize("town", TOWNS)
+def test_every_town_has_sidewalks_crossings_lights_and_routes(town):
+    net = load(town)
+    edges = net.net.getEdges(withInternal=True)
+    assert any(e.getFunction() == "crossing" for e in edges), "no crosswalks"
+    assert any(e.getFunction() == "walkingarea" for e in edges)
+    sidewalks = [ln for e in net.net.getEdges() for ln in e.getLanes()
+                 if ln.allows("pedestrian") and not ln.allows("passenger")]
+    assert len(sidewalks) > 10
+    assert net.net.getTrafficLights(), "no traffic lights"
+    files = town_files(town)
+    points, routes = files.load_points(), files.load_routes()
+    assert len(points) >= 50
+    assert len(routes) == 10
+    for r in routes:
+        a, b = points[r.start], points[r.end]
+        line = net.route_centerline(list(r.edges), a.lane, a.pos, b.lane, b.pos)
+        assert 150.0 <= line.length <= 500.0
+        assert abs(line.length - r.length_m) < 0.05
+
+
+@pytest.mark.parametrize("town", TOWNS)
+def test_right_hand_traffic(town):
+    """Every driving lane lies to the right of its edge's centre line."""
+    net = load(town)
+    for edge in net.drivable_edges():
+        centre = np.array(edge.getRawShape())[:, :2]
+        lane = np.array(net.driving_lane(edge).getShape())[:, :2]
+        mid = lane[len(lane) // 2] if len(lane) > 2 else lane.mean(axis=0)
+        k = int(np.argmin(np.linalg.norm(centre[:-1] - mid, axis=1)))
+        d = centre[k + 1] - centre[k]
+        rel = mid - centre[k]
+        assert d[0] * rel[1] - d[1] * rel[0] < 0, edge.getID()
+
+
+def test_town01_small_t_junctions_one_lane_each_way():
+    net = load("town01")
+    xmin, ymin, xmax, ymax = net.net.getBoundary()
+    assert 370 < xmax - xmin < 440 and 300 < ymax - ymin < 360
+    assert set(junction_arms(net)) == {3}
+    assert {car_lanes(e) for e in net.drivable_edges()} == {1}
+
+
+def test_town02_compact_t_junctions_and_101_spawn_points():
+    net = load("town02")
+    xmin, ymin, xmax, ymax = net.net.getBoundary()
+    assert 180 < xmax - xmin < 230 and 180 < ymax - ymin < 230
+    assert set(junction_arms(net)) == {3}
+    assert {car_lanes(e) for e in net.drivable_edges()} == {1}
+    assert len(town_files("town02").load_points()) == 101
+    assert len(net.net.getTrafficLights()) >= 2
+
+
+def test_town03_roundabout_five_arm_junction_and_two_lane_arterials():
+    net = load("town03")
+    assert len(net.net.getRoundabouts()) >= 1
+    assert max(junction_arms(net)) >= 5
+    assert any(car_lanes(e) == 2 for e in net.drivable_edges())
+
+
+def test_town04_highway_loop_with_three_lanes_and_ramps_into_a_town():
+    net = load("town04")
+    highway = [e for e in net.drivable_edges() if car_lanes(e) >= 3 and e.getSpeed() >= 80 / 3.6]
+    assert len(highway) >= 8
+    # the highway edges of one direction form a closed loop
+    ids = {e.getID() for e in highway}
+    start = highway[0]
+    seen, e = set(), start
+    while e.getID() not in seen:
+        seen.add(e.getID())
+        nxt = [o for o in e.getOutgoing() if o.getID() in ids
+               and o.getToNode() is not e.getFromNode()]
+        assert nxt, f"highway breaks after {e.getID()}"
+        e = nxt[0]
+    assert e is start and len(seen) >= 4
+    highway_nodes = {n.getID() for e in highway for n in (e.getFromNode(), e.getToNode())}
+    ramps = [e for e in net.drivable_edges() if car_lanes(e) == 1 and e.getID() not in ids
+             and (e.getFromNode().getID() in highway_nodes) != (e.getToNode().getID()
+                                                                 in highway_nodes)]
+    assert len(ramps) >= 2
+    assert any(arms(n) >= 3 and n.getID() not in highway_nodes for n in net.net.getNodes())
+
+
+def test_town05_grid_with_multi_lane_cross_junctions_and_a_bridge():
+    net = load("town05")
+    assert junction_arms(net).count(4) >= 4
+    assert {2, 3} <= {car_lanes(e) for e in net.drivable_edges()}
+    # grade-separated: two driving lanes cross in plan, without a common node, 4 m+ apart in z
+    lanes = [(e, net.driving_lane(e)) for e in net.drivable_edges()]
+    bridges = []
+    for i, (e, a) in enumerate(lanes):
+        for o, b in lanes[i + 1:]:
+            if {e.getFromNode(), e.getToNode()} & {o.getFromNode(), o.getToNode()}:
+                continue
+            la, lb = LineString(a.getShape3D()), LineString(b.getShape3D())
+            hit = la.intersection(lb) if la.crosses(lb) else None
+            if hit is None or hit.is_empty:
+                continue
+            p = hit if hit.geom_type == "Point" else list(hit.geoms)[0]
+            za = la.interpolate(la.project(p)).z
+            zb = lb.interpolate(lb.project(p)).z
+            if abs(za - zb) >= 4.0:
+                bridges.append((e.getID(), o.getID()))
+    assert bridges, "no road crosses over another one"
