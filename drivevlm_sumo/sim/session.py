@@ -20,6 +20,8 @@ def sumo_args(net: Path, seed: int, sim: SimConfig) -> list[str]:
         "--default.action-step-length", str(sim.action_step_s),
         "--lateral-resolution", str(sim.lateral_resolution_m),
         "--routing-algorithm", "astar", "--collision.action", "none",
+        # walkers keep their drawn 0.8-1.5 m/s instead of dawdling below it
+        "--pedestrian.striping.dawdling", "0",
         "--time-to-teleport", str(sim.time_to_teleport_s), "--max-depart-delay", "2",
         "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
     ]

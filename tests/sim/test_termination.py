@@ -1,0 +1,134 @@
+"""Collisions and termination: the reasons in info, at the steps they should happen."""
+
+from __future__ import annotations
+
+import math
+
+import libsumo
+import numpy as np
+import pytest
+
+from drivevlm_sumo.config import EgoConfig
+from drivevlm_sumo.nets.geometry import RoadNetwork
+from drivevlm_sumo.nets.registry import town_files
+
+CFG = EgoConfig()
+
+
+def straight_start(town: str = "town02", room: float = 60.0) -> int:
+    """A test route whose first edge is straight for ``room`` m ahead of the ego."""
+    files = town_files(town)
+    net = RoadNetwork(files.net)
+    points = files.load_points()
+    for i, r in enumerate(files.load_routes()):
+        p = points[r.start]
+        if net.net.getLane(p.lane).getLength() - p.pos > room and p.angle % 90 == 0:
+            return i
+    raise AssertionError("no straight start")
+
+
+def test_ego_driven_at_a_stopped_car_collides_at_the_expected_step_and_speed(make_env):
+    env = make_env(town="town02", density="empty", route=straight_start())
+    env.reset(seed=3)
+    lane = libsumo.vehicle.getLaneID("ego")
+    ego_front = libsumo.vehicle.getLanePosition("ego")
+    libsumo.route.add("block", [libsumo.lane.getEdgeID(lane)])
+    libsumo.vehicle.add("c_block", "block", typeID="car", departLane=lane.rsplit("_", 1)[1],
+                        departPos=str(ego_front + 24.5), departSpeed="0")
+    libsumo.vehicle.setSpeed("c_block", 0.0)
+    env.step(np.array([0.0, 0.0]))  # the car enters; the ego stays at rest
+    # bumper-to-bumper gap in the plane (lane positions are scaled to the lane's length)
+    car_rear = np.array(libsumo.vehicle.getPosition("c_block")) - 4.5 * np.array(
+        [math.sin(math.radians(libsumo.vehicle.getAngle("c_block"))),
+         math.cos(math.radians(libsumo.vehicle.getAngle("c_block")))])
+    gap = float(np.linalg.norm(car_rear - np.array(libsumo.vehicle.getPosition("ego"))))
+    assert 19.0 < gap < 21.0
+    # expected: the first step whose travelled distance closes the gap (model by hand)
+    v = travelled = 0.0
+    expected_step = None
+    for n in range(1, 200):
+        resist = CFG.rolling + CFG.drag * v * v if v > 0 else 0.0
+        v_new = v + (CFG.max_accel - resist) * 0.1
+        travelled += 0.5 * (v + v_new) * 0.1
+        v = v_new
+        if travelled > gap:
+            expected_step, expected_kmh = n + 1, v * 3.6  # +1: the step that let the car in
+            break
+    for _ in range(200):
+        _, _, terminated, truncated, info = env.step(np.array([0.0, 1.0]))
+        if terminated or truncated:
+            break
+    assert info["termination_reason"] == "collision"
+    assert info["collision"]["other_id"] == "c_block"
+    assert info["collision"]["other_class"] == "vehicle"
+    assert info["step"] == expected_step
+    assert info["collision"]["ego_speed_kmh"] == pytest.approx(expected_kmh, abs=0.01)
+
+
+def test_steering_off_the_road_ends_with_a_static_collision_or_off_lane(make_env):
+    env = make_env(town="town02", density="empty", route=straight_start())
+    env.reset(seed=0)
+    for _ in range(300):
+        _, _, terminated, truncated, info = env.step(np.array([0.6, 0.4]))
+        if terminated or truncated:
+            break
+    assert terminated
+    assert info["termination_reason"] in ("collision", "off_lane")
+    if info["termination_reason"] == "collision":
+        assert info["collision"]["other_class"] == "static"
+        assert info["collision"]["other_id"] == "offroad"
+
+
+def test_drifting_into_the_oncoming_lane_ends_off_lane_past_three_metres(make_env):
+    env = make_env(town="town02", density="empty", route=straight_start())
+    env.reset(seed=0)
+    lateral = []
+    for _ in range(300):
+        _, _, terminated, truncated, info = env.step(np.array([-0.08, 0.3]))
+        lateral.append(info["lateral_deviation_m"])
+        if terminated or truncated:
+            break
+    assert info["termination_reason"] == "off_lane"
+    assert lateral[-1] > 3.0 >= lateral[-2]  # to the left, just past the limit
+
+
+def test_a_stopped_ego_is_stuck_terminated_after_90_simulated_seconds(make_env):
+    env = make_env(town="town02", density="empty", route=0)
+    env.reset(seed=0)
+    for _ in range(1000):
+        _, _, terminated, truncated, info = env.step(np.array([0.0, -1.0]))
+        if terminated or truncated:
+            break
+    assert info["termination_reason"] == "stuck"
+    assert info["step"] == 901  # stuck for more than 90 s = 900 steps of 0.1 s
+    assert info["time_s"] == pytest.approx(90.1)
+
+
+def test_step_limit_and_distance_limit_truncate(make_env):
+    env = make_env(town="town02", density="empty", max_steps=25)
+    env.reset(seed=0)
+    for _ in range(30):
+        _, _, terminated, truncated, info = env.step(np.array([0.0, 0.0]))
+        if terminated or truncated:
+            break
+    assert truncated and not terminated and info["termination_reason"] == "time_limit"
+    assert info["step"] == 25
+
+    env = make_env(town="town02", density="empty", termination={"max_distance_m": 15.0})
+    env.reset(seed=0)
+    from drivevlm_sumo.policies import Autopilot
+
+    drive = Autopilot()
+    for _ in range(500):
+        _, _, terminated, truncated, info = env.step(drive(env))
+        if terminated or truncated:
+            break
+    assert truncated and info["termination_reason"] == "route_distance"
+    assert 15.0 <= info["distance_m"] < 15.0 + 1.0
+
+
+def test_collision_info_is_none_on_a_clear_road(make_env):
+    env = make_env(town="town02", density="empty")
+    _, info = env.reset(seed=0)
+    assert info["collision"] is None and info["termination_reason"] is None
+    assert math.isfinite(info["lateral_deviation_m"])

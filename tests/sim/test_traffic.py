@@ -1,0 +1,97 @@
+"""Background traffic: constant populations, walking speeds, sublane behaviour, determinism."""
+
+from __future__ import annotations
+
+import libsumo
+import numpy as np
+import pytest
+
+from drivevlm_sumo.config import ACTOR_CLASSES, DENSITIES, resolve_density
+from drivevlm_sumo.errors import ConfigError
+
+BRAKE = np.array([0.0, -1.0])
+
+
+@pytest.fixture(scope="module")
+def regular_run():
+    """300 s of simulated time at regular density around a stopped ego."""
+    import gymnasium as gym
+
+    env = gym.make("DriveVLMSumo-v0", town="town02", density="regular", max_steps=3000,
+                   termination={"stuck_time_s": 1000.0})
+    env.reset(seed=1)
+    inner = env.unwrapped
+    counts, ped_speeds, ped_max, bike_lat, moto_lat = [], [], set(), [], []
+    for _ in range(3000):
+        env.step(BRAKE)
+        counts.append(inner.actor_counts())
+        for p in libsumo.person.getIDList():
+            ped_speeds.append(libsumo.person.getSpeed(p))
+            ped_max.add(libsumo.person.getMaxSpeed(p))
+        for v in libsumo.vehicle.getIDList():
+            if v[0] == "b":
+                bike_lat.append(libsumo.vehicle.getLateralLanePosition(v))
+            elif v[0] == "m":
+                moto_lat.append(libsumo.vehicle.getLateralLanePosition(v))
+    env.close()
+    return counts, np.array(ped_speeds), sorted(ped_max), np.array(bike_lat), np.array(moto_lat)
+
+
+@pytest.mark.parametrize("cls", ACTOR_CLASSES)
+def test_every_class_is_at_its_target_count_in_95_percent_of_steps(regular_run, cls):
+    counts = regular_run[0]
+    target = getattr(DENSITIES["regular"], cls)
+    at_target = np.mean([c[cls] == target for c in counts])
+    assert at_target >= 0.95, f"{cls}: at target in {at_target:.1%} of steps"
+    assert max(c[cls] for c in counts) <= target
+
+
+def test_pedestrians_walk_at_08_to_15_metres_per_second(regular_run):
+    speeds, desired = regular_run[1], regular_run[2]
+    assert len(desired) >= 20
+    assert min(desired) >= 0.8 and max(desired) <= 1.5
+    walking = speeds[speeds > 0.5]  # not standing at a crossing or starting off
+    assert walking.max() <= 1.5 + 1e-6
+    assert np.mean((walking >= 0.8) & (walking <= 1.5)) > 0.9
+
+
+def test_bicycles_ride_at_the_right_edge_and_motorcycles_use_sublanes(regular_run):
+    bike_lat, moto_lat = regular_run[3], regular_run[4]
+    assert np.median(bike_lat) < -1.0  # right of the lane centre (lane 3.5 m, bike 0.65 m)
+    assert np.std(moto_lat) > 0.2  # motorcycles move across their lane
+
+
+def test_same_seed_gives_the_same_traffic(make_env):
+    def positions():
+        env = make_env(town="town02", density="regular")
+        env.reset(seed=11)
+        for _ in range(50):
+            env.step(BRAKE)
+        return sorted((v, libsumo.vehicle.getPosition(v)) for v in libsumo.vehicle.getIDList())
+
+    a, b = positions(), positions()
+    assert a == b and len(a) == 61  # 60 background vehicles and the ego
+
+
+def test_density_presets_and_custom_counts():
+    assert DENSITIES["dense"].vehicle == 40 and DENSITIES["dense"].pedestrian == 20
+    assert resolve_density("empty").as_dict() == dict.fromkeys(
+        ("vehicle", "pedestrian", "motorcycle", "bicycle"), 0)
+    custom = resolve_density({"vehicle": 5, "bicycle": 0})
+    assert (custom.vehicle, custom.bicycle, custom.pedestrian) == (5, 0, 20)
+    with pytest.raises(ConfigError, match="unknown density 'heavy'.*empty, regular, dense"):
+        resolve_density("heavy")
+    with pytest.raises(ConfigError, match="unknown traffic class.*'trucks'"):
+        resolve_density({"trucks": 3})
+    with pytest.raises(ConfigError, match="vehicle=-1"):
+        resolve_density({"vehicle": -1})
+
+
+def test_custom_counts_are_kept(make_env):
+    env = make_env(town="town02", density={"vehicle": 5, "motorcycle": 0, "bicycle": 3,
+                                           "pedestrian": 4})
+    env.reset(seed=0)
+    for _ in range(30):
+        env.step(BRAKE)
+    assert env.unwrapped.actor_counts() == {"vehicle": 5, "motorcycle": 0, "bicycle": 3,
+                                            "pedestrian": 4}
