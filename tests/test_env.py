@@ -1,0 +1,136 @@
+"""The gymnasium env: API checkers, determinism, resets, close, info keys, bad input."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import libsumo
+import numpy as np
+import psutil
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+from drivevlm_sumo.errors import ConfigError
+
+INFO_KEYS = {"step", "time_s", "speed_kmh", "distance_m", "routes_completed",
+             "lateral_deviation_m", "heading_error_rad", "collision", "termination_reason"}
+
+
+def test_passes_gymnasiums_env_checker(make_env):
+    env = make_env(town="town02", density="regular")
+    gym_check_env(env.unwrapped, skip_render_check=True)
+
+
+def test_passes_stable_baselines3_env_checker(make_env):
+    env = make_env(town="town02", density="regular")
+    sb3_check_env(env.unwrapped, warn=True)
+
+
+def test_observation_keys_shapes_and_info(make_env):
+    env = make_env(town="town03", density="regular")
+    obs, info = env.reset(seed=0)
+    assert set(obs) == {"bev", "ego_state", "waypoints"}
+    assert obs["bev"].shape == (224, 224, 3) and obs["bev"].dtype == np.uint8
+    assert obs["ego_state"].shape == (3,) and obs["waypoints"].shape == (15, 2)
+    assert env.observation_space.contains(obs)
+    obs, reward, terminated, truncated, info = env.step(np.array([0.0, 1.0], np.float32))
+    assert INFO_KEYS <= set(info)
+    assert env.observation_space.contains(obs)
+    wp = obs["waypoints"]
+    # 15 points 2 m apart along the route, starting ahead of the ego
+    assert np.allclose(np.linalg.norm(np.diff(wp, axis=0), axis=1), 2.0, atol=0.15)
+    assert wp[0, 0] > 0
+    assert obs["ego_state"][1] == pytest.approx(1.0) and obs["ego_state"][2] > 0
+
+
+def test_only_requested_observations_are_returned(make_env):
+    env = make_env(town="town02", density="empty", observations=("ego_state", "waypoints"))
+    obs, _ = env.reset(seed=0)
+    assert set(obs) == {"ego_state", "waypoints"}
+
+
+def run(make_env, seed: int, actions: np.ndarray):
+    env = make_env(town="town02", density="regular")
+    obs, _ = env.reset(seed=seed)
+    out = [obs]
+    for a in actions:
+        obs, _, terminated, truncated, info = env.step(a)
+        out.append(obs)
+        if terminated or truncated:
+            break
+    return out, info
+
+
+def test_same_seed_and_actions_give_identical_observations(make_env):
+    actions = np.random.default_rng(5).uniform(-0.3, 1.0, size=(150, 2)) * [0.2, 1.0]
+    a, info_a = run(make_env, 7, actions)
+    b, info_b = run(make_env, 7, actions)
+    assert len(a) == len(b) > 50
+    for oa, ob in zip(a, b, strict=True):
+        for k in oa:
+            assert np.array_equal(oa[k], ob[k]), k
+    assert info_a == info_b
+    c, _ = run(make_env, 8, actions)
+    assert not np.array_equal(a[1]["bev"], c[1]["bev"])
+
+
+def test_fifty_resets_in_one_process_do_not_grow_memory(make_env):
+    env = make_env(town="town02", density="regular")
+    proc = psutil.Process()
+    for i in range(10):
+        env.reset(seed=i)
+        env.step(env.action_space.sample())
+    rss_10 = proc.memory_info().rss
+    for i in range(10, 50):
+        env.reset(seed=i)
+        env.step(env.action_space.sample())
+    growth_mb = (proc.memory_info().rss - rss_10) / 2**20
+    assert growth_mb < 40, f"RSS grew {growth_mb:.0f} MB over 40 resets"
+
+
+def test_close_ends_sumo(make_env):
+    env = make_env(town="town02", density="empty")
+    env.reset(seed=0)
+    assert libsumo.isLoaded()
+    env.close()
+    assert not libsumo.isLoaded()
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"town": "town07"}, "unknown town 'town07'.*town01, town02, town03, town04, town05"),
+    ({"town": "/nowhere/x.net.xml"}, "network file '/nowhere/x.net.xml' does not exist"),
+    ({"town": "town02", "density": "busy"}, "unknown density 'busy'.*empty, regular, dense"),
+    ({"town": "town02", "observations": ("bev", "lidar")},
+     "unknown observation 'lidar'.*bev, ego_state, waypoints"),
+    ({"town": "town02", "reward": "nonsense"}, "unknown reward 'nonsense'"),
+    ({"town": "town02", "route": 12}, "route 12 is not 'random' or a test-route index in 0..9"),
+    ({"town": "town02", "ego": {"wheelbase": 3}}, "unknown ego option.*'wheelbase'"),
+    ({"town": "town02", "bev": {"size": 7}}, "BEVConfig.size=7"),
+])
+def test_bad_configuration_is_named(kwargs, match):
+    with pytest.raises(ConfigError, match=match):
+        gym.make("DriveVLMSumo-v0", **kwargs)
+
+
+def test_malformed_net_file_is_named(tmp_path):
+    bad = tmp_path / "broken.net.xml"
+    bad.write_text("<net><edge id='a'")
+    with pytest.raises(ConfigError, match="broken.net.xml"):
+        gym.make("DriveVLMSumo-v0", town=str(bad))
+
+
+@pytest.mark.parametrize("action, match", [
+    ([np.nan, 0.0], "NaN"), ([0.0, 2.0], "out of range"), ([0.1, 0.2, 0.3], "2 numbers")])
+def test_bad_actions_are_named_by_step(make_env, action, match):
+    env = make_env(town="town02", density="empty")
+    env.reset(seed=0)
+    with pytest.raises(ConfigError, match=match):
+        env.unwrapped.step(np.array(action))
+
+
+def test_render_rgb_array_returns_the_bev(make_env):
+    env = make_env(town="town02", density="empty", render_mode="rgb_array",
+                   observations=("ego_state", "waypoints"))
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (224, 224, 3) and frame.dtype == np.uint8
