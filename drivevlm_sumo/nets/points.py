@@ -76,9 +76,11 @@ def spawn_points(network: RoadNetwork, count: int) -> list[SpawnPoint]:
             if length < 2 * END_MARGIN_M:
                 continue
             shape = lane.getShape()
+            # lane positions are in lane-length units; the drawn shape may be a bit shorter
+            scale = sumolib.geomhelper.polyLength(shape) / length
             for pos in np.arange(END_MARGIN_M, length - END_MARGIN_M + 1e-6, 1.0):
-                x, y = sumolib.geomhelper.positionAtShapeOffset(shape, float(pos))
-                ang = sumolib.geomhelper.rotationAtShapeOffset(shape, float(pos))
+                x, y = sumolib.geomhelper.positionAtShapeOffset(shape, float(pos) * scale)
+                ang = sumolib.geomhelper.rotationAtShapeOffset(shape, float(pos) * scale)
                 cands.append(SpawnPoint(lane.getID(), eid, round(float(pos), 2), round(x, 2),
                                         round(y, 2), round(90.0 - math.degrees(ang), 2) % 360))
     # spread evenly, then keep points at least MIN_SPACING_M apart on the same lane
