@@ -164,6 +164,40 @@ def drive(
         _fail(exc)
 
 
+@app.command("town-map")
+def town_map_cmd(
+    town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),
+    out: Path = typer.Option(Path("town.png"), help="PNG to write"),
+    ppm: float = typer.Option(2.0, help="pixels per metre"),
+) -> None:
+    """Draw a town's surfaces with its spawn points (dots) and evaluation routes (lines)."""
+    from drivevlm_sumo.nets.geometry import RoadNetwork
+    from drivevlm_sumo.nets.registry import town_files
+    from drivevlm_sumo.render.town_map import town_map
+
+    try:
+        files = town_files(town)
+        img = town_map(files.net, ppm).image.copy()
+        tmap = town_map(files.net, ppm)
+        network = RoadNetwork(files.net)
+        points = files.load_points()
+        for k, r in enumerate(files.load_routes()):
+            a, b = points[r.start], points[r.end]
+            line = network.route_centerline(list(r.edges), a.lane, a.pos, b.lane, b.pos)
+            colour = tuple(int(c) for c in cv2.applyColorMap(
+                np.array([[k * 25]], np.uint8), cv2.COLORMAP_TURBO)[0, 0][::-1])
+            cv2.polylines(img, [np.round(tmap.to_px(line.points)).astype(np.int32)], False,
+                          colour, 2)
+        for p in points:
+            x, y = tmap.to_px(np.array([p.x, p.y]))
+            cv2.circle(img, (int(x), int(y)), 2, (255, 255, 255), -1)
+        cv2.putText(img, files.name, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.7, (255, 255, 255), 2)
+        cv2.imwrite(str(out), img[:, :, ::-1])
+        console.print(f"wrote {out}")
+    except ConfigError as exc:
+        _fail(exc)
+
+
 @app.command()
 def quickstart(out: Path = typer.Option(Path("quickstart_out"), help="output folder")) -> None:
     """The autopilot on town02 at regular density for two episodes, with a BEV strip."""
