@@ -56,8 +56,12 @@ def raw_sumo_rate(town: str, density: str, steps: int, seed: int) -> float:
 
 
 def env_rate(town: str, density: str, steps: int, seed: int) -> dict:
-    env = gym.make("DriveVLMSumo-v0", town=town, density=density,
-                   observations=("bev", "ego_state", "waypoints"))
+    env = gym.make(
+        "DriveVLMSumo-v0",
+        town=town,
+        density=density,
+        observations=("bev", "ego_state", "waypoints"),
+    )
     policy = Autopilot()
     env.reset(seed=seed)
     inner = env.unwrapped
@@ -78,9 +82,14 @@ def env_rate(town: str, density: str, steps: int, seed: int) -> dict:
             episodes.append((nxt, []))
     stages = {k: v / steps * 1e6 for k, v in inner.timings.items()}
     env.close()
-    return {"steps_per_s": steps / spent, "us_per_step": spent / steps * 1e6,
-            "stage_us": stages, "resets": len(episodes) - 1,
-            "reset_ms": reset_time / max(len(episodes) - 1, 1) * 1e3, "episodes": episodes}
+    return {
+        "steps_per_s": steps / spent,
+        "us_per_step": spent / steps * 1e6,
+        "stage_us": stages,
+        "resets": len(episodes) - 1,
+        "reset_ms": reset_time / max(len(episodes) - 1, 1) * 1e3,
+        "episodes": episodes,
+    }
 
 
 def replay_rate(town: str, density: str, episodes: list[tuple[int, list]]) -> float:
@@ -116,13 +125,17 @@ def main() -> None:
     env = env_rate(args.town, args.density, args.steps, args.seed)
     raw = replay_rate(args.town, args.density, env.pop("episodes"))
     other = env["us_per_step"] - sum(env["stage_us"].values())
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"python {platform.python_version()}")
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"python {platform.python_version()}"
+    )
     print(f"{args.town} / {args.density}, {args.steps} steps of 0.1 s, BEV observation")
     print(f"raw SUMO, traffic only  : {traffic_only:8.0f} steps/s")
     print(f"raw SUMO, same sim.     : {raw:8.0f} steps/s (the env's episodes, no env work)")
-    print(f"env step rate (BEV)     : {env['steps_per_s']:8.0f} steps/s "
-          f"({env['steps_per_s'] / raw:.0%} of raw SUMO)")
+    print(
+        f"env step rate (BEV)     : {env['steps_per_s']:8.0f} steps/s "
+        f"({env['steps_per_s'] / raw:.0%} of raw SUMO)"
+    )
     print(f"time per env step       : {env['us_per_step']:8.0f} us")
     for k, v in env["stage_us"].items():
         print(f"  {k:22s}: {v:8.0f} us")
@@ -130,9 +143,17 @@ def main() -> None:
     print(f"resets: {env['resets']} at {env['reset_ms']:.0f} ms each")
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump({"raw_sumo_steps_per_s": raw, "raw_traffic_only_steps_per_s": traffic_only,
-                       **env, "town": args.town,
-                       "density": args.density}, fh, indent=1)
+            json.dump(
+                {
+                    "raw_sumo_steps_per_s": raw,
+                    "raw_traffic_only_steps_per_s": traffic_only,
+                    **env,
+                    "town": args.town,
+                    "density": args.density,
+                },
+                fh,
+                indent=1,
+            )
 
 
 if __name__ == "__main__":

@@ -15,8 +15,11 @@ from rich.table import Table
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 
-app = typer.Typer(add_completion=False, no_args_is_help=True,
-                  help="drivevlm-sumo: the DriveVLM-RL testbed on Eclipse SUMO.")
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="drivevlm-sumo: the DriveVLM-RL testbed on Eclipse SUMO.",
+)
 console = Console()
 SUMMARY = ("episode", "route", "termination_reason", "steps", "TD", "AS", "RC", "AC", "CS", "SR")
 
@@ -60,8 +63,14 @@ def make_nets(
         if generate:
             if out is None:
                 raise ConfigError("--generate needs --out DIR")
-            params = {"rows": rows, "cols": cols, "block_m": block_m, "arms": arms,
-                      "rings": rings, "lanes": lanes}
+            params = {
+                "rows": rows,
+                "cols": cols,
+                "block_m": block_m,
+                "arms": arms,
+                "rings": rings,
+                "lanes": lanes,
+            }
             if generate == "radial":
                 params = {k: params[k] for k in ("arms", "rings", "lanes")}
             else:
@@ -69,8 +78,10 @@ def make_nets(
             spec_dict = generate_spec(generate, name or out.name, seed=seed, **params)
             write_spec(spec_dict, out / "town.yaml")
             files = make_town(parse_spec(spec_dict, str(out / "town.yaml")), out)
-            console.print(f"built {files.net} ({len(files.load_points())} spawn points, "
-                          f"{len(files.load_routes())} routes)")
+            console.print(
+                f"built {files.net} ({len(files.load_points())} spawn points, "
+                f"{len(files.load_routes())} routes)"
+            )
             return
         names = list(TOWNS) if all_towns else [town] if town else []
         if not names:
@@ -79,8 +90,10 @@ def make_nets(
             if t not in TOWNS:
                 raise unknown_choice("town", t, TOWNS)
             files = make_builtin(t)
-            console.print(f"built {files.net} ({len(files.load_points())} spawn points, "
-                          f"{len(files.load_routes())} routes)")
+            console.print(
+                f"built {files.net} ({len(files.load_points())} spawn points, "
+                f"{len(files.load_routes())} routes)"
+            )
     except ConfigError as exc:
         _fail(exc)
 
@@ -103,8 +116,17 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def _drive(policy: str, town: str, density: str, episodes: int, out: Path, seed: int,
-           routes: str, max_steps: int | None, strip: bool) -> pd.DataFrame:
+def _drive(
+    policy: str,
+    town: str,
+    density: str,
+    episodes: int,
+    out: Path,
+    seed: int,
+    routes: str,
+    max_steps: int | None,
+    strip: bool,
+) -> pd.DataFrame:
     from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
     from drivevlm_sumo.policies import POLICIES
 
@@ -114,8 +136,15 @@ def _drive(policy: str, town: str, density: str, episodes: int, out: Path, seed:
         raise unknown_choice("routes", routes, ["random", "test"])
     if episodes < 1:
         raise ConfigError(f"--episodes must be >= 1, got {episodes}")
-    job = DriveJob(policy=policy, town=town, density=_density(density), episodes=episodes,
-                   seed=seed, routes=routes, max_steps=max_steps)
+    job = DriveJob(
+        policy=policy,
+        town=town,
+        density=_density(density),
+        episodes=episodes,
+        seed=seed,
+        routes=routes,
+        max_steps=max_steps,
+    )
     frames: list = []
     steps, eps = run_job(job, frames=frames if strip else None)
     out.mkdir(parents=True, exist_ok=True)
@@ -140,8 +169,16 @@ def write_strip(frames: list, path: Path, count: int = 8) -> None:
     for i in idx:
         ep, step, img = frames[i]
         tile = img.copy()
-        cv2.putText(tile, f"ep{ep} t={step}", (4, 14), cv2.FONT_HERSHEY_SIMPLEX, 0.4,
-                    (255, 255, 255), 1, cv2.LINE_AA)
+        cv2.putText(
+            tile,
+            f"ep{ep} t={step}",
+            (4, 14),
+            cv2.FONT_HERSHEY_SIMPLEX,
+            0.4,
+            (255, 255, 255),
+            1,
+            cv2.LINE_AA,
+        )
         tiles += [tile, np.full((img.shape[0], 4, 3), 255, np.uint8)]
     cv2.imwrite(str(path), np.hstack(tiles[:-1])[:, :, ::-1])
 
@@ -184,10 +221,15 @@ def town_map_cmd(
         for k, r in enumerate(files.load_routes()):
             a, b = points[r.start], points[r.end]
             line = network.route_centerline(list(r.edges), a.lane, a.pos, b.lane, b.pos)
-            colour = tuple(int(c) for c in cv2.applyColorMap(
-                np.array([[k * 25]], np.uint8), cv2.COLORMAP_TURBO)[0, 0][::-1])
-            cv2.polylines(img, [np.round(tmap.to_px(line.points)).astype(np.int32)], False,
-                          colour, 2)
+            colour = tuple(
+                int(c)
+                for c in cv2.applyColorMap(np.array([[k * 25]], np.uint8), cv2.COLORMAP_TURBO)[
+                    0, 0
+                ][::-1]
+            )
+            cv2.polylines(
+                img, [np.round(tmap.to_px(line.points)).astype(np.int32)], False, colour, 2
+            )
         for p in points:
             x, y = tmap.to_px(np.array([p.x, p.y]))
             cv2.circle(img, (int(x), int(y)), 2, (255, 255, 255), -1)

@@ -52,8 +52,9 @@ def resolve_density(density: str | dict[str, int] | TrafficCounts) -> TrafficCou
     if isinstance(density, dict):
         bad = sorted(set(density) - set(ACTOR_CLASSES))
         if bad:
-            raise ConfigError(f"unknown traffic class(es) {bad} in density; "
-                              f"allowed: {', '.join(ACTOR_CLASSES)}")
+            raise ConfigError(
+                f"unknown traffic class(es) {bad} in density; allowed: {', '.join(ACTOR_CLASSES)}"
+            )
         return TrafficCounts(**{**DENSITIES["regular"].as_dict(), **density})
     raise ConfigError(f"density must be a preset name or a dict of counts, got {density!r}")
 
@@ -80,8 +81,16 @@ class EgoConfig:
     max_speed_kmh: float = 120.0
 
     def __post_init__(self) -> None:
-        _check_positive(self, "length_m", "width_m", "wheelbase_m", "max_steer_deg",
-                        "max_accel", "max_brake", "max_speed_kmh")
+        _check_positive(
+            self,
+            "length_m",
+            "width_m",
+            "wheelbase_m",
+            "max_steer_deg",
+            "max_accel",
+            "max_brake",
+            "max_speed_kmh",
+        )
 
 
 @dataclass(frozen=True)
@@ -114,10 +123,12 @@ class TerminationConfig:
 
     def __post_init__(self) -> None:
         _check_positive(self, "stuck_time_s", "max_lateral_m", "max_distance_m")
-        if self.max_steps is not None and (not isinstance(self.max_steps, int)
-                                           or self.max_steps < 1):
-            raise ConfigError(f"TerminationConfig.max_steps={self.max_steps!r} must be a "
-                              "positive integer or None")
+        if self.max_steps is not None and (
+            not isinstance(self.max_steps, int) or self.max_steps < 1
+        ):
+            raise ConfigError(
+                f"TerminationConfig.max_steps={self.max_steps!r} must be a positive integer or None"
+            )
 
 
 @dataclass(frozen=True)
@@ -133,8 +144,13 @@ class SimConfig:
     time_to_teleport_s: float = -1.0  # never: SUMO would teleport a waiting ego away
 
     def __post_init__(self) -> None:
-        _check_positive(self, "step_length_s", "lateral_resolution_m", "pedestrian_radius_m",
-                        "snapshot_radius_m")
+        _check_positive(
+            self,
+            "step_length_s",
+            "lateral_resolution_m",
+            "pedestrian_radius_m",
+            "snapshot_radius_m",
+        )
 
 
 @dataclass(frozen=True)

@@ -59,11 +59,20 @@ class DriveVLMSumoEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, town: str | Path = "town02", density: Any = "regular",
-                 reward: str = "none", observations: tuple[str, ...] = OBSERVATION_KEYS,
-                 render_mode: str | None = None, route: str | int = "random",
-                 max_steps: int | None = None, ego: Any = None, bev: Any = None,
-                 termination: Any = None, sim: Any = None):
+    def __init__(
+        self,
+        town: str | Path = "town02",
+        density: Any = "regular",
+        reward: str = "none",
+        observations: tuple[str, ...] = OBSERVATION_KEYS,
+        render_mode: str | None = None,
+        route: str | int = "random",
+        max_steps: int | None = None,
+        ego: Any = None,
+        bev: Any = None,
+        termination: Any = None,
+        sim: Any = None,
+    ):
         self.files = town_files(town)
         self.town = self.files.name
         self.counts = resolve_density(density)
@@ -82,25 +91,35 @@ class DriveVLMSumoEnv(gym.Env):
         self.cfg = EnvConfig(
             ego=ego if isinstance(ego, EgoConfig) else build(EgoConfig, ego, "ego"),
             bev=bev if isinstance(bev, BEVConfig) else build(BEVConfig, bev, "bev"),
-            termination=termination if isinstance(termination, TerminationConfig)
+            termination=termination
+            if isinstance(termination, TerminationConfig)
             else build(TerminationConfig, termination, "termination"),
             sim=sim if isinstance(sim, SimConfig) else build(SimConfig, sim, "sim"),
         )
         if max_steps is not None:
-            self.cfg = replace(self.cfg, termination=replace(self.cfg.termination,
-                                                             max_steps=max_steps))
+            self.cfg = replace(
+                self.cfg, termination=replace(self.cfg.termination, max_steps=max_steps)
+            )
         self.network = _network(self.files.net)
         self.points = self.files.load_points()
         self.routes = self.files.load_routes()
         if route != "random":
-            if isinstance(route, bool) or not isinstance(route, int) \
-                    or not 0 <= route < len(self.routes):
-                raise ConfigError(f"route {route!r} is not 'random' or a test-route index in "
-                                  f"0..{len(self.routes) - 1}")
+            if (
+                isinstance(route, bool)
+                or not isinstance(route, int)
+                or not 0 <= route < len(self.routes)
+            ):
+                raise ConfigError(
+                    f"route {route!r} is not 'random' or a test-route index in "
+                    f"0..{len(self.routes) - 1}"
+                )
         self.route_mode = route
         self.surfaces = town_map(self.files.net, COLLISION_GRID_PPM)
-        self.bev_renderer = BEVRenderer(town_map(self.files.net, self.cfg.bev.pixels_per_m),
-                                        self.cfg.bev, (self.cfg.ego.length_m, self.cfg.ego.width_m))
+        self.bev_renderer = BEVRenderer(
+            town_map(self.files.net, self.cfg.bev.pixels_per_m),
+            self.cfg.bev,
+            (self.cfg.ego.length_m, self.cfg.ego.width_m),
+        )
         self.tls_ids = tuple(sorted(t.getID() for t in self.network.net.getTrafficLights()))
         self.session = SumoSession(self.files.net, self.cfg.sim)
         self.planner = RoutePlanner(self.network, self.points)
@@ -113,13 +132,16 @@ class DriveVLMSumoEnv(gym.Env):
 
     def _obs_spaces(self) -> dict[str, spaces.Space]:
         size = self.cfg.bev.size
-        all_spaces = {
+        all_spaces: dict[str, spaces.Space] = {
             "bev": spaces.Box(0, 255, shape=(size, size, 3), dtype=np.uint8),
-            "ego_state": spaces.Box(np.array([-1.0, -1.0, 0.0], np.float32),
-                                    np.array([1.0, 1.0, self.cfg.ego.max_speed_kmh], np.float32),
-                                    dtype=np.float32),
-            "waypoints": spaces.Box(-WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M, shape=(N_WAYPOINTS, 2),
-                                    dtype=np.float32),
+            "ego_state": spaces.Box(
+                np.array([-1.0, -1.0, 0.0], np.float32),
+                np.array([1.0, 1.0, self.cfg.ego.max_speed_kmh], np.float32),
+                dtype=np.float32,
+            ),
+            "waypoints": spaces.Box(
+                -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M, shape=(N_WAYPOINTS, 2), dtype=np.float32
+            ),
         }
         return {k: all_spaces[k] for k in self.observation_keys}
 
@@ -128,9 +150,12 @@ class DriveVLMSumoEnv(gym.Env):
         super().reset(seed=seed)
         rng = self.np_random
         self.session.load(int(rng.integers(1, 2**31 - 1)))
-        self.traffic = TrafficManager(self.network, self.counts,
-                                      np.random.default_rng(int(rng.integers(2**63))),
-                                      self.cfg.sim.pedestrian_radius_m)
+        self.traffic = TrafficManager(
+            self.network,
+            self.counts,
+            np.random.default_rng(int(rng.integers(2**63))),
+            self.cfg.sim.pedestrian_radius_m,
+        )
         self.route_rng = np.random.default_rng(int(rng.integers(2**63)))
         if self.route_mode == "random":
             start = int(self.route_rng.integers(len(self.points)))
@@ -138,9 +163,10 @@ class DriveVLMSumoEnv(gym.Env):
             chained = self.planner.random(self.route_rng, first.end)
         else:
             test = self.routes[self.route_mode]
-            first = self.planner.plan(test.start, test.end)
-            if first is None:
+            planned = self.planner.plan(test.start, test.end)
+            if planned is None:
                 raise ConfigError(f"test route {self.route_mode} of {self.town} has no path")
+            first = planned
             chained = None
         self.tracker = RouteTracker(first, chained)
         sp = self.points[first.start]
@@ -229,22 +255,27 @@ class DriveVLMSumoEnv(gym.Env):
         speed_kmh = self.ego.state.speed * 3.6
         hit = actor_collision(corners, (self.ego.state.x, self.ego.state.y), self.ego_z, snap)
         if hit is not None:
-            return {"other_id": snap.ids[hit], "other_class": snap.class_name(hit),
-                    "ego_speed_kmh": speed_kmh}
-        where = static_collision(corners, self.surfaces,
-                                 self.cfg.termination.sidewalk_collision)
+            return {
+                "other_id": snap.ids[hit],
+                "other_class": snap.class_name(hit),
+                "ego_speed_kmh": speed_kmh,
+            }
+        where = static_collision(corners, self.surfaces, self.cfg.termination.sidewalk_collision)
         if where is not None:
             return {"other_id": where, "other_class": "static", "ego_speed_kmh": speed_kmh}
         return None
 
     def _check_arrival(self) -> bool:
-        if self.tracker.distance_to_end(self.ego.state.xy) > 5.0 or \
-                self.s_now < self.tracker.route_len - 15.0:
+        if (
+            self.tracker.distance_to_end(self.ego.state.xy) > 5.0
+            or self.s_now < self.tracker.route_len - 15.0
+        ):
             return False
         self.routes_done += 1
         if self.route_mode != "random":
             return True
         nxt = self.tracker.next
+        assert nxt is not None  # random routes are always chained one ahead
         self.tracker.advance(self.planner.random(self.route_rng, nxt.end))
         try:
             libsumo.vehicle.setRoute(EGO_ID, _route_from_current(nxt.edges))
@@ -284,16 +315,17 @@ class DriveVLMSumoEnv(gym.Env):
         if "bev" in self.observation_keys or self.render_mode == "rgb_array":
             t0 = time.perf_counter()
             i = self.tracker.index
-            ahead = self.tracker.line[i: i + self.cfg.bev.route_points]
+            ahead = self.tracker.line[i : i + self.cfg.bev.route_points]
+            assert self.snapshot is not None
             bev = self.bev_renderer.render(st.xy, st.yaw, self.snapshot, ahead)
             self.timings["bev"] += time.perf_counter() - t0
             if "bev" in self.observation_keys:
                 obs["bev"] = bev
             self._last_bev = bev
         if "ego_state" in self.observation_keys:
-            obs["ego_state"] = np.array([st.steer, st.throttle,
-                                         min(st.speed * 3.6, self.cfg.ego.max_speed_kmh)],
-                                        np.float32)
+            obs["ego_state"] = np.array(
+                [st.steer, st.throttle, min(st.speed * 3.6, self.cfg.ego.max_speed_kmh)], np.float32
+            )
         self.waypoints = self.tracker.waypoints(self.s_now, st.xy, st.yaw)
         if "waypoints" in self.observation_keys:
             wp = self.waypoints.astype(np.float32)
@@ -301,8 +333,9 @@ class DriveVLMSumoEnv(gym.Env):
         self._last_obs = obs
         return obs
 
-    def _info(self, lateral: float, route_heading: float, collision: dict | None,
-              reason: str | None) -> dict[str, Any]:
+    def _info(
+        self, lateral: float, route_heading: float, collision: dict | None, reason: str | None
+    ) -> dict[str, Any]:
         st = self.ego.state
         heading_error = (st.yaw - route_heading + math.pi) % (2 * math.pi) - math.pi
         frac = min(max(self.s_now / max(self.tracker.route_len, 1e-6), 0.0), 1.0)
@@ -346,5 +379,5 @@ def _route_from_current(edges: tuple[str, ...]) -> list[str]:
     """The SUMO route of the ego after chaining: it must start at the edge it is on."""
     current = libsumo.vehicle.getRoadID(EGO_ID)
     if current in edges:
-        return list(edges[edges.index(current):])
+        return list(edges[edges.index(current) :])
     return list(edges) if not current or current.startswith(":") else [current, *edges]

@@ -22,8 +22,13 @@ class Autopilot:
     autopilot reads the world: it is a reference driver, not a learner.
     """
 
-    def __init__(self, cruise_kmh: float = 30.0, decel: float = 2.5, stop_gap_m: float = 3.0,
-                 lateral_accel: float = 1.5):
+    def __init__(
+        self,
+        cruise_kmh: float = 30.0,
+        decel: float = 2.5,
+        stop_gap_m: float = 3.0,
+        lateral_accel: float = 1.5,
+    ):
         self.cruise = cruise_kmh / 3.6
         self.decel = decel
         self.stop_gap = stop_gap_m
@@ -57,8 +62,10 @@ class Autopilot:
             v_lim.append(0.0)
             s_lim.append(gap - self.stop_gap)
         v_lim_a, s_lim_a = np.array(v_lim), np.array(s_lim)
-        target = min(self.cruise, float(np.min(np.sqrt(
-            v_lim_a**2 + 2 * self.decel * np.maximum(s_lim_a, 0.0)))))
+        target = min(
+            self.cruise,
+            float(np.min(np.sqrt(v_lim_a**2 + 2 * self.decel * np.maximum(s_lim_a, 0.0)))),
+        )
         need = (v * v - v_lim_a**2) / (2 * np.maximum(s_lim_a, 0.3))
         need = float(need[v_lim_a < v].max()) if np.any(v_lim_a < v) else 0.0
         accel = 2.0 * (target - v)
@@ -79,8 +86,9 @@ class Autopilot:
         d = snap.xy - st.xy
         xe = c * d[:, 0] + s * d[:, 1]
         ye = -s * d[:, 0] + c * d[:, 1]
-        ahead = np.flatnonzero((xe > 0) & (xe < 32) & (np.abs(ye) < 18)
-                               & (np.abs(snap.z - env.ego_z) < 3.0))
+        ahead = np.flatnonzero(
+            (xe > 0) & (xe < 32) & (np.abs(ye) < 18) & (np.abs(snap.z - env.ego_z) < 3.0)
+        )
         if len(ahead) == 0:
             return math.inf
         path = np.vstack([[0.0, 0.0], wp])
@@ -115,7 +123,7 @@ class Autopilot:
             state = snap.tls.get(tls, "G")
             if link < len(state) and state[link] in "rRyYu":
                 # past the point of no return on yellow: keep going
-                if state[link] in "yY" and ahead < env.ego.state.speed ** 2 / (2 * self.decel):
+                if state[link] in "yY" and ahead < env.ego.state.speed**2 / (2 * self.decel):
                     return math.inf
                 return ahead + self.stop_gap - 1.0
             return math.inf

@@ -7,18 +7,64 @@ from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
 
-STEP_COLUMNS = {"episode", "step", "time_s", "speed_kmh", "distance_m", "routes_completed",
-                "lateral_deviation_m", "heading_error_rad", "collision", "collision_class",
-                "collision_speed_kmh", "termination_reason"}
-EPISODE_COLUMNS = {"episode", "town", "density", "policy", "reward", "algo", "seed", "route",
-                   "AS", "TD", "RC", "CS", "AC", "TCF", "DCF", "ICT", "SR", "collided", "ExtCol",
-                   "steps", "termination_reason"}
+STEP_COLUMNS = {
+    "episode",
+    "step",
+    "time_s",
+    "speed_kmh",
+    "distance_m",
+    "routes_completed",
+    "lateral_deviation_m",
+    "heading_error_rad",
+    "collision",
+    "collision_class",
+    "collision_speed_kmh",
+    "termination_reason",
+}
+EPISODE_COLUMNS = {
+    "episode",
+    "town",
+    "density",
+    "policy",
+    "reward",
+    "algo",
+    "seed",
+    "route",
+    "AS",
+    "TD",
+    "RC",
+    "CS",
+    "AC",
+    "TCF",
+    "DCF",
+    "ICT",
+    "SR",
+    "collided",
+    "ExtCol",
+    "steps",
+    "termination_reason",
+}
 
 
 def test_drive_writes_steps_and_episodes(tmp_path):
-    res = CliRunner().invoke(app, ["drive", "--policy", "stationary", "--town", "town01",
-                                   "--density", "empty", "--episodes", "2", "--max-steps", "40",
-                                   "--out", str(tmp_path)])
+    res = CliRunner().invoke(
+        app,
+        [
+            "drive",
+            "--policy",
+            "stationary",
+            "--town",
+            "town01",
+            "--density",
+            "empty",
+            "--episodes",
+            "2",
+            "--max-steps",
+            "40",
+            "--out",
+            str(tmp_path),
+        ],
+    )
     assert res.exit_code == 0, res.output
     steps = pd.read_parquet(tmp_path / "steps.parquet")
     eps = pd.read_parquet(tmp_path / "episodes.parquet")
@@ -31,9 +77,24 @@ def test_drive_writes_steps_and_episodes(tmp_path):
 
 
 def test_drive_test_routes_record_the_route_index(tmp_path):
-    res = CliRunner().invoke(app, ["drive", "--policy", "random", "--density", "empty",
-                                   "--episodes", "2", "--routes", "test", "--max-steps", "30",
-                                   "--out", str(tmp_path)])
+    res = CliRunner().invoke(
+        app,
+        [
+            "drive",
+            "--policy",
+            "random",
+            "--density",
+            "empty",
+            "--episodes",
+            "2",
+            "--routes",
+            "test",
+            "--max-steps",
+            "30",
+            "--out",
+            str(tmp_path),
+        ],
+    )
     assert res.exit_code == 0, res.output
     eps = pd.read_parquet(tmp_path / "episodes.parquet")
     assert list(eps["route"]) == [0, 1]
@@ -43,6 +104,7 @@ def test_unknown_policy_and_density_are_named(tmp_path):
     res = CliRunner().invoke(app, ["drive", "--policy", "expert", "--out", str(tmp_path)])
     assert res.exit_code == 2
     assert "unknown policy 'expert'" in res.output and "autopilot" in res.output
-    res = CliRunner().invoke(app, ["drive", "--density", "rush", "--episodes", "1",
-                                   "--out", str(tmp_path)])
+    res = CliRunner().invoke(
+        app, ["drive", "--density", "rush", "--episodes", "1", "--out", str(tmp_path)]
+    )
     assert "unknown density 'rush'" in res.output

@@ -12,8 +12,17 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 from drivevlm_sumo.errors import ConfigError
 
-INFO_KEYS = {"step", "time_s", "speed_kmh", "distance_m", "routes_completed",
-             "lateral_deviation_m", "heading_error_rad", "collision", "termination_reason"}
+INFO_KEYS = {
+    "step",
+    "time_s",
+    "speed_kmh",
+    "distance_m",
+    "routes_completed",
+    "lateral_deviation_m",
+    "heading_error_rad",
+    "collision",
+    "termination_reason",
+}
 
 
 def test_passes_gymnasiums_env_checker(make_env):
@@ -96,17 +105,22 @@ def test_close_ends_sumo(make_env):
     assert not libsumo.isLoaded()
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"town": "town07"}, "unknown town 'town07'.*town01, town02, town03, town04, town05"),
-    ({"town": "/nowhere/x.net.xml"}, "network file '/nowhere/x.net.xml' does not exist"),
-    ({"town": "town02", "density": "busy"}, "unknown density 'busy'.*empty, regular, dense"),
-    ({"town": "town02", "observations": ("bev", "lidar")},
-     "unknown observation 'lidar'.*bev, ego_state, waypoints"),
-    ({"town": "town02", "reward": "nonsense"}, "unknown reward 'nonsense'"),
-    ({"town": "town02", "route": 12}, "route 12 is not 'random' or a test-route index in 0..9"),
-    ({"town": "town02", "ego": {"wheelbase": 3}}, "unknown ego option.*'wheelbase'"),
-    ({"town": "town02", "bev": {"size": 7}}, "BEVConfig.size=7"),
-])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"town": "town07"}, "unknown town 'town07'.*town01, town02, town03, town04, town05"),
+        ({"town": "/nowhere/x.net.xml"}, "network file '/nowhere/x.net.xml' does not exist"),
+        ({"town": "town02", "density": "busy"}, "unknown density 'busy'.*empty, regular, dense"),
+        (
+            {"town": "town02", "observations": ("bev", "lidar")},
+            "unknown observation 'lidar'.*bev, ego_state, waypoints",
+        ),
+        ({"town": "town02", "reward": "nonsense"}, "unknown reward 'nonsense'"),
+        ({"town": "town02", "route": 12}, "route 12 is not 'random' or a test-route index in 0..9"),
+        ({"town": "town02", "ego": {"wheelbase": 3}}, "unknown ego option.*'wheelbase'"),
+        ({"town": "town02", "bev": {"size": 7}}, "BEVConfig.size=7"),
+    ],
+)
 def test_bad_configuration_is_named(kwargs, match):
     with pytest.raises(ConfigError, match=match):
         gym.make("DriveVLMSumo-v0", **kwargs)
@@ -119,8 +133,10 @@ def test_malformed_net_file_is_named(tmp_path):
         gym.make("DriveVLMSumo-v0", town=str(bad))
 
 
-@pytest.mark.parametrize("action, match", [
-    ([np.nan, 0.0], "NaN"), ([0.0, 2.0], "out of range"), ([0.1, 0.2, 0.3], "2 numbers")])
+@pytest.mark.parametrize(
+    "action, match",
+    [([np.nan, 0.0], "NaN"), ([0.0, 2.0], "out of range"), ([0.1, 0.2, 0.3], "2 numbers")],
+)
 def test_bad_actions_are_named_by_step(make_env, action, match):
     env = make_env(town="town02", density="empty")
     env.reset(seed=0)
@@ -129,8 +145,12 @@ def test_bad_actions_are_named_by_step(make_env, action, match):
 
 
 def test_render_rgb_array_returns_the_bev(make_env):
-    env = make_env(town="town02", density="empty", render_mode="rgb_array",
-                   observations=("ego_state", "waypoints"))
+    env = make_env(
+        town="town02",
+        density="empty",
+        render_mode="rgb_array",
+        observations=("ego_state", "waypoints"),
+    )
     env.reset(seed=0)
     frame = env.render()
     assert frame.shape == (224, 224, 3) and frame.dtype == np.uint8

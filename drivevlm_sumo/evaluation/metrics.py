@@ -11,8 +11,21 @@ import numpy as np
 import pandas as pd
 
 EXTERNAL_CLASSES = ("pedestrian", "bicycle", "motorcycle")  # ExtCol counts these
-METRIC_COLUMNS = ("AS", "TD", "RC", "CS", "AC", "TCF", "DCF", "ICT", "SR", "collided", "ExtCol",
-                  "steps", "termination_reason")
+METRIC_COLUMNS = (
+    "AS",
+    "TD",
+    "RC",
+    "CS",
+    "AC",
+    "TCF",
+    "DCF",
+    "ICT",
+    "SR",
+    "collided",
+    "ExtCol",
+    "steps",
+    "termination_reason",
+)
 
 
 def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
@@ -27,9 +40,21 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
     """
     n = len(steps)
     if n == 0:
-        return {"AS": math.nan, "TD": 0.0, "RC": 0.0, "CS": math.nan, "AC": 0, "TCF": math.nan,
-                "DCF": math.nan, "ICT": math.nan, "SR": False, "collided": False, "ExtCol": 0,
-                "steps": 0, "termination_reason": None}
+        return {
+            "AS": math.nan,
+            "TD": 0.0,
+            "RC": 0.0,
+            "CS": math.nan,
+            "AC": 0,
+            "TCF": math.nan,
+            "DCF": math.nan,
+            "ICT": math.nan,
+            "SR": False,
+            "collided": False,
+            "ExtCol": 0,
+            "steps": 0,
+            "termination_reason": None,
+        }
     hits = steps[steps["collision"].astype(bool)]
     ac = len(hits)
     td = float(steps["distance_m"].iloc[-1])

@@ -25,9 +25,20 @@ from rich.progress import (
 from drivevlm_sumo.evaluation.metrics import episode_metrics
 from drivevlm_sumo.policies import make_policy
 
-STEP_COLUMNS = ("episode", "step", "time_s", "speed_kmh", "distance_m", "routes_completed",
-                "lateral_deviation_m", "heading_error_rad", "collision", "collision_class",
-                "collision_speed_kmh", "termination_reason")
+STEP_COLUMNS = (
+    "episode",
+    "step",
+    "time_s",
+    "speed_kmh",
+    "distance_m",
+    "routes_completed",
+    "lateral_deviation_m",
+    "heading_error_rad",
+    "collision",
+    "collision_class",
+    "collision_speed_kmh",
+    "termination_reason",
+)
 
 
 @dataclass
@@ -48,8 +59,11 @@ class DriveJob:
 def step_row(episode: int, info: dict, reward: float | None) -> dict:
     c = info["collision"]
     row = {
-        "episode": episode, "step": info["step"], "time_s": info["time_s"],
-        "speed_kmh": info["speed_kmh"], "distance_m": info["distance_m"],
+        "episode": episode,
+        "step": info["step"],
+        "time_s": info["time_s"],
+        "speed_kmh": info["speed_kmh"],
+        "distance_m": info["distance_m"],
         "routes_completed": info["routes_completed"],
         "lateral_deviation_m": info["lateral_deviation_m"],
         "heading_error_rad": info["heading_error_rad"],
@@ -64,8 +78,11 @@ def step_row(episode: int, info: dict, reward: float | None) -> dict:
     return row
 
 
-def run_job(job: DriveJob, frames: list | None = None, progress: bool = True,
-            ) -> tuple[pd.DataFrame, pd.DataFrame]:
+def run_job(
+    job: DriveJob,
+    frames: list | None = None,
+    progress: bool = True,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Drive ``job.episodes`` episodes; returns (steps, episodes) DataFrames.
 
     ``frames``, if given, collects (episode, step, BEV image) every 25 steps.
@@ -73,28 +90,50 @@ def run_job(job: DriveJob, frames: list | None = None, progress: bool = True,
     rows: list[dict] = []
     episodes: list[dict] = []
     route_for = (lambda k: "random") if job.routes == "random" else (lambda k: k % 10)
-    bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-                   TextColumn("{task.fields[rate]:>7.0f} steps/s"), TimeElapsedColumn(),
-                   TimeRemainingColumn(), disable=not progress, transient=False)
+    bar = Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[rate]:>7.0f} steps/s"),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+        disable=not progress,
+        transient=False,
+    )
     with bar:
         task = bar.add_task(f"{job.policy} on {job.town}", total=job.episodes, rate=0.0)
         steps_done, t_start = 0, _now()
         for ep in range(job.episodes):
             route = route_for(ep)
-            meta = {"episode": ep, "town": job.town, "density": str(job.density),
-                    "policy": job.policy, "reward": job.reward, "algo": None,
-                    "seed": job.seed + ep, "route": None if route == "random" else route}
+            meta = {
+                "episode": ep,
+                "town": job.town,
+                "density": str(job.density),
+                "policy": job.policy,
+                "reward": job.reward,
+                "algo": None,
+                "seed": job.seed + ep,
+                "route": None if route == "random" else route,
+            }
             ep_rows: list[dict] = []
             env = None
             try:
-                env = gym.make("DriveVLMSumo-v0", town=job.town, density=job.density,
-                               route=route, max_steps=job.max_steps, reward=job.reward,
-                               **job.env_kwargs)
+                env = gym.make(
+                    "DriveVLMSumo-v0",
+                    town=job.town,
+                    density=job.density,
+                    route=route,
+                    max_steps=job.max_steps,
+                    reward=job.reward,
+                    **job.env_kwargs,
+                )
                 policy = make_policy(job.policy, env, seed=job.seed + ep)
                 obs, info = env.reset(seed=job.seed + ep)
                 while True:
                     obs, reward, terminated, truncated, info = env.step(policy(env))
-                    ep_rows.append(step_row(ep, info, reward if job.reward != "none" else None))
+                    ep_rows.append(
+                        step_row(ep, info, float(reward) if job.reward != "none" else None)
+                    )
                     if frames is not None and info["step"] % 25 == 0 and "bev" in obs:
                         frames.append((ep, info["step"], obs["bev"]))
                     if terminated or truncated:
@@ -102,8 +141,10 @@ def run_job(job: DriveJob, frames: list | None = None, progress: bool = True,
                 meta.update(episode_metrics(pd.DataFrame(ep_rows)), error=None)
             except Exception as exc:  # recorded, not dropped: a sweep must see its failures
                 meta.update(episode_metrics(pd.DataFrame(ep_rows, columns=STEP_COLUMNS)))
-                meta.update(termination_reason="error",
-                            error=f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}")
+                meta.update(
+                    termination_reason="error",
+                    error=f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}",
+                )
             finally:
                 if env is not None:
                     env.close()
@@ -111,8 +152,9 @@ def run_job(job: DriveJob, frames: list | None = None, progress: bool = True,
             episodes.append(meta)
             steps_done += len(ep_rows)
             bar.update(task, advance=1, rate=steps_done / max(_now() - t_start, 1e-9))
-    steps_df = pd.DataFrame(rows, columns=list(STEP_COLUMNS) + sorted(
-        {k for r in rows for k in r} - set(STEP_COLUMNS)))
+    steps_df = pd.DataFrame(
+        rows, columns=list(STEP_COLUMNS) + sorted({k for r in rows for k in r} - set(STEP_COLUMNS))
+    )
     return steps_df, pd.DataFrame(episodes)
 
 

@@ -29,8 +29,15 @@ def _base(name: str, kind: str, seed: int, lanes: int, speed_kmh: float) -> dict
     }
 
 
-def grid_spec(name: str, rows: int = 4, cols: int = 4, block_m: float = 100.0, lanes: int = 1,
-              seed: int = 0, speed_kmh: float = 30.0) -> dict:
+def grid_spec(
+    name: str,
+    rows: int = 4,
+    cols: int = 4,
+    block_m: float = 100.0,
+    lanes: int = 1,
+    seed: int = 0,
+    speed_kmh: float = 30.0,
+) -> dict:
     """A rows x cols grid of cross junctions, signalised where four roads meet."""
     if rows < 2 or cols < 2:
         raise ConfigError(f"grid needs at least 2 x 2 nodes, got {rows} x {cols}")
@@ -48,8 +55,15 @@ def grid_spec(name: str, rows: int = 4, cols: int = 4, block_m: float = 100.0, l
     return spec
 
 
-def radial_spec(name: str, arms: int = 6, rings: int = 2, ring_m: float = 90.0, lanes: int = 1,
-                seed: int = 0, speed_kmh: float = 30.0) -> dict:
+def radial_spec(
+    name: str,
+    arms: int = 6,
+    rings: int = 2,
+    ring_m: float = 90.0,
+    lanes: int = 1,
+    seed: int = 0,
+    speed_kmh: float = 30.0,
+) -> dict:
     """A centre junction with ``arms`` spokes crossed by ``rings`` ring roads."""
     if not 3 <= arms <= 8 or rings < 1:
         raise ConfigError(f"radial needs 3..8 arms and >= 1 ring, got {arms} arms, {rings} rings")
@@ -60,16 +74,26 @@ def radial_spec(name: str, arms: int = 6, rings: int = 2, ring_m: float = 90.0, 
         for a in range(arms):
             ang = 2 * math.pi * a / arms
             nid = f"r{r}_{a}"
-            spec["nodes"][nid] = [round(r * ring_m * math.cos(ang), 2),
-                                  round(r * ring_m * math.sin(ang), 2)]
+            spec["nodes"][nid] = [
+                round(r * ring_m * math.cos(ang), 2),
+                round(r * ring_m * math.sin(ang), 2),
+            ]
             inner = "c" if r == 1 else f"r{r - 1}_{a}"
             spec["roads"].append({"from": inner, "to": nid})
             spec["roads"].append({"from": nid, "to": f"r{r}_{(a + 1) % arms}"})
     return spec
 
 
-def random_spec(name: str, rows: int = 4, cols: int = 4, block_m: float = 100.0, lanes: int = 1,
-                seed: int = 0, speed_kmh: float = 30.0, drop: float = 0.2) -> dict:
+def random_spec(
+    name: str,
+    rows: int = 4,
+    cols: int = 4,
+    block_m: float = 100.0,
+    lanes: int = 1,
+    seed: int = 0,
+    speed_kmh: float = 30.0,
+    drop: float = 0.2,
+) -> dict:
     """A jittered grid with a share ``drop`` of its roads removed (kept connected)."""
     rng = np.random.default_rng(seed)
     spec = grid_spec(name, rows, cols, block_m, lanes, seed, speed_kmh)

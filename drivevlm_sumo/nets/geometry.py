@@ -70,8 +70,9 @@ class RoadNetwork:
         if not self.path.is_file() or not self.path.name.endswith(".net.xml"):
             raise ConfigError(f"network {str(self.path)!r} is not an existing .net.xml file")
         try:
-            self.net = sumolib.net.readNet(str(self.path), withInternal=True,
-                                           withPedestrianConnections=True)
+            self.net = sumolib.net.readNet(
+                str(self.path), withInternal=True, withPedestrianConnections=True
+            )
         except Exception as exc:  # sumolib raises bare xml errors
             raise ConfigError(f"network {str(self.path)!r} could not be read: {exc}") from None
         if not self.drivable_edges():
@@ -81,8 +82,11 @@ class RoadNetwork:
         return [e for e in self.net.getEdges(withInternal=False) if e.allows(PASSENGER)]
 
     def walkable_edges(self) -> list:
-        return [e for e in self.net.getEdges(withInternal=False)
-                if e.allows("pedestrian") and not e.getFunction()]
+        return [
+            e
+            for e in self.net.getEdges(withInternal=False)
+            if e.allows("pedestrian") and not e.getFunction()
+        ]
 
     def lane_shape(self, lane_id: str) -> np.ndarray:
         return np.asarray(self.net.getLane(lane_id).getShape(), dtype=float)
@@ -101,20 +105,34 @@ class RoadNetwork:
         lanes[-1] = self.net.getLane(end_lane)
         for k in range(len(edges) - 2, -1, -1):
             nxt = lanes[k + 1]
-            cands = [ln for ln in edges[k].getLanes()
-                     if any(c.getToLane() is nxt for c in ln.getOutgoing())]
+            cands = [
+                ln
+                for ln in edges[k].getLanes()
+                if any(c.getToLane() is nxt for c in ln.getOutgoing())
+            ]
             if not cands:
-                cands = [ln for ln in edges[k].getLanes()
-                         if any(c.getTo() is edges[k + 1] for c in ln.getOutgoing())]
+                cands = [
+                    ln
+                    for ln in edges[k].getLanes()
+                    if any(c.getTo() is edges[k + 1] for c in ln.getOutgoing())
+                ]
             if not cands:
-                raise ConfigError(f"route edges {edge_ids[k]!r} -> {edge_ids[k + 1]!r} "
-                                  "are not connected")
+                raise ConfigError(
+                    f"route edges {edge_ids[k]!r} -> {edge_ids[k + 1]!r} are not connected"
+                )
             prev_index = self.net.getLane(start_lane).getIndex() if k == 0 else 0
             lanes[k] = min(cands, key=lambda ln: abs(ln.getIndex() - prev_index))
         return lanes
 
-    def route_centerline(self, edge_ids: list[str], start_lane: str, start_pos: float,
-                         end_lane: str, end_pos: float, spacing: float = 1.0) -> Polyline:
+    def route_centerline(
+        self,
+        edge_ids: list[str],
+        start_lane: str,
+        start_pos: float,
+        end_lane: str,
+        end_pos: float,
+        spacing: float = 1.0,
+    ) -> Polyline:
         """The centre line an ego follows from (start_lane, start_pos) to (end_lane, end_pos).
 
         Lanes are chosen so that each connects to the next edge; where the start lane is not
@@ -142,8 +160,9 @@ class RoadNetwork:
         return Polyline(resample(np.vstack(parts), spacing), spacing)
 
     def shortest_path(self, from_edge: str, to_edge: str) -> list[str]:
-        path, _ = self.net.getShortestPath(self.net.getEdge(from_edge), self.net.getEdge(to_edge),
-                                           vClass=PASSENGER)
+        path, _ = self.net.getShortestPath(
+            self.net.getEdge(from_edge), self.net.getEdge(to_edge), vClass=PASSENGER
+        )
         return [e.getID() for e in path] if path else []
 
 

@@ -81,23 +81,41 @@ def spawn_points(network: RoadNetwork, count: int) -> list[SpawnPoint]:
             for pos in np.arange(END_MARGIN_M, length - END_MARGIN_M + 1e-6, 1.0):
                 x, y = sumolib.geomhelper.positionAtShapeOffset(shape, float(pos) * scale)
                 ang = sumolib.geomhelper.rotationAtShapeOffset(shape, float(pos) * scale)
-                cands.append(SpawnPoint(lane.getID(), eid, round(float(pos), 2), round(x, 2),
-                                        round(y, 2), round(90.0 - math.degrees(ang), 2) % 360))
+                cands.append(
+                    SpawnPoint(
+                        lane.getID(),
+                        eid,
+                        round(float(pos), 2),
+                        round(x, 2),
+                        round(y, 2),
+                        round(90.0 - math.degrees(ang), 2) % 360,
+                    )
+                )
     # spread evenly, then keep points at least MIN_SPACING_M apart on the same lane
     if len(cands) < count:
-        raise ConfigError(f"network {network.path.name!r} has room for only {len(cands)} spawn "
-                          f"points; {count} were asked for")
+        raise ConfigError(
+            f"network {network.path.name!r} has room for only {len(cands)} spawn "
+            f"points; {count} were asked for"
+        )
     idx = np.unique(np.linspace(0, len(cands) - 1, count).round().astype(int))
     chosen = [cands[i] for i in idx]
     for a, b in zip(chosen, chosen[1:], strict=False):
         if a.lane == b.lane and b.pos - a.pos < MIN_SPACING_M:
-            raise ConfigError(f"network {network.path.name!r} is too small for {count} spawn "
-                              f"points {MIN_SPACING_M} m apart")
+            raise ConfigError(
+                f"network {network.path.name!r} is too small for {count} spawn "
+                f"points {MIN_SPACING_M} m apart"
+            )
     return chosen
 
 
-def evaluation_routes(network: RoadNetwork, points: list[SpawnPoint], count: int, seed: int,
-                      min_m: float, max_m: float) -> list[EvalRoute]:
+def evaluation_routes(
+    network: RoadNetwork,
+    points: list[SpawnPoint],
+    count: int,
+    seed: int,
+    min_m: float,
+    max_m: float,
+) -> list[EvalRoute]:
     """``count`` spawn-point pairs whose route length lies in [min_m, max_m]."""
     rng = np.random.default_rng(seed)
     routes: list[EvalRoute] = []
@@ -117,8 +135,10 @@ def evaluation_routes(network: RoadNetwork, points: list[SpawnPoint], count: int
         if min_m <= line.length <= max_m:
             routes.append(EvalRoute(i, j, tuple(edges), round(line.length, 2)))
     if len(routes) < count:
-        raise ConfigError(f"network {network.path.name!r}: found only {len(routes)} routes of "
-                          f"{min_m}-{max_m} m; {count} were asked for")
+        raise ConfigError(
+            f"network {network.path.name!r}: found only {len(routes)} routes of "
+            f"{min_m}-{max_m} m; {count} were asked for"
+        )
     return routes
 
 
@@ -141,8 +161,10 @@ def load_points(path: Path) -> list[SpawnPoint]:
     try:
         return [SpawnPoint(**p) for p in json.loads(Path(path).read_text())]
     except FileNotFoundError:
-        raise ConfigError(f"spawn-point file {str(path)!r} does not exist; "
-                          "run `drivevlm-sumo make-nets` to build it") from None
+        raise ConfigError(
+            f"spawn-point file {str(path)!r} does not exist; "
+            "run `drivevlm-sumo make-nets` to build it"
+        ) from None
     except (TypeError, json.JSONDecodeError) as exc:
         raise ConfigError(f"spawn-point file {str(path)!r} is malformed: {exc}") from None
 
@@ -152,7 +174,8 @@ def load_routes(path: Path) -> list[EvalRoute]:
         raw = json.loads(Path(path).read_text())
         return [EvalRoute(r["start"], r["end"], tuple(r["edges"]), r["length_m"]) for r in raw]
     except FileNotFoundError:
-        raise ConfigError(f"route file {str(path)!r} does not exist; "
-                          "run `drivevlm-sumo make-nets` to build it") from None
+        raise ConfigError(
+            f"route file {str(path)!r} does not exist; run `drivevlm-sumo make-nets` to build it"
+        ) from None
     except (KeyError, TypeError, json.JSONDecodeError) as exc:
         raise ConfigError(f"route file {str(path)!r} is malformed: {exc}") from None

@@ -57,14 +57,19 @@ def town_files(town: str | Path) -> TownFiles:
 def make_town(spec: TownSpec, out_dir: Path) -> TownFiles:
     """Build network, spawn points and evaluation routes for ``spec`` into ``out_dir``."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    files = TownFiles(spec.name, out_dir / f"{spec.name}.net.xml", out_dir / "spawn_points.json",
-                      out_dir / "routes.json")
+    files = TownFiles(
+        spec.name,
+        out_dir / f"{spec.name}.net.xml",
+        out_dir / "spawn_points.json",
+        out_dir / "routes.json",
+    )
     build_net(spec, files.net)
     network = RoadNetwork(files.net)
     points = spawn_points(network, spec.spawn_points)
     save_points(files.spawn_points, points)
-    routes = evaluation_routes(network, points, spec.routes, spec.seed, spec.route_min_m,
-                               spec.route_max_m)
+    routes = evaluation_routes(
+        network, points, spec.routes, spec.seed, spec.route_min_m, spec.route_max_m
+    )
     save_routes(files.routes, routes)
     return files
 

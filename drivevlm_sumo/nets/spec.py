@@ -78,9 +78,21 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
     if not isinstance(data, dict):
         raise ConfigError(f"{source}: a town spec must be a mapping, got {type(data).__name__}")
     allowed = {
-        "name", "description", "nodes", "roads", "traffic_lights", "roundabouts", "spawn_points",
-        "routes", "route_min_m", "route_max_m", "lane_width_m", "sidewalk_width_m", "seed",
-        "defaults", "character",
+        "name",
+        "description",
+        "nodes",
+        "roads",
+        "traffic_lights",
+        "roundabouts",
+        "spawn_points",
+        "routes",
+        "route_min_m",
+        "route_max_m",
+        "lane_width_m",
+        "sidewalk_width_m",
+        "seed",
+        "defaults",
+        "character",
     }
     unknown = sorted(set(data) - allowed)
     if unknown:
@@ -104,10 +116,16 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
         radius = _num(rb["radius"], where)
         ring = tuple((str(n), _num(a, where)) for n, a in rb["nodes"])
         for nid, ang in ring:
-            nodes[nid] = (cx + radius * math.cos(math.radians(ang)),
-                          cy + radius * math.sin(math.radians(ang)), 0.0)
-        roundabouts.append(RoundaboutSpec((cx, cy), radius, ring, int(rb.get("lanes", 1)),
-                                          float(rb.get("speed_kmh", 25.0))))
+            nodes[nid] = (
+                cx + radius * math.cos(math.radians(ang)),
+                cy + radius * math.sin(math.radians(ang)),
+                0.0,
+            )
+        roundabouts.append(
+            RoundaboutSpec(
+                (cx, cy), radius, ring, int(rb.get("lanes", 1)), float(rb.get("speed_kmh", 25.0))
+            )
+        )
 
     roads = []
     for i, road in enumerate(data["roads"] or []):
@@ -116,33 +134,46 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
             road = {"from": road[0], "to": road[1]}
         for end in ("from", "to"):
             if str(road.get(end)) not in nodes:
-                raise ConfigError(f"{where}: unknown node {road.get(end)!r} in {end!r}; "
-                                  f"known nodes: {sorted(nodes)}")
+                raise ConfigError(
+                    f"{where}: unknown node {road.get(end)!r} in {end!r}; "
+                    f"known nodes: {sorted(nodes)}"
+                )
         lanes = int(road.get("lanes", defaults["lanes"]))
         if lanes < 1:
             raise ConfigError(f"{where}: lanes must be >= 1, got {lanes}")
         shape = tuple(tuple(_num(v, where) for v in p) for p in road.get("shape", ()))
-        roads.append(RoadSpec(
-            src=str(road["from"]), dst=str(road["to"]), lanes=lanes,
-            speed_kmh=_num(road.get("speed_kmh", defaults["speed_kmh"]), where),
-            oneway=bool(road.get("oneway", False)),
-            sidewalk=bool(road.get("sidewalk", defaults["sidewalk"])),
-            priority=int(road.get("priority", 1)), shape=shape,
-            back_lanes=road.get("back_lanes"), disallow=str(road.get("disallow", "")),
-        ))
+        roads.append(
+            RoadSpec(
+                src=str(road["from"]),
+                dst=str(road["to"]),
+                lanes=lanes,
+                speed_kmh=_num(road.get("speed_kmh", defaults["speed_kmh"]), where),
+                oneway=bool(road.get("oneway", False)),
+                sidewalk=bool(road.get("sidewalk", defaults["sidewalk"])),
+                priority=int(road.get("priority", 1)),
+                shape=shape,
+                back_lanes=road.get("back_lanes"),
+                disallow=str(road.get("disallow", "")),
+            )
+        )
     for tl in data.get("traffic_lights") or []:
         if str(tl) not in nodes:
             raise ConfigError(f"{source}: traffic light at unknown node {tl!r}")
     return TownSpec(
-        name=str(data["name"]), description=str(data.get("description", "")), nodes=nodes,
-        roads=tuple(roads), traffic_lights=tuple(str(t) for t in data.get("traffic_lights") or []),
-        roundabouts=tuple(roundabouts), spawn_points=int(data.get("spawn_points", 60)),
+        name=str(data["name"]),
+        description=str(data.get("description", "")),
+        nodes=nodes,
+        roads=tuple(roads),
+        traffic_lights=tuple(str(t) for t in data.get("traffic_lights") or []),
+        roundabouts=tuple(roundabouts),
+        spawn_points=int(data.get("spawn_points", 60)),
         routes=int(data.get("routes", 10)),
         route_min_m=float(data.get("route_min_m", 150.0)),
         route_max_m=float(data.get("route_max_m", 500.0)),
         lane_width_m=float(data.get("lane_width_m", 3.5)),
         sidewalk_width_m=float(data.get("sidewalk_width_m", 2.0)),
-        seed=int(data.get("seed", 0)), character=dict(data.get("character") or {}),
+        seed=int(data.get("seed", 0)),
+        character=dict(data.get("character") or {}),
     )
 
 
@@ -172,8 +203,9 @@ def _arc(center: tuple[float, float], radius: float, a0: float, a1: float) -> li
 BEND_RADIUS_M = 14.0  # corners of two-road nodes are rounded into arcs of this radius
 
 
-def _fillets(spec: TownSpec) -> tuple[dict[str, tuple[float, float, float]],
-                                      dict[tuple[str, str], list[tuple]]]:
+def _fillets(
+    spec: TownSpec,
+) -> tuple[dict[str, tuple[float, float, float]], dict[tuple[str, str], list[tuple]]]:
     """Round the corners where exactly two straight roads meet.
 
     netconvert would join them at a sharp corner with a tiny turning radius. Instead the
@@ -211,8 +243,13 @@ def _fillets(spec: TownSpec) -> tuple[dict[str, tuple[float, float, float]],
         side = 1.0 if theta > 0 else -1.0  # centre to the left on a left turn
         c = (t1[0] - u1[1] * radius * side, t1[1] + u1[0] * radius * side)
         a0 = math.atan2(t1[1] - c[1], t1[0] - c[0])
-        pts = [(c[0] + radius * math.cos(a0 + theta * k / 8),
-                c[1] + radius * math.sin(a0 + theta * k / 8)) for k in range(9)]
+        pts = [
+            (
+                c[0] + radius * math.cos(a0 + theta * k / 8),
+                c[1] + radius * math.sin(a0 + theta * k / 8),
+            )
+            for k in range(9)
+        ]
         moved[nid] = (pts[4][0], pts[4][1], n[2])
         arcs[(nid, p_id)] = list(reversed(pts[:4]))  # from the node back towards p
         arcs[(nid, q_id)] = pts[5:]  # from the node on towards q
@@ -227,19 +264,39 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
     for nid in sorted(spec_nodes):
         x, y, z = spec_nodes[nid]
         kind = "traffic_light" if nid in spec.traffic_lights else "priority"
-        attrs = {"id": nid, "x": f"{x:.2f}", "y": f"{y:.2f}", "type": kind,
-                 "radius": f"{JUNCTION_RADIUS_M:.1f}"}
+        attrs = {
+            "id": nid,
+            "x": f"{x:.2f}",
+            "y": f"{y:.2f}",
+            "type": kind,
+            "radius": f"{JUNCTION_RADIUS_M:.1f}",
+        }
         if z:
             attrs["z"] = f"{z:.2f}"
         ET.SubElement(nodes, "node", attrs)
 
     edges = ET.Element("edges")
 
-    def add_edge(eid: str, src: str, dst: str, lanes: int, speed_kmh: float, sidewalk: bool,
-                 priority: int, shape: list[tuple] | None, disallow: str = "") -> None:
-        attrs = {"id": eid, "from": src, "to": dst, "numLanes": str(lanes),
-                 "speed": f"{speed_kmh / 3.6:.3f}", "priority": str(priority),
-                 "width": f"{spec.lane_width_m:.2f}"}
+    def add_edge(
+        eid: str,
+        src: str,
+        dst: str,
+        lanes: int,
+        speed_kmh: float,
+        sidewalk: bool,
+        priority: int,
+        shape: list[tuple] | None,
+        disallow: str = "",
+    ) -> None:
+        attrs = {
+            "id": eid,
+            "from": src,
+            "to": dst,
+            "numLanes": str(lanes),
+            "speed": f"{speed_kmh / 3.6:.3f}",
+            "priority": str(priority),
+            "width": f"{spec.lane_width_m:.2f}",
+        }
         if disallow:
             attrs["disallow"] = disallow
         if sidewalk:
@@ -248,8 +305,11 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
         tail = list(reversed(arcs.get((dst, src), [])))
         if shape or head or tail:
             if shape and any(len(p) == 3 for p in shape):  # elevated road: keep z everywhere
-                pts = [spec_nodes[src], *(tuple(p) + (0.0,) * (3 - len(p)) for p in shape),
-                       spec_nodes[dst]]
+                pts = [
+                    spec_nodes[src],
+                    *(tuple(p) + (0.0,) * (3 - len(p)) for p in shape),
+                    spec_nodes[dst],
+                ]
             else:
                 pts = [spec_nodes[src][:2], *head, *(shape or []), *tail, spec_nodes[dst][:2]]
             attrs["shape"] = " ".join(",".join(f"{v:.2f}" for v in p) for p in pts)
@@ -257,22 +317,51 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
 
     for road in spec.roads:
         shape = list(road.shape) or None
-        add_edge(f"{road.src}_{road.dst}", road.src, road.dst, road.lanes, road.speed_kmh,
-                 road.sidewalk, road.priority, shape, road.disallow)
+        add_edge(
+            f"{road.src}_{road.dst}",
+            road.src,
+            road.dst,
+            road.lanes,
+            road.speed_kmh,
+            road.sidewalk,
+            road.priority,
+            shape,
+            road.disallow,
+        )
         if not road.oneway:
             back = list(reversed(shape)) if shape else None
-            add_edge(f"{road.dst}_{road.src}", road.dst, road.src, road.back_lanes or road.lanes,
-                     road.speed_kmh, road.sidewalk, road.priority, back, road.disallow)
+            add_edge(
+                f"{road.dst}_{road.src}",
+                road.dst,
+                road.src,
+                road.back_lanes or road.lanes,
+                road.speed_kmh,
+                road.sidewalk,
+                road.priority,
+                back,
+                road.disallow,
+            )
     for rb in spec.roundabouts:
         ring_edges = []
         for k, (nid, ang) in enumerate(rb.nodes):
             nxt, nang = rb.nodes[(k + 1) % len(rb.nodes)]
             eid = f"{nid}_{nxt}"
             ring_edges.append(eid)
-            add_edge(eid, nid, nxt, rb.lanes, rb.speed_kmh, True, 3,
-                     _arc(rb.center, rb.radius, ang, nang))
-        ET.SubElement(edges, "roundabout", {"nodes": " ".join(n for n, _ in rb.nodes),
-                                            "edges": " ".join(ring_edges)})
+            add_edge(
+                eid,
+                nid,
+                nxt,
+                rb.lanes,
+                rb.speed_kmh,
+                True,
+                3,
+                _arc(rb.center, rb.radius, ang, nang),
+            )
+        ET.SubElement(
+            edges,
+            "roundabout",
+            {"nodes": " ".join(n for n, _ in rb.nodes), "edges": " ".join(ring_edges)},
+        )
 
     out_dir.mkdir(parents=True, exist_ok=True)
     nod = out_dir / f"{spec.name}.nod.xml"
@@ -285,16 +374,26 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
 
 JUNCTION_RADIUS_M = 9.0  # kerb radius: turns an ego can take without mounting the kerb
 NETCONVERT_OPTIONS = (
-    "--crossings.guess", "true",
-    "--walkingareas", "true",
-    "--no-turnarounds", "true",
-    "--junctions.corner-detail", "5",
-    "--junctions.small-radius", "9",
-    "--default.junctions.radius", "9",
-    "--tls.default-type", "static",
-    "--offset.disable-normalization", "true",
-    "--geometry.remove", "false",
-    "--no-warnings", "true",
+    "--crossings.guess",
+    "true",
+    "--walkingareas",
+    "true",
+    "--no-turnarounds",
+    "true",
+    "--junctions.corner-detail",
+    "5",
+    "--junctions.small-radius",
+    "9",
+    "--default.junctions.radius",
+    "9",
+    "--tls.default-type",
+    "static",
+    "--offset.disable-normalization",
+    "true",
+    "--geometry.remove",
+    "false",
+    "--no-warnings",
+    "true",
 )
 
 
@@ -309,8 +408,16 @@ def build_net(spec: TownSpec, net_path: Path) -> Path:
     with tempfile.TemporaryDirectory() as tmp:
         nod, edg = write_plain_xml(spec, Path(tmp))
         raw = Path(tmp) / "out.net.xml"
-        cmd = [netconvert_binary(), "-n", str(nod), "-e", str(edg), "-o", str(raw),
-               *NETCONVERT_OPTIONS]
+        cmd = [
+            netconvert_binary(),
+            "-n",
+            str(nod),
+            "-e",
+            str(edg),
+            "-o",
+            str(raw),
+            *NETCONVERT_OPTIONS,
+        ]
         res = subprocess.run(cmd, capture_output=True, text=True)
         if res.returncode != 0:
             raise ConfigError(f"netconvert failed for town {spec.name!r}: {res.stderr.strip()}")
@@ -324,7 +431,7 @@ def build_net(spec: TownSpec, net_path: Path) -> Path:
         head, rest = "", text
     rest = rest.lstrip()
     if rest.startswith("<!--"):
-        rest = rest[rest.index("-->") + 3:].lstrip()
+        rest = rest[rest.index("-->") + 3 :].lstrip()
     net_path.parent.mkdir(parents=True, exist_ok=True)
     tmp_out = net_path.with_suffix(".tmp")
     tmp_out.write_text(f"{head}\n{rest}")

@@ -9,6 +9,7 @@ layers are drawn: traffic-light states at the stop lines, the planned route, the
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import cv2
 import numpy as np
@@ -35,12 +36,16 @@ class BEVRenderer:
         self.half_win = int(np.ceil(cfg.size * 0.7072)) + 2  # pixels, covers any rotation
         self.stop_rows = [(sl.tls, sl.link, *sl.a, *sl.b) for sl in town.stop_lines]
         # half (length, width) drawn per class: pedestrians get a visible minimum
-        self.half_size = [(max(length, MIN_DRAWN_M) / 2, max(width, MIN_DRAWN_M) / 2)
-                          for length, width in CLASS_SIZE.tolist()]
+        self.half_size = [
+            (max(length, MIN_DRAWN_M) / 2, max(width, MIN_DRAWN_M) / 2)
+            for length, width in CLASS_SIZE.tolist()
+        ]
         h = cfg.size / 2.0
         L, W = ego_size[0] * cfg.pixels_per_m / 2, ego_size[1] * cfg.pixels_per_m / 2
-        self.ego_poly = np.round(np.array([[h - W, h - L], [h + W, h - L], [h + W, h + L],
-                                           [h - W, h + L]]) * (1 << SHIFT)).astype(np.int32)
+        self.ego_poly = np.round(
+            np.array([[h - W, h - L], [h + W, h - L], [h + W, h + L], [h - W, h + L]])
+            * (1 << SHIFT)
+        ).astype(np.int32)
 
     def world_to_bev(self, pts: np.ndarray, xy: np.ndarray, yaw: float) -> np.ndarray:
         """World points (..., 2) to BEV pixel (col, row); the ego looks up the image."""
@@ -51,8 +56,9 @@ class BEVRenderer:
         ppm = self.cfg.pixels_per_m
         return np.stack([self.centre - ppm * ye, self.centre - ppm * xe], axis=-1)
 
-    def render(self, xy: np.ndarray, yaw: float, snap: Snapshot,
-               route_ahead: np.ndarray | None) -> np.ndarray:
+    def render(
+        self, xy: np.ndarray, yaw: float, snap: Snapshot, route_ahead: np.ndarray | None
+    ) -> np.ndarray:
         """The BEV at ego pose (xy, yaw). Per-actor work is plain Python: a few dozen
         actors cost less that way than numpy's per-call overhead."""
         cfg, t = self.cfg, self.town
@@ -62,14 +68,21 @@ class BEVRenderer:
         # crop the window around the ego, then rotate it into the heading-up frame
         u, v = int((ex - t.x0) * ppm) - self.half_win, int((t.y1 - ey) * ppm) - self.half_win
         u0, v0 = max(u, 0), max(v, 0)
-        window = t.image[v0: v + 2 * self.half_win, u0: u + 2 * self.half_win]
+        window = t.image[v0 : v + 2 * self.half_win, u0 : u + 2 * self.half_win]
         if window.size == 0:  # far outside the town
             window = t.image[:1, :1]
         ax, ay = ppm * (t.x0 - ex) + u0, ppm * (t.y1 - ey) - v0
-        m = np.array([[s, c, self.centre + s * ax - c * ay],
-                      [-c, s, self.centre - c * ax - s * ay]])
-        img = cv2.warpAffine(window, m, (cfg.size, cfg.size), flags=cv2.INTER_NEAREST,
-                             borderMode=cv2.BORDER_CONSTANT, borderValue=PALETTE["offroad"])
+        m = np.array(
+            [[s, c, self.centre + s * ax - c * ay], [-c, s, self.centre - c * ax - s * ay]]
+        )
+        img = cv2.warpAffine(
+            window,
+            m,
+            (cfg.size, cfg.size),
+            flags=cv2.INTER_NEAREST,
+            borderMode=cv2.BORDER_CONSTANT,
+            borderValue=PALETTE["offroad"],
+        )
         # world -> fixed-point pixels: col = cx - k * y_ego, row = cx - k * x_ego
         k = ppm * (1 << SHIFT)
         cx = self.centre * (1 << SHIFT)
@@ -102,15 +115,18 @@ class BEVRenderer:
             hl, hw = self.half_size[kls]
             cr, sr = math.cos(rel), math.sin(rel)
             fx, fy, lx, ly = cr * hl, sr * hl, -sr * hw, cr * hw
-            polys[kls].append([
-                (int(cx - k * (ye + fy + ly)), int(cx - k * (xe + fx + lx))),
-                (int(cx - k * (ye + fy - ly)), int(cx - k * (xe + fx - lx))),
-                (int(cx - k * (ye - fy - ly)), int(cx - k * (xe - fx - lx))),
-                (int(cx - k * (ye - fy + ly)), int(cx - k * (xe - fx + lx))),
-            ])
+            polys[kls].append(
+                [
+                    (int(cx - k * (ye + fy + ly)), int(cx - k * (xe + fx + lx))),
+                    (int(cx - k * (ye + fy - ly)), int(cx - k * (xe + fx - lx))),
+                    (int(cx - k * (ye - fy - ly)), int(cx - k * (xe - fx - lx))),
+                    (int(cx - k * (ye - fy + ly)), int(cx - k * (xe - fx + lx))),
+                ]
+            )
         for kls, quads in enumerate(polys):
             if quads:
-                cv2.fillPoly(img, np.array(quads, np.int32), CLASS_COLOURS[kls], cv2.LINE_8,
-                             SHIFT)
+                # one (N, 4, 2) array draws every quad of the class in one call
+                quad_array: Any = np.array(quads, np.int32)
+                cv2.fillPoly(img, quad_array, CLASS_COLOURS[kls], cv2.LINE_8, SHIFT)
         cv2.fillPoly(img, [self.ego_poly], PALETTE["ego"], cv2.LINE_8, SHIFT)
         return img

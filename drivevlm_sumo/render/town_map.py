@@ -33,8 +33,9 @@ PALETTE = {  # RGB, one colour per BEV layer (SPEC §5)
     "pedestrian": (255, 150, 150),
     "ego": (255, 255, 255),
 }
-LABEL_COLOURS = np.array([PALETTE["offroad"], PALETTE["sidewalk"], PALETTE["road"],
-                          PALETTE["crosswalk"]], dtype=np.uint8)
+LABEL_COLOURS = np.array(
+    [PALETTE["offroad"], PALETTE["sidewalk"], PALETTE["road"], PALETTE["crosswalk"]], dtype=np.uint8
+)
 
 
 @dataclass(frozen=True)
@@ -64,8 +65,9 @@ class TownMap:
 
     def to_px(self, pts: np.ndarray) -> np.ndarray:
         pts = np.asarray(pts, dtype=float)
-        return np.stack([(pts[..., 0] - self.x0) * self.ppm, (self.y1 - pts[..., 1]) * self.ppm],
-                        axis=-1)
+        return np.stack(
+            [(pts[..., 0] - self.x0) * self.ppm, (self.y1 - pts[..., 1]) * self.ppm], axis=-1
+        )
 
     def _fill(self, polygon, label: int) -> None:
         polys = getattr(polygon, "geoms", [polygon])
@@ -79,8 +81,9 @@ class TownMap:
         shape = [p[:2] for p in lane.getShape()]
         if len(shape) < 2:
             return None
-        return LineString(shape).buffer(lane.getWidth() / 2, cap_style="flat",
-                                        join_style="mitre", mitre_limit=2.0)
+        return LineString(shape).buffer(
+            lane.getWidth() / 2, cap_style="flat", join_style="mitre", mitre_limit=2.0
+        )
 
     def _draw_surfaces(self, network: RoadNetwork) -> None:
         edges = network.net.getEdges(withInternal=True)
@@ -92,8 +95,11 @@ class TownMap:
                     by_kind["walkingarea"].append(lane)
                 elif fn == "crossing":
                     by_kind["crossing"].append(lane)
-                elif lane.allows("pedestrian") and not lane.allows("passenger") \
-                        and not lane.allows("bicycle"):
+                elif (
+                    lane.allows("pedestrian")
+                    and not lane.allows("passenger")
+                    and not lane.allows("bicycle")
+                ):
                     by_kind["sidewalk"].append(lane)
                 else:
                     by_kind["road"].append(lane)
@@ -130,9 +136,11 @@ class TownMap:
                     continue
                 pts = np.asarray(left.coords)
                 if lane is lanes[-1]:
-                    opposite = any(o.getFromNode() is edge.getToNode()
-                                   for o in edge.getToNode().getOutgoing()
-                                   if o.getToNode() is edge.getFromNode())
+                    opposite = any(
+                        o.getFromNode() is edge.getToNode()
+                        for o in edge.getToNode().getOutgoing()
+                        if o.getToNode() is edge.getFromNode()
+                    )
                     if opposite:
                         self.lines.append((pts, "center_line", False))
                 else:
@@ -144,8 +152,14 @@ class TownMap:
                         end, prev = shape[-1], shape[-2]
                         d = (end - prev) / max(np.linalg.norm(end - prev), 1e-9)
                         n = np.array([-d[1], d[0]]) * lane.getWidth() / 2
-                        self.stop_lines.append(StopLine(conn.getTLSID(), conn.getTLLinkIndex(),
-                                                        tuple(end + n), tuple(end - n)))
+                        self.stop_lines.append(
+                            StopLine(
+                                conn.getTLSID(),
+                                conn.getTLLinkIndex(),
+                                tuple(end + n),
+                                tuple(end - n),
+                            )
+                        )
                         break
 
     def _colour(self) -> np.ndarray:
@@ -163,8 +177,9 @@ class TownMap:
     def label_at(self, pts: np.ndarray) -> np.ndarray:
         """Surface label under each world point (OFFROAD outside the map)."""
         px = np.floor(self.to_px(pts)).astype(np.int64)
-        inside = (px[:, 0] >= 0) & (px[:, 0] < self.width) & (px[:, 1] >= 0) & \
-                 (px[:, 1] < self.height)
+        inside = (
+            (px[:, 0] >= 0) & (px[:, 0] < self.width) & (px[:, 1] >= 0) & (px[:, 1] < self.height)
+        )
         out = np.zeros(len(pts), np.uint8)
         out[inside] = self.labels[px[inside, 1], px[inside, 0]]
         return out

@@ -14,8 +14,9 @@ HALF_DIAGONAL = [math.hypot(length / 2, width / 2) for length, width in CLASS_SI
 CLASS_SIZE_LIST = CLASS_SIZE.tolist()
 
 
-def actor_collision(ego: list[tuple], ego_xy: tuple[float, float], ego_z: float,
-                    snap: Snapshot) -> int | None:
+def actor_collision(
+    ego: list[tuple], ego_xy: tuple[float, float], ego_z: float, snap: Snapshot
+) -> int | None:
     """Index of the nearest actor whose footprint overlaps the ego's, or None.
 
     Plain Python: bounding circles over the few dozen actors of the snapshot, then the
@@ -34,8 +35,9 @@ def actor_collision(ego: list[tuple], ego_xy: tuple[float, float], ego_z: float,
     return best
 
 
-def static_collision(ego_corners: list[tuple], surfaces: TownMap,
-                     sidewalk_collision: bool) -> str | None:
+def static_collision(
+    ego_corners: list[tuple], surfaces: TownMap, sidewalk_collision: bool
+) -> str | None:
     """'offroad' when part of the footprint leaves the road, junction and sidewalk surfaces;
     'sidewalk' when it is on a sidewalk and ``sidewalk_collision`` is set.
 
@@ -43,8 +45,10 @@ def static_collision(ego_corners: list[tuple], surfaces: TownMap,
     few for numpy to pay off on the hot path).
     """
     pts = list(ego_corners)
-    pts += [[(a[0] + b[0]) * 0.5, (a[1] + b[1]) * 0.5]
-            for a, b in zip(pts, pts[1:] + pts[:1], strict=True)]
+    pts += [
+        ((a[0] + b[0]) * 0.5, (a[1] + b[1]) * 0.5)
+        for a, b in zip(pts, pts[1:] + pts[:1], strict=True)
+    ]
     labels = surfaces.labels
     ppm, x0, y1, w, h = surfaces.ppm, surfaces.x0, surfaces.y1, surfaces.width, surfaces.height
     found = None

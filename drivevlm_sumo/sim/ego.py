@@ -41,18 +41,25 @@ def validate_action(action) -> tuple[float, float]:
             raise TypeError
         steer, throttle = float(action[0]), float(action[1])
     except (TypeError, ValueError):
-        raise ConfigError(f"action must be 2 numbers (steer, throttle/brake), got {action!r}")
+        raise ConfigError(
+            f"action must be 2 numbers (steer, throttle/brake), got {action!r}"
+        ) from None
     if not (math.isfinite(steer) and math.isfinite(throttle)):
-        raise ConfigError(f"action [{steer}, {throttle}] contains NaN or inf; both entries "
-                          "must be finite numbers in [-1, 1]")
+        raise ConfigError(
+            f"action [{steer}, {throttle}] contains NaN or inf; both entries "
+            "must be finite numbers in [-1, 1]"
+        )
     if abs(steer) > 1.0 + 1e-6 or abs(throttle) > 1.0 + 1e-6:
-        raise ConfigError(f"action [{steer}, {throttle}] is out of range; steer and "
-                          "throttle/brake must lie in [-1, 1]")
+        raise ConfigError(
+            f"action [{steer}, {throttle}] is out of range; steer and "
+            "throttle/brake must lie in [-1, 1]"
+        )
     return min(max(steer, -1.0), 1.0), min(max(throttle, -1.0), 1.0)
 
 
-def bicycle_step(state: EgoState, steer: float, throttle: float, dt: float,
-                 cfg: EgoConfig) -> EgoState:
+def bicycle_step(
+    state: EgoState, steer: float, throttle: float, dt: float, cfg: EgoConfig
+) -> EgoState:
     """Advance the kinematic bicycle model (centre of gravity at mid-wheelbase) by dt.
 
     steer +1 is full right (a clockwise turn), throttle > 0 accelerates, < 0 brakes.
@@ -86,9 +93,15 @@ class EgoVehicle:
         """Add the ego to SUMO on ``edges`` at its spawn pose."""
         self.state = state
         libsumo.route.add("ego_route", edges)
-        libsumo.vehicle.add(EGO_ID, "ego_route", typeID="ego", depart="now",
-                            departLane=str(lane_index),
-                            departPos=str(pos + 0.5 * self.cfg.length_m), departSpeed="0")
+        libsumo.vehicle.add(
+            EGO_ID,
+            "ego_route",
+            typeID="ego",
+            depart="now",
+            departLane=str(lane_index),
+            departPos=str(pos + 0.5 * self.cfg.length_m),
+            departSpeed="0",
+        )
         libsumo.vehicle.setSpeedMode(EGO_ID, 0)
         libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         self.sync()
@@ -97,8 +110,9 @@ class EgoVehicle:
         """Write pose and speed into SUMO (free placement, keepRoute=2)."""
         fx, fy = self.front(self.state)
         angle = 90.0 - math.degrees(self.state.yaw)
-        libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=2,
-                                 matchThreshold=MATCH_RADIUS_M)
+        libsumo.vehicle.moveToXY(
+            EGO_ID, "", -1, fx, fy, angle, keepRoute=2, matchThreshold=MATCH_RADIUS_M
+        )
         libsumo.vehicle.setSpeed(EGO_ID, self.state.speed)
 
     def apply(self, steer: float, throttle: float, dt: float) -> EgoState:

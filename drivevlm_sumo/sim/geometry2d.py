@@ -10,8 +10,12 @@ def corners(x: float, y: float, yaw: float, length: float, width: float) -> list
     c, s = math.cos(yaw), math.sin(yaw)
     fx, fy = c * length / 2, s * length / 2
     lx, ly = -s * width / 2, c * width / 2
-    return [(x + fx + lx, y + fy + ly), (x + fx - lx, y + fy - ly),
-            (x - fx - lx, y - fy - ly), (x - fx + lx, y - fy + ly)]
+    return [
+        (x + fx + lx, y + fy + ly),
+        (x + fx - lx, y + fy - ly),
+        (x - fx - lx, y - fy - ly),
+        (x - fx + lx, y - fy + ly),
+    ]
 
 
 def overlapping(a: list[tuple], b: list[tuple]) -> bool:

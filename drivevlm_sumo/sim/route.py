@@ -51,10 +51,12 @@ class RoutePlanner:
             edges = tuple(libsumo.simulation.findRoute(a.edge, b.edge, "ego").edges)
             if not edges:
                 return None
-        line = self.network.route_centerline(list(edges), a.lane, a.pos, b.lane, b.pos,
-                                             LINE_SPACING_M)
-        return Route(start, end, edges, line.points, self._stops(edges, line.points, a.lane,
-                                                                 b.lane))
+        line = self.network.route_centerline(
+            list(edges), a.lane, a.pos, b.lane, b.pos, LINE_SPACING_M
+        )
+        return Route(
+            start, end, edges, line.points, self._stops(edges, line.points, a.lane, b.lane)
+        )
 
     def random(self, rng: np.random.Generator, start: int, min_length: float = 60.0) -> Route:
         """A route from ``start`` to a random other spawn point at least min_length long."""

@@ -80,5 +80,14 @@ def read_snapshot(tls_ids: tuple[str, ...]) -> Snapshot:
         rows.append((x - h * cos(yaw), y - h * sin(yaw), z, yaw, d[spd], c))
     data = np.array(rows, dtype=float).reshape(-1, 6)
     tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in tls_ids}
-    return Snapshot(libsumo.simulation.getTime(), ids, data[:, 5].astype(np.int8), data[:, :2],
-                    data[:, 2], data[:, 3], data[:, 4], tls, rows)
+    return Snapshot(
+        libsumo.simulation.getTime(),
+        ids,
+        data[:, 5].astype(np.int8),
+        data[:, :2],
+        data[:, 2],
+        data[:, 3],
+        data[:, 4],
+        tls,
+        rows,
+    )

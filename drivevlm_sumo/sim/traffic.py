@@ -26,8 +26,13 @@ class TrafficManager:
     ego), so that they cross at the crosswalks the ego drives over.
     """
 
-    def __init__(self, network: RoadNetwork, counts: TrafficCounts, rng: np.random.Generator,
-                 ped_radius: float = 80.0):
+    def __init__(
+        self,
+        network: RoadNetwork,
+        counts: TrafficCounts,
+        rng: np.random.Generator,
+        ped_radius: float = 80.0,
+    ):
         self.counts = counts
         self.rng = rng
         self.ped_radius = ped_radius
@@ -60,8 +65,15 @@ class TrafficManager:
             return
         vid = self._next_id(prefix)
         libsumo.route.add(f"r{vid}", route)
-        libsumo.vehicle.add(vid, f"r{vid}", typeID=vtype, depart="now", departLane=lane,
-                            departPos="random_free", departSpeed="random")
+        libsumo.vehicle.add(
+            vid,
+            f"r{vid}",
+            typeID=vtype,
+            depart="now",
+            departLane=lane,
+            departPos="random_free",
+            departSpeed="random",
+        )
 
     def add_pedestrian(self, focus: np.ndarray | None) -> None:
         if not self.walk_edges:

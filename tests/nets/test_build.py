@@ -17,17 +17,20 @@ def test_building_town02_twice_gives_the_committed_files_byte_for_byte(tmp_path)
     a = make_town(spec, tmp_path / "a")
     b = make_town(spec, tmp_path / "b")
     committed = town_files("town02")
-    for x, y, z in ((a.net, b.net, committed.net),
-                    (a.spawn_points, b.spawn_points, committed.spawn_points),
-                    (a.routes, b.routes, committed.routes)):
+    for x, y, z in (
+        (a.net, b.net, committed.net),
+        (a.spawn_points, b.spawn_points, committed.spawn_points),
+        (a.routes, b.routes, committed.routes),
+    ):
         assert x.read_bytes() == y.read_bytes() == z.read_bytes(), x.name
 
 
 @pytest.mark.parametrize("kind", ["grid", "radial", "random"])
 def test_cli_generates_a_town_with_spawn_points_and_ten_routes(tmp_path, kind):
     out = tmp_path / kind
-    res = CliRunner().invoke(app, ["make-nets", "--generate", kind, "--seed", "7",
-                                   "--out", str(out)])
+    res = CliRunner().invoke(
+        app, ["make-nets", "--generate", kind, "--seed", "7", "--out", str(out)]
+    )
     assert res.exit_code == 0, res.output
     files = town_files(str(out / f"{kind}.net.xml"))
     assert (out / "town.yaml").is_file()

@@ -16,6 +16,7 @@ def load(town: str) -> RoadNetwork:
 
 def arms(node) -> int:
     """Distinct neighbouring nodes joined to ``node`` by car roads."""
+
     def road(e) -> bool:
         return not e.getFunction() and e.allows("passenger")
 
@@ -39,8 +40,12 @@ def test_every_town_has_sidewalks_crossings_lights_and_routes(town):
     edges = net.net.getEdges(withInternal=True)
     assert any(e.getFunction() == "crossing" for e in edges), "no crosswalks"
     assert any(e.getFunction() == "walkingarea" for e in edges)
-    sidewalks = [ln for e in net.net.getEdges() for ln in e.getLanes()
-                 if ln.allows("pedestrian") and not ln.allows("passenger")]
+    sidewalks = [
+        ln
+        for e in net.net.getEdges()
+        for ln in e.getLanes()
+        if ln.allows("pedestrian") and not ln.allows("passenger")
+    ]
     assert len(sidewalks) > 10
     assert net.net.getTrafficLights(), "no traffic lights"
     files = town_files(town)
@@ -103,15 +108,20 @@ def test_town04_highway_loop_with_three_lanes_and_ramps_into_a_town():
     seen, e = set(), start
     while e.getID() not in seen:
         seen.add(e.getID())
-        nxt = [o for o in e.getOutgoing() if o.getID() in ids
-               and o.getToNode() is not e.getFromNode()]
+        nxt = [
+            o for o in e.getOutgoing() if o.getID() in ids and o.getToNode() is not e.getFromNode()
+        ]
         assert nxt, f"highway breaks after {e.getID()}"
         e = nxt[0]
     assert e is start and len(seen) >= 4
     highway_nodes = {n.getID() for e in highway for n in (e.getFromNode(), e.getToNode())}
-    ramps = [e for e in net.drivable_edges() if car_lanes(e) == 1 and e.getID() not in ids
-             and (e.getFromNode().getID() in highway_nodes) != (e.getToNode().getID()
-                                                                 in highway_nodes)]
+    ramps = [
+        e
+        for e in net.drivable_edges()
+        if car_lanes(e) == 1
+        and e.getID() not in ids
+        and (e.getFromNode().getID() in highway_nodes) != (e.getToNode().getID() in highway_nodes)
+    ]
     assert len(ramps) >= 2
     assert any(arms(n) >= 3 and n.getID() not in highway_nodes for n in net.net.getNodes())
 
@@ -124,7 +134,7 @@ def test_town05_grid_with_multi_lane_cross_junctions_and_a_bridge():
     lanes = [(e, net.driving_lane(e)) for e in net.drivable_edges()]
     bridges = []
     for i, (e, a) in enumerate(lanes):
-        for o, b in lanes[i + 1:]:
+        for o, b in lanes[i + 1 :]:
             if {e.getFromNode(), e.getToNode()} & {o.getFromNode(), o.getToNode()}:
                 continue
             la, lb = LineString(a.getShape3D()), LineString(b.getShape3D())

@@ -27,7 +27,7 @@ def test_actors_at_known_offsets_appear_at_the_expected_pixels(make_env):
     left = np.array([-fwd[1], fwd[0]])
     route = libsumo.vehicle.getRoute("ego")
     placed = {"c_ahead": (12.0, 0.0, "car", 4.5), "m_left": (6.0, 3.0, "motorcycle", 2.2)}
-    for vid, (ahead, side, vtype, _) in placed.items():
+    for vid, (_, _, vtype, _) in placed.items():
         libsumo.route.add(f"r_{vid}", route[:1])
         libsumo.vehicle.add(vid, f"r_{vid}", typeID=vtype, departPos="random_free")
     for _ in range(3):  # insert, then pin them in place
@@ -82,12 +82,11 @@ def test_traffic_light_state_is_drawn_at_the_stop_line(make_env):
     normal = np.array([-(b - a)[1], (b - a)[0]]) / np.linalg.norm(b - a)
     for facing in (normal, -normal):
         pos = mid - 10 * facing
-        bev = inner.bev_renderer.render(pos, math.atan2(facing[1], facing[0]), inner.snapshot,
-                                        None)
+        bev = inner.bev_renderer.render(pos, math.atan2(facing[1], facing[0]), inner.snapshot, None)
         state = inner.snapshot.tls[stop.tls][stop.link].lower()
         key = {"r": "tl_red", "y": "tl_yellow", "g": "tl_green"}[state]
         centre = inner.cfg.bev.size // 2
-        patch = bev[centre - 40 - 3: centre - 40 + 4, centre - 8: centre + 8]
+        patch = bev[centre - 40 - 3 : centre - 40 + 4, centre - 8 : centre + 8]
         if (patch == PALETTE[key]).all(axis=-1).any():
             return
     raise AssertionError("stop line colour not found 10 m ahead")

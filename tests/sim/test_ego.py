@@ -50,14 +50,17 @@ def test_constant_steer_drives_a_circle_of_the_bicycle_radius():
     assert np.mean(yaw_rates) == pytest.approx(-5.0 / radius, rel=1e-3)  # right: clockwise
 
 
-@pytest.mark.parametrize("bad, match", [
-    ([float("nan"), 0.0], "NaN"),
-    ([0.0, float("inf")], "NaN or inf"),
-    ([1.5, 0.0], "out of range.*\\[-1, 1\\]"),
-    ([0.0, -1.01], "out of range"),
-    ([0.0], "2 numbers"),
-    ("go", "2 numbers"),
-])
+@pytest.mark.parametrize(
+    "bad, match",
+    [
+        ([float("nan"), 0.0], "NaN"),
+        ([0.0, float("inf")], "NaN or inf"),
+        ([1.5, 0.0], "out of range.*\\[-1, 1\\]"),
+        ([0.0, -1.01], "out of range"),
+        ([0.0], "2 numbers"),
+        ("go", "2 numbers"),
+    ],
+)
 def test_bad_actions_are_named(bad, match):
     with pytest.raises(ConfigError, match=match):
         validate_action(bad)
@@ -80,15 +83,23 @@ def test_a_follower_stops_behind_a_stopped_ego_without_colliding(make_env):
     ego_pos = libsumo.vehicle.getLanePosition("ego")
     assert ego_pos > 40, "the route's start leaves room behind the ego"
     libsumo.route.add("follow", [libsumo.lane.getEdgeID(ego_lane)])
-    libsumo.vehicle.add("c_follower", "follow", typeID="car", departLane=ego_lane[-1],
-                        departPos=str(ego_pos - 40), departSpeed="8")
+    libsumo.vehicle.add(
+        "c_follower",
+        "follow",
+        typeID="car",
+        departLane=ego_lane[-1],
+        departPos=str(ego_pos - 40),
+        departSpeed="8",
+    )
     gaps = []
     for _ in range(300):
         _, _, terminated, _, info = env.step(np.array([0.0, -1.0]))
         assert info["collision"] is None
         assert not terminated
         if "c_follower" in libsumo.vehicle.getIDList():
-            gaps.append(libsumo.vehicle.getLanePosition("ego")
-                        - libsumo.vehicle.getLanePosition("c_follower"))
+            gaps.append(
+                libsumo.vehicle.getLanePosition("ego")
+                - libsumo.vehicle.getLanePosition("c_follower")
+            )
     assert libsumo.vehicle.getSpeed("c_follower") < 0.1  # it stopped ...
     assert min(gaps) > inner.cfg.ego.length_m  # ... behind the ego, bumpers apart

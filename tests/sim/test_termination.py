@@ -33,14 +33,23 @@ def test_ego_driven_at_a_stopped_car_collides_at_the_expected_step_and_speed(mak
     lane = libsumo.vehicle.getLaneID("ego")
     ego_front = libsumo.vehicle.getLanePosition("ego")
     libsumo.route.add("block", [libsumo.lane.getEdgeID(lane)])
-    libsumo.vehicle.add("c_block", "block", typeID="car", departLane=lane.rsplit("_", 1)[1],
-                        departPos=str(ego_front + 24.5), departSpeed="0")
+    libsumo.vehicle.add(
+        "c_block",
+        "block",
+        typeID="car",
+        departLane=lane.rsplit("_", 1)[1],
+        departPos=str(ego_front + 24.5),
+        departSpeed="0",
+    )
     libsumo.vehicle.setSpeed("c_block", 0.0)
     env.step(np.array([0.0, 0.0]))  # the car enters; the ego stays at rest
     # bumper-to-bumper gap in the plane (lane positions are scaled to the lane's length)
     car_rear = np.array(libsumo.vehicle.getPosition("c_block")) - 4.5 * np.array(
-        [math.sin(math.radians(libsumo.vehicle.getAngle("c_block"))),
-         math.cos(math.radians(libsumo.vehicle.getAngle("c_block")))])
+        [
+            math.sin(math.radians(libsumo.vehicle.getAngle("c_block"))),
+            math.cos(math.radians(libsumo.vehicle.getAngle("c_block"))),
+        ]
+    )
     gap = float(np.linalg.norm(car_rear - np.array(libsumo.vehicle.getPosition("ego"))))
     assert 19.0 < gap < 21.0
     # expected: the first step whose travelled distance closes the gap (model by hand)

@@ -17,8 +17,13 @@ def regular_run():
     """300 s of simulated time at regular density around a stopped ego."""
     import gymnasium as gym
 
-    env = gym.make("DriveVLMSumo-v0", town="town02", density="regular", max_steps=3000,
-                   termination={"stuck_time_s": 1000.0})
+    env = gym.make(
+        "DriveVLMSumo-v0",
+        town="town02",
+        density="regular",
+        max_steps=3000,
+        termination={"stuck_time_s": 1000.0},
+    )
     env.reset(seed=1)
     inner = env.unwrapped
     counts, ped_speeds, ped_max, bike_lat, moto_lat = [], [], set(), [], []
@@ -76,7 +81,8 @@ def test_same_seed_gives_the_same_traffic(make_env):
 def test_density_presets_and_custom_counts():
     assert DENSITIES["dense"].vehicle == 40 and DENSITIES["dense"].pedestrian == 20
     assert resolve_density("empty").as_dict() == dict.fromkeys(
-        ("vehicle", "pedestrian", "motorcycle", "bicycle"), 0)
+        ("vehicle", "pedestrian", "motorcycle", "bicycle"), 0
+    )
     custom = resolve_density({"vehicle": 5, "bicycle": 0})
     assert (custom.vehicle, custom.bicycle, custom.pedestrian) == (5, 0, 20)
     with pytest.raises(ConfigError, match="unknown density 'heavy'.*empty, regular, dense"):
@@ -88,10 +94,15 @@ def test_density_presets_and_custom_counts():
 
 
 def test_custom_counts_are_kept(make_env):
-    env = make_env(town="town02", density={"vehicle": 5, "motorcycle": 0, "bicycle": 3,
-                                           "pedestrian": 4})
+    env = make_env(
+        town="town02", density={"vehicle": 5, "motorcycle": 0, "bicycle": 3, "pedestrian": 4}
+    )
     env.reset(seed=0)
     for _ in range(30):
         env.step(BRAKE)
-    assert env.unwrapped.actor_counts() == {"vehicle": 5, "motorcycle": 0, "bicycle": 3,
-                                            "pedestrian": 4}
+    assert env.unwrapped.actor_counts() == {
+        "vehicle": 5,
+        "motorcycle": 0,
+        "bicycle": 3,
+        "pedestrian": 4,
+    }
