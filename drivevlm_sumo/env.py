@@ -188,7 +188,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.snapshot = read_snapshot(self.tls_ids)
         self._ego_missing = False
         self._read_ego_z()
-        lateral, heading, self.s_now = self.tracker.update(self.ego.state.xy)
+        lateral, heading, _ = self.tracker.update(self.ego.state.xy)
         info = self._info(lateral, heading, None, None)
         return self._observation(), info
 
@@ -218,7 +218,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.step_count += 1
         state = self.ego.state
         self.distance_m += float(np.linalg.norm(state.xy - prev))
-        lateral, heading, self.s_now = self.tracker.update(state.xy)
+        lateral, heading, _ = self.tracker.update(state.xy)
         arrived = self._check_arrival()
         reason = self._termination(collision, lateral, arrived)
         terminated = reason in ("collision", "off_lane", "stuck", "arrived")
@@ -249,6 +249,11 @@ class DriveVLMSumoEnv(gym.Env):
         self.ego.insert(st, [edge], lane, max(0.0, pos - 0.5 * self.cfg.ego.length_m))
         subscribe_around_ego(self.cfg.sim.snapshot_radius_m)
         self._ego_missing = False
+
+    @property
+    def s_now(self) -> float:
+        """Arc length of the ego along its current route."""
+        return self.tracker.s_now
 
     def _check_collision(self, snap: Snapshot) -> dict | None:
         corners = self.ego.footprint()

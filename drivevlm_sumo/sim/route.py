@@ -92,14 +92,19 @@ class RouteTracker:
 
     BACK, AHEAD = 2, 8  # segments searched around the last projection (1 m each)
 
+    TAIL = 30  # points of the finished route kept behind the ego after chaining
+
     def __init__(self, route: Route, chained: Route | None):
         self.route = route
         self.next = chained
-        self._set_line()
+        self._set_line(np.zeros((0, 2)))
         self.index = 0
+        self.s_now = 0.0  # arc length of the ego's projection, from the current route's start
 
-    def _set_line(self) -> None:
-        parts = [self.route.points]
+    def _set_line(self, tail: np.ndarray) -> None:
+        """Line = the end of the finished route (so the ego still projects onto something
+        when it is a few metres short of the new start) + current route + chained one."""
+        parts = [tail, self.route.points]
         if self.next is not None:
             parts.append(self.next.points[1:])
         self.line = np.vstack(parts)
@@ -108,7 +113,9 @@ class RouteTracker:
         self.seg_len = seg_len
         self.seg_dir = seg / seg_len[:, None]
         self.s = np.concatenate([[0.0], np.cumsum(seg_len)])
-        self.route_len = float(self.s[len(self.route.points) - 1])
+        self.start = len(tail)  # index of the current route's first point
+        self.base = float(self.s[self.start])
+        self.route_len = float(self.s[self.start + len(self.route.points) - 1]) - self.base
         self._pts = self.line.tolist()
         self._dir = self.seg_dir.tolist()
         self._len = seg_len.tolist()
@@ -117,10 +124,14 @@ class RouteTracker:
     def advance(self, new_next: Route | None) -> None:
         """The current route is done: the chained one becomes current."""
         assert self.next is not None
-        offset = len(self.route.points) - 1
+        join = self.start + len(self.route.points) - 1  # index of the new route's start
+        s_abs = self.s_now + self.base
+        s_join = self._s[join]
+        tail = self.route.points[-self.TAIL - 1 : -1]
         self.route, self.next = self.next, new_next
-        self._set_line()
-        self.index = max(0, self.index - offset)
+        self._set_line(tail)
+        self.index = max(0, self.index - join + len(tail))
+        self.s_now = s_abs - s_join
 
     def update(self, xy) -> tuple[float, float, float]:
         """Project ``xy``; returns (signed lateral deviation, route heading, arc length)."""
@@ -138,7 +149,8 @@ class RouteTracker:
                 best = (d2, i, t, dx * ry - dy * rx, math.atan2(dy, dx))
         d2, i, t, side, heading = best
         self.index = i
-        return math.copysign(math.sqrt(d2), side), heading, self._s[i] + t
+        self.s_now = self._s[i] + t - self.base
+        return math.copysign(math.sqrt(d2), side), heading, self.s_now
 
     def distance_to_end(self, xy) -> float:
         ex, ey = self.route.points[-1]
@@ -147,6 +159,7 @@ class RouteTracker:
     def waypoints(self, s_now: float, xy, yaw: float) -> np.ndarray:
         """The next 15 points at 2 m spacing, (x forward, y left) in the ego frame."""
         svals, pts = self._s, self._pts
+        s_now += self.base
         end = svals[-1]
         ex, ey = self._dir[-1]
         c, s = math.cos(yaw), math.sin(yaw)

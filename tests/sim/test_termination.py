@@ -141,3 +141,46 @@ def test_collision_info_is_none_on_a_clear_road(make_env):
     _, info = env.reset(seed=0)
     assert info["collision"] is None and info["termination_reason"] is None
     assert math.isfinite(info["lateral_deviation_m"])
+
+
+def test_running_into_a_pedestrian_records_its_class_and_the_ego_speed(make_env):
+    env = make_env(town="town02", density="empty", route=straight_start())
+    env.reset(seed=3)
+    inner = env.unwrapped
+    st = inner.ego.state
+    target = st.xy + 15.0 * np.array([math.cos(st.yaw), math.sin(st.yaw)])
+    walkway = inner.network.walkable_edges()[0].getID()
+    libsumo.person.add("p_standing", walkway, 0.0)
+    libsumo.person.appendWaitingStage("p_standing", 1000)
+    env.step(np.array([0.0, 0.0]))
+    for _ in range(100):
+        # hold the pedestrian still on the lane 15 m ahead of where the ego started
+        libsumo.person.moveToXY("p_standing", "", *target, keepRoute=2)
+        _, _, terminated, truncated, info = env.step(np.array([0.0, 0.6]))
+        if terminated or truncated:
+            break
+    assert info["termination_reason"] == "collision"
+    assert info["collision"]["other_class"] == "pedestrian"
+    assert info["collision"]["other_id"] == "p_standing"
+    assert info["collision"]["ego_speed_kmh"] == pytest.approx(info["speed_kmh"])
+    # contact when the ego's front reaches the person: 15 m minus half the ego's length
+    assert 15.0 - 2.3 - 0.5 < info["distance_m"] < 15.0 - 2.3 + 0.5
+
+
+def test_random_routes_are_chained_on_arrival(make_env):
+    from drivevlm_sumo.policies import Autopilot
+
+    env = make_env(town="town02", density="empty", max_steps=6000)
+    env.reset(seed=4)
+    inner = env.unwrapped
+    first = inner.tracker.route
+    drive = Autopilot()
+    for _ in range(6000):
+        obs, _, terminated, truncated, info = env.step(drive(env))
+        if info["routes_completed"] > 1.05 or terminated or truncated:
+            break
+    assert not terminated, info["termination_reason"]
+    assert info["routes_completed"] > 1.05  # past the first destination, still driving
+    assert inner.tracker.route is not first
+    assert inner.tracker.route.start == first.end  # the new route starts where the old ended
+    assert obs["waypoints"][0, 0] > 0  # waypoints lead on along the new route
