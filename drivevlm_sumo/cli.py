@@ -201,6 +201,58 @@ def drive(
         _fail(exc)
 
 
+@app.command()
+def render(
+    policy: str = typer.Option("autopilot", help="autopilot | stationary | random"),
+    town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),
+    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    steps: int = typer.Option(300, help="at most this many steps (the episode may end first)"),
+    out: Path = typer.Option(Path("episode.mp4"), help="video file: .mp4 or .gif"),
+    seed: int = typer.Option(0, help="episode seed"),
+    route: str = typer.Option("random", help="random, or a test-route index 0..9"),
+    fps: float = typer.Option(10.0, help="frames per second (10 = real time at 0.1 s steps)"),
+) -> None:
+    """Write an episode video: BEV, camera with detections, speed/action/reward strip."""
+    import gymnasium as gym
+
+    from drivevlm_sumo.policies import make_policy
+    from drivevlm_sumo.render.video import check_video_path, write_video
+
+    try:
+        check_video_path(out)
+        if steps < 1:
+            raise ConfigError(f"--steps must be >= 1, got {steps}")
+        env = gym.make(
+            "DriveVLMSumo-v0",
+            town=town,
+            density=_density(density),
+            route=route if route == "random" else _route_index(route),
+            render_mode="rgb_array",
+        )
+        act = make_policy(policy, env, seed=seed)
+
+        def frames():
+            env.reset(seed=seed)
+            for _ in range(steps):
+                _, _, terminated, truncated, _ = env.step(act(env))
+                yield env.render()
+                if terminated or truncated:
+                    break
+
+        count = write_video(frames(), out, fps)
+        env.close()
+        console.print(f"wrote {out} ({count} frames)")
+    except ConfigError as exc:
+        _fail(exc)
+
+
+def _route_index(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise ConfigError(f"route {text!r} is not 'random' or a test-route index 0..9") from None
+
+
 @app.command("town-map")
 def town_map_cmd(
     town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),

@@ -108,6 +108,31 @@ class BEVConfig:
 
 
 @dataclass(frozen=True)
+class CameraConfig:
+    """Pseudo front camera (SPEC §5): a pinhole camera at the driver's position."""
+
+    width: int = 224
+    height: int = 224
+    fov_deg: float = 90.0  # horizontal field of view
+    height_m: float = 1.4  # above the ground
+    forward_m: float = 0.5  # ahead of the ego's centre
+    pitch_deg: float = 5.0  # looking down
+    range_m: float = 60.0  # actors and ground farther away are not drawn
+    near_m: float = 0.3  # near clipping plane
+
+    def __post_init__(self) -> None:
+        for name in ("width", "height"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or not 16 <= v <= 2048:
+                raise ConfigError(f"CameraConfig.{name}={v!r} must be an integer in 16..2048")
+        if not 10.0 <= self.fov_deg <= 170.0:
+            raise ConfigError(f"CameraConfig.fov_deg={self.fov_deg!r} must lie in 10..170")
+        if not -60.0 <= self.pitch_deg <= 60.0:
+            raise ConfigError(f"CameraConfig.pitch_deg={self.pitch_deg!r} must lie in -60..60")
+        _check_positive(self, "height_m", "range_m", "near_m")
+
+
+@dataclass(frozen=True)
 class TerminationConfig:
     """When an episode ends (§4.1.4)."""
 
@@ -159,6 +184,7 @@ class EnvConfig:
 
     ego: EgoConfig = field(default_factory=EgoConfig)
     bev: BEVConfig = field(default_factory=BEVConfig)
+    camera: CameraConfig = field(default_factory=CameraConfig)
     termination: TerminationConfig = field(default_factory=TerminationConfig)
     sim: SimConfig = field(default_factory=SimConfig)
 

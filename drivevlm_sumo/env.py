@@ -20,6 +20,7 @@ from gymnasium import spaces
 from drivevlm_sumo.config import (
     ACTOR_CLASSES,
     BEVConfig,
+    CameraConfig,
     EgoConfig,
     EnvConfig,
     SimConfig,
@@ -30,6 +31,8 @@ from drivevlm_sumo.config import (
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.render.bev import BEVRenderer
+from drivevlm_sumo.render.camera import CameraRenderer
+from drivevlm_sumo.render.frame import compose_frame
 from drivevlm_sumo.render.town_map import _network, town_map
 from drivevlm_sumo.sim.collision import actor_collision, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
@@ -38,10 +41,11 @@ from drivevlm_sumo.sim.session import SumoSession
 from drivevlm_sumo.sim.snapshot import EGO_ID, Snapshot, read_snapshot, subscribe_around_ego
 from drivevlm_sumo.sim.traffic import TrafficManager
 
-OBSERVATION_KEYS = ("bev", "ego_state", "waypoints")
+OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera")
+DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
 COLLISION_GRID_PPM = 5.0  # resolution of the static-collision surface raster
 WAYPOINT_LIMIT_M = 60.0
-STAGES = ("ego_update", "sumo_step", "state_read", "collision_check", "bev")
+STAGES = ("ego_update", "sumo_step", "state_read", "collision_check", "bev", "camera")
 
 
 class DriveVLMSumoEnv(gym.Env):
@@ -50,11 +54,12 @@ class DriveVLMSumoEnv(gym.Env):
     :param town: ``town01`` … ``town05`` or a path to a ``.net.xml`` made by ``make-nets``
     :param density: ``empty`` | ``regular`` | ``dense`` or a dict of per-class counts
     :param reward: reward name; ``"none"`` gives 0 (reward wrappers add the rest)
-    :param observations: subset of ``("bev", "ego_state", "waypoints")``
+    :param observations: subset of ``("bev", "ego_state", "waypoints", "camera")``
     :param route: ``"random"`` (random spawn points, routes chained on arrival) or the index
         of one of the town's fixed evaluation routes (the episode ends on arrival)
     :param max_steps: truncate after this many steps (None: only the 3000 m limit)
-    :param ego, bev, termination, sim: dicts or config dataclasses overriding the defaults
+    :param ego, bev, camera, termination, sim: dicts or config dataclasses overriding the
+        defaults
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -64,12 +69,13 @@ class DriveVLMSumoEnv(gym.Env):
         town: str | Path = "town02",
         density: Any = "regular",
         reward: str = "none",
-        observations: tuple[str, ...] = OBSERVATION_KEYS,
+        observations: tuple[str, ...] = DEFAULT_OBSERVATIONS,
         render_mode: str | None = None,
         route: str | int = "random",
         max_steps: int | None = None,
         ego: Any = None,
         bev: Any = None,
+        camera: Any = None,
         termination: Any = None,
         sim: Any = None,
     ):
@@ -91,6 +97,9 @@ class DriveVLMSumoEnv(gym.Env):
         self.cfg = EnvConfig(
             ego=ego if isinstance(ego, EgoConfig) else build(EgoConfig, ego, "ego"),
             bev=bev if isinstance(bev, BEVConfig) else build(BEVConfig, bev, "bev"),
+            camera=camera
+            if isinstance(camera, CameraConfig)
+            else build(CameraConfig, camera, "camera"),
             termination=termination
             if isinstance(termination, TerminationConfig)
             else build(TerminationConfig, termination, "termination"),
@@ -120,6 +129,14 @@ class DriveVLMSumoEnv(gym.Env):
             self.cfg.bev,
             (self.cfg.ego.length_m, self.cfg.ego.width_m),
         )
+        self.camera_renderer = CameraRenderer(
+            town_map(self.files.net, self.cfg.bev.pixels_per_m), self.cfg.camera
+        )
+        # the camera is drawn each step when observed or asked for (a reward that reads
+        # it sets this); otherwise only on demand, so BEV-only runs pay nothing for it
+        self.camera_every_step = "camera" in self.observation_keys
+        self._camera: tuple[int, np.ndarray, list] | None = None
+        self._last_action = (0.0, 0.0)
         self.tls_ids = tuple(sorted(t.getID() for t in self.network.net.getTrafficLights()))
         self.session = SumoSession(self.files.net, self.cfg.sim)
         self.planner = RoutePlanner(self.network, self.points)
@@ -141,6 +158,9 @@ class DriveVLMSumoEnv(gym.Env):
             ),
             "waypoints": spaces.Box(
                 -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M, shape=(N_WAYPOINTS, 2), dtype=np.float32
+            ),
+            "camera": spaces.Box(
+                0, 255, shape=(self.cfg.camera.height, self.cfg.camera.width, 3), dtype=np.uint8
             ),
         }
         return {k: all_spaces[k] for k in self.observation_keys}
@@ -196,6 +216,7 @@ class DriveVLMSumoEnv(gym.Env):
         steer, throttle = validate_action(action)
         if self.snapshot is None:
             raise RuntimeError("call reset() before step()")
+        self._last_action = (steer, throttle)
         dt = self.cfg.sim.step_length_s
         tm = self.timings
         t0 = time.perf_counter()
@@ -331,6 +352,10 @@ class DriveVLMSumoEnv(gym.Env):
             obs["ego_state"] = np.array(
                 [st.steer, st.throttle, min(st.speed * 3.6, self.cfg.ego.max_speed_kmh)], np.float32
             )
+        if self.camera_every_step:
+            obs_camera, _ = self.camera_frame()
+            if "camera" in self.observation_keys:
+                obs["camera"] = obs_camera
         self.waypoints = self.tracker.waypoints(self.s_now, st.xy, st.yaw)
         if "waypoints" in self.observation_keys:
             wp = self.waypoints.astype(np.float32)
@@ -344,7 +369,7 @@ class DriveVLMSumoEnv(gym.Env):
         st = self.ego.state
         heading_error = (st.yaw - route_heading + math.pi) % (2 * math.pi) - math.pi
         frac = min(max(self.s_now / max(self.tracker.route_len, 1e-6), 0.0), 1.0)
-        return {
+        info: dict[str, Any] = {
             "step": self.step_count,
             "time_s": round(self.session.time_s - self.time0, 6),
             "speed_kmh": st.speed * 3.6,
@@ -357,6 +382,22 @@ class DriveVLMSumoEnv(gym.Env):
             "route": self.route_mode if self.route_mode != "random" else None,
             "ego_pose": (st.x, st.y, st.yaw),
         }
+        if self._camera is not None and self._camera[0] == self.step_count:
+            info["detections"] = self._camera[2]
+        self._last_info = info
+        return info
+
+    def camera_frame(self) -> tuple[np.ndarray, list[dict[str, Any]]]:
+        """The camera image and detections of the current step (drawn once, on demand)."""
+        if self.snapshot is None:
+            raise RuntimeError("call reset() before camera_frame()")
+        if self._camera is None or self._camera[0] != self.step_count:
+            t0 = time.perf_counter()
+            st = self.ego.state
+            img, dets = self.camera_renderer.render(st.x, st.y, st.yaw, self.snapshot)
+            self._camera = (self.step_count, img, dets)
+            self.timings["camera"] += time.perf_counter() - t0
+        return self._camera[1], self._camera[2]
 
     def actor_counts(self) -> dict[str, int]:
         """How many actors of each class are in the whole network now (ego excluded)."""
@@ -369,11 +410,14 @@ class DriveVLMSumoEnv(gym.Env):
         return counts
 
     def render(self):
+        """With ``render_mode="rgb_array"``: BEV, camera with detection boxes and a strip of
+        speed, action and reward terms, as one RGB image."""
         if self.render_mode != "rgb_array":
             return None
         if self._last_obs is None:
             raise RuntimeError("call reset() before render()")
-        return self._last_bev.copy()
+        camera, detections = self.camera_frame()
+        return compose_frame(self._last_bev, camera, detections, self._last_info, self._last_action)
 
     def close(self) -> None:
         self.session.close()

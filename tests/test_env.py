@@ -142,15 +142,3 @@ def test_bad_actions_are_named_by_step(make_env, action, match):
     env.reset(seed=0)
     with pytest.raises(ConfigError, match=match):
         env.unwrapped.step(np.array(action))
-
-
-def test_render_rgb_array_returns_the_bev(make_env):
-    env = make_env(
-        town="town02",
-        density="empty",
-        render_mode="rgb_array",
-        observations=("ego_state", "waypoints"),
-    )
-    env.reset(seed=0)
-    frame = env.render()
-    assert frame.shape == (224, 224, 3) and frame.dtype == np.uint8

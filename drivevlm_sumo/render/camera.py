@@ -1,0 +1,312 @@
+"""Pseudo front camera (SPEC §5): a pinhole camera at the ego's driver position.
+
+The ground (road, lane markings, sidewalks, crosswalks: the town raster) is one
+perspective warp of the cached top-down map through the ground-plane homography; above
+the horizon is sky. Every actor within range is a shaded 3-D box of its class's size and
+colour, drawn far to near and clipped at the near plane; traffic lights are boxes at the
+stop lines in their current colour. An id buffer drawn in the same order tells which
+pixels each actor owns, so every detection carries its visible fraction after occlusion.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import cv2
+import numpy as np
+
+from drivevlm_sumo.config import CameraConfig
+from drivevlm_sumo.render.town_map import PALETTE, TownMap
+from drivevlm_sumo.sim.snapshot import Snapshot
+
+SKY = (150, 190, 235)
+COCO_NAMES = ("car", "motorcycle", "bicycle", "person")  # per snapshot class
+CLASS_HEIGHT = (1.5, 1.5, 1.7, 1.75)  # metres, riders included
+CLASS_COLOURS = [PALETTE[c] for c in ("vehicle", "motorcycle", "bicycle", "pedestrian")]
+TL_COLOURS = {"r": PALETTE["tl_red"], "y": PALETTE["tl_yellow"], "g": PALETTE["tl_green"]}
+TL_BOX = (0.4, 0.4, 2.6, 3.6)  # length, width, bottom and top height (m) of a signal head
+# box faces as corner indices (bottom 0-3: FL, FR, RR, RL; top 4-7 above them), outward
+# normal in the box frame (forward, left, up), and shading
+FACES = (
+    ((4, 5, 6, 7), (0.0, 0.0, 1.0), 1.0),  # top
+    ((0, 1, 5, 4), (1.0, 0.0, 0.0), 0.85),  # front
+    ((2, 3, 7, 6), (-1.0, 0.0, 0.0), 0.85),  # rear
+    ((3, 0, 4, 7), (0.0, 1.0, 0.0), 0.7),  # left
+    ((1, 2, 6, 5), (0.0, -1.0, 0.0), 0.7),  # right
+)
+
+
+@dataclass
+class Box:
+    """A box to draw: centre on the ground, heading, size, colour and what it is."""
+
+    x: float
+    y: float
+    yaw: float
+    length: float
+    width: float
+    z0: float
+    z1: float
+    colour: tuple[int, int, int]
+    cls: str
+    actor_id: str
+    distance: float
+
+
+class CameraRenderer:
+    """Renders the camera image and its ground-truth detections for an ego pose."""
+
+    def __init__(self, town: TownMap, cfg: CameraConfig):
+        self.town = town
+        self.cfg = cfg
+        w, h = cfg.width, cfg.height
+        self.f = (w / 2) / math.tan(math.radians(cfg.fov_deg) / 2)
+        self.cx, self.cy = w / 2, h / 2
+        self.pitch = math.radians(cfg.pitch_deg)
+        # rows above the horizon (and a pixel of margin) are sky
+        self.horizon = int(math.floor(self.cy - self.f * math.tan(self.pitch))) + 1
+        self.stop_rows = [(sl.tls, sl.link, *sl.b) for sl in town.stop_lines]
+        self.half_win = int(cfg.range_m * town.ppm) + 2
+
+    # ------------------------------------------------------------------ geometry
+    def camera_pose(self, ex: float, ey: float, eyaw: float) -> tuple[float, float, float]:
+        c, s = math.cos(eyaw), math.sin(eyaw)
+        return ex + self.cfg.forward_m * c, ey + self.cfg.forward_m * s, eyaw
+
+    def to_camera(self, pts: np.ndarray, pose: tuple[float, float, float]) -> np.ndarray:
+        """World points (..., 3) to camera coordinates (x right, y down, z forward)."""
+        px, py, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy, dz = pts[..., 0] - px, pts[..., 1] - py, pts[..., 2] - self.cfg.height_m
+        fwd, left = c * dx + s * dy, -s * dx + c * dy
+        x, y, z = -left, -dz, fwd
+        cp, sp = math.cos(self.pitch), math.sin(self.pitch)
+        return np.stack([x, cp * y - sp * z, sp * y + cp * z], axis=-1)
+
+    def project(self, cam: np.ndarray) -> np.ndarray:
+        """Camera coordinates (..., 3) with z > 0 to pixel (u, v)."""
+        z = cam[..., 2]
+        return np.stack(
+            [self.cx + self.f * cam[..., 0] / z, self.cy + self.f * cam[..., 1] / z], axis=-1
+        )
+
+    def _ground_homography(self, pose, u0: int, v0: int) -> np.ndarray:
+        """3x3 map from window pixels (of the town raster) to image pixels, ground z = 0."""
+        t, ppm = self.town, self.town.ppm
+        # window pixel -> world (X, Y, 1)
+        pix2world = np.array(
+            [[1 / ppm, 0, t.x0 + u0 / ppm], [0, -1 / ppm, t.y1 - v0 / ppm], [0, 0, 1]]
+        )
+        px, py, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        cp, sp = math.cos(self.pitch), math.sin(self.pitch)
+        h = self.cfg.height_m
+        # world (X, Y, 1) on the ground -> camera (x, y, z): linear in X, Y with offsets
+        # fwd = c dX + s dY, left = -s dX + c dY, up = -h
+        fwd = np.array([c, s, -(c * px + s * py)])
+        left = np.array([-s, c, s * px - c * py])
+        x_row = -left
+        y0 = np.array([0.0, 0.0, h])  # -dz = h
+        y_row = cp * y0 - sp * fwd
+        z_row = sp * y0 + cp * fwd
+        k = np.array([[self.f, 0, self.cx], [0, self.f, self.cy], [0, 0, 1]])
+        return k @ np.stack([x_row, y_row, z_row]) @ pix2world
+
+    # ------------------------------------------------------------------ rendering
+    def boxes(self, snap: Snapshot, ex: float, ey: float) -> list[Box]:
+        """Actors and traffic lights within range, as boxes."""
+        rng = self.cfg.range_m
+        out = []
+        for i, (x, y, z, yaw, _, c) in enumerate(snap.rows):
+            d = math.hypot(x - ex, y - ey)
+            if d > rng:
+                continue
+            length, width = _SIZES[c]
+            out.append(
+                Box(
+                    x,
+                    y,
+                    yaw,
+                    length,
+                    width,
+                    z,
+                    z + CLASS_HEIGHT[c],
+                    CLASS_COLOURS[c],
+                    COCO_NAMES[c],
+                    snap.ids[i],
+                    d,
+                )
+            )
+        if snap.tls:
+            length, width, z0, z1 = TL_BOX
+            for tls, link, x, y in self.stop_rows:
+                d = math.hypot(x - ex, y - ey)
+                state = snap.tls.get(tls, "")
+                colour = TL_COLOURS.get(state[link].lower() if link < len(state) else "")
+                if d > rng or colour is None:
+                    continue
+                out.append(
+                    Box(
+                        x,
+                        y,
+                        0.0,
+                        length,
+                        width,
+                        z0,
+                        z1,
+                        colour,
+                        "traffic light",
+                        f"{tls}:{link}",
+                        d,
+                    )
+                )
+        return out
+
+    def render(
+        self, ex: float, ey: float, eyaw: float, snap: Snapshot, obstacles: Sequence[Box] = ()
+    ) -> tuple[np.ndarray, list[dict[str, Any]]]:
+        """The camera image and the detections of every (partly) visible actor.
+
+        ``obstacles`` adds boxes that are not SUMO actors (static objects, test fixtures).
+        """
+        cfg, t = self.cfg, self.town
+        pose = self.camera_pose(ex, ey, eyaw)
+        ppm = t.ppm
+        u = int((pose[0] - t.x0) * ppm) - self.half_win
+        v = int((t.y1 - pose[1]) * ppm) - self.half_win
+        u0, v0 = max(u, 0), max(v, 0)
+        window = t.image[v0 : v + 2 * self.half_win, u0 : u + 2 * self.half_win]
+        if window.size == 0:
+            window, u0, v0 = t.image[:1, :1], 0, 0
+        hom = self._ground_homography(pose, u0, v0)
+        img = cv2.warpPerspective(
+            window,
+            hom,
+            (cfg.width, cfg.height),
+            flags=cv2.INTER_NEAREST,
+            borderMode=cv2.BORDER_CONSTANT,
+            borderValue=PALETTE["offroad"],
+        )
+        if self.horizon > 0:
+            img[: min(self.horizon, cfg.height)] = SKY
+        boxes = self.boxes(snap, ex, ey) + list(obstacles)
+        boxes.sort(key=lambda b: -b.distance)  # painter's order: far to near
+        ids = np.zeros((cfg.height, cfg.width), np.int32)
+        drawn: list[tuple[int, Box, np.ndarray, float]] = []
+        for k, box in enumerate(boxes, start=1):
+            sil = self._draw_box(img, ids, k, box, pose)
+            if sil is not None:
+                drawn.append((k, box, sil, _area_in_image(sil, cfg.width, cfg.height)))
+        detections: list[dict[str, Any]] = []
+        if drawn:
+            counts = np.bincount(ids.ravel(), minlength=len(boxes) + 1)
+            for k, box, sil, area in drawn:
+                visible = int(counts[k])
+                if visible == 0 or area <= 0:
+                    continue
+                x0, y0 = np.floor(sil.min(axis=0)).astype(int)
+                x1, y1 = np.ceil(sil.max(axis=0)).astype(int)
+                detections.append(
+                    {
+                        "cls": box.cls,
+                        "bbox": (
+                            max(int(x0), 0),
+                            max(int(y0), 0),
+                            min(int(x1), cfg.width - 1),
+                            min(int(y1), cfg.height - 1),
+                        ),
+                        "distance_m": box.distance,
+                        "actor_id": box.actor_id,
+                        "visible_fraction": min(1.0, visible / area),
+                    }
+                )
+            detections.sort(key=lambda d: d["distance_m"])
+        return img, detections
+
+    def _draw_box(
+        self, img: np.ndarray, ids: np.ndarray, k: int, box: Box, pose
+    ) -> np.ndarray | None:
+        """Draw one box's visible faces (and its id); returns its silhouette in pixels.
+
+        Plain Python per corner and face: a box has 8 corners and at most 3 visible faces,
+        far too few for numpy's per-call overhead to pay off.
+        """
+        cfg = self.cfg
+        px, py, cyaw = pose
+        cc, sc = math.cos(cyaw), math.sin(cyaw)
+        cp, sp = math.cos(self.pitch), math.sin(self.pitch)
+        cb, sb = math.cos(box.yaw), math.sin(box.yaw)
+        hl, hw = box.length / 2, box.width / 2
+        h = cfg.height_m
+        corners_world = []
+        cam = []
+        for z in (box.z0, box.z1):
+            for a, b in ((hl, hw), (hl, -hw), (-hl, -hw), (-hl, hw)):
+                wx, wy = box.x + cb * a - sb * b, box.y + sb * a + cb * b
+                dx, dy = wx - px, wy - py
+                fwd, left, up = cc * dx + sc * dy, -sc * dx + cc * dy, z - h
+                corners_world.append((wx, wy, z))
+                cam.append((-left, cp * -up - sp * fwd, sp * -up + cp * fwd))
+        near = cfg.near_m
+        if all(c[2] < near for c in cam):
+            return None  # wholly behind the near plane
+        f, cx, cy = self.f, self.cx, self.cy
+        if all(c[2] >= near for c in cam):
+            us = [cx + f * c[0] / c[2] for c in cam]
+            if max(us) < 0 or min(us) > cfg.width:
+                return None  # beside the field of view
+        polys = []
+        for idx, (nf, nl, nu), shade in FACES:
+            nx, ny = cb * nf - sb * nl, sb * nf + cb * nl
+            fx = sum(corners_world[i][0] for i in idx) / 4 - px
+            fy = sum(corners_world[i][1] for i in idx) / 4 - py
+            fz = sum(corners_world[i][2] for i in idx) / 4 - h
+            if nx * fx + ny * fy + nu * fz >= 0:
+                continue  # faces away from the camera
+            pts = [cam[i] for i in idx]
+            if any(p[2] < near for p in pts):
+                pts = _clip_near(pts, near)
+                if len(pts) < 3:
+                    continue
+            uv = [(cx + f * x / z, cy + f * y / z) for x, y, z in pts]
+            poly = np.array([(int(u * 4), int(v * 4)) for u, v in uv], np.int32)
+            colour = (
+                int(box.colour[0] * shade),
+                int(box.colour[1] * shade),
+                int(box.colour[2] * shade),
+            )
+            cv2.fillConvexPoly(img, poly, colour, cv2.LINE_8, 2)
+            cv2.fillConvexPoly(ids, poly, k, cv2.LINE_8, 2)
+            polys.extend(uv)
+        if not polys:
+            return None
+        return np.array(polys)
+
+
+_SIZES = [(4.5, 1.8), (2.2, 0.8), (1.8, 0.65), (0.5, 0.5)]  # drawn footprint per class
+
+
+def _clip_near(pts: list[tuple], near: float) -> list[tuple]:
+    """Sutherland-Hodgman clip of a polygon (camera coordinates) to z >= near."""
+    out = []
+    n = len(pts)
+    for i in range(n):
+        a, b = pts[i], pts[(i + 1) % n]
+        a_in, b_in = a[2] >= near, b[2] >= near
+        if a_in:
+            out.append(a)
+        if a_in != b_in:
+            t = (near - a[2]) / (b[2] - a[2])
+            out.append(tuple(a[j] + t * (b[j] - a[j]) for j in range(3)))
+    return out
+
+
+def _area_in_image(pts: np.ndarray, w: int, h: int) -> float:
+    """Area (pixels) of the convex hull of ``pts`` inside the image rectangle."""
+    hull = cv2.convexHull(pts.astype(np.float32)).reshape(-1, 2)
+    rect = np.array([[0, 0], [w, 0], [w, h], [0, h]], np.float32)
+    area, _ = cv2.intersectConvexConvex(hull, rect)
+    return float(area)

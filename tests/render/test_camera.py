@@ -1,0 +1,196 @@
+"""The pseudo front camera: pinhole geometry, range, occlusion and detections."""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import libsumo
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from drivevlm_sumo.cli import app
+from drivevlm_sumo.config import CameraConfig
+from drivevlm_sumo.nets.registry import town_files
+from drivevlm_sumo.render.camera import Box, CameraRenderer
+from drivevlm_sumo.render.town_map import town_map
+from drivevlm_sumo.sim.snapshot import Snapshot
+
+CFG = CameraConfig()
+EGO = (100.0, 1.75, 0.0)  # on town02's southern street, looking east
+
+
+def snapshot(rows: list[tuple]) -> Snapshot:
+    """A hand-made snapshot: rows of (x, y, z, yaw, speed, class)."""
+    data = np.array(rows, dtype=float).reshape(-1, 6)
+    return Snapshot(
+        0.0,
+        [f"a{i}" for i in range(len(rows))],
+        data[:, 5].astype(np.int8),
+        data[:, :2],
+        data[:, 2],
+        data[:, 3],
+        data[:, 4],
+        {},
+        rows,
+    )
+
+
+@pytest.fixture(scope="module")
+def camera():
+    return CameraRenderer(town_map(town_files("town02").net, 4.0), CFG)
+
+
+def pinhole(point_ego: tuple[float, float, float]) -> tuple[float, float]:
+    """Pixel of a point given in the ego frame (x forward, y left, z up), by hand."""
+    f = (CFG.width / 2) / math.tan(math.radians(CFG.fov_deg / 2))
+    x, y, z = point_ego[0] - CFG.forward_m, point_ego[1], point_ego[2] - CFG.height_m
+    pitch = math.radians(CFG.pitch_deg)
+    # camera axes: right = -y, down = -z, forward = x; then tilt down by the pitch
+    right, down, fwd = -y, -z, x
+    down, fwd = (
+        math.cos(pitch) * down - math.sin(pitch) * fwd,
+        math.sin(pitch) * down + math.cos(pitch) * fwd,
+    )
+    return CFG.width / 2 + f * right / fwd, CFG.height / 2 + f * down / fwd
+
+
+def test_a_car_projects_onto_the_pinhole_pixels(camera):
+    ex, ey, _ = EGO
+    car = (ex + 20.0, ey + 2.0, 0.0, 0.0, 0.0, 0)  # 20 m ahead, 2 m left, facing away
+    _, dets = camera.render(*EGO, snapshot([car]))
+    assert [d["cls"] for d in dets] == ["car"]
+    corners = [
+        pinhole((20.0 + a, 2.0 + b, z))
+        for a in (-2.25, 2.25)
+        for b in (-0.9, 0.9)
+        for z in (0.0, 1.5)
+    ]
+    us, vs = [c[0] for c in corners], [c[1] for c in corners]
+    x0, y0, x1, y1 = dets[0]["bbox"]
+    assert x0 == pytest.approx(min(us), abs=1.0) and x1 == pytest.approx(max(us), abs=1.0)
+    assert y0 == pytest.approx(min(vs), abs=1.0) and y1 == pytest.approx(max(vs), abs=1.0)
+    assert dets[0]["visible_fraction"] > 0.95
+    assert dets[0]["distance_m"] == pytest.approx(math.hypot(20.0, 2.0))
+
+
+def test_actors_behind_the_camera_or_out_of_range_are_neither_drawn_nor_detected(camera):
+    ex, ey, _ = EGO
+    empty, _ = camera.render(*EGO, snapshot([]))
+    for offset in (-10.0, CFG.range_m + 5.0):
+        img, dets = camera.render(*EGO, snapshot([(ex + offset, ey, 0.0, 0.0, 0.0, 0)]))
+        assert dets == []
+        assert np.array_equal(img, empty)
+
+
+def test_occlusion_by_a_truck_sized_box(camera):
+    ex, ey, _ = EGO
+    truck = Box(ex + 12.0, ey, 0.0, 10.0, 2.5, 0.0, 4.0, (200, 200, 200), "truck", "truck", 12.0)
+    hidden = (ex + 25.0, ey, 0.0, 0.0, 0.0, 0)  # straight behind the truck
+    _, dets = camera.render(*EGO, snapshot([hidden]), obstacles=[truck])
+    assert [d["actor_id"] for d in dets] == ["truck"]
+    # a car whose projected centre sits on the truck's left edge: about half of it shows
+    u_edge = pinhole((7.0, 1.25, 1.0))[0]
+    f = (CFG.width / 2) / math.tan(math.radians(CFG.fov_deg / 2))
+    lateral = (CFG.width / 2 - u_edge) / f * (25.0 - CFG.forward_m)
+    half = (ex + 25.0, ey + lateral, 0.0, 0.0, 0.0, 0)
+    _, dets = camera.render(*EGO, snapshot([half]), obstacles=[truck])
+    car = [d for d in dets if d["cls"] == "car"]
+    assert len(car) == 1
+    assert 0.3 < car[0]["visible_fraction"] < 0.7
+
+
+def test_a_pedestrian_on_a_crosswalk_ahead_is_detected_as_a_person(make_env):
+    env = make_env(
+        town="town02", density="empty", observations=("bev", "ego_state", "waypoints", "camera")
+    )
+    env.reset(seed=0)
+    inner = env.unwrapped
+    st = inner.ego.state
+    c, s = math.cos(st.yaw), math.sin(st.yaw)
+    target = None
+    for edge in inner.network.net.getEdges(withInternal=True):
+        if edge.getFunction() != "crossing":
+            continue
+        mid = np.mean(edge.getLanes()[0].getShape(), axis=0)[:2]
+        d = mid - st.xy
+        fwd, left = c * d[0] + s * d[1], -s * d[0] + c * d[1]
+        if 6.0 < fwd < 40.0 and abs(left) < 0.6 * fwd:
+            target, ego_frame = mid, (fwd, left)
+            break
+    assert target is not None, "no crosswalk ahead of the start"
+    walk = inner.network.walkable_edges()[0].getID()
+    libsumo.person.add("p_cross", walk, 0.0)
+    libsumo.person.appendWaitingStage("p_cross", 1000)
+    env.step(np.array([0.0, -1.0]))
+    libsumo.person.moveToXY("p_cross", "", *target, keepRoute=2)
+    obs, _, _, _, info = env.step(np.array([0.0, -1.0]))
+    people = [d for d in info["detections"] if d["actor_id"] == "p_cross"]
+    assert len(people) == 1 and people[0]["cls"] == "person"
+    u, v = pinhole((ego_frame[0], ego_frame[1], 0.9))
+    x0, y0, x1, y1 = people[0]["bbox"]
+    assert x0 <= u <= x1 and y0 <= v <= y1
+    assert obs["camera"].shape == (CFG.height, CFG.width, 3)
+
+
+def test_camera_observation_passes_the_env_checker(make_env):
+    from gymnasium.utils.env_checker import check_env
+
+    env = make_env(
+        town="town02", density="regular", observations=("bev", "ego_state", "waypoints", "camera")
+    )
+    check_env(env.unwrapped, skip_render_check=True)
+    obs, _ = env.reset(seed=0)
+    assert env.observation_space["camera"].contains(obs["camera"])
+
+
+def test_without_the_camera_key_nothing_is_drawn_until_asked(make_env):
+    env = make_env(town="town02", density="regular")
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.array([0.0, 0.0]))
+    assert "detections" not in info and env.unwrapped.timings["camera"] == 0.0
+    img, dets = env.unwrapped.camera_frame()
+    assert img.shape == (224, 224, 3) and isinstance(dets, list)
+
+
+@pytest.mark.parametrize("suffix", [".mp4", ".gif"])
+def test_render_writes_a_video_with_the_expected_frames(tmp_path, suffix):
+    out = tmp_path / f"episode{suffix}"
+    res = CliRunner().invoke(
+        app,
+        [
+            "render",
+            "--policy",
+            "autopilot",
+            "--town",
+            "town02",
+            "--density",
+            "regular",
+            "--steps",
+            "12",
+            "--out",
+            str(out),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    if suffix == ".mp4":
+        cap = cv2.VideoCapture(str(out))
+        assert int(cap.get(cv2.CAP_PROP_FRAME_COUNT)) == 12
+        size = (int(cap.get(cv2.CAP_PROP_FRAME_HEIGHT)), int(cap.get(cv2.CAP_PROP_FRAME_WIDTH)))
+    else:
+        from PIL import Image
+
+        img = Image.open(out)
+        assert img.n_frames == 12
+        size = (img.height, img.width)
+    assert size == (224 + 64, 224 + 2 + 224)
+
+
+def test_rgb_array_frame_holds_bev_camera_and_strip(make_env):
+    env = make_env(town="town02", density="regular", render_mode="rgb_array")
+    env.reset(seed=0)
+    env.step(np.array([0.0, 0.5]))
+    frame = env.render()
+    assert frame.shape == (288, 450, 3)
+    assert np.array_equal(frame[:224, :224], env.unwrapped._last_bev)
