@@ -55,13 +55,14 @@ def raw_sumo_rate(town: str, density: str, steps: int, seed: int) -> float:
     return rate
 
 
-def env_rate(town: str, density: str, steps: int, seed: int) -> dict:
-    env = gym.make(
-        "DriveVLMSumo-v0",
-        town=town,
-        density=density,
-        observations=("bev", "ego_state", "waypoints"),
-    )
+def env_rate(
+    town: str,
+    density: str,
+    steps: int,
+    seed: int,
+    observations: tuple[str, ...] = ("bev", "ego_state", "waypoints"),
+) -> dict:
+    env = gym.make("DriveVLMSumo-v0", town=town, density=density, observations=observations)
     policy = Autopilot()
     env.reset(seed=seed)
     inner = env.unwrapped
@@ -124,6 +125,10 @@ def main() -> None:
     traffic_only = raw_sumo_rate(args.town, args.density, args.steps, args.seed)
     env = env_rate(args.town, args.density, args.steps, args.seed)
     raw = replay_rate(args.town, args.density, env.pop("episodes"))
+    cam = env_rate(
+        args.town, args.density, args.steps, args.seed, ("bev", "ego_state", "waypoints", "camera")
+    )
+    cam.pop("episodes")
     other = env["us_per_step"] - sum(env["stage_us"].values())
     print(
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
@@ -141,6 +146,12 @@ def main() -> None:
         print(f"  {k:22s}: {v:8.0f} us")
     print(f"  {'other (obs, info, wrappers)':22s}: {other:8.0f} us")
     print(f"resets: {env['resets']} at {env['reset_ms']:.0f} ms each")
+    share = cam["stage_us"]["camera"] / cam["us_per_step"]
+    print(
+        f"env step rate (BEV + camera): {cam['steps_per_s']:8.0f} steps/s "
+        f"({cam['us_per_step']:.0f} us per step; camera {cam['stage_us']['camera']:.0f} us, "
+        f"{share:.0%} of the step)"
+    )
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(
@@ -148,6 +159,7 @@ def main() -> None:
                     "raw_sumo_steps_per_s": raw,
                     "raw_traffic_only_steps_per_s": traffic_only,
                     **env,
+                    "with_camera": cam,
                     "town": args.town,
                     "density": args.density,
                 },

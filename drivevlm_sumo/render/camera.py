@@ -27,6 +27,7 @@ COCO_NAMES = ("car", "motorcycle", "bicycle", "person")  # per snapshot class
 CLASS_HEIGHT = (1.5, 1.5, 1.7, 1.75)  # metres, riders included
 CLASS_COLOURS = [PALETTE[c] for c in ("vehicle", "motorcycle", "bicycle", "pedestrian")]
 TL_COLOURS = {"r": PALETTE["tl_red"], "y": PALETTE["tl_yellow"], "g": PALETTE["tl_green"]}
+MAX_BOXES = 255  # nearest boxes kept (id 0 is "no actor")
 TL_BOX = (0.4, 0.4, 2.6, 3.6)  # length, width, bottom and top height (m) of a signal head
 # box faces as corner indices (bottom 0-3: FL, FR, RR, RL; top 4-7 above them), outward
 # normal in the box frame (forward, left, up), and shading
@@ -70,6 +71,8 @@ class CameraRenderer:
         self.horizon = int(math.floor(self.cy - self.f * math.tan(self.pitch))) + 1
         self.stop_rows = [(sl.tls, sl.link, *sl.b) for sl in town.stop_lines]
         self.half_win = int(cfg.range_m * town.ppm) + 2
+        # generous: the vertical field of view can exceed the horizontal one
+        self.half_fov_tan = max(w, h) / 2 / self.f
 
     # ------------------------------------------------------------------ geometry
     def camera_pose(self, ex: float, ey: float, eyaw: float) -> tuple[float, float, float]:
@@ -94,37 +97,56 @@ class CameraRenderer:
         )
 
     def _ground_homography(self, pose, u0: int, v0: int) -> np.ndarray:
-        """3x3 map from window pixels (of the town raster) to image pixels, ground z = 0."""
+        """3x3 map from window pixels (of the town raster) to image pixels, ground z = 0.
+
+        Composed by hand from K, the pitch, the camera pose and the raster's pixel grid
+        (nine numbers: not worth numpy's per-call overhead on the hot path).
+        """
         t, ppm = self.town, self.town.ppm
-        # window pixel -> world (X, Y, 1)
-        pix2world = np.array(
-            [[1 / ppm, 0, t.x0 + u0 / ppm], [0, -1 / ppm, t.y1 - v0 / ppm], [0, 0, 1]]
-        )
         px, py, yaw = pose
         c, s = math.cos(yaw), math.sin(yaw)
         cp, sp = math.cos(self.pitch), math.sin(self.pitch)
         h = self.cfg.height_m
-        # world (X, Y, 1) on the ground -> camera (x, y, z): linear in X, Y with offsets
-        # fwd = c dX + s dY, left = -s dX + c dY, up = -h
-        fwd = np.array([c, s, -(c * px + s * py)])
-        left = np.array([-s, c, s * px - c * py])
-        x_row = -left
-        y0 = np.array([0.0, 0.0, h])  # -dz = h
-        y_row = cp * y0 - sp * fwd
-        z_row = sp * y0 + cp * fwd
-        k = np.array([[self.f, 0, self.cx], [0, self.f, self.cy], [0, 0, 1]])
-        return k @ np.stack([x_row, y_row, z_row]) @ pix2world
+        # ground point (X, Y) -> camera: each row is (a, b, offset) of a X + b Y + offset
+        fwd = (c, s, -(c * px + s * py))
+        left = (-s, c, s * px - c * py)
+        rows = (
+            (-left[0], -left[1], -left[2]),  # x: right
+            (-sp * fwd[0], -sp * fwd[1], cp * h - sp * fwd[2]),  # y: down, pitched
+            (cp * fwd[0], cp * fwd[1], sp * h + cp * fwd[2]),
+        )  # z: forward, pitched
+        f, cx, cy = self.f, self.cx, self.cy
+        k_rows = (
+            (f * rows[0][j] + cx * rows[2][j] for j in range(3)),
+            (f * rows[1][j] + cy * rows[2][j] for j in range(3)),
+            (rows[2][j] for j in range(3)),
+        )
+        # window pixel (u, v) -> world: X = x0 + (u0 + u) / ppm, Y = y1 - (v0 + v) / ppm
+        ox, oy = t.x0 + u0 / ppm, t.y1 - v0 / ppm
+        out = []
+        for a, b, o in (tuple(r) for r in k_rows):
+            out.append((a / ppm, -b / ppm, a * ox + b * oy + o))
+        return np.array(out)
 
     # ------------------------------------------------------------------ rendering
-    def boxes(self, snap: Snapshot, ex: float, ey: float) -> list[Box]:
-        """Actors and traffic lights within range, as boxes."""
+    def boxes(self, snap: Snapshot, ex: float, ey: float, eyaw: float) -> list[Box]:
+        """Actors and traffic lights within range and (roughly) inside the field of view."""
         rng = self.cfg.range_m
+        px, py, _ = self.camera_pose(ex, ey, eyaw)
+        c, s = math.cos(eyaw), math.sin(eyaw)
+        half_fov = self.half_fov_tan
+
+        def in_view(x: float, y: float, extent: float) -> bool:
+            dx, dy = x - px, y - py
+            fwd, left = c * dx + s * dy, -s * dx + c * dy
+            return fwd > -extent and abs(left) < (max(fwd, 0.0) + extent) * half_fov + extent
+
         out = []
-        for i, (x, y, z, yaw, _, c) in enumerate(snap.rows):
+        for i, (x, y, z, yaw, _, k) in enumerate(snap.rows):
             d = math.hypot(x - ex, y - ey)
-            if d > rng:
+            length, width = _SIZES[k]
+            if d > rng or not in_view(x, y, 0.5 * length + 0.5):
                 continue
-            length, width = _SIZES[c]
             out.append(
                 Box(
                     x,
@@ -133,9 +155,9 @@ class CameraRenderer:
                     length,
                     width,
                     z,
-                    z + CLASS_HEIGHT[c],
-                    CLASS_COLOURS[c],
-                    COCO_NAMES[c],
+                    z + CLASS_HEIGHT[k],
+                    CLASS_COLOURS[k],
+                    COCO_NAMES[k],
                     snap.ids[i],
                     d,
                 )
@@ -144,9 +166,11 @@ class CameraRenderer:
             length, width, z0, z1 = TL_BOX
             for tls, link, x, y in self.stop_rows:
                 d = math.hypot(x - ex, y - ey)
+                if d > rng or not in_view(x, y, 1.0):
+                    continue
                 state = snap.tls.get(tls, "")
                 colour = TL_COLOURS.get(state[link].lower() if link < len(state) else "")
-                if d > rng or colour is None:
+                if colour is None:
                     continue
                 out.append(
                     Box(
@@ -192,23 +216,25 @@ class CameraRenderer:
         )
         if self.horizon > 0:
             img[: min(self.horizon, cfg.height)] = SKY
-        boxes = self.boxes(snap, ex, ey) + list(obstacles)
+        boxes = self.boxes(snap, ex, ey, eyaw) + list(obstacles)
         boxes.sort(key=lambda b: -b.distance)  # painter's order: far to near
-        ids = np.zeros((cfg.height, cfg.width), np.int32)
-        drawn: list[tuple[int, Box, np.ndarray, float]] = []
+        boxes = boxes[-MAX_BOXES:]  # the id buffer is one byte per pixel
+        ids = np.zeros((cfg.height, cfg.width), np.uint8)
+        drawn: list[tuple[int, Box, list, float]] = []
         for k, box in enumerate(boxes, start=1):
             sil = self._draw_box(img, ids, k, box, pose)
             if sil is not None:
                 drawn.append((k, box, sil, _area_in_image(sil, cfg.width, cfg.height)))
         detections: list[dict[str, Any]] = []
         if drawn:
-            counts = np.bincount(ids.ravel(), minlength=len(boxes) + 1)
+            counts = cv2.calcHist([ids], [0], None, [256], [0, 256]).ravel()
             for k, box, sil, area in drawn:
                 visible = int(counts[k])
                 if visible == 0 or area <= 0:
                     continue
-                x0, y0 = np.floor(sil.min(axis=0)).astype(int)
-                x1, y1 = np.ceil(sil.max(axis=0)).astype(int)
+                us, vs = [p[0] for p in sil], [p[1] for p in sil]
+                x0, y0 = math.floor(min(us)), math.floor(min(vs))
+                x1, y1 = math.ceil(max(us)), math.ceil(max(vs))
                 detections.append(
                     {
                         "cls": box.cls,
@@ -228,8 +254,8 @@ class CameraRenderer:
 
     def _draw_box(
         self, img: np.ndarray, ids: np.ndarray, k: int, box: Box, pose
-    ) -> np.ndarray | None:
-        """Draw one box's visible faces (and its id); returns its silhouette in pixels.
+    ) -> list[tuple[float, float]] | None:
+        """Draw one box's visible faces (and its id); returns its silhouette's pixels.
 
         Plain Python per corner and face: a box has 8 corners and at most 3 visible faces,
         far too few for numpy's per-call overhead to pay off.
@@ -281,9 +307,7 @@ class CameraRenderer:
             cv2.fillConvexPoly(img, poly, colour, cv2.LINE_8, 2)
             cv2.fillConvexPoly(ids, poly, k, cv2.LINE_8, 2)
             polys.extend(uv)
-        if not polys:
-            return None
-        return np.array(polys)
+        return polys or None
 
 
 _SIZES = [(4.5, 1.8), (2.2, 0.8), (1.8, 0.65), (0.5, 0.5)]  # drawn footprint per class
@@ -304,9 +328,9 @@ def _clip_near(pts: list[tuple], near: float) -> list[tuple]:
     return out
 
 
-def _area_in_image(pts: np.ndarray, w: int, h: int) -> float:
+def _area_in_image(pts: list[tuple[float, float]], w: int, h: int) -> float:
     """Area (pixels) of the convex hull of ``pts`` inside the image rectangle."""
-    hull = cv2.convexHull(pts.astype(np.float32)).reshape(-1, 2)
+    hull = cv2.convexHull(np.array(pts, np.float32)).reshape(-1, 2)
     rect = np.array([[0, 0], [w, 0], [w, h], [0, h]], np.float32)
     area, _ = cv2.intersectConvexConvex(hull, rect)
     return float(area)

@@ -18,6 +18,8 @@ def draw_detections(camera: np.ndarray, detections: list[dict[str, Any]]) -> np.
     for d in detections:
         x0, y0, x1, y1 = d["bbox"]
         cv2.rectangle(img, (x0, y0), (x1, y1), BOX_COLOUR, 1)
+        if y1 - y0 < 14:
+            continue  # too small to carry a readable label
         label = f"{d['cls']} {d['distance_m']:.0f}m"
         cv2.putText(img, label, (x0, max(8, y0 - 2)), FONT, 0.3, BOX_COLOUR, 1, cv2.LINE_AA)
     return img

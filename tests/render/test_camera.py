@@ -14,7 +14,7 @@ from drivevlm_sumo.cli import app
 from drivevlm_sumo.config import CameraConfig
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.render.camera import Box, CameraRenderer
-from drivevlm_sumo.render.town_map import town_map
+from drivevlm_sumo.render.town_map import PALETTE, town_map
 from drivevlm_sumo.sim.snapshot import Snapshot
 
 CFG = CameraConfig()
@@ -194,3 +194,33 @@ def test_rgb_array_frame_holds_bev_camera_and_strip(make_env):
     frame = env.render()
     assert frame.shape == (288, 450, 3)
     assert np.array_equal(frame[:224, :224], env.unwrapped._last_bev)
+
+
+def test_ground_pixels_show_the_town_surface_under_them(camera):
+    """The ground warp agrees with the pinhole projection of the town raster."""
+    ex, ey, eyaw = EGO
+    img, _ = camera.render(*EGO, snapshot([]))
+    town = camera.town
+    rng = np.random.default_rng(0)
+    agree = total = other = other_agree = 0
+    road = PALETTE["road"]
+    for _ in range(400):
+        fwd, left = rng.uniform(4.0, 30.0), rng.uniform(-8.0, 8.0)
+        u, v = pinhole((fwd, left, 0.0))
+        if not (0 <= u < CFG.width and 0 <= v < CFG.height):
+            continue
+        x = ex + fwd * math.cos(eyaw) - left * math.sin(eyaw)
+        y = ey + fwd * math.sin(eyaw) + left * math.cos(eyaw)
+        col, row = int((x - town.x0) * town.ppm), int((town.y1 - y) * town.ppm)
+        expected = tuple(town.image[row, col])
+        same = tuple(img[int(v), int(u)]) == expected
+        total += 1
+        agree += same
+        if expected != road:  # sidewalks, kerbside ground, markings: where a wrong warp shows
+            other += 1
+            other_agree += same
+    # nearest-pixel rounding at surface borders accounts for the misses
+    assert total > 150 and agree / total > 0.85
+    assert other > 40 and other_agree / other > 0.8
+    # above the horizon is sky
+    assert tuple(img[0, 0]) == (150, 190, 235)
