@@ -201,14 +201,14 @@ class DriveVLMSumoEnv(gym.Env):
         self.collisions = 0
         self.last_collision: dict | None = None
         for _ in range(max(1, self.cfg.sim.warmup_steps)):
-            self.traffic.maintain(self.ego.state.xy, others=1)
+            self.traffic.maintain((self.ego.state.x, self.ego.state.y), others=1)
             self.ego.sync()
             self.session.step()
         self.time0 = self.session.time_s
         self.snapshot = read_snapshot(self.tls_ids)
         self._ego_missing = False
         self._read_ego_z()
-        lateral, heading, _ = self.tracker.update(self.ego.state.xy)
+        lateral, heading, _ = self.tracker.update((self.ego.state.x, self.ego.state.y))
         info = self._info(lateral, heading, None, None)
         return self._observation(), info
 
@@ -220,10 +220,10 @@ class DriveVLMSumoEnv(gym.Env):
         dt = self.cfg.sim.step_length_s
         tm = self.timings
         t0 = time.perf_counter()
-        prev = self.ego.state.xy
+        prev_x, prev_y = self.ego.state.x, self.ego.state.y
         self._apply(steer, throttle, dt)
         t1 = time.perf_counter()
-        self.traffic.maintain(self.ego.state.xy, others=1)
+        self.traffic.maintain((self.ego.state.x, self.ego.state.y), others=1)
         self.session.step()
         t2 = time.perf_counter()
         self.snapshot = snap = read_snapshot(self.tls_ids)
@@ -238,8 +238,8 @@ class DriveVLMSumoEnv(gym.Env):
 
         self.step_count += 1
         state = self.ego.state
-        self.distance_m += float(np.linalg.norm(state.xy - prev))
-        lateral, heading, _ = self.tracker.update(state.xy)
+        self.distance_m += math.hypot(state.x - prev_x, state.y - prev_y)
+        lateral, heading, _ = self.tracker.update((state.x, state.y))
         arrived = self._check_arrival()
         reason = self._termination(collision, lateral, arrived)
         terminated = reason in ("collision", "off_lane", "stuck", "arrived")
@@ -293,7 +293,7 @@ class DriveVLMSumoEnv(gym.Env):
 
     def _check_arrival(self) -> bool:
         if (
-            self.tracker.distance_to_end(self.ego.state.xy) > 5.0
+            self.tracker.distance_to_end((self.ego.state.x, self.ego.state.y)) > 5.0
             or self.s_now < self.tracker.route_len - 15.0
         ):
             return False
@@ -343,7 +343,7 @@ class DriveVLMSumoEnv(gym.Env):
             i = self.tracker.index
             ahead = self.tracker.line[i : i + self.cfg.bev.route_points]
             assert self.snapshot is not None
-            bev = self.bev_renderer.render(st.xy, st.yaw, self.snapshot, ahead)
+            bev = self.bev_renderer.render((st.x, st.y), st.yaw, self.snapshot, ahead)
             self.timings["bev"] += time.perf_counter() - t0
             if "bev" in self.observation_keys:
                 obs["bev"] = bev
@@ -356,10 +356,9 @@ class DriveVLMSumoEnv(gym.Env):
             obs_camera, _ = self.camera_frame()
             if "camera" in self.observation_keys:
                 obs["camera"] = obs_camera
-        self.waypoints = self.tracker.waypoints(self.s_now, st.xy, st.yaw)
+        self.waypoints = self.tracker.waypoints(self.s_now, (st.x, st.y), st.yaw)
         if "waypoints" in self.observation_keys:
-            wp = self.waypoints.astype(np.float32)
-            obs["waypoints"] = np.clip(wp, -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M, out=wp)
+            obs["waypoints"] = np.clip(self.waypoints, -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M)
         self._last_obs = obs
         return obs
 

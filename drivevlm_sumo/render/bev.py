@@ -57,7 +57,11 @@ class BEVRenderer:
         return np.stack([self.centre - ppm * ye, self.centre - ppm * xe], axis=-1)
 
     def render(
-        self, xy: np.ndarray, yaw: float, snap: Snapshot, route_ahead: np.ndarray | None
+        self,
+        xy: tuple[float, float] | np.ndarray,
+        yaw: float,
+        snap: Snapshot,
+        route_ahead: np.ndarray | None,
     ) -> np.ndarray:
         """The BEV at ego pose (xy, yaw). Per-actor work is plain Python: a few dozen
         actors cost less that way than numpy's per-call overhead."""

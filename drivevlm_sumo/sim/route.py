@@ -179,4 +179,4 @@ class RouteTracker:
                 px, py = ax + f * (bx - ax), ay + f * (by - ay)
             rx, ry = px - x0, py - y0
             out.append((c * rx + s * ry, c * ry - s * rx))
-        return np.array(out)
+        return np.array(out, np.float32)

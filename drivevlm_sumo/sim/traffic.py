@@ -75,7 +75,7 @@ class TrafficManager:
             departSpeed="random",
         )
 
-    def add_pedestrian(self, focus: np.ndarray | None) -> None:
+    def add_pedestrian(self, focus: tuple[float, float] | np.ndarray | None) -> None:
         if not self.walk_edges:
             return
         near = np.arange(len(self.walk_edges))
@@ -98,7 +98,9 @@ class TrafficManager:
             libsumo.person.appendStage(pid, stage)
         libsumo.person.setSpeed(pid, float(self.rng.uniform(*PED_SPEED_RANGE)))
 
-    def maintain(self, focus: np.ndarray | None = None, others: int = 0) -> None:
+    def maintain(
+        self, focus: tuple[float, float] | np.ndarray | None = None, others: int = 0
+    ) -> None:
         """Top every class up to its target (present in the network or waiting to enter).
 
         ``others`` counts vehicles in the network that are not background traffic (the ego).
