@@ -142,12 +142,21 @@ class TerminationConfig:
     max_distance_m: float = 3000.0
     max_steps: int | None = None
     terminate_on_collision: bool = True
+    # classes whose collision ends the episode (the no-reward-after-collision mode of §4.5
+    # keeps driving after pedestrians, bicycles and motorcycles)
+    collision_ends_episode: tuple[str, ...] = (*ACTOR_CLASSES, "static")
     # static infrastructure is whatever lies beyond the road, junction and sidewalk surfaces;
     # True also counts mounting the sidewalk as a static collision
     sidewalk_collision: bool = False
 
     def __post_init__(self) -> None:
         _check_positive(self, "stuck_time_s", "max_lateral_m", "max_distance_m")
+        bad = [c for c in self.collision_ends_episode if c not in (*ACTOR_CLASSES, "static")]
+        if bad:
+            raise ConfigError(
+                f"TerminationConfig.collision_ends_episode: unknown class(es) {bad}; "
+                f"allowed: {', '.join((*ACTOR_CLASSES, 'static'))}"
+            )
         if self.max_steps is not None and (
             not isinstance(self.max_steps, int) or self.max_steps < 1
         ):

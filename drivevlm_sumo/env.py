@@ -34,7 +34,7 @@ from drivevlm_sumo.render.bev import BEVRenderer
 from drivevlm_sumo.render.camera import CameraRenderer
 from drivevlm_sumo.render.frame import compose_frame
 from drivevlm_sumo.render.town_map import _network, town_map
-from drivevlm_sumo.sim.collision import actor_collision, static_collision
+from drivevlm_sumo.sim.collision import actor_collisions, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
 from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lane_index
 from drivevlm_sumo.sim.session import SumoSession
@@ -198,6 +198,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.distance_m = 0.0
         self.routes_done = 0
         self.stuck_steps = 0
+        self._touching: set[str] = set()
         self.collisions = 0
         self.last_collision: dict | None = None
         for _ in range(max(1, self.cfg.sim.warmup_steps)):
@@ -277,17 +278,28 @@ class DriveVLMSumoEnv(gym.Env):
         return self.tracker.s_now
 
     def _check_collision(self, snap: Snapshot) -> dict | None:
+        """The collision that begins at this step, if any.
+
+        A contact counts once, on the step it begins: an actor (or the kerb) the ego keeps
+        touching is not a new collision, so modes that drive on after a collision count
+        events, not the steps of one event.
+        """
         corners = self.ego.footprint()
         speed_kmh = self.ego.state.speed * 3.6
-        hit = actor_collision(corners, (self.ego.state.x, self.ego.state.y), self.ego_z, snap)
-        if hit is not None:
-            return {
-                "other_id": snap.ids[hit],
-                "other_class": snap.class_name(hit),
-                "ego_speed_kmh": speed_kmh,
-            }
+        hits = actor_collisions(corners, (self.ego.state.x, self.ego.state.y), self.ego_z, snap)
+        touching = {snap.ids[i] for i in hits}
         where = static_collision(corners, self.surfaces, self.cfg.termination.sidewalk_collision)
         if where is not None:
+            touching.add(where)
+        previous, self._touching = self._touching, touching
+        for i in hits:
+            if snap.ids[i] not in previous:
+                return {
+                    "other_id": snap.ids[i],
+                    "other_class": snap.class_name(i),
+                    "ego_speed_kmh": speed_kmh,
+                }
+        if where is not None and where not in previous:
             return {"other_id": where, "other_class": "static", "ego_speed_kmh": speed_kmh}
         return None
 
@@ -317,7 +329,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.stuck_steps = self.stuck_steps + 1 if speed_kmh < tc.stuck_speed_kmh else 0
         if collision is not None:
             self.collisions += 1
-            if tc.terminate_on_collision:
+            if tc.terminate_on_collision and collision["other_class"] in tc.collision_ends_episode:
                 return "collision"
         if abs(lateral) > tc.max_lateral_m:
             return "off_lane"

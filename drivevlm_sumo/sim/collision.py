@@ -14,25 +14,25 @@ HALF_DIAGONAL = [math.hypot(length / 2, width / 2) for length, width in CLASS_SI
 CLASS_SIZE_LIST = CLASS_SIZE.tolist()
 
 
-def actor_collision(
+def actor_collisions(
     ego: list[tuple], ego_xy: tuple[float, float], ego_z: float, snap: Snapshot
-) -> int | None:
-    """Index of the nearest actor whose footprint overlaps the ego's, or None.
+) -> list[int]:
+    """Indices of every actor whose footprint overlaps the ego's, nearest first.
 
     Plain Python: bounding circles over the few dozen actors of the snapshot, then the
     exact test on the one or two close enough to touch.
     """
     ex, ey = ego_xy
     reach = math.hypot(ego[0][0] - ex, ego[0][1] - ey)  # the ego's half-diagonal
-    best, best_d2 = None, math.inf
+    hits = []
     for i, (x, y, z, yaw, _, c) in enumerate(snap.rows):
         d2 = (x - ex) ** 2 + (y - ey) ** 2
         if d2 >= (reach + HALF_DIAGONAL[c]) ** 2 or abs(z - ego_z) >= LEVEL_GAP_M:
             continue
         length, width = CLASS_SIZE_LIST[c]
-        if d2 < best_d2 and overlapping(ego, corners(x, y, yaw, length, width)):
-            best, best_d2 = i, d2
-    return best
+        if overlapping(ego, corners(x, y, yaw, length, width)):
+            hits.append((d2, i))
+    return [i for _, i in sorted(hits)]
 
 
 def static_collision(

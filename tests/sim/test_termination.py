@@ -184,3 +184,25 @@ def test_random_routes_are_chained_on_arrival(make_env):
     assert inner.tracker.route is not first
     assert inner.tracker.route.start == first.end  # the new route starts where the old ended
     assert obs["waypoints"][0, 0] > 0  # waypoints lead on along the new route
+
+
+def test_non_ending_collisions_are_counted_once_per_contact(make_env):
+    env = make_env(town="town02", density="empty", route=straight_start(),
+                   termination={"collision_ends_episode": ("vehicle", "static")})
+    env.reset(seed=3)
+    st = env.unwrapped.ego.state
+    target = st.xy + 12.0 * np.array([math.cos(st.yaw), math.sin(st.yaw)])
+    walkway = env.unwrapped.network.walkable_edges()[0].getID()
+    libsumo.person.add("p_standing", walkway, 0.0)
+    libsumo.person.appendWaitingStage("p_standing", 1000)
+    env.step(np.array([0.0, 0.0]))
+    events, contact_steps = [], 0
+    for _ in range(80):
+        libsumo.person.moveToXY("p_standing", "", *target, keepRoute=2)
+        _, _, terminated, _, info = env.step(np.array([0.0, 0.4]))
+        assert not terminated
+        if info["collision"]:
+            events.append(info["collision"]["other_class"])
+        contact_steps += "p_standing" in env.unwrapped._touching
+    assert events == ["pedestrian"]  # one contact, however many steps it lasts
+    assert contact_steps > 3
