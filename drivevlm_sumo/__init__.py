@@ -4,4 +4,4 @@ from gymnasium.envs.registration import register
 
 __version__ = "0.1.0"
 
-register(id="DriveVLMSumo-v0", entry_point="drivevlm_sumo.env:DriveVLMSumoEnv")
+register(id="DriveVLMSumo-v0", entry_point="drivevlm_sumo.env:make_env")

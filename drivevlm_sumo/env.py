@@ -83,8 +83,10 @@ class DriveVLMSumoEnv(gym.Env):
         self.town = self.files.name
         self.counts = resolve_density(density)
         self.density = density if isinstance(density, str) else "custom"
-        if reward not in ("none",):
-            raise unknown_choice("reward", reward, ["none"])
+        from drivevlm_sumo.rewards import names as reward_names
+
+        if reward not in reward_names():
+            raise unknown_choice("reward", reward, reward_names())
         self.reward_name = reward
         observations = tuple(observations)
         bad = [o for o in observations if o not in OBSERVATION_KEYS]
@@ -136,6 +138,7 @@ class DriveVLMSumoEnv(gym.Env):
         # it sets this); otherwise only on demand, so BEV-only runs pay nothing for it
         self.camera_every_step = "camera" in self.observation_keys
         self._camera: tuple[int, np.ndarray, list] | None = None
+        self._detect_cache: tuple[int, list] | None = None
         self._last_action = (0.0, 0.0)
         self.tls_ids = tuple(sorted(t.getID() for t in self.network.net.getTrafficLights()))
         self.session = SumoSession(self.files.net, self.cfg.sim)
@@ -406,9 +409,25 @@ class DriveVLMSumoEnv(gym.Env):
             t0 = time.perf_counter()
             st = self.ego.state
             img, dets = self.camera_renderer.render(st.x, st.y, st.yaw, self.snapshot)
+            assert img is not None
             self._camera = (self.step_count, img, dets)
             self.timings["camera"] += time.perf_counter() - t0
         return self._camera[1], self._camera[2]
+
+    def detect(self) -> list[dict[str, Any]]:
+        """Ground-truth detections of the current step without drawing the camera.
+
+        The camera's own detections when it was drawn this step; otherwise its quick pass
+        (projected rectangles, occlusion by nearer boxes as column covers).
+        """
+        if self._camera is not None and self._camera[0] == self.step_count:
+            return self._camera[2]
+        if self._detect_cache is None or self._detect_cache[0] != self.step_count:
+            assert self.snapshot is not None
+            st = self.ego.state
+            dets = self.camera_renderer.quick_detections(st.x, st.y, st.yaw, self.snapshot)
+            self._detect_cache = (self.step_count, dets)
+        return self._detect_cache[1]
 
     def actor_counts(self) -> dict[str, int]:
         """How many actors of each class are in the whole network now (ego excluded)."""
@@ -433,6 +452,28 @@ class DriveVLMSumoEnv(gym.Env):
     def close(self) -> None:
         self.session.close()
         self.snapshot = None
+
+
+def make_env(reward: str = "none", reward_config: Any = None, **kwargs) -> gym.Env:
+    """The env with the named reward wrapped around it (the ``DriveVLMSumo-v0`` entry point).
+
+    ``reward_config`` (dict or RewardConfig) sets the reward's constants and semantic back
+    ends; with ``no_reward_after_collision`` (§4.5) collisions with pedestrians, bicycles
+    and motorcycles no longer end the episode.
+    """
+    from drivevlm_sumo.rewards import make_reward
+    from drivevlm_sumo.rewards.wrapper import RewardWrapper
+
+    env = DriveVLMSumoEnv(reward=reward, **kwargs)
+    if reward == "none":
+        if reward_config:
+            raise ConfigError("reward_config needs a reward name other than 'none'")
+        return env
+    fn = make_reward(reward, reward_config)
+    if fn.cfg.no_reward_after_collision:
+        term = replace(env.cfg.termination, collision_ends_episode=("vehicle", "static"))
+        env.cfg = replace(env.cfg, termination=term)
+    return RewardWrapper(env, fn)
 
 
 def _route_from_current(edges: tuple[str, ...]) -> list[str]:

@@ -129,6 +129,28 @@ class CameraRenderer:
         return np.array(out)
 
     # ------------------------------------------------------------------ rendering
+    def _ground(self, pose) -> np.ndarray:
+        """Sky and the ground plane seen through the ground homography."""
+        cfg, t = self.cfg, self.town
+        ppm = t.ppm
+        u = int((pose[0] - t.x0) * ppm) - self.half_win
+        v = int((t.y1 - pose[1]) * ppm) - self.half_win
+        u0, v0 = max(u, 0), max(v, 0)
+        window = t.image[v0 : v + 2 * self.half_win, u0 : u + 2 * self.half_win]
+        if window.size == 0:
+            window, u0, v0 = t.image[:1, :1], 0, 0
+        img = cv2.warpPerspective(
+            window,
+            self._ground_homography(pose, u0, v0),
+            (cfg.width, cfg.height),
+            flags=cv2.INTER_NEAREST,
+            borderMode=cv2.BORDER_CONSTANT,
+            borderValue=PALETTE["offroad"],
+        )
+        if self.horizon > 0:
+            img[: min(self.horizon, cfg.height)] = SKY
+        return img
+
     def boxes(self, snap: Snapshot, ex: float, ey: float, eyaw: float) -> list[Box]:
         """Actors and traffic lights within range and (roughly) inside the field of view."""
         rng = self.cfg.range_m
@@ -190,32 +212,22 @@ class CameraRenderer:
         return out
 
     def render(
-        self, ex: float, ey: float, eyaw: float, snap: Snapshot, obstacles: Sequence[Box] = ()
-    ) -> tuple[np.ndarray, list[dict[str, Any]]]:
+        self,
+        ex: float,
+        ey: float,
+        eyaw: float,
+        snap: Snapshot,
+        obstacles: Sequence[Box] = (),
+        draw: bool = True,
+    ) -> tuple[np.ndarray | None, list[dict[str, Any]]]:
         """The camera image and the detections of every (partly) visible actor.
 
         ``obstacles`` adds boxes that are not SUMO actors (static objects, test fixtures).
+        ``draw=False`` only computes the detections (no image: the id buffer alone).
         """
-        cfg, t = self.cfg, self.town
+        cfg = self.cfg
         pose = self.camera_pose(ex, ey, eyaw)
-        ppm = t.ppm
-        u = int((pose[0] - t.x0) * ppm) - self.half_win
-        v = int((t.y1 - pose[1]) * ppm) - self.half_win
-        u0, v0 = max(u, 0), max(v, 0)
-        window = t.image[v0 : v + 2 * self.half_win, u0 : u + 2 * self.half_win]
-        if window.size == 0:
-            window, u0, v0 = t.image[:1, :1], 0, 0
-        hom = self._ground_homography(pose, u0, v0)
-        img = cv2.warpPerspective(
-            window,
-            hom,
-            (cfg.width, cfg.height),
-            flags=cv2.INTER_NEAREST,
-            borderMode=cv2.BORDER_CONSTANT,
-            borderValue=PALETTE["offroad"],
-        )
-        if self.horizon > 0:
-            img[: min(self.horizon, cfg.height)] = SKY
+        img = self._ground(pose) if draw else None
         boxes = self.boxes(snap, ex, ey, eyaw) + list(obstacles)
         boxes.sort(key=lambda b: -b.distance)  # painter's order: far to near
         boxes = boxes[-MAX_BOXES:]  # the id buffer is one byte per pixel
@@ -252,8 +264,79 @@ class CameraRenderer:
             detections.sort(key=lambda d: d["distance_m"])
         return img, detections
 
+    def quick_detections(
+        self, ex: float, ey: float, eyaw: float, snap: Snapshot
+    ) -> list[dict[str, Any]]:
+        """Detections without drawing: each box's image rectangle from its projected
+        corners, occlusion from the column ranges of nearer boxes that stand at least as
+        high in the image (an interval cover, not an id buffer). Within a few per cent of
+        :meth:`render`'s visible fractions for the boxes of this testbed, at a fraction of
+        its cost; used by the ground-truth attentional gate when the camera is not drawn.
+        """
+        cfg = self.cfg
+        pose = self.camera_pose(ex, ey, eyaw)
+        px, py, cyaw = pose
+        cc, sc = math.cos(cyaw), math.sin(cyaw)
+        cp, sp = math.cos(self.pitch), math.sin(self.pitch)
+        f, cx, cy, h, near = self.f, self.cx, self.cy, cfg.height_m, cfg.near_m
+        w_img, h_img = cfg.width, cfg.height
+        rects = []
+        for box in self.boxes(snap, ex, ey, eyaw):
+            cb, sb = math.cos(box.yaw), math.sin(box.yaw)
+            hl, hw = box.length / 2, box.width / 2
+            us, vs = [], []
+            ups = (box.z0 - h, box.z1 - h)
+            for a, b in ((hl, hw), (hl, -hw), (-hl, -hw), (-hl, hw)):
+                dx = box.x + cb * a - sb * b - px
+                dy = box.y + sb * a + cb * b - py
+                fwd, left = cc * dx + sc * dy, -sc * dx + cc * dy
+                for up in ups:
+                    zc = cp * fwd - sp * up
+                    if zc < near:
+                        continue
+                    us.append(cx - f * left / zc)
+                    vs.append(cy - f * (cp * up + sp * fwd) / zc)
+            if not us:
+                continue
+            x0, x1 = max(min(us), 0.0), min(max(us), float(w_img))
+            y0, y1 = max(min(vs), 0.0), min(max(vs), float(h_img))
+            if x1 <= x0 or y1 <= y0:
+                continue
+            rects.append((box.distance, x0, x1, y0, y1, box))
+        rects.sort(key=lambda r: r[0])  # near to far
+        detections: list[dict[str, Any]] = []
+        covers: list[tuple[float, float, float]] = []  # (x0, x1, top) of nearer boxes
+        for _, x0, x1, y0, y1, box in rects:
+            spans = sorted(
+                (max(a, x0), min(b, x1)) for a, b, top in covers if top <= y0 and b > x0 and a < x1
+            )
+            hidden, end = 0.0, x0
+            for a, b in spans:
+                if b > end:
+                    hidden += b - max(a, end)
+                    end = b
+            visible = 1.0 - hidden / (x1 - x0)
+            covers.append((x0, x1, y0))
+            if visible <= 1e-6:
+                continue
+            detections.append(
+                {
+                    "cls": box.cls,
+                    "bbox": (
+                        int(x0),
+                        int(y0),
+                        min(math.ceil(x1), w_img - 1),
+                        min(math.ceil(y1), h_img - 1),
+                    ),
+                    "distance_m": box.distance,
+                    "actor_id": box.actor_id,
+                    "visible_fraction": visible,
+                }
+            )
+        return detections
+
     def _draw_box(
-        self, img: np.ndarray, ids: np.ndarray, k: int, box: Box, pose
+        self, img: np.ndarray | None, ids: np.ndarray, k: int, box: Box, pose
     ) -> list[tuple[float, float]] | None:
         """Draw one box's visible faces (and its id); returns its silhouette's pixels.
 
@@ -304,7 +387,8 @@ class CameraRenderer:
                 int(box.colour[1] * shade),
                 int(box.colour[2] * shade),
             )
-            cv2.fillConvexPoly(img, poly, colour, cv2.LINE_8, 2)
+            if img is not None:
+                cv2.fillConvexPoly(img, poly, colour, cv2.LINE_8, 2)
             cv2.fillConvexPoly(ids, poly, k, cv2.LINE_8, 2)
             polys.extend(uv)
         return polys or None

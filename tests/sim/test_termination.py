@@ -187,8 +187,12 @@ def test_random_routes_are_chained_on_arrival(make_env):
 
 
 def test_non_ending_collisions_are_counted_once_per_contact(make_env):
-    env = make_env(town="town02", density="empty", route=straight_start(),
-                   termination={"collision_ends_episode": ("vehicle", "static")})
+    env = make_env(
+        town="town02",
+        density="empty",
+        route=straight_start(),
+        termination={"collision_ends_episode": ("vehicle", "static")},
+    )
     env.reset(seed=3)
     st = env.unwrapped.ego.state
     target = st.xy + 12.0 * np.array([math.cos(st.yaw), math.sin(st.yaw)])

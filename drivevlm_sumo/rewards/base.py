@@ -1,0 +1,133 @@
+"""The reward interface and the shared configuration of the semantic rewards."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.rewards.context import RewardContext
+from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthNoise
+from drivevlm_sumo.rewards.shaping import ShapingConfig
+from drivevlm_sumo.rewards.vocabulary import CRITICAL_CLASSES, L_NEG, L_POS
+
+SIMILARITY_BACKENDS = ("groundtruth", "openclip")
+DETECTOR_BACKENDS = ("groundtruth", "yolo")
+DESCRIBER_BACKENDS = ("groundtruth", "openai-lvlm")
+
+
+@dataclass(frozen=True)
+class SemanticConfig:
+    """Which back end answers each semantic question, and their settings."""
+
+    similarity: str = "groundtruth"  # image-text similarity: groundtruth | openclip
+    detector: str = "groundtruth"  # attentional gate: groundtruth | yolo
+    describer: str = "groundtruth"  # dynamic language goal: groundtruth | openai-lvlm
+    noise: GroundTruthNoise = field(default_factory=GroundTruthNoise)
+    seed: int = 0
+    openclip_model: str = "ViT-bigG-14"
+    openclip_pretrained: str | None = "laion2b_s39b_b160k"  # a tag or a local checkpoint
+    openclip_device: str = "auto"
+    lvlm_base_url: str = "http://localhost:8000/v1"
+    lvlm_model: str = "Qwen/Qwen3-VL-4B-Instruct"
+    lvlm_timeout_s: float = 30.0
+    lvlm_retries: int = 2
+    lvlm_concurrency: int = 4
+    yolo_weights: str | None = None  # a local ultralytics .pt file
+
+    def __post_init__(self) -> None:
+        for name, allowed in (
+            ("similarity", SIMILARITY_BACKENDS),
+            ("detector", DETECTOR_BACKENDS),
+            ("describer", DESCRIBER_BACKENDS),
+        ):
+            if getattr(self, name) not in allowed:
+                raise unknown_choice(f"{name} back end", getattr(self, name), allowed)
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """Every constant of the semantic rewards, with the paper's or reference code's values.
+
+    alpha, beta: Eq. 2 and 6 weights; theta_min/max: Eq. 9 bounds; shaping: Eq. 10;
+    penalty: Eq. 11 (0 with ``no_reward_after_collision``, §4.5); window: K + 1 = 4 frames.
+    """
+
+    alpha: float = 0.5
+    beta: float = 0.5
+    l_pos: str = L_POS
+    l_neg: str = L_NEG
+    critical_classes: tuple[str, ...] = CRITICAL_CLASSES
+    window: int = 4
+    theta_min: float = -0.1
+    theta_max: float = 0.2
+    shaping: ShapingConfig = field(default_factory=ShapingConfig)
+    penalty: float = -10.0
+    no_reward_after_collision: bool = False
+    semantics: SemanticConfig = field(default_factory=SemanticConfig)
+
+    def __post_init__(self) -> None:
+        if not self.theta_min < self.theta_max:
+            raise ConfigError(
+                f"RewardConfig: theta_min={self.theta_min} must be below theta_max={self.theta_max}"
+            )
+        if abs(self.alpha + self.beta - 1.0) > 1e-9 or self.alpha <= 0 or self.beta <= 0:
+            raise ConfigError(
+                f"RewardConfig: alpha={self.alpha}, beta={self.beta} must be "
+                "positive and sum to 1 (Eq. 2)"
+            )
+        if self.window < 1:
+            raise ConfigError(f"RewardConfig.window={self.window} must be >= 1")
+
+    @property
+    def collision_penalty(self) -> float:
+        return 0.0 if self.no_reward_after_collision else self.penalty
+
+
+def reward_config(values: dict[str, Any] | RewardConfig | None) -> RewardConfig:
+    """A RewardConfig from a (nested) dict, naming unknown keys."""
+    if isinstance(values, RewardConfig):
+        return values
+    values = dict(values or {})
+    known = {f.name for f in fields(RewardConfig)}
+    bad = sorted(set(values) - known)
+    if bad:
+        raise ConfigError(f"unknown reward option(s) {bad}; allowed: {sorted(known)}")
+    if isinstance(values.get("shaping"), dict):
+        values["shaping"] = _build(ShapingConfig, values["shaping"], "shaping")
+    if isinstance(values.get("semantics"), dict):
+        sem = dict(values["semantics"])
+        if isinstance(sem.get("noise"), dict):
+            sem["noise"] = _build(GroundTruthNoise, sem["noise"], "noise")
+        values["semantics"] = _build(SemanticConfig, sem, "semantics")
+    if "critical_classes" in values:
+        values["critical_classes"] = tuple(values["critical_classes"])
+    return RewardConfig(**values)
+
+
+def _build(cls, values: dict, where: str):
+    known = {f.name for f in fields(cls)}
+    bad = sorted(set(values) - known)
+    if bad:
+        raise ConfigError(f"unknown {where} option(s) {bad}; allowed: {sorted(known)}")
+    return cls(**values)
+
+
+class Reward:
+    """A reward by name: called once per step with the step's context.
+
+    ``needs_camera`` asks the env to draw the camera every step (image back ends);
+    ``__call__`` returns the reward and its named terms for ``info["reward_terms"]``.
+    """
+
+    name = "reward"
+    needs_camera = False
+
+    def __init__(self, cfg: RewardConfig):
+        self.cfg = cfg
+
+    def reset(self) -> None:
+        """A new episode begins."""
+
+    def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
+        raise NotImplementedError

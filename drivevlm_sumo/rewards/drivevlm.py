@@ -1,0 +1,120 @@
+"""The DriveVLM-RL hierarchical reward (paper §3, Eqs. 2-11) and VLM-RL, its static-only
+predecessor."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from drivevlm_sumo.rewards.base import Reward, RewardConfig
+from drivevlm_sumo.rewards.context import RewardContext
+from drivevlm_sumo.rewards.semantics import Semantics, make_semantics
+from drivevlm_sumo.rewards.shaping import ShapingState, normalise
+
+
+def contrasting_goals(sim_pos: float, sim_neg: float, alpha: float, beta: float) -> float:
+    """Eq. 2 / Eq. 6 (inside the gate): alpha sim(I, T(l_pos)) - beta sim(I, T(l_neg))."""
+    return alpha * sim_pos - beta * sim_neg
+
+
+def static_pathway(sem: Semantics, ctx: RewardContext, cfg: RewardConfig) -> float:
+    """Eq. 2 on the BEV with the static contrasting goals."""
+    s_pos, s_neg = sem.similarity("bev", ctx, [cfg.l_pos, cfg.l_neg])
+    return contrasting_goals(float(s_pos), float(s_neg), cfg.alpha, cfg.beta)
+
+
+def attentional_gate(detections: list[dict[str, Any]], critical: tuple[str, ...]) -> int:
+    """Eq. 4: 1 when a detected object belongs to a safety-critical class."""
+    return int(any(d["cls"] in critical for d in detections))
+
+
+def dynamic_pathway(
+    sem: Semantics,
+    ctx: RewardContext,
+    cfg: RewardConfig,
+    detections: list[dict[str, Any]],
+    gate: int,
+) -> tuple[float, str]:
+    """Eqs. 5-6: when the gate is open, the describer reads the camera window and the
+    detections; the reward contrasts the positive goal with that description."""
+    if not gate:
+        return 0.0, ""
+    goal_dyn = sem.describe(ctx, detections)  # Eq. 5
+    s_pos, s_dyn = sem.similarity("camera", ctx, [cfg.l_pos, goal_dyn])
+    return gate * contrasting_goals(float(s_pos), float(s_dyn), cfg.alpha, cfg.beta), goal_dyn
+
+
+def reward_synthesis(r_static: float, r_dynamic: float, cfg: RewardConfig) -> tuple[float, float]:
+    """Eqs. 8-9: R_combined = R_static + R_dynamic, normalised into [0, 1]."""
+    r_combined = r_static + r_dynamic
+    return r_combined, normalise(r_combined, cfg.theta_min, cfg.theta_max)
+
+
+def shaping_factors(state: ShapingState, ctx: RewardContext, r_norm: float) -> dict[str, float]:
+    """Eq. 10's four factors from the step's speed, lateral deviation and heading error."""
+    return state.factors(ctx.speed_kmh, r_norm, ctx.lateral_m, ctx.heading_error_rad)
+
+
+def final_reward(r_shaping: float, ctx: RewardContext, cfg: RewardConfig) -> float:
+    """Eq. 11: the penalty on a collision step, the shaping reward otherwise."""
+    return cfg.collision_penalty if ctx.collision is not None else r_shaping
+
+
+class DriveVLMReward(Reward):
+    """DriveVLM-RL: static pathway on the BEV, gated dynamic pathway on the camera,
+    hierarchical synthesis with the vehicle state (paper §3)."""
+
+    name = "drivevlm"
+
+    def __init__(self, cfg: RewardConfig):
+        super().__init__(cfg)
+        self.semantics = make_semantics(cfg.semantics)
+        self.needs_camera = self.semantics.needs_images
+        self.shaping = ShapingState(cfg.shaping)
+
+    def reset(self) -> None:
+        self.shaping.reset()
+
+    def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
+        cfg, sem = self.cfg, self.semantics
+        r_static = static_pathway(sem, ctx, cfg)
+        detections = sem.detect(ctx)
+        gate = attentional_gate(detections, cfg.critical_classes)
+        r_dynamic, goal_dyn = dynamic_pathway(sem, ctx, cfg, detections, gate)
+        r_combined, r_norm = reward_synthesis(r_static, r_dynamic, cfg)
+        factors = shaping_factors(self.shaping, ctx, r_norm)
+        r_shaping = (
+            factors["f_speed"] * factors["f_center"] * factors["f_angle"] * factors["f_stability"]
+        )
+        r_final = final_reward(r_shaping, ctx, cfg)
+        return r_final, {
+            "r_static": r_static,
+            "r_dynamic": r_dynamic,
+            "gate": float(gate),
+            "goal_dyn": goal_dyn,
+            "r_combined": r_combined,
+            "r_norm": r_norm,
+            **factors,
+            "r_final": r_final,
+        }
+
+
+class VLMRLReward(DriveVLMReward):
+    """VLM-RL (Huang et al. 2024, the paper's predecessor): the static contrasting goals on
+    the BEV, normalised and shaped exactly as DriveVLM-RL, with no dynamic pathway."""
+
+    name = "vlm_rl"
+
+    def __init__(self, cfg: RewardConfig):
+        super().__init__(cfg)
+        self.needs_camera = False  # the BEV alone
+
+    def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
+        cfg = self.cfg
+        r_static = static_pathway(self.semantics, ctx, cfg)
+        r_combined, r_norm = reward_synthesis(r_static, 0.0, cfg)
+        factors = shaping_factors(self.shaping, ctx, r_norm)
+        r_shaping = (
+            factors["f_speed"] * factors["f_center"] * factors["f_angle"] * factors["f_stability"]
+        )
+        r_final = final_reward(r_shaping, ctx, cfg)
+        return r_final, {"r_static": r_static, "r_norm": r_norm, **factors, "r_final": r_final}

@@ -1,0 +1,70 @@
+"""The gymnasium wrapper that computes a named reward each step."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import deque
+from typing import Any
+
+import gymnasium as gym
+
+from drivevlm_sumo.rewards.base import Reward
+from drivevlm_sumo.rewards.context import RewardContext, wrap_angle
+
+
+class RewardWrapper(gym.Wrapper):
+    """Replaces the env's reward with ``reward`` and puts its terms in
+    ``info["reward_terms"]``. Keeps the last K+1 camera frames when the back end reads
+    images (the env then draws the camera every step)."""
+
+    def __init__(self, env: gym.Env, reward: Reward):
+        super().__init__(env)
+        self.reward_fn = reward
+        inner = env.unwrapped
+        self.window: deque = deque(maxlen=reward.cfg.window)
+        if reward.needs_camera:
+            inner.camera_every_step = True  # type: ignore[attr-defined]
+        self.time_in_reward = 0.0
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self.reward_fn.reset()
+        self.window.clear()
+        inner: Any = self.env.unwrapped
+        st = inner.ego.state
+        self._prev = ((0.0, 0.0), st.speed * 3.6, st.yaw)
+        return obs, info
+
+    def step(self, action):
+        obs, _, terminated, truncated, info = self.env.step(action)
+
+        t0 = time.perf_counter()
+        inner: Any = self.env.unwrapped
+        st = inner.ego.state
+        prev_action, prev_speed, prev_yaw = self._prev
+        dt = inner.cfg.sim.step_length_s
+        if self.reward_fn.needs_camera:
+            frame, _ = inner.camera_frame()
+            self.window.append(frame)
+        ctx = RewardContext(
+            step=info["step"],
+            dt=dt,
+            info=info,
+            action=(st.steer, st.throttle),
+            prev_action=prev_action,
+            speed_kmh=st.speed * 3.6,
+            prev_speed_kmh=prev_speed,
+            yaw_rate=wrap_angle(st.yaw - prev_yaw) / dt,
+            env=inner,
+            bev=obs.get("bev") if isinstance(obs, dict) else None,
+            camera_window=list(self.window),
+            detections=info.get("detections"),
+        )
+        reward, terms = self.reward_fn(ctx)
+        self._prev = ((st.steer, st.throttle), st.speed * 3.6, st.yaw)
+        info["reward_terms"] = terms
+        self.time_in_reward += time.perf_counter() - t0
+        if not math.isfinite(reward):
+            raise FloatingPointError(f"reward {self.reward_fn.name} gave {reward}")
+        return obs, float(reward), terminated, truncated, info
