@@ -126,6 +126,7 @@ def _drive(
     routes: str,
     max_steps: int | None,
     strip: bool,
+    reward: str = "none",
 ) -> pd.DataFrame:
     from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
     from drivevlm_sumo.policies import POLICIES
@@ -144,6 +145,7 @@ def _drive(
         seed=seed,
         routes=routes,
         max_steps=max_steps,
+        reward=reward,
     )
     frames: list = []
     steps, eps = run_job(job, frames=frames if strip else None)
@@ -193,10 +195,22 @@ def drive(
     seed: int = typer.Option(0, help="seed of the first episode (then +1 per episode)"),
     routes: str = typer.Option("random", help="random | test (the town's 10 fixed routes)"),
     max_steps: int = typer.Option(3000, help="step limit per episode"),
+    reward: str = typer.Option("none", help="a reward name: its value and terms are logged"),
 ) -> None:
     """Run a reference policy; writes steps.parquet and episodes.parquet."""
     try:
-        _drive(policy, town, density, episodes, out, seed, routes, max_steps, strip=False)
+        _drive(
+            policy,
+            town,
+            density,
+            episodes,
+            out,
+            seed,
+            routes,
+            max_steps,
+            strip=False,
+            reward=reward,
+        )
     except ConfigError as exc:
         _fail(exc)
 
@@ -251,6 +265,25 @@ def _route_index(text: str) -> int:
         return int(text)
     except ValueError:
         raise ConfigError(f"route {text!r} is not 'random' or a test-route index 0..9") from None
+
+
+@app.command("plot-rewards")
+def plot_rewards(
+    steps: Path = typer.Argument(..., help="a steps.parquet written with --reward drivevlm"),
+    episode: int = typer.Option(0, help="which episode"),
+    out: Path = typer.Option(Path("rewards.png"), help="PNG to write"),
+) -> None:
+    """Per-step static, dynamic and combined reward and the gate over one episode."""
+    from drivevlm_sumo.evaluation.plots import plot_reward_terms
+
+    try:
+        if not steps.is_file():
+            raise ConfigError(f"steps file {str(steps)!r} does not exist")
+        df = pd.read_parquet(steps)
+        plot_reward_terms(df, episode, out)
+        console.print(f"wrote {out}")
+    except ConfigError as exc:
+        _fail(exc)
 
 
 @app.command("town-map")

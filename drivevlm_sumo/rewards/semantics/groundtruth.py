@@ -61,6 +61,7 @@ class GroundTruthNoise:
     false_alarm_rate: float = 0.0  # a spurious critical detection per step
     wrong_description_rate: float = 0.0  # a random other reference description
     similarity_std: float = 0.0  # Gaussian noise on every similarity
+    min_box_height_px: int = 12  # smaller (farther) objects go unseen, as by a real detector
 
 
 def actor_risk(ctx: RewardContext, index: int) -> float:
@@ -126,6 +127,8 @@ class GroundTruthSemantics:
         if dets is None:
             dets = ctx.env.detect()
         n = self.noise
+        if n.min_box_height_px > 0:
+            dets = [d for d in dets if d["bbox"][3] - d["bbox"][1] >= n.min_box_height_px]
         if n.miss_rate > 0:
             dets = [d for d in dets if self.rng.random() >= n.miss_rate]
         if n.false_alarm_rate > 0 and self.rng.random() < n.false_alarm_rate:
