@@ -1,0 +1,137 @@
+"""The openai-lvlm describer: the Appendix F parser, and a real HTTP round trip against a
+small chat-completions server the test starts."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+import numpy as np
+import pytest
+
+from drivevlm_sumo.rewards.semantics.lvlm import LVLMDescriber, parse_selection
+from drivevlm_sumo.rewards.vocabulary import CLEAR_ROAD, REFERENCE_DESCRIPTIONS
+
+PED = "A pedestrian is crossing the road ahead"
+
+
+@pytest.mark.parametrize(
+    "answer, expected",
+    [
+        (f"REASONING: someone steps off the kerb.\nSELECTION: {PED}", PED),
+        ("REASONING: x\nSELECTION: a pedestrian is crossing the road ahead.", PED),  # case, dot
+        ('SELECTION: "A cyclist is directly ahead on the road"', REFERENCE_DESCRIPTIONS[0]),
+        (
+            "SELECTION: I pick: A motorcycle is crossing the road ahead, clearly",
+            REFERENCE_DESCRIPTIONS[5],
+        ),
+        ("The scene shows that an animal is on the road near the car.", "An animal is on the road"),
+        ("REASONING: all objects are beyond 50 meters.\nSELECTION: none of them", CLEAR_ROAD),
+        ("garbled ???", CLEAR_ROAD),
+        ("", CLEAR_ROAD),
+        (None, CLEAR_ROAD),
+    ],
+)
+def test_parser_on_well_formed_malformed_and_empty_answers(answer, expected):
+    assert parse_selection(answer) == expected
+
+
+class ChatServer:
+    """A minimal OpenAI-compatible /v1/chat/completions endpoint on localhost."""
+
+    def __init__(self, answer: str, delay_s: float = 0.0, fail_first: int = 0):
+        self.answer, self.delay_s, self.fail_first = answer, delay_s, fail_first
+        self.requests: list[dict] = []
+        outer = self
+
+        class Handler(BaseHTTPRequestHandler):
+            def log_message(self, *args):
+                pass
+
+            def do_POST(self):
+                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+                outer.requests.append(body)
+                if len(outer.requests) <= outer.fail_first:
+                    self.send_response(500)
+                    self.end_headers()
+                    return
+                time.sleep(outer.delay_s)
+                payload = {
+                    "id": "x",
+                    "object": "chat.completion",
+                    "created": 0,
+                    "model": body["model"],
+                    "choices": [
+                        {
+                            "index": 0,
+                            "finish_reason": "stop",
+                            "message": {"role": "assistant", "content": outer.answer},
+                        }
+                    ],
+                    "usage": {"prompt_tokens": 1, "completion_tokens": 1, "total_tokens": 2},
+                }
+                data = json.dumps(payload).encode()
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(data)))
+                self.end_headers()
+                self.wfile.write(data)
+
+        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
+        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
+
+    def close(self):
+        self.httpd.shutdown()
+
+
+FRAMES = [np.full((224, 224, 3), k * 40, np.uint8) for k in range(4)]
+DETS = [{"cls": "person", "bbox": (10, 20, 30, 80), "distance_m": 12.0, "actor_id": "p1"}]
+
+
+def test_one_request_carries_the_four_frames_the_detections_and_the_vocabulary():
+    server = ChatServer(f"REASONING: a person walks across.\nSELECTION: {PED}")
+    try:
+        d = LVLMDescriber(server.url, "qwen3-vl", timeout_s=5, retries=0)
+        assert d.ask(FRAMES, DETS) == PED
+        (req,) = server.requests
+        content = req["messages"][0]["content"]
+        images = [c for c in content if c["type"] == "image_url"]
+        text = next(c["text"] for c in content if c["type"] == "text")
+        assert len(images) == 4 and images[0]["image_url"]["url"].startswith("data:image/png")
+        assert "person at 12 m" in text and "REASONING:" in text and "SELECTION:" in text
+        assert all(desc in text for desc in REFERENCE_DESCRIPTIONS)
+        assert req["model"] == "qwen3-vl"
+    finally:
+        server.close()
+
+
+def test_retries_after_a_server_error_and_falls_back_after_a_timeout():
+    server = ChatServer(f"SELECTION: {PED}", fail_first=1)
+    try:
+        d = LVLMDescriber(server.url, "m", timeout_s=5, retries=2)
+        assert d.ask(FRAMES, DETS) == PED
+        assert len(server.requests) == 2 and d.failures == 0
+    finally:
+        server.close()
+    slow = ChatServer(f"SELECTION: {PED}", delay_s=1.5)
+    try:
+        d = LVLMDescriber(slow.url, "m", timeout_s=0.3, retries=0)
+        assert d.ask(FRAMES, DETS) == CLEAR_ROAD and d.failures == 1
+    finally:
+        slow.close()
+
+
+def test_batches_run_with_bounded_concurrency():
+    server = ChatServer(f"SELECTION: {PED}", delay_s=0.3)
+    try:
+        d = LVLMDescriber(server.url, "m", timeout_s=5, retries=0, concurrency=4)
+        t0 = time.perf_counter()
+        out = d.describe_many([(FRAMES[:1], DETS)] * 8)
+        elapsed = time.perf_counter() - t0
+        assert out == [PED] * 8
+        assert 0.55 < elapsed < 1.5  # two waves of four, not eight in a row nor all at once
+    finally:
+        server.close()
