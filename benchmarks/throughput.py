@@ -61,8 +61,11 @@ def env_rate(
     steps: int,
     seed: int,
     observations: tuple[str, ...] = ("bev", "ego_state", "waypoints"),
+    reward: str = "none",
 ) -> dict:
-    env = gym.make("DriveVLMSumo-v0", town=town, density=density, observations=observations)
+    env = gym.make(
+        "DriveVLMSumo-v0", town=town, density=density, observations=observations, reward=reward
+    )
     policy = Autopilot()
     env.reset(seed=seed)
     inner = env.unwrapped
@@ -82,6 +85,10 @@ def env_rate(
             reset_time += time.perf_counter() - t1
             episodes.append((nxt, []))
     stages = {k: v / steps * 1e6 for k, v in inner.timings.items()}
+    wrapper = env
+    while not hasattr(wrapper, "time_in_reward") and hasattr(wrapper, "env"):
+        wrapper = wrapper.env
+    stages["reward"] = getattr(wrapper, "time_in_reward", 0.0) / steps * 1e6
     env.close()
     return {
         "steps_per_s": steps / spent,
@@ -129,6 +136,8 @@ def main() -> None:
         args.town, args.density, args.steps, args.seed, ("bev", "ego_state", "waypoints", "camera")
     )
     cam.pop("episodes")
+    rew = env_rate(args.town, args.density, args.steps, args.seed, reward="drivevlm")
+    rew.pop("episodes")
     other = env["us_per_step"] - sum(env["stage_us"].values())
     print(
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
@@ -152,6 +161,11 @@ def main() -> None:
         f"({cam['us_per_step']:.0f} us per step; camera {cam['stage_us']['camera']:.0f} us, "
         f"{share:.0%} of the step)"
     )
+    share = rew["stage_us"]["reward"] / rew["us_per_step"]
+    print(
+        f"env step rate (BEV, reward=drivevlm, ground truth): {rew['steps_per_s']:8.0f} "
+        f"steps/s (reward {rew['stage_us']['reward']:.0f} us, {share:.0%} of the step)"
+    )
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(
@@ -160,6 +174,7 @@ def main() -> None:
                     "raw_traffic_only_steps_per_s": traffic_only,
                     **env,
                     "with_camera": cam,
+                    "with_drivevlm_reward": rew,
                     "town": args.town,
                     "density": args.density,
                 },

@@ -267,28 +267,39 @@ class CameraRenderer:
     def quick_detections(
         self, ex: float, ey: float, eyaw: float, snap: Snapshot
     ) -> list[dict[str, Any]]:
-        """Detections without drawing: each box's image rectangle from its projected
-        corners, occlusion from the column ranges of nearer boxes that stand at least as
-        high in the image (an interval cover, not an id buffer). Within a few per cent of
-        :meth:`render`'s visible fractions for the boxes of this testbed, at a fraction of
-        its cost; used by the ground-truth attentional gate when the camera is not drawn.
+        """Actor detections without drawing: each actor's image rectangle from its
+        projected corners, occlusion from the column ranges of nearer actors that stand at
+        least as high in the image (an interval cover, not an id buffer). Close to
+        :meth:`render`'s visible fractions for this testbed's boxes, at a fraction of the
+        cost; the ground-truth attentional gate uses it when the camera is not drawn.
+        Traffic lights are left out (they never open the gate).
         """
         cfg = self.cfg
-        pose = self.camera_pose(ex, ey, eyaw)
-        px, py, cyaw = pose
+        px, py, cyaw = self.camera_pose(ex, ey, eyaw)
         cc, sc = math.cos(cyaw), math.sin(cyaw)
         cp, sp = math.cos(self.pitch), math.sin(self.pitch)
         f, cx, cy, h, near = self.f, self.cx, self.cy, cfg.height_m, cfg.near_m
         w_img, h_img = cfg.width, cfg.height
+        rng2 = cfg.range_m**2
+        half_fov = self.half_fov_tan
         rects = []
-        for box in self.boxes(snap, ex, ey, eyaw):
-            cb, sb = math.cos(box.yaw), math.sin(box.yaw)
-            hl, hw = box.length / 2, box.width / 2
+        for i, (x, y, z, yaw, _, k) in enumerate(snap.rows):
+            d2 = (x - ex) ** 2 + (y - ey) ** 2
+            if d2 > rng2:
+                continue
+            length, width = _SIZES[k]
+            extent = 0.5 * length + 0.5
+            dx0, dy0 = x - px, y - py
+            fwd0, left0 = cc * dx0 + sc * dy0, -sc * dx0 + cc * dy0
+            if fwd0 < -extent or abs(left0) > (max(fwd0, 0.0) + extent) * half_fov + extent:
+                continue
+            cb, sb = math.cos(yaw), math.sin(yaw)
+            hl, hw = length / 2, width / 2
+            ups = (z - h, z + CLASS_HEIGHT[k] - h)
             us, vs = [], []
-            ups = (box.z0 - h, box.z1 - h)
             for a, b in ((hl, hw), (hl, -hw), (-hl, -hw), (-hl, hw)):
-                dx = box.x + cb * a - sb * b - px
-                dy = box.y + sb * a + cb * b - py
+                dx = dx0 + cb * a - sb * b
+                dy = dy0 + sb * a + cb * b
                 fwd, left = cc * dx + sc * dy, -sc * dx + cc * dy
                 for up in ups:
                     zc = cp * fwd - sp * up
@@ -300,13 +311,12 @@ class CameraRenderer:
                 continue
             x0, x1 = max(min(us), 0.0), min(max(us), float(w_img))
             y0, y1 = max(min(vs), 0.0), min(max(vs), float(h_img))
-            if x1 <= x0 or y1 <= y0:
-                continue
-            rects.append((box.distance, x0, x1, y0, y1, box))
-        rects.sort(key=lambda r: r[0])  # near to far
+            if x1 > x0 and y1 > y0:
+                rects.append((math.sqrt(d2), x0, x1, y0, y1, i, k))
+        rects.sort()  # near to far
         detections: list[dict[str, Any]] = []
-        covers: list[tuple[float, float, float]] = []  # (x0, x1, top) of nearer boxes
-        for _, x0, x1, y0, y1, box in rects:
+        covers: list[tuple[float, float, float]] = []  # (x0, x1, top) of nearer actors
+        for dist, x0, x1, y0, y1, i, k in rects:
             spans = sorted(
                 (max(a, x0), min(b, x1)) for a, b, top in covers if top <= y0 and b > x0 and a < x1
             )
@@ -321,15 +331,15 @@ class CameraRenderer:
                 continue
             detections.append(
                 {
-                    "cls": box.cls,
+                    "cls": COCO_NAMES[k],
                     "bbox": (
                         int(x0),
                         int(y0),
                         min(math.ceil(x1), w_img - 1),
                         min(math.ceil(y1), h_img - 1),
                     ),
-                    "distance_m": box.distance,
-                    "actor_id": box.actor_id,
+                    "distance_m": dist,
+                    "actor_id": snap.ids[i],
                     "visible_fraction": visible,
                 }
             )

@@ -224,3 +224,34 @@ def test_ground_pixels_show_the_town_surface_under_them(camera):
     assert other > 40 and other_agree / other > 0.8
     # above the horizon is sky
     assert tuple(img[0, 0]) == (150, 190, 235)
+
+
+def test_quick_detections_agree_with_the_drawn_camera(make_env):
+    from drivevlm_sumo.policies import Autopilot
+
+    env = make_env(town="town02", density="regular", route=0)
+    env.reset(seed=2)
+    inner, drive = env.unwrapped, Autopilot()
+    agree = total = 0
+    for k in range(200):
+        env.step(drive(env))
+        if k % 10:
+            continue
+        st = inner.ego.state
+        _, drawn = inner.camera_renderer.render(st.x, st.y, st.yaw, inner.snapshot)
+        quick = inner.camera_renderer.quick_detections(st.x, st.y, st.yaw, inner.snapshot)
+        clear = {
+            d["actor_id"]
+            for d in drawn
+            if d["visible_fraction"] > 0.5 and d["cls"] != "traffic light"
+        }
+        found = {d["actor_id"] for d in quick}
+        total += len(clear)
+        agree += len(clear & found)
+        for q in quick:  # boxes of the same actor coincide
+            match = [d for d in drawn if d["actor_id"] == q["actor_id"]]
+            if match and match[0]["visible_fraction"] > 0.9:
+                assert (
+                    max(abs(a - b) for a, b in zip(q["bbox"], match[0]["bbox"], strict=True)) <= 2
+                )
+    assert total > 20 and agree / total > 0.95
