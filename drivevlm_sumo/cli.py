@@ -225,6 +225,7 @@ def render(
     seed: int = typer.Option(0, help="episode seed"),
     route: str = typer.Option("random", help="random, or a test-route index 0..9"),
     fps: float = typer.Option(10.0, help="frames per second (10 = real time at 0.1 s steps)"),
+    reward: str = typer.Option("none", help="a reward name whose terms the strip shows"),
 ) -> None:
     """Write an episode video: BEV, camera with detections, speed/action/reward strip."""
     import gymnasium as gym
@@ -242,6 +243,7 @@ def render(
             density=_density(density),
             route=route if route == "random" else _route_index(route),
             render_mode="rgb_array",
+            reward=reward,
         )
         act = make_policy(policy, env, seed=seed)
 

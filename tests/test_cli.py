@@ -108,3 +108,51 @@ def test_unknown_policy_and_density_are_named(tmp_path):
         app, ["drive", "--density", "rush", "--episodes", "1", "--out", str(tmp_path)]
     )
     assert "unknown density 'rush'" in res.output
+
+
+def test_drive_with_a_reward_logs_it_and_its_terms(tmp_path):
+    res = CliRunner().invoke(
+        app,
+        [
+            "drive",
+            "--policy",
+            "autopilot",
+            "--density",
+            "regular",
+            "--episodes",
+            "1",
+            "--max-steps",
+            "30",
+            "--reward",
+            "drivevlm",
+            "--out",
+            str(tmp_path),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    steps = pd.read_parquet(tmp_path / "steps.parquet")
+    assert {
+        "reward",
+        "r_static",
+        "r_dynamic",
+        "gate",
+        "goal_dyn",
+        "r_combined",
+        "r_norm",
+        "f_speed",
+        "f_center",
+        "f_angle",
+        "f_stability",
+        "r_final",
+    } <= set(steps.columns)
+    assert (steps["reward"] == steps["r_final"]).all()
+    out = tmp_path / "rewards.png"
+    res = CliRunner().invoke(
+        app, ["plot-rewards", str(tmp_path / "steps.parquet"), "--out", str(out)]
+    )
+    assert res.exit_code == 0, res.output
+    assert out.stat().st_size > 10_000
+    res = CliRunner().invoke(
+        app, ["plot-rewards", str(tmp_path / "steps.parquet"), "--episode", "5", "--out", str(out)]
+    )
+    assert res.exit_code == 2 and "episode 5 is not in the table" in res.output

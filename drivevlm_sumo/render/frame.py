@@ -53,16 +53,20 @@ def status_strip(width: int, info: dict[str, Any], action: tuple[float, float]) 
         cv2.putText(
             img, event, (width - 8 - 6 * len(event), 12), FONT, 0.38, (80, 80, 255), 1, cv2.LINE_AA
         )
-    _bar(img, 4, 20, 200, action[0], -1, 1, "steer")
-    _bar(img, 4, 32, 200, action[1], -1, 1, "throttle")
-    _bar(img, 4, 44, 200, info.get("speed_kmh", 0.0), 0, 60, "km/h")
-    terms = info.get("reward_terms") or {}
-    for k, (name, value) in enumerate(list(terms.items())[:12]):
+    _bar(img, 4, 18, 200, action[0], -1, 1, "steer")
+    _bar(img, 4, 29, 200, action[1], -1, 1, "throttle")
+    _bar(img, 4, 40, 200, info.get("speed_kmh", 0.0), 0, 60, "km/h")
+    terms = {
+        k: v for k, v in (info.get("reward_terms") or {}).items() if isinstance(v, int | float)
+    }
+    first = [k for k in ("r_final", "r_static", "r_dynamic", "gate") if k in terms]
+    names = first + [k for k in terms if k not in first]
+    for k, name in enumerate(names[:12]):
         col, row = divmod(k, 4)
         x = 214 + col * 150
         if x + 140 > width:
             break
-        _bar(img, x, 20 + 12 * row, 140, float(value), -1, 1, name[:9])
+        _bar(img, x, 18 + 11 * row, 140, float(terms[name]), -1, 1, name[:9])
     return img
 
 

@@ -255,3 +255,18 @@ def test_quick_detections_agree_with_the_drawn_camera(make_env):
                     max(abs(a - b) for a, b in zip(q["bbox"], match[0]["bbox"], strict=True)) <= 2
                 )
     assert total > 20 and agree / total > 0.95
+
+
+def test_the_frame_strip_shows_reward_terms(make_env):
+    env = make_env(town="town02", density="regular", reward="drivevlm", render_mode="rgb_array")
+    env.reset(seed=0)
+    env.step(np.array([0.0, 0.5]))
+    with_terms = env.render()
+    plain = make_env(town="town02", density="regular", render_mode="rgb_array")
+    plain.reset(seed=0)
+    plain.step(np.array([0.0, 0.5]))
+    without = plain.render()
+    assert with_terms.shape == without.shape
+    # same scene, same seed: only the reward bars of the strip differ
+    assert np.array_equal(with_terms[:224], without[:224])
+    assert not np.array_equal(with_terms[224:, 214:], without[224:, 214:])

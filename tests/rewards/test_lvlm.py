@@ -135,3 +135,11 @@ def test_batches_run_with_bounded_concurrency():
         assert 0.55 < elapsed < 1.5  # two waves of four, not eight in a row nor all at once
     finally:
         server.close()
+
+
+def test_yolo_needs_a_local_weights_file():
+    from drivevlm_sumo.errors import ConfigError
+    from drivevlm_sumo.rewards.semantics.yolo import YoloDetector
+
+    with pytest.raises(ConfigError, match="local weights file; '/nowhere/y.pt' does not exist"):
+        YoloDetector("/nowhere/y.pt")
