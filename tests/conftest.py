@@ -2,8 +2,13 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import gymnasium as gym
 import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))  # tests/helpers.py for every test folder
 
 import drivevlm_sumo  # noqa: F401  (registers DriveVLMSumo-v0)
 

@@ -2,19 +2,13 @@
 
 from __future__ import annotations
 
-import math
-import sys
-from pathlib import Path
-
 import libsumo
 import numpy as np
 import pytest
+from helpers import standing_person, straight_start
 
-sys.path.insert(0, str(Path(__file__).parents[1] / "sim"))
-from test_termination import straight_start  # noqa: E402
-
-from drivevlm_sumo.evaluation.runner import DriveJob, run_job  # noqa: E402
-from drivevlm_sumo.rewards.semantics.groundtruth import S_HI, S_LO  # noqa: E402
+from drivevlm_sumo.evaluation.runner import DriveJob, run_job
+from drivevlm_sumo.rewards.semantics.groundtruth import S_HI, S_LO
 
 
 def test_a_clear_road_gets_the_full_static_score_and_a_shut_gate(make_env):
@@ -28,19 +22,10 @@ def test_a_clear_road_gets_the_full_static_score_and_a_shut_gate(make_env):
     assert t["f_speed"] == 0.0 and r == 0.0
 
 
-def pin_pedestrian(env, ahead_m: float) -> tuple:
-    st = env.unwrapped.ego.state
-    target = st.xy + ahead_m * np.array([math.cos(st.yaw), math.sin(st.yaw)])
-    walkway = env.unwrapped.network.walkable_edges()[0].getID()
-    libsumo.person.add("p_ahead", walkway, 0.0)
-    libsumo.person.appendWaitingStage("p_ahead", 1000)
-    return target, 90.0 - math.degrees(st.yaw)
-
-
 def test_a_pedestrian_ahead_opens_the_gate_and_lowers_the_reward(make_env):
     env = make_env(town="town02", density="empty", reward="drivevlm", route=straight_start())
     env.reset(seed=0)
-    target, angle = pin_pedestrian(env, 9.0)
+    target, angle = standing_person(env, "p_ahead", 9.0)
     env.step(np.array([0.0, 0.0]))
     terms = []
     for _ in range(25):
@@ -88,7 +73,7 @@ def test_no_reward_after_collision_mode_drives_on_after_a_pedestrian(make_env):
     )
     env.reset(seed=3)
     assert env.unwrapped.cfg.termination.collision_ends_episode == ("vehicle", "static")
-    target, angle = pin_pedestrian(env, 10.0)
+    target, angle = standing_person(env, "p_ahead", 10.0)
     env.step(np.array([0.0, 0.0]))
     rewards_at_hit = []
     for _ in range(60):

@@ -7,24 +7,11 @@ import math
 import libsumo
 import numpy as np
 import pytest
+from helpers import standing_person, straight_start
 
 from drivevlm_sumo.config import EgoConfig
-from drivevlm_sumo.nets.geometry import RoadNetwork
-from drivevlm_sumo.nets.registry import town_files
 
 CFG = EgoConfig()
-
-
-def straight_start(town: str = "town02", room: float = 60.0) -> int:
-    """A test route whose first edge is straight for ``room`` m ahead of the ego."""
-    files = town_files(town)
-    net = RoadNetwork(files.net)
-    points = files.load_points()
-    for i, r in enumerate(files.load_routes()):
-        p = points[r.start]
-        if net.net.getLane(p.lane).getLength() - p.pos > room and p.angle % 90 == 0:
-            return i
-    raise AssertionError("no straight start")
 
 
 def test_ego_driven_at_a_stopped_car_collides_at_the_expected_step_and_speed(make_env):
@@ -146,12 +133,7 @@ def test_collision_info_is_none_on_a_clear_road(make_env):
 def test_running_into_a_pedestrian_records_its_class_and_the_ego_speed(make_env):
     env = make_env(town="town02", density="empty", route=straight_start())
     env.reset(seed=3)
-    inner = env.unwrapped
-    st = inner.ego.state
-    target = st.xy + 15.0 * np.array([math.cos(st.yaw), math.sin(st.yaw)])
-    walkway = inner.network.walkable_edges()[0].getID()
-    libsumo.person.add("p_standing", walkway, 0.0)
-    libsumo.person.appendWaitingStage("p_standing", 1000)
+    target, _ = standing_person(env, "p_standing", 15.0)
     env.step(np.array([0.0, 0.0]))
     for _ in range(100):
         # hold the pedestrian still on the lane 15 m ahead of where the ego started
@@ -194,11 +176,7 @@ def test_non_ending_collisions_are_counted_once_per_contact(make_env):
         termination={"collision_ends_episode": ("vehicle", "static")},
     )
     env.reset(seed=3)
-    st = env.unwrapped.ego.state
-    target = st.xy + 12.0 * np.array([math.cos(st.yaw), math.sin(st.yaw)])
-    walkway = env.unwrapped.network.walkable_edges()[0].getID()
-    libsumo.person.add("p_standing", walkway, 0.0)
-    libsumo.person.appendWaitingStage("p_standing", 1000)
+    target, _ = standing_person(env, "p_standing", 12.0)
     env.step(np.array([0.0, 0.0]))
     events, contact_steps = [], 0
     for _ in range(80):
