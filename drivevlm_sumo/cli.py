@@ -269,6 +269,61 @@ def _route_index(text: str) -> int:
         raise ConfigError(f"route {text!r} is not 'random' or a test-route index 0..9") from None
 
 
+@app.command()
+def train(
+    algo: str = typer.Option(None, help="sac | ppo (default: the scenario's, else sac)"),
+    reward: str = typer.Option(None, help="a reward name (default: the scenario's, else drivevlm)"),
+    town: str = typer.Option(None, help="training town (default town02)"),
+    density: str = typer.Option(None, help="empty | regular | dense, or a JSON dict"),
+    total_steps: int = typer.Option(None, help="environment steps in all"),
+    n_envs: int = typer.Option(None, help="parallel environments (subprocesses)"),
+    out: Path = typer.Option(Path("runs/train"), help="run folder (resumed if it exists)"),
+    seed: int = typer.Option(None, help="seed"),
+    scenario: Path = typer.Option(None, help="a scenario YAML file from scenarios/"),
+    checkpoint_every: int = typer.Option(None, help="steps between checkpoints"),
+    max_episode_steps: int = typer.Option(None, help="truncate episodes at this many steps"),
+    set_: list[str] = typer.Option([], "--set", help="algorithm option KEY=JSON, repeatable"),
+    progress: bool = typer.Option(True, help="show a progress bar"),
+) -> None:
+    """Train SAC or PPO; kill it and start it again to resume from the last checkpoint."""
+    from drivevlm_sumo.training.config import TrainConfig, load_scenario
+    from drivevlm_sumo.training.train import train as run_training
+
+    try:
+        algo_kwargs = {}
+        for item in set_:
+            key, sep, value = item.partition("=")
+            if not sep:
+                raise ConfigError(f"--set {item!r} must look like KEY=VALUE")
+            try:
+                algo_kwargs[key] = json.loads(value)
+            except json.JSONDecodeError:
+                algo_kwargs[key] = value
+        overrides = {
+            "algo": algo,
+            "reward": reward,
+            "town": town,
+            "density": _density(density) if density else None,
+            "total_steps": total_steps,
+            "n_envs": n_envs,
+            "seed": seed,
+            "checkpoint_every": checkpoint_every,
+            "max_episode_steps": max_episode_steps,
+        }
+        if scenario is not None:
+            cfg = load_scenario(scenario, **overrides)
+        else:
+            cfg = TrainConfig(**{k: v for k, v in overrides.items() if v is not None})
+        if algo_kwargs:
+            from dataclasses import replace
+
+            cfg = replace(cfg, algo_kwargs={**cfg.algo_kwargs, **algo_kwargs})
+        model = run_training(cfg, out, progress=progress)
+        console.print(f"trained {cfg.algo} for {model.num_timesteps} steps: {out / 'model.zip'}")
+    except ConfigError as exc:
+        _fail(exc)
+
+
 @app.command("plot-rewards")
 def plot_rewards(
     steps: Path = typer.Argument(..., help="a steps.parquet written with --reward drivevlm"),

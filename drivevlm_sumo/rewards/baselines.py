@@ -23,17 +23,26 @@ def collided(ctx: RewardContext) -> bool:
     return ctx.collision is not None
 
 
-class TIRL(Reward):
+class _Expert(Reward):
+    """A hand-designed reward; its collision term is 0 in no-reward-after-collision mode."""
+
+    def hit(self, ctx: RewardContext, penalty: float) -> float:
+        if not collided(ctx) or self.cfg.no_reward_after_collision:
+            return 0.0
+        return penalty
+
+
+class TIRL(_Expert):
     """TIRL-SAC (Cao et al. 2022, trustworthy improvement): -1 on a collision, else 0."""
 
     name = "tirl"
 
     def __call__(self, ctx):
-        r = -1.0 if collided(ctx) else 0.0
+        r = self.hit(ctx, -1.0)
         return r, {"r_collision": r}
 
 
-class Chen(Reward):
+class Chen(_Expert):
     """Chen-SAC (Chen, Li, Tomizuka 2021, interpretable end-to-end urban driving):
 
         r = 200 r_c + v_lon + 10 r_f + r_o - 5 delta^2 + 0.2 r_lat - 0.1
@@ -48,7 +57,7 @@ class Chen(Reward):
     SPEED_LIMIT_KMH = 30.0
 
     def __call__(self, ctx):
-        r_c = -1.0 if collided(ctx) else 0.0
+        r_c = self.hit(ctx, -1.0)
         v_lon = ctx.speed_kmh / 3.6 * math.cos(ctx.heading_error_rad)
         r_f = -1.0 if ctx.speed_kmh > self.SPEED_LIMIT_KMH else 0.0
         r_o = -1.0 if abs(ctx.lateral_m) > LANE_HALF_WIDTH_M else 0.0
@@ -65,7 +74,7 @@ class Chen(Reward):
         }
 
 
-class ASAP(Reward):
+class ASAP(_Expert):
     """ASAP-PPO (Wang et al. 2023, skill-based RL): route progress plus arrival and
     overtaking bonuses, minus collision and boundary penalties.
 
@@ -88,7 +97,7 @@ class ASAP(Reward):
         arrived = math.floor(routes) > math.floor(getattr(self, "prev_routes", 0.0))
         self.prev_routes = routes
         overtakes = self._overtakes(ctx)
-        r_col = -10.0 if collided(ctx) else 0.0
+        r_col = self.hit(ctx, -10.0)
         r_out = -1.0 if abs(ctx.lateral_m) > LANE_HALF_WIDTH_M else 0.0
         r = max(progress, -5.0) + 10.0 * arrived + overtakes + r_col + r_out
         return r, {
@@ -120,7 +129,7 @@ class ASAP(Reward):
         return count
 
 
-class ChatScene(Reward):
+class ChatScene(_Expert):
     """ChatScene-PPO (Zhang et al. 2024): a constant baseline minus smoothness penalties
     on longitudinal acceleration, lateral acceleration and steering changes.
 
@@ -134,7 +143,7 @@ class ChatScene(Reward):
         a_lon = -0.1 * abs(ctx.long_accel)
         a_lat = -0.1 * abs(ctx.lat_accel)
         d_steer = -1.0 * abs(ctx.action[0] - ctx.prev_action[0])
-        r_col = -10.0 if collided(ctx) else 0.0
+        r_col = self.hit(ctx, -10.0)
         r = 1.0 + a_lon + a_lat + d_steer + r_col
         return r, {
             "r_const": 1.0,
@@ -145,7 +154,7 @@ class ChatScene(Reward):
         }
 
 
-class Revolve(Reward):
+class Revolve(_Expert):
     """Revolve (Hazra et al. 2024), human-feedback-evolved driving reward. The paper adopts
     the best published reward; its structure: speed tracking, lane centring, heading
     alignment and smoothness, with a collision penalty.
@@ -163,12 +172,12 @@ class Revolve(Reward):
             "r_center": 0.3 * math.exp(-abs(ctx.lateral_m)),
             "r_heading": 0.2 * math.cos(ctx.heading_error_rad),
             "r_smooth": 0.1 * math.exp(-5.0 * abs(ctx.action[0] - ctx.prev_action[0])),
-            "r_collision": -10.0 if collided(ctx) else 0.0,
+            "r_collision": self.hit(ctx, -10.0),
         }
         return sum(terms.values()), terms
 
 
-class RevolveAuto(Reward):
+class RevolveAuto(_Expert):
     """Revolve-Auto (Hazra et al. 2024, automatic feedback variant).
 
     Choices (reconstruction): r = 0.5 min(v / 25 km/h, 1) + 0.3 (1 - min(|d| / 2 m, 1))
@@ -182,7 +191,7 @@ class RevolveAuto(Reward):
             "r_speed": 0.5 * min(ctx.speed_kmh / 25.0, 1.0),
             "r_center": 0.3 * (1.0 - min(abs(ctx.lateral_m) / 2.0, 1.0)),
             "r_heading": 0.2 * math.cos(ctx.heading_error_rad),
-            "r_collision": -10.0 if collided(ctx) else 0.0,
+            "r_collision": self.hit(ctx, -10.0),
         }
         return sum(terms.values()), terms
 

@@ -113,3 +113,12 @@ def test_lord_vlm_sr_and_roboclip():
     assert clip(ctx(termination_reason=None))[0] == 0.0
     clip.semantics = Sims(0.4, 0.0)
     assert clip(ctx(termination_reason="arrived"))[0] == pytest.approx(0.3)  # mean of frames
+
+
+@pytest.mark.parametrize("name", ["tirl", "chen", "chatscene", "revolve", "revolve_auto"])
+def test_no_reward_after_collision_drops_every_collision_penalty(name):
+    hit = {"other_class": "pedestrian"}
+    normal = make_reward(name)
+    extreme = make_reward(name, {"no_reward_after_collision": True})
+    assert normal(ctx(collision=hit))[0] < extreme(ctx(collision=hit))[0]
+    assert extreme(ctx(collision=hit))[0] == pytest.approx(extreme(ctx())[0])

@@ -1,0 +1,103 @@
+"""Training configuration: one typed dataclass, loadable from a scenario YAML file."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from drivevlm_sumo.errors import ConfigError, unknown_choice
+
+ALGOS = ("sac", "ppo")
+
+# §4.4 and the public VLM-RL reference code
+SAC_DEFAULTS: dict[str, Any] = {
+    "learning_rate": 1e-4,  # decays linearly to 0 over the run
+    "buffer_size": 100_000,
+    "learning_starts": 10_000,
+    "batch_size": 256,
+    "tau": 0.02,
+    "gamma": 0.98,
+    "train_freq": 64,
+    "gradient_steps": 64,
+    "use_sde": True,
+    "net_arch": [500, 300],
+}
+PPO_DEFAULTS: dict[str, Any] = {
+    "learning_rate": 1e-4,
+    "n_steps": 1024,
+    "batch_size": 256,
+    "n_epochs": 10,
+    "gamma": 0.98,
+    "gae_lambda": 0.95,
+    "clip_range": 0.2,
+    "ent_coef": 0.05,
+    "net_arch": [500, 300],
+}
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything one training run needs; ``algo_kwargs`` override the algorithm defaults."""
+
+    algo: str = "sac"
+    reward: str = "drivevlm"
+    reward_config: dict[str, Any] = field(default_factory=dict)
+    town: str = "town02"
+    density: Any = "regular"
+    total_steps: int = 1_000_000
+    n_envs: int = 1
+    seed: int = 0
+    checkpoint_every: int = 10_000
+    log_every: int = 1_000
+    max_episode_steps: int | None = None
+    algo_kwargs: dict[str, Any] = field(default_factory=dict)
+    features: dict[str, Any] = field(default_factory=dict)  # bev_dim, vector_dim
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.algo not in ALGOS:
+            raise unknown_choice("algorithm", self.algo, ALGOS)
+        from drivevlm_sumo.rewards import names
+
+        if self.reward not in names():
+            raise unknown_choice("reward", self.reward, names())
+        for name in ("total_steps", "n_envs", "checkpoint_every", "log_every"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or v < 1:
+                raise ConfigError(f"TrainConfig.{name}={v!r} must be a positive integer")
+        allowed = set(SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS)
+        bad = sorted(set(self.algo_kwargs) - allowed)
+        if bad:
+            raise ConfigError(f"unknown {self.algo} option(s) {bad}; allowed: {sorted(allowed)}")
+
+    def algo_settings(self) -> dict[str, Any]:
+        base = SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS
+        return {**base, **self.algo_kwargs}
+
+    def to_dict(self) -> dict[str, Any]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:
+    """A TrainConfig from a scenario YAML file (its ``train:`` mapping), then overrides."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except FileNotFoundError:
+        raise ConfigError(f"scenario file {str(path)!r} does not exist") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"scenario file {str(path)!r} is not valid YAML: {exc}") from None
+    values = data.get("train", data)
+    if not isinstance(values, dict):
+        raise ConfigError(f"scenario file {str(path)!r}: 'train' must be a mapping")
+    known = {f.name for f in fields(TrainConfig)}
+    bad = sorted(set(values) - known - {"description", "paper"})
+    if bad:
+        raise ConfigError(
+            f"scenario file {str(path)!r}: unknown key(s) {bad}; allowed: {sorted(known)}"
+        )
+    cfg = TrainConfig(**{k: v for k, v in values.items() if k in known})
+    return replace(cfg, **{k: v for k, v in overrides.items() if v is not None})

@@ -1,0 +1,258 @@
+"""SAC / PPO training runs: vector envs in subprocesses, checkpoints, resume, logs (§4.4).
+
+A run lives in one folder: ``run.json`` (its configuration), ``checkpoints/`` (model and,
+for SAC, replay buffer every ``checkpoint_every`` steps), ``progress.csv`` and TensorBoard
+event files (training metrics of SPEC §8 and the mean reward terms), ``model.zip`` at the
+end. Starting the same command again resumes from the newest checkpoint.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from collections import deque
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from stable_baselines3 import PPO, SAC
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
+from stable_baselines3.common.logger import configure
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
+
+from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.evaluation.metrics import EXTERNAL_CLASSES
+from drivevlm_sumo.training.config import TrainConfig
+from drivevlm_sumo.training.policy import DriveFeatures
+
+ALGO_CLASSES: dict[str, Any] = {"sac": SAC, "ppo": PPO}
+CHECKPOINT_RE = re.compile(r"model_(\d+)_steps\.zip$")
+ROLLING = 100  # episodes in the rolling training metrics (CR, ExtCR, ...)
+
+
+def _make_env(cfg: dict[str, Any], rank: int) -> gym.Env:
+    import drivevlm_sumo  # noqa: F401  (registers the id inside a subprocess)
+
+    kwargs = dict(cfg["env_kwargs"])
+    if cfg["max_episode_steps"]:
+        kwargs["max_steps"] = cfg["max_episode_steps"]
+    env = gym.make(
+        "DriveVLMSumo-v0",
+        town=cfg["town"],
+        density=cfg["density"],
+        reward=cfg["reward"],
+        reward_config=cfg["reward_config"] or None,
+        **kwargs,
+    )
+    env.reset(seed=cfg["seed"] * 1000 + rank)
+    return Monitor(env)
+
+
+def make_vec_env(cfg: TrainConfig) -> VecEnv:
+    """``n_envs`` envs; more than one run in subprocesses (libsumo: one SUMO per process)."""
+    fns: list[Any] = [partial(_make_env, cfg.to_dict(), rank) for rank in range(cfg.n_envs)]
+    if cfg.n_envs == 1:
+        return DummyVecEnv(fns)
+    return SubprocVecEnv(fns, start_method="forkserver")
+
+
+def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
+    found = []
+    for p in (run_dir / "checkpoints").glob("model_*_steps.zip"):
+        m = CHECKPOINT_RE.search(p.name)
+        if m:
+            found.append((int(m.group(1)), p))
+    if not found:
+        return None
+    steps, path = max(found)
+    return path, steps
+
+
+class AtomicCheckpoint(BaseCallback):
+    """Model (and SAC replay buffer) every ``every`` environment steps, written atomically:
+    each file goes to a temporary name and is renamed when complete, the buffer before the
+    model, so a model file on disk always has its buffer and a killed run never leaves a
+    torn checkpoint behind."""
+
+    def __init__(self, folder: Path, every: int, with_buffer: bool):
+        super().__init__()
+        self.folder, self.every, self.with_buffer = folder, every, with_buffer
+        self._last = 0
+
+    def _on_training_start(self) -> None:
+        self._last = self.num_timesteps
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps - self._last >= self.every:
+            self.save()
+        return True
+
+    def save(self) -> None:
+        self.folder.mkdir(parents=True, exist_ok=True)
+        steps = self.num_timesteps
+        model: Any = self.model
+        if self.with_buffer:
+            final = self.folder / f"model_replay_buffer_{steps}_steps.pkl"
+            tmp = final.with_name(f".{final.name}.tmp.pkl")
+            model.save_replay_buffer(tmp)
+            os.replace(tmp, final)
+        final = self.folder / f"model_{steps}_steps.zip"
+        tmp = final.with_name(f".{final.stem}.tmp.zip")
+        model.save(tmp)
+        os.replace(tmp, final)
+        self._last = steps
+
+
+class TrainingMetrics(BaseCallback):
+    """Training-time metrics of SPEC §8 over the last 100 episodes, and reward terms.
+
+    CR: share of episodes with a collision; ExtCR: with one against a pedestrian, bicycle
+    or motorcycle; ExtCol: all such collisions since the start; ICT: steps per collision;
+    DCF: collisions per km; AS (km/h), RC, TD (m): per-episode means.
+    """
+
+    def __init__(self, n_envs: int):
+        super().__init__()
+        self.episodes: deque = deque(maxlen=ROLLING)
+        self.ext_total = 0
+        self._open = [self._blank() for _ in range(n_envs)]
+        self._terms: dict[str, list[float]] = {}
+
+    @staticmethod
+    def _blank() -> dict[str, float]:
+        return {"steps": 0, "collisions": 0, "ext": 0, "speed": 0.0, "distance": 0.0, "routes": 0.0}
+
+    def _on_step(self) -> bool:
+        for i, (info, done) in enumerate(
+            zip(self.locals["infos"], self.locals["dones"], strict=True)
+        ):
+            ep = self._open[i]
+            ep["steps"] += 1
+            ep["speed"] += info.get("speed_kmh", 0.0)
+            ep["distance"] = info.get("distance_m", ep["distance"])
+            ep["routes"] = info.get("routes_completed", ep["routes"])
+            hit = info.get("collision")
+            if hit:
+                ep["collisions"] += 1
+                if hit["other_class"] in EXTERNAL_CLASSES:
+                    ep["ext"] += 1
+                    self.ext_total += 1
+            for k, v in (info.get("reward_terms") or {}).items():
+                if isinstance(v, int | float):
+                    self._terms.setdefault(k, []).append(float(v))
+            if done:
+                self.episodes.append(ep)
+                self._open[i] = self._blank()
+        return True
+
+    def summary(self) -> dict[str, float]:
+        eps = list(self.episodes)
+        if not eps:
+            return {}
+        steps = sum(e["steps"] for e in eps)
+        hits = sum(e["collisions"] for e in eps)
+        km = sum(e["distance"] for e in eps) / 1000.0
+        return {
+            "CR": float(np.mean([e["collisions"] > 0 for e in eps])),
+            "ExtCR": float(np.mean([e["ext"] > 0 for e in eps])),
+            "ExtCol": float(self.ext_total),
+            "ICT": steps / hits if hits else float("nan"),
+            "DCF": hits / km if km > 0 else float("nan"),
+            "AS": float(np.mean([e["speed"] / max(e["steps"], 1) for e in eps])),
+            "RC": float(np.mean([e["routes"] for e in eps])),
+            "TD": float(np.mean([e["distance"] for e in eps])),
+            "episodes": float(len(eps)),
+        }
+
+    def _on_rollout_end(self) -> None:
+        self.record()
+
+    def record(self) -> None:
+        for k, v in self.summary().items():
+            self.logger.record(f"drive/{k}", v)
+        for k, vals in self._terms.items():
+            if vals:
+                self.logger.record(f"reward/{k}", float(np.mean(vals)))
+        self._terms = {}
+
+
+def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
+    settings = cfg.algo_settings()
+    net_arch = settings.pop("net_arch")
+    lr0 = settings.pop("learning_rate")
+    policy_kwargs = {
+        "net_arch": net_arch,
+        "features_extractor_class": DriveFeatures,
+        "features_extractor_kwargs": dict(cfg.features),
+    }
+    return ALGO_CLASSES[cfg.algo](
+        "MultiInputPolicy",
+        env,
+        learning_rate=lambda progress: lr0 * progress,
+        policy_kwargs=policy_kwargs,
+        seed=cfg.seed,
+        verbose=0,
+        device="auto",
+        **settings,
+    )
+
+
+def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
+    """Train, or resume the run in ``run_dir``; returns the model."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    saved = run_dir / "run.json"
+    if saved.exists():
+        before = json.loads(saved.read_text())
+        changed = sorted(
+            k
+            for k, v in cfg.to_dict().items()
+            if k not in ("total_steps",)
+            and json.dumps(before.get(k), default=str) != json.dumps(v, default=str)
+        )
+        if changed:
+            raise ConfigError(
+                f"{run_dir} holds a run with other settings ({changed}); "
+                "use another --out or the same settings to resume"
+            )
+    tmp = saved.with_suffix(".tmp")
+    tmp.write_text(json.dumps(cfg.to_dict(), indent=1, default=str))
+    os.replace(tmp, saved)
+    env = make_vec_env(cfg)
+    algo = ALGO_CLASSES[cfg.algo]
+    found = latest_checkpoint(run_dir)
+    if found is not None:
+        path, steps = found
+        model = algo.load(path, env=env, device="auto")
+        buffer = run_dir / "checkpoints" / f"model_replay_buffer_{steps}_steps.pkl"
+        if cfg.algo == "sac" and buffer.exists():
+            model.load_replay_buffer(buffer)
+    else:
+        model = build_model(cfg, env, run_dir)
+    model.set_logger(configure(str(run_dir), ["csv", "tensorboard"]))
+    remaining = cfg.total_steps - model.num_timesteps
+    metrics = TrainingMetrics(cfg.n_envs)
+    checkpoints = AtomicCheckpoint(
+        run_dir / "checkpoints", cfg.checkpoint_every, with_buffer=cfg.algo == "sac"
+    )
+    if remaining > 0:
+        model.learn(
+            remaining,
+            callback=CallbackList([checkpoints, metrics]),
+            reset_num_timesteps=found is None,
+            progress_bar=progress,
+            log_interval=1 if cfg.algo == "ppo" else max(cfg.log_every // 1000, 1),
+        )
+        metrics.record()
+        model.logger.dump(model.num_timesteps)
+        newest = latest_checkpoint(run_dir)
+        if newest is None or newest[1] != model.num_timesteps:
+            checkpoints.save()
+    tmp = run_dir / ".model.tmp.zip"
+    model.save(tmp)
+    os.replace(tmp, run_dir / "model.zip")
+    env.close()
+    return model

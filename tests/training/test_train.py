@@ -1,0 +1,175 @@
+"""SAC and PPO training on the real env: short runs, checkpoints, resume after a kill."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+from stable_baselines3 import PPO, SAC
+
+from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.training.config import TrainConfig, load_scenario
+from drivevlm_sumo.training.policy import DriveFeatures
+from drivevlm_sumo.training.train import latest_checkpoint, train
+
+SCENARIOS = Path(__file__).parents[2] / "scenarios" / "train"
+SMALL_SAC = {
+    "learning_starts": 64,
+    "batch_size": 16,
+    "buffer_size": 2000,
+    "train_freq": 16,
+    "gradient_steps": 2,
+    "net_arch": [32, 32],
+}
+SMALL_PPO = {"n_steps": 64, "batch_size": 32, "n_epochs": 1, "net_arch": [32, 32]}
+
+
+def test_features_extractor_shapes(make_env):
+    env = make_env(town="town02", density="empty")
+    space = env.observation_space
+    chw = gym.spaces.Dict({**space.spaces, "bev": gym.spaces.Box(0, 255, (3, 224, 224), np.uint8)})
+    features = DriveFeatures(chw)
+    convs = [m for m in features.cnn.modules() if isinstance(m, torch.nn.Conv2d)]
+    assert [c.out_channels for c in convs] == [8, 16, 32, 64, 128, 256]
+    assert [c.kernel_size[0] for c in convs] == [5, 5, 5, 3, 3, 3]
+    assert [c.stride[0] for c in convs] == [2, 2, 2, 2, 2, 1]
+    batch = {
+        "bev": torch.rand(2, 3, 224, 224),
+        "ego_state": torch.rand(2, 3),
+        "waypoints": torch.rand(2, 15, 2),
+    }
+    assert features(batch).shape == (2, 256 + 64 + 64) == (2, features.features_dim)
+
+
+def test_a_short_sac_run_checkpoints_and_its_model_acts(tmp_path, make_env):
+    cfg = TrainConfig(
+        algo="sac",
+        reward="drivevlm",
+        density="regular",
+        total_steps=160,
+        checkpoint_every=80,
+        algo_kwargs=SMALL_SAC,
+        max_episode_steps=100,
+    )
+    model = train(cfg, tmp_path, progress=False)
+    assert model.num_timesteps == 160
+    assert latest_checkpoint(tmp_path)[1] == 160
+    assert (tmp_path / "checkpoints" / "model_replay_buffer_160_steps.pkl").exists()
+    assert (tmp_path / "progress.csv").exists()
+    assert list(tmp_path.glob("events.out.tfevents.*"))
+    loaded = SAC.load(tmp_path / "model.zip", device="cpu")
+    env = make_env(town="town02", density="regular")
+    obs, _ = env.reset(seed=0)
+    action, _ = loaded.predict(obs, deterministic=True)
+    assert env.action_space.contains(action.astype(np.float32))
+    buffer_rewards = model.replay_buffer.rewards[: model.replay_buffer.pos]
+    assert np.isfinite(buffer_rewards).all()
+
+
+def test_a_short_ppo_run_finishes(tmp_path):
+    cfg = TrainConfig(
+        algo="ppo",
+        reward="chatscene",
+        density="empty",
+        total_steps=128,
+        checkpoint_every=64,
+        algo_kwargs=SMALL_PPO,
+        max_episode_steps=50,
+    )
+    model = train(cfg, tmp_path, progress=False)
+    assert model.num_timesteps == 128 and isinstance(PPO.load(tmp_path / "model.zip"), PPO)
+    header = (tmp_path / "progress.csv").read_text().splitlines()[0]
+    assert "reward/r_const" in header
+
+
+def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):
+    out = tmp_path / "run"
+    args = [
+        sys.executable,
+        "-m",
+        "drivevlm_sumo.cli",
+        "train",
+        "--algo",
+        "sac",
+        "--reward",
+        "tirl",
+        "--density",
+        "empty",
+        "--total-steps",
+        "100000",
+        "--checkpoint-every",
+        "60",
+        "--max-episode-steps",
+        "80",
+        "--no-progress",
+        "--out",
+        str(out),
+    ]
+    for k, v in SMALL_SAC.items():
+        args += ["--set", f"{k}={v}".replace(" ", "")]
+    proc = subprocess.Popen(args, start_new_session=True)
+    try:
+        deadline = time.time() + 240
+        while latest_checkpoint(out) is None or latest_checkpoint(out)[1] < 120:
+            assert time.time() < deadline, "no checkpoint within the deadline"
+            assert proc.poll() is None, "training stopped early"
+            time.sleep(0.5)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    _, reached = latest_checkpoint(out)
+    before = {p.name: p.stat().st_mtime_ns for p in (out / "checkpoints").glob("model_*.zip")}
+    # start it again, asking for 60 steps more than the checkpoint holds
+    cfg = load_scenario(
+        SCENARIOS / "tirl_sac.yaml",
+        density="empty",
+        total_steps=reached + 60,
+        checkpoint_every=60,
+        max_episode_steps=80,
+    )
+    from dataclasses import replace
+
+    cfg = replace(cfg, algo_kwargs=SMALL_SAC)
+    model = train(cfg, out, progress=False)
+    # SAC collects train_freq steps at a time, so it stops at the first multiple past +60
+    assert reached + 60 <= model.num_timesteps < reached + 60 + SMALL_SAC["train_freq"]
+    after = {p.name: p.stat().st_mtime_ns for p in (out / "checkpoints").glob("model_*.zip")}
+    # continued: the old checkpoints are untouched (a restart from 0 would rewrite them) and
+    # the new ones lie past the old newest
+    assert all(after[name] == mtime for name, mtime in before.items())
+    new_steps = {int(n.split("_")[1]) for n in set(after) - set(before)}
+    assert new_steps and min(new_steps) > reached and max(new_steps) == model.num_timesteps
+
+
+def test_every_scenario_file_loads():
+    files = sorted(SCENARIOS.glob("*.yaml"))
+    assert len(files) >= 16
+    algos = {
+        load_scenario(f).reward: load_scenario(f).algo
+        for f in files
+        if "nrac" not in f.name and "ppo" not in f.name or f.name == "asap_ppo.yaml"
+    }
+    assert algos["drivevlm"] == "sac" and algos["asap"] == "ppo" and algos["tirl"] == "sac"
+    nrac = load_scenario(SCENARIOS / "drivevlm_sac_nrac.yaml")
+    assert nrac.reward_config == {"no_reward_after_collision": True}
+
+
+def test_bad_training_settings_are_named(tmp_path):
+    with pytest.raises(ConfigError, match="unknown algorithm 'dqn'.*sac, ppo"):
+        TrainConfig(algo="dqn")
+    with pytest.raises(ConfigError, match="unknown sac option.*'n_steps'"):
+        TrainConfig(algo="sac", algo_kwargs={"n_steps": 5})
+    with pytest.raises(ConfigError, match="unknown reward 'fun'"):
+        TrainConfig(reward="fun")
+    bad = tmp_path / "x.yaml"
+    bad.write_text("train: {algo: sac, epochs: 3}\n")
+    with pytest.raises(ConfigError, match="unknown key.*'epochs'"):
+        load_scenario(bad)
