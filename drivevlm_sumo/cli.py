@@ -131,8 +131,8 @@ def _drive(
     from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
     from drivevlm_sumo.policies import POLICIES
 
-    if policy not in POLICIES:
-        raise unknown_choice("policy", policy, POLICIES)
+    if policy not in POLICIES and not Path(policy).is_dir():
+        raise unknown_choice("policy", policy, [*POLICIES, "a trained run's folder"])
     if routes not in ("random", "test"):
         raise unknown_choice("routes", routes, ["random", "test"])
     if episodes < 1:
@@ -187,7 +187,9 @@ def write_strip(frames: list, path: Path, count: int = 8) -> None:
 
 @app.command()
 def drive(
-    policy: str = typer.Option("autopilot", help="autopilot | stationary | random"),
+    policy: str = typer.Option(
+        "autopilot", help="autopilot | stationary | random, or a trained run's folder"
+    ),
     town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),
     density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
     episodes: int = typer.Option(2, help="number of episodes"),

@@ -4,10 +4,11 @@ for actors ahead and for red lights), a stationary ego and uniform random action
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
-from drivevlm_sumo.errors import unknown_choice
+from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.render.town_map import CROSSWALK, SIDEWALK
 from drivevlm_sumo.sim.snapshot import PEDESTRIAN
 
@@ -130,8 +131,34 @@ class Autopilot:
         return math.inf
 
 
+class TrainedPolicy:
+    """A trained run's policy network alone (deployment form, §3.5.3): no reward
+    machinery, no semantic back end, just ``model.predict`` on the observation."""
+
+    def __init__(self, run_dir: Path):
+        import json
+
+        from stable_baselines3 import PPO, SAC
+
+        model_file = run_dir / "model.zip"
+        if not model_file.is_file():
+            raise ConfigError(
+                f"{str(run_dir)!r} has no model.zip (a run folder written by `drivevlm-sumo train`)"
+            )
+        algo = "sac"
+        if (run_dir / "run.json").is_file():
+            algo = json.loads((run_dir / "run.json").read_text()).get("algo", "sac")
+        self.model = {"sac": SAC, "ppo": PPO}[algo].load(model_file, device="cpu")
+
+    def __call__(self, env) -> np.ndarray:
+        obs = env.unwrapped._last_obs
+        action, _ = self.model.predict(obs, deterministic=True)
+        return np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0)
+
+
 def make_policy(name: str, env, seed: int = 0):
-    """A callable ``policy(env) -> action`` by name."""
+    """A callable ``policy(env) -> action``: a reference policy by name, or the path of a
+    trained run's folder."""
     if name == "autopilot":
         return Autopilot()
     if name == "stationary":
@@ -139,4 +166,6 @@ def make_policy(name: str, env, seed: int = 0):
     if name == "random":
         rng = np.random.default_rng(seed)
         return lambda _env: rng.uniform(-1.0, 1.0, size=2).astype(np.float32)
-    raise unknown_choice("policy", name, POLICIES)
+    if Path(name).is_dir():
+        return TrainedPolicy(Path(name))
+    raise unknown_choice("policy", name, [*POLICIES, "a trained run's folder"])

@@ -173,3 +173,41 @@ def test_bad_training_settings_are_named(tmp_path):
     bad.write_text("train: {algo: sac, epochs: 3}\n")
     with pytest.raises(ConfigError, match="unknown key.*'epochs'"):
         load_scenario(bad)
+
+
+def test_drive_runs_a_trained_policy_without_reward_machinery(tmp_path):
+    from typer.testing import CliRunner
+
+    from drivevlm_sumo.cli import app
+
+    cfg = TrainConfig(
+        algo="ppo",
+        reward="drivevlm",
+        density="empty",
+        total_steps=64,
+        checkpoint_every=64,
+        algo_kwargs=SMALL_PPO,
+        max_episode_steps=30,
+    )
+    train(cfg, tmp_path / "run", progress=False)
+    res = CliRunner().invoke(
+        app,
+        [
+            "drive",
+            "--policy",
+            str(tmp_path / "run"),
+            "--density",
+            "empty",
+            "--episodes",
+            "1",
+            "--max-steps",
+            "20",
+            "--out",
+            str(tmp_path / "drive"),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    import pandas as pd
+
+    steps = pd.read_parquet(tmp_path / "drive" / "steps.parquet")
+    assert len(steps) == 20 and "reward" not in steps.columns
