@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -148,7 +149,8 @@ class TrainedPolicy:
         algo = "sac"
         if (run_dir / "run.json").is_file():
             algo = json.loads((run_dir / "run.json").read_text()).get("algo", "sac")
-        self.model = {"sac": SAC, "ppo": PPO}[algo].load(model_file, device="cpu")
+        algos: dict[str, Any] = {"sac": SAC, "ppo": PPO}
+        self.model = algos[algo].load(model_file, device="cpu")
 
     def __call__(self, env) -> np.ndarray:
         obs = env.unwrapped._last_obs
