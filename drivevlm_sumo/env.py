@@ -202,8 +202,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.routes_done = 0
         self.stuck_steps = 0
         self._touching: set[str] = set()
-        self.collisions = 0
-        self.last_collision: dict | None = None
+        self.collisions = 0  # collision events this episode
         for _ in range(max(1, self.cfg.sim.warmup_steps)):
             self.traffic.maintain((self.ego.state.x, self.ego.state.y), others=1)
             self.ego.sync()
