@@ -408,7 +408,6 @@ class DriveVLMSumoEnv(gym.Env):
             t0 = time.perf_counter()
             st = self.ego.state
             img, dets = self.camera_renderer.render(st.x, st.y, st.yaw, self.snapshot)
-            assert img is not None
             self._camera = (self.step_count, img, dets)
             self.timings["camera"] += time.perf_counter() - t0
         return self._camera[1], self._camera[2]

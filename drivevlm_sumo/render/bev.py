@@ -47,15 +47,6 @@ class BEVRenderer:
             * (1 << SHIFT)
         ).astype(np.int32)
 
-    def world_to_bev(self, pts: np.ndarray, xy: np.ndarray, yaw: float) -> np.ndarray:
-        """World points (..., 2) to BEV pixel (col, row); the ego looks up the image."""
-        c, s = math.cos(yaw), math.sin(yaw)
-        d = np.asarray(pts, dtype=float) - xy
-        xe = c * d[..., 0] + s * d[..., 1]
-        ye = -s * d[..., 0] + c * d[..., 1]
-        ppm = self.cfg.pixels_per_m
-        return np.stack([self.centre - ppm * ye, self.centre - ppm * xe], axis=-1)
-
     def render(
         self,
         xy: tuple[float, float] | np.ndarray,

@@ -218,16 +218,14 @@ class CameraRenderer:
         eyaw: float,
         snap: Snapshot,
         obstacles: Sequence[Box] = (),
-        draw: bool = True,
-    ) -> tuple[np.ndarray | None, list[dict[str, Any]]]:
+    ) -> tuple[np.ndarray, list[dict[str, Any]]]:
         """The camera image and the detections of every (partly) visible actor.
 
         ``obstacles`` adds boxes that are not SUMO actors (static objects, test fixtures).
-        ``draw=False`` only computes the detections (no image: the id buffer alone).
         """
         cfg = self.cfg
         pose = self.camera_pose(ex, ey, eyaw)
-        img = self._ground(pose) if draw else None
+        img = self._ground(pose)
         boxes = self.boxes(snap, ex, ey, eyaw) + list(obstacles)
         boxes.sort(key=lambda b: -b.distance)  # painter's order: far to near
         boxes = boxes[-MAX_BOXES:]  # the id buffer is one byte per pixel
@@ -346,7 +344,7 @@ class CameraRenderer:
         return detections
 
     def _draw_box(
-        self, img: np.ndarray | None, ids: np.ndarray, k: int, box: Box, pose
+        self, img: np.ndarray, ids: np.ndarray, k: int, box: Box, pose
     ) -> list[tuple[float, float]] | None:
         """Draw one box's visible faces (and its id); returns its silhouette's pixels.
 
@@ -397,8 +395,7 @@ class CameraRenderer:
                 int(box.colour[1] * shade),
                 int(box.colour[2] * shade),
             )
-            if img is not None:
-                cv2.fillConvexPoly(img, poly, colour, cv2.LINE_8, 2)
+            cv2.fillConvexPoly(img, poly, colour, cv2.LINE_8, 2)
             cv2.fillConvexPoly(ids, poly, k, cv2.LINE_8, 2)
             polys.extend(uv)
         return polys or None

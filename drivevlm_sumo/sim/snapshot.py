@@ -45,9 +45,6 @@ class Snapshot:
     def class_name(self, i: int) -> str:
         return ACTOR_CLASSES[int(self.cls[i])]
 
-    def count(self, cls: int) -> int:
-        return int(np.count_nonzero(self.cls == cls))
-
 
 CONTEXT_VARS = (tc.VAR_POSITION3D, tc.VAR_ANGLE, tc.VAR_SPEED)
 
