@@ -30,14 +30,14 @@ import drivevlm_sumo  # noqa: F401  (registers the env)
 from drivevlm_sumo.config import SimConfig, resolve_density
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.policies import Autopilot
-from drivevlm_sumo.render.town_map import _network
+from drivevlm_sumo.render.town_map import road_network
 from drivevlm_sumo.sim.session import SumoSession
 from drivevlm_sumo.sim.traffic import TrafficManager
 
 
 def raw_sumo_rate(town: str, density: str, steps: int, seed: int) -> float:
     files = town_files(town)
-    network = _network(files.net)
+    network = road_network(files.net)
     session = SumoSession(files.net, SimConfig())
     session.load(seed)
     traffic = TrafficManager(network, resolve_density(density), np.random.default_rng(seed))

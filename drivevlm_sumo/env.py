@@ -33,7 +33,7 @@ from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.render.bev import BEVRenderer
 from drivevlm_sumo.render.camera import CameraRenderer
 from drivevlm_sumo.render.frame import compose_frame
-from drivevlm_sumo.render.town_map import _network, town_map
+from drivevlm_sumo.render.town_map import road_network, town_map
 from drivevlm_sumo.sim.collision import actor_collisions, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
 from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lane_index
@@ -111,7 +111,7 @@ class DriveVLMSumoEnv(gym.Env):
             self.cfg = replace(
                 self.cfg, termination=replace(self.cfg.termination, max_steps=max_steps)
             )
-        self.network = _network(self.files.net)
+        self.network = road_network(self.files.net)
         self.points = self.files.load_points()
         self.routes = self.files.load_routes()
         if route != "random":

@@ -204,9 +204,10 @@ def _dashes(px: np.ndarray, on: float = 3.0 * 4 * 4, off: float = 3.0 * 4 * 4):
 @lru_cache(maxsize=16)
 def town_map(net_path: Path, ppm: float) -> TownMap:
     """The cached raster of a town at ``ppm`` pixels per metre."""
-    return TownMap(_network(net_path), ppm)
+    return TownMap(road_network(net_path), ppm)
 
 
 @lru_cache(maxsize=16)
-def _network(net_path: Path) -> RoadNetwork:
+def road_network(net_path: Path) -> RoadNetwork:
+    """The parsed network, read once per process and shared by rasters, envs and tools."""
     return RoadNetwork(net_path)
