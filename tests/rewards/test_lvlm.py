@@ -143,3 +143,26 @@ def test_yolo_needs_a_local_weights_file():
 
     with pytest.raises(ConfigError, match="local weights file; '/nowhere/y.pt' does not exist"):
         YoloDetector("/nowhere/y.pt")
+
+
+def test_reward_config_settings_reach_the_lvlm_client():
+    from drivevlm_sumo.rewards import make_reward
+
+    reward = make_reward(
+        "drivevlm",
+        {
+            "semantics": {
+                "describer": "openai-lvlm",
+                "lvlm_base_url": "http://127.0.0.1:9/v1",
+                "lvlm_model": "qwen-test",
+                "lvlm_timeout_s": 1.5,
+                "lvlm_retries": 3,
+                "lvlm_concurrency": 7,
+            }
+        },
+    )
+    d = reward.semantics.describer
+    assert isinstance(d, LVLMDescriber)
+    assert (d.model, d.concurrency) == ("qwen-test", 7)
+    assert d.client.timeout == 1.5 and d.client.max_retries == 3
+    assert str(d.client.base_url).startswith("http://127.0.0.1:9/v1")

@@ -57,7 +57,11 @@ def make_semantics(cfg) -> Semantics:
         from drivevlm_sumo.rewards.semantics.lvlm import LVLMDescriber
 
         parts["describer"] = LVLMDescriber(
-            cfg.lvlm_base_url, cfg.lvlm_model, cfg.lvlm_timeout_s, cfg.lvlm_retries
+            cfg.lvlm_base_url,
+            cfg.lvlm_model,
+            cfg.lvlm_timeout_s,
+            cfg.lvlm_retries,
+            cfg.lvlm_concurrency,
         )
     return Semantics(
         parts.get("similarity", truth), parts.get("detector", truth), parts.get("describer", truth)
