@@ -285,6 +285,11 @@ def train(
     checkpoint_every: int = typer.Option(None, help="steps between checkpoints"),
     max_episode_steps: int = typer.Option(None, help="truncate episodes at this many steps"),
     set_: list[str] = typer.Option([], "--set", help="algorithm option KEY=JSON, repeatable"),
+    annotation: str = typer.Option(
+        None, help="async (reward worker, default) | sync (rewards in the env loop)"
+    ),
+    annotation_delta: int = typer.Option(None, help="the worker annotates every Delta steps"),
+    n_warmup: int = typer.Option(None, help="annotated transitions before SAC learns"),
     progress: bool = typer.Option(True, help="show a progress bar"),
 ) -> None:
     """Train SAC or PPO; kill it and start it again to resume from the last checkpoint."""
@@ -311,6 +316,9 @@ def train(
             "seed": seed,
             "checkpoint_every": checkpoint_every,
             "max_episode_steps": max_episode_steps,
+            "annotation": annotation,
+            "annotation_delta": annotation_delta,
+            "n_warmup": n_warmup,
         }
         if scenario is not None:
             cfg = load_scenario(scenario, **overrides)

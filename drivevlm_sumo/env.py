@@ -452,12 +452,15 @@ class DriveVLMSumoEnv(gym.Env):
         self.snapshot = None
 
 
-def make_env(reward: str = "none", reward_config: Any = None, **kwargs) -> gym.Env:
+def make_env(
+    reward: str = "none", reward_config: Any = None, deferred_reward: bool = False, **kwargs
+) -> gym.Env:
     """The env with the named reward wrapped around it (the ``DriveVLMSumo-v0`` entry point).
 
     ``reward_config`` (dict or RewardConfig) sets the reward's constants and semantic back
     ends; with ``no_reward_after_collision`` (§4.5) collisions with pedestrians, bicycles
-    and motorcycles no longer end the episode.
+    and motorcycles no longer end the episode. ``deferred_reward`` (asynchronous
+    annotation): rewards are NaN and ``info["reward_pending"]`` carries each captured step.
     """
     from drivevlm_sumo.rewards import make_reward
     from drivevlm_sumo.rewards.wrapper import RewardWrapper
@@ -471,7 +474,7 @@ def make_env(reward: str = "none", reward_config: Any = None, **kwargs) -> gym.E
     if fn.cfg.no_reward_after_collision:
         term = replace(env.cfg.termination, collision_ends_episode=("vehicle", "static"))
         env.cfg = replace(env.cfg, termination=term)
-    return RewardWrapper(env, fn)
+    return RewardWrapper(env, fn, deferred=deferred_reward)
 
 
 def _route_from_current(edges: tuple[str, ...]) -> list[str]:

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
-from drivevlm_sumo.rewards.context import RewardContext
+from drivevlm_sumo.rewards.context import RewardContext, detach
 from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthNoise
 from drivevlm_sumo.rewards.shaping import ShapingConfig
 from drivevlm_sumo.rewards.vocabulary import CRITICAL_CLASSES, L_NEG, L_POS
@@ -43,6 +43,15 @@ class SemanticConfig:
         ):
             if getattr(self, name) not in allowed:
                 raise unknown_choice(f"{name} back end", getattr(self, name), allowed)
+
+    @property
+    def needs_images(self) -> bool:
+        """Whether a back end reads pixels (then the camera is drawn every step)."""
+        return (
+            self.similarity != "groundtruth"
+            or self.detector != "groundtruth"
+            or self.describer != "groundtruth"
+        )
 
 
 @dataclass(frozen=True)
@@ -113,15 +122,43 @@ def _build(cls, values: dict, where: str):
     return cls(**values)
 
 
-class Reward:
-    """A reward by name: called once per step with the step's context.
+@dataclass
+class Pending:
+    """One step's reward, captured in the env loop and finished by ``Reward.annotate``.
 
-    ``needs_camera`` asks the env to draw the camera every step (image back ends);
-    ``__call__`` returns the reward and its named terms for ``info["reward_terms"]``.
+    An inline reward is complete at capture (``reward`` and ``terms`` set). A deferred one
+    carries a detached context (no live simulator in it: it can be pickled to the learner
+    and annotated later, in any process) and the state terms computed at capture.
+    ``first`` marks the first step of an episode (the annotator resets per-episode state).
+    """
+
+    ctx: RewardContext | None = None
+    state: dict[str, float] = field(default_factory=dict)
+    reward: float | None = None
+    terms: dict[str, Any] | None = None
+    first: bool = False
+
+    @property
+    def done(self) -> bool:
+        return self.reward is not None
+
+
+class Reward:
+    """A reward by name, called once per step with the step's context.
+
+    A step's reward is computed in two parts (§3.5.2): ``capture(ctx)`` runs in the env
+    loop and keeps what the reward needs (cheap state terms, the detached scene, images);
+    ``annotate(pending)`` finishes it (the semantic back ends) and may run later, in the
+    reward worker. ``__call__`` does both at once: the synchronous mode, and the same numbers.
+
+    Rewards with no semantic part (``deferred = False``) compute everything in ``compute``
+    at capture. ``needs_camera`` asks the env to draw the camera every step (image back ends).
     """
 
     name = "reward"
     needs_camera = False
+    deferred = False  # True: the semantic part runs in annotate (the reward worker)
+    needs_detections = False  # capture keeps the ground-truth detections of the step
 
     def __init__(self, cfg: RewardConfig):
         self.cfg = cfg
@@ -129,5 +166,29 @@ class Reward:
     def reset(self) -> None:
         """A new episode begins."""
 
-    def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
+    def compute(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
         raise NotImplementedError
+
+    def capture(self, ctx: RewardContext, detached: bool = True) -> Pending:
+        """The env-loop part: everything for a deferred reward, nothing else to wait for
+        in an inline one. ``detached=False`` keeps the live context (synchronous use)."""
+        if not self.deferred:
+            reward, terms = self.compute(ctx)
+            return Pending(reward=reward, terms=terms)
+        return Pending(ctx=self._detach(ctx, detached))
+
+    def _detach(self, ctx: RewardContext, detached: bool) -> RewardContext:
+        if not detached:
+            return ctx
+        return detach(ctx, self.needs_detections, self.cfg.semantics.needs_images)
+
+    def annotate(self, pending: Pending) -> tuple[float, dict[str, Any]]:
+        """The worker part: the reward of a captured step."""
+        if pending.done:
+            assert pending.reward is not None and pending.terms is not None
+            return pending.reward, pending.terms
+        assert pending.ctx is not None
+        return self.compute(pending.ctx)
+
+    def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
+        return self.annotate(self.capture(ctx, detached=False))

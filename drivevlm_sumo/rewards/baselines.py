@@ -14,7 +14,7 @@ import numpy as np
 
 from drivevlm_sumo.rewards.base import Reward, RewardConfig
 from drivevlm_sumo.rewards.context import RewardContext
-from drivevlm_sumo.rewards.semantics import make_semantics
+from drivevlm_sumo.rewards.semantics import Semantics, make_semantics
 
 LANE_HALF_WIDTH_M = 1.75  # the towns' 3.5 m lanes
 
@@ -37,7 +37,7 @@ class TIRL(_Expert):
 
     name = "tirl"
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         r = self.hit(ctx, -1.0)
         return r, {"r_collision": r}
 
@@ -56,7 +56,7 @@ class Chen(_Expert):
     name = "chen"
     SPEED_LIMIT_KMH = 30.0
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         r_c = self.hit(ctx, -1.0)
         v_lon = ctx.speed_kmh / 3.6 * math.cos(ctx.heading_error_rad)
         r_f = -1.0 if ctx.speed_kmh > self.SPEED_LIMIT_KMH else 0.0
@@ -89,7 +89,7 @@ class ASAP(_Expert):
         self.prev_routes = 0.0
         self.ahead: set[str] = set()
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         env = ctx.env
         route_len = max(env.tracker.route_len, 1e-6)
         routes = ctx.info["routes_completed"]
@@ -139,7 +139,7 @@ class ChatScene(_Expert):
 
     name = "chatscene"
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         a_lon = -0.1 * abs(ctx.long_accel)
         a_lat = -0.1 * abs(ctx.lat_accel)
         d_steer = -1.0 * abs(ctx.action[0] - ctx.prev_action[0])
@@ -166,7 +166,7 @@ class Revolve(_Expert):
     name = "revolve"
     TARGET_KMH = 25.0
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         terms = {
             "r_speed": 0.4 * math.exp(-abs(ctx.speed_kmh - self.TARGET_KMH) / 5.0),
             "r_center": 0.3 * math.exp(-abs(ctx.lateral_m)),
@@ -186,7 +186,7 @@ class RevolveAuto(_Expert):
 
     name = "revolve_auto"
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         terms = {
             "r_speed": 0.5 * min(ctx.speed_kmh / 25.0, 1.0),
             "r_center": 0.3 * (1.0 - min(abs(ctx.lateral_m) / 2.0, 1.0)),
@@ -199,9 +199,21 @@ class RevolveAuto(_Expert):
 class _Semantic(Reward):
     """A baseline that reads the semantic back end on the BEV."""
 
+    deferred = True  # the similarity runs in the reward worker
+
     def __init__(self, cfg: RewardConfig):
         super().__init__(cfg)
-        self.semantics = make_semantics(cfg.semantics)
+        self._semantics: Semantics | None = None
+
+    @property
+    def semantics(self) -> Semantics:
+        if self._semantics is None:
+            self._semantics = make_semantics(self.cfg.semantics)
+        return self._semantics
+
+    @semantics.setter
+    def semantics(self, value: Semantics) -> None:
+        self._semantics = value
 
     def sims(self, ctx) -> tuple[float, float]:
         s_pos, s_neg = self.semantics.similarity("bev", ctx, [self.cfg.l_pos, self.cfg.l_neg])
@@ -218,7 +230,7 @@ class VLMSR(_Semantic):
     name = "vlm_sr"
     TEMPERATURE, THRESHOLD = 0.05, 0.5
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         s_pos, s_neg = self.sims(ctx)
         z = np.array([s_pos, s_neg]) / self.TEMPERATURE
         p = float(np.exp(z[0] - z.max()) / np.exp(z - z.max()).sum())
@@ -239,7 +251,7 @@ class RoboCLIP(_Semantic):
     def reset(self):
         self.total, self.frames = 0.0, 0
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         s_pos, _ = self.sims(ctx)
         self.total, self.frames = (
             getattr(self, "total", 0.0) + s_pos,
@@ -264,7 +276,7 @@ class VLMRM(_Semantic):
     name = "vlm_rm"
     ALPHA = 0.5
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         sg, sb = self.sims(ctx)
         gb = self.semantics.text_similarity(self.cfg.l_pos, self.cfg.l_neg)
         a = self.ALPHA
@@ -280,7 +292,7 @@ class LORD(_Semantic):
 
     name = "lord"
 
-    def __call__(self, ctx):
+    def compute(self, ctx):
         _, s_neg = self.sims(ctx)
         return -s_neg, {"sim_neg": s_neg}
 

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -56,3 +57,51 @@ class RewardContext:
 
 def wrap_angle(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+class SceneRecord:
+    """What the ground-truth back ends read from the env at one step, without the live
+    simulator: the snapshot, the ego state and length, the step's raw detections and the
+    BEV. Small and picklable; stands in for ``ctx.env`` in a detached context."""
+
+    def __init__(self, env: Any, detections: list[dict[str, Any]] | None, bev: np.ndarray | None):
+        self.snapshot = env.snapshot  # a new object every step, never changed afterwards
+        self.ego = SimpleNamespace(state=env.ego.state)  # EgoState is replaced each step
+        self.cfg = SimpleNamespace(ego=SimpleNamespace(length_m=env.cfg.ego.length_m))
+        self.tracker = SimpleNamespace(route_len=env.tracker.route_len)
+        self._detections = detections
+        self._last_bev = bev
+
+    def detect(self) -> list[dict[str, Any]]:
+        if self._detections is None:
+            raise RuntimeError("this step was captured without detections")
+        return self._detections
+
+    def camera_frame(self):
+        raise RuntimeError("a detached step has only the camera frames captured with it")
+
+
+def detach(ctx: RewardContext, detections: bool, images: bool) -> RewardContext:
+    """A copy of ``ctx`` that no longer refers to the live env (for the reward worker).
+
+    ``detections``: keep the step's ground-truth detections (the camera's, or its quick
+    pass); ``images``: keep the BEV and the camera window (copied).
+    """
+    env = ctx.env
+    dets = None
+    if detections:
+        dets = ctx.detections if ctx.detections is not None else env.detect()
+    bev = None
+    window: list[np.ndarray] = []
+    if images:
+        bev = np.array(ctx.bev if ctx.bev is not None else env._last_bev)
+        window = [np.array(f) for f in ctx.camera_window]
+    info = {k: v for k, v in ctx.info.items() if k != "reward_pending"}
+    return replace(
+        ctx,
+        info=info,
+        env=SceneRecord(env, dets, bev),
+        bev=bev,
+        camera_window=window,
+        detections=dets if ctx.detections is not None else None,
+    )

@@ -5,10 +5,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from drivevlm_sumo.rewards.base import Reward, RewardConfig
+from drivevlm_sumo.rewards.base import Pending, Reward, RewardConfig
 from drivevlm_sumo.rewards.context import RewardContext
 from drivevlm_sumo.rewards.semantics import Semantics, make_semantics
-from drivevlm_sumo.rewards.shaping import ShapingState, normalise
+from drivevlm_sumo.rewards.shaping import ShapingState, f_speed, normalise
 
 
 def contrasting_goals(sim_pos: float, sim_neg: float, alpha: float, beta: float) -> float:
@@ -49,11 +49,6 @@ def reward_synthesis(r_static: float, r_dynamic: float, cfg: RewardConfig) -> tu
     return r_combined, normalise(r_combined, cfg.theta_min, cfg.theta_max)
 
 
-def shaping_factors(state: ShapingState, ctx: RewardContext, r_norm: float) -> dict[str, float]:
-    """Eq. 10's four factors from the step's speed, lateral deviation and heading error."""
-    return state.factors(ctx.speed_kmh, r_norm, ctx.lateral_m, ctx.heading_error_rad)
-
-
 def final_reward(r_shaping: float, ctx: RewardContext, cfg: RewardConfig) -> float:
     """Eq. 11: the penalty on a collision step, the shaping reward otherwise."""
     return cfg.collision_penalty if ctx.collision is not None else r_shaping
@@ -61,41 +56,64 @@ def final_reward(r_shaping: float, ctx: RewardContext, cfg: RewardConfig) -> flo
 
 class DriveVLMReward(Reward):
     """DriveVLM-RL: static pathway on the BEV, gated dynamic pathway on the camera,
-    hierarchical synthesis with the vehicle state (paper §3)."""
+    hierarchical synthesis with the vehicle state (paper §3).
+
+    Capture (env loop) keeps the state factors of Eq. 10 (f_center, f_angle, f_stability,
+    whose lateral-deviation window is per episode) and the detached scene; annotate (the
+    reward worker, Appendix E) runs both pathways, Eqs. 8-9, f_speed and Eq. 11.
+    """
 
     name = "drivevlm"
+    deferred = True
+    dynamic = True  # VLM-RL: False
 
     def __init__(self, cfg: RewardConfig):
         super().__init__(cfg)
-        self.semantics = make_semantics(cfg.semantics)
-        self.needs_camera = self.semantics.needs_images
+        sem = cfg.semantics
+        self.needs_camera = self.dynamic and sem.needs_images
+        self.needs_detections = self.dynamic and sem.detector == "groundtruth"
         self.shaping = ShapingState(cfg.shaping)
+        self._semantics: Semantics | None = None
+
+    @property
+    def semantics(self) -> Semantics:
+        """The back ends, built on first use (the env side of a deferred run never loads
+        a model)."""
+        if self._semantics is None:
+            self._semantics = make_semantics(self.cfg.semantics)
+        return self._semantics
+
+    @semantics.setter
+    def semantics(self, value: Semantics) -> None:
+        self._semantics = value
 
     def reset(self) -> None:
         self.shaping.reset()
 
-    def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
-        cfg, sem = self.cfg, self.semantics
-        r_static = static_pathway(sem, ctx, cfg)
-        detections = sem.detect(ctx)
-        gate = attentional_gate(detections, cfg.critical_classes)
-        r_dynamic, goal_dyn = dynamic_pathway(sem, ctx, cfg, detections, gate)
+    def capture(self, ctx: RewardContext, detached: bool = True) -> Pending:
+        state = self.shaping.state_factors(ctx.lateral_m, ctx.heading_error_rad)
+        return Pending(ctx=self._detach(ctx, detached), state=state)
+
+    def annotate(self, pending: Pending) -> tuple[float, dict[str, Any]]:
+        ctx, cfg = pending.ctx, self.cfg
+        assert ctx is not None
+        r_static = static_pathway(self.semantics, ctx, cfg)
+        terms: dict[str, Any] = {"r_static": r_static}
+        r_dynamic = 0.0
+        if self.dynamic:
+            detections = self.semantics.detect(ctx)
+            gate = attentional_gate(detections, cfg.critical_classes)
+            r_dynamic, goal_dyn = dynamic_pathway(self.semantics, ctx, cfg, detections, gate)
+            terms.update(r_dynamic=r_dynamic, gate=float(gate), goal_dyn=goal_dyn)
         r_combined, r_norm = reward_synthesis(r_static, r_dynamic, cfg)
-        factors = shaping_factors(self.shaping, ctx, r_norm)
-        r_shaping = (
+        if self.dynamic:
+            terms["r_combined"] = r_combined
+        factors = {"f_speed": f_speed(ctx.speed_kmh, r_norm, cfg.shaping.v_max_kmh), **pending.state}
+        r_shaping = (  # Eq. 10
             factors["f_speed"] * factors["f_center"] * factors["f_angle"] * factors["f_stability"]
         )
         r_final = final_reward(r_shaping, ctx, cfg)
-        return r_final, {
-            "r_static": r_static,
-            "r_dynamic": r_dynamic,
-            "gate": float(gate),
-            "goal_dyn": goal_dyn,
-            "r_combined": r_combined,
-            "r_norm": r_norm,
-            **factors,
-            "r_final": r_final,
-        }
+        return r_final, {**terms, "r_norm": r_norm, **factors, "r_final": r_final}
 
 
 class VLMRLReward(DriveVLMReward):
@@ -103,18 +121,4 @@ class VLMRLReward(DriveVLMReward):
     the BEV, normalised and shaped exactly as DriveVLM-RL, with no dynamic pathway."""
 
     name = "vlm_rl"
-
-    def __init__(self, cfg: RewardConfig):
-        super().__init__(cfg)
-        self.needs_camera = False  # the BEV alone
-
-    def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
-        cfg = self.cfg
-        r_static = static_pathway(self.semantics, ctx, cfg)
-        r_combined, r_norm = reward_synthesis(r_static, 0.0, cfg)
-        factors = shaping_factors(self.shaping, ctx, r_norm)
-        r_shaping = (
-            factors["f_speed"] * factors["f_center"] * factors["f_angle"] * factors["f_stability"]
-        )
-        r_final = final_reward(r_shaping, ctx, cfg)
-        return r_final, {"r_static": r_static, "r_norm": r_norm, **factors, "r_final": r_final}
+    dynamic = False

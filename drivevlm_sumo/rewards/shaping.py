@@ -57,14 +57,21 @@ class ShapingState:
     def reset(self) -> None:
         self.history.clear()
 
-    def factors(
-        self, v_kmh: float, r_norm: float, lateral_m: float, heading_error_rad: float
-    ) -> dict[str, float]:
+    def state_factors(self, lateral_m: float, heading_error_rad: float) -> dict[str, float]:
+        """The factors of Eq. 10 that need no semantics (computed in the env loop)."""
         cfg = self.cfg
         self.history.append(lateral_m)
         return {
-            "f_speed": f_speed(v_kmh, r_norm, cfg.v_max_kmh),
             "f_center": f_center(lateral_m, cfg.center_max_m),
             "f_angle": f_angle(heading_error_rad, cfg.angle_max_deg),
             "f_stability": f_stability(self.history, cfg.stability_max_m),
+        }
+
+    def factors(
+        self, v_kmh: float, r_norm: float, lateral_m: float, heading_error_rad: float
+    ) -> dict[str, float]:
+        """All four factors of Eq. 10."""
+        return {
+            "f_speed": f_speed(v_kmh, r_norm, self.cfg.v_max_kmh),
+            **self.state_factors(lateral_m, heading_error_rad),
         }

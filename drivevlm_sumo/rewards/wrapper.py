@@ -16,11 +16,18 @@ from drivevlm_sumo.rewards.context import RewardContext, wrap_angle
 class RewardWrapper(gym.Wrapper):
     """Replaces the env's reward with ``reward`` and puts its terms in
     ``info["reward_terms"]``. Keeps the last K+1 camera frames when the back end reads
-    images (the env then draws the camera every step)."""
+    images (the env then draws the camera every step).
 
-    def __init__(self, env: gym.Env, reward: Reward):
+    ``deferred=True`` (asynchronous annotation, §3.5.2): the step's reward is NaN and
+    ``info["reward_pending"]`` holds the captured step (a ``Pending``) for the reward
+    worker, which finishes it with ``reward.annotate``.
+    """
+
+    def __init__(self, env: gym.Env, reward: Reward, deferred: bool = False):
         super().__init__(env)
         self.reward_fn = reward
+        self.deferred = deferred
+        self._first = True
         inner = env.unwrapped
         self.window: deque = deque(maxlen=reward.cfg.window)
         if reward.needs_camera:
@@ -31,6 +38,7 @@ class RewardWrapper(gym.Wrapper):
         obs, info = self.env.reset(**kwargs)
         self.reward_fn.reset()
         self.window.clear()
+        self._first = True
         inner: Any = self.env.unwrapped
         st = inner.ego.state
         self._prev = ((0.0, 0.0), st.speed * 3.6, st.yaw)
@@ -61,8 +69,14 @@ class RewardWrapper(gym.Wrapper):
             camera_window=list(self.window),
             detections=info.get("detections"),
         )
-        reward, terms = self.reward_fn(ctx)
         self._prev = ((st.steer, st.throttle), st.speed * 3.6, st.yaw)
+        if self.deferred:
+            pending = self.reward_fn.capture(ctx)
+            pending.first, self._first = self._first, False
+            info["reward_pending"] = pending
+            self.time_in_reward += time.perf_counter() - t0
+            return obs, math.nan, terminated, truncated, info
+        reward, terms = self.reward_fn(ctx)
         info["reward_terms"] = terms
         self.time_in_reward += time.perf_counter() - t0
         if not math.isfinite(reward):

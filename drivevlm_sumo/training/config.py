@@ -11,6 +11,7 @@ import yaml
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 
 ALGOS = ("sac", "ppo")
+ANNOTATION_MODES = ("async", "sync")
 
 # §4.4 and the public VLM-RL reference code
 SAC_DEFAULTS: dict[str, Any] = {
@@ -56,6 +57,10 @@ class TrainConfig:
     algo_kwargs: dict[str, Any] = field(default_factory=dict)
     features: dict[str, Any] = field(default_factory=dict)  # bev_dim, vector_dim
     env_kwargs: dict[str, Any] = field(default_factory=dict)
+    # §3.5.2: "async" = reward worker beside the env loop, "sync" = rewards in the env loop
+    annotation: str = "async"
+    annotation_delta: int = 10  # the worker annotates every Delta env-loop steps
+    n_warmup: int | None = None  # SAC learns once this many are annotated (None: learning_starts)
 
     def __post_init__(self) -> None:
         if self.algo not in ALGOS:
@@ -64,7 +69,11 @@ class TrainConfig:
 
         if self.reward not in names():
             raise unknown_choice("reward", self.reward, names())
-        for name in ("total_steps", "n_envs", "checkpoint_every", "log_every"):
+        if self.annotation not in ANNOTATION_MODES:
+            raise unknown_choice("annotation mode", self.annotation, ANNOTATION_MODES)
+        if self.n_warmup is not None and (not isinstance(self.n_warmup, int) or self.n_warmup < 0):
+            raise ConfigError(f"TrainConfig.n_warmup={self.n_warmup!r} must be an integer >= 0")
+        for name in ("total_steps", "n_envs", "checkpoint_every", "log_every", "annotation_delta"):
             v = getattr(self, name)
             if not isinstance(v, int) or v < 1:
                 raise ConfigError(f"TrainConfig.{name}={v!r} must be a positive integer")
@@ -76,6 +85,11 @@ class TrainConfig:
     def algo_settings(self) -> dict[str, Any]:
         base = SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS
         return {**base, **self.algo_kwargs}
+
+    @property
+    def asynchronous(self) -> bool:
+        """Rewards annotated by the worker (a reward other than "none" in "async" mode)."""
+        return self.annotation == "async" and self.reward != "none"
 
     def to_dict(self) -> dict[str, Any]:
         return {f.name: getattr(self, f.name) for f in fields(self)}

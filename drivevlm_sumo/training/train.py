@@ -26,6 +26,14 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.evaluation.metrics import EXTERNAL_CLASSES
+from drivevlm_sumo.training.annotation import (
+    AnnotatedPPO,
+    AnnotatedReplayBuffer,
+    AnnotatedRolloutBuffer,
+    AnnotatedSAC,
+    PendingRewards,
+    RewardAnnotator,
+)
 from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.policy import DriveFeatures
 
@@ -40,6 +48,10 @@ def _make_env(cfg: dict[str, Any], rank: int) -> gym.Env:
     kwargs = dict(cfg["env_kwargs"])
     if cfg["max_episode_steps"]:
         kwargs["max_steps"] = cfg["max_episode_steps"]
+    deferred = cfg["annotation"] == "async" and cfg["reward"] != "none"
+    if deferred:
+        kwargs["deferred_reward"] = True
+        kwargs["disable_env_checker"] = True  # it warns on the NaN rewards
     env = gym.make(
         "DriveVLMSumo-v0",
         town=cfg["town"],
@@ -49,15 +61,24 @@ def _make_env(cfg: dict[str, Any], rank: int) -> gym.Env:
         **kwargs,
     )
     env.reset(seed=cfg["seed"] * 1000 + rank)
-    return Monitor(env)
+    # Monitor sums rewards: NaN until annotated, so only the synchronous mode has it
+    return env if deferred else Monitor(env)
 
 
 def make_vec_env(cfg: TrainConfig) -> VecEnv:
-    """``n_envs`` envs; more than one run in subprocesses (libsumo: one SUMO per process)."""
+    """``n_envs`` envs; more than one run in subprocesses (libsumo: one SUMO per process).
+    In asynchronous mode the envs defer their rewards and ``PendingRewards`` wraps them."""
     fns: list[Any] = [partial(_make_env, cfg.to_dict(), rank) for rank in range(cfg.n_envs)]
-    if cfg.n_envs == 1:
-        return DummyVecEnv(fns)
-    return SubprocVecEnv(fns, start_method="forkserver")
+    venv: VecEnv = (
+        DummyVecEnv(fns) if cfg.n_envs == 1 else SubprocVecEnv(fns, start_method="forkserver")
+    )
+    return PendingRewards(venv) if cfg.asynchronous else venv
+
+
+def algo_class(cfg: TrainConfig) -> Any:
+    if cfg.asynchronous:
+        return AnnotatedSAC if cfg.algo == "sac" else AnnotatedPPO
+    return ALGO_CLASSES[cfg.algo]
 
 
 def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
@@ -78,9 +99,16 @@ class AtomicCheckpoint(BaseCallback):
     model, so a model file on disk always has its buffer and a killed run never leaves a
     torn checkpoint behind."""
 
-    def __init__(self, folder: Path, every: int, with_buffer: bool):
+    def __init__(
+        self,
+        folder: Path,
+        every: int,
+        with_buffer: bool,
+        annotator: RewardAnnotator | None = None,
+    ):
         super().__init__()
         self.folder, self.every, self.with_buffer = folder, every, with_buffer
+        self.annotator = annotator  # flushed first: a saved buffer has no pending reward
         self._last = 0
 
     def _on_training_start(self) -> None:
@@ -95,6 +123,8 @@ class AtomicCheckpoint(BaseCallback):
         self.folder.mkdir(parents=True, exist_ok=True)
         steps = self.num_timesteps
         model: Any = self.model
+        if self.annotator is not None:
+            self.annotator.flush()
         if self.with_buffer:
             final = self.folder / f"model_replay_buffer_{steps}_steps.pkl"
             tmp = final.with_name(f".{final.name}.tmp.pkl")
@@ -115,8 +145,9 @@ class TrainingMetrics(BaseCallback):
     DCF: collisions per km; AS (km/h), RC, TD (m): per-episode means.
     """
 
-    def __init__(self, n_envs: int):
+    def __init__(self, n_envs: int, annotator: RewardAnnotator | None = None):
         super().__init__()
+        self.annotator = annotator  # asynchronous mode: reward terms come from the worker
         self.episodes: deque = deque(maxlen=ROLLING)
         self.ext_total = 0
         self._open = [self._blank() for _ in range(n_envs)]
@@ -178,6 +209,12 @@ class TrainingMetrics(BaseCallback):
             if vals:
                 self.logger.record(f"reward/{k}", float(np.mean(vals)))
         self._terms = {}
+        if self.annotator is not None:
+            for k, v in self.annotator.stats().items():
+                self.logger.record(k, v)
+            buffer = getattr(self.model, "replay_buffer", None)
+            if buffer is not None and hasattr(buffer, "n_ready"):
+                self.logger.record("annotation/ready", float(buffer.n_ready))
 
 
 def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
@@ -189,7 +226,10 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
         "features_extractor_class": DriveFeatures,
         "features_extractor_kwargs": dict(cfg.features),
     }
-    return ALGO_CLASSES[cfg.algo](
+    if cfg.asynchronous:
+        key = "replay_buffer_class" if cfg.algo == "sac" else "rollout_buffer_class"
+        settings[key] = AnnotatedReplayBuffer if cfg.algo == "sac" else AnnotatedRolloutBuffer
+    model = algo_class(cfg)(
         "MultiInputPolicy",
         env,
         learning_rate=lambda progress: lr0 * progress,
@@ -199,6 +239,24 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
         device="auto",
         **settings,
     )
+    return model
+
+
+def attach_annotator(model: Any, cfg: TrainConfig, env: VecEnv) -> RewardAnnotator | None:
+    """Asynchronous mode: start the reward worker and connect the model's buffer to it."""
+    if not cfg.asynchronous:
+        return None
+    assert isinstance(env, PendingRewards)
+    annotator = RewardAnnotator(
+        cfg.reward, cfg.reward_config or None, cfg.n_envs, delta=cfg.annotation_delta
+    )
+    buffer = model.replay_buffer if cfg.algo == "sac" else model.rollout_buffer
+    buffer.attach(env, annotator)
+    if cfg.algo == "sac":
+        model.n_warmup = (
+            cfg.n_warmup if cfg.n_warmup is not None else cfg.algo_settings()["learning_starts"]
+        )
+    return annotator
 
 
 def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
@@ -222,7 +280,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     tmp.write_text(json.dumps(cfg.to_dict(), indent=1, default=str))
     os.replace(tmp, saved)
     env = make_vec_env(cfg)
-    algo = ALGO_CLASSES[cfg.algo]
+    algo = algo_class(cfg)
     found = latest_checkpoint(run_dir)
     if found is not None:
         path, steps = found
@@ -233,16 +291,30 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     else:
         model = build_model(cfg, env, run_dir)
     model.set_logger(configure(str(run_dir), ["csv", "tensorboard"]))
+    annotator = attach_annotator(model, cfg, env)
     remaining = cfg.total_steps - model.num_timesteps
-    metrics = TrainingMetrics(cfg.n_envs)
+    metrics = TrainingMetrics(cfg.n_envs, annotator)
     checkpoints = AtomicCheckpoint(
-        run_dir / "checkpoints", cfg.checkpoint_every, with_buffer=cfg.algo == "sac"
+        run_dir / "checkpoints", cfg.checkpoint_every, cfg.algo == "sac", annotator
     )
+    try:
+        _learn(model, cfg, run_dir, remaining, found is not None, checkpoints, metrics, progress)
+    finally:
+        if annotator is not None:
+            annotator.close()
+    tmp = run_dir / ".model.tmp.zip"
+    model.save(tmp)
+    os.replace(tmp, run_dir / "model.zip")
+    env.close()
+    return model
+
+
+def _learn(model, cfg, run_dir, remaining, resumed, checkpoints, metrics, progress) -> None:
     if remaining > 0:
         model.learn(
             remaining,
             callback=CallbackList([checkpoints, metrics]),
-            reset_num_timesteps=found is None,
+            reset_num_timesteps=not resumed,
             progress_bar=progress,
             log_interval=1 if cfg.algo == "ppo" else max(cfg.log_every // 1000, 1),
         )
@@ -251,8 +323,3 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
         newest = latest_checkpoint(run_dir)
         if newest is None or newest[1] != model.num_timesteps:
             checkpoints.save()
-    tmp = run_dir / ".model.tmp.zip"
-    model.save(tmp)
-    os.replace(tmp, run_dir / "model.zip")
-    env.close()
-    return model

@@ -1,0 +1,239 @@
+"""The asynchronous reward-annotation pipeline (§3.5.2, Appendix E) on the real env."""
+
+from __future__ import annotations
+
+import pickle
+from functools import partial
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from stable_baselines3.common.vec_env import DummyVecEnv
+
+from drivevlm_sumo.training.annotation import (
+    AnnotatedReplayBuffer,
+    AnnotatedRolloutBuffer,
+    PendingRewards,
+    RewardAnnotator,
+)
+from drivevlm_sumo.training.config import TrainConfig
+from drivevlm_sumo.training.train import train
+
+
+def _env(deferred: bool, reward: str = "drivevlm"):
+    return gym.make(
+        "DriveVLMSumo-v0",
+        town="town02",
+        density="regular",
+        reward=reward,
+        max_steps=70,
+        deferred_reward=deferred,
+        disable_env_checker=True,
+    )
+
+
+def _venv(deferred: bool, reward: str = "drivevlm") -> DummyVecEnv:
+    venv = DummyVecEnv([partial(_env, deferred, reward)])
+    venv.seed(3)
+    return venv
+
+
+def _actions(n: int) -> np.ndarray:
+    rng = np.random.default_rng(0)
+    steer = rng.uniform(-0.4, 0.4, n)
+    throttle = rng.uniform(0.0, 1.0, n)  # forward: episodes end by time or collision
+    return np.stack([steer, throttle], axis=1).astype(np.float32)[:, None, :]
+
+
+def _fill(buffer, venv: PendingRewards, annotator: RewardAnnotator, actions) -> list[int]:
+    obs = venv.reset()
+    backlog = []
+    for a in actions:
+        new_obs, rewards, dones, infos = venv.step(a)
+        assert np.all(rewards == 0.0)  # the algorithm sees only the placeholder
+        buffer.add(obs, new_obs, a, rewards, dones, infos)
+        backlog.append(annotator.backlog)
+        obs = new_obs
+    return backlog
+
+
+def test_async_annotation_gives_the_synchronous_rewards_and_keeps_up():
+    n = 200
+    actions = _actions(n)
+    sync = _venv(deferred=False)
+    sync.reset()
+    expected, ends = [], 0
+    for a in actions:
+        _, r, done, _ = sync.step(a)
+        expected.append(float(r[0]))
+        ends += int(done[0])
+    sync.close()
+    assert ends >= 2  # the run crosses episode boundaries (per-episode shaping state)
+
+    venv = PendingRewards(_venv(deferred=True))
+    buffer = AnnotatedReplayBuffer(1000, venv.observation_space, venv.action_space, "cpu")
+    annotator = RewardAnnotator("drivevlm", None, n_envs=1, delta=10)
+    buffer.attach(venv, annotator)
+    try:
+        backlog = _fill(buffer, venv, annotator, actions)
+        # the worker keeps up at Delta = 10 with ground truth: the backlog never grows
+        # past a couple of batches
+        assert max(backlog) <= 30, max(backlog)
+        annotator.flush()
+        stats = annotator.stats()
+    finally:
+        annotator.close()
+        venv.close()
+    assert buffer.n_ready == n and buffer.ready[:n, 0].all()
+    np.testing.assert_allclose(buffer.rewards[:n, 0], np.float32(expected), rtol=0, atol=1e-7)
+    assert stats["annotation/annotated"] == n
+    assert 0 <= stats["annotation/lag_steps_mean"] <= stats["annotation/lag_steps_max"] <= 30
+    assert "reward/r_static" in stats and "reward/gate" in stats
+
+
+def test_the_learner_samples_only_annotated_transitions():
+    venv = PendingRewards(_venv(deferred=True))
+    buffer = AnnotatedReplayBuffer(500, venv.observation_space, venv.action_space, "cpu")
+    annotator = RewardAnnotator("drivevlm", None, n_envs=1, delta=10_000)  # never on its own
+    buffer.attach(venv, annotator)
+    try:
+        actions = _actions(50)
+        obs = venv.reset()
+        for t, a in enumerate(actions):
+            new_obs, rewards, dones, infos = venv.step(a)
+            buffer.add(obs, new_obs, a, rewards, dones, infos)
+            obs = new_obs
+            if t == 0:
+                with pytest.raises(RuntimeError, match="no reward-annotated transition"):
+                    buffer.sample(8)
+            if t == 29:
+                annotator.flush()  # the first 30 annotated, the last 20 still NaN
+        assert buffer.n_ready == 30 and np.isnan(buffer.rewards[30:50, 0]).all()
+        for _ in range(200):
+            batch = buffer.sample(16)
+            assert np.isfinite(batch.rewards.numpy()).all()
+        assert buffer.ready_indices().max() == 29
+    finally:
+        annotator.close()  # annotates what is left
+        venv.close()
+    assert buffer.n_ready == 50
+    # the sampler's own guard: a transition without its reward is refused
+    with pytest.raises(FloatingPointError):
+        buffer.rewards[40, 0] = np.nan
+        buffer._get_samples(np.array([40]), np.array([0]))
+
+
+def test_next_observations_come_from_the_following_slot_or_the_terminal_one():
+    venv = PendingRewards(_venv(deferred=True))
+    buffer = AnnotatedReplayBuffer(1000, venv.observation_space, venv.action_space, "cpu")
+    annotator = RewardAnnotator("drivevlm", None, n_envs=1, delta=10, threaded=False)
+    buffer.attach(venv, annotator)
+    kept = []
+    obs = venv.reset()
+    for a in _actions(120):
+        new_obs, rewards, dones, infos = venv.step(a)
+        nxt = infos[0]["terminal_observation"] if dones[0] else new_obs
+        kept.append({k: np.array(v[0] if not dones[0] else v) for k, v in nxt.items()})
+        nxt_batch = {k: np.array(v)[None] for k, v in kept[-1].items()} if dones[0] else new_obs
+        buffer.add(obs, nxt_batch, a, rewards, dones, infos)
+        obs = new_obs
+    venv.close()
+    assert buffer.terminal  # at least one episode ended
+    for i in (0, 5, 69, *[s for s, _ in buffer.terminal]):
+        got = buffer._get_samples(np.array([i]), np.array([0]))
+        for k in ("bev", "ego_state"):
+            np.testing.assert_array_equal(got.next_observations[k].numpy()[0], kept[i][k])
+    # the buffer round-trips through pickle (checkpoints) without its pipeline
+    clone = pickle.loads(pickle.dumps(buffer))
+    assert clone.source is None and clone.n_ready == buffer.n_ready == 120
+
+
+def test_ppo_rollouts_are_annotated_before_advantages_with_the_bootstrap_kept():
+    venv = PendingRewards(_venv(deferred=True))
+    buffer = AnnotatedRolloutBuffer(
+        8, venv.observation_space, venv.action_space, "cpu", gamma=0.9, gae_lambda=1.0
+    )
+    annotator = RewardAnnotator("drivevlm", None, n_envs=1, delta=10)
+    buffer.attach(venv, annotator)
+    buffer.reset()
+    try:
+        venv.reset()
+        import torch
+
+        for t, a in enumerate(_actions(8)):
+            _, rewards, _, _ = venv.step(a)
+            rewards = rewards + (0.5 if t == 3 else 0.0)  # as SB3's gamma V(terminal)
+            buffer.add(
+                {k: np.zeros((1, *s.shape), s.dtype) for k, s in venv.observation_space.items()},
+                a,
+                rewards,
+                np.array([t == 0]),
+                torch.zeros(1),
+                torch.zeros(1),
+            )
+        assert not buffer.ready.all()  # 8 < Delta: the worker has not run yet
+        buffer.compute_returns_and_advantage(torch.zeros(1), np.array([False]))
+    finally:
+        annotator.close()
+        venv.close()
+    assert buffer.ready.all() and np.isfinite(buffer.returns).all()
+    # drivevlm rewards lie in [0, 1] (or the -10 penalty); the bootstrap was added back
+    r = buffer.rewards[:, 0]
+    assert 0.5 <= r[3] <= 1.5 and all(0.0 <= v <= 1.0 or v == -10.0 for v in np.delete(r, 3))
+    expected = np.zeros(8)
+    acc = 0.0
+    for t in range(7, -1, -1):
+        acc = r[t] + 0.9 * acc
+        expected[t] = acc
+    np.testing.assert_allclose(buffer.returns[:, 0], expected, rtol=1e-5)
+
+
+SMALL = {
+    "learning_starts": 32,
+    "batch_size": 16,
+    "buffer_size": 1000,
+    "train_freq": 16,
+    "gradient_steps": 2,
+    "net_arch": [32, 32],
+}
+
+
+def test_sac_waits_for_n_warmup_annotated_transitions(tmp_path):
+    common = dict(
+        algo="sac",
+        reward="drivevlm",
+        density="empty",
+        total_steps=96,
+        checkpoint_every=96,
+        algo_kwargs=SMALL,
+        max_episode_steps=60,
+    )
+    never = train(TrainConfig(**common, n_warmup=10_000), tmp_path / "a", progress=False)
+    assert never._n_updates == 0
+    soon = train(TrainConfig(**common, n_warmup=40), tmp_path / "b", progress=False)
+    assert soon._n_updates > 0
+    header = (tmp_path / "b" / "progress.csv").read_text().splitlines()[0]
+    for key in ("annotation/backlog", "annotation/lag_steps_mean", "annotation/ready"):
+        assert key in header
+    # the checkpointed buffer holds no pending reward: the annotator is flushed first
+    with open(tmp_path / "b" / "checkpoints" / "model_replay_buffer_96_steps.pkl", "rb") as f:
+        saved = pickle.load(f)
+    # (saved in the step callback, before SB3 stores that step's transition)
+    assert saved.pos >= 95 and saved.n_ready == saved.pos
+    assert np.isfinite(saved.rewards[: saved.pos]).all()
+
+
+def test_a_synchronous_run_trains_too(tmp_path):
+    cfg = TrainConfig(
+        algo="sac",
+        reward="drivevlm",
+        density="empty",
+        total_steps=64,
+        checkpoint_every=64,
+        algo_kwargs=SMALL,
+        max_episode_steps=60,
+        annotation="sync",
+    )
+    model = train(cfg, tmp_path, progress=False)
+    assert type(model).__name__ == "SAC" and model._n_updates > 0
+    assert np.isfinite(model.replay_buffer.rewards[:64]).all()
