@@ -108,7 +108,10 @@ class DriveVLMReward(Reward):
         r_combined, r_norm = reward_synthesis(r_static, r_dynamic, cfg)
         if self.dynamic:
             terms["r_combined"] = r_combined
-        factors = {"f_speed": f_speed(ctx.speed_kmh, r_norm, cfg.shaping.v_max_kmh), **pending.state}
+        factors = {
+            "f_speed": f_speed(ctx.speed_kmh, r_norm, cfg.shaping.v_max_kmh),
+            **pending.state,
+        }
         r_shaping = (  # Eq. 10
             factors["f_speed"] * factors["f_center"] * factors["f_angle"] * factors["f_stability"]
         )
