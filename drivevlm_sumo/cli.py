@@ -353,52 +353,164 @@ def plot_rewards(
         _fail(exc)
 
 
-@app.command("town-map")
-def town_map_cmd(
-    town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),
-    out: Path = typer.Option(Path("town.png"), help="PNG to write"),
-    ppm: float = typer.Option(2.0, help="pixels per metre"),
-) -> None:
-    """Draw a town's surfaces with its spawn points (dots) and evaluation routes (lines)."""
-    from drivevlm_sumo.nets.geometry import RoadNetwork
-    from drivevlm_sumo.nets.registry import town_files
-    from drivevlm_sumo.render.town_map import town_map
-
+def _seeds(text: str) -> tuple[int, ...]:
     try:
-        files = town_files(town)
-        img = town_map(files.net, ppm).image.copy()
-        tmap = town_map(files.net, ppm)
-        network = RoadNetwork(files.net)
-        points = files.load_points()
-        for k, r in enumerate(files.load_routes()):
-            a, b = points[r.start], points[r.end]
-            line = network.route_centerline(list(r.edges), a.lane, a.pos, b.lane, b.pos)
-            colour = tuple(
-                int(c)
-                for c in cv2.applyColorMap(np.array([[k * 25]], np.uint8), cv2.COLORMAP_TURBO)[
-                    0, 0
-                ][::-1]
-            )
-            cv2.polylines(
-                img, [np.round(tmap.to_px(line.points)).astype(np.int32)], False, colour, 2
-            )
-        for p in points:
-            x, y = tmap.to_px(np.array([p.x, p.y]))
-            cv2.circle(img, (int(x), int(y)), 2, (255, 255, 255), -1)
-        cv2.putText(img, files.name, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.7, (255, 255, 255), 2)
-        cv2.imwrite(str(out), img[:, :, ::-1])
-        console.print(f"wrote {out}")
-    except ConfigError as exc:
-        _fail(exc)
+        seeds = tuple(int(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise ConfigError(
+            f"--seeds {text!r} must be comma-separated integers, e.g. 0,1,2"
+        ) from None
+    if not seeds:
+        raise ConfigError("--seeds needs at least one seed")
+    return seeds
+
+
+def _summary_table(episodes: pd.DataFrame, by: tuple[str, ...] = ("model",)) -> str:
+    """The paper's test table (mean ± std over seeds) as Markdown."""
+    from drivevlm_sumo.evaluation.evaluate import summary_markdown
+
+    return "test routes, mean ± std over seeds:\n" + summary_markdown(episodes, by)
 
 
 @app.command()
-def quickstart(out: Path = typer.Option(Path("quickstart_out"), help="output folder")) -> None:
-    """The autopilot on town02 at regular density for two episodes, with a BEV strip."""
+def evaluate(
+    model: str = typer.Option(..., help="a trained run's folder, or autopilot|stationary|random"),
+    town: str = typer.Option("town02", help="town01 … town05"),
+    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    routes: str = typer.Option("test", help="test: the town's 10 fixed routes"),
+    seeds: str = typer.Option("0,1,2", help="evaluation seeds, comma-separated"),
+    episodes: int = typer.Option(10, help="test routes per seed"),
+    max_steps: int = typer.Option(3000, help="step limit per route"),
+    out: Path = typer.Option(Path("runs/eval"), help="output folder"),
+    progress: bool = typer.Option(True, help="show progress"),
+) -> None:
+    """A policy on the test routes over several seeds; writes steps/episodes parquet and
+    prints the paper's test table (AS, RC, TD, CS, SR, AC)."""
+    from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
+
     try:
-        _drive("autopilot", "town02", "regular", 2, out, 0, "test", 3000, strip=True)
+        if routes != "test":
+            raise unknown_choice("routes", routes, ["test"])
+        if episodes < 1:
+            raise ConfigError(f"--episodes must be >= 1, got {episodes}")
+        _, eps = run_evaluation(
+            model, town, _density(density), _seeds(seeds), out, episodes, max_steps, progress
+        )
     except ConfigError as exc:
         _fail(exc)
+    console.print(_summary_table(eps), markup=False, soft_wrap=True)
+    console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")
+
+
+@app.command()
+def sweep(
+    file: Path = typer.Argument(..., help="a sweep YAML file (see scenarios/sweeps/)"),
+    out: Path = typer.Option(
+        Path("runs/sweep"), help="output folder (re-runs skip finished cells)"
+    ),
+    jobs: int = typer.Option(1, help="cells at a time"),
+    backend: str = typer.Option("local", help="local (processes) | ray"),
+    ray_address: str = typer.Option(None, help="an existing Ray cluster (default: local Ray)"),
+    progress: bool = typer.Option(True, help="show progress"),
+) -> None:
+    """Run a sweep's grid of training and evaluation cells, resumably."""
+    from drivevlm_sumo.sweep import run_sweep
+
+    try:
+        cells = run_sweep(file, out, jobs, backend, ray_address, progress)
+    except ConfigError as exc:
+        _fail(exc)
+    done = int((cells["status"] == "done").sum())
+    skipped = int(cells["skipped"].sum())
+    failed = cells[cells["status"] != "done"]
+    console.print(
+        f"{done}/{len(cells)} cells done ({skipped} finished before), {len(failed)} failed"
+    )
+    for _, row in failed.iterrows():
+        first = str(row["error"]).splitlines()[0] if row["error"] else "?"
+        console.print(f"[red]{row['id']}[/red]: {first}")
+    eps_path = out / "episodes.parquet"
+    if eps_path.exists():
+        eps = pd.read_parquet(eps_path)
+        by = ("protocol", "town", "density", "model")
+        console.print(_summary_table(eps, by), markup=False, soft_wrap=True)
+    if len(failed):
+        raise typer.Exit(1)
+
+
+@app.command()
+def report(
+    results: Path = typer.Argument(..., help="a folder of training runs and/or results"),
+    out: Path = typer.Option(None, help="where to write (default RESULTS/report)"),
+) -> None:
+    """The paper's tables (Markdown + CSV) and the training curves (PNG)."""
+    from drivevlm_sumo.report import report as make_report
+
+    try:
+        text = make_report(results, out)
+    except FileNotFoundError as exc:
+        _fail(ConfigError(str(exc)))
+    console.print(text, markup=False)
+    console.print(f"wrote {out or results / 'report'}")
+
+
+@app.command()
+def quickstart(
+    out: Path = typer.Option(Path("quickstart_out"), help="output folder"),
+    total_steps: int = typer.Option(12_000, help="SAC training steps"),
+    progress: bool = typer.Option(True, help="show progress"),
+) -> None:
+    """The main job in ~10 minutes on 2 CPU cores: a short SAC run with the DriveVLM-RL
+    reward (ground truth) on town02, then it and the autopilot on the town02 test routes;
+    writes the summary table and the training curves."""
+    from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
+    from drivevlm_sumo.report import report as make_report
+    from drivevlm_sumo.training.config import TrainConfig
+    from drivevlm_sumo.training.train import train as run_training
+
+    try:
+        cfg = TrainConfig(
+            algo="sac",
+            reward="drivevlm",
+            town="town02",
+            density="regular",
+            total_steps=total_steps,
+            checkpoint_every=max(total_steps // 4, 1),
+            max_episode_steps=1000,
+            algo_kwargs=QUICKSTART_SAC,
+            env_kwargs={"bev": {"size": 160}},
+        )
+        console.rule("1/3 training SAC with the DriveVLM-RL reward (ground truth)")
+        run_training(cfg, out / "train" / "drivevlm_sac", progress=progress)
+        console.rule("2/3 evaluating it and the autopilot on the town02 test routes")
+        parts = []
+        for model, name in (
+            (str(out / "train" / "drivevlm_sac"), "trained"),
+            ("autopilot", "autopilot"),
+        ):
+            _, eps = run_evaluation(
+                model, "town02", "regular", (0,), out / "eval" / name, 10, 1500, progress
+            )
+            parts.append(eps)
+        console.rule("3/3 report")
+        make_report(out)
+    except ConfigError as exc:
+        _fail(exc)
+    console.print(_summary_table(pd.concat(parts, ignore_index=True)), markup=False, soft_wrap=True)
+    console.print(
+        f"tables: {out / 'report'} (report.md), curves: {out / 'report' / 'training_curves.png'}"
+    )
+
+
+# the quickstart's SAC: the paper's structure at a CPU-sized scale (BEV 160 px, batch 32)
+QUICKSTART_SAC = {
+    "learning_starts": 1000,
+    "batch_size": 32,
+    "buffer_size": 20_000,
+    "train_freq": 64,
+    "gradient_steps": 16,
+    "net_arch": [256, 256],
+}
 
 
 if __name__ == "__main__":

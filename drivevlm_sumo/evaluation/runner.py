@@ -54,6 +54,7 @@ class DriveJob:
     max_steps: int | None = 3000
     reward: str = "none"
     env_kwargs: dict = field(default_factory=dict)
+    labels: dict = field(default_factory=dict)  # episode columns to set (run, algo, seed, ...)
 
 
 def step_row(episode: int, info: dict, reward: float | None) -> dict:
@@ -101,8 +102,10 @@ def run_job(
         transient=False,
     )
     with bar:
-        task = bar.add_task(f"{job.policy} on {job.town}", total=job.episodes, rate=0.0)
+        name = job.labels.get("run", job.policy)
+        task = bar.add_task(f"{name} on {job.town}", total=job.episodes, rate=0.0)
         steps_done, t_start = 0, _now()
+        policy = None
         for ep in range(job.episodes):
             route = route_for(ep)
             meta = {
@@ -113,7 +116,9 @@ def run_job(
                 "reward": job.reward,
                 "algo": None,
                 "seed": job.seed + ep,
+                "episode_seed": job.seed + ep,
                 "route": None if route == "random" else route,
+                **job.labels,
             }
             ep_rows: list[dict] = []
             env = None
@@ -127,7 +132,8 @@ def run_job(
                     reward=job.reward,
                     **job.env_kwargs,
                 )
-                policy = make_policy(job.policy, env, seed=job.seed + ep)
+                if policy is None or not hasattr(policy, "model"):  # a trained net loads once
+                    policy = make_policy(job.policy, env, seed=job.seed + ep)
                 obs, info = env.reset(seed=job.seed + ep)
                 while True:
                     obs, reward, terminated, truncated, info = env.step(policy(env))

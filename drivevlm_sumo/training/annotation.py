@@ -286,6 +286,33 @@ class AnnotatedReplayBuffer(_Attached, DictReplayBuffer):
         self.n_ready = 0
         self._lock = threading.Lock()
 
+    ARRAYS = ("actions", "rewards", "dones", "timeouts", "ready", "generation")
+
+    def __getstate__(self) -> dict[str, Any]:
+        """A buffer not yet full pickles only its filled rows (a checkpoint early in a run
+        is small, not the whole allocation)."""
+        state = super().__getstate__()
+        if not self.full:
+            rows = self.pos + 1  # the last row holds the newest next observation
+            state["observations"] = {k: v[:rows] for k, v in self.observations.items()}
+            for key in self.ARRAYS:
+                state[key] = state[key][:rows]
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        super().__setstate__(state)
+        rows = len(self.rewards)
+        if rows < self.buffer_size:
+
+            def grow(arr: np.ndarray, fill: Any = 0) -> np.ndarray:
+                full = np.full((self.buffer_size, *arr.shape[1:]), fill, dtype=arr.dtype)
+                full[:rows] = arr
+                return full
+
+            self.observations = {k: grow(v) for k, v in self.observations.items()}
+            for key in self.ARRAYS:
+                setattr(self, key, grow(getattr(self, key), np.nan if key == "rewards" else 0))
+
     def add(self, obs, next_obs, action, reward, done, infos) -> None:  # type: ignore[override]
         source, annotator = self._pipeline()
         pending = source.take()

@@ -18,6 +18,7 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+import pandas as pd
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.logger import configure
@@ -25,7 +26,7 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from drivevlm_sumo.errors import ConfigError
-from drivevlm_sumo.evaluation.metrics import EXTERNAL_CLASSES
+from drivevlm_sumo.evaluation.metrics import EXTERNAL_CLASSES, training_metrics
 from drivevlm_sumo.training.annotation import (
     AnnotatedPPO,
     AnnotatedReplayBuffer,
@@ -138,24 +139,31 @@ class AtomicCheckpoint(BaseCallback):
 
 
 class TrainingMetrics(BaseCallback):
-    """Training-time metrics of SPEC §8 over the last 100 episodes, and reward terms.
+    """Training-time metrics of SPEC §8 (``evaluation.metrics.training_metrics``: CR,
+    ExtCR, ExtCol, AS, RC, TD, CS, ICT, DCF, TCF over the last 100 episodes) and the mean
+    reward terms, logged as ``drive/*`` and ``reward/*``. Every finished episode is also
+    appended to ``training_episodes.csv`` in the run folder (the training curves)."""
 
-    CR: share of episodes with a collision; ExtCR: with one against a pedestrian, bicycle
-    or motorcycle; ExtCol: all such collisions since the start; ICT: steps per collision;
-    DCF: collisions per km; AS (km/h), RC, TD (m): per-episode means.
-    """
+    COLUMNS = ("total_steps", "AS", "TD", "RC", "CS", "AC", "collided", "ExtCol", "steps")
 
-    def __init__(self, n_envs: int, annotator: RewardAnnotator | None = None):
+    def __init__(
+        self, n_envs: int, annotator: RewardAnnotator | None = None, log: Path | None = None
+    ):
         super().__init__()
         self.annotator = annotator  # asynchronous mode: reward terms come from the worker
+        self.log = log
         self.episodes: deque = deque(maxlen=ROLLING)
         self.ext_total = 0
         self._open = [self._blank() for _ in range(n_envs)]
         self._terms: dict[str, list[float]] = {}
+        if log is not None and log.exists():
+            done = pd.read_csv(log, on_bad_lines="skip")
+            self.episodes.extend(done.tail(ROLLING).to_dict("records"))
+            self.ext_total = int(done["ExtCol"].sum())
 
     @staticmethod
     def _blank() -> dict[str, float]:
-        return {"steps": 0, "collisions": 0, "ext": 0, "speed": 0.0, "distance": 0.0, "routes": 0.0}
+        return {"steps": 0, "AC": 0, "ext": 0, "speed": 0.0, "TD": 0.0, "RC": 0.0, "impact": 0.0}
 
     def _on_step(self) -> bool:
         for i, (info, done) in enumerate(
@@ -164,11 +172,12 @@ class TrainingMetrics(BaseCallback):
             ep = self._open[i]
             ep["steps"] += 1
             ep["speed"] += info.get("speed_kmh", 0.0)
-            ep["distance"] = info.get("distance_m", ep["distance"])
-            ep["routes"] = info.get("routes_completed", ep["routes"])
+            ep["TD"] = info.get("distance_m", ep["TD"])
+            ep["RC"] = info.get("routes_completed", ep["RC"])
             hit = info.get("collision")
             if hit:
-                ep["collisions"] += 1
+                ep["AC"] += 1
+                ep["impact"] += hit.get("ego_speed_kmh", 0.0)
                 if hit["other_class"] in EXTERNAL_CLASSES:
                     ep["ext"] += 1
                     self.ext_total += 1
@@ -176,28 +185,36 @@ class TrainingMetrics(BaseCallback):
                 if isinstance(v, int | float):
                     self._terms.setdefault(k, []).append(float(v))
             if done:
-                self.episodes.append(ep)
+                self._finish(ep)
                 self._open[i] = self._blank()
         return True
 
-    def summary(self) -> dict[str, float]:
-        eps = list(self.episodes)
-        if not eps:
-            return {}
-        steps = sum(e["steps"] for e in eps)
-        hits = sum(e["collisions"] for e in eps)
-        km = sum(e["distance"] for e in eps) / 1000.0
-        return {
-            "CR": float(np.mean([e["collisions"] > 0 for e in eps])),
-            "ExtCR": float(np.mean([e["ext"] > 0 for e in eps])),
-            "ExtCol": float(self.ext_total),
-            "ICT": steps / hits if hits else float("nan"),
-            "DCF": hits / km if km > 0 else float("nan"),
-            "AS": float(np.mean([e["speed"] / max(e["steps"], 1) for e in eps])),
-            "RC": float(np.mean([e["routes"] for e in eps])),
-            "TD": float(np.mean([e["distance"] for e in eps])),
-            "episodes": float(len(eps)),
+    def _finish(self, ep: dict[str, float]) -> None:
+        row = {
+            "total_steps": self.num_timesteps,
+            "AS": ep["speed"] / max(ep["steps"], 1),
+            "TD": ep["TD"],
+            "RC": ep["RC"],
+            "CS": ep["impact"] / ep["AC"] if ep["AC"] else float("nan"),
+            "AC": ep["AC"],
+            "collided": ep["AC"] > 0,
+            "ExtCol": ep["ext"],
+            "steps": ep["steps"],
         }
+        self.episodes.append(row)
+        if self.log is not None:
+            new = not self.log.exists()
+            with self.log.open("a") as f:  # append-only; a torn last line is skipped on read
+                if new:
+                    f.write(",".join(self.COLUMNS) + "\n")
+                f.write(",".join(str(row[c]) for c in self.COLUMNS) + "\n")
+
+    def summary(self) -> dict[str, float]:
+        if not self.episodes:
+            return {}
+        out = training_metrics(pd.DataFrame(list(self.episodes)))
+        out["ExtCol"] = float(self.ext_total)
+        return out
 
     def _on_rollout_end(self) -> None:
         self.record()
@@ -293,7 +310,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     model.set_logger(configure(str(run_dir), ["csv", "tensorboard"]))
     annotator = attach_annotator(model, cfg, env)
     remaining = cfg.total_steps - model.num_timesteps
-    metrics = TrainingMetrics(cfg.n_envs, annotator)
+    metrics = TrainingMetrics(cfg.n_envs, annotator, run_dir / "training_episodes.csv")
     checkpoints = AtomicCheckpoint(
         run_dir / "checkpoints", cfg.checkpoint_every, cfg.algo == "sac", annotator
     )

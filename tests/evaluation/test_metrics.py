@@ -7,7 +7,14 @@ import math
 import pandas as pd
 import pytest
 
-from drivevlm_sumo.evaluation.metrics import episode_metrics
+from drivevlm_sumo.evaluation.metrics import (
+    episode_metrics,
+    format_table,
+    rolling_training_metrics,
+    run_metrics,
+    summarize,
+    training_metrics,
+)
 
 
 def log(rows):
@@ -68,3 +75,80 @@ def test_metrics_of_a_clean_arrival():
 def test_metrics_of_an_empty_log():
     m = episode_metrics(log([]))
     assert m["steps"] == 0 and m["AC"] == 0 and math.isnan(m["AS"])
+
+
+# ----------------------------------------------------------------------- run level
+def episodes(rows):
+    """Hand-made episode rows: (seed, AS, TD m, RC, CS, AC, SR, ExtCol, steps)."""
+    cols = ["seed", "AS", "TD", "RC", "CS", "AC", "SR", "ExtCol", "steps"]
+    df = pd.DataFrame(rows, columns=cols)
+    df["collided"] = df["AC"] > 0
+    df["policy"] = "p"
+    return df
+
+
+def test_run_metrics_with_zero_one_and_several_collisions():
+    nan = math.nan
+    eps = episodes(
+        [
+            (0, 20.0, 500.0, 1.0, nan, 0, True, 0, 400),  # clean arrival
+            (0, 10.0, 250.0, 0.5, 12.0, 1, False, 1, 100),  # one, with a pedestrian
+            (0, 30.0, 250.0, 0.5, 6.0, 3, False, 0, 500),  # three, mean impact 6 km/h
+        ]
+    )
+    m = run_metrics(eps)
+    assert m["AS"] == pytest.approx(20.0) and m["TD"] == pytest.approx(1000 / 3)
+    assert m["RC"] == pytest.approx(2 / 3) and m["SR"] == pytest.approx(1 / 3)
+    assert m["AC"] == pytest.approx(4 / 3)
+    assert m["CS"] == pytest.approx((12.0 + 3 * 6.0) / 4)  # over the 4 collision events
+    assert m["CR"] == pytest.approx(2 / 3) and m["ExtCR"] == pytest.approx(1 / 3)
+    assert m["ExtCol"] == 1
+    assert m["TCF"] == pytest.approx(1000 * 4 / 1000)  # 4 collisions in 1000 steps
+    assert m["DCF"] == pytest.approx(4 / 1.0)  # per km
+    assert m["ICT"] == pytest.approx(1000 / 4)
+    clean = run_metrics(eps.iloc[:1])
+    assert clean["CS"] == 0.0 and math.isnan(clean["ICT"]) and clean["CR"] == 0.0
+
+
+def test_training_metrics_roll_over_the_last_100_episodes():
+    # 50 early episodes with one 10 km/h collision each, then 100 clean ones
+    early = [(0, 5.0, 100.0, 0.1, 10.0, 1, False, 1, 100)] * 50
+    late = [(0, 25.0, 1000.0, 2.0, math.nan, 0, False, 0, 1000)] * 100
+    log = episodes(early + late)
+    m = training_metrics(log)
+    assert m["CR"] == 0.0 and m["AS"] == 25.0 and m["TD"] == 1000.0 and m["RC"] == 2.0
+    assert math.isnan(m["ICT"]) and m["CS"] == 0.0 and m["TCF"] == 0.0
+    assert m["ExtCol"] == 50  # over the whole log, not the window
+    # a window straddling both: the last 100 = 0 + ... use window 150 to see everything
+    w = training_metrics(log, window=150)
+    steps = 50 * 100 + 100 * 1000
+    assert w["CR"] == pytest.approx(50 / 150)
+    assert w["CS"] == pytest.approx(50 * 10.0 / steps)  # training CS: over all steps
+    assert w["ICT"] == pytest.approx(steps / 50)
+    assert w["DCF"] == pytest.approx(50 / ((50 * 100 + 100 * 1000) / 1000))
+    assert w["TCF"] == pytest.approx(1000 * 50 / steps)
+    curve = rolling_training_metrics(log.assign(total_steps=range(1, 151)))
+    assert len(curve) == 150 and curve["CR"].iloc[49] == 1.0
+    assert curve["CR"].iloc[99] == pytest.approx(0.5)  # 50 of the last 100
+    assert curve["CR"].iloc[149] == 0.0 and curve["total_steps"].iloc[-1] == 150
+
+
+def test_summary_is_mean_and_std_over_seeds():
+    nan = math.nan
+    eps = episodes(
+        [
+            (0, 10.0, 100.0, 1.0, nan, 0, True, 0, 100),
+            (0, 20.0, 300.0, 1.0, nan, 0, True, 0, 100),
+            (1, 30.0, 100.0, 0.0, 8.0, 1, False, 0, 100),
+            (1, 40.0, 100.0, 0.0, nan, 0, False, 0, 100),
+        ]
+    )
+    table = summarize(eps, by=("policy",))
+    row = table.iloc[0]
+    # seed 0: AS 15, TD 200, SR 1, AC 0, CS 0; seed 1: AS 35, TD 100, SR 0, AC 0.5, CS 8
+    assert row["AS"] == pytest.approx(25.0) and row["AS_std"] == pytest.approx(math.sqrt(200))
+    assert row["TD"] == pytest.approx(150.0) and row["SR"] == pytest.approx(0.5)
+    assert row["CS"] == pytest.approx(4.0) and row["AC"] == pytest.approx(0.25)
+    assert row["seeds"] == 2
+    md = format_table(table, ("policy",), ("AS", "SR"))
+    assert md.splitlines()[2] == "| p | 25.00 ± 14.14 | 0.50 ± 0.71 |"

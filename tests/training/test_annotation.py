@@ -144,8 +144,15 @@ def test_next_observations_come_from_the_following_slot_or_the_terminal_one():
         for k in ("bev", "ego_state"):
             np.testing.assert_array_equal(got.next_observations[k].numpy()[0], kept[i][k])
     # the buffer round-trips through pickle (checkpoints) without its pipeline
-    clone = pickle.loads(pickle.dumps(buffer))
+    data = pickle.dumps(buffer)
+    assert len(data) < 0.2 * buffer.observations["bev"].nbytes  # only the filled rows
+    clone = pickle.loads(data)
     assert clone.source is None and clone.n_ready == buffer.n_ready == 120
+    assert clone.observations["bev"].shape == buffer.observations["bev"].shape
+    np.testing.assert_array_equal(clone.observations["bev"], buffer.observations["bev"])
+    np.testing.assert_array_equal(clone.rewards, buffer.rewards)  # NaN past the filled rows
+    got = clone._get_samples(np.array([5]), np.array([0]))
+    np.testing.assert_array_equal(got.next_observations["bev"].numpy()[0], kept[5]["bev"])
 
 
 def test_ppo_rollouts_are_annotated_before_advantages_with_the_bootstrap_kept():

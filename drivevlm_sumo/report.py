@@ -1,0 +1,188 @@
+"""The paper's tables and training curves from a results folder (``drivevlm-sumo report``).
+
+A results folder holds any mix of training runs (folders with ``run.json`` and
+``training_episodes.csv``, written by ``train``) and evaluation results
+(``episodes.parquet`` from ``evaluate`` or ``sweep``; per-cell copies under ``cells/`` are
+not counted twice). Tables, each as Markdown and CSV:
+
+- training: AS, RC, TD, CS, CR, ICT, DCF, TCF over each run's last 100 training episodes
+  (Table 2), mean ± std over the runs of a model (its training seeds)
+- test, nrac: AS, RC, TD, CS, SR, AC per model (Tables 3 and 5)
+- cross_town: the same per town and model (Table 6); density: per density and model
+  (Table 7)
+
+Test-table standard deviations are over replicates (a trained run or reference policy x
+an evaluation seed), as the paper's "over 3 seeds".
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from drivevlm_sumo.evaluation.metrics import (  # noqa: E402
+    TEST_COLUMNS,
+    TRAIN_COLUMNS,
+    format_table,
+    rolling_training_metrics,
+    summarize,
+    training_metrics,
+)
+
+PROTOCOL_GROUPS: dict[str, tuple[str, ...]] = {
+    "test": ("model",),
+    "nrac": ("model",),
+    "cross_town": ("town", "model"),
+    "density": ("density", "model"),
+}
+CURVE_COLUMNS = ("CR", "ICT", "DCF", "AS", "RC", "TD")
+REPLICATE = ("run", "seed")
+
+
+# ------------------------------------------------------------------------- loading
+def training_runs(root: Path) -> list[Path]:
+    """Training run folders under ``root`` (``run.json`` + ``training_episodes.csv``)."""
+    return sorted(
+        p.parent for p in root.rglob("run.json") if (p.parent / "training_episodes.csv").is_file()
+    )
+
+
+def load_training_log(run: Path) -> tuple[dict, pd.DataFrame]:
+    """A run's configuration and its per-episode training log."""
+    cfg = json.loads((run / "run.json").read_text())
+    log = pd.read_csv(run / "training_episodes.csv", on_bad_lines="skip")
+    return cfg, log
+
+
+def load_episodes(root: Path) -> pd.DataFrame:
+    """Every ``episodes.parquet`` under ``root`` except per-cell copies, concatenated."""
+    parts = [
+        pd.read_parquet(p)
+        for p in sorted(root.rglob("episodes.parquet"))
+        if "cells" not in p.relative_to(root).parts
+    ]
+    if not parts:
+        return pd.DataFrame()
+    eps = pd.concat(parts, ignore_index=True)
+    if "model" not in eps:
+        eps["model"] = eps.get("run", eps["policy"])
+    if "protocol" not in eps:
+        eps["protocol"] = "test"
+    if "run" not in eps:
+        eps["run"] = eps["model"]
+    return eps
+
+
+# ------------------------------------------------------------------------- tables
+def training_table(root: Path) -> pd.DataFrame:
+    """One row per model (reward-algo): Table 2's columns, mean and std over its runs."""
+    rows = []
+    for run in training_runs(root):
+        cfg, log = load_training_log(run)
+        if len(log) == 0:
+            continue
+        rows.append(
+            {
+                "model": f"{cfg.get('reward')}-{cfg.get('algo')}",
+                "run": run.name,
+                "seed": cfg.get("seed", 0),
+                "steps": int(log["total_steps"].iloc[-1]),
+                **training_metrics(log),
+            }
+        )
+    if not rows:
+        return pd.DataFrame()
+    per_run = pd.DataFrame(rows)
+    out = []
+    for model, group in per_run.groupby("model", sort=True):
+        row: dict[str, object] = {"model": model, "runs": len(group)}
+        for c in TRAIN_COLUMNS:
+            values = group[c].astype(float)
+            row[c] = float(values.mean())
+            row[f"{c}_std"] = float(values.std(ddof=1)) if len(values) > 1 else 0.0
+        out.append(row)
+    return pd.DataFrame(out)
+
+
+def test_tables(episodes: pd.DataFrame) -> dict[str, tuple[pd.DataFrame, tuple[str, ...]]]:
+    """Per protocol in the episodes: (summary table, its grouping columns)."""
+    tables: dict[str, tuple[pd.DataFrame, tuple[str, ...]]] = {}
+    if len(episodes) == 0:
+        return tables
+    for protocol, group in episodes.groupby("protocol", sort=True):
+        by = PROTOCOL_GROUPS.get(str(protocol), ("town", "density", "model"))
+        table = summarize(group, by=by, columns=TEST_COLUMNS, replicate=REPLICATE)
+        tables[str(protocol)] = (table, by)
+    return tables
+
+
+def training_curves(root: Path, path: Path) -> Path | None:
+    """CR, ICT, DCF, AS, RC and TD against environment steps, one line per run."""
+    runs = training_runs(root)
+    if not runs:
+        return None
+    fig, axes = plt.subplots(2, 3, figsize=(13, 6.5))
+    for run in runs:
+        cfg, log = load_training_log(run)
+        if len(log) == 0:
+            continue
+        curves = rolling_training_metrics(log)
+        for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):
+            ax.plot(curves["total_steps"], curves[col], label=run.name, lw=1.4)
+    units = {"AS": "km/h", "TD": "m", "ICT": "steps", "DCF": "per km"}
+    for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):
+        ax.set_title(f"{col} ({units[col]})" if col in units else col)
+        ax.set_xlabel("environment steps")
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=8)
+    fig.suptitle("Training curves (rolling over the last 100 episodes)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.stem}.tmp.png")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
+
+
+def _write(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def report(root: Path, out: Path | None = None) -> str:
+    """Write every table (Markdown + CSV) and the training curves under ``out``
+    (default ``root/report``); returns the Markdown of all tables."""
+    root = Path(root)
+    if not root.is_dir():
+        raise FileNotFoundError(f"results folder {str(root)!r} does not exist")
+    out = out or root / "report"
+    sections = []
+    train = training_table(root)
+    if len(train):
+        md = format_table(train, ("model",), TRAIN_COLUMNS)
+        sections.append(f"## Training (last 100 episodes)\n\n{md}")
+        _write(out / "training.md", md + "\n")
+        _write(out / "training.csv", train.to_csv(index=False))
+        training_curves(root, out / "training_curves.png")
+    for protocol, (table, by) in test_tables(load_episodes(root)).items():
+        md = format_table(table, by, TEST_COLUMNS)
+        sections.append(f"## {protocol}\n\n{md}")
+        _write(out / f"{protocol}.md", md + "\n")
+        _write(out / f"{protocol}.csv", table.to_csv(index=False))
+    if not sections:
+        raise FileNotFoundError(
+            f"{str(root)!r} holds no training runs and no episodes.parquet to report on"
+        )
+    text = "\n\n".join(sections) + "\n"
+    _write(out / "report.md", text)
+    return text

@@ -1,0 +1,391 @@
+"""Sweeps (§4.4-§4.6, SPEC §9): a YAML grid expanded into cells, run in local processes
+or on Ray, each cell's results written atomically so that a re-run skips finished cells.
+
+A sweep file::
+
+    name: cross_town
+    protocol: cross_town          # a label copied into every episode row (report groups by it)
+    train:                        # optional: training runs, made before any evaluation
+      scenarios: [scenarios/train/drivevlm_sac.yaml]
+      seeds: [0, 1, 2]
+      overrides: {total_steps: 20000}      # any TrainConfig field
+    evaluate:
+      models: [trained, autopilot]   # run folders, reference policies; "trained": the
+                                     # runs of this sweep's train section
+      towns: [town01, town02, town03, town04, town05]
+      densities: [regular]
+      seeds: [0, 1, 2]
+      episodes: 10                # test routes per cell
+      max_steps: 3000
+
+Relative run folders are looked up under the sweep's output folder first (where its own
+training cells write ``train/<scenario>_s<seed>``), then from the working directory.
+Output: ``cells/<id>/`` per cell (``steps.parquet``, ``episodes.parquet``, ``status.json``
+written last), then ``steps.parquet``, ``episodes.parquet`` and ``cells.csv`` for the whole
+sweep. A cell that raises is recorded (status ``failed`` with its error); the others go on.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import time
+import traceback
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass, field, fields, replace
+from itertools import product
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    TextColumn,
+    TimeElapsedColumn,
+    TimeRemainingColumn,
+)
+
+from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell
+from drivevlm_sumo.evaluation.runner import write_parquet
+
+BACKENDS = ("local", "ray")
+SWEEP_KEYS = {"name", "protocol", "description", "train", "evaluate"}
+TRAIN_KEYS = {"scenarios", "seeds", "overrides"}
+EVAL_KEYS = {"models", "towns", "densities", "seeds", "episodes", "max_steps"}
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One unit of a sweep: a training run or an evaluation cell."""
+
+    id: str
+    kind: str  # "train" | "evaluate"
+    spec: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Sweep:
+    name: str
+    protocol: str
+    cells: tuple[Cell, ...]
+
+
+def _as_list(value: Any, where: str) -> list:
+    if value is None:
+        raise ConfigError(f"sweep: {where} is missing")
+    items = value if isinstance(value, list) else [value]
+    if not items:
+        raise ConfigError(f"sweep: {where} is empty")
+    return items
+
+
+def _check_keys(data: dict, allowed: set[str], where: str) -> None:
+    bad = sorted(set(data) - allowed)
+    if bad:
+        raise ConfigError(f"sweep {where}: unknown key(s) {bad}; allowed: {sorted(allowed)}")
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    """Read and expand a sweep file, naming what is wrong in it."""
+    from drivevlm_sumo.nets.registry import TOWNS
+
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except FileNotFoundError:
+        raise ConfigError(f"sweep file {str(path)!r} does not exist") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"sweep file {str(path)!r} is not valid YAML: {exc}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"sweep file {str(path)!r} must hold a mapping")
+    _check_keys(data, SWEEP_KEYS, str(path))
+    if "train" not in data and "evaluate" not in data:
+        raise ConfigError(f"sweep file {str(path)!r} has neither 'train' nor 'evaluate'")
+    name = str(data.get("name", path.stem))
+    protocol = str(data.get("protocol", name))
+    cells: list[Cell] = []
+    if "train" in data:
+        tr = data["train"] or {}
+        _check_keys(tr, TRAIN_KEYS, "train")
+        overrides = dict(tr.get("overrides") or {})
+        from drivevlm_sumo.training.config import TrainConfig, load_scenario
+
+        known = {f.name for f in fields(TrainConfig)}
+        bad = sorted(set(overrides) - known)
+        if bad:
+            raise ConfigError(f"sweep train.overrides: unknown key(s) {bad}")
+        for scenario, seed in product(
+            _as_list(tr.get("scenarios"), "train.scenarios"),
+            _as_list(tr.get("seeds", [0]), "train.seeds"),
+        ):
+            load_scenario(scenario)  # a bad scenario fails now, not in a worker
+            run = f"{Path(scenario).stem}_s{seed}"
+            cells.append(
+                Cell(
+                    f"train__{run}",
+                    "train",
+                    {"scenario": str(scenario), "seed": int(seed), "run": run, **overrides},
+                )
+            )
+    if "evaluate" in data:
+        ev = data["evaluate"] or {}
+        _check_keys(ev, EVAL_KEYS, "evaluate")
+        towns = _as_list(ev.get("towns", ["town02"]), "evaluate.towns")
+        for t in towns:
+            if t not in TOWNS:
+                raise unknown_choice("town", t, TOWNS)
+        densities = _as_list(ev.get("densities", ["regular"]), "evaluate.densities")
+        for d in densities:
+            from drivevlm_sumo.config import DENSITIES
+
+            if isinstance(d, str) and d not in DENSITIES:
+                raise unknown_choice("density", d, tuple(DENSITIES))
+        models: list[str] = []
+        for m in _as_list(ev.get("models"), "evaluate.models"):
+            if m == "trained":  # every run this sweep trains
+                models += [f"train/{c.spec['run']}" for c in cells if c.kind == "train"]
+            else:
+                models.append(str(m))
+        for model, town, density, seed in product(
+            models,
+            towns,
+            densities,
+            _as_list(ev.get("seeds", [0, 1, 2]), "evaluate.seeds"),
+        ):
+            cell = EvalCell(
+                str(model),
+                town,
+                density,
+                int(seed),
+                int(ev.get("episodes", 10)),
+                ev.get("max_steps", 3000),
+                protocol,
+            )
+            cells.append(Cell(f"eval__{cell.key()}", "evaluate", cell.to_dict()))
+    ids = [c.id for c in cells]
+    if len(set(ids)) != len(ids):
+        raise ConfigError(f"sweep {str(path)!r} expands to duplicate cells")
+    return Sweep(name, protocol, tuple(cells))
+
+
+# --------------------------------------------------------------------------- one cell
+def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
+    """Run one cell in this process and write its results; returns its status. Errors
+    are caught and recorded, never raised."""
+    folder = out / "cells" / cell.id
+    folder.mkdir(parents=True, exist_ok=True)
+    t0 = time.time()
+    status: dict[str, Any] = {"id": cell.id, "kind": cell.kind}
+    try:
+        if cell.kind == "train":
+            _train_cell(cell, out)
+        else:
+            spec = dict(cell.spec)
+            spec["model"] = _resolve_model(spec["model"], out)
+            steps, episodes = evaluate_cell(EvalCell(**spec), progress=False)
+            write_parquet(steps, folder / "steps.parquet")
+            write_parquet(episodes, folder / "episodes.parquet")
+        status.update(status="done", error=None)
+    except Exception as exc:
+        status.update(
+            status="failed", error=f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=4)}"
+        )
+    status["seconds"] = round(time.time() - t0, 3)
+    _write_json(folder / "status.json", status)
+    return status
+
+
+def _train_cell(cell: Cell, out: Path) -> None:
+    from drivevlm_sumo.training.config import load_scenario
+    from drivevlm_sumo.training.train import train
+
+    spec = dict(cell.spec)
+    scenario, run = spec.pop("scenario"), spec.pop("run")
+    cfg = load_scenario(scenario)
+    cfg = replace(cfg, **spec)
+    train(cfg, out / "train" / run, progress=False)  # resumes a run that was cut off
+
+
+def _resolve_model(model: str, out: Path) -> str:
+    from drivevlm_sumo.policies import POLICIES
+
+    if model in POLICIES or Path(model).is_absolute():
+        return model
+    inside = out / model
+    return str(inside) if inside.exists() else model
+
+
+def _write_json(path: Path, data: dict[str, Any]) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(data, indent=1, default=str))
+    os.replace(tmp, path)
+
+
+def cell_status(cell: Cell, out: Path) -> dict[str, Any] | None:
+    path = out / "cells" / cell.id / "status.json"
+    if not path.is_file():
+        return None
+    try:
+        return json.loads(path.read_text())
+    except json.JSONDecodeError:
+        return None
+
+
+# --------------------------------------------------------------------------- back ends
+def _run_local(cells: list[Cell], out: Path, jobs: int, on_start, on_done) -> None:
+    """Each cell in a fresh process (libsumo: one simulation per process)."""
+    ctx = multiprocessing.get_context("forkserver")
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, max_tasks_per_child=1) as pool:
+        queue = list(cells)
+        running: dict[Future, Cell] = {}
+        while queue or running:
+            while queue and len(running) < jobs:
+                cell = queue.pop(0)
+                running[pool.submit(run_cell, cell, out)] = cell
+                on_start(cell)
+            finished, _ = wait(list(running), return_when=FIRST_COMPLETED)
+            for fut in finished:
+                cell = running.pop(fut)
+                try:
+                    status = fut.result()
+                except Exception as exc:  # the worker process itself died
+                    status = {"id": cell.id, "kind": cell.kind, "status": "failed"}
+                    status["error"] = f"worker process failed: {exc!r}"
+                    folder = out / "cells" / cell.id
+                    folder.mkdir(parents=True, exist_ok=True)
+                    _write_json(folder / "status.json", status)
+                on_done(cell, status)
+
+
+def _run_ray(
+    cells: list[Cell], out: Path, jobs: int, address: str | None, on_start, on_done
+) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--backend ray needs Ray: pip install 'drivevlm-sumo[ray]'") from None
+    started_here = not ray.is_initialized()
+    if started_here:
+        if address:
+            ray.init(address=address, log_to_driver=False)
+        else:
+            ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False)
+    remote = ray.remote(max_calls=1, num_cpus=1)(run_cell)  # a fresh worker per cell
+    try:
+        queue = list(cells)
+        running: dict[Any, Cell] = {}
+        while queue or running:
+            while queue and len(running) < jobs:
+                cell = queue.pop(0)
+                running[remote.remote(cell, out)] = cell
+                on_start(cell)
+            ready, _ = ray.wait(list(running), num_returns=1)
+            for ref in ready:
+                cell = running.pop(ref)
+                try:
+                    status = ray.get(ref)
+                except Exception as exc:
+                    status = {"id": cell.id, "kind": cell.kind, "status": "failed"}
+                    status["error"] = f"ray task failed: {exc!r}"
+                    folder = out / "cells" / cell.id
+                    folder.mkdir(parents=True, exist_ok=True)
+                    _write_json(folder / "status.json", status)
+                on_done(cell, status)
+    finally:
+        if started_here:
+            ray.shutdown()
+
+
+def run_sweep(
+    path: str | Path,
+    out: Path,
+    jobs: int = 1,
+    backend: str = "local",
+    ray_address: str | None = None,
+    progress: bool = True,
+) -> pd.DataFrame:
+    """Run every unfinished cell of a sweep, then gather the results; returns the cell
+    table (id, kind, status, error, seconds, skipped)."""
+    if backend not in BACKENDS:
+        raise unknown_choice("backend", backend, BACKENDS)
+    if jobs < 1:
+        raise ConfigError(f"--jobs must be >= 1, got {jobs}")
+    sweep = load_sweep(path)
+    out.mkdir(parents=True, exist_ok=True)
+    statuses: dict[str, dict[str, Any]] = {}
+    todo: dict[str, list[Cell]] = {"train": [], "evaluate": []}
+    for cell in sweep.cells:
+        st = cell_status(cell, out)
+        if st is not None and st.get("status") == "done":
+            statuses[cell.id] = {**st, "skipped": True}
+        else:
+            todo[cell.kind].append(cell)
+    counts = {"done": 0, "failed": 0, "running": 0}
+    bar = Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("running {task.fields[running]}, failed {task.fields[failed]}"),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+        disable=not progress,
+    )
+    pending = len(todo["train"]) + len(todo["evaluate"])
+    with bar:
+        task = bar.add_task(f"sweep {sweep.name}", total=pending, running=0, failed=0)
+
+        def on_start(cell: Cell) -> None:
+            counts["running"] += 1
+            bar.update(task, running=counts["running"])
+
+        def on_done(cell: Cell, status: dict[str, Any]) -> None:
+            counts["running"] -= 1
+            counts["done" if status.get("status") == "done" else "failed"] += 1
+            statuses[cell.id] = {**status, "skipped": False}
+            bar.update(task, advance=1, running=counts["running"], failed=counts["failed"])
+
+        for kind in ("train", "evaluate"):  # evaluations may use the sweep's own runs
+            if not todo[kind]:
+                continue
+            if backend == "ray":
+                _run_ray(todo[kind], out, jobs, ray_address, on_start, on_done)
+            else:
+                _run_local(todo[kind], out, jobs, on_start, on_done)
+    table = pd.DataFrame(
+        [
+            {
+                "id": c.id,
+                "kind": c.kind,
+                "status": statuses[c.id].get("status"),
+                "error": statuses[c.id].get("error"),
+                "seconds": statuses[c.id].get("seconds"),
+                "skipped": statuses[c.id].get("skipped", False),
+            }
+            for c in sweep.cells
+        ]
+    )
+    gather(sweep, out)
+    tmp = out / ".cells.csv.tmp"
+    table.to_csv(tmp, index=False)
+    os.replace(tmp, out / "cells.csv")
+    return table
+
+
+def gather(sweep: Sweep, out: Path) -> None:
+    """The finished evaluation cells' results, concatenated in cell order."""
+    steps, episodes = [], []
+    for cell in sweep.cells:
+        folder = out / "cells" / cell.id
+        st = cell_status(cell, out)
+        if cell.kind != "evaluate" or st is None or st.get("status") != "done":
+            continue
+        steps.append(pd.read_parquet(folder / "steps.parquet"))
+        episodes.append(pd.read_parquet(folder / "episodes.parquet"))
+    if episodes:
+        write_parquet(pd.concat(steps, ignore_index=True), out / "steps.parquet")
+        write_parquet(pd.concat(episodes, ignore_index=True), out / "episodes.parquet")

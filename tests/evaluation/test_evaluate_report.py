@@ -1,0 +1,205 @@
+"""evaluate, report and the analysis notebooks, on real runs and on hand-made results."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+import nbformat
+import pandas as pd
+import pytest
+from nbclient import NotebookClient
+from typer.testing import CliRunner
+
+from drivevlm_sumo.cli import app
+from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.evaluation.evaluate import evaluate
+from drivevlm_sumo.report import report
+from drivevlm_sumo.training.config import TrainConfig
+from drivevlm_sumo.training.train import train
+
+ANALYSIS = Path(__file__).parents[2] / "analysis"
+SMALL_PPO = {"n_steps": 64, "batch_size": 32, "n_epochs": 1, "net_arch": [32, 32]}
+
+
+def test_evaluate_writes_labelled_results_for_each_seed(tmp_path):
+    steps, eps = evaluate(
+        "autopilot",
+        "town02",
+        "empty",
+        seeds=(0, 1),
+        out=tmp_path,
+        episodes=2,
+        max_steps=80,
+        progress=False,
+    )
+    assert list(eps["seed"]) == [0, 0, 1, 1] and list(eps["route"]) == [0, 1, 0, 1]
+    assert set(eps["model"]) == {"autopilot"} and set(eps["protocol"]) == {"test"}
+    assert list(eps["episode_seed"]) == [0, 1, 1000, 1001]
+    for col in ("run", "policy", "reward", "algo", "town", "density", "seed", "AS", "SR"):
+        assert col in eps
+    assert set(steps["seed"]) == {0, 1} and set(steps["town"]) == {"town02"}
+    assert pd.read_parquet(tmp_path / "episodes.parquet").equals(eps)
+    with pytest.raises(ConfigError, match="unknown model 'nope'"):
+        evaluate("nope", seeds=(0,), progress=False)
+
+
+def test_a_trained_run_is_evaluated_and_reported_with_the_autopilot(tmp_path):
+    cfg = TrainConfig(
+        algo="ppo",
+        reward="drivevlm",
+        density="empty",
+        total_steps=128,
+        checkpoint_every=128,
+        algo_kwargs=SMALL_PPO,
+        max_episode_steps=30,
+    )
+    train(cfg, tmp_path / "train" / "drivevlm_ppo_s0", progress=False)
+    log = pd.read_csv(tmp_path / "train" / "drivevlm_ppo_s0" / "training_episodes.csv")
+    assert len(log) >= 4 and log["total_steps"].is_monotonic_increasing
+    res = CliRunner().invoke(
+        app,
+        [
+            "evaluate",
+            "--model",
+            str(tmp_path / "train" / "drivevlm_ppo_s0"),
+            "--density",
+            "empty",
+            "--seeds",
+            "0",
+            "--episodes",
+            "1",
+            "--max-steps",
+            "40",
+            "--out",
+            str(tmp_path / "eval_trained"),
+            "--no-progress",
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    assert "drivevlm-ppo" in res.output and "SR" in res.output
+    eps = pd.read_parquet(tmp_path / "eval_trained" / "episodes.parquet")
+    assert eps["reward"].iloc[0] == "drivevlm" and eps["algo"].iloc[0] == "ppo"
+    evaluate("autopilot", "town02", "empty", (0,), tmp_path / "eval_auto", 1, 40, False)
+    text = report(tmp_path)
+    assert "## Training" in text and "drivevlm-ppo" in text and "autopilot" in text
+    assert (tmp_path / "report" / "training_curves.png").stat().st_size > 10_000
+    assert (tmp_path / "report" / "test.csv").exists()
+
+
+def _hand_made_results(root: Path) -> None:
+    """Two models x two seeds on the test protocol, one model on two towns, and a
+    training run with a known log."""
+    rows = []
+    for model, seed, sr, as_, ac, cs in (
+        ("a", 0, True, 10.0, 0, math.nan),
+        ("a", 1, False, 20.0, 2, 5.0),
+        ("b", 0, True, 30.0, 0, math.nan),
+        ("b", 1, True, 30.0, 0, math.nan),
+    ):
+        rows.append(
+            {
+                "run": model,
+                "model": model,
+                "policy": model,
+                "seed": seed,
+                "protocol": "test",
+                "town": "town02",
+                "density": "regular",
+                "AS": as_,
+                "TD": 100.0 * (seed + 1),
+                "RC": 1.0,
+                "CS": cs,
+                "AC": ac,
+                "SR": sr,
+                "collided": ac > 0,
+                "ExtCol": 0,
+                "steps": 100,
+            }
+        )
+    for town, sr in (("town01", False), ("town03", True)):
+        rows.append(
+            {
+                "run": "a",
+                "model": "a",
+                "policy": "a",
+                "seed": 0,
+                "protocol": "cross_town",
+                "town": town,
+                "density": "regular",
+                "AS": 12.0,
+                "TD": 50.0,
+                "RC": 0.5,
+                "CS": math.nan,
+                "AC": 0,
+                "SR": sr,
+                "collided": False,
+                "ExtCol": 0,
+                "steps": 50,
+            }
+        )
+    (root / "sweep").mkdir(parents=True)
+    pd.DataFrame(rows).to_parquet(root / "sweep" / "episodes.parquet")
+    run = root / "train" / "drivevlm_sac_s0"
+    run.mkdir(parents=True)
+    (run / "run.json").write_text(json.dumps({"reward": "drivevlm", "algo": "sac", "seed": 0}))
+    log = pd.DataFrame(
+        {
+            "total_steps": [100, 200, 300, 400],
+            "AS": [10.0, 20.0, 20.0, 30.0],
+            "TD": [100.0, 200.0, 300.0, 400.0],
+            "RC": [0.0, 1.0, 1.0, 2.0],
+            "CS": [10.0, math.nan, math.nan, math.nan],
+            "AC": [2, 0, 0, 0],
+            "collided": [True, False, False, False],
+            "ExtCol": [1, 0, 0, 0],
+            "steps": [100, 100, 100, 100],
+        }
+    )
+    log.to_csv(run / "training_episodes.csv", index=False)
+
+
+def test_report_reproduces_the_expected_table_rows(tmp_path):
+    _hand_made_results(tmp_path)
+    res = CliRunner().invoke(app, ["report", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    test_md = (tmp_path / "report" / "test.md").read_text().splitlines()
+    assert test_md[0] == "| model | AS | RC | TD | CS | SR | AC |"
+    # a: AS 15 ± 7.07, TD 150 ± 70.71, CS (0, 5) -> 2.5 ± 3.54, SR 0.5 ± 0.71, AC 1 ± 1.41
+    assert test_md[2] == (
+        "| a | 15.00 ± 7.07 | 1.00 ± 0.00 | 150.00 ± 70.71 | 2.50 ± 3.54 | 0.50 ± 0.71 "
+        "| 1.00 ± 1.41 |"
+    )
+    assert test_md[3].startswith("| b | 30.00 ± 0.00 | 1.00 ± 0.00 | 150.00 ± 70.71 | 0.00")
+    cross = (tmp_path / "report" / "cross_town.md").read_text().splitlines()
+    assert cross[0].startswith("| town | model |") and len(cross) == 4
+    assert cross[2].startswith("| town01 | a |") and "| 0.00 ± 0.00 | 0.00 ± 0.00 |" in cross[2]
+    train_md = (tmp_path / "report" / "training.md").read_text().splitlines()
+    # 4 episodes, 400 steps, 2 collisions at 10 km/h, 1 km: CR 0.25, CS 20/400 = 0.05,
+    # ICT 200, DCF 2 per km, TCF 5 per 1000 steps
+    assert train_md[2] == (
+        "| drivevlm-sac | 20.00 ± 0.00 | 1.00 ± 0.00 | 250.00 ± 0.00 | 0.05 ± 0.00 "
+        "| 0.25 ± 0.00 | 200.00 ± 0.00 | 2.00 ± 0.00 | 5.00 ± 0.00 |"
+    )
+    assert (tmp_path / "report" / "training_curves.png").exists()
+    empty = tmp_path / "nothing"
+    empty.mkdir()
+    res = CliRunner().invoke(app, ["report", str(empty)])
+    assert res.exit_code == 2 and "no training runs" in res.output
+
+
+@pytest.mark.parametrize("name", ["test_tables.ipynb", "training_curves.ipynb"])
+def test_the_analysis_notebooks_execute(tmp_path, name, monkeypatch):
+    _hand_made_results(tmp_path)
+    monkeypatch.setenv("DRIVEVLM_RESULTS", str(tmp_path))
+    nb = nbformat.read(ANALYSIS / name, as_version=4)
+    NotebookClient(
+        nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(ANALYSIS)}}
+    ).execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert not [o for o in outputs if o.get("output_type") == "error"]
+    text = json.dumps([o.get("data", o.get("text", "")) for o in outputs], ensure_ascii=False)
+    assert ("15.00 ± 7.07" in text) if name == "test_tables.ipynb" else ("drivevlm-sac" in text)
+    assert os.environ["DRIVEVLM_RESULTS"] == str(tmp_path)

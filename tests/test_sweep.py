@@ -1,0 +1,94 @@
+"""Sweeps: grid expansion, local processes, resume, recorded failures, Ray."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from drivevlm_sumo.cli import app
+from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.sweep import load_sweep, run_sweep
+
+SWEEP = """
+name: tiny
+protocol: test
+evaluate:
+  models: {models}
+  towns: [town02]
+  densities: [empty]
+  seeds: [0]
+  episodes: 1
+  max_steps: 60
+"""
+METRICS = ["AS", "TD", "RC", "AC", "SR", "steps", "termination_reason", "seed", "model"]
+
+
+def _write(tmp_path, models="[autopilot, stationary]"):
+    path = tmp_path / "sweep.yaml"
+    path.write_text(SWEEP.format(models=models))
+    return path
+
+
+def test_the_paper_sweeps_expand_into_their_grids():
+    from pathlib import Path
+
+    folder = Path(__file__).parents[1] / "scenarios" / "sweeps"
+    cross = load_sweep(folder / "cross_town.yaml")
+    towns = {c.spec["town"] for c in cross.cells if c.kind == "evaluate"}
+    assert towns == {"town01", "town02", "town03", "town04", "town05"}
+    density = load_sweep(folder / "density.yaml")
+    assert {c.spec["density"] for c in density.cells if c.kind == "evaluate"} == {
+        "empty",
+        "regular",
+        "dense",
+    }
+    test = load_sweep(folder / "test_town02.yaml")
+    n_models = len({c.spec["model"] for c in test.cells if c.kind == "evaluate"})
+    assert n_models == 13 * 3 + 1  # every experiment x 3 training seeds, and the autopilot
+    nrac = load_sweep(folder / "nrac_test.yaml")
+    assert nrac.protocol == "nrac" and any(c.kind == "train" for c in nrac.cells)
+
+
+def test_bad_sweep_files_are_named(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("evaluate: {models: [autopilot], towns: [town9]}\n")
+    with pytest.raises(ConfigError, match="unknown town 'town9'"):
+        load_sweep(bad)
+    bad.write_text("evaluate: {models: [autopilot], speed: 3}\n")
+    with pytest.raises(ConfigError, match="unknown key.*'speed'"):
+        load_sweep(bad)
+    with pytest.raises(ConfigError, match="does not exist"):
+        load_sweep(tmp_path / "missing.yaml")
+
+
+def test_a_local_sweep_runs_resumes_and_records_a_failing_cell(tmp_path):
+    path = _write(tmp_path, "[autopilot, stationary, runs/no_such_run]")
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out), "--jobs", "2"])
+    assert res.exit_code == 1  # one cell failed, and the sweep still finished the others
+    cells = pd.read_csv(out / "cells.csv")
+    assert list(cells["status"]) == ["done", "done", "failed"]
+    assert "unknown model 'runs/no_such_run'" in cells["error"].iloc[2]
+    eps = pd.read_parquet(out / "episodes.parquet")
+    assert list(eps["model"]) == ["autopilot", "stationary"]
+    assert eps["TD"].iloc[1] < 1.0 < eps["TD"].iloc[0]  # the stationary policy stays put
+    done = sorted((out / "cells").glob("eval__autopilot*/episodes.parquet"))[0]
+    mtime = done.stat().st_mtime_ns
+    again = run_sweep(path, out, jobs=2, progress=False)
+    assert list(again["skipped"]) == [True, True, False]  # only the failed cell ran again
+    assert done.stat().st_mtime_ns == mtime
+    assert pd.read_parquet(out / "episodes.parquet").equals(eps)
+
+
+def test_the_ray_backend_gives_the_local_results(tmp_path):
+    pytest.importorskip("ray")
+    path = _write(tmp_path)
+    local = tmp_path / "local"
+    run_sweep(path, local, jobs=1, progress=False)
+    ray_out = tmp_path / "ray"
+    cells = run_sweep(path, ray_out, jobs=2, backend="ray", progress=False)
+    assert list(cells["status"]) == ["done", "done"], cells["error"].tolist()
+    a = pd.read_parquet(local / "episodes.parquet")[METRICS]
+    b = pd.read_parquet(ray_out / "episodes.parquet")[METRICS]
+    pd.testing.assert_frame_equal(a, b)
