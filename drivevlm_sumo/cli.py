@@ -198,6 +198,7 @@ def drive(
     routes: str = typer.Option("random", help="random | test (the town's 10 fixed routes)"),
     max_steps: int = typer.Option(3000, help="step limit per episode"),
     reward: str = typer.Option("none", help="a reward name: its value and terms are logged"),
+    strip: bool = typer.Option(False, help="also write bev_strip.png (BEV frames of the run)"),
 ) -> None:
     """Run a reference policy; writes steps.parquet and episodes.parquet."""
     try:
@@ -210,7 +211,7 @@ def drive(
             seed,
             routes,
             max_steps,
-            strip=False,
+            strip=strip,
             reward=reward,
         )
     except ConfigError as exc:
@@ -458,6 +459,8 @@ def report(
 def quickstart(
     out: Path = typer.Option(Path("quickstart_out"), help="output folder"),
     total_steps: int = typer.Option(12_000, help="SAC training steps"),
+    routes: int = typer.Option(10, help="test routes to evaluate on"),
+    max_steps: int = typer.Option(1500, help="step limit per test route"),
     progress: bool = typer.Option(True, help="show progress"),
 ) -> None:
     """The main job in ~10 minutes on 2 CPU cores: a short SAC run with the DriveVLM-RL
@@ -475,7 +478,7 @@ def quickstart(
             town="town02",
             density="regular",
             total_steps=total_steps,
-            checkpoint_every=max(total_steps // 4, 1),
+            checkpoint_every=3000,
             max_episode_steps=1000,
             algo_kwargs=QUICKSTART_SAC,
             env_kwargs={"bev": {"size": 160}},
@@ -489,7 +492,7 @@ def quickstart(
             ("autopilot", "autopilot"),
         ):
             _, eps = run_evaluation(
-                model, "town02", "regular", (0,), out / "eval" / name, 10, 1500, progress
+                model, "town02", "regular", (0,), out / "eval" / name, routes, max_steps, progress
             )
             parts.append(eps)
         console.rule("3/3 report")

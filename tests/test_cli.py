@@ -156,3 +156,18 @@ def test_drive_with_a_reward_logs_it_and_its_terms(tmp_path):
         app, ["plot-rewards", str(tmp_path / "steps.parquet"), "--episode", "5", "--out", str(out)]
     )
     assert res.exit_code == 2 and "episode 5 is not in the table" in res.output
+
+
+def test_quickstart_trains_evaluates_and_reports(tmp_path):
+    out = tmp_path / "qs"
+    args = ["quickstart", "--out", str(out), "--total-steps", "200", "--routes", "1"]
+    res = CliRunner().invoke(app, [*args, "--max-steps", "40", "--no-progress"])
+    assert res.exit_code == 0, res.output
+    assert "| autopilot |" in res.output and "| drivevlm-sac |" in res.output
+    assert (out / "train" / "drivevlm_sac" / "model.zip").exists()
+    for name in ("trained", "autopilot"):
+        eps = pd.read_parquet(out / "eval" / name / "episodes.parquet")
+        assert list(eps["route"]) == [0] and eps["steps"].iloc[0] <= 40
+    report = (out / "report" / "report.md").read_text()
+    assert "## Training" in report and "## test" in report
+    assert (out / "report" / "training_curves.png").exists()
