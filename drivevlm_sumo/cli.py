@@ -137,6 +137,11 @@ def _drive(
         raise unknown_choice("routes", routes, ["random", "test"])
     if episodes < 1:
         raise ConfigError(f"--episodes must be >= 1, got {episodes}")
+    env_kwargs: dict = {}
+    if Path(policy).is_dir():  # a trained run drives in the env it was trained in
+        from drivevlm_sumo.evaluation.evaluate import model_info
+
+        env_kwargs = model_info(policy)["env_kwargs"]
     job = DriveJob(
         policy=policy,
         town=town,
@@ -146,6 +151,7 @@ def _drive(
         routes=routes,
         max_steps=max_steps,
         reward=reward,
+        env_kwargs=env_kwargs,
     )
     frames: list = []
     steps, eps = run_job(job, frames=frames if strip else None)

@@ -123,6 +123,8 @@ def load_sweep(path: str | Path) -> Sweep:
             _as_list(tr.get("scenarios"), "train.scenarios"),
             _as_list(tr.get("seeds", [0]), "train.seeds"),
         ):
+            beside = path.parent / str(scenario)  # relative to the sweep file, else the cwd
+            scenario = str(beside) if beside.is_file() else str(scenario)
             load_scenario(scenario)  # a bad scenario fails now, not in a worker
             run = f"{Path(scenario).stem}_s{seed}"
             cells.append(

@@ -1,8 +1,13 @@
-"""Scene helpers shared by the tests (real SUMO actors placed by libsumo)."""
+"""Helpers shared by the tests: scenes (real SUMO actors placed by libsumo) and a local
+OpenAI-compatible chat server."""
 
 from __future__ import annotations
 
+import json
 import math
+import threading
+import time
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import libsumo
 import numpy as np
@@ -32,3 +37,52 @@ def standing_person(env, pid: str, ahead_m: float) -> tuple[np.ndarray, float]:
     libsumo.person.add(pid, walkway, 0.0)
     libsumo.person.appendWaitingStage(pid, 1000)
     return spot, 90.0 - math.degrees(st.yaw)
+
+
+class ChatServer:
+    """A minimal OpenAI-compatible /v1/chat/completions endpoint on localhost."""
+
+    def __init__(self, answer: str, delay_s: float = 0.0, fail_first: int = 0):
+        self.answer, self.delay_s, self.fail_first = answer, delay_s, fail_first
+        self.requests: list[dict] = []
+        outer = self
+
+        class Handler(BaseHTTPRequestHandler):
+            def log_message(self, *args):
+                pass
+
+            def do_POST(self):
+                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+                outer.requests.append(body)
+                if len(outer.requests) <= outer.fail_first:
+                    self.send_response(500)
+                    self.end_headers()
+                    return
+                time.sleep(outer.delay_s)
+                payload = {
+                    "id": "x",
+                    "object": "chat.completion",
+                    "created": 0,
+                    "model": body["model"],
+                    "choices": [
+                        {
+                            "index": 0,
+                            "finish_reason": "stop",
+                            "message": {"role": "assistant", "content": outer.answer},
+                        }
+                    ],
+                    "usage": {"prompt_tokens": 1, "completion_tokens": 1, "total_tokens": 2},
+                }
+                data = json.dumps(payload).encode()
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(data)))
+                self.end_headers()
+                self.wfile.write(data)
+
+        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
+        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
+
+    def close(self):
+        self.httpd.shutdown()

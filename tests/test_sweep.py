@@ -92,3 +92,38 @@ def test_the_ray_backend_gives_the_local_results(tmp_path):
     a = pd.read_parquet(local / "episodes.parquet")[METRICS]
     b = pd.read_parquet(ray_out / "episodes.parquet")[METRICS]
     pd.testing.assert_frame_equal(a, b)
+
+
+def test_a_sweep_trains_its_runs_then_evaluates_them(tmp_path):
+    from pathlib import Path
+
+    scenario = Path(__file__).parents[1] / "scenarios" / "train" / "chatscene_ppo.yaml"
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        f"""
+name: tiny_train
+protocol: nrac
+train:
+  scenarios: [{scenario}]
+  seeds: [0]
+  overrides:
+    total_steps: 64
+    density: empty
+    max_episode_steps: 30
+    algo_kwargs: {{n_steps: 64, batch_size: 32, n_epochs: 1, net_arch: [32, 32]}}
+evaluate:
+  models: [trained]
+  towns: [town02]
+  densities: [empty]
+  seeds: [0, 1]
+  episodes: 1
+  max_steps: 30
+"""
+    )
+    cells = run_sweep(path, tmp_path / "out", jobs=2, progress=False)
+    assert list(cells["kind"]) == ["train", "evaluate", "evaluate"]
+    assert list(cells["status"]) == ["done"] * 3, cells["error"].tolist()
+    assert (tmp_path / "out" / "train" / "chatscene_ppo_s0" / "model.zip").exists()
+    eps = pd.read_parquet(tmp_path / "out" / "episodes.parquet")
+    assert list(eps["model"]) == ["chatscene-ppo"] * 2 and list(eps["seed"]) == [0, 1]
+    assert set(eps["protocol"]) == {"nrac"} and set(eps["run"]) == {"chatscene_ppo_s0"}

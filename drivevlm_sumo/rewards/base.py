@@ -190,5 +190,13 @@ class Reward:
         assert pending.ctx is not None
         return self.compute(pending.ctx)
 
+    def annotate_batch(self, pendings: list[Pending]) -> list[tuple[float, dict[str, Any]]]:
+        """Several captured steps (the worker's batch); only for ``stateless_annotation``
+        rewards, whose annotation does not depend on the order of steps."""
+        return [self.annotate(p) for p in pendings]
+
+    # True: annotate keeps no state between steps, so a batch may mix envs and episodes
+    stateless_annotation = True
+
     def __call__(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
         return self.annotate(self.capture(ctx, detached=False))

@@ -247,6 +247,7 @@ class RoboCLIP(_Semantic):
     """
 
     name = "roboclip"
+    stateless_annotation = False  # a running mean over the episode
 
     def reset(self):
         self.total, self.frames = 0.0, 0

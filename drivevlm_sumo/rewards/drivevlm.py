@@ -33,12 +33,15 @@ def dynamic_pathway(
     cfg: RewardConfig,
     detections: list[dict[str, Any]],
     gate: int,
+    goal_dyn: str | None = None,
 ) -> tuple[float, str]:
     """Eqs. 5-6: when the gate is open, the describer reads the camera window and the
-    detections; the reward contrasts the positive goal with that description."""
+    detections (unless ``goal_dyn`` was already asked for); the reward contrasts the
+    positive goal with that description."""
     if not gate:
         return 0.0, ""
-    goal_dyn = sem.describe(ctx, detections)  # Eq. 5
+    if goal_dyn is None:
+        goal_dyn = sem.describe(ctx, detections)  # Eq. 5
     s_pos, s_dyn = sem.similarity("camera", ctx, [cfg.l_pos, goal_dyn])
     return gate * contrasting_goals(float(s_pos), float(s_dyn), cfg.alpha, cfg.beta), goal_dyn
 
@@ -94,16 +97,21 @@ class DriveVLMReward(Reward):
         state = self.shaping.state_factors(ctx.lateral_m, ctx.heading_error_rad)
         return Pending(ctx=self._detach(ctx, detached), state=state)
 
-    def annotate(self, pending: Pending) -> tuple[float, dict[str, Any]]:
+    def annotate(
+        self,
+        pending: Pending,
+        seen: tuple[list[dict[str, Any]], int, str | None] | None = None,
+    ) -> tuple[float, dict[str, Any]]:
+        """The reward of a captured step; ``seen`` = (detections, gate, description) when
+        the batch already asked for them."""
         ctx, cfg = pending.ctx, self.cfg
         assert ctx is not None
         r_static = static_pathway(self.semantics, ctx, cfg)
         terms: dict[str, Any] = {"r_static": r_static}
         r_dynamic = 0.0
         if self.dynamic:
-            detections = self.semantics.detect(ctx)
-            gate = attentional_gate(detections, cfg.critical_classes)
-            r_dynamic, goal_dyn = dynamic_pathway(self.semantics, ctx, cfg, detections, gate)
+            detections, gate, asked = seen if seen is not None else self._gate(ctx)
+            r_dynamic, goal_dyn = dynamic_pathway(self.semantics, ctx, cfg, detections, gate, asked)
             terms.update(r_dynamic=r_dynamic, gate=float(gate), goal_dyn=goal_dyn)
         r_combined, r_norm = reward_synthesis(r_static, r_dynamic, cfg)
         if self.dynamic:
@@ -117,6 +125,31 @@ class DriveVLMReward(Reward):
         )
         r_final = final_reward(r_shaping, ctx, cfg)
         return r_final, {**terms, "r_norm": r_norm, **factors, "r_final": r_final}
+
+    def _gate(self, ctx: RewardContext) -> tuple[list[dict[str, Any]], int, None]:
+        detections = self.semantics.detect(ctx)
+        return detections, attentional_gate(detections, self.cfg.critical_classes), None
+
+    def annotate_batch(self, pendings: list[Pending]) -> list[tuple[float, dict[str, Any]]]:
+        """A batch, with the LVLM asked about all its gated steps at once (the client's
+        bounded concurrency, as the paper's vLLM server takes 24 sequences at a time);
+        the same rewards as one step at a time."""
+        describer = self.semantics.describer
+        if not self.dynamic or not hasattr(describer, "describe_many") or len(pendings) < 2:
+            return [self.annotate(p) for p in pendings]
+        ctxs = [p.ctx for p in pendings if p.ctx is not None]
+        assert len(ctxs) == len(pendings)
+        gates = [self._gate(ctx) for ctx in ctxs]
+        asked = [(c, d) for c, (d, g, _) in zip(ctxs, gates, strict=True) if g]
+        answers = iter(
+            describer.describe_many(
+                [(c.camera_window or [c.env.camera_frame()[0]], d) for c, d in asked]
+            )
+        )
+        return [
+            self.annotate(p, (d, g, next(answers) if g else None))
+            for p, (d, g, _) in zip(pendings, gates, strict=True)
+        ]
 
 
 class VLMRLReward(DriveVLMReward):

@@ -77,9 +77,11 @@ class RewardAnnotator:
     """The reward worker thread: annotates queued steps in batches every ``delta``
     env-loop steps (``threaded=False``: at once, in the caller; the synchronous mode).
 
-    One reward object per env keeps per-episode annotation state (RoboCLIP's running mean)
-    apart; steps of one env are annotated in their order. A back end error stops the
-    worker and is raised in the env loop at the next step.
+    Rewards whose annotation keeps no state annotate a batch at once (DriveVLM-RL asks the
+    LVLM about every gated step of the batch concurrently). Otherwise one reward object per
+    env keeps per-episode annotation state (RoboCLIP's running mean) apart and steps of one
+    env are annotated in their order. A back end error stops the worker and is raised in
+    the env loop at the next step.
     """
 
     def __init__(
@@ -201,11 +203,17 @@ class RewardAnnotator:
 
     def _annotate(self, jobs: list[_Job]) -> None:
         t0 = time.perf_counter()
-        for job in jobs:
+        if self.rewards[0].stateless_annotation:
+            results = self.rewards[0].annotate_batch([job.pending for job in jobs])
+        else:  # in order, per env, resetting at each episode's first step
+            results = []
+            for job in jobs:
+                reward = self.rewards[job.env]
+                if job.pending.first:
+                    reward.reset()
+                results.append(reward.annotate(job.pending))
+        for job, (value, terms) in zip(jobs, results, strict=True):
             reward = self.rewards[job.env]
-            if job.pending.first:
-                reward.reset()
-            value, terms = reward.annotate(job.pending)
             if not math.isfinite(value):
                 raise FloatingPointError(f"reward {reward.name} gave {value}")
             job.target.write(job.slot, float(value))

@@ -3,13 +3,11 @@ small chat-completions server the test starts."""
 
 from __future__ import annotations
 
-import json
-import threading
 import time
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import numpy as np
 import pytest
+from helpers import ChatServer
 
 from drivevlm_sumo.rewards.semantics.lvlm import LVLMDescriber, parse_selection
 from drivevlm_sumo.rewards.vocabulary import CLEAR_ROAD, REFERENCE_DESCRIPTIONS
@@ -36,55 +34,6 @@ PED = "A pedestrian is crossing the road ahead"
 )
 def test_parser_on_well_formed_malformed_and_empty_answers(answer, expected):
     assert parse_selection(answer) == expected
-
-
-class ChatServer:
-    """A minimal OpenAI-compatible /v1/chat/completions endpoint on localhost."""
-
-    def __init__(self, answer: str, delay_s: float = 0.0, fail_first: int = 0):
-        self.answer, self.delay_s, self.fail_first = answer, delay_s, fail_first
-        self.requests: list[dict] = []
-        outer = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def log_message(self, *args):
-                pass
-
-            def do_POST(self):
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                outer.requests.append(body)
-                if len(outer.requests) <= outer.fail_first:
-                    self.send_response(500)
-                    self.end_headers()
-                    return
-                time.sleep(outer.delay_s)
-                payload = {
-                    "id": "x",
-                    "object": "chat.completion",
-                    "created": 0,
-                    "model": body["model"],
-                    "choices": [
-                        {
-                            "index": 0,
-                            "finish_reason": "stop",
-                            "message": {"role": "assistant", "content": outer.answer},
-                        }
-                    ],
-                    "usage": {"prompt_tokens": 1, "completion_tokens": 1, "total_tokens": 2},
-                }
-                data = json.dumps(payload).encode()
-                self.send_response(200)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(data)))
-                self.end_headers()
-                self.wfile.write(data)
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
-        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
-
-    def close(self):
-        self.httpd.shutdown()
 
 
 FRAMES = [np.full((224, 224, 3), k * 40, np.uint8) for k in range(4)]

@@ -244,3 +244,50 @@ def test_a_synchronous_run_trains_too(tmp_path):
     model = train(cfg, tmp_path, progress=False)
     assert type(model).__name__ == "SAC" and model._n_updates > 0
     assert np.isfinite(model.replay_buffer.rewards[:64]).all()
+
+
+def test_a_batch_asks_the_lvlm_concurrently_and_gives_the_step_by_step_rewards():
+    import time
+
+    from helpers import ChatServer
+
+    from drivevlm_sumo.rewards import make_reward
+
+    server = ChatServer("SELECTION: A pedestrian is crossing the road ahead", delay_s=0.15)
+    cfg = {
+        "semantics": {
+            "describer": "openai-lvlm",
+            "lvlm_base_url": server.url,
+            "lvlm_concurrency": 4,
+            "lvlm_retries": 0,
+        }
+    }
+    env = gym.make(
+        "DriveVLMSumo-v0",
+        town="town02",
+        density="regular",
+        reward="drivevlm",
+        reward_config=cfg,
+        deferred_reward=True,
+        disable_env_checker=True,
+    )
+    try:
+        env.reset(seed=1)
+        pendings = [env.step(a[0])[4]["reward_pending"] for a in _actions(12)]
+        assert all(len(p.ctx.camera_window) >= 1 for p in pendings)  # images captured
+        one = make_reward("drivevlm", cfg)
+        t0 = time.perf_counter()
+        step_by_step = [one.annotate(p) for p in pendings]
+        t_seq = time.perf_counter() - t0
+        asked = len(server.requests)
+        assert asked >= 4  # the gate opened on some steps
+        batch = make_reward("drivevlm", cfg)
+        t0 = time.perf_counter()
+        together = batch.annotate_batch(pendings)
+        t_batch = time.perf_counter() - t0
+        assert len(server.requests) == 2 * asked  # the same gated steps, asked once each
+        assert [r for r, _ in together] == [r for r, _ in step_by_step]
+        assert t_batch < 0.6 * t_seq
+    finally:
+        env.close()
+        server.close()
