@@ -1,6 +1,10 @@
 """Exceptions with messages that name the bad value and what is allowed."""
 
 from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import yaml
 
 
 class ConfigError(ValueError):
@@ -10,3 +14,14 @@ class ConfigError(ValueError):
 def unknown_choice(kind: str, value: object, allowed: Iterable[object]) -> ConfigError:
     """The standard error for a name that is not in a registry."""
     return ConfigError(f"unknown {kind} {value!r}; allowed: {', '.join(map(str, allowed))}")
+
+
+def read_yaml(path: str | Path, what: str) -> Any:
+    """A YAML file's contents ({} when empty), or a ConfigError naming ``what`` is wrong."""
+    path = Path(path)
+    try:
+        return yaml.safe_load(path.read_text()) or {}
+    except FileNotFoundError:
+        raise ConfigError(f"{what} file {str(path)!r} does not exist") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{what} file {str(path)!r} is not valid YAML: {exc}") from None

@@ -39,7 +39,6 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
-import yaml
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
@@ -49,7 +48,7 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
-from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell
 from drivevlm_sumo.evaluation.runner import write_parquet
 
@@ -95,12 +94,7 @@ def load_sweep(path: str | Path) -> Sweep:
     from drivevlm_sumo.nets.registry import TOWNS
 
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except FileNotFoundError:
-        raise ConfigError(f"sweep file {str(path)!r} does not exist") from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"sweep file {str(path)!r} is not valid YAML: {exc}") from None
+    data = read_yaml(path, "sweep")
     if not isinstance(data, dict):
         raise ConfigError(f"sweep file {str(path)!r} must hold a mapping")
     _check_keys(data, SWEEP_KEYS, str(path))
@@ -228,6 +222,15 @@ def _write_json(path: Path, data: dict[str, Any]) -> None:
     os.replace(tmp, path)
 
 
+def _record_failure(cell: Cell, out: Path, error: str) -> dict[str, Any]:
+    """The status of a cell whose worker died before it could write its own."""
+    status = {"id": cell.id, "kind": cell.kind, "status": "failed", "error": error}
+    folder = out / "cells" / cell.id
+    folder.mkdir(parents=True, exist_ok=True)
+    _write_json(folder / "status.json", status)
+    return status
+
+
 def cell_status(cell: Cell, out: Path) -> dict[str, Any] | None:
     path = out / "cells" / cell.id / "status.json"
     if not path.is_file():
@@ -256,11 +259,7 @@ def _run_local(cells: list[Cell], out: Path, jobs: int, on_start, on_done) -> No
                 try:
                     status = fut.result()
                 except Exception as exc:  # the worker process itself died
-                    status = {"id": cell.id, "kind": cell.kind, "status": "failed"}
-                    status["error"] = f"worker process failed: {exc!r}"
-                    folder = out / "cells" / cell.id
-                    folder.mkdir(parents=True, exist_ok=True)
-                    _write_json(folder / "status.json", status)
+                    status = _record_failure(cell, out, f"worker process failed: {exc!r}")
                 on_done(cell, status)
 
 
@@ -292,11 +291,7 @@ def _run_ray(
                 try:
                     status = ray.get(ref)
                 except Exception as exc:
-                    status = {"id": cell.id, "kind": cell.kind, "status": "failed"}
-                    status["error"] = f"ray task failed: {exc!r}"
-                    folder = out / "cells" / cell.id
-                    folder.mkdir(parents=True, exist_ok=True)
-                    _write_json(folder / "status.json", status)
+                    status = _record_failure(cell, out, f"ray task failed: {exc!r}")
                 on_done(cell, status)
     finally:
         if started_here:

@@ -162,6 +162,21 @@ class Reward:
 
     def __init__(self, cfg: RewardConfig):
         self.cfg = cfg
+        self._semantics: Any = None
+
+    @property
+    def semantics(self) -> Any:
+        """The semantic back ends (``Semantics``), built on first use: the env side of a
+        deferred run captures steps and never loads a model."""
+        if self._semantics is None:
+            from drivevlm_sumo.rewards.semantics import make_semantics
+
+            self._semantics = make_semantics(self.cfg.semantics)
+        return self._semantics
+
+    @semantics.setter
+    def semantics(self, value: Any) -> None:
+        self._semantics = value
 
     def reset(self) -> None:
         """A new episode begins."""

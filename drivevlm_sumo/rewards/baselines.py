@@ -12,9 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from drivevlm_sumo.rewards.base import Reward, RewardConfig
+from drivevlm_sumo.rewards.base import Reward
 from drivevlm_sumo.rewards.context import RewardContext
-from drivevlm_sumo.rewards.semantics import Semantics, make_semantics
 
 LANE_HALF_WIDTH_M = 1.75  # the towns' 3.5 m lanes
 
@@ -200,20 +199,6 @@ class _Semantic(Reward):
     """A baseline that reads the semantic back end on the BEV."""
 
     deferred = True  # the similarity runs in the reward worker
-
-    def __init__(self, cfg: RewardConfig):
-        super().__init__(cfg)
-        self._semantics: Semantics | None = None
-
-    @property
-    def semantics(self) -> Semantics:
-        if self._semantics is None:
-            self._semantics = make_semantics(self.cfg.semantics)
-        return self._semantics
-
-    @semantics.setter
-    def semantics(self, value: Semantics) -> None:
-        self._semantics = value
 
     def sims(self, ctx) -> tuple[float, float]:
         s_pos, s_neg = self.semantics.similarity("bev", ctx, [self.cfg.l_pos, self.cfg.l_neg])

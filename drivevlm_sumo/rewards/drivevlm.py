@@ -7,7 +7,7 @@ from typing import Any
 
 from drivevlm_sumo.rewards.base import Pending, Reward, RewardConfig
 from drivevlm_sumo.rewards.context import RewardContext
-from drivevlm_sumo.rewards.semantics import Semantics, make_semantics
+from drivevlm_sumo.rewards.semantics import Semantics
 from drivevlm_sumo.rewards.shaping import ShapingState, f_speed, normalise
 
 
@@ -76,19 +76,6 @@ class DriveVLMReward(Reward):
         self.needs_camera = self.dynamic and sem.needs_images
         self.needs_detections = self.dynamic and sem.detector == "groundtruth"
         self.shaping = ShapingState(cfg.shaping)
-        self._semantics: Semantics | None = None
-
-    @property
-    def semantics(self) -> Semantics:
-        """The back ends, built on first use (the env side of a deferred run never loads
-        a model)."""
-        if self._semantics is None:
-            self._semantics = make_semantics(self.cfg.semantics)
-        return self._semantics
-
-    @semantics.setter
-    def semantics(self, value: Semantics) -> None:
-        self._semantics = value
 
     def reset(self) -> None:
         self.shaping.reset()

@@ -6,9 +6,7 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 
 ALGOS = ("sac", "ppo")
 ANNOTATION_MODES = ("async", "sync")
@@ -98,12 +96,9 @@ class TrainConfig:
 def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:
     """A TrainConfig from a scenario YAML file (its ``train:`` mapping), then overrides."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except FileNotFoundError:
-        raise ConfigError(f"scenario file {str(path)!r} does not exist") from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"scenario file {str(path)!r} is not valid YAML: {exc}") from None
+    data = read_yaml(path, "scenario")
+    if not isinstance(data, dict):
+        raise ConfigError(f"scenario file {str(path)!r} must hold a mapping")
     values = data.get("train", data)
     if not isinstance(values, dict):
         raise ConfigError(f"scenario file {str(path)!r}: 'train' must be a mapping")
