@@ -419,10 +419,20 @@ def sweep(
     backend: str = typer.Option("local", help="local (processes) | ray"),
     ray_address: str = typer.Option(None, help="an existing Ray cluster (default: local Ray)"),
     progress: bool = typer.Option(True, help="show progress"),
+    list_cells: bool = typer.Option(False, "--list", help="list the cells and their status"),
 ) -> None:
     """Run a sweep's grid of training and evaluation cells, resumably."""
-    from drivevlm_sumo.sweep import run_sweep
+    from drivevlm_sumo.sweep import cell_status, load_sweep, run_sweep
 
+    if list_cells:
+        try:
+            grid = load_sweep(file)
+        except ConfigError as exc:
+            _fail(exc)
+        for cell in grid.cells:
+            st = cell_status(cell, out)
+            console.print(f"{cell.id}  {st['status'] if st else 'to run'}", markup=False)
+        return
     try:
         cells = run_sweep(file, out, jobs, backend, ray_address, progress)
     except ConfigError as exc:

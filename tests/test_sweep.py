@@ -79,6 +79,8 @@ def test_a_local_sweep_runs_resumes_and_records_a_failing_cell(tmp_path):
     assert list(again["skipped"]) == [True, True, False]  # only the failed cell ran again
     assert done.stat().st_mtime_ns == mtime
     assert pd.read_parquet(out / "episodes.parquet").equals(eps)
+    listed = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out), "--list"])
+    assert [line.split()[-1] for line in listed.output.splitlines()] == ["done", "done", "failed"]
 
 
 def test_the_ray_backend_gives_the_local_results(tmp_path):

@@ -291,3 +291,26 @@ def test_a_batch_asks_the_lvlm_concurrently_and_gives_the_step_by_step_rewards()
     finally:
         env.close()
         server.close()
+
+
+def test_subprocess_envs_send_their_captured_steps_to_the_worker(tmp_path):
+    cfg = TrainConfig(
+        algo="sac",
+        reward="drivevlm",
+        density="regular",
+        total_steps=96,
+        n_envs=2,
+        checkpoint_every=96,
+        algo_kwargs=SMALL,
+        max_episode_steps=40,
+        n_warmup=32,
+    )
+    model = train(cfg, tmp_path, progress=False)
+    buffer = model.replay_buffer
+    assert buffer.n_envs == 2 and model._n_updates > 0
+    stored = buffer.pos  # 48 steps of 2 envs
+    assert stored == 48 and buffer.ready[:stored].all()
+    assert np.isfinite(buffer.rewards[:stored]).all()
+    # both envs' rewards are the DriveVLM-RL ones: in [0, 1], or the -10 penalty
+    r = buffer.rewards[:stored]
+    assert ((r >= 0) & (r <= 1) | (r == -10)).all()
