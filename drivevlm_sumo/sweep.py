@@ -147,6 +147,8 @@ def load_sweep(path: str | Path) -> Sweep:
                 models += [f"train/{c.spec['run']}" for c in cells if c.kind == "train"]
             else:
                 models.append(str(m))
+        if not models:
+            raise ConfigError(f"sweep {str(path)!r}: 'trained' names no run (no train section)")
         for model, town, density, seed in product(
             models,
             towns,

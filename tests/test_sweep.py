@@ -60,6 +60,13 @@ def test_bad_sweep_files_are_named(tmp_path):
         load_sweep(bad)
     with pytest.raises(ConfigError, match="does not exist"):
         load_sweep(tmp_path / "missing.yaml")
+    bad.write_text("evaluate: {models: [trained]}\n")
+    with pytest.raises(ConfigError, match="'trained' names no run"):
+        load_sweep(bad)
+    bad.write_text(
+        "evaluate: {models: [autopilot], densities: [{vehicle: 5}, {vehicle: 9}], seeds: [0]}\n"
+    )
+    assert len({c.id for c in load_sweep(bad).cells}) == 2  # two custom mixes, two cells
 
 
 def test_a_local_sweep_runs_resumes_and_records_a_failing_cell(tmp_path):

@@ -9,6 +9,7 @@ seed and protocol columns.
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -38,7 +39,11 @@ class EvalCell:
 
     def key(self) -> str:
         """A file-name-safe id for the cell."""
-        density = self.density if isinstance(self.density, str) else "custom"
+        if isinstance(self.density, str):
+            density = self.density
+        else:  # a dict of counts: a short digest keeps different mixes apart
+            text = json.dumps(self.density, sort_keys=True, default=str)
+            density = "custom" + hashlib.sha1(text.encode()).hexdigest()[:8]
         return f"{model_label(self.model)}__{self.town}__{density}__s{self.seed}"
 
     def to_dict(self) -> dict[str, Any]:
