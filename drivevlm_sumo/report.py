@@ -27,6 +27,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from drivevlm_sumo.evaluation.evaluate import run_model_name  # noqa: E402
 from drivevlm_sumo.evaluation.metrics import (  # noqa: E402
     TEST_COLUMNS,
     TRAIN_COLUMNS,
@@ -90,7 +91,7 @@ def training_table(root: Path) -> pd.DataFrame:
             continue
         rows.append(
             {
-                "model": f"{cfg.get('reward')}-{cfg.get('algo')}",
+                "model": run_model_name(cfg),
                 "run": run.name,
                 "seed": cfg.get("seed", 0),
                 "steps": int(log["total_steps"].iloc[-1]),

@@ -55,6 +55,13 @@ def model_label(model: str) -> str:
     return model if model in POLICIES else Path(model).name
 
 
+def run_model_name(cfg: dict[str, Any]) -> str:
+    """A training run's table row: ``<reward>-<algo>``, ``-nrac`` when it was trained with
+    no reward after collision (§4.5), so its seeds pool and the variants stay apart."""
+    nrac = (cfg.get("reward_config") or {}).get("no_reward_after_collision", False)
+    return f"{cfg.get('reward')}-{cfg.get('algo')}" + ("-nrac" if nrac else "")
+
+
 def model_info(model: str) -> dict[str, Any]:
     """Labels and env settings of a model: reference policies have no reward or algo;
     a trained run reports its training reward and algorithm and the env settings it was
@@ -74,7 +81,7 @@ def model_info(model: str) -> dict[str, Any]:
     cfg = json.loads((run / "run.json").read_text()) if (run / "run.json").is_file() else {}
     return {
         "run": run.name,
-        "model": f"{cfg.get('reward')}-{cfg.get('algo')}",  # the table row: seeds pooled
+        "model": run_model_name(cfg),
         "policy": "trained",
         "reward": cfg.get("reward"),
         "algo": cfg.get("algo"),

@@ -159,6 +159,17 @@ def _hand_made_results(root: Path) -> None:
         }
     )
     log.to_csv(run / "training_episodes.csv", index=False)
+    nrac = root / "train" / "drivevlm_sac_nrac_s0"  # the same model without the penalty
+    nrac.mkdir(parents=True)
+    cfg = {
+        "reward": "drivevlm",
+        "algo": "sac",
+        "reward_config": {"no_reward_after_collision": True},
+    }
+    (nrac / "run.json").write_text(json.dumps(cfg))
+    log.assign(AC=0, collided=False, CS=math.nan).to_csv(
+        nrac / "training_episodes.csv", index=False
+    )
 
 
 def test_report_reproduces_the_expected_table_rows(tmp_path):
@@ -183,6 +194,8 @@ def test_report_reproduces_the_expected_table_rows(tmp_path):
         "| drivevlm-sac | 20.00 ± 0.00 | 1.00 ± 0.00 | 250.00 ± 0.00 | 0.05 ± 0.00 "
         "| 0.25 ± 0.00 | 200.00 ± 0.00 | 2.00 ± 0.00 | 5.00 ± 0.00 |"
     )
+    assert train_md[3].startswith("| drivevlm-sac-nrac | 20.00 ± 0.00 |")  # kept apart
+    assert "| 0.00 ± 0.00 | 0.00 ± 0.00 | n/a |" in train_md[3]  # CS, CR; ICT without hits
     assert (tmp_path / "report" / "training_curves.png").exists()
     empty = tmp_path / "nothing"
     empty.mkdir()
