@@ -391,8 +391,11 @@ def evaluate(
     out: Path = typer.Option(Path("runs/eval"), help="output folder"),
     progress: bool = typer.Option(True, help="show progress"),
 ) -> None:
-    """A policy on the test routes over several seeds; writes steps/episodes parquet and
-    prints the paper's test table (AS, RC, TD, CS, SR, AC)."""
+    """A policy on the test routes over several seeds, with the paper's test table.
+
+    Writes steps.parquet and episodes.parquet and prints AS, RC, TD, CS, SR and AC as
+    mean ± std over the seeds.
+    """
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
 
     try:
@@ -479,9 +482,11 @@ def quickstart(
     max_steps: int = typer.Option(1500, help="step limit per test route"),
     progress: bool = typer.Option(True, help="show progress"),
 ) -> None:
-    """The main job in ~10 minutes on 2 CPU cores: a short SAC run with the DriveVLM-RL
-    reward (ground truth) on town02, then it and the autopilot on the town02 test routes;
-    writes the summary table and the training curves."""
+    """The main job (~8 minutes on 2 cores): train, evaluate, report.
+
+    A short SAC run with the DriveVLM-RL reward (ground truth) on town02, then it and the
+    autopilot on the town02 test routes; writes the tables and the training curves.
+    """
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
     from drivevlm_sumo.report import report as make_report
     from drivevlm_sumo.training.config import TrainConfig
