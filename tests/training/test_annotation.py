@@ -314,3 +314,49 @@ def test_subprocess_envs_send_their_captured_steps_to_the_worker(tmp_path):
     # both envs' rewards are the DriveVLM-RL ones: in [0, 1], or the -10 penalty
     r = buffer.rewards[:stored]
     assert ((r >= 0) & (r <= 1) | (r == -10)).all()
+
+
+def test_openclip_rewards_annotated_later_equal_the_synchronous_ones():
+    """Images travel with the captured step: the worker's OpenCLIP sees the same BEV and
+    camera frames as the env loop would have."""
+    cfg = {
+        "semantics": {
+            "similarity": "openclip",
+            "openclip_model": "ViT-S-32",
+            "openclip_pretrained": None,
+            "openclip_device": "cpu",
+        }
+    }
+
+    def make(deferred):
+        return gym.make(
+            "DriveVLMSumo-v0",
+            town="town02",
+            density="regular",
+            reward="drivevlm",
+            reward_config=cfg,
+            max_steps=200,
+            deferred_reward=deferred,
+            disable_env_checker=True,
+        )
+
+    actions = _actions(15)
+    live = make(False)  # one after the other: libsumo runs one simulation per process
+    try:
+        live_reward = live.get_wrapper_attr("reward_fn")
+        live.reset(seed=4)
+        expected = [live.step(a[0])[1] for a in actions]
+    finally:
+        live.close()
+    later = make(True)
+    try:
+        later.reset(seed=4)
+        pendings = [later.step(a[0])[4]["reward_pending"] for a in actions]
+    finally:
+        later.close()
+    assert pendings[-1].ctx.bev is not None and len(pendings[-1].ctx.camera_window) == 4
+    worker = RewardAnnotator("drivevlm", cfg, n_envs=1, threaded=False)
+    worker.rewards[0].semantics = live_reward.semantics  # the same (random) CLIP weights
+    got = [r for r, _ in worker.rewards[0].annotate_batch(pendings)]
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
+    assert len(set(np.round(got, 6))) > 1  # the images matter: not a constant
