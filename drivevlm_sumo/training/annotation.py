@@ -102,6 +102,7 @@ class RewardAnnotator:
         self._queue: deque[_Job] = deque()
         self._cond = threading.Condition()
         self._wake = self._busy = self._closing = False
+        self._in_progress = 0
         self._error: BaseException | None = None
         self._lags: list[int] = []
         self._backlog_max = 0
@@ -130,8 +131,8 @@ class RewardAnnotator:
 
     @property
     def backlog(self) -> int:
-        """Steps stored and not yet annotated."""
-        return len(self._queue)
+        """Steps stored and not yet annotated (queued, or in the batch being annotated)."""
+        return len(self._queue) + self._in_progress
 
     def flush(self) -> None:
         """Annotate everything queued and wait for it (checkpoints, PPO rollouts)."""
@@ -180,6 +181,7 @@ class RewardAnnotator:
             jobs = list(self._queue)
             self._queue.clear()
             self._busy = bool(jobs)
+            self._in_progress = len(jobs)
             return jobs
 
     def _run(self) -> None:
@@ -223,6 +225,7 @@ class RewardAnnotator:
                     self._terms.setdefault(k, []).append(float(v))
         self.annotated += len(jobs)
         self.time_annotating += time.perf_counter() - t0
+        self._in_progress = 0
         self._busy = False
 
 
