@@ -144,7 +144,18 @@ class TrainingMetrics(BaseCallback):
     reward terms, logged as ``drive/*`` and ``reward/*``. Every finished episode is also
     appended to ``training_episodes.csv`` in the run folder (the training curves)."""
 
-    COLUMNS = ("total_steps", "AS", "TD", "RC", "CS", "AC", "collided", "ExtCol", "steps")
+    COLUMNS = (
+        "total_steps",
+        "AS",
+        "TD",
+        "RC",
+        "CS",
+        "AC",
+        "collided",
+        "ExtCol",
+        "steps",
+        "termination_reason",
+    )
 
     def __init__(
         self, n_envs: int, annotator: RewardAnnotator | None = None, log: Path | None = None
@@ -162,7 +173,7 @@ class TrainingMetrics(BaseCallback):
             self.ext_total = int(done["ExtCol"].sum())
 
     @staticmethod
-    def _blank() -> dict[str, float]:
+    def _blank() -> dict[str, Any]:
         return {"steps": 0, "AC": 0, "ext": 0, "speed": 0.0, "TD": 0.0, "RC": 0.0, "impact": 0.0}
 
     def _on_step(self) -> bool:
@@ -185,11 +196,12 @@ class TrainingMetrics(BaseCallback):
                 if isinstance(v, int | float):
                     self._terms.setdefault(k, []).append(float(v))
             if done:
+                ep["termination_reason"] = info.get("termination_reason") or ""
                 self._finish(ep)
                 self._open[i] = self._blank()
         return True
 
-    def _finish(self, ep: dict[str, float]) -> None:
+    def _finish(self, ep: dict[str, Any]) -> None:
         row = {
             "total_steps": self.num_timesteps,
             "AS": ep["speed"] / max(ep["steps"], 1),
@@ -200,6 +212,7 @@ class TrainingMetrics(BaseCallback):
             "collided": ep["AC"] > 0,
             "ExtCol": ep["ext"],
             "steps": ep["steps"],
+            "termination_reason": ep.get("termination_reason", ""),
         }
         self.episodes.append(row)
         if self.log is not None:

@@ -59,6 +59,9 @@ def test_a_trained_run_is_evaluated_and_reported_with_the_autopilot(tmp_path):
     train(cfg, tmp_path / "train" / "drivevlm_ppo_s0", progress=False)
     log = pd.read_csv(tmp_path / "train" / "drivevlm_ppo_s0" / "training_episodes.csv")
     assert len(log) >= 4 and log["total_steps"].is_monotonic_increasing
+    reasons = {"time_limit", "collision", "off_lane", "stuck", "arrived", "route_distance"}
+    assert set(log["termination_reason"]) <= reasons
+    assert (log["termination_reason"] == "time_limit").sum() >= 1  # 30-step episodes
     res = CliRunner().invoke(
         app,
         [
