@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -128,20 +129,46 @@ def evaluate(
     max_steps: int | None = 3000,
     progress: bool = True,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Every seed's cell in turn; writes ``steps.parquet`` and ``episodes.parquet`` under
-    ``out`` (atomically) and returns (steps, episodes)."""
+    """Every seed's cell in turn; returns (steps, episodes).
+
+    With ``out``, each seed's results are kept under ``out/cells/<cell>/`` as soon as it is
+    done (parquet files, then ``cell.json``, atomically), so a re-run after an
+    interruption skips the seeds already evaluated with the same settings; the combined
+    ``steps.parquet`` and ``episodes.parquet`` are written at the end.
+    """
     if not seeds:
         raise ConfigError("evaluate needs at least one seed")
     model_info(model)  # a bad model name fails before anything runs
-    parts = [
-        evaluate_cell(EvalCell(model, town, density, s, episodes, max_steps), progress)
-        for s in seeds
-    ]
+    parts = []
+    for s in seeds:
+        cell = EvalCell(model, town, density, s, episodes, max_steps)
+        parts.append(_cached_cell(cell, out, progress))
     steps = pd.concat([p[0] for p in parts], ignore_index=True)
     eps = pd.concat([p[1] for p in parts], ignore_index=True)
     if out is not None:
         write_parquet(steps, out / "steps.parquet")
         write_parquet(eps, out / "episodes.parquet")
+    return steps, eps
+
+
+def _cached_cell(
+    cell: EvalCell, out: Path | None, progress: bool
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    if out is None:
+        return evaluate_cell(cell, progress)
+    folder = out / "cells" / cell.key()
+    marker = folder / "cell.json"
+    settings = json.dumps(cell.to_dict(), sort_keys=True, default=str)
+    if marker.is_file() and marker.read_text() == settings:
+        return pd.read_parquet(folder / "steps.parquet"), pd.read_parquet(
+            folder / "episodes.parquet"
+        )
+    steps, eps = evaluate_cell(cell, progress)
+    write_parquet(steps, folder / "steps.parquet")
+    write_parquet(eps, folder / "episodes.parquet")
+    tmp = folder / ".cell.json.tmp"
+    tmp.write_text(settings)
+    os.replace(tmp, marker)
     return steps, eps
 
 

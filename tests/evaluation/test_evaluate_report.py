@@ -42,6 +42,22 @@ def test_evaluate_writes_labelled_results_for_each_seed(tmp_path):
         assert col in eps
     assert set(steps["seed"]) == {0, 1} and set(steps["town"]) == {"town02"}
     assert pd.read_parquet(tmp_path / "episodes.parquet").equals(eps)
+    # each seed was kept as soon as it was done: a re-run (one more seed) reuses them
+    kept = sorted((tmp_path / "cells").glob("*/episodes.parquet"))
+    assert len(kept) == 2
+    mtimes = [p.stat().st_mtime_ns for p in kept]
+    _, again = evaluate(
+        "autopilot",
+        "town02",
+        "empty",
+        seeds=(0, 1, 2),
+        out=tmp_path,
+        episodes=2,
+        max_steps=80,
+        progress=False,
+    )
+    assert [p.stat().st_mtime_ns for p in kept] == mtimes
+    assert again.iloc[:4].equals(eps) and list(again["seed"])[4:] == [2, 2]
     with pytest.raises(ConfigError, match="unknown model 'nope'"):
         evaluate("nope", seeds=(0,), progress=False)
 
