@@ -158,7 +158,11 @@ def _cached_cell(
         return evaluate_cell(cell, progress)
     folder = out / "cells" / cell.key()
     marker = folder / "cell.json"
-    settings = json.dumps(cell.to_dict(), sort_keys=True, default=str)
+    stamp: dict[str, Any] = cell.to_dict()
+    if cell.model not in POLICIES:  # a retrained (or resumed) run is evaluated anew
+        st = (Path(cell.model) / "model.zip").stat()
+        stamp["model_zip"] = [st.st_size, st.st_mtime_ns]
+    settings = json.dumps(stamp, sort_keys=True, default=str)
     if marker.is_file() and marker.read_text() == settings:
         return pd.read_parquet(folder / "steps.parquet"), pd.read_parquet(
             folder / "episodes.parquet"

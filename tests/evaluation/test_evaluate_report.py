@@ -101,6 +101,14 @@ def test_a_trained_run_is_evaluated_and_reported_with_the_autopilot(tmp_path):
     assert "drivevlm-ppo" in res.output and "SR" in res.output
     eps = pd.read_parquet(tmp_path / "eval_trained" / "episodes.parquet")
     assert eps["reward"].iloc[0] == "drivevlm" and eps["algo"].iloc[0] == "ppo"
+    kept = next((tmp_path / "eval_trained" / "cells").glob("*/episodes.parquet"))
+    before = kept.stat().st_mtime_ns
+    model_zip = tmp_path / "train" / "drivevlm_ppo_s0" / "model.zip"
+    os.utime(model_zip, ns=(model_zip.stat().st_atime_ns, model_zip.stat().st_mtime_ns + 10**9))
+    evaluate(
+        str(model_zip.parent), "town02", "empty", (0,), tmp_path / "eval_trained", 1, 40, False
+    )
+    assert kept.stat().st_mtime_ns != before  # a changed model is evaluated again
     evaluate("autopilot", "town02", "empty", (0,), tmp_path / "eval_auto", 1, 40, False)
     text = report(tmp_path)
     assert "## Training" in text and "drivevlm-ppo" in text and "autopilot" in text
