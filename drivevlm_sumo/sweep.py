@@ -49,7 +49,7 @@ from rich.progress import (
 )
 
 from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
-from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell
+from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell, model_stamp
 from drivevlm_sumo.evaluation.runner import write_parquet
 
 BACKENDS = ("local", "ray")
@@ -178,13 +178,14 @@ def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
     folder = out / "cells" / cell.id
     folder.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
-    status: dict[str, Any] = {"id": cell.id, "kind": cell.kind}
+    status: dict[str, Any] = {"id": cell.id, "kind": cell.kind, "spec": cell.spec}
     try:
         if cell.kind == "train":
             _train_cell(cell, out)
         else:
             spec = dict(cell.spec)
             spec["model"] = _resolve_model(spec["model"], out)
+            status["model_zip"] = model_stamp(spec["model"])
             steps, episodes = evaluate_cell(EvalCell(**spec), progress=False)
             write_parquet(steps, folder / "steps.parquet")
             write_parquet(episodes, folder / "episodes.parquet")
@@ -222,6 +223,19 @@ def _write_json(path: Path, data: dict[str, Any]) -> None:
     tmp = path.with_name(f".{path.name}.tmp")
     tmp.write_text(json.dumps(data, indent=1, default=str))
     os.replace(tmp, path)
+
+
+def _finished(cell: Cell, status: dict[str, Any] | None, out: Path) -> bool:
+    """Done with the same settings (and, for an evaluation, the same model file)."""
+    if status is None or status.get("status") != "done":
+        return False
+    if json.dumps(status.get("spec"), sort_keys=True, default=str) != json.dumps(
+        cell.spec, sort_keys=True, default=str
+    ):
+        return False
+    if cell.kind == "evaluate":
+        return status.get("model_zip") == model_stamp(_resolve_model(cell.spec["model"], out))
+    return True
 
 
 def _record_failure(cell: Cell, out: Path, error: str) -> dict[str, Any]:
@@ -317,13 +331,18 @@ def run_sweep(
     sweep = load_sweep(path)
     out.mkdir(parents=True, exist_ok=True)
     statuses: dict[str, dict[str, Any]] = {}
-    todo: dict[str, list[Cell]] = {"train": [], "evaluate": []}
-    for cell in sweep.cells:
-        st = cell_status(cell, out)
-        if st is not None and st.get("status") == "done":
-            statuses[cell.id] = {**st, "skipped": True}
-        else:
-            todo[cell.kind].append(cell)
+
+    def unfinished(kind: str) -> list[Cell]:
+        """The cells of a phase still to run; the rest are marked skipped."""
+        todo = []
+        for cell in (c for c in sweep.cells if c.kind == kind):
+            st = cell_status(cell, out)
+            if _finished(cell, st, out):
+                statuses[cell.id] = {**(st or {}), "skipped": True}
+            else:
+                todo.append(cell)
+        return todo
+
     counts = {"done": 0, "failed": 0, "running": 0}
     bar = Progress(
         TextColumn("[bold]{task.description}"),
@@ -334,9 +353,8 @@ def run_sweep(
         TimeRemainingColumn(),
         disable=not progress,
     )
-    pending = len(todo["train"]) + len(todo["evaluate"])
     with bar:
-        task = bar.add_task(f"sweep {sweep.name}", total=pending, running=0, failed=0)
+        task = bar.add_task(f"sweep {sweep.name}", total=None, running=0, failed=0)
 
         def on_start(cell: Cell) -> None:
             counts["running"] += 1
@@ -348,13 +366,21 @@ def run_sweep(
             statuses[cell.id] = {**status, "skipped": False}
             bar.update(task, advance=1, running=counts["running"], failed=counts["failed"])
 
-        for kind in ("train", "evaluate"):  # evaluations may use the sweep's own runs
-            if not todo[kind]:
+        # evaluations may use the sweep's own runs: they are looked at once training is
+        # over (a retrained run's evaluations are redone)
+        for kind in ("train", "evaluate"):
+            todo = unfinished(kind)
+            if kind == "train":  # until the evaluations are known, count them all
+                rest = sum(c.kind == "evaluate" for c in sweep.cells)
+                bar.update(task, total=len(todo) + rest)
+            else:
+                bar.update(task, total=counts["done"] + counts["failed"] + len(todo))
+            if not todo:
                 continue
             if backend == "ray":
-                _run_ray(todo[kind], out, jobs, ray_address, on_start, on_done)
+                _run_ray(todo, out, jobs, ray_address, on_start, on_done)
             else:
-                _run_local(todo[kind], out, jobs, on_start, on_done)
+                _run_local(todo, out, jobs, on_start, on_done)
     table = pd.DataFrame(
         [
             {

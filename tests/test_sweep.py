@@ -136,3 +136,12 @@ evaluate:
     eps = pd.read_parquet(tmp_path / "out" / "episodes.parquet")
     assert list(eps["model"]) == ["chatscene-ppo"] * 2 and list(eps["seed"]) == [0, 1]
     assert set(eps["protocol"]) == {"nrac"} and set(eps["run"]) == {"chatscene_ppo_s0"}
+    assert list(run_sweep(path, tmp_path / "out", progress=False)["skipped"]) == [True] * 3
+    # more training steps: the run resumes, and its evaluations are redone (new model.zip)
+    path.write_text(path.read_text().replace("total_steps: 64", "total_steps: 128"))
+    again = run_sweep(path, tmp_path / "out", jobs=2, progress=False)
+    assert list(again["skipped"]) == [False] * 3 and list(again["status"]) == ["done"] * 3
+    import json
+
+    run = json.loads((tmp_path / "out" / "train" / "chatscene_ppo_s0" / "run.json").read_text())
+    assert run["total_steps"] == 128

@@ -63,6 +63,16 @@ def run_model_name(cfg: dict[str, Any]) -> str:
     return f"{cfg.get('reward')}-{cfg.get('algo')}" + ("-nrac" if nrac else "")
 
 
+def model_stamp(model: str) -> list[int] | None:
+    """Size and mtime of a trained run's model.zip (None for a reference policy or a run
+    not trained yet): kept results of a run whose model changed are redone."""
+    path = Path(model) / "model.zip"
+    if model in POLICIES or not path.is_file():
+        return None
+    st = path.stat()
+    return [st.st_size, st.st_mtime_ns]
+
+
 def model_info(model: str) -> dict[str, Any]:
     """Labels and env settings of a model: reference policies have no reward or algo;
     a trained run reports its training reward and algorithm and the env settings it was
@@ -158,10 +168,7 @@ def _cached_cell(
         return evaluate_cell(cell, progress)
     folder = out / "cells" / cell.key()
     marker = folder / "cell.json"
-    stamp: dict[str, Any] = cell.to_dict()
-    if cell.model not in POLICIES:  # a retrained (or resumed) run is evaluated anew
-        st = (Path(cell.model) / "model.zip").stat()
-        stamp["model_zip"] = [st.st_size, st.st_mtime_ns]
+    stamp = {**cell.to_dict(), "model_zip": model_stamp(cell.model)}
     settings = json.dumps(stamp, sort_keys=True, default=str)
     if marker.is_file() and marker.read_text() == settings:
         return pd.read_parquet(folder / "steps.parquet"), pd.read_parquet(
