@@ -25,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from drivevlm_sumo.evaluation.evaluate import run_model_name  # noqa: E402
@@ -124,26 +125,49 @@ def test_tables(episodes: pd.DataFrame) -> dict[str, tuple[pd.DataFrame, tuple[s
     return tables
 
 
+def model_curves(runs: list[Path], points: int = 200) -> dict[str, pd.DataFrame]:
+    """Per model (its runs are its seeds): each curve column's mean and std over the runs
+    on a common grid of env steps (up to the shortest run), ``<col>`` and ``<col>_std``."""
+    grouped: dict[str, list[pd.DataFrame]] = {}
+    for run in runs:
+        cfg, log = load_training_log(run)
+        if len(log):
+            grouped.setdefault(run_model_name(cfg), []).append(rolling_training_metrics(log))
+    out = {}
+    for model, curves in grouped.items():
+        start = max(float(c["total_steps"].iloc[0]) for c in curves)
+        end = min(float(c["total_steps"].iloc[-1]) for c in curves)
+        grid = np.linspace(start, end, points) if end > start else np.array([end])
+        table: dict[str, np.ndarray] = {"total_steps": grid}
+        for col in CURVE_COLUMNS:
+            ys = np.stack([np.interp(grid, c["total_steps"], c[col].astype(float)) for c in curves])
+            table[col] = np.nanmean(ys, axis=0) if np.isfinite(ys).any() else ys[0]
+            table[f"{col}_std"] = np.nanstd(ys, axis=0) if len(curves) > 1 else 0 * grid
+        out[model] = pd.DataFrame(table).assign(runs=len(curves))
+    return out
+
+
 def training_curves(root: Path, path: Path) -> Path | None:
-    """CR, ICT, DCF, AS, RC and TD against environment steps, one line per run."""
+    """CR, ICT, DCF, AS, RC and TD against environment steps: per model the mean over its
+    runs (seeds) with a band of one standard deviation, as the paper's figures."""
     runs = training_runs(root)
     if not runs:
         return None
     fig, axes = plt.subplots(2, 3, figsize=(13, 6.5))
-    for run in runs:
-        cfg, log = load_training_log(run)
-        if len(log) == 0:
-            continue
-        curves = rolling_training_metrics(log)
+    for model, curve in sorted(model_curves(runs).items()):
+        n = int(curve["runs"].iloc[0])
         for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):
-            ax.plot(curves["total_steps"], curves[col], label=run.name, lw=1.4)
+            x, y, sd = curve["total_steps"], curve[col], curve[f"{col}_std"]
+            (line,) = ax.plot(x, y, lw=1.4, label=f"{model} ({n} run{'s' * (n > 1)})")
+            if n > 1:
+                ax.fill_between(x, y - sd, y + sd, color=line.get_color(), alpha=0.2, lw=0)
     units = {"AS": "km/h", "TD": "m", "ICT": "steps", "DCF": "per km"}
     for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):
         ax.set_title(f"{col} ({units[col]})" if col in units else col)
         ax.set_xlabel("environment steps")
         ax.grid(alpha=0.3)
     axes.flat[0].legend(fontsize=8)
-    fig.suptitle("Training curves (rolling over the last 100 episodes)")
+    fig.suptitle("Training curves (rolling over the last 100 episodes; mean ± std over runs)")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.stem}.tmp.png")

@@ -199,6 +199,26 @@ def _hand_made_results(root: Path) -> None:
     )
 
 
+def test_curves_of_a_model_average_its_runs(tmp_path):
+    from drivevlm_sumo.report import model_curves, training_runs
+
+    _hand_made_results(tmp_path)
+    seed1 = tmp_path / "train" / "drivevlm_sac_s1"  # a second seed: no collisions at all
+    seed1.mkdir()
+    (seed1 / "run.json").write_text(json.dumps({"reward": "drivevlm", "algo": "sac", "seed": 1}))
+    src = tmp_path / "train" / "drivevlm_sac_s0" / "training_episodes.csv"
+    pd.read_csv(src).assign(AC=0, collided=False).to_csv(seed1 / "training_episodes.csv")
+    curves = model_curves(training_runs(tmp_path), points=4)
+    both = curves["drivevlm-sac"]
+    assert list(both["total_steps"]) == [100.0, 200.0, 300.0, 400.0]
+    assert both["runs"].iloc[0] == 2
+    # seed 0's CR after 1, 2, 3, 4 episodes: 1, 1/2, 1/3, 1/4; seed 1's: 0
+    assert list(both["CR"]) == pytest.approx([0.5, 0.25, 1 / 6, 0.125])
+    assert list(both["CR_std"]) == pytest.approx([0.5, 0.25, 1 / 6, 0.125])  # population std
+    assert list(both["TD"]) == pytest.approx([100.0, 150.0, 200.0, 250.0])
+    assert curves["drivevlm-sac-nrac"]["runs"].iloc[0] == 1
+
+
 def test_report_reproduces_the_expected_table_rows(tmp_path):
     _hand_made_results(tmp_path)
     res = CliRunner().invoke(app, ["report", str(tmp_path)])
