@@ -372,11 +372,12 @@ def _seeds(text: str) -> tuple[int, ...]:
     return seeds
 
 
-def _summary_table(episodes: pd.DataFrame, by: tuple[str, ...] = ("model",)) -> str:
-    """The paper's test table (mean ± std over seeds) as Markdown."""
+def _test_table(episodes: pd.DataFrame, by: tuple[str, ...] = ("model",)) -> None:
+    """Print the paper's test table (mean ± std over seeds) as Markdown."""
     from drivevlm_sumo.evaluation.evaluate import summary_markdown
 
-    return "test routes, mean ± std over seeds:\n" + summary_markdown(episodes, by)
+    text = "test routes, mean ± std over seeds:\n" + summary_markdown(episodes, by)
+    console.print(text, markup=False, soft_wrap=True)
 
 
 @app.command()
@@ -408,7 +409,7 @@ def evaluate(
         )
     except ConfigError as exc:
         _fail(exc)
-    console.print(_summary_table(eps), markup=False, soft_wrap=True)
+    _test_table(eps)
     console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")
 
 
@@ -453,7 +454,7 @@ def sweep(
     if eps_path.exists():
         eps = pd.read_parquet(eps_path)
         by = ("protocol", "town", "density", "model")
-        console.print(_summary_table(eps, by), markup=False, soft_wrap=True)
+        _test_table(eps, by)
     if len(failed):
         raise typer.Exit(1)
 
@@ -520,7 +521,7 @@ def quickstart(
         make_report(out)
     except ConfigError as exc:
         _fail(exc)
-    console.print(_summary_table(pd.concat(parts, ignore_index=True)), markup=False, soft_wrap=True)
+    _test_table(pd.concat(parts, ignore_index=True))
     console.print(
         f"tables: {out / 'report'} (report.md), curves: {out / 'report' / 'training_curves.png'}"
     )

@@ -23,7 +23,7 @@ from rich.progress import (
 )
 
 from drivevlm_sumo.evaluation.metrics import episode_metrics
-from drivevlm_sumo.policies import make_policy
+from drivevlm_sumo.policies import TrainedPolicy, make_policy
 
 STEP_COLUMNS = (
     "episode",
@@ -132,7 +132,7 @@ def run_job(
                     reward=job.reward,
                     **job.env_kwargs,
                 )
-                if policy is None or not hasattr(policy, "model"):  # a trained net loads once
+                if not isinstance(policy, TrainedPolicy):  # a trained net loads once
                     policy = make_policy(job.policy, env, seed=job.seed + ep)
                 obs, info = env.reset(seed=job.seed + ep)
                 while True:

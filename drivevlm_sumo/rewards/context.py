@@ -68,7 +68,6 @@ class SceneRecord:
         self.snapshot = env.snapshot  # a new object every step, never changed afterwards
         self.ego = SimpleNamespace(state=env.ego.state)  # EgoState is replaced each step
         self.cfg = SimpleNamespace(ego=SimpleNamespace(length_m=env.cfg.ego.length_m))
-        self.tracker = SimpleNamespace(route_len=env.tracker.route_len)
         self._detections = detections
         self._last_bev = bev
 

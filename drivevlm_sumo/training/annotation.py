@@ -226,7 +226,6 @@ class RewardAnnotator:
         self.annotated += len(jobs)
         self.time_annotating += time.perf_counter() - t0
         self._in_progress = 0
-        self._busy = False
 
 
 class _Attached:
