@@ -173,7 +173,9 @@ class SimConfig:
     lateral_resolution_m: float = 0.8  # sublane model, for motorcycles and bicycles
     action_step_s: float = 0.2  # how often SUMO drivers decide (their reaction time)
     warmup_steps: int = 20
-    pedestrian_radius_m: float = 80.0  # pedestrians are routed around the ego
+    # None: pedestrians walk between places anywhere in the town, crossing at its
+    # crosswalks, as CARLA's walkers do; a radius in metres routes them around the ego
+    pedestrian_radius_m: float | None = None
     snapshot_radius_m: float = 60.0  # actors farther from the ego are not read each step
     time_to_teleport_s: float = -1.0  # never: SUMO would teleport a waiting ego away
 
@@ -182,9 +184,21 @@ class SimConfig:
             self,
             "step_length_s",
             "lateral_resolution_m",
-            "pedestrian_radius_m",
             "snapshot_radius_m",
         )
+        if self.pedestrian_radius_m is not None:
+            _check_positive(self, "pedestrian_radius_m")
+        # SUMO's clock counts milliseconds: the step is rounded to it (1/15 s runs as
+        # 0.067 s, 14.93 Hz) and the drivers' action step to a whole number of steps
+        step = round(self.step_length_s, 3)
+        if step <= 0 or self.action_step_s <= 0:
+            raise ConfigError(
+                f"SimConfig: step_length_s={self.step_length_s} and action_step_s="
+                f"{self.action_step_s} must be positive (step_length_s at least 0.001 s)"
+            )
+        object.__setattr__(self, "step_length_s", step)
+        action = max(1, round(self.action_step_s / step)) * step
+        object.__setattr__(self, "action_step_s", round(action, 3))
 
 
 @dataclass(frozen=True)

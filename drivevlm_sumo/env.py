@@ -45,6 +45,7 @@ OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera")
 DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
 COLLISION_GRID_PPM = 5.0  # resolution of the static-collision surface raster
 WAYPOINT_LIMIT_M = 60.0
+RED_LIGHT_SLACK_M = 1.0  # a stop line passed this far beyond the step's travel still counts
 STAGES = ("ego_update", "sumo_step", "state_read", "collision_check", "bev", "camera")
 
 
@@ -211,8 +212,12 @@ class DriveVLMSumoEnv(gym.Env):
         self.snapshot = read_snapshot(self.tls_ids)
         self._ego_missing = False
         self._read_ego_z()
+        self._next_tls = None
+        self.red_lights = 0
+        self._passed_red_light()
         lateral, heading, _ = self.tracker.update((self.ego.state.x, self.ego.state.y))
         info = self._info(lateral, heading, None, None)
+        info["red_light"] = False
         return self._observation(), info
 
     def step(self, action):
@@ -231,6 +236,7 @@ class DriveVLMSumoEnv(gym.Env):
         t2 = time.perf_counter()
         self.snapshot = snap = read_snapshot(self.tls_ids)
         self._read_ego_z()
+        red_light = self._passed_red_light()
         t3 = time.perf_counter()
         collision = self._check_collision(snap)
         t4 = time.perf_counter()
@@ -249,6 +255,8 @@ class DriveVLMSumoEnv(gym.Env):
         truncated = reason in ("route_distance", "time_limit")
         obs = self._observation()
         info = self._info(lateral, heading, collision, reason)
+        info["red_light"] = red_light
+        self.red_lights += red_light
         return obs, self._reward(info), terminated, truncated, info
 
     def _apply(self, steer: float, throttle: float, dt: float) -> None:
@@ -266,6 +274,23 @@ class DriveVLMSumoEnv(gym.Env):
             # SUMO let the ego arrive at the end of its SUMO route; it is put back at its
             # integrated pose before the next step
             self._ego_missing = True
+
+    def _passed_red_light(self) -> bool:
+        """Whether the ego crossed a stop line at red during this step: the signal SUMO
+        listed next on its route at the previous step, which was red and within this step's
+        reach, is behind it now. No penalty goes with it (the paper uses none)."""
+        try:
+            upcoming = libsumo.vehicle.getNextTLS(EGO_ID)
+        except libsumo.TraCIException:
+            upcoming = ()
+        previous, self._next_tls = self._next_tls, (upcoming[0] if upcoming else None)
+        if previous is None:
+            return False
+        tls, link, dist, state = previous
+        if upcoming and (upcoming[0][0], upcoming[0][1]) == (tls, link):
+            return False  # still ahead
+        reach = self.ego.state.speed * self.cfg.sim.step_length_s + RED_LIGHT_SLACK_M
+        return state in "rR" and dist <= reach
 
     def _reinsert_ego(self) -> None:
         st = self.ego.state

@@ -6,7 +6,10 @@ A results folder holds any mix of training runs (folders with ``run.json`` and
 not counted twice). Tables, each as Markdown and CSV:
 
 - training: AS, RC, TD, CS, CR, ICT, DCF, TCF over each run's last 100 training episodes
-  (Table 2), mean ± std over the runs of a model (its training seeds)
+  (Table 2), mean ± std over the runs of a model (its training seeds); TCF, DCF and ICT
+  as the paper computes them (``evaluation.metrics``)
+- training_nrac: the no-reward-after-collision runs (Table 4): AS, RC, TD, CR over vehicle
+  collisions, ICT, ExtCR, ExtCol
 - test, nrac: AS, RC, TD, CS, SR, AC per model (Tables 3 and 5)
 - cross_town: the same per town and model (Table 6); density: per density and model
   (Table 7)
@@ -30,6 +33,7 @@ import pandas as pd  # noqa: E402
 
 from drivevlm_sumo.evaluation.evaluate import run_model_name  # noqa: E402
 from drivevlm_sumo.evaluation.metrics import (  # noqa: E402
+    NRAC_TRAIN_COLUMNS,
     TEST_COLUMNS,
     TRAIN_COLUMNS,
     format_table,
@@ -83,20 +87,25 @@ def load_episodes(root: Path) -> pd.DataFrame:
 
 
 # ------------------------------------------------------------------------- tables
-def training_table(root: Path) -> pd.DataFrame:
-    """One row per model (reward-algo): Table 2's columns, mean and std over its runs."""
+def training_table(root: Path, nrac: bool = False) -> pd.DataFrame:
+    """One row per model (reward-algo): Table 2's columns, mean and std over its runs;
+    ``nrac``: the no-reward-after-collision runs with Table 4's columns, where CR counts
+    vehicle (and kerb) collisions and ExtCR, ExtCol the vulnerable road users."""
     rows = []
     for run in training_runs(root):
         cfg, log = load_training_log(run)
-        if len(log) == 0:
+        if len(log) == 0 or run_model_name(cfg).endswith("-nrac") != nrac:
             continue
+        figures = training_metrics(log)
+        if nrac:
+            figures["CR"] = figures["CR_vehicle"]
         rows.append(
             {
                 "model": run_model_name(cfg),
                 "run": run.name,
                 "seed": cfg.get("seed", 0),
                 "steps": int(log["total_steps"].iloc[-1]),
-                **training_metrics(log),
+                **figures,
             }
         )
     if not rows:
@@ -105,7 +114,7 @@ def training_table(root: Path) -> pd.DataFrame:
     out = []
     for model, group in per_run.groupby("model", sort=True):
         row: dict[str, object] = {"model": model, "runs": len(group)}
-        for c in TRAIN_COLUMNS:
+        for c in NRAC_TRAIN_COLUMNS if nrac else TRAIN_COLUMNS:
             values = group[c].astype(float)
             row[c] = float(values.mean())
             row[f"{c}_std"] = float(values.std(ddof=1)) if len(values) > 1 else 0.0
@@ -198,6 +207,16 @@ def report(root: Path, out: Path | None = None) -> str:
         sections.append(f"## Training (last 100 episodes)\n\n{md}")
         _write(out / "training.md", md + "\n")
         _write(out / "training.csv", train.to_csv(index=False))
+    nrac = training_table(root, nrac=True)
+    if len(nrac):
+        md = format_table(nrac, ("model",), NRAC_TRAIN_COLUMNS)
+        sections.append(
+            "## Training without reward after collision (last 100 episodes; CR: vehicle "
+            f"collisions, ExtCR and ExtCol: pedestrians, bicycles, motorcycles)\n\n{md}"
+        )
+        _write(out / "training_nrac.md", md + "\n")
+        _write(out / "training_nrac.csv", nrac.to_csv(index=False))
+    if len(train) or len(nrac):
         training_curves(root, out / "training_curves.png")
     for protocol, (table, by) in test_tables(load_episodes(root)).items():
         md = format_table(table, by, TEST_COLUMNS)

@@ -19,24 +19,36 @@ METRIC_COLUMNS = (
     "AC",
     "TCF",
     "DCF",
+    "TCF_pooled",
+    "DCF_pooled",
     "ICT",
     "SR",
     "collided",
     "ExtCol",
+    "VehCol",
+    "red_lights",
+    "RLV",
     "steps",
     "termination_reason",
 )
 
 
 def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
-    """AS, TD, RC, CS, AC, TCF, DCF, ICT, SR, collided, ExtCol for one episode's steps.
+    """The §4.2 metrics of one episode from its steps.
 
     - AS: mean speed (km/h); TD: metres driven; RC: routes completed (fractional)
     - CS: mean ego speed at impact over the collision events (km/h; NaN without any)
-    - AC: collisions in the episode; TCF: per 1000 steps; DCF: per km driven (NaN if 0 m)
-    - ICT: mean steps between consecutive collisions (NaN with fewer than two)
-    - SR: the destination was reached (termination reason ``arrived``)
-    - ExtCol: collisions with pedestrians, bicycles and motorcycles
+    - AC: collisions in the episode; SR: the destination was reached (``arrived``)
+    - TCF, DCF: the paper's definitions, which follow the public VLM-RL reference code:
+      for an episode with a collision 1000 / steps and 1000 / metres (per 1000 steps and
+      per km, counting the episode's collision once); NaN for an episode without one
+    - TCF_pooled, DCF_pooled: this episode's collisions per 1000 steps and per km
+    - ICT: NaN here; ``with_collision_intervals`` fills it from a log of episodes in order
+    - ExtCol: collisions with pedestrians, bicycles and motorcycles; VehCol: the others
+      (vehicles and static infrastructure)
+    - red_lights: red lights the ego passed; RLV: per km
+    Step-based figures (TCF, ICT) count env steps of ``sim.step_length_s`` (0.1 s by
+    default; the reference ran at 15 Hz, so its per-step figures are 1.5x ours per second).
     """
     n = len(steps)
     if n == 0:
@@ -48,10 +60,15 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
             "AC": 0,
             "TCF": math.nan,
             "DCF": math.nan,
+            "TCF_pooled": math.nan,
+            "DCF_pooled": math.nan,
             "ICT": math.nan,
             "SR": False,
             "collided": False,
             "ExtCol": 0,
+            "VehCol": 0,
+            "red_lights": 0,
+            "RLV": math.nan,
             "steps": 0,
             "termination_reason": None,
         }
@@ -59,54 +76,116 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
     ac = len(hits)
     td = float(steps["distance_m"].iloc[-1])
     reason = steps["termination_reason"].iloc[-1]
-    ict = float(np.diff(hits["step"].to_numpy()).mean()) if ac >= 2 else math.nan
+    ext = int(hits["collision_class"].isin(EXTERNAL_CLASSES).sum())
+    red = int(steps["red_light"].astype(bool).sum()) if "red_light" in steps else 0
     return {
         "AS": float(steps["speed_kmh"].mean()),
         "TD": td,
         "RC": float(steps["routes_completed"].iloc[-1]),
         "CS": float(hits["collision_speed_kmh"].mean()) if ac else math.nan,
         "AC": ac,
-        "TCF": 1000.0 * ac / n,
-        "DCF": ac / (td / 1000.0) if td > 0 else math.nan,
-        "ICT": ict,
+        "TCF": 1000.0 / n if ac else math.nan,
+        "DCF": 1000.0 / td if ac and td > 0 else math.nan,
+        "TCF_pooled": 1000.0 * ac / n,
+        "DCF_pooled": ac / (td / 1000.0) if td > 0 else math.nan,
+        "ICT": math.nan,
         "SR": reason == "arrived",
         "collided": ac > 0,
-        "ExtCol": int(hits["collision_class"].isin(EXTERNAL_CLASSES).sum()),
+        "ExtCol": ext,
+        "VehCol": ac - ext,
+        "red_lights": red,
+        "RLV": red / (td / 1000.0) if td > 0 else math.nan,
         "steps": n,
         "termination_reason": None if pd.isna(reason) else str(reason),
     }
 
 
+def collision_intervals(episodes: pd.DataFrame) -> pd.Series:
+    """ICT as the reference code counts it: for each episode with a collision, the env steps
+    since the end of the previous episode with one (the first: since the log began); NaN
+    for the others. Episodes in the order they were driven; a training log's
+    ``total_steps`` (env steps at each episode's end) is used when present, else the
+    running sum of ``steps``."""
+    if "total_steps" in episodes:
+        clock = episodes["total_steps"].astype(float).to_numpy()
+    else:
+        clock = episodes["steps"].astype(float).cumsum().to_numpy()
+    out = np.full(len(episodes), np.nan)
+    last = 0.0
+    for i, hit in enumerate(episodes["collided"].astype(bool).to_numpy()):
+        if hit:
+            out[i] = clock[i] - last
+            last = clock[i]
+    return pd.Series(out, index=episodes.index, name="ICT")
+
+
+def with_collision_intervals(episodes: pd.DataFrame) -> pd.DataFrame:
+    """``episodes`` (in driven order) with its ICT column filled."""
+    return episodes.assign(ICT=collision_intervals(episodes))
+
+
 # ----------------------------------------------------------------------------- run level
-TEST_COLUMNS = ("AS", "RC", "TD", "CS", "SR", "AC")  # the paper's test tables (Tables 3-6)
+TEST_COLUMNS = ("AS", "RC", "TD", "CS", "SR", "AC")  # the paper's test tables (Tables 3, 5-7)
 TRAIN_COLUMNS = ("AS", "RC", "TD", "CS", "CR", "ICT", "DCF", "TCF")  # its training table
+# Table 4 (no reward after collision): CR counts vehicle collisions, ExtCR/ExtCol the rest
+NRAC_TRAIN_COLUMNS = ("AS", "RC", "TD", "CR", "ICT", "ExtCR", "ExtCol")
 ROLLING_EPISODES = 100
 
 
-def _totals(episodes: pd.DataFrame) -> tuple[int, int, float, float]:
-    """(collisions, steps, km driven, summed impact speed) over ``episodes``."""
+def _mean(values: pd.Series) -> float:
+    values = values.astype(float).dropna()
+    return float(values.mean()) if len(values) else math.nan
+
+
+def _collision_figures(episodes: pd.DataFrame, intervals: pd.Series) -> dict[str, float]:
+    """TCF, DCF, ICT (the paper's: means over the collision episodes) and their pooled
+    variants over ``episodes``."""
+    collided = episodes["collided"].astype(bool)
     hits = int(episodes["AC"].sum())
     steps = int(episodes["steps"].sum())
     km = float(episodes["TD"].sum()) / 1000.0
-    impact = float((episodes["CS"].fillna(0.0) * episodes["AC"]).sum())
-    return hits, steps, km, impact
+    ep_tcf = 1000.0 / episodes["steps"].where(collided & (episodes["steps"] > 0))
+    ep_dcf = 1000.0 / episodes["TD"].where(collided & (episodes["TD"] > 0))
+    none = not collided.any()
+    return {
+        "TCF": 0.0 if none else _mean(ep_tcf),
+        "DCF": 0.0 if none else _mean(ep_dcf),
+        "ICT": _mean(intervals[collided]),
+        "TCF_pooled": 1000.0 * hits / steps if steps else math.nan,
+        "DCF_pooled": hits / km if km > 0 else math.nan,
+        "ICT_pooled": steps / hits if hits else math.nan,
+    }
+
+
+def _vehicle_collisions(episodes: pd.DataFrame) -> pd.Series:
+    if "VehCol" in episodes:
+        return episodes["VehCol"]
+    return episodes["AC"] - episodes["ExtCol"]
 
 
 def run_metrics(episodes: pd.DataFrame) -> dict[str, float]:
     """Test-time figures of one run (one policy, town, density and seed) from its
-    episodes (rows of ``episodes.parquet``):
+    episodes (rows of ``episodes.parquet``, in the order they were driven):
 
     - AS, RC, TD, AC: means over the episodes (km/h, routes, metres, collisions)
     - SR: share of episodes that reached their destination
     - CS: mean ego speed at impact over the collision events (km/h; 0 without any)
     - CR: share of episodes with a collision; ExtCR: with one against a pedestrian,
-      bicycle or motorcycle; ExtCol: those collisions in all
-    - TCF: collisions per 1000 steps; DCF: per km (NaN if nothing was driven); ICT: steps
-      per collision, the mean interval between consecutive collisions (NaN without any)
+      bicycle or motorcycle; CR_vehicle: with one against a vehicle or the kerb (the CR of
+      the no-reward-after-collision tables); ExtCol: external collisions in all
+    - TCF, DCF, ICT as the paper (and the VLM-RL reference code) compute them: the mean
+      over collision episodes of 1000 / steps and 1000 / metres, and of the steps since the
+      previous collision episode (TCF and DCF 0 without any collision, ICT NaN);
+      TCF_pooled, DCF_pooled, ICT_pooled: collisions per 1000 steps, per km, and steps
+      per collision over all episodes
+    - RLV: red lights passed per km
     """
     if len(episodes) == 0:
         raise ValueError("run_metrics needs at least one episode")
-    hits, steps, km, impact = _totals(episodes)
+    hits = int(episodes["AC"].sum())
+    impact = float((episodes["CS"].fillna(0.0) * episodes["AC"]).sum())
+    km = float(episodes["TD"].sum()) / 1000.0
+    red = float(episodes["red_lights"].sum()) if "red_lights" in episodes else 0.0
     return {
         "AS": float(episodes["AS"].mean()),
         "RC": float(episodes["RC"].mean()),
@@ -115,41 +194,46 @@ def run_metrics(episodes: pd.DataFrame) -> dict[str, float]:
         "SR": float(episodes["SR"].astype(float).mean()),
         "AC": float(episodes["AC"].mean()),
         "CR": float(episodes["collided"].astype(float).mean()),
+        "CR_vehicle": float((_vehicle_collisions(episodes) > 0).mean()),
         "ExtCR": float((episodes["ExtCol"] > 0).mean()),
         "ExtCol": float(episodes["ExtCol"].sum()),
-        "TCF": 1000.0 * hits / steps if steps else math.nan,
-        "DCF": hits / km if km > 0 else math.nan,
-        "ICT": steps / hits if hits else math.nan,
+        **_collision_figures(episodes, collision_intervals(episodes)),
+        "RLV": red / km if km > 0 else math.nan,
         "episodes": float(len(episodes)),
     }
 
 
 def training_metrics(episodes: pd.DataFrame, window: int = ROLLING_EPISODES) -> dict[str, float]:
-    """Training-time figures (SPEC §8, the paper's Table 2) over the last ``window``
-    episodes of a training log (rows with the columns of ``episode_metrics``):
+    """Training-time figures (the paper's Tables 2 and 4) over the last ``window``
+    episodes of a training log (rows with the columns of ``episode_metrics`` and, in a
+    run's log, ``total_steps``):
 
-    - CR, ExtCR: share of those episodes with a collision (with an external road user)
+    - CR, ExtCR, CR_vehicle: share of those episodes with a collision (with an external
+      road user; with a vehicle or the kerb)
     - AS, RC, TD: per-episode means
     - CS: impact speed averaged over all their steps (km/h; steps without a collision
       count 0), the training-time definition
-    - ICT: steps per collision; DCF: collisions per km; TCF: per 1000 steps
+    - TCF, DCF, ICT: the paper's (see ``run_metrics``), ICT counted across the whole log
+      (the reference's steps since the previous collision, across training); and the
+      pooled variants
     - ExtCol: collisions with pedestrians, bicycles and motorcycles over the whole log
     """
     if len(episodes) == 0:
         raise ValueError("training_metrics needs at least one episode")
+    intervals = collision_intervals(episodes)
     last = episodes.tail(window)
-    hits, steps, km, impact = _totals(last)
+    steps = int(last["steps"].sum())
+    impact = float((last["CS"].fillna(0.0) * last["AC"]).sum())
     return {
         "CR": float(last["collided"].astype(float).mean()),
+        "CR_vehicle": float((_vehicle_collisions(last) > 0).mean()),
         "ExtCR": float((last["ExtCol"] > 0).mean()),
         "ExtCol": float(episodes["ExtCol"].sum()),
         "AS": float(last["AS"].mean()),
         "RC": float(last["RC"].mean()),
         "TD": float(last["TD"].mean()),
         "CS": impact / steps if steps else math.nan,
-        "ICT": steps / hits if hits else math.nan,
-        "DCF": hits / km if km > 0 else math.nan,
-        "TCF": 1000.0 * hits / steps if steps else math.nan,
+        **_collision_figures(last, intervals.loc[last.index]),
         "episodes": float(len(last)),
     }
 

@@ -22,7 +22,7 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
-from drivevlm_sumo.evaluation.metrics import episode_metrics
+from drivevlm_sumo.evaluation.metrics import episode_metrics, with_collision_intervals
 from drivevlm_sumo.policies import TrainedPolicy, make_policy
 
 STEP_COLUMNS = (
@@ -38,6 +38,7 @@ STEP_COLUMNS = (
     "collision_class",
     "collision_speed_kmh",
     "termination_reason",
+    "red_light",
 )
 
 
@@ -72,6 +73,7 @@ def step_row(episode: int, info: dict, reward: float | None) -> dict:
         "collision_class": c["other_class"] if c else None,
         "collision_speed_kmh": c["ego_speed_kmh"] if c else np.nan,
         "termination_reason": info["termination_reason"],
+        "red_light": bool(info.get("red_light", False)),
     }
     if reward is not None:
         row["reward"] = reward
@@ -161,7 +163,7 @@ def run_job(
     steps_df = pd.DataFrame(
         rows, columns=list(STEP_COLUMNS) + sorted({k for r in rows for k in r} - set(STEP_COLUMNS))
     )
-    return steps_df, pd.DataFrame(episodes)
+    return steps_df, with_collision_intervals(pd.DataFrame(episodes))
 
 
 def _now() -> float:

@@ -6,14 +6,31 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.rewards.baseline_config import (
+    BASELINE_CONFIGS,
+    ASAPConfig,
+    ChatSceneConfig,
+    ChenConfig,
+    LORDConfig,
+    RevolveAutoConfig,
+    RevolveConfig,
+    RoboCLIPConfig,
+    TIRLConfig,
+    VLMRMConfig,
+    VLMSRConfig,
+)
 from drivevlm_sumo.rewards.context import RewardContext, detach
-from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthNoise
+from drivevlm_sumo.rewards.semantics.groundtruth import GROUNDED_TEXTS, GroundTruthNoise
 from drivevlm_sumo.rewards.shaping import ShapingConfig
 from drivevlm_sumo.rewards.vocabulary import CRITICAL_CLASSES, L_NEG, L_POS
 
 SIMILARITY_BACKENDS = ("groundtruth", "openclip")
-DETECTOR_BACKENDS = ("groundtruth", "yolo")
+DETECTOR_BACKENDS = ("groundtruth", "oracle", "yolo")
 DESCRIBER_BACKENDS = ("groundtruth", "openai-lvlm")
+PENALTY_PLACEMENTS = ("collision", "terminal")
+# the reference's terminal states besides collisions: off-track, stopped (and too fast,
+# which this env does not terminate on)
+TERMINAL_FAILURES = ("collision", "off_lane", "stuck")
 
 
 @dataclass(frozen=True)
@@ -21,7 +38,8 @@ class SemanticConfig:
     """Which back end answers each semantic question, and their settings."""
 
     similarity: str = "groundtruth"  # image-text similarity: groundtruth | openclip
-    detector: str = "groundtruth"  # attentional gate: groundtruth | yolo
+    # attentional gate: groundtruth (a small real detector's recall) | oracle | yolo
+    detector: str = "groundtruth"
     describer: str = "groundtruth"  # dynamic language goal: groundtruth | openai-lvlm
     noise: GroundTruthNoise = field(default_factory=GroundTruthNoise)
     seed: int = 0
@@ -43,15 +61,31 @@ class SemanticConfig:
         ):
             if getattr(self, name) not in allowed:
                 raise unknown_choice(f"{name} back end", getattr(self, name), allowed)
+        # the ground-truth describer names actors of the simulator's detections: detections
+        # from a model carry no actor ids, so every description would be the clear road
+        if self.describer == "groundtruth" and self.detector == "yolo":
+            raise ConfigError(
+                "semantics: detector='yolo' cannot feed describer='groundtruth' (the "
+                "ground-truth describer needs the simulator's detections); use "
+                "describer='openai-lvlm' with the yolo detector, or detector='groundtruth'"
+            )
 
     @property
     def needs_images(self) -> bool:
         """Whether a back end reads pixels (then the camera is drawn every step)."""
         return (
             self.similarity != "groundtruth"
-            or self.detector != "groundtruth"
+            or self.detector == "yolo"
             or self.describer != "groundtruth"
         )
+
+    @property
+    def theta(self) -> tuple[float, float]:
+        """Eq. 9's default bounds for this similarity back end: the paper's (-0.1, 0.2)
+        for the ground-truth similarities (which span 0 to 0.45), and for real CLIP
+        similarities the public VLM-RL reference code's: it clips sim(neg) - sim(pos) to
+        (0, 0.03), i.e. R_combined = 0.5 (sim(pos) - sim(neg)) to (-0.015, 0)."""
+        return (-0.1, 0.2) if self.similarity == "groundtruth" else (-0.015, 0.0)
 
 
 @dataclass(frozen=True)
@@ -68,14 +102,51 @@ class RewardConfig:
     l_neg: str = L_NEG
     critical_classes: tuple[str, ...] = CRITICAL_CLASSES
     window: int = 4
-    theta_min: float = -0.1
-    theta_max: float = 0.2
+    theta_min: float | None = None
+    theta_max: float | None = None
     shaping: ShapingConfig = field(default_factory=ShapingConfig)
     penalty: float = -10.0
+    penalty_on: str = "collision"
     no_reward_after_collision: bool = False
     semantics: SemanticConfig = field(default_factory=SemanticConfig)
+    # the baselines' constants (rewards/baseline_config.py)
+    tirl: TIRLConfig = field(default_factory=TIRLConfig)
+    chen: ChenConfig = field(default_factory=ChenConfig)
+    asap: ASAPConfig = field(default_factory=ASAPConfig)
+    chatscene: ChatSceneConfig = field(default_factory=ChatSceneConfig)
+    revolve: RevolveConfig = field(default_factory=RevolveConfig)
+    revolve_auto: RevolveAutoConfig = field(default_factory=RevolveAutoConfig)
+    vlm_sr: VLMSRConfig = field(default_factory=VLMSRConfig)
+    roboclip: RoboCLIPConfig = field(default_factory=RoboCLIPConfig)
+    vlm_rm: VLMRMConfig = field(default_factory=VLMRMConfig)
+    lord: LORDConfig = field(default_factory=LORDConfig)
 
     def __post_init__(self) -> None:
+        lo, hi = self.semantics.theta
+        if self.theta_min is None:
+            object.__setattr__(self, "theta_min", lo)
+        if self.theta_max is None:
+            object.__setattr__(self, "theta_max", hi)
+        if self.penalty_on not in PENALTY_PLACEMENTS:
+            raise unknown_choice("penalty_on", self.penalty_on, PENALTY_PLACEMENTS)
+        if self.semantics.similarity == "groundtruth":
+            texts = {
+                "l_pos": self.l_pos,
+                "l_neg": self.l_neg,
+                "vlm_sr.task": self.vlm_sr.task,
+                "roboclip.task": self.roboclip.task,
+                "vlm_rm.task": self.vlm_rm.task,
+                "vlm_rm.baseline": self.vlm_rm.baseline,
+            }
+            for name, text in texts.items():
+                if text not in GROUNDED_TEXTS:
+                    raise ConfigError(
+                        f"RewardConfig.{name}={text!r} cannot be scored by similarity="
+                        "'groundtruth' (it grounds only the paper's goals, the reference "
+                        "code's task prompts and the reference descriptions); use "
+                        "similarity='openclip' for custom goals"
+                    )
+        assert self.theta_min is not None and self.theta_max is not None
         if not self.theta_min < self.theta_max:
             raise ConfigError(
                 f"RewardConfig: theta_min={self.theta_min} must be below theta_max={self.theta_max}"
@@ -91,6 +162,12 @@ class RewardConfig:
     @property
     def collision_penalty(self) -> float:
         return 0.0 if self.no_reward_after_collision else self.penalty
+
+    def penalised(self, collision: dict | None, termination_reason: str | None) -> bool:
+        """Whether Eq. 11's penalty applies at this step (``penalty_on``)."""
+        if collision is not None:
+            return True
+        return self.penalty_on == "terminal" and termination_reason in TERMINAL_FAILURES
 
 
 def reward_config(values: dict[str, Any] | RewardConfig | None) -> RewardConfig:
@@ -109,6 +186,9 @@ def reward_config(values: dict[str, Any] | RewardConfig | None) -> RewardConfig:
         if isinstance(sem.get("noise"), dict):
             sem["noise"] = _build(GroundTruthNoise, sem["noise"], "noise")
         values["semantics"] = _build(SemanticConfig, sem, "semantics")
+    for name, cls in BASELINE_CONFIGS.items():
+        if isinstance(values.get(name), dict):
+            values[name] = _build(cls, values[name], name)
     if "critical_classes" in values:
         values["critical_classes"] = tuple(values["critical_classes"])
     return RewardConfig(**values)

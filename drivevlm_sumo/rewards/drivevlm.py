@@ -53,8 +53,11 @@ def reward_synthesis(r_static: float, r_dynamic: float, cfg: RewardConfig) -> tu
 
 
 def final_reward(r_shaping: float, ctx: RewardContext, cfg: RewardConfig) -> float:
-    """Eq. 11: the penalty on a collision step, the shaping reward otherwise."""
-    return cfg.collision_penalty if ctx.collision is not None else r_shaping
+    """Eq. 11: the penalty on a collision step (with ``penalty_on="terminal"`` on every
+    failed terminal step, as the reference code), the shaping reward otherwise."""
+    if cfg.penalised(ctx.collision, ctx.info.get("termination_reason")):
+        return cfg.collision_penalty
+    return r_shaping
 
 
 class DriveVLMReward(Reward):
@@ -74,7 +77,11 @@ class DriveVLMReward(Reward):
         super().__init__(cfg)
         sem = cfg.semantics
         self.needs_camera = self.dynamic and sem.needs_images
-        self.needs_detections = self.dynamic and sem.detector == "groundtruth"
+        # the simulator's detections: for its detector, and for the ground-truth
+        # similarity, which scores the description of what it detects
+        self.needs_detections = self.dynamic and (
+            sem.detector != "yolo" or sem.similarity == "groundtruth"
+        )
         self.shaping = ShapingState(cfg.shaping)
 
     def reset(self) -> None:

@@ -7,6 +7,10 @@ import math
 
 L_POS = "The road is clear with no car accidents."
 L_NEG = "Two cars have collided with each other on the road."
+# the task and baseline prompts of the VLM-RM, VLM-SR and RoboCLIP baselines in the public
+# VLM-RL reference code (config.py, reward_vlm_rm)
+VLM_RM_TARGET = "A car is driving safely"
+VLM_RM_BASELINE = "A car"
 REFERENCE_DESCRIPTIONS = (
     "A cyclist is directly ahead on the road",
     "A cyclist is crossing the road ahead",

@@ -22,8 +22,9 @@ PED_SPEED_RANGE = (0.8, 1.5)  # m/s
 class TrafficManager:
     """Spawns and respawns background actors; deterministic for a given ``rng``.
 
-    Pedestrians are routed between sidewalks within ``ped_radius`` of a focus point (the
-    ego), so that they cross at the crosswalks the ego drives over.
+    Pedestrians walk between random places on the town's sidewalks, crossing the roads at
+    its crosswalks (CARLA's walkers navigate the same way); with ``ped_radius`` they are
+    routed between sidewalks within that distance of a focus point (the ego) instead.
     """
 
     def __init__(
@@ -31,7 +32,7 @@ class TrafficManager:
         network: RoadNetwork,
         counts: TrafficCounts,
         rng: np.random.Generator,
-        ped_radius: float = 80.0,
+        ped_radius: float | None = None,
     ):
         self.counts = counts
         self.rng = rng
@@ -79,7 +80,7 @@ class TrafficManager:
         if not self.walk_edges:
             return
         near = np.arange(len(self.walk_edges))
-        if focus is not None:
+        if focus is not None and self.ped_radius is not None:
             d = np.linalg.norm(self.walk_xy - focus, axis=1)
             close = np.flatnonzero(d < self.ped_radius)
             if len(close) >= 2:

@@ -235,14 +235,22 @@ def test_report_reproduces_the_expected_table_rows(tmp_path):
     assert cross[0].startswith("| town | model |") and len(cross) == 4
     assert cross[2].startswith("| town01 | a |") and "| 0.00 ± 0.00 | 0.00 ± 0.00 |" in cross[2]
     train_md = (tmp_path / "report" / "training.md").read_text().splitlines()
-    # 4 episodes, 400 steps, 2 collisions at 10 km/h, 1 km: CR 0.25, CS 20/400 = 0.05,
-    # ICT 200, DCF 2 per km, TCF 5 per 1000 steps
+    # 4 episodes, 400 steps, 2 collisions at 10 km/h in the first (100 steps, 100 m):
+    # CR 0.25, CS 20/400 = 0.05; the paper's ICT 100 (steps to the first collision
+    # episode's end), DCF 1000/100 m = 10 per km, TCF 1000/100 steps = 10
     assert train_md[2] == (
         "| drivevlm-sac | 20.00 ± 0.00 | 1.00 ± 0.00 | 250.00 ± 0.00 | 0.05 ± 0.00 "
-        "| 0.25 ± 0.00 | 200.00 ± 0.00 | 2.00 ± 0.00 | 5.00 ± 0.00 |"
+        "| 0.25 ± 0.00 | 100.00 ± 0.00 | 10.00 ± 0.00 | 10.00 ± 0.00 |"
     )
-    assert train_md[3].startswith("| drivevlm-sac-nrac | 20.00 ± 0.00 |")  # kept apart
-    assert "| 0.00 ± 0.00 | 0.00 ± 0.00 | n/a |" in train_md[3]  # CS, CR; ICT without hits
+    assert len(train_md) == 3  # the no-reward-after-collision run has Table 4 to itself
+    nrac_md = (tmp_path / "report" / "training_nrac.md").read_text().splitlines()
+    assert nrac_md[0] == "| model | AS | RC | TD | CR | ICT | ExtCR | ExtCol |"
+    # its log keeps the first episode's road-user collision (ExtCol 1) with AC 0: CR over
+    # vehicle collisions 0, ExtCR 1/4, ExtCol 1; ICT n/a without a collision episode
+    assert nrac_md[2] == (
+        "| drivevlm-sac-nrac | 20.00 ± 0.00 | 1.00 ± 0.00 | 250.00 ± 0.00 | 0.00 ± 0.00 "
+        "| n/a | 0.25 ± 0.00 | 1.00 ± 0.00 |"
+    )
     assert (tmp_path / "report" / "training_curves.png").exists()
     empty = tmp_path / "nothing"
     empty.mkdir()

@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 from drivevlm_sumo.evaluation.metrics import (
+    collision_intervals,
     episode_metrics,
     format_table,
     rolling_training_metrics,
@@ -51,10 +52,12 @@ def test_metrics_of_an_episode_with_three_collisions():
     assert m["RC"] == 0.8
     assert m["AC"] == 3
     assert m["CS"] == pytest.approx(20.0)  # mean of 20, 30, 10 at impact
-    assert m["TCF"] == pytest.approx(1000 * 3 / 8)
-    assert m["DCF"] == pytest.approx(3 / 2.0)  # per km
-    assert m["ICT"] == pytest.approx(3.0)  # steps 2 -> 5 -> 8
-    assert m["ExtCol"] == 2  # the pedestrian and the bicycle
+    # the paper's (reference code's): the collision episode counted once
+    assert m["TCF"] == pytest.approx(1000 / 8) and m["DCF"] == pytest.approx(1000 / 2000)
+    assert m["TCF_pooled"] == pytest.approx(1000 * 3 / 8)
+    assert m["DCF_pooled"] == pytest.approx(3 / 2.0)  # per km
+    assert math.isnan(m["ICT"])  # needs the log of episodes (with_collision_intervals)
+    assert m["ExtCol"] == 2 and m["VehCol"] == 1  # the pedestrian and the bicycle; the car
     assert m["collided"] and not m["SR"]
     assert m["steps"] == 8 and m["termination_reason"] == "collision"
 
@@ -69,7 +72,8 @@ def test_metrics_of_a_clean_arrival():
     m = episode_metrics(steps)
     assert m["SR"] and not m["collided"] and m["AC"] == 0
     assert math.isnan(m["CS"]) and math.isnan(m["ICT"])
-    assert m["TCF"] == 0.0 and m["DCF"] == 0.0 and m["AS"] == 27.0
+    assert math.isnan(m["TCF"]) and math.isnan(m["DCF"])  # no collision episode
+    assert m["TCF_pooled"] == 0.0 and m["DCF_pooled"] == 0.0 and m["AS"] == 27.0
 
 
 def test_metrics_of_an_empty_log():
@@ -102,12 +106,17 @@ def test_run_metrics_with_zero_one_and_several_collisions():
     assert m["AC"] == pytest.approx(4 / 3)
     assert m["CS"] == pytest.approx((12.0 + 3 * 6.0) / 4)  # over the 4 collision events
     assert m["CR"] == pytest.approx(2 / 3) and m["ExtCR"] == pytest.approx(1 / 3)
-    assert m["ExtCol"] == 1
-    assert m["TCF"] == pytest.approx(1000 * 4 / 1000)  # 4 collisions in 1000 steps
-    assert m["DCF"] == pytest.approx(4 / 1.0)  # per km
-    assert m["ICT"] == pytest.approx(1000 / 4)
+    assert m["ExtCol"] == 1 and m["CR_vehicle"] == pytest.approx(1 / 3)
+    # the paper's: means over the two collision episodes of 1000/steps, 1000/m, interval
+    assert m["TCF"] == pytest.approx((1000 / 100 + 1000 / 500) / 2)
+    assert m["DCF"] == pytest.approx((1000 / 250 + 1000 / 250) / 2)
+    assert m["ICT"] == pytest.approx((500 + 500) / 2)  # ends at steps 500 and 1000
+    assert m["TCF_pooled"] == pytest.approx(1000 * 4 / 1000)  # 4 collisions in 1000 steps
+    assert m["DCF_pooled"] == pytest.approx(4 / 1.0)  # per km
+    assert m["ICT_pooled"] == pytest.approx(1000 / 4)
     clean = run_metrics(eps.iloc[:1])
     assert clean["CS"] == 0.0 and math.isnan(clean["ICT"]) and clean["CR"] == 0.0
+    assert clean["TCF"] == 0.0 and clean["DCF"] == 0.0
 
 
 def test_training_metrics_roll_over_the_last_100_episodes():
@@ -124,13 +133,47 @@ def test_training_metrics_roll_over_the_last_100_episodes():
     steps = 50 * 100 + 100 * 1000
     assert w["CR"] == pytest.approx(50 / 150)
     assert w["CS"] == pytest.approx(50 * 10.0 / steps)  # training CS: over all steps
-    assert w["ICT"] == pytest.approx(steps / 50)
-    assert w["DCF"] == pytest.approx(50 / ((50 * 100 + 100 * 1000) / 1000))
-    assert w["TCF"] == pytest.approx(1000 * 50 / steps)
+    assert w["ICT"] == pytest.approx(100)  # one collision episode every 100 steps
+    assert w["DCF"] == pytest.approx(1000 / 100.0)  # every collision episode: 100 m
+    assert w["TCF"] == pytest.approx(1000 / 100)
+    assert w["ICT_pooled"] == pytest.approx(steps / 50)
+    assert w["DCF_pooled"] == pytest.approx(50 / ((50 * 100 + 100 * 1000) / 1000))
+    assert w["TCF_pooled"] == pytest.approx(1000 * 50 / steps)
     curve = rolling_training_metrics(log.assign(total_steps=range(1, 151)))
     assert len(curve) == 150 and curve["CR"].iloc[49] == 1.0
     assert curve["CR"].iloc[99] == pytest.approx(0.5)  # 50 of the last 100
     assert curve["CR"].iloc[149] == 0.0 and curve["total_steps"].iloc[-1] == 150
+
+
+def test_ict_counts_steps_since_the_previous_collision_across_the_log():
+    # a training log: env steps at each episode's end, collisions in episodes 2, 3 and 5
+    log = pd.DataFrame(
+        {
+            "total_steps": [100, 250, 300, 700, 1000],
+            "collided": [False, True, True, False, True],
+            "steps": [100, 150, 50, 400, 300],
+        }
+    )
+    ict = collision_intervals(log)
+    assert ict.isna().tolist() == [True, False, False, True, False]
+    assert ict.dropna().tolist() == [250, 50, 700]  # from 0, 250 and 300
+    # without total_steps (an evaluation's episodes) the running sum of steps is the clock
+    assert collision_intervals(log.drop(columns="total_steps")).dropna().tolist() == [250, 50, 700]
+
+
+def test_no_reward_after_collision_tables_count_vehicle_collisions_in_cr():
+    # three episodes: a pedestrian hit, a car hit, a pedestrian and a car hit
+    eps = episodes(
+        [
+            (0, 20.0, 100.0, 0.5, 10.0, 1, False, 1, 100),
+            (0, 20.0, 100.0, 0.5, 10.0, 1, False, 0, 100),
+            (0, 20.0, 100.0, 0.5, 10.0, 2, False, 1, 100),
+        ]
+    )
+    m = run_metrics(eps)
+    assert m["CR_vehicle"] == pytest.approx(2 / 3) and m["ExtCR"] == pytest.approx(2 / 3)
+    t = training_metrics(eps.iloc[:1])
+    assert t["CR_vehicle"] == 0.0 and t["ExtCR"] == 1.0 and t["CR"] == 1.0
 
 
 def test_summary_is_mean_and_std_over_seeds():

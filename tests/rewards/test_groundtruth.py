@@ -8,6 +8,7 @@ import pytest
 from helpers import standing_person, straight_start
 
 from drivevlm_sumo.evaluation.runner import DriveJob, run_job
+from drivevlm_sumo.rewards import make_reward
 from drivevlm_sumo.rewards.semantics.groundtruth import S_HI, S_LO
 
 
@@ -107,3 +108,97 @@ def test_autopilot_earns_more_drivevlm_reward_than_stationary_and_random():
         )
     assert means["autopilot"] > means["stationary"]
     assert means["autopilot"] > means["random"]
+
+
+def _person_ahead(gap_m: float, ego_speed: float):
+    """A recorded scene: the ego (4.6 m long) heading east at ``ego_speed`` m/s and a
+    pedestrian standing in its lane ``gap_m`` beyond its front bumper, detected."""
+    from types import SimpleNamespace
+
+    from drivevlm_sumo.config import EgoConfig
+    from drivevlm_sumo.rewards.context import RewardContext
+    from drivevlm_sumo.sim.ego import EgoState
+    from drivevlm_sumo.sim.snapshot import PEDESTRIAN, Snapshot
+
+    x = 2.3 + 0.15 + gap_m  # ego half length + pedestrian half length (0.3 m deep)
+    rows = [(x, 0.0, 0.0, 0.0, 0.0, PEDESTRIAN)]
+    data = np.array(rows, dtype=float)
+    snap = Snapshot(
+        12.5,
+        ["p0"],
+        data[:, 5].astype(np.int8),
+        data[:, :2],
+        data[:, 2],
+        data[:, 3],
+        data[:, 4],
+        {},
+        rows,
+    )
+    env = SimpleNamespace(
+        snapshot=snap,
+        ego=SimpleNamespace(state=EgoState(0.0, 0.0, 0.0, ego_speed)),
+        cfg=SimpleNamespace(ego=EgoConfig()),
+    )
+    det = {
+        "cls": "person",
+        "bbox": (100, 60, 120, 160),
+        "distance_m": x,
+        "actor_id": "p0",
+        "visible_fraction": 1.0,
+    }
+    info = {"lateral_deviation_m": 0.0, "heading_error_rad": 0.0, "collision": None}
+    return RewardContext(
+        1,
+        0.1,
+        info,
+        (0.0, 0.0),
+        (0.0, 0.0),
+        ego_speed * 3.6,
+        ego_speed * 3.6,
+        0.0,
+        env,
+        detections=[det],
+    )
+
+
+@pytest.mark.parametrize(
+    "gap, speed, risk",
+    [
+        (20.0, 0.0, 0.0),  # standing, far: no risk
+        (8.0, 0.0, 0.2),  # proximity (10 - 8) / 10
+        (5.0, 0.0, 0.5),
+        (2.0, 0.0, 0.8),
+        (12.0, 6.0, 1 / 3),  # ttc 2 s: urgency (3 - 2) / 3 beats proximity 0
+        (6.0, 10.0, 0.8),  # ttc 0.6 s: (3 - 0.6) / 3
+    ],
+)
+def test_the_dynamic_pathway_is_a_penalty_growing_with_the_described_risk(gap, speed, risk):
+    reward = make_reward("drivevlm", {"semantics": {"detector": "oracle"}})
+    _, terms = reward(_person_ahead(gap, speed))
+    assert terms["gate"] == 1.0
+    assert terms["goal_dyn"] == "A pedestrian is directly ahead on the road"
+    # Eq. 6: 0.5 (S_HI - 0.45 r) - 0.5 S_HI = -0.225 r; 0 on a risk-free road
+    assert terms["r_dynamic"] == pytest.approx(-0.5 * (S_HI - S_LO) * risk, abs=1e-12)
+    # the static pathway sees the same actor on the BEV: 0.5 (S_HI - 0.45 r) - 0.5 (0.45 r)
+    assert terms["r_static"] == pytest.approx(0.5 * S_HI - 0.45 * risk, abs=1e-12)
+    r_comb = terms["r_static"] + terms["r_dynamic"]
+    assert terms["r_norm"] == pytest.approx((min(max(r_comb, -0.1), 0.2) + 0.1) / 0.3)
+
+
+def test_a_shut_gate_gives_zero_and_the_detector_misses_small_and_hidden_boxes():
+    from drivevlm_sumo.rewards.semantics.groundtruth import detector_recall
+
+    reward = make_reward("drivevlm", {"semantics": {"detector": "oracle"}})
+    c = _person_ahead(5.0, 0.0)
+    c.detections = []
+    _, terms = reward(c)
+    assert terms["gate"] == 0.0 and terms["r_dynamic"] == 0.0
+    assert detector_recall(18.0, 1.0) == pytest.approx(0.45)  # H50: half of R_MAX
+    assert detector_recall(60.0, 1.0) == pytest.approx(0.9, abs=1e-4)
+    assert detector_recall(6.0, 1.0) < 0.05
+    assert detector_recall(60.0, 0.5) == pytest.approx(0.45, abs=1e-4)  # half occluded
+    assert detector_recall(60.0, 0.2) == 0.0
+    # the realistic detector's draws are reproducible: same scene, same gate
+    real = make_reward("drivevlm")
+    gates = {real(_person_ahead(5.0, 0.0))[1]["gate"] for _ in range(5)}
+    assert len(gates) == 1

@@ -257,6 +257,7 @@ def test_a_batch_asks_the_lvlm_concurrently_and_gives_the_step_by_step_rewards()
     cfg = {
         "semantics": {
             "describer": "openai-lvlm",
+            "detector": "oracle",  # every visible road user opens the gate
             "lvlm_base_url": server.url,
             "lvlm_concurrency": 4,
             "lvlm_retries": 0,

@@ -87,7 +87,7 @@ def test_a_short_ppo_run_finishes(tmp_path):
     model = train(cfg, tmp_path, progress=False)
     assert model.num_timesteps == 128 and isinstance(PPO.load(tmp_path / "model.zip"), PPO)
     header = (tmp_path / "progress.csv").read_text().splitlines()[0]
-    assert "reward/r_const" in header
+    assert "reward/r_speed" in header
 
 
 def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):

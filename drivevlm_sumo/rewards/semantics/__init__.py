@@ -41,7 +41,7 @@ class Semantics:
 
 
 def make_semantics(cfg) -> Semantics:
-    truth = GroundTruthSemantics(cfg.noise, cfg.seed)
+    truth = GroundTruthSemantics(cfg.noise, cfg.seed, oracle=cfg.detector == "oracle")
     parts: dict[str, Any] = {}
     if cfg.similarity == "openclip":
         from drivevlm_sumo.rewards.semantics.openclip import OpenCLIPSimilarity

@@ -1,11 +1,13 @@
 """The simulator-ground-truth semantic back end (the default when no model is configured).
 
-- Detector: the camera's ground-truth detections (``info["detections"]``), or, when the
-  camera is not drawn, a low-resolution id-buffer pass of the same camera (no pixels).
+- Detector: the camera's ground-truth detections (``info["detections"]``, or, when the
+  camera is not drawn, its quick projection pass), thinned the way a small real detector
+  thins them: each visible actor is found with probability ``detector_recall`` of its box
+  height and visible fraction (below). ``detector="oracle"`` keeps every visible actor.
 - Describer: picks the reference description from the simulator: the most at-risk
-  critical actor among the detections gives the subject (cyclist, pedestrian, motorcycle,
-  animal) and "directly ahead on the road" (in the ego's lane, moving along it) or
-  "crossing the road ahead"; nothing critical within 50 m gives "The road ahead is clear".
+  critical actor (pedestrian, cyclist, motorcycle) among the detections gives the subject
+  and "directly ahead on the road" (in the ego's lane, moving along it) or "crossing the
+  road ahead"; no critical detection within 50 m gives "The road ahead is clear".
 - Similarity: a stand-in for CLIP cosine similarity derived from ground-truth risk.
 
 Ground-truth risk of an actor, r in [0, 1] (0: no conflict, 1: contact), for actors in or
@@ -13,23 +15,45 @@ heading into the ego's path (within 2.5 m of its axis, or within 6 m and closing
 
     r = max( clip((D0 - gap) / D0, 0, 1),  clip((T0 - ttc) / T0, 0, 1) ),   D0 = 10 m, T0 = 3 s
 
-with gap the bumper-to-bumper distance ahead and ttc = gap / closing speed. A view's risk
-is the largest actor risk (1 on a collision step). The similarities are then
+with gap the bumper-to-bumper distance ahead and ttc = gap / closing speed. The BEV's risk
+is the largest risk of any actor around the ego; the camera's is the risk of the actor the
+describer describes (0 for a clear-road description); both are 1 on a collision step.
+With r the view's risk:
 
-    sim(view, positive goal)  = S_HI - (S_HI - S_LO) * r
-    sim(view, negative goal)  = S_LO + (S_HI - S_LO) * r
-    sim(view, description)    = S_LO + (S_HI - S_LO) * r   if it is the true risk description
-                                sim(view, positive goal)  for the clear-road description
-                                S_LO                       for any other description
+    sim(view, positive goal) = sim(view, clear road) = sim(view, safe-driving task)
+                             = S_HI - (S_HI - S_LO) r
+    sim(view, negative goal)                        = S_LO + (S_HI - S_LO) r
+    sim(view, description of what is in view)       = S_HI   (the true description)
+    sim(view, another reference description)        = S_LO
+    sim(view, "A car")  (VLM-RM's baseline prompt)   = (S_HI + S_LO) / 2
 
-with S_HI = 0.45 and S_LO = 0.0: with the paper's normalisation bounds (-0.1, 0.2) a clear
-road maps to R_norm = 1 and a collision to R_norm = 0 (Eqs. 2, 8, 9). Optional noise:
-missed detections, false alarms, wrong descriptions and Gaussian similarity noise.
+with S_HI = 0.45 and S_LO = 0.0. Consequences, with alpha = beta = 0.5 (Eqs. 2, 6, 8, 9):
+the static pathway is 0.225 on a clear road and -0.225 at contact (R_norm 1 and 0 with the
+paper's bounds -0.1, 0.2); the dynamic pathway (Eq. 6) is 0 when the gate is shut or the
+described actor poses no risk and falls linearly to -0.225 as its risk reaches 1, the
+sharp penalty of the paper's case studies (Appendix F). The back end grounds exactly these
+texts; any other goal is refused when the reward is built.
+
+Detector recall (the attentional gate's "small real detector"), for a box of height h
+pixels and visible fraction v in the 224-px-high default camera:
+
+    recall(h, v) = R_MAX / (1 + exp(-(h - H50) / H_WIDTH)) * clip((v - V0) / (V1 - V0), 0, 1)
+
+R_MAX = 0.9, H50 = 18 px, H_WIDTH = 4 px, V0 = 0.25, V1 = 0.75. Where the numbers come
+from: COCO's small/medium boundary (32 x 32 px at the detector's 640-px input, about 50 px
+tall for a pedestrian, 18 px in a 224-px frame) is where one-stage detectors such as
+YOLOv8 find about half the objects (COCO small-object AR roughly 0.4-0.5), and large
+objects are found about 90 % of the time (COCO AR_large); pedestrian benchmarks
+(CityPersons, KITTI "hard") treat visibility under about 35-50 % as heavy occlusion, where
+miss rates rise steeply, so recall falls linearly from 75 % to 25 % visible. Whether an
+actor is found is a deterministic draw from (actor, simulation time, seed), so synchronous
+and asynchronous annotation see the same detections.
 """
 
 from __future__ import annotations
 
 import math
+import zlib
 from dataclasses import dataclass
 from typing import Any
 
@@ -41,16 +65,37 @@ from drivevlm_sumo.rewards.vocabulary import (
     L_NEG,
     L_POS,
     REFERENCE_DESCRIPTIONS,
+    SUBJECT,
+    VLM_RM_BASELINE,
+    VLM_RM_TARGET,
     describe_actor,
 )
 from drivevlm_sumo.sim.snapshot import CLASS_SIZE
 
 S_HI, S_LO = 0.45, 0.0
+S_MID = 0.5 * (S_HI + S_LO)
 D0_M, T0_S = 10.0, 3.0
 CORRIDOR_M, APPROACH_M = 2.5, 6.0
 DESCRIPTION_RANGE_M = 50.0
 RISK_RANGE_M = 50.0  # no actor farther away reaches a risk above 0 (3 s at 60 km/h closing)
 TEXT_SIMILARITY = 0.5  # sim(T(a), T(b)) between two different goal texts (VLM-RM)
+# detector recall (module docstring)
+R_MAX, H50_PX, H_WIDTH_PX = 0.9, 18.0, 4.0
+V0, V1 = 0.25, 0.75
+SAFE_TEXTS = (L_POS, CLEAR_ROAD, VLM_RM_TARGET)  # fall with risk
+GROUNDED_TEXTS = (*SAFE_TEXTS, L_NEG, VLM_RM_BASELINE, *REFERENCE_DESCRIPTIONS)
+
+
+def detector_recall(height_px: float, visible_fraction: float) -> float:
+    """Probability that the ground-truth detector finds a box (module docstring)."""
+    size = R_MAX / (1.0 + math.exp(-(height_px - H50_PX) / H_WIDTH_PX))
+    return size * min(max((visible_fraction - V0) / (V1 - V0), 0.0), 1.0)
+
+
+def _uniform(seed: int, actor_id: str, time_s: float) -> float:
+    """A reproducible U(0, 1) draw for one actor at one simulation time."""
+    key = f"{seed}:{actor_id}:{round(time_s * 1000)}".encode()
+    return zlib.crc32(key) / 2**32
 
 
 @dataclass(frozen=True)
@@ -61,7 +106,6 @@ class GroundTruthNoise:
     false_alarm_rate: float = 0.0  # a spurious critical detection per step
     wrong_description_rate: float = 0.0  # a random other reference description
     similarity_std: float = 0.0  # Gaussian noise on every similarity
-    min_box_height_px: int = 12  # smaller (farther) objects go unseen, as by a real detector
 
 
 def actor_risk(ctx: RewardContext, index: int) -> float:
@@ -91,44 +135,55 @@ def actor_risk(ctx: RewardContext, index: int) -> float:
 
 
 class GroundTruthSemantics:
-    """Detector, describer and similarity from simulator ground truth."""
+    """Detector, describer and similarity from simulator ground truth.
+
+    :param noise: injected errors for sensitivity studies
+    :param seed: seed of the noise and of the detector's draws
+    :param oracle: the detector finds every visible actor (no recall model)
+    """
 
     name = "groundtruth"
     needs_images = False
 
-    def __init__(self, noise: GroundTruthNoise | None = None, seed: int = 0):
+    def __init__(self, noise: GroundTruthNoise | None = None, seed: int = 0, oracle: bool = False):
         self.noise = noise or GroundTruthNoise()
+        self.seed = seed
+        self.oracle = oracle
         self.rng = np.random.default_rng(seed)
-        self._cache: tuple[Any, list[float], list[dict[str, Any]] | None] | None = None
+        # per snapshot: (snapshot, actor risks, detections, (description, its risk))
+        self._cache: list[Any] = [None, None, None, None]
+
+    def _step_cache(self, ctx: RewardContext) -> list[Any]:
+        snap = ctx.env.snapshot
+        if self._cache[0] is not snap:
+            self._cache = [snap, [actor_risk(ctx, i) for i in range(len(snap.ids))], None, None]
+        return self._cache
 
     def _risks(self, ctx: RewardContext) -> list[float]:
         """Every snapshot actor's risk, computed once per step."""
-        snap = ctx.env.snapshot
-        if self._cache is None or self._cache[0] is not snap:
-            self._cache = (snap, [actor_risk(ctx, i) for i in range(len(snap.ids))], None)
-        return self._cache[1]
-
-    def _detections(self, ctx: RewardContext) -> list[dict[str, Any]]:
-        """This step's (noisy) detections, drawn once per step."""
-        self._risks(ctx)
-        assert self._cache is not None
-        dets = self._cache[2]
-        if dets is None:
-            dets = self._detect(ctx)
-            self._cache = (self._cache[0], self._cache[1], dets)
-        return dets
+        return self._step_cache(ctx)[1]
 
     # ------------------------------------------------------------------ detector
     def detect(self, ctx: RewardContext) -> list[dict[str, Any]]:
-        return self._detections(ctx)
+        """This step's detections, drawn once per step."""
+        cache = self._step_cache(ctx)
+        if cache[2] is None:
+            cache[2] = self._detect(ctx)
+        return cache[2]
 
     def _detect(self, ctx: RewardContext) -> list[dict[str, Any]]:
         dets = ctx.detections
         if dets is None:
             dets = ctx.env.detect()
+        if not self.oracle:
+            t = ctx.env.snapshot.time_s
+            dets = [
+                d
+                for d in dets
+                if _uniform(self.seed, d["actor_id"], t)
+                < detector_recall(d["bbox"][3] - d["bbox"][1], d["visible_fraction"])
+            ]
         n = self.noise
-        if n.min_box_height_px > 0:
-            dets = [d for d in dets if d["bbox"][3] - d["bbox"][1] >= n.min_box_height_px]
         if n.miss_rate > 0:
             dets = [d for d in dets if self.rng.random() >= n.miss_rate]
         if n.false_alarm_rate > 0 and self.rng.random() < n.false_alarm_rate:
@@ -145,21 +200,24 @@ class GroundTruthSemantics:
         return dets
 
     # ------------------------------------------------------------------ describer
-    def _most_at_risk(self, ctx: RewardContext, detections) -> tuple[str | None, float]:
-        ids = {d["actor_id"] for d in detections if d["distance_m"] <= DESCRIPTION_RANGE_M}
-        snap = ctx.env.snapshot
-        risks = self._risks(ctx)
-        best, best_r = None, -1.0
-        for i, key in enumerate(snap.ids):
-            if key in ids and risks[i] > best_r:
-                best, best_r = i, risks[i]
-        if best is None:
-            return None, 0.0
-        return describe_actor(ctx, best), max(best_r, 0.0)
+    def _described(self, ctx: RewardContext) -> tuple[str, float]:
+        """The true description of the step's detections and the described actor's risk:
+        the most at-risk critical actor detected within 50 m, or the clear road."""
+        cache = self._step_cache(ctx)
+        if cache[3] is None:
+            dets = self.detect(ctx)
+            ids = {d["actor_id"] for d in dets if d["distance_m"] <= DESCRIPTION_RANGE_M}
+            snap, risks = ctx.env.snapshot, cache[1]
+            best, best_r = None, -1.0
+            for i, key in enumerate(snap.ids):
+                if key in ids and snap.rows[i][5] in SUBJECT and risks[i] > best_r:
+                    best, best_r = i, risks[i]
+            text = describe_actor(ctx, best) if best is not None else None
+            cache[3] = (text or CLEAR_ROAD, max(best_r, 0.0) if text else 0.0)
+        return cache[3]
 
     def describe(self, ctx: RewardContext, detections) -> str:
-        text, _ = self._most_at_risk(ctx, detections)
-        text = text or CLEAR_ROAD
+        text, _ = self._described(ctx)
         if (
             self.noise.wrong_description_rate > 0
             and self.rng.random() < self.noise.wrong_description_rate
@@ -170,39 +228,33 @@ class GroundTruthSemantics:
 
     # ------------------------------------------------------------------ similarity
     def view_risk(self, ctx: RewardContext, view: str) -> float:
-        """Largest actor risk seen by the BEV (all actors) or the camera (detections)."""
+        """The BEV's risk (every actor around the ego) or the camera's (the described
+        actor's); 1 on a collision step."""
         if ctx.collision is not None:
             return 1.0
-        snap = ctx.env.snapshot
         if view == "camera":
-            visible = {
-                d["actor_id"]
-                for d in (self.detect(ctx) if ctx.detections is None else ctx.detections)
-            }
-            idx: list[int] = [i for i, k in enumerate(snap.ids) if k in visible]
-        else:
-            idx = list(range(len(snap.ids)))
-        return max((actor_risk(ctx, i) for i in idx), default=0.0)
+            return self._described(ctx)[1]
+        return max(self._risks(ctx), default=0.0)
 
     def similarity(self, view: str, ctx: RewardContext, texts: list[str]) -> list[float]:
         """Stand-in cosine similarity of the ``view`` ("bev" or "camera") to each text."""
         risk = self.view_risk(ctx, view)
         span = S_HI - S_LO
-        truth = None
         out = []
         for text in texts:
-            if text in (L_POS, CLEAR_ROAD):
+            if text in SAFE_TEXTS:
                 sim = S_HI - span * risk
             elif text == L_NEG:
                 sim = S_LO + span * risk
+            elif text == VLM_RM_BASELINE:
+                sim = S_MID
             elif text in REFERENCE_DESCRIPTIONS:
-                if truth is None:
-                    truth, _ = self._most_at_risk(
-                        ctx, self.detect(ctx) if ctx.detections is None else ctx.detections
-                    )
-                sim = S_LO + span * risk if text == truth else S_LO
+                sim = S_HI if text == self._described(ctx)[0] else S_LO
             else:
-                sim = S_LO  # a text the simulator cannot ground
+                raise ValueError(
+                    f"the groundtruth similarity back end cannot ground {text!r}; "
+                    f"it grounds {list(GROUNDED_TEXTS)}"
+                )
             out.append(sim)
         if self.noise.similarity_std > 0:
             noise = self.rng.normal(0.0, self.noise.similarity_std, size=len(out))
