@@ -297,6 +297,10 @@ def train(
     ),
     annotation_delta: int = typer.Option(None, help="the worker annotates every Delta steps"),
     n_warmup: int = typer.Option(None, help="annotated transitions before SAC learns"),
+    profile: str = typer.Option(
+        None, help="paper (§4.4, for GPUs; default) | cpu (the CPU training profile)"
+    ),
+    device: str = typer.Option(None, help="where torch runs: auto (default) | cpu | cuda"),
     progress: bool = typer.Option(True, help="show a progress bar"),
 ) -> None:
     """Train SAC or PPO; kill it and start it again to resume from the last checkpoint."""
@@ -326,6 +330,8 @@ def train(
             "annotation": annotation,
             "annotation_delta": annotation_delta,
             "n_warmup": n_warmup,
+            "profile": profile,
+            "device": device,
         }
         if scenario is not None:
             cfg = load_scenario(scenario, **overrides)

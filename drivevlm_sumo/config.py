@@ -100,11 +100,16 @@ class BEVConfig:
     size: int = 224
     pixels_per_m: float = 4.0
     route_points: int = 40  # route points drawn ahead of the ego (1 m apart)
+    # share of the view that lies ahead of the ego: 0.5 centres it; the VLM-RL reference
+    # code's BEV has the ego 40 px above the bottom of 192 px (0.79)
+    forward_view: float = 0.5
 
     def __post_init__(self) -> None:
         if not isinstance(self.size, int) or not 32 <= self.size <= 2048:
             raise ConfigError(f"BEVConfig.size={self.size!r} must be an integer in 32..2048")
         _check_positive(self, "pixels_per_m")
+        if not 0.5 <= self.forward_view < 1.0:
+            raise ConfigError(f"BEVConfig.forward_view={self.forward_view!r} must lie in [0.5, 1)")
 
 
 @dataclass(frozen=True)

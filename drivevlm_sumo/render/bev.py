@@ -31,19 +31,21 @@ class BEVRenderer:
             raise ValueError("town raster and BEV must share pixels_per_m")
         self.town = town
         self.cfg = cfg
-        self.centre = cfg.size / 2.0
-        self.radius = cfg.size / cfg.pixels_per_m * 0.75  # half-diagonal, metres
-        self.half_win = int(np.ceil(cfg.size * 0.7072)) + 2  # pixels, covers any rotation
+        self.centre = cfg.size / 2.0  # the ego's column
+        self.row = cfg.size * cfg.forward_view  # the ego's row (0.5: centred)
+        reach = math.hypot(0.5, max(cfg.forward_view, 1.0 - cfg.forward_view))
+        self.radius = cfg.size / cfg.pixels_per_m * reach * 1.07  # farthest corner, metres
+        self.half_win = int(np.ceil(cfg.size * reach)) + 2  # pixels, covers any rotation
         self.stop_rows = [(sl.tls, sl.link, *sl.a, *sl.b) for sl in town.stop_lines]
         # half (length, width) drawn per class: pedestrians get a visible minimum
         self.half_size = [
             (max(length, MIN_DRAWN_M) / 2, max(width, MIN_DRAWN_M) / 2)
             for length, width in CLASS_SIZE.tolist()
         ]
-        h = cfg.size / 2.0
+        h, r = self.centre, self.row
         L, W = ego_size[0] * cfg.pixels_per_m / 2, ego_size[1] * cfg.pixels_per_m / 2
         self.ego_poly = np.round(
-            np.array([[h - W, h - L], [h + W, h - L], [h + W, h + L], [h - W, h + L]])
+            np.array([[h - W, r - L], [h + W, r - L], [h + W, r + L], [h - W, r + L]])
             * (1 << SHIFT)
         ).astype(np.int32)
 
@@ -67,9 +69,7 @@ class BEVRenderer:
         if window.size == 0:  # far outside the town
             window = t.image[:1, :1]
         ax, ay = ppm * (t.x0 - ex) + u0, ppm * (t.y1 - ey) - v0
-        m = np.array(
-            [[s, c, self.centre + s * ax - c * ay], [-c, s, self.centre - c * ax - s * ay]]
-        )
+        m = np.array([[s, c, self.centre + s * ax - c * ay], [-c, s, self.row - c * ax - s * ay]])
         img = cv2.warpAffine(
             window,
             m,
@@ -78,9 +78,10 @@ class BEVRenderer:
             borderMode=cv2.BORDER_CONSTANT,
             borderValue=PALETTE["offroad"],
         )
-        # world -> fixed-point pixels: col = cx - k * y_ego, row = cx - k * x_ego
+        # world -> fixed-point pixels: col = cx - k * y_ego, row = cy - k * x_ego
         k = ppm * (1 << SHIFT)
         cx = self.centre * (1 << SHIFT)
+        cy = self.row * (1 << SHIFT)
         radius = self.radius
         width = max(1, int(ppm * 0.5))
         if snap.tls:
@@ -92,12 +93,12 @@ class BEVRenderer:
                 if colour is None:
                     continue
                 d1x, d1y, d2x, d2y = x1 - ex, y1 - ey, x2 - ex, y2 - ey
-                p1 = (int(cx - k * (c * d1y - s * d1x)), int(cx - k * (c * d1x + s * d1y)))
-                p2 = (int(cx - k * (c * d2y - s * d2x)), int(cx - k * (c * d2x + s * d2y)))
+                p1 = (int(cx - k * (c * d1y - s * d1x)), int(cy - k * (c * d1x + s * d1y)))
+                p2 = (int(cx - k * (c * d2y - s * d2x)), int(cy - k * (c * d2x + s * d2y)))
                 cv2.line(img, p1, p2, colour, width, cv2.LINE_8, SHIFT)
         if route_ahead is not None and len(route_ahead) > 1:
             a = np.array([[k * s, -k * c], [-k * c, -k * s]])
-            b = np.array([cx - k * (s * ex - c * ey), cx + k * (c * ex + s * ey)])
+            b = np.array([cx - k * (s * ex - c * ey), cy + k * (c * ex + s * ey)])
             px = (route_ahead @ a.T + b).astype(np.int32)
             cv2.polylines(img, [px], False, PALETTE["route"], width, cv2.LINE_8, SHIFT)
         polys: list[list] = [[], [], [], []]
@@ -112,10 +113,10 @@ class BEVRenderer:
             fx, fy, lx, ly = cr * hl, sr * hl, -sr * hw, cr * hw
             polys[kls].append(
                 [
-                    (int(cx - k * (ye + fy + ly)), int(cx - k * (xe + fx + lx))),
-                    (int(cx - k * (ye + fy - ly)), int(cx - k * (xe + fx - lx))),
-                    (int(cx - k * (ye - fy - ly)), int(cx - k * (xe - fx - lx))),
-                    (int(cx - k * (ye - fy + ly)), int(cx - k * (xe - fx + lx))),
+                    (int(cx - k * (ye + fy + ly)), int(cy - k * (xe + fx + lx))),
+                    (int(cx - k * (ye + fy - ly)), int(cy - k * (xe + fx - lx))),
+                    (int(cx - k * (ye - fy - ly)), int(cy - k * (xe - fx - lx))),
+                    (int(cx - k * (ye - fy + ly)), int(cy - k * (xe - fx + lx))),
                 ]
             )
         for kls, quads in enumerate(polys):

@@ -10,6 +10,9 @@ from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 
 ALGOS = ("sac", "ppo")
 ANNOTATION_MODES = ("async", "sync")
+DEVICES = ("auto", "cpu", "cuda")
+PROFILES = ("paper", "cpu")
+FEATURE_KEYS = ("bev_dim", "vector_dim", "conv_channels", "conv_kernels", "conv_strides")
 
 # §4.4 and the public VLM-RL reference code
 SAC_DEFAULTS: dict[str, Any] = {
@@ -22,6 +25,10 @@ SAC_DEFAULTS: dict[str, Any] = {
     "train_freq": 64,
     "gradient_steps": 64,
     "use_sde": True,
+    "log_std_init": -3.0,  # gSDE's initial exploration (the reference's SAC setting)
+    "ent_coef": "auto",
+    "target_entropy": "auto",
+    "lr_schedule": "linear",  # linear decay to 0 over the run | constant
     "net_arch": [500, 300],
 }
 PPO_DEFAULTS: dict[str, Any] = {
@@ -33,8 +40,54 @@ PPO_DEFAULTS: dict[str, Any] = {
     "gae_lambda": 0.95,
     "clip_range": 0.2,
     "ent_coef": 0.05,
+    "lr_schedule": "linear",
     "net_arch": [500, 300],
 }
+POLICY_KEYS = ("net_arch", "log_std_init")  # policy_kwargs, not algorithm arguments
+
+# The CPU profile (scenarios/train_cpu/): the same architecture family at a size that
+# trains on 2 cores. docs/learning.md gives the reasons for each value.
+CPU_PROFILE: dict[str, dict[str, Any]] = {
+    # 64 px at 1.6 px/m: 40 m x 40 m, 30 m of it ahead of the ego
+    "env_kwargs": {"bev": {"size": 64, "pixels_per_m": 1.6, "forward_view": 0.75}},
+    "features": {
+        "bev_dim": 128,
+        "vector_dim": 64,
+        "conv_channels": [8, 16, 32, 32, 64, 64],
+        "conv_kernels": [4, 3, 3, 3, 3, 3],
+        "conv_strides": [2, 2, 2, 1, 1, 1],
+    },
+    "sac": {
+        "learning_rate": 3e-4,
+        "lr_schedule": "constant",
+        "buffer_size": 100_000,
+        "learning_starts": 2_000,
+        "batch_size": 64,
+        "tau": 0.02,
+        "gamma": 0.98,
+        "train_freq": 4,
+        "gradient_steps": 1,
+        "use_sde": False,
+        "net_arch": [256, 256],
+    },
+    "ppo": {
+        "learning_rate": 3e-4,
+        "lr_schedule": "constant",
+        "n_steps": 1024,
+        "batch_size": 128,
+        "n_epochs": 5,
+        "ent_coef": 0.01,
+        "net_arch": [256, 256],
+    },
+}
+
+
+def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """``over`` on top of ``base``, nested mappings merged key by key."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
 
 
 @dataclass(frozen=True)
@@ -59,8 +112,16 @@ class TrainConfig:
     annotation: str = "async"
     annotation_delta: int = 10  # the worker annotates every Delta env-loop steps
     n_warmup: int | None = None  # SAC learns once this many are annotated (None: learning_starts)
+    # "paper": §4.4's settings (for GPU machines); "cpu": the CPU profile's defaults
+    # (CPU_PROFILE) under this config's own env_kwargs, features and algo_kwargs
+    profile: str = "paper"
+    device: str = "auto"  # where torch runs: auto | cpu | cuda
 
     def __post_init__(self) -> None:
+        if self.profile not in PROFILES:
+            raise unknown_choice("training profile", self.profile, PROFILES)
+        if self.device not in DEVICES:
+            raise unknown_choice("device", self.device, DEVICES)
         if self.algo not in ALGOS:
             raise unknown_choice("algorithm", self.algo, ALGOS)
         from drivevlm_sumo.rewards import names
@@ -79,6 +140,39 @@ class TrainConfig:
         bad = sorted(set(self.algo_kwargs) - allowed)
         if bad:
             raise ConfigError(f"unknown {self.algo} option(s) {bad}; allowed: {sorted(allowed)}")
+        if self.profile == "cpu":
+            for name, defaults in (
+                ("env_kwargs", CPU_PROFILE["env_kwargs"]),
+                ("features", CPU_PROFILE["features"]),
+                ("algo_kwargs", CPU_PROFILE[self.algo]),
+            ):
+                object.__setattr__(self, name, _merge(defaults, getattr(self, name)))
+        bad = sorted(set(self.features) - set(FEATURE_KEYS))
+        if bad:
+            raise ConfigError(f"unknown features option(s) {bad}; allowed: {sorted(FEATURE_KEYS)}")
+        schedule = self.algo_settings()["lr_schedule"]
+        if schedule not in ("linear", "constant"):
+            raise unknown_choice("lr_schedule", schedule, ("linear", "constant"))
+        self._check_cnn()
+
+    def _check_cnn(self) -> None:
+        """The BEV must be large enough for the policy's CNN (refused here, not in torch)."""
+        from drivevlm_sumo.training.policy import (
+            CONV_CHANNELS,
+            CONV_KERNELS,
+            CONV_STRIDES,
+            check_cnn,
+        )
+
+        bev = self.env_kwargs.get("bev") or {}
+        size = bev.get("size", 224) if isinstance(bev, dict) else getattr(bev, "size", 224)
+        f = self.features
+        check_cnn(
+            size,
+            f.get("conv_channels", CONV_CHANNELS),
+            f.get("conv_kernels", CONV_KERNELS),
+            f.get("conv_strides", CONV_STRIDES),
+        )
 
     def algo_settings(self) -> dict[str, Any]:
         base = SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS

@@ -3,39 +3,74 @@ state and the waypoints, concatenated (defaults of the public VLM-RL reference c
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import gymnasium as gym
+import numpy as np
 import torch
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
+
+from drivevlm_sumo.errors import ConfigError
 
 CONV_CHANNELS = (8, 16, 32, 64, 128, 256)
 CONV_KERNELS = (5, 5, 5, 3, 3, 3)
 CONV_STRIDES = (2, 2, 2, 2, 2, 1)
 
 
+def cnn_output_side(size: int, kernels: Sequence[int], strides: Sequence[int]) -> int:
+    """Side of the CNN's last feature map for a ``size`` x ``size`` input (< 1: too small)."""
+    for k, s in zip(kernels, strides, strict=True):
+        size = (size - k) // s + 1
+        if size < 1:
+            return 0
+    return size
+
+
+def min_input_size(kernels: Sequence[int], strides: Sequence[int]) -> int:
+    """The smallest square input the CNN accepts."""
+    size = 1
+    for k, s in reversed(list(zip(kernels, strides, strict=True))):
+        size = (size - 1) * s + k
+    return size
+
+
 class DriveFeatures(BaseFeaturesExtractor):
-    """BEV CNN (conv 8-16-32-64-128-256, kernels 5,5,5,3,3,3, strides 2,2,2,2,2,1, then a
-    linear layer of ``bev_dim``) + an MLP per vector observation, concatenated.
+    """BEV CNN (6 conv layers, by default channels 8-16-32-64-128-256, kernels
+    5,5,5,3,3,3, strides 2,2,2,2,2,1, then a linear layer of ``bev_dim``) + an MLP per
+    vector observation, concatenated.
+
+    The vector observations reach their MLPs scaled by their Box bounds (speed in km/h
+    over the maximum speed, waypoints in metres over the 60 m limit), so every input lies
+    in [-1, 1]; SB3 scales the BEV's bytes to [0, 1].
 
     :param observation_space: the env's Dict space (``bev`` required; ``ego_state`` and
         ``waypoints`` used when present; any extra image key such as ``camera`` is ignored)
     :param bev_dim: width of the linear layer after the CNN
     :param vector_dim: width of each vector MLP
+    :param conv_channels, conv_kernels, conv_strides: the CNN's layers
     """
 
     def __init__(
-        self, observation_space: gym.spaces.Dict, bev_dim: int = 256, vector_dim: int = 64
+        self,
+        observation_space: gym.spaces.Dict,
+        bev_dim: int = 256,
+        vector_dim: int = 64,
+        conv_channels: Sequence[int] = CONV_CHANNELS,
+        conv_kernels: Sequence[int] = CONV_KERNELS,
+        conv_strides: Sequence[int] = CONV_STRIDES,
     ):
         if "bev" not in observation_space.spaces:
             raise ValueError("DriveFeatures needs the 'bev' observation")
         shape = tuple(observation_space["bev"].shape or ())
         # SB3 transposes image observations to channel-first before they reach the policy
         c, h, w = shape if shape[0] in (1, 3, 4) else (shape[2], shape[0], shape[1])
+        check_cnn(h, conv_channels, conv_kernels, conv_strides)
         layers: list[nn.Module] = []
         in_ch = c
-        for out_ch, k, s in zip(CONV_CHANNELS, CONV_KERNELS, CONV_STRIDES, strict=True):
-            layers += [nn.Conv2d(in_ch, out_ch, k, s), nn.ReLU()]
-            in_ch = out_ch
+        for out_ch, k, s in zip(conv_channels, conv_kernels, conv_strides, strict=True):
+            layers += [nn.Conv2d(in_ch, int(out_ch), int(k), int(s)), nn.ReLU()]
+            in_ch = int(out_ch)
         cnn = nn.Sequential(*layers, nn.Flatten())
         with torch.no_grad():
             n_flat = cnn(torch.zeros(1, c, h, w)).shape[1]
@@ -43,11 +78,16 @@ class DriveFeatures(BaseFeaturesExtractor):
         super().__init__(observation_space, bev_dim + vector_dim * len(vectors))
         self.cnn = nn.Sequential(cnn, nn.Linear(n_flat, bev_dim), nn.ReLU())
         self.vector_keys = vectors
+        for k in vectors:
+            space = observation_space[k]
+            bound = np.maximum(np.abs(space.low), np.abs(space.high)).astype(np.float32)
+            scale = np.where(np.isfinite(bound) & (bound > 0), 1.0 / bound, 1.0)
+            self.register_buffer(f"scale_{k}", torch.as_tensor(scale.reshape(1, -1)))
         self.mlps = nn.ModuleDict(
             {
                 k: nn.Sequential(
                     nn.Flatten(),
-                    nn.Linear(int(torch.tensor(observation_space[k].shape).prod()), vector_dim),
+                    nn.Linear(int(np.prod(observation_space[k].shape)), vector_dim),
                     nn.ReLU(),
                     nn.Linear(vector_dim, vector_dim),
                     nn.ReLU(),
@@ -59,5 +99,26 @@ class DriveFeatures(BaseFeaturesExtractor):
     def forward(self, observations: dict[str, torch.Tensor]) -> torch.Tensor:
         # SB3 hands images over channel-first and scaled to [0, 1]
         parts = [self.cnn(observations["bev"].float())]
-        parts += [self.mlps[k](observations[k].float()) for k in self.vector_keys]
+        for k in self.vector_keys:
+            x = observations[k].float().flatten(1) * getattr(self, f"scale_{k}")
+            parts.append(self.mlps[k](x))
         return torch.cat(parts, dim=1)
+
+
+def check_cnn(
+    size: int, channels: Sequence[int], kernels: Sequence[int], strides: Sequence[int]
+) -> None:
+    """Refuse a CNN that does not fit a ``size``-pixel BEV, naming the smallest that does."""
+    if not (len(channels) == len(kernels) == len(strides) >= 1):
+        raise ConfigError(
+            f"features: conv_channels, conv_kernels and conv_strides must have the same "
+            f"length, got {len(channels)}, {len(kernels)}, {len(strides)}"
+        )
+    bad = [v for v in (*channels, *kernels, *strides) if not isinstance(v, int) or v < 1]
+    if bad:
+        raise ConfigError(f"features: CNN layer sizes must be positive integers, got {bad[0]!r}")
+    if cnn_output_side(size, kernels, strides) < 1:
+        raise ConfigError(
+            f"bev.size={size} is too small for the policy's CNN (kernels {list(kernels)}, "
+            f"strides {list(strides)}): it needs at least {min_input_size(kernels, strides)} px"
+        )

@@ -35,7 +35,7 @@ from drivevlm_sumo.training.annotation import (
     PendingRewards,
     RewardAnnotator,
 )
-from drivevlm_sumo.training.config import TrainConfig
+from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
 from drivevlm_sumo.training.policy import DriveFeatures
 
 ALGO_CLASSES: dict[str, Any] = {"sac": SAC, "ppo": PPO}
@@ -249,24 +249,26 @@ class TrainingMetrics(BaseCallback):
 
 def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
     settings = cfg.algo_settings()
-    net_arch = settings.pop("net_arch")
     lr0 = settings.pop("learning_rate")
+    schedule = settings.pop("lr_schedule")
     policy_kwargs = {
-        "net_arch": net_arch,
+        **{k: settings.pop(k) for k in POLICY_KEYS if k in settings},
         "features_extractor_class": DriveFeatures,
         "features_extractor_kwargs": dict(cfg.features),
     }
+    if cfg.algo == "sac" and not settings.get("use_sde"):
+        policy_kwargs.pop("log_std_init", None)  # gSDE's only
     if cfg.asynchronous:
         key = "replay_buffer_class" if cfg.algo == "sac" else "rollout_buffer_class"
         settings[key] = AnnotatedReplayBuffer if cfg.algo == "sac" else AnnotatedRolloutBuffer
     model = algo_class(cfg)(
         "MultiInputPolicy",
         env,
-        learning_rate=lambda progress: lr0 * progress,
+        learning_rate=(lambda progress: lr0 * progress) if schedule == "linear" else lr0,
         policy_kwargs=policy_kwargs,
         seed=cfg.seed,
         verbose=0,
-        device="auto",
+        device=cfg.device,
         **settings,
     )
     return model
@@ -314,7 +316,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     found = latest_checkpoint(run_dir)
     if found is not None:
         path, steps = found
-        model = algo.load(path, env=env, device="auto")
+        model = algo.load(path, env=env, device=cfg.device)
         buffer = run_dir / "checkpoints" / f"model_replay_buffer_{steps}_steps.pkl"
         if cfg.algo == "sac" and buffer.exists():
             model.load_replay_buffer(buffer)

@@ -6,6 +6,7 @@ import math
 
 import libsumo
 import numpy as np
+import pytest
 
 from drivevlm_sumo.render.town_map import PALETTE, town_map
 
@@ -17,12 +18,16 @@ def place(vid: str, x: float, y: float, yaw: float, length: float) -> None:
     libsumo.vehicle.setSpeed(vid, 0.0)
 
 
-def test_actors_at_known_offsets_appear_at_the_expected_pixels(make_env):
-    env = make_env(town="town02", density="empty", route=0)
+@pytest.mark.parametrize(
+    "bev", [None, {"size": 64, "pixels_per_m": 1.6, "forward_view": 0.75}], ids=["default", "cpu"]
+)
+def test_actors_at_known_offsets_appear_at_the_expected_pixels(make_env, bev):
+    env = make_env(town="town02", density="empty", route=0, bev=bev)
     env.reset(seed=0)
     inner = env.unwrapped
     st = inner.ego.state
     ppm, centre = inner.cfg.bev.pixels_per_m, inner.cfg.bev.size / 2
+    ego_row = inner.cfg.bev.size * inner.cfg.bev.forward_view  # 0.75: 3/4 of the view ahead
     fwd = np.array([math.cos(st.yaw), math.sin(st.yaw)])
     left = np.array([-fwd[1], fwd[0]])
     route = libsumo.vehicle.getRoute("ego")
@@ -40,10 +45,10 @@ def test_actors_at_known_offsets_appear_at_the_expected_pixels(make_env):
     assert sorted(inner.snapshot.ids) == sorted(placed)
     for vid, (ahead, side, vtype, _) in placed.items():
         col = int(centre - side * ppm)  # left of the ego is left in the image
-        row = int(centre - ahead * ppm)  # ahead is up
+        row = int(ego_row - ahead * ppm)  # ahead is up
         colour = PALETTE["vehicle" if vtype == "car" else vtype]
         assert tuple(bev[row, col]) == colour, vid
-    assert tuple(bev[int(centre), int(centre)]) == PALETTE["ego"]
+    assert tuple(bev[int(ego_row), int(centre)]) == PALETTE["ego"]
 
 
 def test_static_layers_are_drawn_once_per_town_and_reused(make_env):

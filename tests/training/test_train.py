@@ -20,7 +20,8 @@ from drivevlm_sumo.training.config import TrainConfig, load_scenario
 from drivevlm_sumo.training.policy import DriveFeatures
 from drivevlm_sumo.training.train import latest_checkpoint, train
 
-SCENARIOS = Path(__file__).parents[2] / "scenarios" / "train"
+ROOT = Path(__file__).parents[2]
+SCENARIOS = ROOT / "scenarios" / "train"
 SMALL_SAC = {
     "learning_starts": 64,
     "batch_size": 16,
@@ -211,3 +212,44 @@ def test_drive_runs_a_trained_policy_without_reward_machinery(tmp_path):
 
     steps = pd.read_parquet(tmp_path / "drive" / "steps.parquet")
     assert len(steps) == 20 and "reward" not in steps.columns
+
+
+def test_the_cpu_profile_fills_defaults_under_the_runs_own_settings():
+    from drivevlm_sumo.training.config import CPU_PROFILE
+
+    cfg = TrainConfig(profile="cpu", algo_kwargs={"batch_size": 32}, env_kwargs={"max_steps": 9})
+    assert cfg.algo_settings()["batch_size"] == 32  # the run's own value wins
+    assert cfg.algo_settings()["train_freq"] == CPU_PROFILE["sac"]["train_freq"]
+    assert cfg.env_kwargs == {"max_steps": 9, **CPU_PROFILE["env_kwargs"]}
+    assert cfg.features["conv_strides"] == CPU_PROFILE["features"]["conv_strides"]
+    assert TrainConfig(profile="paper").algo_settings()["batch_size"] == 256
+    ppo = TrainConfig(algo="ppo", profile="cpu")
+    assert ppo.algo_settings()["n_epochs"] == CPU_PROFILE["ppo"]["n_epochs"]
+    # every paper experiment has a CPU-profile scenario beside it
+    paper = {p.name for p in (ROOT / "scenarios" / "train").glob("*.yaml")}
+    cpu = {p.name for p in (ROOT / "scenarios" / "train_cpu").glob("*.yaml")}
+    assert paper == cpu
+    for name in cpu:
+        c = load_scenario(ROOT / "scenarios" / "train_cpu" / name)
+        assert c.profile == "cpu" and c.device == "cpu"
+
+
+def test_a_bev_too_small_for_the_cnn_and_bad_devices_are_refused_at_construction():
+    with pytest.raises(ConfigError, match="bev.size=96 is too small.*at least 141 px"):
+        TrainConfig(env_kwargs={"bev": {"size": 96}})
+    with pytest.raises(ConfigError, match="bev.size=40 is too small.*at least 64 px"):
+        TrainConfig(profile="cpu", env_kwargs={"bev": {"size": 40}})
+    with pytest.raises(ConfigError, match="unknown device 'tpu'"):
+        TrainConfig(device="tpu")
+    with pytest.raises(ConfigError, match="unknown features option.*'bev_size'"):
+        TrainConfig(features={"bev_size": 3})
+
+
+def test_the_features_extractor_scales_vector_inputs_to_their_bounds(make_env):
+    env = make_env(town="town02", density="empty", bev={"size": 64, "pixels_per_m": 1.6})
+    ext = DriveFeatures(
+        env.observation_space, conv_kernels=(4, 3, 3, 3, 3, 3), conv_strides=(2, 2, 2, 1, 1, 1)
+    )
+    # ego_state (steer, throttle, speed km/h up to 120); waypoints (metres up to 60)
+    assert ext.scale_ego_state.tolist()[0] == pytest.approx([1.0, 1.0, 1 / 120])
+    assert ext.scale_waypoints.flatten().tolist() == pytest.approx([1 / 60] * 30)
