@@ -1,14 +1,21 @@
-"""Environment steps per second of SAC training, with 1 and 2 subprocess envs.
+"""Environment steps per second of SAC training with learning on: the CPU profile and the
+paper profile side by side, in one run.
 
-    python benchmarks/training.py [--steps 1200] [--learning-starts 600] [--gradient-steps 64]
+    python benchmarks/training.py [--steps 3000] [--paper-gradient-steps 8]
 
-The paper's SAC settings (batch 256, train_freq 64, the 6-layer CNN, [500, 300]) with
-reward="drivevlm" on the ground-truth back end and asynchronous annotation (the reward
-worker thread, Delta = 10). Time is split into env steps (``PendingRewards.step_wait``:
-the envs and their reward capture), reward annotation (the worker's busy time, which
-overlaps the rest) and gradient steps (``model.train``). ``--gradient-steps`` below 64
-trades the paper's update ratio for a run that ends in minutes on a CPU; the time of one
-gradient step is printed so the paper's ratio can be worked out.
+Both with reward="drivevlm" (ground-truth back end, asynchronous annotation: the reward
+worker thread, Delta = 10) on town02 at regular density, one env. Each profile first
+collects its ``learning_starts`` transitions, then the timed window runs with learning on;
+time is split into env steps (``PendingRewards.step_wait``: the envs and their reward
+capture), gradient steps (``model.train``) and reward annotation (the worker's busy time,
+which overlaps the rest). The same run measures the env's own step rate with each
+profile's BEV (random actions, no learning), so the ratio of training to env rate
+survives the machine's changing speed.
+
+The paper profile (batch 256, 224 px BEV, the 6-layer CNN, [500, 300], 64 gradient steps
+per 64 env steps) is too slow on a CPU to run its ratio for long: it is timed over
+``--paper-gradient-steps`` gradient steps and its rate at the paper's ratio is worked out
+from the measured env-step and gradient-step times.
 """
 
 from __future__ import annotations
@@ -17,63 +24,113 @@ import argparse
 import platform
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
+import gymnasium as gym
+import numpy as np
 import torch
+from stable_baselines3.common.logger import configure
 
+import drivevlm_sumo  # noqa: F401
 from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.train import attach_annotator, build_model, make_vec_env
 
 
-def run(n_envs: int, steps: int, learning_starts: int, gradient_steps: int) -> dict:
-    cfg = TrainConfig(
-        algo="sac",
-        reward="drivevlm",
-        density="regular",
-        total_steps=steps,
-        n_envs=n_envs,
-        algo_kwargs={"learning_starts": learning_starts, "gradient_steps": gradient_steps},
-    )
+def env_rate(cfg: TrainConfig, steps: int = 2000) -> float:
+    """The env's own steps per second with this profile's observations, random actions."""
+    env = gym.make("DriveVLMSumo-v0", town=cfg.town, density=cfg.density, **cfg.env_kwargs)
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        _, _, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        if terminated or truncated:
+            env.reset()
+    rate = steps / (time.perf_counter() - t0)
+    env.close()
+    return rate
+
+
+def train_rate(cfg: TrainConfig, steps: int) -> dict[str, float]:
+    """Steady-state training figures over ``steps`` env steps after learning starts."""
+    settings = cfg.algo_settings()
     env = make_vec_env(cfg)
     with tempfile.TemporaryDirectory() as tmp:
         model = build_model(cfg, env, Path(tmp))
         annotator = attach_annotator(model, cfg, env)
         assert annotator is not None
+        model.set_logger(configure(None, []))
+        model.learn(settings["learning_starts"])  # collection only
+        annotator.flush()
+        env_0, train_0, ann_0, upd_0 = (
+            env.time_in_env,  # type: ignore[attr-defined]
+            model.time_training,
+            annotator.time_annotating,
+            model._n_updates,
+        )
         t0 = time.perf_counter()
-        model.learn(steps)
+        model.learn(steps, reset_num_timesteps=False)
         total = time.perf_counter() - t0
         annotator.close()
-    env_s = env.time_in_env  # type: ignore[attr-defined]
+    env_s = env.time_in_env - env_0  # type: ignore[attr-defined]
+    train_s = model.time_training - train_0
     env.close()
+    updates = model._n_updates - upd_0
     return {
         "steps_per_s": steps / total,
         "env_share": env_s / total,
-        "annotation_share": annotator.time_annotating / total,
-        "train_share": model.time_training / total,
-        "s_per_gradient_step": model.time_training / max(model._n_updates, 1),
+        "train_share": train_s / total,
+        "annotation_share": (annotator.time_annotating - ann_0) / total,
+        "s_per_env_step": env_s / steps,
+        "s_per_gradient_step": train_s / max(updates, 1),
+        "updates": float(updates),
     }
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
-    ap.add_argument("--steps", type=int, default=1200)
-    ap.add_argument("--learning-starts", type=int, default=600)
-    ap.add_argument("--gradient-steps", type=int, default=64)
+    ap.add_argument("--steps", type=int, default=3000, help="timed env steps (CPU profile)")
+    ap.add_argument("--paper-gradient-steps", type=int, default=8)
     args = ap.parse_args()
     print(
         f"machine: {platform.processor() or platform.machine()}, python "
-        f"{platform.python_version()}, torch {torch.get_num_threads()} threads; SAC, "
-        f"reward=drivevlm (ground truth, async annotation), town02 regular, {args.steps} "
-        f"steps, learning starts at {args.learning_starts}, train_freq 64, "
-        f"{args.gradient_steps} gradient steps"
+        f"{platform.python_version()}, torch {torch.__version__} on "
+        f"{torch.get_num_threads()} threads; SAC, reward=drivevlm (ground truth, async), "
+        "town02 regular, 1 env"
     )
-    for n in (1, 2):
-        r = run(n, args.steps, args.learning_starts, args.gradient_steps)
-        print(
-            f"n_envs={n}: {r['steps_per_s']:7.1f} env steps/s; env {r['env_share']:.0%}, "
-            f"reward annotation {r['annotation_share']:.0%} (worker thread), gradient steps "
-            f"{r['train_share']:.0%}; {r['s_per_gradient_step']:.2f} s per gradient step"
-        )
+    cpu = TrainConfig(profile="cpu", device="cpu", total_steps=10**7)
+    s = cpu.algo_settings()
+    r = train_rate(cpu, args.steps)
+    own = env_rate(cpu)
+    print(
+        f"cpu profile (batch {s['batch_size']}, {s['gradient_steps']} gradient step per "
+        f"{s['train_freq']} env steps, BEV {cpu.env_kwargs['bev']['size']} px): "
+        f"{r['steps_per_s']:6.1f} env steps/s with learning; env {r['env_share']:.0%}, "
+        f"gradient steps {r['train_share']:.0%}, annotation {r['annotation_share']:.0%} "
+        f"(worker thread); {1000 * r['s_per_gradient_step']:.1f} ms per gradient step; "
+        f"the env alone {own:.0f} steps/s: training at {r['steps_per_s'] / own:.1%} of it"
+    )
+    n = args.paper_gradient_steps
+    paper = TrainConfig(
+        profile="paper",
+        device="cpu",
+        total_steps=10**7,
+        algo_kwargs={"learning_starts": 256, "train_freq": n, "gradient_steps": n},
+    )
+    p = train_rate(paper, 2 * n)
+    own_p = env_rate(replace(paper), 1000)
+    implied = 1.0 / (p["s_per_env_step"] + p["s_per_gradient_step"])  # 64 per 64
+    print(
+        f"paper profile (batch 256, 64 gradient steps per 64 env steps, BEV 224 px): "
+        f"{1000 * p['s_per_gradient_step']:.0f} ms per gradient step, "
+        f"{1000 * p['s_per_env_step']:.1f} ms per env step: {implied:.2f} env steps/s at the "
+        f"paper's ratio; the env alone {own_p:.0f} steps/s: {implied / own_p:.2%} of it"
+    )
+    print(
+        f"cpu profile / paper profile: {r['steps_per_s'] / implied:.0f}x the env steps per "
+        f"second with learning"
+    )
 
 
 if __name__ == "__main__":

@@ -481,44 +481,43 @@ def report(
     console.print(f"wrote {out or results / 'report'}")
 
 
+QUICKSTART_SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "quickstart.yaml"
+REFERENCE_RUN = Path(__file__).resolve().parents[1] / "reference" / "drivevlm_sac_cpu"
+
+
 @app.command()
 def quickstart(
     out: Path = typer.Option(Path("quickstart_out"), help="output folder"),
-    total_steps: int = typer.Option(12_000, help="SAC training steps"),
+    total_steps: int = typer.Option(None, help="SAC training steps (default: the scenario's)"),
     routes: int = typer.Option(10, help="test routes to evaluate on"),
     max_steps: int = typer.Option(1500, help="step limit per test route"),
+    max_episode_steps: int = typer.Option(None, help="truncate training episodes at this"),
     progress: bool = typer.Option(True, help="show progress"),
 ) -> None:
     """The main job (~8 minutes on 2 cores): train, evaluate, report.
 
-    A short SAC run with the DriveVLM-RL reward (ground truth) on town02, then it and the
+    A short SAC run with the DriveVLM-RL reward (ground truth) at the CPU profile on
+    town02 (scenarios/quickstart.yaml), then it, the committed reference policy and the
     autopilot on the town02 test routes; writes the tables and the training curves.
     """
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
     from drivevlm_sumo.report import report as make_report
-    from drivevlm_sumo.training.config import TrainConfig
+    from drivevlm_sumo.training.config import load_scenario
     from drivevlm_sumo.training.train import train as run_training
 
     try:
-        cfg = TrainConfig(
-            algo="sac",
-            reward="drivevlm",
-            town="town02",
-            density="regular",
-            total_steps=total_steps,
-            checkpoint_every=3000,
-            max_episode_steps=1000,
-            algo_kwargs=QUICKSTART_SAC,
-            env_kwargs={"bev": {"size": 160}},
+        cfg = load_scenario(
+            QUICKSTART_SCENARIO, total_steps=total_steps, max_episode_steps=max_episode_steps
         )
-        console.rule("1/3 training SAC with the DriveVLM-RL reward (ground truth)")
+        console.rule(f"1/3 training SAC with the DriveVLM-RL reward for {cfg.total_steps} steps")
         run_training(cfg, out / "train" / "drivevlm_sac", progress=progress)
-        console.rule("2/3 evaluating it and the autopilot on the town02 test routes")
+        console.rule("2/3 evaluating it, the reference policy and the autopilot (test routes)")
         parts = []
-        for model, name in (
-            (str(out / "train" / "drivevlm_sac"), "trained"),
-            ("autopilot", "autopilot"),
-        ):
+        models = [(str(out / "train" / "drivevlm_sac"), "trained")]
+        if (REFERENCE_RUN / "model.zip").is_file():  # the committed 2-hour policy
+            models.append((str(REFERENCE_RUN), "reference"))
+        models.append(("autopilot", "autopilot"))
+        for model, name in models:
             _, eps = run_evaluation(
                 model, "town02", "regular", (0,), out / "eval" / name, routes, max_steps, progress
             )
@@ -531,17 +530,6 @@ def quickstart(
     console.print(
         f"tables: {out / 'report'} (report.md), curves: {out / 'report' / 'training_curves.png'}"
     )
-
-
-# the quickstart's SAC: the paper's structure at a CPU-sized scale (BEV 160 px, batch 32)
-QUICKSTART_SAC = {
-    "learning_starts": 1000,
-    "batch_size": 32,
-    "buffer_size": 20_000,
-    "train_freq": 64,
-    "gradient_steps": 16,
-    "net_arch": [256, 256],
-}
 
 
 if __name__ == "__main__":

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pandas as pd
 from typer.testing import CliRunner
 
@@ -161,10 +163,13 @@ def test_drive_with_a_reward_logs_it_and_its_terms(tmp_path):
 def test_quickstart_trains_evaluates_and_reports(tmp_path):
     out = tmp_path / "qs"
     args = ["quickstart", "--out", str(out), "--total-steps", "200", "--routes", "1"]
+    args += ["--max-episode-steps", "50"]  # training episodes end, so the log has rows
     res = CliRunner().invoke(app, [*args, "--max-steps", "40", "--no-progress"])
     assert res.exit_code == 0, res.output
-    assert "| autopilot |" in res.output and "| drivevlm-sac |" in res.output
+    assert "| autopilot |" in res.output and "| drivevlm-sac (quick start) |" in res.output
     assert (out / "train" / "drivevlm_sac" / "model.zip").exists()
+    run = json.loads((out / "train" / "drivevlm_sac" / "run.json").read_text())
+    assert run["profile"] == "cpu" and run["total_steps"] == 200  # scenarios/quickstart.yaml
     for name in ("trained", "autopilot"):
         eps = pd.read_parquet(out / "eval" / name / "episodes.parquet")
         assert list(eps["route"]) == [0] and eps["steps"].iloc[0] <= 40

@@ -57,8 +57,11 @@ def model_label(model: str) -> str:
 
 
 def run_model_name(cfg: dict[str, Any]) -> str:
-    """A training run's table row: ``<reward>-<algo>``, ``-nrac`` when it was trained with
-    no reward after collision (§4.5), so its seeds pool and the variants stay apart."""
+    """A training run's table row: its ``name`` if it has one, else ``<reward>-<algo>``,
+    ``-nrac`` when it was trained with no reward after collision (§4.5), so its seeds pool
+    and the variants stay apart."""
+    if cfg.get("name"):
+        return str(cfg["name"])
     nrac = (cfg.get("reward_config") or {}).get("no_reward_after_collision", False)
     return f"{cfg.get('reward')}-{cfg.get('algo')}" + ("-nrac" if nrac else "")
 

@@ -52,7 +52,7 @@ CPU_PROFILE: dict[str, dict[str, Any]] = {
     "env_kwargs": {"bev": {"size": 64, "pixels_per_m": 1.6, "forward_view": 0.75}},
     "features": {
         "bev_dim": 128,
-        "vector_dim": 64,
+        "vector_dim": 0,  # ego state and waypoints go straight to the [256, 256] MLPs
         "conv_channels": [8, 16, 32, 32, 64, 64],
         "conv_kernels": [4, 3, 3, 3, 3, 3],
         "conv_strides": [2, 2, 2, 1, 1, 1],
@@ -65,7 +65,7 @@ CPU_PROFILE: dict[str, dict[str, Any]] = {
         "batch_size": 64,
         "tau": 0.02,
         "gamma": 0.98,
-        "train_freq": 4,
+        "train_freq": 8,
         "gradient_steps": 1,
         "use_sde": False,
         "net_arch": [256, 256],
@@ -116,6 +116,7 @@ class TrainConfig:
     # (CPU_PROFILE) under this config's own env_kwargs, features and algo_kwargs
     profile: str = "paper"
     device: str = "auto"  # where torch runs: auto | cpu | cuda
+    name: str | None = None  # its row in the tables (None: <reward>-<algo>[-nrac])
 
     def __post_init__(self) -> None:
         if self.profile not in PROFILES:

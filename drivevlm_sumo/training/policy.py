@@ -47,7 +47,9 @@ class DriveFeatures(BaseFeaturesExtractor):
     :param observation_space: the env's Dict space (``bev`` required; ``ego_state`` and
         ``waypoints`` used when present; any extra image key such as ``camera`` is ignored)
     :param bev_dim: width of the linear layer after the CNN
-    :param vector_dim: width of each vector MLP
+    :param vector_dim: width of each vector MLP; 0 passes the scaled vectors straight to
+        the policy and value networks (as the public VLM-RL reference code's extractor
+        does: small per-key ReLU MLPs on 3 inputs tend to die, see docs/learning.md)
     :param conv_channels, conv_kernels, conv_strides: the CNN's layers
     """
 
@@ -75,7 +77,9 @@ class DriveFeatures(BaseFeaturesExtractor):
         with torch.no_grad():
             n_flat = cnn(torch.zeros(1, c, h, w)).shape[1]
         vectors = [k for k in ("ego_state", "waypoints") if k in observation_space.spaces]
-        super().__init__(observation_space, bev_dim + vector_dim * len(vectors))
+        sizes = [int(np.prod(observation_space[k].shape)) for k in vectors]
+        width = sum(sizes) if vector_dim == 0 else vector_dim * len(vectors)
+        super().__init__(observation_space, bev_dim + width)
         self.cnn = nn.Sequential(cnn, nn.Linear(n_flat, bev_dim), nn.ReLU())
         self.vector_keys = vectors
         for k in vectors:
@@ -85,14 +89,15 @@ class DriveFeatures(BaseFeaturesExtractor):
             self.register_buffer(f"scale_{k}", torch.as_tensor(scale.reshape(1, -1)))
         self.mlps = nn.ModuleDict(
             {
-                k: nn.Sequential(
-                    nn.Flatten(),
-                    nn.Linear(int(np.prod(observation_space[k].shape)), vector_dim),
+                k: nn.Identity()
+                if vector_dim == 0
+                else nn.Sequential(
+                    nn.Linear(n, vector_dim),
                     nn.ReLU(),
                     nn.Linear(vector_dim, vector_dim),
                     nn.ReLU(),
                 )
-                for k in vectors
+                for k, n in zip(vectors, sizes, strict=True)
             }
         )
 

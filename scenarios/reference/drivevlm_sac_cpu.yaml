@@ -12,3 +12,4 @@ train:
   n_envs: 1
   seed: 0
   checkpoint_every: 20000
+  name: drivevlm-sac (reference)
