@@ -2,12 +2,12 @@
 then drive the town02 test routes with the trained policy alone and compare it with the
 stationary policy.
 
-    python benchmarks/learning.py [--steps 30000] [--seed 0] [--margin-m 30] [--out DIR]
+    python benchmarks/learning.py [--steps 40000] [--seed 0] [--margin-m 30] [--out DIR]
 
 Passes (exit 0) when the trained policy's mean test-route distance beats the stationary
 policy's (0 m: it never moves) by ``--margin-m`` metres and its mean speed is at least
 ``--min-speed-kmh``; exits 1 otherwise. The training run is the quick start's
-(scenarios/quickstart.yaml) with ``--steps`` and ``--seed``. About 6 minutes of training
+(scenarios/quickstart.yaml) with ``--steps`` and ``--seed``. About 7 minutes of training
 and 1 of evaluation at the defaults on a 2-core machine.
 """
 
@@ -28,7 +28,7 @@ SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "quickstart.yaml"
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
-    ap.add_argument("--steps", type=int, default=30_000)
+    ap.add_argument("--steps", type=int, default=40_000)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--margin-m", type=float, default=30.0)
     ap.add_argument("--min-speed-kmh", type=float, default=5.0)

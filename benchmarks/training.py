@@ -92,16 +92,30 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--steps", type=int, default=3000, help="timed env steps (CPU profile)")
     ap.add_argument("--paper-gradient-steps", type=int, default=8)
+    ap.add_argument("--profiles", default="cpu,paper", help="cpu,paper | cpu | paper")
     args = ap.parse_args()
+    profiles = args.profiles.split(",")
     print(
         f"machine: {platform.processor() or platform.machine()}, python "
         f"{platform.python_version()}, torch {torch.__version__} on "
         f"{torch.get_num_threads()} threads; SAC, reward=drivevlm (ground truth, async), "
         "town02 regular, 1 env"
     )
+    if "cpu" in profiles:
+        r = cpu_profile(args.steps)
+    if "paper" in profiles:
+        implied = paper_profile(args.paper_gradient_steps)
+    if len(profiles) == 2:
+        print(
+            f"cpu profile / paper profile: {r['steps_per_s'] / implied:.0f}x the env steps "
+            "per second with learning"
+        )
+
+
+def cpu_profile(steps: int) -> dict[str, float]:
     cpu = TrainConfig(profile="cpu", device="cpu", total_steps=10**7)
     s = cpu.algo_settings()
-    r = train_rate(cpu, args.steps)
+    r = train_rate(cpu, steps)
     own = env_rate(cpu)
     print(
         f"cpu profile (batch {s['batch_size']}, {s['gradient_steps']} gradient step per "
@@ -111,7 +125,10 @@ def main() -> None:
         f"(worker thread); {1000 * r['s_per_gradient_step']:.1f} ms per gradient step; "
         f"the env alone {own:.0f} steps/s: training at {r['steps_per_s'] / own:.1%} of it"
     )
-    n = args.paper_gradient_steps
+    return r
+
+
+def paper_profile(n: int) -> float:
     paper = TrainConfig(
         profile="paper",
         device="cpu",
@@ -127,10 +144,7 @@ def main() -> None:
         f"{1000 * p['s_per_env_step']:.1f} ms per env step: {implied:.2f} env steps/s at the "
         f"paper's ratio; the env alone {own_p:.0f} steps/s: {implied / own_p:.2%} of it"
     )
-    print(
-        f"cpu profile / paper profile: {r['steps_per_s'] / implied:.0f}x the env steps per "
-        f"second with learning"
-    )
+    return implied
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 # The quick start's training run (drivevlm-sumo quickstart): DriveVLM-RL (SAC, ground
 # truth, asynchronous annotation) at the CPU profile on town02 regular, sized to train in
-# about 6 minutes on 2 cores. The 2-hour reference run is scenarios/reference/.
+# about 7 minutes on 2 cores. The 2-hour reference run is scenarios/reference/.
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile, quick start"
 train:
   profile: cpu
@@ -9,7 +9,7 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  total_steps: 30000
+  total_steps: 40000
   n_envs: 1
   seed: 0
   checkpoint_every: 10000

@@ -68,6 +68,10 @@ CPU_PROFILE: dict[str, dict[str, Any]] = {
         "train_freq": 8,
         "gradient_steps": 1,
         "use_sde": False,
+        # auto-tuned from 0.1, not 1: at one update per 8 env steps an entropy bonus
+        # starting at 1 outweighs a reward of at most 1 per step for tens of thousands of
+        # steps, and the agent creeps (docs/learning.md)
+        "ent_coef": "auto_0.1",
         "net_arch": [256, 256],
     },
     "ppo": {

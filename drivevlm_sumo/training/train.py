@@ -40,6 +40,7 @@ from drivevlm_sumo.training.policy import DriveFeatures
 
 ALGO_CLASSES: dict[str, Any] = {"sac": SAC, "ppo": PPO}
 CHECKPOINT_RE = re.compile(r"model_(\d+)_steps\.zip$")
+BUFFER_RE = re.compile(r"model_replay_buffer_(\d+)_steps\.pkl$")
 ROLLING = 100  # episodes in the rolling training metrics (CR, ExtCR, ...)
 
 
@@ -136,6 +137,20 @@ class AtomicCheckpoint(BaseCallback):
         model.save(tmp)
         os.replace(tmp, final)
         self._last = steps
+        self._prune_buffers()
+
+    def _prune_buffers(self) -> None:
+        """Keep the replay buffers of the newest ``KEEP_BUFFERS`` checkpoints only: each is
+        up to the whole buffer (1.2 GB at the CPU profile), models are a few MB and stay."""
+        found = sorted(
+            (int(m.group(1)), p)
+            for p in self.folder.glob("model_replay_buffer_*_steps.pkl")
+            if (m := BUFFER_RE.search(p.name))
+        )
+        for _, path in found[: -self.KEEP_BUFFERS]:
+            path.unlink(missing_ok=True)
+
+    KEEP_BUFFERS = 2
 
 
 class TrainingMetrics(BaseCallback):

@@ -55,15 +55,25 @@ def test_a_short_sac_run_checkpoints_and_its_model_acts(tmp_path, make_env):
         algo="sac",
         reward="drivevlm",
         density="regular",
-        total_steps=160,
+        total_steps=240,
         checkpoint_every=80,
         algo_kwargs=SMALL_SAC,
         max_episode_steps=100,
     )
     model = train(cfg, tmp_path, progress=False)
-    assert model.num_timesteps == 160
-    assert latest_checkpoint(tmp_path)[1] == 160
-    assert (tmp_path / "checkpoints" / "model_replay_buffer_160_steps.pkl").exists()
+    assert model.num_timesteps == 240
+    assert latest_checkpoint(tmp_path)[1] == 240
+    ckpt = tmp_path / "checkpoints"
+    # every model is kept; the replay buffers of the newest two checkpoints only
+    assert sorted(p.name for p in ckpt.glob("model_*_steps.zip")) == [
+        "model_160_steps.zip",
+        "model_240_steps.zip",
+        "model_80_steps.zip",
+    ]
+    assert sorted(p.name for p in ckpt.glob("*.pkl")) == [
+        "model_replay_buffer_160_steps.pkl",
+        "model_replay_buffer_240_steps.pkl",
+    ]
     assert (tmp_path / "progress.csv").exists()
     assert list(tmp_path.glob("events.out.tfevents.*"))
     loaded = SAC.load(tmp_path / "model.zip", device="cpu")
