@@ -216,6 +216,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.red_lights = 0
         self._passed_red_light()
         lateral, heading, _ = self.tracker.update((self.ego.state.x, self.ego.state.y))
+        self.ego.lane_heading = heading
         info = self._info(lateral, heading, None, None)
         info["red_light"] = False
         return self._observation(), info
@@ -249,6 +250,7 @@ class DriveVLMSumoEnv(gym.Env):
         state = self.ego.state
         self.distance_m += math.hypot(state.x - prev_x, state.y - prev_y)
         lateral, heading, _ = self.tracker.update((state.x, state.y))
+        self.ego.lane_heading = heading  # SUMO keeps the ego's extent across it clear
         arrived = self._check_arrival()
         reason = self._termination(collision, lateral, arrived)
         terminated = reason in ("collision", "off_lane", "stuck", "arrived")

@@ -15,6 +15,7 @@ from drivevlm_sumo.sim.geometry2d import corners
 from drivevlm_sumo.sim.snapshot import EGO_ID
 
 MATCH_RADIUS_M = 10.0  # SUMO looks for the ego's lane this close (default 100 m: slower)
+SUMO_MARGIN_M = 0.5  # SUMO sees the ego this much wider than it is (vtypes.add.xml)
 
 
 @dataclass
@@ -84,6 +85,8 @@ class EgoVehicle:
     def __init__(self, cfg: EgoConfig):
         self.cfg = cfg
         self.state = EgoState(0.0, 0.0, 0.0, 0.0)
+        self.lane_heading: float | None = None  # the route's heading at the ego, if known
+        self._sumo_width = cfg.width_m + SUMO_MARGIN_M
 
     def front(self, state: EgoState) -> tuple[float, float]:
         h = 0.5 * self.cfg.length_m
@@ -92,6 +95,8 @@ class EgoVehicle:
     def insert(self, state: EgoState, edges: list[str], lane_index: int, pos: float) -> None:
         """Add the ego to SUMO on ``edges`` at its spawn pose."""
         self.state = state
+        self.lane_heading = None  # until the route tracker says where the lane points
+        self._sumo_width = self.cfg.width_m + SUMO_MARGIN_M  # the vType's
         libsumo.route.add("ego_route", edges)
         libsumo.vehicle.add(
             EGO_ID,
@@ -107,13 +112,31 @@ class EgoVehicle:
         self.sync()
 
     def sync(self) -> None:
-        """Write pose and speed into SUMO (free placement, keepRoute=2)."""
+        """Write pose, speed and extent across the lane into SUMO (free placement,
+        keepRoute=2)."""
         fx, fy = self.front(self.state)
         angle = 90.0 - math.degrees(self.state.yaw)
         libsumo.vehicle.moveToXY(
             EGO_ID, "", -1, fx, fy, angle, keepRoute=2, matchThreshold=MATCH_RADIUS_M
         )
         libsumo.vehicle.setSpeed(EGO_ID, self.state.speed)
+        width = self.sumo_width()
+        if abs(width - self._sumo_width) > 0.05:
+            libsumo.vehicle.setWidth(EGO_ID, width)
+            self._sumo_width = width
+
+    def sumo_width(self) -> float:
+        """The width SUMO must keep clear. SUMO lays a vehicle along its lane, back from
+        its front bumper, with its width centred there: an ego turned by theta from the lane
+        sweeps L sin(theta) + W cos(theta) / 2 to one side of its front, so SUMO gets
+        2 L |sin theta| + W |cos theta| (plus a margin), and two-wheelers no longer squeeze
+        past into its rear corner."""
+        cfg = self.cfg
+        if self.lane_heading is None:
+            return cfg.width_m + SUMO_MARGIN_M
+        theta = (self.state.yaw - self.lane_heading + math.pi) % (2 * math.pi) - math.pi
+        span = 2 * cfg.length_m * abs(math.sin(theta)) + cfg.width_m * abs(math.cos(theta))
+        return min(max(span, cfg.width_m) + SUMO_MARGIN_M, cfg.length_m + SUMO_MARGIN_M)
 
     def apply(self, steer: float, throttle: float, dt: float) -> EgoState:
         self.state = bicycle_step(self.state, steer, throttle, dt, self.cfg)

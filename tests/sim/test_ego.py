@@ -103,3 +103,36 @@ def test_a_follower_stops_behind_a_stopped_ego_without_colliding(make_env):
             )
     assert libsumo.vehicle.getSpeed("c_follower") < 0.1  # it stopped ...
     assert min(gaps) > inner.cfg.ego.length_m  # ... behind the ego, bumpers apart
+
+
+def test_two_wheelers_do_not_ride_into_an_ego_stopped_at_an_angle(make_env):
+    """SUMO places other vehicles by lane and lateral offset only: the ego's extent across
+    its lane, turned 15 degrees, is what SUMO must keep clear."""
+    from drivevlm_sumo.nets.registry import town_files
+    from drivevlm_sumo.sim.ego import EgoState
+
+    files = town_files("town02")
+    points = files.load_points()
+    route = next(i for i, r in enumerate(files.load_routes()) if points[r.start].pos > 60)
+    env = make_env(town="town02", density="empty", route=route)
+    env.reset(seed=0)
+    inner = env.unwrapped
+    st = inner.ego.state
+    inner.ego.state = EgoState(st.x, st.y, st.yaw + math.radians(15), 0.0)
+    env.step(np.array([0.0, -1.0]))
+    ego_lane = libsumo.vehicle.getLaneID("ego")
+    ego_pos = libsumo.vehicle.getLanePosition("ego")
+    libsumo.route.add("behind", [libsumo.lane.getEdgeID(ego_lane)])
+    for k, (vtype, back) in enumerate((("bicycle", 30), ("motorcycle", 45), ("bicycle", 60))):
+        libsumo.vehicle.add(
+            f"{vtype[0]}_behind{k}",
+            "behind",
+            typeID=vtype,
+            departLane=ego_lane[-1],
+            departPos=str(ego_pos - back),
+            departSpeed="4",
+        )
+    for _ in range(300):
+        _, _, terminated, _, info = env.step(np.array([0.0, -1.0]))
+        assert info["collision"] is None, info["collision"]
+        assert not terminated
