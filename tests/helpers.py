@@ -14,6 +14,23 @@ import numpy as np
 
 from drivevlm_sumo.nets.geometry import RoadNetwork
 from drivevlm_sumo.nets.registry import town_files
+from drivevlm_sumo.sim.snapshot import Snapshot
+
+
+def snapshot(rows: list[tuple], ids: list[str] | None = None, time_s: float = 0.0) -> Snapshot:
+    """A hand-made snapshot: rows of (x, y, z, yaw, speed, class), ids a0, a1, ..."""
+    data = np.array(rows, dtype=float).reshape(-1, 6)
+    return Snapshot(
+        time_s,
+        ids if ids is not None else [f"a{i}" for i in range(len(rows))],
+        data[:, 5].astype(np.int8),
+        data[:, :2],
+        data[:, 2],
+        data[:, 3],
+        data[:, 4],
+        {},
+        rows,
+    )
 
 
 def straight_start(town: str = "town02", room: float = 60.0) -> int:

@@ -8,6 +8,7 @@ import cv2
 import libsumo
 import numpy as np
 import pytest
+from helpers import snapshot
 from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
@@ -15,26 +16,9 @@ from drivevlm_sumo.config import CameraConfig
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.render.camera import Box, CameraRenderer
 from drivevlm_sumo.render.town_map import PALETTE, town_map
-from drivevlm_sumo.sim.snapshot import Snapshot
 
 CFG = CameraConfig()
 EGO = (100.0, 1.75, 0.0)  # on town02's southern street, looking east
-
-
-def snapshot(rows: list[tuple]) -> Snapshot:
-    """A hand-made snapshot: rows of (x, y, z, yaw, speed, class)."""
-    data = np.array(rows, dtype=float).reshape(-1, 6)
-    return Snapshot(
-        0.0,
-        [f"a{i}" for i in range(len(rows))],
-        data[:, 5].astype(np.int8),
-        data[:, :2],
-        data[:, 2],
-        data[:, 3],
-        data[:, 4],
-        {},
-        rows,
-    )
 
 
 @pytest.fixture(scope="module")

@@ -8,6 +8,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from helpers import snapshot
 
 from drivevlm_sumo.config import EgoConfig
 from drivevlm_sumo.rewards import make_reward
@@ -15,7 +16,6 @@ from drivevlm_sumo.rewards.baselines import RunningStd
 from drivevlm_sumo.rewards.context import RewardContext
 from drivevlm_sumo.rewards.semantics.groundtruth import S_HI, S_LO, S_MID
 from drivevlm_sumo.sim.ego import EgoState
-from drivevlm_sumo.sim.snapshot import Snapshot
 
 HIT = {"other_class": "vehicle", "other_id": "c1", "ego_speed_kmh": 20.0}
 
@@ -23,18 +23,7 @@ HIT = {"other_class": "vehicle", "other_id": "c1", "ego_speed_kmh": 20.0}
 def scene(cars: list[tuple[float, float, float]]) -> SimpleNamespace:
     """A recorded scene: the ego at the origin heading east, cars at (x, y, speed m/s)."""
     rows = [(x, y, 0.0, 0.0, v, 0) for x, y, v in cars]
-    data = np.array(rows, dtype=float).reshape(-1, 6)
-    snap = Snapshot(
-        0.0,
-        [f"c{i}" for i in range(len(rows))],
-        data[:, 5].astype(np.int8),
-        data[:, :2],
-        data[:, 2],
-        data[:, 3],
-        data[:, 4],
-        {},
-        rows,
-    )
+    snap = snapshot(rows, [f"c{i}" for i in range(len(rows))])
     return SimpleNamespace(
         snapshot=snap,
         ego=SimpleNamespace(state=EgoState(0.0, 0.0, 0.0, 8.0)),

@@ -5,7 +5,7 @@ from __future__ import annotations
 import libsumo
 import numpy as np
 import pytest
-from helpers import standing_person, straight_start
+from helpers import snapshot, standing_person, straight_start
 
 from drivevlm_sumo.evaluation.runner import DriveJob, run_job
 from drivevlm_sumo.rewards import make_reward
@@ -118,22 +118,11 @@ def _person_ahead(gap_m: float, ego_speed: float):
     from drivevlm_sumo.config import EgoConfig
     from drivevlm_sumo.rewards.context import RewardContext
     from drivevlm_sumo.sim.ego import EgoState
-    from drivevlm_sumo.sim.snapshot import PEDESTRIAN, Snapshot
+    from drivevlm_sumo.sim.snapshot import PEDESTRIAN
 
     x = 2.3 + 0.15 + gap_m  # ego half length + pedestrian half length (0.3 m deep)
     rows = [(x, 0.0, 0.0, 0.0, 0.0, PEDESTRIAN)]
-    data = np.array(rows, dtype=float)
-    snap = Snapshot(
-        12.5,
-        ["p0"],
-        data[:, 5].astype(np.int8),
-        data[:, :2],
-        data[:, 2],
-        data[:, 3],
-        data[:, 4],
-        {},
-        rows,
-    )
+    snap = snapshot(rows, ["p0"], time_s=12.5)
     env = SimpleNamespace(
         snapshot=snap,
         ego=SimpleNamespace(state=EgoState(0.0, 0.0, 0.0, ego_speed)),
