@@ -1,6 +1,6 @@
 # The quick start's training run (drivevlm-sumo quickstart): DriveVLM-RL (SAC, ground
 # truth, asynchronous annotation) at the CPU profile on town02 regular, sized to train in
-# about 7 minutes on 2 cores. The 2-hour reference run is scenarios/reference/.
+# about 7 minutes on 2 cores. The longer reference run is scenarios/reference/.
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile, quick start"
 train:
   profile: cpu
