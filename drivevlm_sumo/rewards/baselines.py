@@ -47,10 +47,30 @@ class RunningStd:
 class _Expert(Reward):
     """A hand-designed reward; its collision term is 0 in no-reward-after-collision mode."""
 
+    def __init__(self, cfg):
+        super().__init__(cfg)
+        self.reset()  # per-episode state exists before the first step, wrapped or not
+
     def hit(self, ctx: RewardContext, penalty: float) -> float:
         if not collided(ctx) or self.cfg.no_reward_after_collision:
             return 0.0
         return penalty
+
+
+def speed_lane_steer_terms(
+    reward: _Expert, ctx: RewardContext, c: Any, v: float, fast_mps: float
+) -> dict[str, float]:
+    """The weighted terms Chen's and ChatScene's reference functions share: collision,
+    speed v (m/s), too fast, out of lane, steering and the -|steer| v^2 lateral term."""
+    steer = ctx.action[0]
+    return {
+        "r_collision": c.w_collision * reward.hit(ctx, -1.0),
+        "r_speed": c.w_speed * v,
+        "r_fast": -c.w_fast if v > fast_mps else 0.0,
+        "r_out": -c.w_out if abs(ctx.lateral_m) > c.out_lane_m else 0.0,
+        "r_steer": -c.w_steer * steer * steer,
+        "r_lat": -c.w_lat * abs(steer) * v * v,
+    }
 
 
 class TIRL(_Expert):
@@ -79,17 +99,8 @@ class Chen(_Expert):
 
     def compute(self, ctx):
         c = self.cfg.chen
-        v = ctx.speed_kmh / 3.6
-        steer = ctx.action[0]
-        terms = {
-            "r_collision": c.w_collision * self.hit(ctx, -1.0),
-            "r_speed": c.w_speed * v,
-            "r_fast": -c.w_fast if v > c.fast_mps else 0.0,
-            "r_out": -c.w_out if abs(ctx.lateral_m) > c.out_lane_m else 0.0,
-            "r_steer": -c.w_steer * steer * steer,
-            "r_lat": -c.w_lat * abs(steer) * v * v,
-            "r_const": c.constant,
-        }
+        terms = speed_lane_steer_terms(self, ctx, c, ctx.speed_kmh / 3.6, c.fast_mps)
+        terms["r_const"] = c.constant
         return sum(terms.values()), terms
 
 
@@ -115,8 +126,6 @@ class ASAP(_Expert):
 
     def compute(self, ctx):
         c = self.cfg.asap
-        if not hasattr(self, "prev_distance"):
-            self.reset()
         distance = float(ctx.info.get("distance_m", 0.0))
         progress = c.progress_per_m * max(distance - self.prev_distance, 0.0)
         routes = float(ctx.info.get("routes_completed", 0.0))
@@ -169,15 +178,7 @@ class ChatScene(_Expert):
     def compute(self, ctx):
         c = self.cfg.chatscene
         v_lon = ctx.speed_kmh / 3.6 * math.cos(ctx.heading_error_rad)
-        steer = ctx.action[0]
-        terms = {
-            "r_collision": c.w_collision * self.hit(ctx, -1.0),
-            "r_speed": c.w_speed * v_lon,
-            "r_fast": -c.w_fast if v_lon > c.desired_mps else 0.0,
-            "r_out": -c.w_out if abs(ctx.lateral_m) > c.out_lane_m else 0.0,
-            "r_steer": -c.w_steer * steer * steer,
-            "r_lat": -c.w_lat * abs(steer) * v_lon * v_lon,
-        }
+        terms = speed_lane_steer_terms(self, ctx, c, v_lon, c.desired_mps)
         return sum(terms.values()), terms
 
 
@@ -199,8 +200,6 @@ class Revolve(_Expert):
 
     def compute(self, ctx):
         c = self.cfg.revolve
-        if not hasattr(self, "steering"):
-            self.reset()
         v = ctx.speed_kmh / 3.6
         lo, hi = c.speed_window_mps
         mid = 0.5 * (lo + hi)
@@ -239,8 +238,6 @@ class RevolveAuto(_Expert):
 
     def compute(self, ctx):
         c = self.cfg.revolve_auto
-        if not hasattr(self, "steering"):
-            self.reset()
         v = ctx.speed_kmh / 3.6
         hit = collided(ctx) and not self.cfg.no_reward_after_collision
         lo, hi = c.speed_window_mps
@@ -311,6 +308,10 @@ class RoboCLIP(_Semantic):
     name = "roboclip"
     stateless_annotation = False  # a running mean over the episode
 
+    def __init__(self, cfg):
+        super().__init__(cfg)
+        self.reset()
+
     def reset(self):
         self.total, self.frames = 0.0, 0
 
@@ -319,8 +320,8 @@ class RoboCLIP(_Semantic):
         (sim,) = self.sims(ctx, [c.task])
         if not c.episodic:
             return sim, {"sim_task": sim, "episode_end": 0.0}
-        self.total = getattr(self, "total", 0.0) + sim
-        self.frames = getattr(self, "frames", 0) + 1
+        self.total += sim
+        self.frames += 1
         last = ctx.info.get("termination_reason") is not None
         r = self.total / self.frames if last else 0.0
         return r, {"sim_task": sim, "episode_end": float(last)}

@@ -70,7 +70,8 @@ def test_actions_on_the_boundary_are_accepted():
     assert validate_action(np.array([-1.0, 1.0], np.float32)) == (-1.0, 1.0)
 
 
-def test_a_follower_stops_behind_a_stopped_ego_without_colliding(make_env):
+def roomy_start(make_env):
+    """An empty town02 on a test route whose start leaves over 60 m of lane behind the ego."""
     from drivevlm_sumo.nets.registry import town_files
 
     files = town_files("town02")
@@ -78,6 +79,11 @@ def test_a_follower_stops_behind_a_stopped_ego_without_colliding(make_env):
     route = next(i for i, r in enumerate(files.load_routes()) if points[r.start].pos > 60)
     env = make_env(town="town02", density="empty", route=route)
     env.reset(seed=0)
+    return env
+
+
+def test_a_follower_stops_behind_a_stopped_ego_without_colliding(make_env):
+    env = roomy_start(make_env)
     inner = env.unwrapped
     ego_lane = libsumo.vehicle.getLaneID("ego")
     ego_pos = libsumo.vehicle.getLanePosition("ego")
@@ -108,14 +114,9 @@ def test_a_follower_stops_behind_a_stopped_ego_without_colliding(make_env):
 def test_two_wheelers_do_not_ride_into_an_ego_stopped_at_an_angle(make_env):
     """SUMO places other vehicles by lane and lateral offset only: the ego's extent across
     its lane, turned 15 degrees, is what SUMO must keep clear."""
-    from drivevlm_sumo.nets.registry import town_files
     from drivevlm_sumo.sim.ego import EgoState
 
-    files = town_files("town02")
-    points = files.load_points()
-    route = next(i for i, r in enumerate(files.load_routes()) if points[r.start].pos > 60)
-    env = make_env(town="town02", density="empty", route=route)
-    env.reset(seed=0)
+    env = roomy_start(make_env)
     inner = env.unwrapped
     st = inner.ego.state
     inner.ego.state = EgoState(st.x, st.y, st.yaw + math.radians(15), 0.0)
