@@ -183,6 +183,12 @@ class SimConfig:
     pedestrian_radius_m: float | None = None
     snapshot_radius_m: float = 60.0  # actors farther from the ego are not read each step
     time_to_teleport_s: float = -1.0  # never: SUMO would teleport a waiting ego away
+    # background actors brake for an ego in their path (sim/yielding.py): SUMO's own
+    # models miss an ego that stands in a junction or across a lane boundary
+    yield_to_ego: bool = True
+    yield_headway_s: float = 1.0  # travel time an actor keeps clear ahead of it
+    yield_gap_m: float = 1.0  # it stops this far short of the ego
+    yield_margin_m: float = 0.3  # its path's half-width beyond its own
 
     def __post_init__(self) -> None:
         _check_positive(
@@ -190,7 +196,13 @@ class SimConfig:
             "step_length_s",
             "lateral_resolution_m",
             "snapshot_radius_m",
+            "yield_headway_s",
+            "yield_gap_m",
         )
+        if not isinstance(self.yield_margin_m, int | float) or self.yield_margin_m < 0:
+            raise ConfigError(
+                f"SimConfig.yield_margin_m={self.yield_margin_m!r} must be a number >= 0"
+            )
         if self.pedestrian_radius_m is not None:
             _check_positive(self, "pedestrian_radius_m")
         # SUMO's clock counts milliseconds: the step is rounded to it (1/15 s runs as

@@ -40,6 +40,7 @@ from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lan
 from drivevlm_sumo.sim.session import SumoSession
 from drivevlm_sumo.sim.snapshot import EGO_ID, Snapshot, read_snapshot, subscribe_around_ego
 from drivevlm_sumo.sim.traffic import TrafficManager
+from drivevlm_sumo.sim.yielding import EgoYielding
 
 OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera")
 DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
@@ -145,6 +146,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.session = SumoSession(self.files.net, self.cfg.sim)
         self.planner = RoutePlanner(self.network, self.points)
         self.ego = EgoVehicle(self.cfg.ego)
+        self.yielding = EgoYielding(self.cfg.sim)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         self.observation_space = spaces.Dict(self._obs_spaces())
         self.timings = dict.fromkeys(STAGES, 0.0)
@@ -204,6 +206,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.stuck_steps = 0
         self._touching: set[str] = set()
         self.collisions = 0  # collision events this episode
+        self.yielding.reset()
         for _ in range(max(1, self.cfg.sim.warmup_steps)):
             self.traffic.maintain((self.ego.state.x, self.ego.state.y), others=1)
             self.ego.sync()
@@ -233,6 +236,8 @@ class DriveVLMSumoEnv(gym.Env):
         self._apply(steer, throttle, dt)
         t1 = time.perf_counter()
         self.traffic.maintain((self.ego.state.x, self.ego.state.y), others=1)
+        ego_xy = (self.ego.state.x, self.ego.state.y)
+        self.yielding.update(self.snapshot, self.ego.footprint(), ego_xy)
         self.session.step()
         t2 = time.perf_counter()
         self.snapshot = snap = read_snapshot(self.tls_ids)

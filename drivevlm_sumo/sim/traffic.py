@@ -17,6 +17,7 @@ VEHICLE_KINDS = {
     "bicycle": ("bicycle", "b", "first"),  # rightmost lane it may use
 }
 PED_SPEED_RANGE = (0.8, 1.5)  # m/s
+MAX_START_OCCUPANCY = 0.1  # share of an edge's length covered by vehicles, to spawn on it
 
 
 class TrafficManager:
@@ -59,6 +60,8 @@ class TrafficManager:
         pool = self.edges[kind]
         for _ in range(20):
             a, b = self.rng.choice(len(pool), size=2, replace=False)
+            if libsumo.edge.getLastStepOccupancy(pool[a]) > MAX_START_OCCUPANCY:
+                continue  # a queue fills it: SUMO would keep the car waiting to enter
             route = libsumo.simulation.findRoute(pool[a], pool[b], vtype).edges
             if route:
                 break

@@ -12,7 +12,15 @@ ALGOS = ("sac", "ppo")
 ANNOTATION_MODES = ("async", "sync")
 DEVICES = ("auto", "cpu", "cuda")
 PROFILES = ("paper", "cpu")
-FEATURE_KEYS = ("bev_dim", "vector_dim", "conv_channels", "conv_kernels", "conv_strides")
+FEATURE_KEYS = (
+    "bev_dim",
+    "vector_dim",
+    "conv_channels",
+    "conv_kernels",
+    "conv_strides",
+    "speed_scale_kmh",
+    "waypoint_scale_m",
+)
 
 # §4.4 and the public VLM-RL reference code
 SAC_DEFAULTS: dict[str, Any] = {
@@ -56,6 +64,9 @@ CPU_PROFILE: dict[str, dict[str, Any]] = {
         "conv_channels": [8, 16, 32, 32, 64, 64],
         "conv_kernels": [4, 3, 3, 3, 3, 3],
         "conv_strides": [2, 2, 2, 1, 1, 1],
+        # urban speeds and the 30 m of waypoints span about [0, 1] (docs/learning.md, 6)
+        "speed_scale_kmh": 30.0,
+        "waypoint_scale_m": 20.0,
     },
     "sac": {
         "learning_rate": 3e-4,

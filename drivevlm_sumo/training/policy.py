@@ -42,7 +42,9 @@ class DriveFeatures(BaseFeaturesExtractor):
 
     The vector observations reach their MLPs scaled by their Box bounds (speed in km/h
     over the maximum speed, waypoints in metres over the 60 m limit), so every input lies
-    in [-1, 1]; SB3 scales the BEV's bytes to [0, 1].
+    in [-1, 1], or by ``speed_scale_kmh`` and ``waypoint_scale_m`` when given (urban
+    speeds and the 30 m of route ahead then span about [0, 1] rather than [0, 0.25] and
+    [0, 0.5]); SB3 scales the BEV's bytes to [0, 1].
 
     :param observation_space: the env's Dict space (``bev`` required; ``ego_state`` and
         ``waypoints`` used when present; any extra image key such as ``camera`` is ignored)
@@ -51,6 +53,8 @@ class DriveFeatures(BaseFeaturesExtractor):
         the policy and value networks (as the public VLM-RL reference code's extractor
         does: small per-key ReLU MLPs on 3 inputs tend to die, see docs/learning.md)
     :param conv_channels, conv_kernels, conv_strides: the CNN's layers
+    :param speed_scale_kmh: the speed that reaches the networks as 1 (None: the Box bound)
+    :param waypoint_scale_m: the waypoint offset that reaches them as 1 (None: the bound)
     """
 
     def __init__(
@@ -61,6 +65,8 @@ class DriveFeatures(BaseFeaturesExtractor):
         conv_channels: Sequence[int] = CONV_CHANNELS,
         conv_kernels: Sequence[int] = CONV_KERNELS,
         conv_strides: Sequence[int] = CONV_STRIDES,
+        speed_scale_kmh: float | None = None,
+        waypoint_scale_m: float | None = None,
     ):
         if "bev" not in observation_space.spaces:
             raise ValueError("DriveFeatures needs the 'bev' observation")
@@ -86,6 +92,10 @@ class DriveFeatures(BaseFeaturesExtractor):
             space = observation_space[k]
             bound = np.maximum(np.abs(space.low), np.abs(space.high)).astype(np.float32)
             scale = np.where(np.isfinite(bound) & (bound > 0), 1.0 / bound, 1.0)
+            if k == "ego_state" and speed_scale_kmh is not None:
+                scale[-1] = 1.0 / _positive("speed_scale_kmh", speed_scale_kmh)
+            if k == "waypoints" and waypoint_scale_m is not None:
+                scale[:] = 1.0 / _positive("waypoint_scale_m", waypoint_scale_m)
             self.register_buffer(f"scale_{k}", torch.as_tensor(scale.reshape(1, -1)))
         self.mlps = nn.ModuleDict(
             {
@@ -108,6 +118,12 @@ class DriveFeatures(BaseFeaturesExtractor):
             x = observations[k].float().flatten(1) * getattr(self, f"scale_{k}")
             parts.append(self.mlps[k](x))
         return torch.cat(parts, dim=1)
+
+
+def _positive(name: str, value: float) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not value > 0:
+        raise ConfigError(f"features: {name}={value!r} must be a positive number")
+    return float(value)
 
 
 def check_cnn(

@@ -263,3 +263,26 @@ def test_the_features_extractor_scales_vector_inputs_to_their_bounds(make_env):
     # ego_state (steer, throttle, speed km/h up to 120); waypoints (metres up to 60)
     assert ext.scale_ego_state.tolist()[0] == pytest.approx([1.0, 1.0, 1 / 120])
     assert ext.scale_waypoints.flatten().tolist() == pytest.approx([1 / 60] * 30)
+    # the CPU profile's scales: 30 km/h and 20 m reach the networks as 1
+    scaled = DriveFeatures(
+        env.observation_space,
+        conv_kernels=(4, 3, 3, 3, 3, 3),
+        conv_strides=(2, 2, 2, 1, 1, 1),
+        vector_dim=0,
+        speed_scale_kmh=30.0,
+        waypoint_scale_m=20.0,
+    )
+    obs = {
+        "bev": torch.zeros(1, 3, 64, 64),
+        "ego_state": torch.tensor([[0.5, -0.25, 15.0]]),
+        "waypoints": torch.full((1, 15, 2), 10.0),
+    }
+    vectors = scaled(obs)[0, -33:].tolist()
+    assert vectors == pytest.approx([0.5, -0.25, 0.5] + [0.5] * 30)
+    with pytest.raises(ConfigError, match="speed_scale_kmh=0"):
+        DriveFeatures(
+            env.observation_space,
+            conv_kernels=(4, 3, 3, 3, 3, 3),
+            conv_strides=(2, 2, 2, 1, 1, 1),
+            speed_scale_kmh=0,
+        )

@@ -1,0 +1,110 @@
+"""Background actors brake for an ego standing in their path (sim/yielding.py)."""
+
+from __future__ import annotations
+
+import math
+
+import libsumo
+import numpy as np
+import pytest
+
+from drivevlm_sumo.config import SimConfig
+from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.policies import Autopilot
+from drivevlm_sumo.sim.ego import EgoState
+from drivevlm_sumo.sim.geometry2d import corners
+from drivevlm_sumo.sim.snapshot import PEDESTRIAN, VEHICLE
+from drivevlm_sumo.sim.yielding import blocked_actors
+from tests.helpers import snapshot
+
+CFG = SimConfig()  # headway 1 s, gap 1 m, margin 0.3 m
+
+
+def ego_at(x: float, y: float, yaw_deg: float = 0.0) -> tuple[list[tuple], tuple[float, float]]:
+    return corners(x, y, math.radians(yaw_deg), 4.6, 1.9), (x, y)
+
+
+def test_a_car_heading_for_the_ego_is_capped_to_stop_short_of_it():
+    """Car at the origin, east at 10 m/s: reach 10 * 1 + 10^2 / (2 * 4.5) + 1 = 22.11 m past
+    its front (2.25 m), corridor half-width 0.9 + 0.3 = 1.2 m. The ego 20 m ahead, 2 m to
+    the side, spans y 1.05..2.95 (inside the corridor) and its rear is at x 17.7: d = 15.45
+    m, cap sqrt(2 * 4.5 * (15.45 - 1)) = 11.40 m/s."""
+    snap = snapshot([(0.0, 0.0, 0.0, 0.0, 10.0, VEHICLE)])
+    blocked = blocked_actors(snap, *ego_at(20.0, 2.0), CFG)
+    assert blocked == pytest.approx({"a0": math.sqrt(2 * 4.5 * 14.45)})
+
+
+@pytest.mark.parametrize(
+    "ego, why",
+    [
+        ((20.0, 2.3), "beside its path: the ego spans y 1.35..3.25, the corridor ends at 1.2"),
+        ((30.0, 0.0), "beyond its stopping reach: the ego's rear at 27.7 m, it ends at 24.4"),
+        ((-10.0, 0.0), "behind it"),
+    ],
+)
+def test_an_ego_out_of_the_path_leaves_the_actor_alone(ego, why):
+    snap = snapshot([(0.0, 0.0, 0.0, 0.0, 10.0, VEHICLE)])
+    assert blocked_actors(snap, *ego_at(*ego), CFG) == {}, why
+
+
+def test_an_ego_inside_the_gap_stops_the_actor_and_a_turned_ego_is_seen_by_its_corner():
+    # a standing pedestrian facing north, the ego's rear 0.7 m ahead of it: d < gap, cap 0
+    walker = snapshot([(0.0, 0.0, 0.0, math.pi / 2, 0.0, PEDESTRIAN)])
+    assert blocked_actors(walker, *ego_at(0.0, 3.0, 90.0), CFG) == {"a0": 0.0}
+    # the ego 4 m to the side of a car's path, turned 60 degrees: its corner reaches
+    # 4 - 2.3 sin 60 - 0.95 cos 60 = 1.53 m from the axis: outside; turned 90: 1.7 m,
+    # still outside; 3 m to the side and turned 60: 0.53 m, inside
+    car = snapshot([(0.0, 0.0, 0.0, 0.0, 8.0, VEHICLE)])
+    assert blocked_actors(car, *ego_at(15.0, 4.0, 60.0), CFG) == {}
+    assert blocked_actors(car, *ego_at(15.0, 4.0, 90.0), CFG) == {}
+    assert "a0" in blocked_actors(car, *ego_at(15.0, 3.0, 60.0), CFG)
+
+
+def stop_in_a_junction(make_env, seed: int, turn_deg: float, yield_to_ego: bool):
+    """Drive a dense-traffic test route with the autopilot until the ego is inside a
+    junction, turn it by ``turn_deg`` there and stand still for 60 s (collisions do not end
+    the episode); returns the collisions and the number of actors that were capped."""
+    env = make_env(
+        town="town02",
+        density="dense",
+        route=seed % 10,
+        termination={"terminate_on_collision": False, "stuck_time_s": 1000, "max_lateral_m": 50},
+        sim={"yield_to_ego": yield_to_ego},
+    )
+    inner = env.unwrapped
+    env.reset(seed=seed)
+    pilot, stopped, hits = Autopilot(), None, []
+    for t in range(600):
+        if stopped is None and t > 30 and libsumo.vehicle.getRoadID("ego").startswith(":"):
+            stopped, st = t, inner.ego.state
+            inner.ego.state = EgoState(st.x, st.y, st.yaw + math.radians(turn_deg), 0.0)
+        action = pilot(env) if stopped is None else np.array([0.0, -1.0], np.float32)
+        _, _, _, _, info = env.step(action)
+        if info["collision"]:
+            hits.append((info["collision"]["other_class"], info["speed_kmh"]))
+    assert stopped is not None, "the autopilot never reached a junction"
+    return hits, inner.yielding.events
+
+
+@pytest.mark.parametrize(
+    "seed, turn_deg, runs_in",
+    [(0, 0.0, "pedestrian"), (22, 40.0, "vehicle"), (7, 40.0, "motorcycle")],
+)
+def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
+    make_env, seed, turn_deg, runs_in
+):
+    """Without the yielding stage SUMO's actors run into the standing ego (the scene is a
+    real conflict); with it nobody does, and actors were held back."""
+    hits, _ = stop_in_a_junction(make_env, seed, turn_deg, yield_to_ego=False)
+    assert (runs_in, 0.0) in hits
+    hits, capped = stop_in_a_junction(make_env, seed, turn_deg, yield_to_ego=True)
+    assert hits == []
+    assert capped >= 1
+
+
+@pytest.mark.parametrize(
+    "bad", [{"yield_margin_m": -0.1}, {"yield_gap_m": 0}, {"yield_headway_s": "1"}]
+)
+def test_bad_yielding_settings_are_named(bad):
+    with pytest.raises(ConfigError, match=next(iter(bad))):
+        SimConfig(**bad)
