@@ -8,7 +8,9 @@ from collections.abc import Sequence
 import gymnasium as gym
 import numpy as np
 import torch
+from stable_baselines3.common.policies import ContinuousCritic
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
+from stable_baselines3.sac.policies import MultiInputPolicy
 from torch import nn
 
 from drivevlm_sumo.errors import ConfigError
@@ -143,3 +145,29 @@ def check_cnn(
             f"bev.size={size} is too small for the policy's CNN (kernels {list(kernels)}, "
             f"strides {list(strides)}): it needs at least {min_input_size(kernels, strides)} px"
         )
+
+
+class DriveCritic(ContinuousCritic):
+    """SB3's twin Q critic, minus one wasted CNN backward pass per SAC update.
+
+    SAC's actor loss reads Q(s, pi(s)) and needs its gradient with respect to the actor's
+    actions only; SB3 still back-propagates it through the critic's own CNN, into
+    gradients that the next critic update zeroes unused. Here the critic's features are
+    computed without gradient whenever the actions carry one (the actor's, never the
+    replay buffer's), so every parameter update is SB3's and the update costs one CNN
+    backward pass less (``benchmarks/training.py``)."""
+
+    def forward(self, obs: torch.Tensor, actions: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        trains_features = not self.share_features_extractor and not actions.requires_grad
+        with torch.set_grad_enabled(trains_features and torch.is_grad_enabled()):
+            features = self.extract_features(obs, self.features_extractor)
+        q_input = torch.cat([features, actions], dim=1)
+        return tuple(q_net(q_input) for q_net in self.q_networks)
+
+
+class DriveSACPolicy(MultiInputPolicy):
+    """SB3's SAC policy for Dict observations with the ``DriveCritic``."""
+
+    def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> DriveCritic:
+        critic_kwargs = self._update_features_extractor(self.critic_kwargs, features_extractor)
+        return DriveCritic(**critic_kwargs).to(self.device)

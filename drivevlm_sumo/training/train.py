@@ -36,7 +36,7 @@ from drivevlm_sumo.training.annotation import (
     RewardAnnotator,
 )
 from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
-from drivevlm_sumo.training.policy import DriveFeatures
+from drivevlm_sumo.training.policy import DriveFeatures, DriveSACPolicy
 
 ALGO_CLASSES: dict[str, Any] = {"sac": SAC, "ppo": PPO}
 CHECKPOINT_RE = re.compile(r"model_(\d+)_steps\.zip$")
@@ -277,7 +277,7 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
         key = "replay_buffer_class" if cfg.algo == "sac" else "rollout_buffer_class"
         settings[key] = AnnotatedReplayBuffer if cfg.algo == "sac" else AnnotatedRolloutBuffer
     model = algo_class(cfg)(
-        "MultiInputPolicy",
+        DriveSACPolicy if cfg.algo == "sac" else "MultiInputPolicy",
         env,
         learning_rate=(lambda progress: lr0 * progress) if schedule == "linear" else lr0,
         policy_kwargs=policy_kwargs,

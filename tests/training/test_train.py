@@ -286,3 +286,60 @@ def test_the_features_extractor_scales_vector_inputs_to_their_bounds(make_env):
             conv_strides=(2, 2, 2, 1, 1, 1),
             speed_scale_kmh=0,
         )
+
+
+def test_the_drive_critic_gives_sb3s_sac_updates_with_one_cnn_backward_less(make_env):
+    """Same init, same batches: SAC with DriveSACPolicy and with SB3's MultiInputPolicy
+    end ten gradient steps with the same weights, and the actor loss no longer leaves
+    gradients on the critic's CNN."""
+    from drivevlm_sumo.training.config import CPU_PROFILE
+    from drivevlm_sumo.training.policy import DriveSACPolicy
+
+    env = make_env(town="town02", density="empty", bev=CPU_PROFILE["env_kwargs"]["bev"])
+    kwargs = {
+        "features_extractor_class": DriveFeatures,
+        "features_extractor_kwargs": dict(CPU_PROFILE["features"]),
+        "net_arch": [32, 32],
+    }
+    models = []
+    for policy in (DriveSACPolicy, "MultiInputPolicy"):
+        torch.manual_seed(0)
+        models.append(
+            SAC(
+                policy,
+                env,
+                batch_size=8,
+                buffer_size=64,
+                learning_starts=0,
+                seed=0,
+                policy_kwargs=kwargs,
+                device="cpu",
+            )
+        )
+    ours, sb3 = models
+    sb3.policy.load_state_dict(ours.policy.state_dict())
+    rng, space = np.random.default_rng(0), ours.observation_space
+    space.seed(0)
+    batch = [
+        ({k: s.sample()[None] for k, s in space.spaces.items()}, rng.uniform(-1, 1, (1, 2)))
+        for _ in range(32)
+    ]
+    for model in models:
+        for obs, action in batch:
+            model.replay_buffer.add(obs, obs, action, action[:, :1], np.zeros(1), [{}])
+        model._setup_learn(100, None)
+    for model in models:
+        np.random.seed(1)
+        torch.manual_seed(1)
+        model.train(gradient_steps=10, batch_size=8)
+    for (name, a), b in zip(ours.policy.state_dict().items(), sb3.policy.state_dict().values()):
+        assert torch.allclose(a, b, atol=1e-5), name
+    # after an actor loss alone, the critic's CNN has no gradient in ours, some in SB3's
+    for model in models:
+        model.critic.optimizer.zero_grad(set_to_none=True)
+        data = model.replay_buffer.sample(8)
+        actions, log_prob = model.actor.action_log_prob(data.observations)
+        torch.cat(model.critic(data.observations, actions), dim=1).mean().backward()
+    cnn_grads = [[p.grad for p in m.critic.features_extractor.parameters()] for m in (ours, sb3)]
+    assert all(g is None for g in cnn_grads[0])
+    assert any(g is not None and g.abs().sum() > 0 for g in cnn_grads[1])
