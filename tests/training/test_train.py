@@ -332,7 +332,8 @@ def test_the_drive_critic_gives_sb3s_sac_updates_with_one_cnn_backward_less(make
         np.random.seed(1)
         torch.manual_seed(1)
         model.train(gradient_steps=10, batch_size=8)
-    for (name, a), b in zip(ours.policy.state_dict().items(), sb3.policy.state_dict().values()):
+    pairs = zip(ours.policy.state_dict().items(), sb3.policy.state_dict().values(), strict=True)
+    for (name, a), b in pairs:
         assert torch.allclose(a, b, atol=1e-5), name
     # after an actor loss alone, the critic's CNN has no gradient in ours, some in SB3's
     for model in models:
