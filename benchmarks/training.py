@@ -1,7 +1,7 @@
 """Environment steps per second of SAC training with learning on: the CPU profile and the
 paper profile side by side, in one run.
 
-    python benchmarks/training.py [--steps 3000] [--paper-gradient-steps 8]
+    python benchmarks/training.py [--steps 3000] [--paper-gradient-steps 8] [--sb3-critic]
 
 Both with reward="drivevlm" (ground-truth back end, asynchronous annotation: the reward
 worker thread, Delta = 10) on town02 at regular density, one env. Each profile first
@@ -52,12 +52,12 @@ def env_rate(cfg: TrainConfig, steps: int = 2000) -> float:
     return rate
 
 
-def train_rate(cfg: TrainConfig, steps: int) -> dict[str, float]:
+def train_rate(cfg: TrainConfig, steps: int, policy=None) -> dict[str, float]:
     """Steady-state training figures over ``steps`` env steps after learning starts."""
     settings = cfg.algo_settings()
     env = make_vec_env(cfg)
     with tempfile.TemporaryDirectory() as tmp:
-        model = build_model(cfg, env, Path(tmp))
+        model = build_model(cfg, env, Path(tmp), policy)
         annotator = attach_annotator(model, cfg, env)
         assert annotator is not None
         model.set_logger(configure(None, []))
@@ -93,6 +93,11 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=3000, help="timed env steps (CPU profile)")
     ap.add_argument("--paper-gradient-steps", type=int, default=8)
     ap.add_argument("--profiles", default="cpu,paper", help="cpu,paper | cpu | paper")
+    ap.add_argument(
+        "--sb3-critic",
+        action="store_true",
+        help="also time the CPU profile with SB3's own critic (before ours), side by side",
+    )
     args = ap.parse_args()
     profiles = args.profiles.split(",")
     print(
@@ -102,7 +107,15 @@ def main() -> None:
         "town02 regular, 1 env"
     )
     if "cpu" in profiles:
+        if args.sb3_critic:
+            sb3 = cpu_profile(args.steps, policy="MultiInputPolicy")
         r = cpu_profile(args.steps)
+        if args.sb3_critic:
+            print(
+                f"DriveSACPolicy / SB3's MultiInputPolicy: "
+                f"{sb3['s_per_gradient_step'] / r['s_per_gradient_step']:.2f}x faster gradient "
+                f"steps, {r['steps_per_s'] / sb3['steps_per_s']:.2f}x the env steps per second"
+            )
     if "paper" in profiles:
         implied = paper_profile(args.paper_gradient_steps)
     if len(profiles) == 2:
@@ -112,13 +125,14 @@ def main() -> None:
         )
 
 
-def cpu_profile(steps: int) -> dict[str, float]:
+def cpu_profile(steps: int, policy: str | None = None) -> dict[str, float]:
     cpu = TrainConfig(profile="cpu", device="cpu", total_steps=10**7)
     s = cpu.algo_settings()
-    r = train_rate(cpu, steps)
+    r = train_rate(cpu, steps, policy)
     own = env_rate(cpu)
     print(
-        f"cpu profile (batch {s['batch_size']}, {s['gradient_steps']} gradient step per "
+        f"cpu profile{' with SB3s critic' if policy else ''} (batch {s['batch_size']}, "
+        f"{s['gradient_steps']} gradient step per "
         f"{s['train_freq']} env steps, BEV {cpu.env_kwargs['bev']['size']} px): "
         f"{r['steps_per_s']:6.1f} env steps/s with learning; env {r['env_share']:.0%}, "
         f"gradient steps {r['train_share']:.0%}, annotation {r['annotation_share']:.0%} "

@@ -262,7 +262,8 @@ class TrainingMetrics(BaseCallback):
                 self.logger.record("annotation/ready", float(buffer.n_ready))
 
 
-def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
+def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path, policy: Any = None):
+    """The SB3 model of a run (``policy``: another SB3 policy class, for benchmarks)."""
     settings = cfg.algo_settings()
     lr0 = settings.pop("learning_rate")
     schedule = settings.pop("lr_schedule")
@@ -277,7 +278,7 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path):
         key = "replay_buffer_class" if cfg.algo == "sac" else "rollout_buffer_class"
         settings[key] = AnnotatedReplayBuffer if cfg.algo == "sac" else AnnotatedRolloutBuffer
     model = algo_class(cfg)(
-        DriveSACPolicy if cfg.algo == "sac" else "MultiInputPolicy",
+        policy or (DriveSACPolicy if cfg.algo == "sac" else "MultiInputPolicy"),
         env,
         learning_rate=(lambda progress: lr0 * progress) if schedule == "linear" else lr0,
         policy_kwargs=policy_kwargs,
