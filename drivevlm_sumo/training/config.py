@@ -64,9 +64,6 @@ CPU_PROFILE: dict[str, dict[str, Any]] = {
         "conv_channels": [8, 16, 32, 32, 64, 64],
         "conv_kernels": [4, 3, 3, 3, 3, 3],
         "conv_strides": [2, 2, 2, 1, 1, 1],
-        # urban speeds and the 30 m of waypoints span about [0, 1] (docs/learning.md, 6)
-        "speed_scale_kmh": 30.0,
-        "waypoint_scale_m": 20.0,
     },
     "sac": {
         "learning_rate": 3e-4,

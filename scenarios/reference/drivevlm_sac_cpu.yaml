@@ -13,3 +13,8 @@ train:
   seed: 0
   checkpoint_every: 20000
   name: drivevlm-sac (reference)
+  # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]
+  # (docs/learning.md, 8)
+  features:
+    speed_scale_kmh: 30.0
+    waypoint_scale_m: 20.0
