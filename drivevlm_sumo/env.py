@@ -235,8 +235,8 @@ class DriveVLMSumoEnv(gym.Env):
         prev_x, prev_y = self.ego.state.x, self.ego.state.y
         self._apply(steer, throttle, dt)
         t1 = time.perf_counter()
-        self.traffic.maintain((self.ego.state.x, self.ego.state.y), others=1)
         ego_xy = (self.ego.state.x, self.ego.state.y)
+        self.traffic.maintain(ego_xy, others=1)
         self.yielding.update(self.snapshot, self.ego.footprint(), ego_xy)
         self.session.step()
         t2 = time.perf_counter()

@@ -13,12 +13,12 @@ Each step, for every actor of the snapshot that moves towards the ego: its path 
 corridor as wide as the actor plus ``yield_margin_m`` each side, as long as its stopping
 distance (``yield_headway_s`` of travel plus v^2 / 2b, b its vType's deceleration) plus
 ``yield_gap_m``. When the ego's footprint lies in the corridor, the actor's speed is capped
-at the speed from which it can still stop ``yield_gap_m`` short of the ego, sqrt(2 b (d -
-gap)),
-with d the distance from its front to the ego's nearest corner; SUMO's own safe-speed
-rules still apply beneath the cap. The cap is lifted as soon as the ego is out of the
-corridor (``SimConfig.yield_to_ego=False`` turns all this off). The ego can still drive
-into anyone; only actors running into the ego are stopped, as real road users do.
+at the speed from which it can still stop ``yield_gap_m`` short of the ego,
+sqrt(2 b (d - gap)), with d the distance from its front to the ego's nearest corner;
+SUMO's own safe-speed rules still apply beneath the cap. The cap is lifted as soon as
+the ego is out of the corridor (``SimConfig.yield_to_ego=False`` turns all this off). The
+ego can still drive into anyone; only actors running into the ego are stopped, as real
+road users do.
 """
 
 from __future__ import annotations
@@ -31,7 +31,8 @@ from drivevlm_sumo.config import SimConfig
 from drivevlm_sumo.sim.geometry2d import overlapping
 from drivevlm_sumo.sim.snapshot import CLASS_SIZE, Snapshot
 
-# comfortable braking per class (vehicles: vtypes.add.xml decel; pedestrians stop in a step)
+# braking per class: the decel of vtypes.add.xml's car, motorcycle and bicycle (read once
+# here rather than from SUMO each step); pedestrians simply stop
 DECEL_MPS2 = (4.5, 6.0, 3.0, 2.0)
 CLASS_LENGTH = [float(v) for v in CLASS_SIZE[:, 0]]
 CLASS_WIDTH = [float(v) for v in CLASS_SIZE[:, 1]]
