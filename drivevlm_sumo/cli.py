@@ -465,6 +465,52 @@ def sweep(
         raise typer.Exit(1)
 
 
+TRAFFIC_ROWS = (
+    ("pedestrians entering the path ahead", "pedestrians_entering_path"),
+    ("motorcycle cut-ins", "motorcycle_cut_ins"),
+    ("bicycle overtakes", "bicycle_overtakes"),
+    ("conflicts with TTC < 3 s", "ttc_conflicts"),
+    ("actors appearing in view", "appeared_in_view"),
+    ("actors vanishing in view", "vanished_in_view"),
+    ("background collisions", "background_collisions"),
+    ("red lights passed", "red_lights"),
+)
+
+
+@app.command("traffic-stats")
+def traffic_stats(
+    town: str = typer.Option("town02", help="town01 ... town05 or a .net.xml path"),
+    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    episodes: int = typer.Option(None, help="episodes (default: each test route once)"),
+    seed: int = typer.Option(0, help="reset seeds seed * 1000 + episode, as evaluate"),
+    max_steps: int = typer.Option(3000, help="steps per episode at most"),
+    out: Path = typer.Option(None, help="also write the figures to this JSON file"),
+    progress: bool = typer.Option(True, help="show progress"),
+) -> None:
+    """Interactions around the autopilot on the test routes, per km driven."""
+    from drivevlm_sumo.atomic import write_text
+    from drivevlm_sumo.evaluation.interactions import traffic_stats as measure
+
+    try:
+        figures = measure(town, _density(density), episodes, seed, max_steps, progress)
+    except ConfigError as exc:
+        _fail(exc)
+    table = Table(title=f"{town}, {density}: {figures['km']:.2f} km by the autopilot")
+    table.add_column("per km driven")
+    table.add_column("count", justify="right")
+    table.add_column("per km", justify="right")
+    for label, key in TRAFFIC_ROWS:
+        table.add_row(label, str(figures[key]), f"{figures[key + '_per_km']:.2f}")
+    table.add_row("steps with the DriveVLM-RL gate open", "", f"{figures['gate_open_share']:.1%}")
+    table.add_row(
+        "steps SUMO has the ego on its route", "", f"{figures['sumo_on_route_share']:.1%}"
+    )
+    console.print(table)
+    if out is not None:
+        write_text(out, json.dumps({"town": town, "density": density, **figures}, indent=1))
+        console.print(f"wrote {out}")
+
+
 @app.command()
 def report(
     results: Path = typer.Argument(..., help="a folder of training runs and/or results"),

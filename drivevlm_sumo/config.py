@@ -182,6 +182,9 @@ class SimConfig:
     # crosswalks, as CARLA's walkers do; a radius in metres routes them around the ego
     pedestrian_radius_m: float | None = None
     snapshot_radius_m: float = 60.0  # actors farther from the ego are not read each step
+    # after reset, actors are inserted only on edges lying wholly this far from the ego:
+    # beyond the camera's 60 m range (the BEV lies inside it), so none pops into view
+    spawn_distance_m: float = 70.0
     time_to_teleport_s: float = -1.0  # never: SUMO would teleport a waiting ego away
     # background actors brake for an ego in their path (sim/yielding.py): SUMO's own
     # models miss an ego that stands in a junction or across a lane boundary
@@ -196,6 +199,7 @@ class SimConfig:
             "step_length_s",
             "lateral_resolution_m",
             "snapshot_radius_m",
+            "spawn_distance_m",
             "yield_headway_s",
             "yield_gap_m",
         )

@@ -181,6 +181,7 @@ class DriveVLMSumoEnv(gym.Env):
             self.counts,
             np.random.default_rng(int(rng.integers(2**63))),
             self.cfg.sim.pedestrian_radius_m,
+            self.cfg.sim.spawn_distance_m,
         )
         self.route_rng = np.random.default_rng(int(rng.integers(2**63)))
         if self.route_mode == "random":
@@ -206,11 +207,15 @@ class DriveVLMSumoEnv(gym.Env):
         self.stuck_steps = 0
         self._touching: set[str] = set()
         self.collisions = 0  # collision events this episode
+        self.background_total = 0  # collisions between SUMO actors this episode
         self.yielding.reset()
-        for _ in range(max(1, self.cfg.sim.warmup_steps)):
-            self.traffic.maintain((self.ego.state.x, self.ego.state.y), others=1)
+        for k in range(max(1, self.cfg.sim.warmup_steps)):
+            ego_xy = (self.ego.state.x, self.ego.state.y)
+            self.traffic.maintain(ego_xy, others=1, anywhere=k == 0)
+            self.traffic.roam(ego_xy)
             self.ego.sync()
             self.session.step()
+        self.traffic.drop_pending()
         self.time0 = self.session.time_s
         self.snapshot = read_snapshot(self.tls_ids)
         self._ego_missing = False
@@ -237,9 +242,11 @@ class DriveVLMSumoEnv(gym.Env):
         t1 = time.perf_counter()
         ego_xy = (self.ego.state.x, self.ego.state.y)
         self.traffic.maintain(ego_xy, others=1)
+        self.traffic.roam(ego_xy)
         self.yielding.update(self.snapshot, self.ego.footprint(), ego_xy)
         self.session.step()
         t2 = time.perf_counter()
+        background = self._background_collisions()
         self.snapshot = snap = read_snapshot(self.tls_ids)
         self._read_ego_z()
         red_light = self._passed_red_light()
@@ -263,6 +270,8 @@ class DriveVLMSumoEnv(gym.Env):
         obs = self._observation()
         info = self._info(lateral, heading, collision, reason)
         info["red_light"] = red_light
+        info["background_collisions"] = background
+        info["sumo_on_route"] = self._sumo_on_route()
         self.red_lights += red_light
         return obs, self._reward(info), terminated, truncated, info
 
@@ -281,6 +290,29 @@ class DriveVLMSumoEnv(gym.Env):
             # SUMO let the ego arrive at the end of its SUMO route; it is put back at its
             # integrated pose before the next step
             self._ego_missing = True
+
+    def _background_collisions(self) -> int:
+        """Collisions SUMO reported at this step between actors other than the ego
+        (SUMO detects them, on lanes and in junctions, and lets them pass: it never
+        removes or stops the actors)."""
+        n = sum(
+            1 for c in libsumo.simulation.getCollisions() if EGO_ID not in (c.collider, c.victim)
+        )
+        self.background_total += n
+        return n
+
+    def _sumo_on_route(self) -> bool:
+        """Whether SUMO maps the ego onto its planned route: an edge of the current or the
+        chained route, or a junction's internal lane. SUMO's right of way and car
+        following see the ego through that lane."""
+        try:
+            road = libsumo.vehicle.getRoadID(EGO_ID)
+        except libsumo.TraCIException:
+            return False
+        if road.startswith(":"):
+            return True
+        nxt = self.tracker.next
+        return road in self.tracker.route.edges or (nxt is not None and road in nxt.edges)
 
     def _passed_red_light(self) -> bool:
         """Whether the ego crossed a stop line at red during this step: the signal SUMO

@@ -31,6 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from drivevlm_sumo.atomic import write_text  # noqa: E402
 from drivevlm_sumo.evaluation.evaluate import run_model_name  # noqa: E402
 from drivevlm_sumo.evaluation.metrics import (  # noqa: E402
     NRAC_TRAIN_COLUMNS,
@@ -187,10 +188,7 @@ def training_curves(root: Path, path: Path) -> Path | None:
 
 
 def _write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    write_text(path, text)
 
 
 def report(root: Path, out: Path | None = None) -> str:

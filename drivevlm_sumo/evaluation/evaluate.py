@@ -79,7 +79,8 @@ def model_stamp(model: str) -> list[int] | None:
 def model_info(model: str) -> dict[str, Any]:
     """Labels and env settings of a model: reference policies have no reward or algo;
     a trained run reports its training reward and algorithm and the env settings it was
-    trained with (observation sizes must match)."""
+    trained with (observation sizes must match), less its ``termination`` settings:
+    when a test episode ends is the protocol's (§4.1.4), not the training run's."""
     if model in POLICIES:
         return {
             "run": model,
@@ -99,7 +100,9 @@ def model_info(model: str) -> dict[str, Any]:
         "policy": "trained",
         "reward": cfg.get("reward"),
         "algo": cfg.get("algo"),
-        "env_kwargs": dict(cfg.get("env_kwargs") or {}),
+        "env_kwargs": {
+            k: v for k, v in (cfg.get("env_kwargs") or {}).items() if k != "termination"
+        },
     }
 
 

@@ -28,6 +28,8 @@ METRIC_COLUMNS = (
     "VehCol",
     "red_lights",
     "RLV",
+    "BgCol",
+    "OnRoute",
     "steps",
     "termination_reason",
 )
@@ -47,6 +49,8 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
     - ExtCol: collisions with pedestrians, bicycles and motorcycles; VehCol: the others
       (vehicles and static infrastructure)
     - red_lights: red lights the ego passed; RLV: per km
+    - BgCol: collisions SUMO reported between background actors (not the ego)
+    - OnRoute: share of steps SUMO mapped the ego onto its planned route
     Step-based figures (TCF, ICT) count env steps of ``sim.step_length_s`` (0.1 s by
     default; the reference ran at 15 Hz, so its per-step figures are 1.5x ours per second).
     """
@@ -69,6 +73,8 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
             "VehCol": 0,
             "red_lights": 0,
             "RLV": math.nan,
+            "BgCol": 0,
+            "OnRoute": math.nan,
             "steps": 0,
             "termination_reason": None,
         }
@@ -78,6 +84,12 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
     reason = steps["termination_reason"].iloc[-1]
     ext = int(hits["collision_class"].isin(EXTERNAL_CLASSES).sum())
     red = int(steps["red_light"].astype(bool).sum()) if "red_light" in steps else 0
+    background = (
+        int(steps["background_collisions"].sum()) if "background_collisions" in steps else 0
+    )
+    on_route = (
+        float(steps["sumo_on_route"].astype(bool).mean()) if "sumo_on_route" in steps else math.nan
+    )
     return {
         "AS": float(steps["speed_kmh"].mean()),
         "TD": td,
@@ -95,6 +107,8 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
         "VehCol": ac - ext,
         "red_lights": red,
         "RLV": red / (td / 1000.0) if td > 0 else math.nan,
+        "BgCol": background,
+        "OnRoute": on_route,
         "steps": n,
         "termination_reason": None if pd.isna(reason) else str(reason),
     }

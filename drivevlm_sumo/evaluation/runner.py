@@ -39,6 +39,8 @@ STEP_COLUMNS = (
     "collision_speed_kmh",
     "termination_reason",
     "red_light",
+    "background_collisions",
+    "sumo_on_route",
 )
 
 
@@ -74,6 +76,8 @@ def step_row(episode: int, info: dict, reward: float | None) -> dict:
         "collision_speed_kmh": c["ego_speed_kmh"] if c else np.nan,
         "termination_reason": info["termination_reason"],
         "red_light": bool(info.get("red_light", False)),
+        "background_collisions": int(info.get("background_collisions", 0)),
+        "sumo_on_route": bool(info.get("sumo_on_route", True)),
     }
     if reward is not None:
         row["reward"] = reward

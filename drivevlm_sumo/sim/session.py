@@ -32,6 +32,9 @@ def sumo_args(net: Path, seed: int, sim: SimConfig) -> list[str]:
         "astar",
         "--collision.action",
         "none",
+        # detected and reported (env info "background_collisions"), never acted on
+        "--collision.check-junctions",
+        "true",
         # walkers keep their drawn 0.8-1.5 m/s instead of dawdling below it
         "--pedestrian.striping.dawdling",
         "0",

@@ -1,13 +1,25 @@
-"""Background traffic (SPEC §3): cars, motorcycles, bicycles and pedestrians, kept at a
-constant population by replacing every actor that arrives."""
+"""Background traffic (SPEC §3): cars, motorcycles, bicycles and pedestrians at a constant
+population that never pops in or out of the ego's view.
+
+- At reset the town is populated anywhere (before the episode's first observation).
+- Actors then roam: before a vehicle reaches the end of its route it is given a new
+  destination, and before a walker finishes its walk it is given another, so trips do not
+  end (a car does not vanish at a stop line).
+- Any actor that still has to be replaced is inserted only where the whole edge lies
+  farther than ``spawn_distance_m`` from the ego (beyond the camera's range; the BEV lies
+  inside it).
+"""
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
 
 import libsumo
 import numpy as np
 
 from drivevlm_sumo.config import TrafficCounts
-from drivevlm_sumo.nets.geometry import RoadNetwork
+from drivevlm_sumo.nets.geometry import RoadNetwork, resample
 from drivevlm_sumo.nets.points import strongly_connected_drivable
 
 # vehicle class -> (SUMO vType, id prefix, departLane)
@@ -16,16 +28,96 @@ VEHICLE_KINDS = {
     "motorcycle": ("motorcycle", "m", "random"),
     "bicycle": ("bicycle", "b", "first"),  # rightmost lane it may use
 }
+PREFIX_KIND = {prefix: kind for kind, (_, prefix, _) in VEHICLE_KINDS.items()}
+PEDESTRIAN_TYPE = "pedestrian"  # vtypes.add.xml
 PED_SPEED_RANGE = (0.8, 1.5)  # m/s
 MAX_START_OCCUPANCY = 0.1  # share of an edge's length covered by vehicles, to spawn on it
+SAMPLE_SPACING_M = 5.0  # edge shapes sampled this densely for the distance test
+ROAM_EVERY_STEPS = 5  # how often trips about to end are extended
+ROAM_EDGES_LEFT = 3  # a vehicle with this few route edges left gets a new destination
+ROAM_STAGES_LEFT = 2  # a walker with this few walks left gets another
+CROSSWALK_NEAR_M = 20.0  # a sidewalk this close to a crossing is a walker's destination
+
+
+@dataclass(frozen=True)
+class EdgeSamples:
+    """Points along a list of edges, for "is the whole edge farther than r" queries."""
+
+    ids: list[str]
+    points: np.ndarray  # (K, 2)
+    starts: np.ndarray  # (E,) index of each edge's first point
+
+    @classmethod
+    def of(cls, network: RoadNetwork, ids: list[str]) -> EdgeSamples:
+        pts, starts = [], []
+        for eid in ids:
+            shape = np.asarray(network.net.getEdge(eid).getLanes()[0].getShape(), dtype=float)
+            starts.append(sum(len(p) for p in pts))
+            pts.append(resample(shape, SAMPLE_SPACING_M))
+        points = np.vstack(pts) if pts else np.zeros((0, 2))
+        return cls(ids, points, np.array(starts, dtype=int))
+
+    def far_from(self, focus, radius: float) -> np.ndarray:
+        """Indices of the edges whose every sampled point lies farther than ``radius``."""
+        if not self.ids:
+            return np.zeros(0, dtype=int)
+        d = np.hypot(self.points[:, 0] - focus[0], self.points[:, 1] - focus[1])
+        return np.flatnonzero(np.minimum.reduceat(d, self.starts) > radius)
+
+
+@dataclass(frozen=True)
+class TrafficGeometry:
+    """What the traffic manager needs of a network, computed once per network."""
+
+    vehicle_edges: dict[str, EdgeSamples]  # per vehicle kind
+    walk: EdgeSamples
+    walk_xy: np.ndarray  # (W, 2) sidewalk midpoints
+    walk_len: np.ndarray  # (W,)
+    destinations: np.ndarray  # indices into walk: sidewalks near a crossing
+
+
+@lru_cache(maxsize=8)
+def traffic_geometry(network: RoadNetwork) -> TrafficGeometry:
+    edges = [network.net.getEdge(e) for e in sorted(strongly_connected_drivable(network))]
+    pools = {
+        "vehicle": [e.getID() for e in edges],
+        "motorcycle": [e.getID() for e in edges if e.allows("motorcycle")],
+        "bicycle": [e.getID() for e in edges if e.allows("bicycle")],
+    }
+    walk = sorted(network.walkable_edges(), key=lambda e: e.getID())
+    walk_ids = [e.getID() for e in walk]
+    walk_xy = np.array([np.mean(e.getShape(), axis=0) for e in walk]).reshape(-1, 2)
+    crossings = [
+        np.mean(e.getShape(), axis=0)
+        for e in network.net.getEdges(withInternal=True)
+        if e.getFunction() == "crossing"
+    ]
+    destinations = np.arange(len(walk_ids))
+    if crossings and len(walk_ids):
+        c = np.array(crossings)
+        d = np.hypot(walk_xy[:, None, 0] - c[None, :, 0], walk_xy[:, None, 1] - c[None, :, 1])
+        near = np.flatnonzero(d.min(axis=1) < CROSSWALK_NEAR_M)
+        if len(near) >= 2:
+            destinations = near
+    return TrafficGeometry(
+        {kind: EdgeSamples.of(network, ids) for kind, ids in pools.items()},
+        EdgeSamples.of(network, walk_ids),
+        walk_xy,
+        np.array([e.getLength() for e in walk]),
+        destinations,
+    )
 
 
 class TrafficManager:
-    """Spawns and respawns background actors; deterministic for a given ``rng``.
+    """Spawns, roams and (rarely) replaces background actors; deterministic for a given
+    ``rng``.
 
-    Pedestrians walk between random places on the town's sidewalks, crossing the roads at
-    its crosswalks (CARLA's walkers navigate the same way); with ``ped_radius`` they are
-    routed between sidewalks within that distance of a focus point (the ego) instead.
+    Pedestrians walk between sidewalks near the town's crosswalks, crossing the roads at
+    them (CARLA's walkers navigate the same way); with ``ped_radius`` their destinations
+    lie within that distance of a focus point (the ego) instead.
+
+    :param spawn_distance_m: actors are inserted after reset only where the whole edge
+        lies farther than this from the ego
     """
 
     def __init__(
@@ -34,39 +126,43 @@ class TrafficManager:
         counts: TrafficCounts,
         rng: np.random.Generator,
         ped_radius: float | None = None,
+        spawn_distance_m: float = 70.0,
     ):
         self.counts = counts
         self.rng = rng
         self.ped_radius = ped_radius
-        scc = strongly_connected_drivable(network)
-        edges = [network.net.getEdge(e) for e in sorted(scc)]
-        self.edges = {
-            "vehicle": [e.getID() for e in edges],
-            "motorcycle": [e.getID() for e in edges if e.allows("motorcycle")],
-            "bicycle": [e.getID() for e in edges if e.allows("bicycle")],
-        }
-        walk = sorted(network.walkable_edges(), key=lambda e: e.getID())
-        self.walk_edges = [e.getID() for e in walk]
-        self.walk_len = np.array([e.getLength() for e in walk])
-        self.walk_xy = np.array([np.mean(e.getShape(), axis=0) for e in walk]).reshape(-1, 2)
+        self.spawn_distance = spawn_distance_m
+        self.geo = traffic_geometry(network)
         self._serial = 0
+        self._steps = 0
+        self._route_len: dict[str, int] = {}
+        self.replaced = 0  # actors inserted after the initial population
 
     def _next_id(self, prefix: str) -> str:
         self._serial += 1
         return f"{prefix}{self._serial}"
 
-    def add_vehicle(self, kind: str) -> None:
+    def _start_pool(self, samples: EdgeSamples, focus, anywhere: bool) -> np.ndarray:
+        if anywhere or focus is None:
+            return np.arange(len(samples.ids))
+        return samples.far_from(focus, self.spawn_distance)
+
+    def add_vehicle(self, kind: str, focus=None, anywhere: bool = True) -> bool:
         vtype, prefix, lane = VEHICLE_KINDS[kind]
-        pool = self.edges[kind]
+        samples = self.geo.vehicle_edges[kind]
+        starts = self._start_pool(samples, focus, anywhere)
+        if len(starts) == 0 or len(samples.ids) < 2:
+            return False
         for _ in range(20):
-            a, b = self.rng.choice(len(pool), size=2, replace=False)
-            if libsumo.edge.getLastStepOccupancy(pool[a]) > MAX_START_OCCUPANCY:
+            a = samples.ids[int(starts[self.rng.integers(len(starts))])]
+            b = samples.ids[int(self.rng.integers(len(samples.ids)))]
+            if a == b or libsumo.edge.getLastStepOccupancy(a) > MAX_START_OCCUPANCY:
                 continue  # a queue fills it: SUMO would keep the car waiting to enter
-            route = libsumo.simulation.findRoute(pool[a], pool[b], vtype).edges
+            route = libsumo.simulation.findRoute(a, b, vtype).edges
             if route:
                 break
         else:
-            return
+            return False
         vid = self._next_id(prefix)
         libsumo.route.add(f"r{vid}", route)
         libsumo.vehicle.add(
@@ -78,34 +174,93 @@ class TrafficManager:
             departPos="random_free",
             departSpeed="random",
         )
+        self._route_len[vid] = len(route)
+        return True
 
-    def add_pedestrian(self, focus: tuple[float, float] | np.ndarray | None) -> None:
-        if not self.walk_edges:
-            return
-        near = np.arange(len(self.walk_edges))
+    def _walk_to(self, from_edge: str, focus, depart_pos: float = 0.0) -> list:
+        """The stages of a walk from ``from_edge`` to a random destination, or []."""
+        geo = self.geo
+        dest = geo.destinations
         if focus is not None and self.ped_radius is not None:
-            d = np.linalg.norm(self.walk_xy - focus, axis=1)
-            close = np.flatnonzero(d < self.ped_radius)
+            d = np.hypot(geo.walk_xy[dest, 0] - focus[0], geo.walk_xy[dest, 1] - focus[1])
+            close = dest[d < self.ped_radius]
             if len(close) >= 2:
-                near = close
-        for _ in range(20):
-            a, b = (int(near[i]) for i in self.rng.choice(len(near), size=2, replace=False))
-            stages = libsumo.simulation.findIntermodalRoute(self.walk_edges[a], self.walk_edges[b])
+                dest = close
+        for _ in range(10):
+            b = geo.walk.ids[int(dest[self.rng.integers(len(dest))])]
+            if b == from_edge:
+                continue
+            stages = libsumo.simulation.findIntermodalRoute(from_edge, b, departPos=depart_pos)
             if stages and stages[0].edges:
+                return list(stages)
+        return []
+
+    def add_pedestrian(self, focus=None, anywhere: bool = True) -> bool:
+        geo = self.geo
+        starts = self._start_pool(geo.walk, focus, anywhere)
+        if len(starts) == 0:
+            return False
+        for _ in range(20):
+            a = int(starts[self.rng.integers(len(starts))])
+            pos = float(self.rng.uniform(0.0, geo.walk_len[a]))
+            stages = self._walk_to(geo.walk.ids[a], focus, pos)
+            if stages:
                 break
         else:
-            return
+            return False
         pid = self._next_id("p")
-        pos = float(self.rng.uniform(0.0, self.walk_len[a]))
-        libsumo.person.add(pid, self.walk_edges[a], pos, depart=libsumo.simulation.getTime())
+        libsumo.person.add(
+            pid, geo.walk.ids[a], pos, depart=libsumo.simulation.getTime(), typeID=PEDESTRIAN_TYPE
+        )
         for stage in stages:
             libsumo.person.appendStage(pid, stage)
         libsumo.person.setSpeed(pid, float(self.rng.uniform(*PED_SPEED_RANGE)))
+        self._extend_walk(pid, focus)
+        return True
 
-    def maintain(
-        self, focus: tuple[float, float] | np.ndarray | None = None, others: int = 0
-    ) -> None:
-        """Top every class up to its target (present in the network or waiting to enter).
+    def _extend_walk(self, pid: str, focus) -> None:
+        """Append a walk from where the person's last walk ends."""
+        n = libsumo.person.getRemainingStages(pid)
+        last = libsumo.person.getStage(pid, n - 1)
+        if not last.edges:
+            return
+        for stage in self._walk_to(last.edges[-1], focus, last.arrivalPos):
+            libsumo.person.appendStage(pid, stage)
+
+    def roam(self, focus=None) -> None:
+        """Give vehicles about to reach their destination a new one, and walkers about to
+        finish another walk (every ``ROAM_EVERY_STEPS`` calls)."""
+        self._steps += 1
+        if self._steps % ROAM_EVERY_STEPS:
+            return
+        veh = libsumo.vehicle
+        pools = self.geo.vehicle_edges
+        for vid in veh.getIDList():
+            kind = PREFIX_KIND.get(vid[0])
+            if kind is None:
+                continue  # the ego
+            n = self._route_len.get(vid)
+            if n is None:
+                n = self._route_len[vid] = len(veh.getRoute(vid))
+            if n - veh.getRouteIndex(vid) > ROAM_EDGES_LEFT:
+                continue
+            ids = pools[kind].ids
+            for _ in range(5):
+                target = ids[int(self.rng.integers(len(ids)))]
+                try:
+                    veh.changeTarget(vid, target)
+                except libsumo.TraCIException:
+                    continue  # not reachable from where it is
+                self._route_len[vid] = len(veh.getRoute(vid))
+                if self._route_len[vid] > ROAM_EDGES_LEFT + 1:
+                    break
+        for pid in libsumo.person.getIDList():
+            if libsumo.person.getRemainingStages(pid) <= ROAM_STAGES_LEFT:
+                self._extend_walk(pid, focus)
+
+    def maintain(self, focus=None, others: int = 0, anywhere: bool = False) -> None:
+        """Top every class up to its target (present in the network or waiting to enter),
+        inserting far from ``focus`` unless ``anywhere`` (the initial population).
 
         ``others`` counts vehicles in the network that are not background traffic (the ego).
         """
@@ -118,9 +273,18 @@ class TrafficManager:
                     present[v[0]] += 1
             for kind, (_, prefix, _) in VEHICLE_KINDS.items():
                 for _ in range(getattr(counts, kind) - present[prefix]):
-                    self.add_vehicle(kind)
+                    added = self.add_vehicle(kind, focus, anywhere)
+                    self.replaced += added and not anywhere
         for _ in range(counts.pedestrian - libsumo.person.getIDCount()):
-            self.add_pedestrian(focus)
+            added = self.add_pedestrian(focus, anywhere)
+            self.replaced += added and not anywhere
+
+    def drop_pending(self) -> None:
+        """Withdraw the vehicles still waiting to enter (at the end of the warm-up: one of
+        them could otherwise be inserted beside the ego); later top-ups replace them far
+        away."""
+        for vid in libsumo.simulation.getPendingVehicles():
+            libsumo.vehicle.remove(vid)
 
     @property
     def _vehicle_target(self) -> int:

@@ -8,7 +8,7 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  total_steps: 400000
+  total_steps: 600000
   n_envs: 1
   seed: 0
   checkpoint_every: 20000
@@ -18,3 +18,12 @@ train:
   features:
     speed_scale_kmh: 30.0
     waypoint_scale_m: 20.0
+  # training episodes end after 15 s below 1 km/h instead of the paper's 90 s: with 90 s,
+  # nine tenths of the replay buffer were standing still (docs/learning.md, 9); the test
+  # protocol keeps 90 s (evaluation does not take a run's termination settings)
+  env_kwargs:
+    termination:
+      stuck_time_s: 15.0
+  # one update per 4 env steps (the CPU profile: 8): twice the updates of the last run
+  algo_kwargs:
+    train_freq: 4

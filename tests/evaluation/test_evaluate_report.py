@@ -271,3 +271,15 @@ def test_the_analysis_notebooks_execute(tmp_path, name, monkeypatch):
     text = json.dumps([o.get("data", o.get("text", "")) for o in outputs], ensure_ascii=False)
     assert ("15.00 ± 7.07" in text) if name == "test_tables.ipynb" else ("drivevlm-sac" in text)
     assert os.environ["DRIVEVLM_RESULTS"] == str(tmp_path)
+
+
+def test_a_runs_termination_settings_stay_with_its_training(tmp_path):
+    """Evaluation takes a run's observation settings but the protocol's termination."""
+    from drivevlm_sumo.evaluation.evaluate import model_info
+
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "model.zip").write_bytes(b"")
+    env_kwargs = {"bev": {"size": 64}, "termination": {"stuck_time_s": 15.0}}
+    (run / "run.json").write_text(json.dumps({"algo": "sac", "env_kwargs": env_kwargs}))
+    assert model_info(str(run))["env_kwargs"] == {"bev": {"size": 64}}

@@ -8,6 +8,7 @@ import pytest
 
 from drivevlm_sumo.config import ACTOR_CLASSES, DENSITIES, resolve_density
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.evaluation.interactions import VIEW_RADIUS_M, InteractionCounter
 
 BRAKE = np.array([0.0, -1.0])
 
@@ -26,10 +27,15 @@ def regular_run():
     )
     env.reset(seed=1)
     inner = env.unwrapped
+    counter = InteractionCounter()
+    counter.start(inner)
     counts, ped_speeds, ped_max, bike_lat, moto_lat = [], [], set(), [], []
+    ids: set[str] = set()
     for _ in range(3000):
-        env.step(BRAKE)
+        _, _, _, _, info = env.step(BRAKE)
+        counter.observe(inner, info)
         counts.append(inner.actor_counts())
+        ids.update(libsumo.vehicle.getIDList(), libsumo.person.getIDList())
         for p in libsumo.person.getIDList():
             ped_speeds.append(libsumo.person.getSpeed(p))
             ped_max.add(libsumo.person.getMaxSpeed(p))
@@ -38,8 +44,16 @@ def regular_run():
                 bike_lat.append(libsumo.vehicle.getLateralLanePosition(v))
             elif v[0] == "m":
                 moto_lat.append(libsumo.vehicle.getLateralLanePosition(v))
+    replaced = inner.traffic.replaced
     env.close()
-    return counts, np.array(ped_speeds), sorted(ped_max), np.array(bike_lat), np.array(moto_lat)
+    return (
+        counts,
+        np.array(ped_speeds),
+        sorted(ped_max),
+        np.array(bike_lat),
+        np.array(moto_lat),
+        (counter, ids, replaced),
+    )
 
 
 @pytest.mark.parametrize("cls", ACTOR_CLASSES)
@@ -106,3 +120,48 @@ def test_custom_counts_are_kept(make_env):
         "bicycle": 3,
         "pedestrian": 4,
     }
+
+
+def test_actors_roam_and_none_appears_or_vanishes_in_view(regular_run):
+    """300 s around a standing ego: trips are extended instead of ending, so the population
+    is the one made at reset, and nothing is inserted or removed within 60 m."""
+    counter, ids, replaced = regular_run[5]
+    target = DENSITIES["regular"]
+    population = target.vehicle + target.motorcycle + target.bicycle + target.pedestrian
+    assert counter.counts["appeared_in_view"] == 0
+    assert counter.counts["vanished_in_view"] == 0
+    # a few cars the initial insertion could not place are added later, far away
+    assert len(ids) - 1 <= population + replaced and replaced <= 0.1 * population
+
+
+def test_replacements_are_inserted_out_of_view(make_env):
+    """Actors removed beside the ego are replaced on edges wholly beyond 70 m."""
+    env = make_env(density="regular")
+    env.reset(seed=3)
+    inner = env.unwrapped
+    st = inner.ego.state
+    snap = inner.snapshot
+    near = [i for i, xy in zip(snap.ids, snap.xy, strict=True) if np.hypot(*(xy - st.xy)) < 40]
+    removed_vehicles = [i for i in near if i[0] in "cmb"][:4]
+    removed_people = [i for i in near if i[0] == "p"][:4]
+    assert removed_vehicles and removed_people
+    before = {*libsumo.vehicle.getIDList(), *libsumo.person.getIDList()}
+    for v in removed_vehicles:
+        libsumo.vehicle.remove(v)
+    for p in removed_people:
+        libsumo.person.remove(p)
+    first_seen: dict[str, float] = {}
+    for _ in range(60):
+        env.step(BRAKE)
+        for v in libsumo.vehicle.getIDList():
+            if v not in before and v not in first_seen:
+                x, y = libsumo.vehicle.getPosition(v)
+                first_seen[v] = float(np.hypot(x - st.x, y - st.y))
+        for p in libsumo.person.getIDList():
+            if p not in before and p not in first_seen:
+                x, y = libsumo.person.getPosition(p)
+                first_seen[p] = float(np.hypot(x - st.x, y - st.y))
+    new_people = [d for k, d in first_seen.items() if k[0] == "p"]
+    new_vehicles = [d for k, d in first_seen.items() if k[0] != "p"]
+    assert len(new_people) == len(removed_people) and len(new_vehicles) >= 1
+    assert min(first_seen.values()) > VIEW_RADIUS_M, first_seen
