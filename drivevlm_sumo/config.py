@@ -68,14 +68,23 @@ def _check_positive(obj: Any, *names: str) -> None:
 
 @dataclass(frozen=True)
 class EgoConfig:
-    """Kinematic bicycle model of the ego (SPEC §4)."""
+    """Kinematic bicycle model of the ego with physical limits (README Simulation: Ego)."""
 
     length_m: float = 4.6
     width_m: float = 1.9
     wheelbase_m: float = 2.7
-    max_steer_deg: float = 35.0
-    max_accel: float = 3.0  # m/s^2 at full throttle
+    max_steer_deg: float = 35.0  # road-wheel angle at full lock
+    # the road wheels turn at most this fast: FMVSS 126's sine-with-dwell test steers the
+    # hand wheel at 720 deg/s, a robot's rate, through a steering ratio of about 16:1
+    max_steer_rate_deg_s: float = 45.0
+    max_accel: float = 3.0  # m/s^2 at full throttle, below the power limit's knee
+    # full-throttle acceleration is at most P / (m v): 60 W/kg is a compact car's
+    # (80 kW, 1.3 t), so the 3 m/s^2 hold up to 72 km/h and fall to 2.4 m/s^2 at 90 km/h
+    power_to_mass_w_kg: float = 60.0
     max_brake: float = 8.0  # m/s^2 at full brake
+    # tyre-road friction on dry asphalt (0.8-0.9): the combined acceleration, braking and
+    # cornering together, stays within friction_coefficient * g
+    friction_coefficient: float = 0.9
     drag: float = 4e-4  # quadratic drag, 1/m
     rolling: float = 0.05  # m/s^2
     max_speed_kmh: float = 120.0
@@ -87,8 +96,11 @@ class EgoConfig:
             "width_m",
             "wheelbase_m",
             "max_steer_deg",
+            "max_steer_rate_deg_s",
             "max_accel",
+            "power_to_mass_w_kg",
             "max_brake",
+            "friction_coefficient",
             "max_speed_kmh",
         )
 

@@ -55,8 +55,8 @@ def _red_lights(env, seed: int, ignore_lights: bool) -> tuple[int, list[bool]]:
     flags = []
     for _ in range(1200):
         action = policy(env)
-        if ignore_lights:
-            action = np.array([action[0], 0.6])  # steer along, never brake
+        if ignore_lights:  # steer along at up to 25 km/h, never brake
+            action = np.array([action[0], 0.6 if env.unwrapped.ego.state.speed < 7.0 else 0.0])
         _, _, terminated, truncated, info = env.step(action)
         flags.append(info["red_light"])
         if terminated or truncated:

@@ -24,8 +24,8 @@ class EgoState:
     y: float
     yaw: float  # radians, counter-clockwise from east
     speed: float  # m/s, never negative (no reverse gear)
-    steer: float = 0.0  # last applied action, [-1, 1]
-    throttle: float = 0.0
+    steer: float = 0.0  # where the road wheels are, [-1, 1] of full lock (rate-limited)
+    throttle: float = 0.0  # the last throttle/brake command
 
     @property
     def xy(self) -> np.ndarray:
@@ -58,25 +58,48 @@ def validate_action(action) -> tuple[float, float]:
     return min(max(steer, -1.0), 1.0), min(max(throttle, -1.0), 1.0)
 
 
+GRAVITY = 9.81  # m/s^2
+
+
 def bicycle_step(
     state: EgoState, steer: float, throttle: float, dt: float, cfg: EgoConfig
 ) -> EgoState:
     """Advance the kinematic bicycle model (centre of gravity at mid-wheelbase) by dt.
 
     steer +1 is full right (a clockwise turn), throttle > 0 accelerates, < 0 brakes.
+    The physical limits (EgoConfig): the road wheels turn towards the command at
+    ``max_steer_rate_deg_s`` at most (``state.steer`` is where they are); full throttle
+    gives ``min(max_accel, power_to_mass_w_kg / v)``; the tyres give at most
+    ``friction_coefficient * g`` in all, the longitudinal acceleration first, so a turn
+    asked for beyond the grip is driven on the widest arc the grip leaves (the car
+    understeers instead of cornering at several g).
     """
-    delta = -steer * math.radians(cfg.max_steer_deg)
-    accel = throttle * (cfg.max_accel if throttle >= 0 else cfg.max_brake)
+    step = cfg.max_steer_rate_deg_s / cfg.max_steer_deg * dt
+    applied = state.steer + min(max(steer - state.steer, -step), step)
+    delta = -applied * math.radians(cfg.max_steer_deg)
+    if throttle >= 0:
+        accel = throttle * min(cfg.max_accel, cfg.power_to_mass_w_kg / max(state.speed, 1e-6))
+    else:
+        accel = throttle * cfg.max_brake
     resist = cfg.rolling + cfg.drag * state.speed * state.speed if state.speed > 0 else 0.0
     v = min(max(state.speed + (accel - resist) * dt, 0.0), cfg.max_speed_kmh / 3.6)
     v_mid = 0.5 * (state.speed + v)
-    beta = math.atan(0.5 * math.tan(delta))
-    yaw = state.yaw + v_mid / (0.5 * cfg.wheelbase_m) * math.sin(beta) * dt
+    half_wb = 0.5 * cfg.wheelbase_m
+    sin_beta = math.sin(math.atan(0.5 * math.tan(delta)))
+    # lateral acceleration v * yaw rate = v^2 sin(beta) / (L / 2), within what the
+    # friction circle leaves beside the longitudinal acceleration
+    grip = cfg.friction_coefficient * GRAVITY
+    a_long = (v - state.speed) / dt
+    lat_max = math.sqrt(max(grip * grip - a_long * a_long, 0.0))
+    if v_mid * v_mid * abs(sin_beta) > lat_max * half_wb:
+        sin_beta = math.copysign(lat_max * half_wb / (v_mid * v_mid), sin_beta)
+    beta = math.asin(sin_beta)
+    yaw = state.yaw + v_mid / half_wb * sin_beta * dt
     heading = 0.5 * (state.yaw + yaw) + beta
     x = state.x + v_mid * math.cos(heading) * dt
     y = state.y + v_mid * math.sin(heading) * dt
     yaw = (yaw + math.pi) % (2 * math.pi) - math.pi
-    return EgoState(x, y, yaw, v, steer, throttle)
+    return EgoState(x, y, yaw, v, applied, throttle)
 
 
 class EgoVehicle:

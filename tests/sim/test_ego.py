@@ -41,13 +41,62 @@ def test_constant_steer_drives_a_circle_of_the_bicycle_radius():
     delta = -steer * math.radians(CFG.max_steer_deg)
     beta = math.atan(0.5 * math.tan(delta))
     radius = abs(0.5 * CFG.wheelbase_m / math.sin(beta))
-    st = EgoState(0.0, 0.0, 0.0, 5.0)
+    st = EgoState(0.0, 0.0, 0.0, 5.0, steer=steer)  # the wheels already turned
     yaw_rates = []
     for _ in range(50):
         nxt = bicycle_step(st, steer, 0.0, 0.01, EgoConfig(drag=0.0, rolling=1e-12))
         yaw_rates.append((nxt.yaw - st.yaw) / 0.01)
         st = nxt
     assert np.mean(yaw_rates) == pytest.approx(-5.0 / radius, rel=1e-3)  # right: clockwise
+
+
+def test_the_wheels_turn_at_the_steering_rate_limit():
+    # 45 deg/s of a 35-degree lock: 0.1286 of full lock per 0.1 s, full lock after 0.78 s
+    st, applied = EgoState(0.0, 0.0, 0.0, 5.0), []
+    for _ in range(10):
+        st = bicycle_step(st, 1.0, 0.0, 0.1, CFG)
+        applied.append(st.steer)
+    rate = CFG.max_steer_rate_deg_s / CFG.max_steer_deg * 0.1
+    np.testing.assert_allclose(applied[:7], rate * np.arange(1, 8), rtol=1e-9)
+    assert applied[7:] == [1.0, 1.0, 1.0]
+    st = bicycle_step(st, -1.0, 0.0, 0.1, CFG)  # and back the same way
+    assert st.steer == pytest.approx(1.0 - rate)
+
+
+@pytest.mark.parametrize("kmh", [20.0, 50.0])
+def test_full_lock_corners_within_the_tyres_grip(kmh):
+    """At 50 km/h full lock would be 50 m/s^2 of lateral acceleration; the car corners at
+    mu g = 8.8 m/s^2 on a wider arc. At 20 km/h the geometric lock needs 8.0 m/s^2 and
+    is driven as such."""
+    cfg = EgoConfig(drag=0.0, rolling=1e-12)
+    st = EgoState(0.0, 0.0, 0.0, kmh / 3.6, steer=1.0)
+    lateral = []
+    for _ in range(20):
+        nxt = bicycle_step(st, 1.0, 0.0, 0.01, cfg)
+        yaw_rate = (nxt.yaw - st.yaw + math.pi) % (2 * math.pi) - math.pi
+        lateral.append(abs(0.5 * (st.speed + nxt.speed) * yaw_rate / 0.01))
+        st = nxt
+    delta = math.radians(cfg.max_steer_deg)
+    geometric = (kmh / 3.6) ** 2 * math.sin(math.atan(0.5 * math.tan(delta))) / 1.35
+    expected = min(geometric, cfg.friction_coefficient * 9.81)
+    assert np.mean(lateral) == pytest.approx(expected, rel=1e-3)
+    assert (kmh == 50.0) == (geometric > expected)
+
+
+def test_hard_braking_leaves_little_grip_for_cornering():
+    # 8 m/s^2 of braking leaves sqrt(8.83^2 - 8^2) = 3.7 m/s^2 to the side
+    cfg = EgoConfig(drag=0.0, rolling=1e-12)
+    st = EgoState(0.0, 0.0, 0.0, 15.0, steer=1.0)
+    nxt = bicycle_step(st, 1.0, -1.0, 0.01, cfg)
+    lateral = 0.5 * (st.speed + nxt.speed) * abs(nxt.yaw - st.yaw) / 0.01
+    assert lateral == pytest.approx(math.sqrt((0.9 * 9.81) ** 2 - 8.0**2), rel=1e-3)
+
+
+def test_full_throttle_falls_off_above_the_power_limit():
+    cfg = EgoConfig(drag=0.0, rolling=1e-12)
+    for v, expected in ((10.0, 3.0), (25.0, 60.0 / 25.0), (30.0, 2.0)):
+        nxt = bicycle_step(EgoState(0.0, 0.0, 0.0, v), 0.0, 1.0, 0.01, cfg)
+        assert (nxt.speed - v) / 0.01 == pytest.approx(expected, rel=1e-6)
 
 
 @pytest.mark.parametrize(
