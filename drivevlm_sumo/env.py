@@ -184,6 +184,7 @@ class DriveVLMSumoEnv(gym.Env):
             self.cfg.sim.spawn_distance_m,
         )
         self.route_rng = np.random.default_rng(int(rng.integers(2**63)))
+        self._offset_signals(np.random.default_rng(int(rng.integers(2**63))))
         if self.route_mode == "random":
             start = int(self.route_rng.integers(len(self.points)))
             first = self.planner.random(self.route_rng, start)
@@ -290,6 +291,16 @@ class DriveVLMSumoEnv(gym.Env):
             # SUMO let the ego arrive at the end of its SUMO route; it is put back at its
             # integrated pose before the next step
             self._ego_missing = True
+
+    def _offset_signals(self, rng: np.random.Generator) -> None:
+        """Start every signal at a random point of its cycle (a random phase, a random
+        share of it left), so that the lights are not in step at every reset."""
+        light = libsumo.trafficlight
+        for tls in self.tls_ids:
+            phases = light.getAllProgramLogics(tls)[0].phases
+            k = int(rng.integers(len(phases)))
+            light.setPhase(tls, k)
+            light.setPhaseDuration(tls, float(rng.uniform(0.0, phases[k].duration)))
 
     def _background_collisions(self) -> int:
         """Collisions SUMO reported at this step between actors other than the ego

@@ -1,6 +1,8 @@
 # town01: small simple town, stand-in for CARLA Town01.
 # ~400 m x 330 m, one lane each way, T-junctions only (the grid is staggered so that no
-# street crosses another), signals at two junctions.
+# street crosses another), signals at the six junctions on the perimeter and the two
+# central ones (CARLA's Town01 signals nearly every junction); the four other inner
+# junctions give way by priority.
 name: town01
 description: small simple town, T-junctions only, 1+1 lanes (CARLA Town01 stand-in)
 defaults: {lanes: 1, speed_kmh: 30, sidewalk: true}
@@ -24,7 +26,7 @@ nodes:
   v270_110: [270, 110]
   v270_220: [270, 220]
   v270_240: [270, 240]
-traffic_lights: [v130_165, v270_220]
+traffic_lights: [b130, b270, t130, t270, l165, r220, v130_165, v270_220]
 character: {junction_arms: [3], lanes_per_direction: [1]}
 roads:
   - {from: c00, to: b130, priority: 2}

@@ -4,10 +4,16 @@
     <location netOffset="0.00,0.00" convBoundary="0.00,0.00,400.00,330.00" origBoundary="0.00,0.00,400.00,330.00" projParameter="!"/>
 
     <edge id=":b130_0" function="internal">
-        <lane id=":b130_0_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="128.25,14.50 127.45,8.92 125.06,4.94 121.08,2.55 115.50,1.75"/>
+        <lane id=":b130_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="128.25,14.50 127.45,8.92 125.06,4.94 121.08,2.55 119.50,2.32"/>
     </edge>
     <edge id=":b130_1" function="internal">
-        <lane id=":b130_1_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="128.25,14.50 129.27,7.39 132.31,2.31 137.39,-0.73 144.50,-1.75"/>
+        <lane id=":b130_1_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="128.25,14.50 129.27,7.39 132.31,2.31 137.39,-0.73 140.50,-1.18"/>
+    </edge>
+    <edge id=":b130_6" function="internal">
+        <lane id=":b130_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="119.50,2.32 115.50,1.75"/>
+    </edge>
+    <edge id=":b130_7" function="internal">
+        <lane id=":b130_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="140.50,-1.18 144.50,-1.75"/>
     </edge>
     <edge id=":b130_2" function="internal">
         <lane id=":b130_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="144.50,1.75 138.92,2.55 134.94,4.94 132.55,8.92 132.32,10.50"/>
@@ -15,8 +21,8 @@
     <edge id=":b130_3" function="internal">
         <lane id=":b130_3_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="144.50,1.75 115.50,1.75"/>
     </edge>
-    <edge id=":b130_6" function="internal">
-        <lane id=":b130_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="132.32,10.50 131.75,14.50"/>
+    <edge id=":b130_8" function="internal">
+        <lane id=":b130_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="132.32,10.50 131.75,14.50"/>
     </edge>
     <edge id=":b130_4" function="internal">
         <lane id=":b130_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="115.50,-1.75 144.50,-1.75"/>
@@ -24,8 +30,8 @@
     <edge id=":b130_5" function="internal">
         <lane id=":b130_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="115.50,-1.75 121.51,-0.89"/>
     </edge>
-    <edge id=":b130_7" function="internal">
-        <lane id=":b130_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="121.51,-0.89 122.61,-0.73 127.69,2.31 130.73,7.39 131.75,14.50"/>
+    <edge id=":b130_9" function="internal">
+        <lane id=":b130_9_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="121.51,-0.89 122.61,-0.73 127.69,2.31 130.73,7.39 131.75,14.50"/>
     </edge>
     <edge id=":b130_c0" function="crossing" crossingEdges="b130_v130_110 v130_110_b130">
         <lane id=":b130_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="133.50,12.50 126.50,12.50" outlineShape="133.60,14.50 126.40,14.50 126.19,11.14 125.98,10.50 134.02,10.50 133.81,11.14"/>
@@ -46,10 +52,16 @@
         <lane id=":b130_w2_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="140.50,-3.50 144.50,-3.50 144.50,-5.50 115.50,-5.50 115.50,-3.50 119.50,-3.50"/>
     </edge>
     <edge id=":b270_0" function="internal">
-        <lane id=":b270_0_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="268.25,14.50 267.45,8.92 265.06,4.94 261.08,2.55 255.50,1.75"/>
+        <lane id=":b270_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="268.25,14.50 267.45,8.92 265.06,4.94 261.08,2.55 259.50,2.32"/>
     </edge>
     <edge id=":b270_1" function="internal">
-        <lane id=":b270_1_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="268.25,14.50 269.27,7.39 272.31,2.31 277.39,-0.73 284.50,-1.75"/>
+        <lane id=":b270_1_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="268.25,14.50 269.27,7.39 272.31,2.31 277.39,-0.73 280.50,-1.18"/>
+    </edge>
+    <edge id=":b270_6" function="internal">
+        <lane id=":b270_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="259.50,2.32 255.50,1.75"/>
+    </edge>
+    <edge id=":b270_7" function="internal">
+        <lane id=":b270_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="280.50,-1.18 284.50,-1.75"/>
     </edge>
     <edge id=":b270_2" function="internal">
         <lane id=":b270_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="284.50,1.75 278.92,2.55 274.94,4.94 272.55,8.92 272.32,10.50"/>
@@ -57,8 +69,8 @@
     <edge id=":b270_3" function="internal">
         <lane id=":b270_3_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="284.50,1.75 255.50,1.75"/>
     </edge>
-    <edge id=":b270_6" function="internal">
-        <lane id=":b270_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="272.32,10.50 271.75,14.50"/>
+    <edge id=":b270_8" function="internal">
+        <lane id=":b270_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="272.32,10.50 271.75,14.50"/>
     </edge>
     <edge id=":b270_4" function="internal">
         <lane id=":b270_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="255.50,-1.75 284.50,-1.75"/>
@@ -66,8 +78,8 @@
     <edge id=":b270_5" function="internal">
         <lane id=":b270_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="255.50,-1.75 261.51,-0.89"/>
     </edge>
-    <edge id=":b270_7" function="internal">
-        <lane id=":b270_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="261.51,-0.89 262.61,-0.73 267.69,2.31 270.73,7.39 271.75,14.50"/>
+    <edge id=":b270_9" function="internal">
+        <lane id=":b270_9_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="261.51,-0.89 262.61,-0.73 267.69,2.31 270.73,7.39 271.75,14.50"/>
     </edge>
     <edge id=":b270_c0" function="crossing" crossingEdges="b270_v270_110 v270_110_b270">
         <lane id=":b270_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="273.50,12.50 266.50,12.50" outlineShape="273.50,14.50 266.50,14.50 266.19,11.14 265.98,10.50 274.02,10.50 273.81,11.14"/>
@@ -157,10 +169,16 @@
         <lane id=":l165_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="-0.89,173.49 -0.73,172.39 2.31,167.31 7.39,164.27 14.50,163.25"/>
     </edge>
     <edge id=":l165_2" function="internal">
-        <lane id=":l165_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="14.50,166.75 8.92,167.55 4.94,169.94 2.55,173.92 1.75,179.50"/>
+        <lane id=":l165_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="14.50,166.75 8.92,167.55 4.94,169.94 2.55,173.92 2.32,175.50"/>
     </edge>
     <edge id=":l165_3" function="internal">
-        <lane id=":l165_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="14.50,166.75 7.39,165.73 2.31,162.69 -0.73,157.61 -1.75,150.50"/>
+        <lane id=":l165_3_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="14.50,166.75 7.39,165.73 2.31,162.69 -0.73,157.61 -1.18,154.50"/>
+    </edge>
+    <edge id=":l165_7" function="internal">
+        <lane id=":l165_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="2.32,175.50 1.75,179.50"/>
+    </edge>
+    <edge id=":l165_8" function="internal">
+        <lane id=":l165_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="-1.18,154.50 -1.75,150.50"/>
     </edge>
     <edge id=":l165_4" function="internal">
         <lane id=":l165_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="1.75,150.50 2.55,156.08 4.94,160.06 8.92,162.45 10.50,162.68"/>
@@ -168,8 +186,8 @@
     <edge id=":l165_5" function="internal">
         <lane id=":l165_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="1.75,150.50 1.75,179.50"/>
     </edge>
-    <edge id=":l165_7" function="internal">
-        <lane id=":l165_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="10.50,162.68 14.50,163.25"/>
+    <edge id=":l165_9" function="internal">
+        <lane id=":l165_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="10.50,162.68 14.50,163.25"/>
     </edge>
     <edge id=":l165_c0" function="crossing" crossingEdges="l165_c01 c01_l165">
         <lane id=":l165_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,177.50 -3.50,177.50" outlineShape="3.50,179.50 -3.50,179.50 -3.50,175.50 4.02,175.50 3.81,176.14"/>
@@ -208,10 +226,16 @@
         <lane id=":r220_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="400.89,211.51 400.73,212.61 397.69,217.69 392.61,220.73 385.50,221.75"/>
     </edge>
     <edge id=":r220_4" function="internal">
-        <lane id=":r220_4_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="385.50,218.25 391.08,217.45 395.06,215.06 397.45,211.08 398.25,205.50"/>
+        <lane id=":r220_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="385.50,218.25 391.08,217.45 395.06,215.06 397.45,211.08 397.68,209.50"/>
     </edge>
     <edge id=":r220_5" function="internal">
-        <lane id=":r220_5_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="385.50,218.25 392.61,219.27 397.69,222.31 400.73,227.39 401.75,234.50"/>
+        <lane id=":r220_5_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="385.50,218.25 392.61,219.27 397.69,222.31 400.73,227.39 401.18,230.50"/>
+    </edge>
+    <edge id=":r220_8" function="internal">
+        <lane id=":r220_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="397.68,209.50 398.25,205.50"/>
+    </edge>
+    <edge id=":r220_9" function="internal">
+        <lane id=":r220_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="401.18,230.50 401.75,234.50"/>
     </edge>
     <edge id=":r220_c0" function="crossing" crossingEdges="r220_c11 c11_r220">
         <lane id=":r220_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="403.50,232.50 396.50,232.50" outlineShape="403.50,234.50 396.50,234.50 396.19,231.14 395.98,230.50 403.50,230.50"/>
@@ -241,10 +265,16 @@
         <lane id=":t130_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="138.49,330.89 137.39,330.73 132.31,327.69 129.27,322.61 128.25,315.50"/>
     </edge>
     <edge id=":t130_2" function="internal">
-        <lane id=":t130_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="131.75,315.50 132.55,321.08 134.94,325.06 138.92,327.45 144.50,328.25"/>
+        <lane id=":t130_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="131.75,315.50 132.55,321.08 134.94,325.06 138.92,327.45 140.50,327.68"/>
     </edge>
     <edge id=":t130_3" function="internal">
-        <lane id=":t130_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="131.75,315.50 130.73,322.61 127.69,327.69 122.61,330.73 115.50,331.75"/>
+        <lane id=":t130_3_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="131.75,315.50 130.73,322.61 127.69,327.69 122.61,330.73 119.50,331.18"/>
+    </edge>
+    <edge id=":t130_7" function="internal">
+        <lane id=":t130_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="140.50,327.68 144.50,328.25"/>
+    </edge>
+    <edge id=":t130_8" function="internal">
+        <lane id=":t130_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="119.50,331.18 115.50,331.75"/>
     </edge>
     <edge id=":t130_4" function="internal">
         <lane id=":t130_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="115.50,328.25 121.08,327.45 125.06,325.06 127.45,321.08 127.68,319.50"/>
@@ -252,8 +282,8 @@
     <edge id=":t130_5" function="internal">
         <lane id=":t130_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="115.50,328.25 144.50,328.25"/>
     </edge>
-    <edge id=":t130_7" function="internal">
-        <lane id=":t130_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="127.68,319.50 128.25,315.50"/>
+    <edge id=":t130_9" function="internal">
+        <lane id=":t130_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="127.68,319.50 128.25,315.50"/>
     </edge>
     <edge id=":t130_c0" function="crossing" crossingEdges="t130_t270 t270_t130">
         <lane id=":t130_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="142.50,326.50 142.50,333.50" outlineShape="144.50,326.50 144.50,333.50 140.50,333.50 140.50,325.98 141.14,326.19"/>
@@ -283,10 +313,16 @@
         <lane id=":t270_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="278.49,330.89 277.39,330.73 272.31,327.69 269.27,322.61 268.25,315.50"/>
     </edge>
     <edge id=":t270_2" function="internal">
-        <lane id=":t270_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="271.75,315.50 272.55,321.08 274.94,325.06 278.92,327.45 284.50,328.25"/>
+        <lane id=":t270_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="271.75,315.50 272.55,321.08 274.94,325.06 278.92,327.45 280.50,327.68"/>
     </edge>
     <edge id=":t270_3" function="internal">
-        <lane id=":t270_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="271.75,315.50 270.73,322.61 267.69,327.69 262.61,330.73 255.50,331.75"/>
+        <lane id=":t270_3_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="271.75,315.50 270.73,322.61 267.69,327.69 262.61,330.73 259.50,331.18"/>
+    </edge>
+    <edge id=":t270_7" function="internal">
+        <lane id=":t270_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="280.50,327.68 284.50,328.25"/>
+    </edge>
+    <edge id=":t270_8" function="internal">
+        <lane id=":t270_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="259.50,331.18 255.50,331.75"/>
     </edge>
     <edge id=":t270_4" function="internal">
         <lane id=":t270_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="255.50,328.25 261.08,327.45 265.06,325.06 267.45,321.08 267.68,319.50"/>
@@ -294,8 +330,8 @@
     <edge id=":t270_5" function="internal">
         <lane id=":t270_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="255.50,328.25 284.50,328.25"/>
     </edge>
-    <edge id=":t270_7" function="internal">
-        <lane id=":t270_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="267.68,319.50 268.25,315.50"/>
+    <edge id=":t270_9" function="internal">
+        <lane id=":t270_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="267.68,319.50 268.25,315.50"/>
     </edge>
     <edge id=":t270_c0" function="crossing" crossingEdges="t270_c11 c11_t270">
         <lane id=":t270_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="282.50,326.50 282.50,333.50" outlineShape="284.50,326.50 284.50,333.50 280.50,333.50 280.50,325.98 281.14,326.19"/>
@@ -757,6 +793,66 @@
         <lane id="v270_240_v270_220_1" index="1" disallow="pedestrian" speed="8.33" length="0.20" width="3.50" shape="268.25,230.10 268.25,229.90"/>
     </edge>
 
+    <tlLogic id="b130" type="static" programID="0" offset="0">
+        <phase duration="36" state="rrgGGgGrr"/>
+        <phase duration="5"  state="rrgGGgrrr"/>
+        <phase duration="3"  state="rryyyyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="ggrrrrrGG"/>
+        <phase duration="5"  state="ggrrrrrrr"/>
+        <phase duration="3"  state="yyrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="b270" type="static" programID="0" offset="0">
+        <phase duration="36" state="rrgGGgGrr"/>
+        <phase duration="5"  state="rrgGGgrrr"/>
+        <phase duration="3"  state="rryyyyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="ggrrrrrGG"/>
+        <phase duration="5"  state="ggrrrrrrr"/>
+        <phase duration="3"  state="yyrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="l165" type="static" programID="0" offset="0">
+        <phase duration="36" state="GgrrgGrGr"/>
+        <phase duration="5"  state="GgrrgGrrr"/>
+        <phase duration="3"  state="yyrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrggrrGrG"/>
+        <phase duration="5"  state="rrggrrrrr"/>
+        <phase duration="3"  state="rryyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="r220" type="static" programID="0" offset="0">
+        <phase duration="36" state="gGGgrrrrG"/>
+        <phase duration="5"  state="gGGgrrrrr"/>
+        <phase duration="3"  state="yyyyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrrrggGGr"/>
+        <phase duration="5"  state="rrrrggrrr"/>
+        <phase duration="3"  state="rrrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="t130" type="static" programID="0" offset="0">
+        <phase duration="36" state="GgrrgGrGr"/>
+        <phase duration="5"  state="GgrrgGrrr"/>
+        <phase duration="3"  state="yyrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrggrrGrG"/>
+        <phase duration="5"  state="rrggrrrrr"/>
+        <phase duration="3"  state="rryyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="t270" type="static" programID="0" offset="0">
+        <phase duration="36" state="GgrrgGrGr"/>
+        <phase duration="5"  state="GgrrgGrrr"/>
+        <phase duration="3"  state="yyrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrggrrGrG"/>
+        <phase duration="5"  state="rrggrrrrr"/>
+        <phase duration="3"  state="rryyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
     <tlLogic id="v130_165" type="static" programID="0" offset="0">
         <phase duration="36" state="gGGgrrrrG"/>
         <phase duration="5"  state="gGGgrrrrr"/>
@@ -777,27 +873,27 @@
         <phase duration="1"  state="rrrrrrrrr"/>
     </tlLogic>
 
-    <junction id="b130" type="priority" x="130.00" y="0.00" incLanes="v130_110_b130_0 v130_110_b130_1 b270_b130_0 b270_b130_1 c00_b130_0 c00_b130_1 :b130_w1_0 :b130_w2_0 :b130_w0_0" intLanes=":b130_0_0 :b130_1_0 :b130_6_0 :b130_3_0 :b130_4_0 :b130_7_0 :b130_c0_0 :b130_c1_0 :b130_c2_0" shape="124.50,14.50 135.50,14.50 135.75,11.75 136.50,9.50 137.75,7.75 139.50,6.50 141.75,5.75 144.50,5.50 144.50,-5.50 115.50,-5.50 115.50,5.50 118.25,5.75 120.50,6.50 122.25,7.75 123.50,9.50 124.25,11.75" radius="9.00">
-        <request index="0" response="100001000" foes="101001000" cont="0"/>
-        <request index="1" response="010111000" foes="011111000" cont="0"/>
-        <request index="2" response="001000000" foes="011100000" cont="1"/>
-        <request index="3" response="000000000" foes="110100011" cont="0"/>
-        <request index="4" response="000000000" foes="110000010" cont="0"/>
-        <request index="5" response="001001100" foes="101001110" cont="1"/>
-        <request index="6" response="000000011" foes="000100111" cont="0"/>
-        <request index="7" response="000011100" foes="000011110" cont="0"/>
-        <request index="8" response="000111000" foes="000111001" cont="0"/>
+    <junction id="b130" type="traffic_light" x="130.00" y="0.00" incLanes="v130_110_b130_0 v130_110_b130_1 b270_b130_0 b270_b130_1 c00_b130_0 c00_b130_1 :b130_w1_0 :b130_w2_0 :b130_w0_0" intLanes=":b130_6_0 :b130_7_0 :b130_8_0 :b130_3_0 :b130_4_0 :b130_9_0 :b130_c0_0 :b130_c1_0 :b130_c2_0" shape="124.50,14.50 135.50,14.50 135.75,11.75 136.50,9.50 137.75,7.75 139.50,6.50 141.75,5.75 144.50,5.50 144.50,-5.50 115.50,-5.50 115.50,5.50 118.25,5.75 120.50,6.50 122.25,7.75 123.50,9.50 124.25,11.75" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="1"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011000000" foes="011100000" cont="1"/>
+        <request index="3" response="110000011" foes="110100011" cont="0"/>
+        <request index="4" response="110000010" foes="110000010" cont="0"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="b270" type="priority" x="270.00" y="0.00" incLanes="v270_110_b270_0 v270_110_b270_1 c10_b270_0 c10_b270_1 b130_b270_0 b130_b270_1 :b270_w1_0 :b270_w2_0 :b270_w0_0" intLanes=":b270_0_0 :b270_1_0 :b270_6_0 :b270_3_0 :b270_4_0 :b270_7_0 :b270_c0_0 :b270_c1_0 :b270_c2_0" shape="264.50,14.50 275.50,14.50 275.75,11.75 276.50,9.50 277.75,7.75 279.50,6.50 281.75,5.75 284.50,5.50 284.50,-5.50 255.50,-5.50 255.50,5.50 258.25,5.75 260.50,6.50 262.25,7.75 263.50,9.50 264.25,11.75" radius="9.00">
-        <request index="0" response="100001000" foes="101001000" cont="0"/>
-        <request index="1" response="010111000" foes="011111000" cont="0"/>
-        <request index="2" response="001000000" foes="011100000" cont="1"/>
-        <request index="3" response="000000000" foes="110100011" cont="0"/>
-        <request index="4" response="000000000" foes="110000010" cont="0"/>
-        <request index="5" response="001001100" foes="101001110" cont="1"/>
-        <request index="6" response="000000011" foes="000100111" cont="0"/>
-        <request index="7" response="000011100" foes="000011110" cont="0"/>
-        <request index="8" response="000111000" foes="000111001" cont="0"/>
+    <junction id="b270" type="traffic_light" x="270.00" y="0.00" incLanes="v270_110_b270_0 v270_110_b270_1 c10_b270_0 c10_b270_1 b130_b270_0 b130_b270_1 :b270_w1_0 :b270_w2_0 :b270_w0_0" intLanes=":b270_6_0 :b270_7_0 :b270_8_0 :b270_3_0 :b270_4_0 :b270_9_0 :b270_c0_0 :b270_c1_0 :b270_c2_0" shape="264.50,14.50 275.50,14.50 275.75,11.75 276.50,9.50 277.75,7.75 279.50,6.50 281.75,5.75 284.50,5.50 284.50,-5.50 255.50,-5.50 255.50,5.50 258.25,5.75 260.50,6.50 262.25,7.75 263.50,9.50 264.25,11.75" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="1"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011000000" foes="011100000" cont="1"/>
+        <request index="3" response="110000011" foes="110100011" cont="0"/>
+        <request index="4" response="110000010" foes="110000010" cont="0"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="c00" type="priority" x="4.10" y="4.10" incLanes="b130_c00_0 b130_c00_1 l165_c00_0 l165_c00_1 :c00_w1_0" intLanes=":c00_0_0 :c00_1_0 :c00_c0_0" shape="8.01,8.01 1.03,-0.49 0.42,0.02 0.21,0.21 0.02,0.42 -0.20,0.67 -0.49,1.03" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
@@ -819,49 +915,49 @@
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="l165" type="priority" x="0.00" y="165.00" incLanes="c01_l165_0 c01_l165_1 v130_165_l165_0 v130_165_l165_1 c00_l165_0 c00_l165_1 :l165_w1_0 :l165_w2_0 :l165_w0_0" intLanes=":l165_0_0 :l165_6_0 :l165_2_0 :l165_3_0 :l165_7_0 :l165_5_0 :l165_c0_0 :l165_c1_0 :l165_c2_0" shape="-5.50,179.50 5.50,179.50 5.75,176.75 6.50,174.50 7.75,172.75 9.50,171.50 11.75,170.75 14.50,170.50 14.50,159.50 11.75,159.25 9.50,158.50 7.75,157.25 6.50,155.50 5.75,153.25 5.50,150.50 -5.50,150.50" radius="9.00">
-        <request index="0" response="000000000" foes="101001000" cont="0"/>
-        <request index="1" response="010110000" foes="011111000" cont="1"/>
-        <request index="2" response="001100000" foes="011100000" cont="0"/>
-        <request index="3" response="100100011" foes="110100011" cont="0"/>
-        <request index="4" response="010000000" foes="110000010" cont="1"/>
-        <request index="5" response="000000000" foes="101001110" cont="0"/>
-        <request index="6" response="000100011" foes="000100111" cont="0"/>
-        <request index="7" response="000001100" foes="000011110" cont="0"/>
-        <request index="8" response="000110001" foes="000111001" cont="0"/>
+    <junction id="l165" type="traffic_light" x="0.00" y="165.00" incLanes="c01_l165_0 c01_l165_1 v130_165_l165_0 v130_165_l165_1 c00_l165_0 c00_l165_1 :l165_w1_0 :l165_w2_0 :l165_w0_0" intLanes=":l165_0_0 :l165_6_0 :l165_7_0 :l165_8_0 :l165_9_0 :l165_5_0 :l165_c0_0 :l165_c1_0 :l165_c2_0" shape="-5.50,179.50 5.50,179.50 5.75,176.75 6.50,174.50 7.75,172.75 9.50,171.50 11.75,170.75 14.50,170.50 14.50,159.50 11.75,159.25 9.50,158.50 7.75,157.25 6.50,155.50 5.75,153.25 5.50,150.50 -5.50,150.50" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="0"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011100000" foes="011100000" cont="1"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000000" foes="110000010" cont="1"/>
+        <request index="5" response="101001100" foes="101001110" cont="0"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="r220" type="priority" x="400.00" y="220.00" incLanes="c11_r220_0 c11_r220_1 c10_r220_0 c10_r220_1 v270_220_r220_0 v270_220_r220_1 :r220_w1_0 :r220_w2_0 :r220_w0_0" intLanes=":r220_6_0 :r220_1_0 :r220_2_0 :r220_7_0 :r220_4_0 :r220_5_0 :r220_c0_0 :r220_c1_0 :r220_c2_0" shape="394.50,234.50 405.50,234.50 405.50,205.50 394.50,205.50 394.25,208.25 393.50,210.50 392.25,212.25 390.50,213.50 388.25,214.25 385.50,214.50 385.50,225.50 388.25,225.75 390.50,226.50 392.25,227.75 393.50,229.50 394.25,231.75" radius="9.00">
-        <request index="0" response="100000000" foes="101001000" cont="1"/>
-        <request index="1" response="000000000" foes="011111000" cont="0"/>
-        <request index="2" response="000000000" foes="011100000" cont="0"/>
-        <request index="3" response="100000011" foes="110100011" cont="1"/>
-        <request index="4" response="010000010" foes="110000010" cont="0"/>
-        <request index="5" response="001001110" foes="101001110" cont="0"/>
-        <request index="6" response="000000111" foes="000100111" cont="0"/>
-        <request index="7" response="000001110" foes="000011110" cont="0"/>
-        <request index="8" response="000110000" foes="000111001" cont="0"/>
+    <junction id="r220" type="traffic_light" x="400.00" y="220.00" incLanes="c11_r220_0 c11_r220_1 c10_r220_0 c10_r220_1 v270_220_r220_0 v270_220_r220_1 :r220_w1_0 :r220_w2_0 :r220_w0_0" intLanes=":r220_6_0 :r220_1_0 :r220_2_0 :r220_7_0 :r220_8_0 :r220_9_0 :r220_c0_0 :r220_c1_0 :r220_c2_0" shape="394.50,234.50 405.50,234.50 405.50,205.50 394.50,205.50 394.25,208.25 393.50,210.50 392.25,212.25 390.50,213.50 388.25,214.25 385.50,214.50 385.50,225.50 388.25,225.75 390.50,226.50 392.25,227.75 393.50,229.50 394.25,231.75" radius="9.00">
+        <request index="0" response="101000000" foes="101001000" cont="1"/>
+        <request index="1" response="011110000" foes="011111000" cont="0"/>
+        <request index="2" response="011100000" foes="011100000" cont="0"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000010" foes="110000010" cont="1"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="t130" type="priority" x="130.00" y="330.00" incLanes="t270_t130_0 t270_t130_1 v130_240_t130_0 v130_240_t130_1 c01_t130_0 c01_t130_1 :t130_w1_0 :t130_w2_0 :t130_w0_0" intLanes=":t130_0_0 :t130_6_0 :t130_2_0 :t130_3_0 :t130_7_0 :t130_5_0 :t130_c0_0 :t130_c1_0 :t130_c2_0" shape="144.50,335.50 144.50,324.50 141.75,324.25 139.50,323.50 137.75,322.25 136.50,320.50 135.75,318.25 135.50,315.50 124.50,315.50 124.25,318.25 123.50,320.50 122.25,322.25 120.50,323.50 118.25,324.25 115.50,324.50 115.50,335.50" radius="9.00">
-        <request index="0" response="000000000" foes="101001000" cont="0"/>
-        <request index="1" response="010110000" foes="011111000" cont="1"/>
-        <request index="2" response="001100000" foes="011100000" cont="0"/>
-        <request index="3" response="100100011" foes="110100011" cont="0"/>
-        <request index="4" response="010000000" foes="110000010" cont="1"/>
-        <request index="5" response="000000000" foes="101001110" cont="0"/>
-        <request index="6" response="000100011" foes="000100111" cont="0"/>
-        <request index="7" response="000001100" foes="000011110" cont="0"/>
-        <request index="8" response="000110001" foes="000111001" cont="0"/>
+    <junction id="t130" type="traffic_light" x="130.00" y="330.00" incLanes="t270_t130_0 t270_t130_1 v130_240_t130_0 v130_240_t130_1 c01_t130_0 c01_t130_1 :t130_w1_0 :t130_w2_0 :t130_w0_0" intLanes=":t130_0_0 :t130_6_0 :t130_7_0 :t130_8_0 :t130_9_0 :t130_5_0 :t130_c0_0 :t130_c1_0 :t130_c2_0" shape="144.50,335.50 144.50,324.50 141.75,324.25 139.50,323.50 137.75,322.25 136.50,320.50 135.75,318.25 135.50,315.50 124.50,315.50 124.25,318.25 123.50,320.50 122.25,322.25 120.50,323.50 118.25,324.25 115.50,324.50 115.50,335.50" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="0"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011100000" foes="011100000" cont="1"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000000" foes="110000010" cont="1"/>
+        <request index="5" response="101001100" foes="101001110" cont="0"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="t270" type="priority" x="270.00" y="330.00" incLanes="c11_t270_0 c11_t270_1 v270_240_t270_0 v270_240_t270_1 t130_t270_0 t130_t270_1 :t270_w1_0 :t270_w2_0 :t270_w0_0" intLanes=":t270_0_0 :t270_6_0 :t270_2_0 :t270_3_0 :t270_7_0 :t270_5_0 :t270_c0_0 :t270_c1_0 :t270_c2_0" shape="284.50,335.50 284.50,324.50 281.75,324.25 279.50,323.50 277.75,322.25 276.50,320.50 275.75,318.25 275.50,315.50 264.50,315.50 264.25,318.25 263.50,320.50 262.25,322.25 260.50,323.50 258.25,324.25 255.50,324.50 255.50,335.50" radius="9.00">
-        <request index="0" response="000000000" foes="101001000" cont="0"/>
-        <request index="1" response="010110000" foes="011111000" cont="1"/>
-        <request index="2" response="001100000" foes="011100000" cont="0"/>
-        <request index="3" response="100100011" foes="110100011" cont="0"/>
-        <request index="4" response="010000000" foes="110000010" cont="1"/>
-        <request index="5" response="000000000" foes="101001110" cont="0"/>
-        <request index="6" response="000100011" foes="000100111" cont="0"/>
-        <request index="7" response="000001100" foes="000011110" cont="0"/>
-        <request index="8" response="000110001" foes="000111001" cont="0"/>
+    <junction id="t270" type="traffic_light" x="270.00" y="330.00" incLanes="c11_t270_0 c11_t270_1 v270_240_t270_0 v270_240_t270_1 t130_t270_0 t130_t270_1 :t270_w1_0 :t270_w2_0 :t270_w0_0" intLanes=":t270_0_0 :t270_6_0 :t270_7_0 :t270_8_0 :t270_9_0 :t270_5_0 :t270_c0_0 :t270_c1_0 :t270_c2_0" shape="284.50,335.50 284.50,324.50 281.75,324.25 279.50,323.50 277.75,322.25 276.50,320.50 275.75,318.25 275.50,315.50 264.50,315.50 264.25,318.25 263.50,320.50 262.25,322.25 260.50,323.50 258.25,324.25 255.50,324.50 255.50,335.50" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="0"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011100000" foes="011100000" cont="1"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000000" foes="110000010" cont="1"/>
+        <request index="5" response="101001100" foes="101001110" cont="0"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="v130_110" type="priority" x="130.00" y="110.00" incLanes="v130_165_v130_110_0 v130_165_v130_110_1 v270_110_v130_110_0 v270_110_v130_110_1 b130_v130_110_0 b130_v130_110_1 :v130_110_w1_0 :v130_110_w2_0 :v130_110_w0_0" intLanes=":v130_110_0_0 :v130_110_6_0 :v130_110_2_0 :v130_110_3_0 :v130_110_7_0 :v130_110_5_0 :v130_110_c0_0 :v130_110_c1_0 :v130_110_c2_0" shape="124.50,124.50 135.50,124.50 135.75,121.75 136.50,119.50 137.75,117.75 139.50,116.50 141.75,115.75 144.50,115.50 144.50,104.50 141.75,104.25 139.50,103.50 137.75,102.25 136.50,100.50 135.75,98.25 135.50,95.50 124.50,95.50" radius="9.00">
         <request index="0" response="000000000" foes="101001000" cont="0"/>
@@ -930,18 +1026,30 @@
         <request index="8" response="000110000" foes="000111001" cont="0"/>
     </junction>
 
-    <junction id=":b130_6_0" type="internal" x="132.32" y="10.50" incLanes=":b130_2_0" intLanes=":b130_5_0 :b130_c0_0 :b130_c1_0"/>
-    <junction id=":b130_7_0" type="internal" x="121.51" y="-0.89" incLanes=":b130_5_0 b270_b130_1" intLanes=":b130_1_0 :b130_2_0 :b130_3_0 :b130_c0_0 :b130_c2_0"/>
-    <junction id=":b270_6_0" type="internal" x="272.32" y="10.50" incLanes=":b270_2_0" intLanes=":b270_5_0 :b270_c0_0 :b270_c1_0"/>
-    <junction id=":b270_7_0" type="internal" x="261.51" y="-0.89" incLanes=":b270_5_0 c10_b270_1" intLanes=":b270_1_0 :b270_2_0 :b270_3_0 :b270_c0_0 :b270_c2_0"/>
+    <junction id=":b130_6_0" type="internal" x="119.50" y="2.32" incLanes=":b130_0_0" intLanes=":b130_3_0 :b130_c0_0 :b130_c2_0"/>
+    <junction id=":b130_7_0" type="internal" x="140.50" y="-1.18" incLanes=":b130_1_0" intLanes=":b130_3_0 :b130_4_0 :b130_5_0 :b130_c0_0 :b130_c1_0"/>
+    <junction id=":b130_8_0" type="internal" x="132.32" y="10.50" incLanes=":b130_2_0" intLanes=":b130_5_0 :b130_c0_0 :b130_c1_0"/>
+    <junction id=":b130_9_0" type="internal" x="121.51" y="-0.89" incLanes=":b130_5_0 b270_b130_1" intLanes=":b130_1_0 :b130_2_0 :b130_3_0 :b130_c0_0 :b130_c2_0"/>
+    <junction id=":b270_6_0" type="internal" x="259.50" y="2.32" incLanes=":b270_0_0" intLanes=":b270_3_0 :b270_c0_0 :b270_c2_0"/>
+    <junction id=":b270_7_0" type="internal" x="280.50" y="-1.18" incLanes=":b270_1_0" intLanes=":b270_3_0 :b270_4_0 :b270_5_0 :b270_c0_0 :b270_c1_0"/>
+    <junction id=":b270_8_0" type="internal" x="272.32" y="10.50" incLanes=":b270_2_0" intLanes=":b270_5_0 :b270_c0_0 :b270_c1_0"/>
+    <junction id=":b270_9_0" type="internal" x="261.51" y="-0.89" incLanes=":b270_5_0 c10_b270_1" intLanes=":b270_1_0 :b270_2_0 :b270_3_0 :b270_c0_0 :b270_c2_0"/>
     <junction id=":l165_6_0" type="internal" x="-0.89" y="173.49" incLanes=":l165_1_0 c00_l165_1" intLanes=":l165_3_0 :l165_4_0 :l165_5_0 :l165_c0_0 :l165_c1_0"/>
-    <junction id=":l165_7_0" type="internal" x="10.50" y="162.68" incLanes=":l165_4_0" intLanes=":l165_1_0 :l165_c1_0 :l165_c2_0"/>
+    <junction id=":l165_7_0" type="internal" x="2.32" y="175.50" incLanes=":l165_2_0" intLanes=":l165_5_0 :l165_c0_0 :l165_c1_0"/>
+    <junction id=":l165_8_0" type="internal" x="-1.18" y="154.50" incLanes=":l165_3_0" intLanes=":l165_0_0 :l165_1_0 :l165_5_0 :l165_c1_0 :l165_c2_0"/>
+    <junction id=":l165_9_0" type="internal" x="10.50" y="162.68" incLanes=":l165_4_0" intLanes=":l165_1_0 :l165_c1_0 :l165_c2_0"/>
     <junction id=":r220_6_0" type="internal" x="389.50" y="222.32" incLanes=":r220_0_0" intLanes=":r220_3_0 :r220_c0_0 :r220_c2_0"/>
     <junction id=":r220_7_0" type="internal" x="400.89" y="211.51" incLanes=":r220_3_0 c11_r220_1" intLanes=":r220_0_0 :r220_1_0 :r220_5_0 :r220_c1_0 :r220_c2_0"/>
+    <junction id=":r220_8_0" type="internal" x="397.68" y="209.50" incLanes=":r220_4_0" intLanes=":r220_1_0 :r220_c1_0 :r220_c2_0"/>
+    <junction id=":r220_9_0" type="internal" x="401.18" y="230.50" incLanes=":r220_5_0" intLanes=":r220_1_0 :r220_2_0 :r220_3_0 :r220_c0_0 :r220_c2_0"/>
     <junction id=":t130_6_0" type="internal" x="138.49" y="330.89" incLanes=":t130_1_0 c01_t130_1" intLanes=":t130_3_0 :t130_4_0 :t130_5_0 :t130_c0_0 :t130_c1_0"/>
-    <junction id=":t130_7_0" type="internal" x="127.68" y="319.50" incLanes=":t130_4_0" intLanes=":t130_1_0 :t130_c1_0 :t130_c2_0"/>
+    <junction id=":t130_7_0" type="internal" x="140.50" y="327.68" incLanes=":t130_2_0" intLanes=":t130_5_0 :t130_c0_0 :t130_c1_0"/>
+    <junction id=":t130_8_0" type="internal" x="119.50" y="331.18" incLanes=":t130_3_0" intLanes=":t130_0_0 :t130_1_0 :t130_5_0 :t130_c1_0 :t130_c2_0"/>
+    <junction id=":t130_9_0" type="internal" x="127.68" y="319.50" incLanes=":t130_4_0" intLanes=":t130_1_0 :t130_c1_0 :t130_c2_0"/>
     <junction id=":t270_6_0" type="internal" x="278.49" y="330.89" incLanes=":t270_1_0 t130_t270_1" intLanes=":t270_3_0 :t270_4_0 :t270_5_0 :t270_c0_0 :t270_c1_0"/>
-    <junction id=":t270_7_0" type="internal" x="267.68" y="319.50" incLanes=":t270_4_0" intLanes=":t270_1_0 :t270_c1_0 :t270_c2_0"/>
+    <junction id=":t270_7_0" type="internal" x="280.50" y="327.68" incLanes=":t270_2_0" intLanes=":t270_5_0 :t270_c0_0 :t270_c1_0"/>
+    <junction id=":t270_8_0" type="internal" x="259.50" y="331.18" incLanes=":t270_3_0" intLanes=":t270_0_0 :t270_1_0 :t270_5_0 :t270_c1_0 :t270_c2_0"/>
+    <junction id=":t270_9_0" type="internal" x="267.68" y="319.50" incLanes=":t270_4_0" intLanes=":t270_1_0 :t270_c1_0 :t270_c2_0"/>
     <junction id=":v130_110_6_0" type="internal" x="129.11" y="118.49" incLanes=":v130_110_1_0 b130_v130_110_1" intLanes=":v130_110_3_0 :v130_110_4_0 :v130_110_5_0 :v130_110_c0_0 :v130_110_c1_0"/>
     <junction id=":v130_110_7_0" type="internal" x="140.50" y="107.68" incLanes=":v130_110_4_0" intLanes=":v130_110_1_0 :v130_110_c1_0 :v130_110_c2_0"/>
     <junction id=":v130_165_6_0" type="internal" x="119.50" y="167.32" incLanes=":v130_165_0_0" intLanes=":v130_165_3_0 :v130_165_c0_0 :v130_165_c2_0"/>
@@ -959,32 +1067,32 @@
     <junction id=":v270_240_6_0" type="internal" x="259.50" y="242.32" incLanes=":v270_240_0_0" intLanes=":v270_240_3_0 :v270_240_c0_0 :v270_240_c2_0"/>
     <junction id=":v270_240_7_0" type="internal" x="270.88" y="234.45" incLanes=":v270_240_3_0 t270_v270_240_1" intLanes=":v270_240_0_0 :v270_240_1_0 :v270_240_5_0 :v270_240_c1_0 :v270_240_c2_0"/>
 
-    <connection from="b130_b270" to="b270_c10" fromLane="1" toLane="1" via=":b270_4_0" dir="s" state="M"/>
-    <connection from="b130_b270" to="b270_v270_110" fromLane="1" toLane="1" via=":b270_5_0" dir="l" state="m"/>
+    <connection from="b130_b270" to="b270_c10" fromLane="1" toLane="1" via=":b270_4_0" tl="b270" linkIndex="4" dir="s" state="o"/>
+    <connection from="b130_b270" to="b270_v270_110" fromLane="1" toLane="1" via=":b270_5_0" tl="b270" linkIndex="5" dir="l" state="o"/>
     <connection from="b130_c00" to="c00_l165" fromLane="1" toLane="1" via=":c00_0_0" dir="s" state="M"/>
     <connection from="b130_v130_110" to="v130_110_v270_110" fromLane="1" toLane="1" via=":v130_110_4_0" dir="r" state="m"/>
     <connection from="b130_v130_110" to="v130_110_v130_165" fromLane="1" toLane="1" via=":v130_110_5_0" dir="s" state="M"/>
-    <connection from="b270_b130" to="b130_v130_110" fromLane="1" toLane="1" via=":b130_2_0" dir="r" state="m"/>
-    <connection from="b270_b130" to="b130_c00" fromLane="1" toLane="1" via=":b130_3_0" dir="s" state="M"/>
+    <connection from="b270_b130" to="b130_v130_110" fromLane="1" toLane="1" via=":b130_2_0" tl="b130" linkIndex="2" dir="r" state="o"/>
+    <connection from="b270_b130" to="b130_c00" fromLane="1" toLane="1" via=":b130_3_0" tl="b130" linkIndex="3" dir="s" state="o"/>
     <connection from="b270_c10" to="c10_r220" fromLane="1" toLane="1" via=":c10_1_0" dir="s" state="M"/>
     <connection from="b270_v270_110" to="v270_110_v270_220" fromLane="1" toLane="1" via=":v270_110_2_0" dir="s" state="M"/>
     <connection from="b270_v270_110" to="v270_110_v130_110" fromLane="1" toLane="1" via=":v270_110_3_0" dir="l" state="m"/>
-    <connection from="c00_b130" to="b130_b270" fromLane="1" toLane="1" via=":b130_4_0" dir="s" state="M"/>
-    <connection from="c00_b130" to="b130_v130_110" fromLane="1" toLane="1" via=":b130_5_0" dir="l" state="m"/>
-    <connection from="c00_l165" to="l165_v130_165" fromLane="1" toLane="1" via=":l165_4_0" dir="r" state="m"/>
-    <connection from="c00_l165" to="l165_c01" fromLane="1" toLane="1" via=":l165_5_0" dir="s" state="M"/>
-    <connection from="c01_l165" to="l165_c00" fromLane="1" toLane="1" via=":l165_0_0" dir="s" state="M"/>
-    <connection from="c01_l165" to="l165_v130_165" fromLane="1" toLane="1" via=":l165_1_0" dir="l" state="m"/>
-    <connection from="c01_t130" to="t130_v130_240" fromLane="1" toLane="1" via=":t130_4_0" dir="r" state="m"/>
-    <connection from="c01_t130" to="t130_t270" fromLane="1" toLane="1" via=":t130_5_0" dir="s" state="M"/>
-    <connection from="c10_b270" to="b270_v270_110" fromLane="1" toLane="1" via=":b270_2_0" dir="r" state="m"/>
-    <connection from="c10_b270" to="b270_b130" fromLane="1" toLane="1" via=":b270_3_0" dir="s" state="M"/>
-    <connection from="c10_r220" to="r220_c11" fromLane="1" toLane="1" via=":r220_2_0" dir="s" state="M"/>
-    <connection from="c10_r220" to="r220_v270_220" fromLane="1" toLane="1" via=":r220_3_0" dir="l" state="m"/>
-    <connection from="c11_r220" to="r220_v270_220" fromLane="1" toLane="1" via=":r220_0_0" dir="r" state="m"/>
-    <connection from="c11_r220" to="r220_c10" fromLane="1" toLane="1" via=":r220_1_0" dir="s" state="M"/>
-    <connection from="c11_t270" to="t270_t130" fromLane="1" toLane="1" via=":t270_0_0" dir="s" state="M"/>
-    <connection from="c11_t270" to="t270_v270_240" fromLane="1" toLane="1" via=":t270_1_0" dir="l" state="m"/>
+    <connection from="c00_b130" to="b130_b270" fromLane="1" toLane="1" via=":b130_4_0" tl="b130" linkIndex="4" dir="s" state="o"/>
+    <connection from="c00_b130" to="b130_v130_110" fromLane="1" toLane="1" via=":b130_5_0" tl="b130" linkIndex="5" dir="l" state="o"/>
+    <connection from="c00_l165" to="l165_v130_165" fromLane="1" toLane="1" via=":l165_4_0" tl="l165" linkIndex="4" dir="r" state="o"/>
+    <connection from="c00_l165" to="l165_c01" fromLane="1" toLane="1" via=":l165_5_0" tl="l165" linkIndex="5" dir="s" state="o"/>
+    <connection from="c01_l165" to="l165_c00" fromLane="1" toLane="1" via=":l165_0_0" tl="l165" linkIndex="0" dir="s" state="o"/>
+    <connection from="c01_l165" to="l165_v130_165" fromLane="1" toLane="1" via=":l165_1_0" tl="l165" linkIndex="1" dir="l" state="o"/>
+    <connection from="c01_t130" to="t130_v130_240" fromLane="1" toLane="1" via=":t130_4_0" tl="t130" linkIndex="4" dir="r" state="o"/>
+    <connection from="c01_t130" to="t130_t270" fromLane="1" toLane="1" via=":t130_5_0" tl="t130" linkIndex="5" dir="s" state="o"/>
+    <connection from="c10_b270" to="b270_v270_110" fromLane="1" toLane="1" via=":b270_2_0" tl="b270" linkIndex="2" dir="r" state="o"/>
+    <connection from="c10_b270" to="b270_b130" fromLane="1" toLane="1" via=":b270_3_0" tl="b270" linkIndex="3" dir="s" state="o"/>
+    <connection from="c10_r220" to="r220_c11" fromLane="1" toLane="1" via=":r220_2_0" tl="r220" linkIndex="2" dir="s" state="o"/>
+    <connection from="c10_r220" to="r220_v270_220" fromLane="1" toLane="1" via=":r220_3_0" tl="r220" linkIndex="3" dir="l" state="o"/>
+    <connection from="c11_r220" to="r220_v270_220" fromLane="1" toLane="1" via=":r220_0_0" tl="r220" linkIndex="0" dir="r" state="o"/>
+    <connection from="c11_r220" to="r220_c10" fromLane="1" toLane="1" via=":r220_1_0" tl="r220" linkIndex="1" dir="s" state="o"/>
+    <connection from="c11_t270" to="t270_t130" fromLane="1" toLane="1" via=":t270_0_0" tl="t270" linkIndex="0" dir="s" state="o"/>
+    <connection from="c11_t270" to="t270_v270_240" fromLane="1" toLane="1" via=":t270_1_0" tl="t270" linkIndex="1" dir="l" state="o"/>
     <connection from="l165_c00" to="c00_b130" fromLane="1" toLane="1" via=":c00_1_0" dir="s" state="M"/>
     <connection from="l165_c01" to="c01_t130" fromLane="1" toLane="1" via=":c01_1_0" dir="s" state="M"/>
     <connection from="l165_v130_165" to="v130_165_v130_110" fromLane="1" toLane="1" via=":v130_165_4_0" tl="v130_165" linkIndex="4" dir="r" state="o"/>
@@ -994,68 +1102,72 @@
     <connection from="r220_v270_220" to="v270_220_v270_240" fromLane="1" toLane="1" via=":v270_220_2_0" tl="v270_220" linkIndex="2" dir="r" state="o"/>
     <connection from="r220_v270_220" to="v270_220_v270_110" fromLane="1" toLane="1" via=":v270_220_3_0" tl="v270_220" linkIndex="3" dir="l" state="o"/>
     <connection from="t130_c01" to="c01_l165" fromLane="1" toLane="1" via=":c01_0_0" dir="s" state="M"/>
-    <connection from="t130_t270" to="t270_v270_240" fromLane="1" toLane="1" via=":t270_4_0" dir="r" state="m"/>
-    <connection from="t130_t270" to="t270_c11" fromLane="1" toLane="1" via=":t270_5_0" dir="s" state="M"/>
+    <connection from="t130_t270" to="t270_v270_240" fromLane="1" toLane="1" via=":t270_4_0" tl="t270" linkIndex="4" dir="r" state="o"/>
+    <connection from="t130_t270" to="t270_c11" fromLane="1" toLane="1" via=":t270_5_0" tl="t270" linkIndex="5" dir="s" state="o"/>
     <connection from="t130_v130_240" to="v130_240_v130_165" fromLane="1" toLane="1" via=":v130_240_0_0" dir="s" state="M"/>
     <connection from="t130_v130_240" to="v130_240_v270_240" fromLane="1" toLane="1" via=":v130_240_1_0" dir="l" state="m"/>
     <connection from="t270_c11" to="c11_r220" fromLane="1" toLane="1" via=":c11_1_0" dir="s" state="M"/>
-    <connection from="t270_t130" to="t130_c01" fromLane="1" toLane="1" via=":t130_0_0" dir="s" state="M"/>
-    <connection from="t270_t130" to="t130_v130_240" fromLane="1" toLane="1" via=":t130_1_0" dir="l" state="m"/>
+    <connection from="t270_t130" to="t130_c01" fromLane="1" toLane="1" via=":t130_0_0" tl="t130" linkIndex="0" dir="s" state="o"/>
+    <connection from="t270_t130" to="t130_v130_240" fromLane="1" toLane="1" via=":t130_1_0" tl="t130" linkIndex="1" dir="l" state="o"/>
     <connection from="t270_v270_240" to="v270_240_v130_240" fromLane="1" toLane="1" via=":v270_240_0_0" dir="r" state="m"/>
     <connection from="t270_v270_240" to="v270_240_v270_220" fromLane="1" toLane="1" via=":v270_240_1_0" dir="s" state="M"/>
-    <connection from="v130_110_b130" to="b130_c00" fromLane="1" toLane="1" via=":b130_0_0" dir="r" state="m"/>
-    <connection from="v130_110_b130" to="b130_b270" fromLane="1" toLane="1" via=":b130_1_0" dir="l" state="m"/>
+    <connection from="v130_110_b130" to="b130_c00" fromLane="1" toLane="1" via=":b130_0_0" tl="b130" linkIndex="0" dir="r" state="o"/>
+    <connection from="v130_110_b130" to="b130_b270" fromLane="1" toLane="1" via=":b130_1_0" tl="b130" linkIndex="1" dir="l" state="o"/>
     <connection from="v130_110_v130_165" to="v130_165_v130_240" fromLane="1" toLane="1" via=":v130_165_2_0" tl="v130_165" linkIndex="2" dir="s" state="o"/>
     <connection from="v130_110_v130_165" to="v130_165_l165" fromLane="1" toLane="1" via=":v130_165_3_0" tl="v130_165" linkIndex="3" dir="l" state="o"/>
     <connection from="v130_110_v270_110" to="v270_110_b270" fromLane="1" toLane="1" via=":v270_110_4_0" dir="r" state="m"/>
     <connection from="v130_110_v270_110" to="v270_110_v270_220" fromLane="1" toLane="1" via=":v270_110_5_0" dir="l" state="m"/>
-    <connection from="v130_165_l165" to="l165_c01" fromLane="1" toLane="1" via=":l165_2_0" dir="r" state="m"/>
-    <connection from="v130_165_l165" to="l165_c00" fromLane="1" toLane="1" via=":l165_3_0" dir="l" state="m"/>
+    <connection from="v130_165_l165" to="l165_c01" fromLane="1" toLane="1" via=":l165_2_0" tl="l165" linkIndex="2" dir="r" state="o"/>
+    <connection from="v130_165_l165" to="l165_c00" fromLane="1" toLane="1" via=":l165_3_0" tl="l165" linkIndex="3" dir="l" state="o"/>
     <connection from="v130_165_v130_110" to="v130_110_b130" fromLane="1" toLane="1" via=":v130_110_0_0" dir="s" state="M"/>
     <connection from="v130_165_v130_110" to="v130_110_v270_110" fromLane="1" toLane="1" via=":v130_110_1_0" dir="l" state="m"/>
     <connection from="v130_165_v130_240" to="v130_240_v270_240" fromLane="1" toLane="1" via=":v130_240_4_0" dir="r" state="m"/>
     <connection from="v130_165_v130_240" to="v130_240_t130" fromLane="1" toLane="1" via=":v130_240_5_0" dir="s" state="M"/>
-    <connection from="v130_240_t130" to="t130_t270" fromLane="1" toLane="1" via=":t130_2_0" dir="r" state="m"/>
-    <connection from="v130_240_t130" to="t130_c01" fromLane="1" toLane="1" via=":t130_3_0" dir="l" state="m"/>
+    <connection from="v130_240_t130" to="t130_t270" fromLane="1" toLane="1" via=":t130_2_0" tl="t130" linkIndex="2" dir="r" state="o"/>
+    <connection from="v130_240_t130" to="t130_c01" fromLane="1" toLane="1" via=":t130_3_0" tl="t130" linkIndex="3" dir="l" state="o"/>
     <connection from="v130_240_v130_165" to="v130_165_l165" fromLane="1" toLane="1" via=":v130_165_0_0" tl="v130_165" linkIndex="0" dir="r" state="o"/>
     <connection from="v130_240_v130_165" to="v130_165_v130_110" fromLane="1" toLane="1" via=":v130_165_1_0" tl="v130_165" linkIndex="1" dir="s" state="o"/>
     <connection from="v130_240_v270_240" to="v270_240_v270_220" fromLane="1" toLane="1" via=":v270_240_4_0" dir="r" state="m"/>
     <connection from="v130_240_v270_240" to="v270_240_t270" fromLane="1" toLane="1" via=":v270_240_5_0" dir="l" state="m"/>
-    <connection from="v270_110_b270" to="b270_b130" fromLane="1" toLane="1" via=":b270_0_0" dir="r" state="m"/>
-    <connection from="v270_110_b270" to="b270_c10" fromLane="1" toLane="1" via=":b270_1_0" dir="l" state="m"/>
+    <connection from="v270_110_b270" to="b270_b130" fromLane="1" toLane="1" via=":b270_0_0" tl="b270" linkIndex="0" dir="r" state="o"/>
+    <connection from="v270_110_b270" to="b270_c10" fromLane="1" toLane="1" via=":b270_1_0" tl="b270" linkIndex="1" dir="l" state="o"/>
     <connection from="v270_110_v130_110" to="v130_110_v130_165" fromLane="1" toLane="1" via=":v130_110_2_0" dir="r" state="m"/>
     <connection from="v270_110_v130_110" to="v130_110_b130" fromLane="1" toLane="1" via=":v130_110_3_0" dir="l" state="m"/>
     <connection from="v270_110_v270_220" to="v270_220_r220" fromLane="1" toLane="1" via=":v270_220_4_0" tl="v270_220" linkIndex="4" dir="r" state="o"/>
     <connection from="v270_110_v270_220" to="v270_220_v270_240" fromLane="1" toLane="1" via=":v270_220_5_0" tl="v270_220" linkIndex="5" dir="s" state="o"/>
-    <connection from="v270_220_r220" to="r220_c10" fromLane="1" toLane="1" via=":r220_4_0" dir="r" state="m"/>
-    <connection from="v270_220_r220" to="r220_c11" fromLane="1" toLane="1" via=":r220_5_0" dir="l" state="m"/>
+    <connection from="v270_220_r220" to="r220_c10" fromLane="1" toLane="1" via=":r220_4_0" tl="r220" linkIndex="4" dir="r" state="o"/>
+    <connection from="v270_220_r220" to="r220_c11" fromLane="1" toLane="1" via=":r220_5_0" tl="r220" linkIndex="5" dir="l" state="o"/>
     <connection from="v270_220_v270_110" to="v270_110_v130_110" fromLane="1" toLane="1" via=":v270_110_0_0" dir="r" state="m"/>
     <connection from="v270_220_v270_110" to="v270_110_b270" fromLane="1" toLane="1" via=":v270_110_1_0" dir="s" state="M"/>
     <connection from="v270_220_v270_240" to="v270_240_t270" fromLane="1" toLane="1" via=":v270_240_2_0" dir="s" state="M"/>
     <connection from="v270_220_v270_240" to="v270_240_v130_240" fromLane="1" toLane="1" via=":v270_240_3_0" dir="l" state="m"/>
-    <connection from="v270_240_t270" to="t270_c11" fromLane="1" toLane="1" via=":t270_2_0" dir="r" state="m"/>
-    <connection from="v270_240_t270" to="t270_t130" fromLane="1" toLane="1" via=":t270_3_0" dir="l" state="m"/>
+    <connection from="v270_240_t270" to="t270_c11" fromLane="1" toLane="1" via=":t270_2_0" tl="t270" linkIndex="2" dir="r" state="o"/>
+    <connection from="v270_240_t270" to="t270_t130" fromLane="1" toLane="1" via=":t270_3_0" tl="t270" linkIndex="3" dir="l" state="o"/>
     <connection from="v270_240_v130_240" to="v130_240_t130" fromLane="1" toLane="1" via=":v130_240_2_0" dir="r" state="m"/>
     <connection from="v270_240_v130_240" to="v130_240_v130_165" fromLane="1" toLane="1" via=":v130_240_3_0" dir="l" state="m"/>
     <connection from="v270_240_v270_220" to="v270_220_v270_110" fromLane="1" toLane="1" via=":v270_220_0_0" tl="v270_220" linkIndex="0" dir="s" state="o"/>
     <connection from="v270_240_v270_220" to="v270_220_r220" fromLane="1" toLane="1" via=":v270_220_1_0" tl="v270_220" linkIndex="1" dir="l" state="o"/>
 
-    <connection from=":b130_0" to="b130_c00" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":b130_1" to="b130_b270" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":b130_2" to="b130_v130_110" fromLane="0" toLane="1" via=":b130_6_0" dir="r" state="m"/>
-    <connection from=":b130_6" to="b130_v130_110" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b130_0" to="b130_c00" fromLane="0" toLane="1" via=":b130_6_0" dir="r" state="m"/>
+    <connection from=":b130_6" to="b130_c00" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b130_1" to="b130_b270" fromLane="0" toLane="1" via=":b130_7_0" dir="l" state="m"/>
+    <connection from=":b130_7" to="b130_b270" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b130_2" to="b130_v130_110" fromLane="0" toLane="1" via=":b130_8_0" dir="r" state="m"/>
+    <connection from=":b130_8" to="b130_v130_110" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":b130_3" to="b130_c00" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":b130_4" to="b130_b270" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":b130_5" to="b130_v130_110" fromLane="0" toLane="1" via=":b130_7_0" dir="l" state="m"/>
-    <connection from=":b130_7" to="b130_v130_110" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":b270_0" to="b270_b130" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":b270_1" to="b270_c10" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":b270_2" to="b270_v270_110" fromLane="0" toLane="1" via=":b270_6_0" dir="r" state="m"/>
-    <connection from=":b270_6" to="b270_v270_110" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b130_5" to="b130_v130_110" fromLane="0" toLane="1" via=":b130_9_0" dir="l" state="m"/>
+    <connection from=":b130_9" to="b130_v130_110" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b270_0" to="b270_b130" fromLane="0" toLane="1" via=":b270_6_0" dir="r" state="m"/>
+    <connection from=":b270_6" to="b270_b130" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b270_1" to="b270_c10" fromLane="0" toLane="1" via=":b270_7_0" dir="l" state="m"/>
+    <connection from=":b270_7" to="b270_c10" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b270_2" to="b270_v270_110" fromLane="0" toLane="1" via=":b270_8_0" dir="r" state="m"/>
+    <connection from=":b270_8" to="b270_v270_110" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":b270_3" to="b270_b130" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":b270_4" to="b270_c10" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":b270_5" to="b270_v270_110" fromLane="0" toLane="1" via=":b270_7_0" dir="l" state="m"/>
-    <connection from=":b270_7" to="b270_v270_110" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b270_5" to="b270_v270_110" fromLane="0" toLane="1" via=":b270_9_0" dir="l" state="m"/>
+    <connection from=":b270_9" to="b270_v270_110" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":c00_0" to="c00_l165" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":c00_1" to="c00_b130" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":c01_0" to="c01_l165" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1067,10 +1179,12 @@
     <connection from=":l165_0" to="l165_c00" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":l165_1" to="l165_v130_165" fromLane="0" toLane="1" via=":l165_6_0" dir="l" state="m"/>
     <connection from=":l165_6" to="l165_v130_165" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":l165_2" to="l165_c01" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":l165_3" to="l165_c00" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":l165_4" to="l165_v130_165" fromLane="0" toLane="1" via=":l165_7_0" dir="r" state="m"/>
-    <connection from=":l165_7" to="l165_v130_165" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":l165_2" to="l165_c01" fromLane="0" toLane="1" via=":l165_7_0" dir="r" state="m"/>
+    <connection from=":l165_7" to="l165_c01" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":l165_3" to="l165_c00" fromLane="0" toLane="1" via=":l165_8_0" dir="l" state="m"/>
+    <connection from=":l165_8" to="l165_c00" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":l165_4" to="l165_v130_165" fromLane="0" toLane="1" via=":l165_9_0" dir="r" state="m"/>
+    <connection from=":l165_9" to="l165_v130_165" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":l165_5" to="l165_c01" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":r220_0" to="r220_v270_220" fromLane="0" toLane="1" via=":r220_6_0" dir="r" state="m"/>
     <connection from=":r220_6" to="r220_v270_220" fromLane="0" toLane="1" dir="r" state="m"/>
@@ -1078,23 +1192,29 @@
     <connection from=":r220_2" to="r220_c11" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":r220_3" to="r220_v270_220" fromLane="0" toLane="1" via=":r220_7_0" dir="l" state="m"/>
     <connection from=":r220_7" to="r220_v270_220" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":r220_4" to="r220_c10" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":r220_5" to="r220_c11" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":r220_4" to="r220_c10" fromLane="0" toLane="1" via=":r220_8_0" dir="r" state="m"/>
+    <connection from=":r220_8" to="r220_c10" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":r220_5" to="r220_c11" fromLane="0" toLane="1" via=":r220_9_0" dir="l" state="m"/>
+    <connection from=":r220_9" to="r220_c11" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":t130_0" to="t130_c01" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t130_1" to="t130_v130_240" fromLane="0" toLane="1" via=":t130_6_0" dir="l" state="m"/>
     <connection from=":t130_6" to="t130_v130_240" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":t130_2" to="t130_t270" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":t130_3" to="t130_c01" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":t130_4" to="t130_v130_240" fromLane="0" toLane="1" via=":t130_7_0" dir="r" state="m"/>
-    <connection from=":t130_7" to="t130_v130_240" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t130_2" to="t130_t270" fromLane="0" toLane="1" via=":t130_7_0" dir="r" state="m"/>
+    <connection from=":t130_7" to="t130_t270" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t130_3" to="t130_c01" fromLane="0" toLane="1" via=":t130_8_0" dir="l" state="m"/>
+    <connection from=":t130_8" to="t130_c01" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":t130_4" to="t130_v130_240" fromLane="0" toLane="1" via=":t130_9_0" dir="r" state="m"/>
+    <connection from=":t130_9" to="t130_v130_240" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":t130_5" to="t130_t270" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t270_0" to="t270_t130" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t270_1" to="t270_v270_240" fromLane="0" toLane="1" via=":t270_6_0" dir="l" state="m"/>
     <connection from=":t270_6" to="t270_v270_240" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":t270_2" to="t270_c11" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":t270_3" to="t270_t130" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":t270_4" to="t270_v270_240" fromLane="0" toLane="1" via=":t270_7_0" dir="r" state="m"/>
-    <connection from=":t270_7" to="t270_v270_240" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t270_2" to="t270_c11" fromLane="0" toLane="1" via=":t270_7_0" dir="r" state="m"/>
+    <connection from=":t270_7" to="t270_c11" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t270_3" to="t270_t130" fromLane="0" toLane="1" via=":t270_8_0" dir="l" state="m"/>
+    <connection from=":t270_8" to="t270_t130" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":t270_4" to="t270_v270_240" fromLane="0" toLane="1" via=":t270_9_0" dir="r" state="m"/>
+    <connection from=":t270_9" to="t270_v270_240" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":t270_5" to="t270_c11" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":v130_110_0" to="v130_110_b130" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":v130_110_1" to="v130_110_v270_110" fromLane="0" toLane="1" via=":v130_110_6_0" dir="l" state="m"/>
@@ -1152,25 +1272,25 @@
     <connection from=":b130_c0" to=":b130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b130_c1" to=":b130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b130_c2" to=":b130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b130_w0" to=":b130_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b130_w0" to=":b130_c2" fromLane="0" toLane="0" tl="b130" linkIndex="8" dir="s" state="M"/>
     <connection from=":b130_w0" to="b130_c00" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="v130_110_b130" to=":b130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b130_w1" to=":b130_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b130_w1" to=":b130_c0" fromLane="0" toLane="0" tl="b130" linkIndex="6" dir="s" state="M"/>
     <connection from=":b130_w1" to="b130_v130_110" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="b270_b130" to=":b130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b130_w2" to=":b130_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b130_w2" to=":b130_c1" fromLane="0" toLane="0" tl="b130" linkIndex="7" dir="s" state="M"/>
     <connection from=":b130_w2" to="b130_b270" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c00_b130" to=":b130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b270_c0" to=":b270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b270_c1" to=":b270_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b270_c2" to=":b270_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b270_w0" to=":b270_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b270_w0" to=":b270_c2" fromLane="0" toLane="0" tl="b270" linkIndex="8" dir="s" state="M"/>
     <connection from=":b270_w0" to="b270_b130" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="v270_110_b270" to=":b270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b270_w1" to=":b270_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b270_w1" to=":b270_c0" fromLane="0" toLane="0" tl="b270" linkIndex="6" dir="s" state="M"/>
     <connection from=":b270_w1" to="b270_v270_110" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c10_b270" to=":b270_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b270_w2" to=":b270_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b270_w2" to=":b270_c1" fromLane="0" toLane="0" tl="b270" linkIndex="7" dir="s" state="M"/>
     <connection from=":b270_w2" to="b270_c10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="b130_b270" to=":b270_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":c00_c0" to=":c00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1200,49 +1320,49 @@
     <connection from=":l165_c0" to=":l165_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":l165_c1" to=":l165_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":l165_c2" to=":l165_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":l165_w0" to=":l165_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":l165_w0" to=":l165_c2" fromLane="0" toLane="0" tl="l165" linkIndex="8" dir="s" state="M"/>
     <connection from=":l165_w0" to="l165_c00" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c01_l165" to=":l165_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":l165_w1" to=":l165_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":l165_w1" to=":l165_c0" fromLane="0" toLane="0" tl="l165" linkIndex="6" dir="s" state="M"/>
     <connection from=":l165_w1" to="l165_c01" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="v130_165_l165" to=":l165_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":l165_w2" to=":l165_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":l165_w2" to=":l165_c1" fromLane="0" toLane="0" tl="l165" linkIndex="7" dir="s" state="M"/>
     <connection from=":l165_w2" to="l165_v130_165" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c00_l165" to=":l165_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r220_c0" to=":r220_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r220_c1" to=":r220_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r220_c2" to=":r220_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":r220_w0" to=":r220_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":r220_w0" to=":r220_c2" fromLane="0" toLane="0" tl="r220" linkIndex="8" dir="s" state="M"/>
     <connection from=":r220_w0" to="r220_v270_220" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c11_r220" to=":r220_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":r220_w1" to=":r220_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":r220_w1" to=":r220_c0" fromLane="0" toLane="0" tl="r220" linkIndex="6" dir="s" state="M"/>
     <connection from=":r220_w1" to="r220_c11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c10_r220" to=":r220_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":r220_w2" to=":r220_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":r220_w2" to=":r220_c1" fromLane="0" toLane="0" tl="r220" linkIndex="7" dir="s" state="M"/>
     <connection from=":r220_w2" to="r220_c10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="v270_220_r220" to=":r220_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t130_c0" to=":t130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t130_c1" to=":t130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t130_c2" to=":t130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t130_w0" to=":t130_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t130_w0" to=":t130_c2" fromLane="0" toLane="0" tl="t130" linkIndex="8" dir="s" state="M"/>
     <connection from=":t130_w0" to="t130_c01" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="t270_t130" to=":t130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t130_w1" to=":t130_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t130_w1" to=":t130_c0" fromLane="0" toLane="0" tl="t130" linkIndex="6" dir="s" state="M"/>
     <connection from=":t130_w1" to="t130_t270" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="v130_240_t130" to=":t130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t130_w2" to=":t130_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t130_w2" to=":t130_c1" fromLane="0" toLane="0" tl="t130" linkIndex="7" dir="s" state="M"/>
     <connection from=":t130_w2" to="t130_v130_240" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c01_t130" to=":t130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t270_c0" to=":t270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t270_c1" to=":t270_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t270_c2" to=":t270_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t270_w0" to=":t270_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t270_w0" to=":t270_c2" fromLane="0" toLane="0" tl="t270" linkIndex="8" dir="s" state="M"/>
     <connection from=":t270_w0" to="t270_t130" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c11_t270" to=":t270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t270_w1" to=":t270_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t270_w1" to=":t270_c0" fromLane="0" toLane="0" tl="t270" linkIndex="6" dir="s" state="M"/>
     <connection from=":t270_w1" to="t270_c11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="v270_240_t270" to=":t270_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t270_w2" to=":t270_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t270_w2" to=":t270_c1" fromLane="0" toLane="0" tl="t270" linkIndex="7" dir="s" state="M"/>
     <connection from=":t270_w2" to="t270_v270_240" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="t130_t270" to=":t270_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":v130_110_c0" to=":v130_110_w0" fromLane="0" toLane="0" dir="s" state="M"/>

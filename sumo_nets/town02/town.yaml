@@ -1,5 +1,7 @@
 # town02: compact European-style town, stand-in for CARLA Town02 (the training town).
-# ~200 m x 200 m, one lane each way, T-junctions only, two signalised junctions.
+# ~200 m x 200 m, one lane each way, T-junctions only, signals at the eight junctions
+# where a street meets the perimeter or the central avenue (CARLA's Town02 signals
+# nearly every junction); the two side-street junctions m50 and m150 give way by priority.
 name: town02
 description: compact residential/commercial town, T-junctions, 1+1 lanes (CARLA Town02 stand-in)
 defaults: {lanes: 1, speed_kmh: 30, sidewalk: true}
@@ -23,7 +25,7 @@ nodes:
   c130: [100, 130]
   m50: [50, 70]
   m150: [150, 130]
-traffic_lights: [c70, c130]
+traffic_lights: [b100, b150, t50, t100, l70, r130, c70, c130]
 character: {junction_arms: [3], lanes_per_direction: [1]}
 roads:
   # perimeter

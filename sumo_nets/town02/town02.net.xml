@@ -4,10 +4,16 @@
     <location netOffset="0.00,0.00" convBoundary="0.00,0.00,200.00,200.00" origBoundary="0.00,0.00,200.00,200.00" projParameter="!"/>
 
     <edge id=":b100_0" function="internal">
-        <lane id=":b100_0_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="98.25,14.50 97.45,8.92 95.06,4.94 91.08,2.55 85.50,1.75"/>
+        <lane id=":b100_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="98.25,14.50 97.45,8.92 95.06,4.94 91.08,2.55 89.50,2.32"/>
     </edge>
     <edge id=":b100_1" function="internal">
-        <lane id=":b100_1_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="98.25,14.50 99.27,7.39 102.31,2.31 107.39,-0.73 114.50,-1.75"/>
+        <lane id=":b100_1_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="98.25,14.50 99.27,7.39 102.31,2.31 107.39,-0.73 110.50,-1.18"/>
+    </edge>
+    <edge id=":b100_6" function="internal">
+        <lane id=":b100_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="89.50,2.32 85.50,1.75"/>
+    </edge>
+    <edge id=":b100_7" function="internal">
+        <lane id=":b100_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="110.50,-1.18 114.50,-1.75"/>
     </edge>
     <edge id=":b100_2" function="internal">
         <lane id=":b100_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="114.50,1.75 108.92,2.55 104.94,4.94 102.55,8.92 102.32,10.50"/>
@@ -15,8 +21,8 @@
     <edge id=":b100_3" function="internal">
         <lane id=":b100_3_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="114.50,1.75 85.50,1.75"/>
     </edge>
-    <edge id=":b100_6" function="internal">
-        <lane id=":b100_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="102.32,10.50 101.75,14.50"/>
+    <edge id=":b100_8" function="internal">
+        <lane id=":b100_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="102.32,10.50 101.75,14.50"/>
     </edge>
     <edge id=":b100_4" function="internal">
         <lane id=":b100_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="85.50,-1.75 114.50,-1.75"/>
@@ -24,8 +30,8 @@
     <edge id=":b100_5" function="internal">
         <lane id=":b100_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="85.50,-1.75 91.51,-0.89"/>
     </edge>
-    <edge id=":b100_7" function="internal">
-        <lane id=":b100_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="91.51,-0.89 92.61,-0.73 97.69,2.31 100.73,7.39 101.75,14.50"/>
+    <edge id=":b100_9" function="internal">
+        <lane id=":b100_9_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="91.51,-0.89 92.61,-0.73 97.69,2.31 100.73,7.39 101.75,14.50"/>
     </edge>
     <edge id=":b100_c0" function="crossing" crossingEdges="b100_c70 c70_b100">
         <lane id=":b100_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="103.50,12.50 96.50,12.50" outlineShape="103.60,14.50 96.40,14.50 96.19,11.14 95.98,10.50 104.02,10.50 103.81,11.14"/>
@@ -46,10 +52,16 @@
         <lane id=":b100_w2_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="110.50,-3.50 114.50,-3.50 114.50,-5.50 85.50,-5.50 85.50,-3.50 89.50,-3.50"/>
     </edge>
     <edge id=":b150_0" function="internal">
-        <lane id=":b150_0_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="148.25,14.50 147.45,8.92 145.06,4.94 141.08,2.55 135.50,1.75"/>
+        <lane id=":b150_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="148.25,14.50 147.45,8.92 145.06,4.94 141.08,2.55 139.50,2.32"/>
     </edge>
     <edge id=":b150_1" function="internal">
-        <lane id=":b150_1_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="148.25,14.50 149.27,7.39 152.31,2.31 157.39,-0.73 164.50,-1.75"/>
+        <lane id=":b150_1_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="148.25,14.50 149.27,7.39 152.31,2.31 157.39,-0.73 160.50,-1.18"/>
+    </edge>
+    <edge id=":b150_6" function="internal">
+        <lane id=":b150_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="139.50,2.32 135.50,1.75"/>
+    </edge>
+    <edge id=":b150_7" function="internal">
+        <lane id=":b150_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="160.50,-1.18 164.50,-1.75"/>
     </edge>
     <edge id=":b150_2" function="internal">
         <lane id=":b150_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="164.50,1.75 158.92,2.55 154.94,4.94 152.55,8.92 152.32,10.50"/>
@@ -57,8 +69,8 @@
     <edge id=":b150_3" function="internal">
         <lane id=":b150_3_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="164.50,1.75 135.50,1.75"/>
     </edge>
-    <edge id=":b150_6" function="internal">
-        <lane id=":b150_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="152.32,10.50 151.75,14.50"/>
+    <edge id=":b150_8" function="internal">
+        <lane id=":b150_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="152.32,10.50 151.75,14.50"/>
     </edge>
     <edge id=":b150_4" function="internal">
         <lane id=":b150_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="135.50,-1.75 164.50,-1.75"/>
@@ -66,8 +78,8 @@
     <edge id=":b150_5" function="internal">
         <lane id=":b150_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="135.50,-1.75 141.51,-0.89"/>
     </edge>
-    <edge id=":b150_7" function="internal">
-        <lane id=":b150_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="141.51,-0.89 142.61,-0.73 147.69,2.31 150.73,7.39 151.75,14.50"/>
+    <edge id=":b150_9" function="internal">
+        <lane id=":b150_9_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="141.51,-0.89 142.61,-0.73 147.69,2.31 150.73,7.39 151.75,14.50"/>
     </edge>
     <edge id=":b150_c0" function="crossing" crossingEdges="b150_m150 m150_b150">
         <lane id=":b150_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="153.50,12.50 146.50,12.50" outlineShape="153.60,14.50 146.40,14.50 146.19,11.14 145.98,10.50 154.02,10.50 153.81,11.14"/>
@@ -208,10 +220,16 @@
         <lane id=":l70_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="-0.89,78.49 -0.73,77.39 2.31,72.31 7.39,69.27 14.50,68.25"/>
     </edge>
     <edge id=":l70_2" function="internal">
-        <lane id=":l70_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="14.50,71.75 8.92,72.55 4.94,74.94 2.55,78.92 1.75,84.50"/>
+        <lane id=":l70_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="14.50,71.75 8.92,72.55 4.94,74.94 2.55,78.92 2.32,80.50"/>
     </edge>
     <edge id=":l70_3" function="internal">
-        <lane id=":l70_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="14.50,71.75 7.39,70.73 2.31,67.69 -0.73,62.61 -1.75,55.50"/>
+        <lane id=":l70_3_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="14.50,71.75 7.39,70.73 2.31,67.69 -0.73,62.61 -1.18,59.50"/>
+    </edge>
+    <edge id=":l70_7" function="internal">
+        <lane id=":l70_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="2.32,80.50 1.75,84.50"/>
+    </edge>
+    <edge id=":l70_8" function="internal">
+        <lane id=":l70_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="-1.18,59.50 -1.75,55.50"/>
     </edge>
     <edge id=":l70_4" function="internal">
         <lane id=":l70_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="1.75,55.50 2.55,61.08 4.94,65.06 8.92,67.45 10.50,67.68"/>
@@ -219,8 +237,8 @@
     <edge id=":l70_5" function="internal">
         <lane id=":l70_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="1.75,55.50 1.75,84.50"/>
     </edge>
-    <edge id=":l70_7" function="internal">
-        <lane id=":l70_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="10.50,67.68 14.50,68.25"/>
+    <edge id=":l70_9" function="internal">
+        <lane id=":l70_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="10.50,67.68 14.50,68.25"/>
     </edge>
     <edge id=":l70_c0" function="crossing" crossingEdges="l70_nw nw_l70">
         <lane id=":l70_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,82.50 -3.50,82.50" outlineShape="3.50,84.50 -3.50,84.50 -3.50,80.50 4.02,80.50 3.81,81.14"/>
@@ -373,10 +391,16 @@
         <lane id=":r130_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="200.89,121.51 200.73,122.61 197.69,127.69 192.61,130.73 185.50,131.75"/>
     </edge>
     <edge id=":r130_4" function="internal">
-        <lane id=":r130_4_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="185.50,128.25 191.08,127.45 195.06,125.06 197.45,121.08 198.25,115.50"/>
+        <lane id=":r130_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="185.50,128.25 191.08,127.45 195.06,125.06 197.45,121.08 197.68,119.50"/>
     </edge>
     <edge id=":r130_5" function="internal">
-        <lane id=":r130_5_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="185.50,128.25 192.61,129.27 197.69,132.31 200.73,137.39 201.75,144.50"/>
+        <lane id=":r130_5_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="185.50,128.25 192.61,129.27 197.69,132.31 200.73,137.39 201.18,140.50"/>
+    </edge>
+    <edge id=":r130_8" function="internal">
+        <lane id=":r130_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="197.68,119.50 198.25,115.50"/>
+    </edge>
+    <edge id=":r130_9" function="internal">
+        <lane id=":r130_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="201.18,140.50 201.75,144.50"/>
     </edge>
     <edge id=":r130_c0" function="crossing" crossingEdges="r130_ne ne_r130">
         <lane id=":r130_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="203.50,142.50 196.50,142.50" outlineShape="203.60,144.50 196.40,144.50 196.19,141.14 195.98,140.50 203.50,140.50"/>
@@ -436,10 +460,16 @@
         <lane id=":t100_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="108.49,200.89 107.39,200.73 102.31,197.69 99.27,192.61 98.25,185.50"/>
     </edge>
     <edge id=":t100_2" function="internal">
-        <lane id=":t100_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="101.75,185.50 102.55,191.08 104.94,195.06 108.92,197.45 114.50,198.25"/>
+        <lane id=":t100_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="101.75,185.50 102.55,191.08 104.94,195.06 108.92,197.45 110.50,197.68"/>
     </edge>
     <edge id=":t100_3" function="internal">
-        <lane id=":t100_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="101.75,185.50 100.73,192.61 97.69,197.69 92.61,200.73 85.50,201.75"/>
+        <lane id=":t100_3_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="101.75,185.50 100.73,192.61 97.69,197.69 92.61,200.73 89.50,201.18"/>
+    </edge>
+    <edge id=":t100_7" function="internal">
+        <lane id=":t100_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="110.50,197.68 114.50,198.25"/>
+    </edge>
+    <edge id=":t100_8" function="internal">
+        <lane id=":t100_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="89.50,201.18 85.50,201.75"/>
     </edge>
     <edge id=":t100_4" function="internal">
         <lane id=":t100_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="85.50,198.25 91.08,197.45 95.06,195.06 97.45,191.08 97.68,189.50"/>
@@ -447,8 +477,8 @@
     <edge id=":t100_5" function="internal">
         <lane id=":t100_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="85.50,198.25 114.50,198.25"/>
     </edge>
-    <edge id=":t100_7" function="internal">
-        <lane id=":t100_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="97.68,189.50 98.25,185.50"/>
+    <edge id=":t100_9" function="internal">
+        <lane id=":t100_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="97.68,189.50 98.25,185.50"/>
     </edge>
     <edge id=":t100_c0" function="crossing" crossingEdges="t100_t150 t150_t100">
         <lane id=":t100_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="112.50,196.50 112.50,203.50" outlineShape="114.50,196.40 114.50,203.60 110.50,203.50 110.50,195.98 111.14,196.19"/>
@@ -493,10 +523,16 @@
         <lane id=":t50_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="58.49,200.89 57.39,200.73 52.31,197.69 49.27,192.61 48.25,185.50"/>
     </edge>
     <edge id=":t50_2" function="internal">
-        <lane id=":t50_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="51.75,185.50 52.55,191.08 54.94,195.06 58.92,197.45 64.50,198.25"/>
+        <lane id=":t50_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="51.75,185.50 52.55,191.08 54.94,195.06 58.92,197.45 60.50,197.68"/>
     </edge>
     <edge id=":t50_3" function="internal">
-        <lane id=":t50_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="51.75,185.50 50.73,192.61 47.69,197.69 42.61,200.73 35.50,201.75"/>
+        <lane id=":t50_3_0" index="0" disallow="pedestrian" speed="8.33" length="22.17" width="3.50" shape="51.75,185.50 50.73,192.61 47.69,197.69 42.61,200.73 39.50,201.18"/>
+    </edge>
+    <edge id=":t50_7" function="internal">
+        <lane id=":t50_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="60.50,197.68 64.50,198.25"/>
+    </edge>
+    <edge id=":t50_8" function="internal">
+        <lane id=":t50_8_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="39.50,201.18 35.50,201.75"/>
     </edge>
     <edge id=":t50_4" function="internal">
         <lane id=":t50_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="35.50,198.25 41.08,197.45 45.06,195.06 47.45,191.08 47.68,189.50"/>
@@ -504,8 +540,8 @@
     <edge id=":t50_5" function="internal">
         <lane id=":t50_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="35.50,198.25 64.50,198.25"/>
     </edge>
-    <edge id=":t50_7" function="internal">
-        <lane id=":t50_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="47.68,189.50 48.25,185.50"/>
+    <edge id=":t50_9" function="internal">
+        <lane id=":t50_9_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="47.68,189.50 48.25,185.50"/>
     </edge>
     <edge id=":t50_c0" function="crossing" crossingEdges="t50_t100 t100_t50">
         <lane id=":t50_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="62.50,196.50 62.50,203.50" outlineShape="64.50,196.40 64.50,203.60 60.50,203.50 60.50,195.98 61.14,196.19"/>
@@ -695,6 +731,26 @@
         <lane id="t50_t100_1" index="1" disallow="pedestrian" speed="8.33" length="21.00" width="3.50" shape="64.50,198.25 85.50,198.25"/>
     </edge>
 
+    <tlLogic id="b100" type="static" programID="0" offset="0">
+        <phase duration="36" state="rrgGGgGrr"/>
+        <phase duration="5"  state="rrgGGgrrr"/>
+        <phase duration="3"  state="rryyyyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="ggrrrrrGG"/>
+        <phase duration="5"  state="ggrrrrrrr"/>
+        <phase duration="3"  state="yyrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="b150" type="static" programID="0" offset="0">
+        <phase duration="36" state="rrgGGgGrr"/>
+        <phase duration="5"  state="rrgGGgrrr"/>
+        <phase duration="3"  state="rryyyyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="ggrrrrrGG"/>
+        <phase duration="5"  state="ggrrrrrrr"/>
+        <phase duration="3"  state="yyrrrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
     <tlLogic id="c130" type="static" programID="0" offset="0">
         <phase duration="36" state="GgrrgGrGr"/>
         <phase duration="5"  state="GgrrgGrrr"/>
@@ -715,28 +771,68 @@
         <phase duration="3"  state="rrrryyrrr"/>
         <phase duration="1"  state="rrrrrrrrr"/>
     </tlLogic>
+    <tlLogic id="l70" type="static" programID="0" offset="0">
+        <phase duration="36" state="GgrrgGrGr"/>
+        <phase duration="5"  state="GgrrgGrrr"/>
+        <phase duration="3"  state="yyrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrggrrGrG"/>
+        <phase duration="5"  state="rrggrrrrr"/>
+        <phase duration="3"  state="rryyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="r130" type="static" programID="0" offset="0">
+        <phase duration="36" state="gGGgrrrrG"/>
+        <phase duration="5"  state="gGGgrrrrr"/>
+        <phase duration="3"  state="yyyyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrrrggGGr"/>
+        <phase duration="5"  state="rrrrggrrr"/>
+        <phase duration="3"  state="rrrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="t100" type="static" programID="0" offset="0">
+        <phase duration="36" state="GgrrgGrGr"/>
+        <phase duration="5"  state="GgrrgGrrr"/>
+        <phase duration="3"  state="yyrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrggrrGrG"/>
+        <phase duration="5"  state="rrggrrrrr"/>
+        <phase duration="3"  state="rryyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="t50" type="static" programID="0" offset="0">
+        <phase duration="36" state="GgrrgGrGr"/>
+        <phase duration="5"  state="GgrrgGrrr"/>
+        <phase duration="3"  state="yyrryyrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+        <phase duration="36" state="rrggrrGrG"/>
+        <phase duration="5"  state="rrggrrrrr"/>
+        <phase duration="3"  state="rryyrrrrr"/>
+        <phase duration="1"  state="rrrrrrrrr"/>
+    </tlLogic>
 
-    <junction id="b100" type="priority" x="100.00" y="0.00" incLanes="c70_b100_0 c70_b100_1 b150_b100_0 b150_b100_1 b50_b100_0 b50_b100_1 :b100_w1_0 :b100_w2_0 :b100_w0_0" intLanes=":b100_0_0 :b100_1_0 :b100_6_0 :b100_3_0 :b100_4_0 :b100_7_0 :b100_c0_0 :b100_c1_0 :b100_c2_0" shape="94.50,14.50 105.50,14.50 105.75,11.75 106.50,9.50 107.75,7.75 109.50,6.50 111.75,5.75 114.50,5.50 114.50,-5.50 85.50,-5.50 85.50,5.50 88.25,5.75 90.50,6.50 92.25,7.75 93.50,9.50 94.25,11.75" radius="9.00">
-        <request index="0" response="100001000" foes="101001000" cont="0"/>
-        <request index="1" response="010111000" foes="011111000" cont="0"/>
-        <request index="2" response="001000000" foes="011100000" cont="1"/>
-        <request index="3" response="000000000" foes="110100011" cont="0"/>
-        <request index="4" response="000000000" foes="110000010" cont="0"/>
-        <request index="5" response="001001100" foes="101001110" cont="1"/>
-        <request index="6" response="000000011" foes="000100111" cont="0"/>
-        <request index="7" response="000011100" foes="000011110" cont="0"/>
-        <request index="8" response="000111000" foes="000111001" cont="0"/>
+    <junction id="b100" type="traffic_light" x="100.00" y="0.00" incLanes="c70_b100_0 c70_b100_1 b150_b100_0 b150_b100_1 b50_b100_0 b50_b100_1 :b100_w1_0 :b100_w2_0 :b100_w0_0" intLanes=":b100_6_0 :b100_7_0 :b100_8_0 :b100_3_0 :b100_4_0 :b100_9_0 :b100_c0_0 :b100_c1_0 :b100_c2_0" shape="94.50,14.50 105.50,14.50 105.75,11.75 106.50,9.50 107.75,7.75 109.50,6.50 111.75,5.75 114.50,5.50 114.50,-5.50 85.50,-5.50 85.50,5.50 88.25,5.75 90.50,6.50 92.25,7.75 93.50,9.50 94.25,11.75" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="1"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011000000" foes="011100000" cont="1"/>
+        <request index="3" response="110000011" foes="110100011" cont="0"/>
+        <request index="4" response="110000010" foes="110000010" cont="0"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="b150" type="priority" x="150.00" y="0.00" incLanes="m150_b150_0 m150_b150_1 se_b150_0 se_b150_1 b100_b150_0 b100_b150_1 :b150_w1_0 :b150_w2_0 :b150_w0_0" intLanes=":b150_0_0 :b150_1_0 :b150_6_0 :b150_3_0 :b150_4_0 :b150_7_0 :b150_c0_0 :b150_c1_0 :b150_c2_0" shape="144.50,14.50 155.50,14.50 155.75,11.75 156.50,9.50 157.75,7.75 159.50,6.50 161.75,5.75 164.50,5.50 164.50,-5.50 135.50,-5.50 135.50,5.50 138.25,5.75 140.50,6.50 142.25,7.75 143.50,9.50 144.25,11.75" radius="9.00">
-        <request index="0" response="100001000" foes="101001000" cont="0"/>
-        <request index="1" response="010111000" foes="011111000" cont="0"/>
-        <request index="2" response="001000000" foes="011100000" cont="1"/>
-        <request index="3" response="000000000" foes="110100011" cont="0"/>
-        <request index="4" response="000000000" foes="110000010" cont="0"/>
-        <request index="5" response="001001100" foes="101001110" cont="1"/>
-        <request index="6" response="000000011" foes="000100111" cont="0"/>
-        <request index="7" response="000011100" foes="000011110" cont="0"/>
-        <request index="8" response="000111000" foes="000111001" cont="0"/>
+    <junction id="b150" type="traffic_light" x="150.00" y="0.00" incLanes="m150_b150_0 m150_b150_1 se_b150_0 se_b150_1 b100_b150_0 b100_b150_1 :b150_w1_0 :b150_w2_0 :b150_w0_0" intLanes=":b150_6_0 :b150_7_0 :b150_8_0 :b150_3_0 :b150_4_0 :b150_9_0 :b150_c0_0 :b150_c1_0 :b150_c2_0" shape="144.50,14.50 155.50,14.50 155.75,11.75 156.50,9.50 157.75,7.75 159.50,6.50 161.75,5.75 164.50,5.50 164.50,-5.50 135.50,-5.50 135.50,5.50 138.25,5.75 140.50,6.50 142.25,7.75 143.50,9.50 144.25,11.75" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="1"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011000000" foes="011100000" cont="1"/>
+        <request index="3" response="110000011" foes="110100011" cont="0"/>
+        <request index="4" response="110000010" foes="110000010" cont="0"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="b50" type="priority" x="50.00" y="0.00" incLanes="b100_b50_0 b100_b50_1 sw_b50_0 sw_b50_1 :b50_w1_0" intLanes=":b50_0_0 :b50_1_0 :b50_c0_0" shape="52.00,5.50 52.00,-5.50 48.00,-5.50 48.00,5.50" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
@@ -765,16 +861,16 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="l70" type="priority" x="0.00" y="70.00" incLanes="nw_l70_0 nw_l70_1 m50_l70_0 m50_l70_1 sw_l70_0 sw_l70_1 :l70_w1_0 :l70_w2_0 :l70_w0_0" intLanes=":l70_0_0 :l70_6_0 :l70_2_0 :l70_3_0 :l70_7_0 :l70_5_0 :l70_c0_0 :l70_c1_0 :l70_c2_0" shape="-5.50,84.50 5.50,84.50 5.75,81.75 6.50,79.50 7.75,77.75 9.50,76.50 11.75,75.75 14.50,75.50 14.50,64.50 11.75,64.25 9.50,63.50 7.75,62.25 6.50,60.50 5.75,58.25 5.50,55.50 -5.50,55.50" radius="9.00">
-        <request index="0" response="000000000" foes="101001000" cont="0"/>
-        <request index="1" response="010110000" foes="011111000" cont="1"/>
-        <request index="2" response="001100000" foes="011100000" cont="0"/>
-        <request index="3" response="100100011" foes="110100011" cont="0"/>
-        <request index="4" response="010000000" foes="110000010" cont="1"/>
-        <request index="5" response="000000000" foes="101001110" cont="0"/>
-        <request index="6" response="000100011" foes="000100111" cont="0"/>
-        <request index="7" response="000001100" foes="000011110" cont="0"/>
-        <request index="8" response="000110001" foes="000111001" cont="0"/>
+    <junction id="l70" type="traffic_light" x="0.00" y="70.00" incLanes="nw_l70_0 nw_l70_1 m50_l70_0 m50_l70_1 sw_l70_0 sw_l70_1 :l70_w1_0 :l70_w2_0 :l70_w0_0" intLanes=":l70_0_0 :l70_6_0 :l70_7_0 :l70_8_0 :l70_9_0 :l70_5_0 :l70_c0_0 :l70_c1_0 :l70_c2_0" shape="-5.50,84.50 5.50,84.50 5.75,81.75 6.50,79.50 7.75,77.75 9.50,76.50 11.75,75.75 14.50,75.50 14.50,64.50 11.75,64.25 9.50,63.50 7.75,62.25 6.50,60.50 5.75,58.25 5.50,55.50 -5.50,55.50" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="0"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011100000" foes="011100000" cont="1"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000000" foes="110000010" cont="1"/>
+        <request index="5" response="101001100" foes="101001110" cont="0"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="m150" type="priority" x="150.00" y="130.00" incLanes="r130_m150_0 r130_m150_1 b150_m150_0 b150_m150_1 c130_m150_0 c130_m150_1 :m150_w1_0 :m150_w2_0 :m150_w0_0" intLanes=":m150_0_0 :m150_6_0 :m150_2_0 :m150_3_0 :m150_7_0 :m150_5_0 :m150_c0_0 :m150_c1_0 :m150_c2_0" shape="164.50,135.50 164.50,124.50 161.75,124.25 159.50,123.50 157.75,122.25 156.50,120.50 155.75,118.25 155.50,115.50 144.50,115.50 144.25,118.25 143.50,120.50 142.25,122.25 140.50,123.50 138.25,124.25 135.50,124.50 135.50,135.50" radius="9.00">
         <request index="0" response="000000000" foes="101001000" cont="0"/>
@@ -808,16 +904,16 @@
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="r130" type="priority" x="200.00" y="130.00" incLanes="ne_r130_0 ne_r130_1 se_r130_0 se_r130_1 m150_r130_0 m150_r130_1 :r130_w1_0 :r130_w2_0 :r130_w0_0" intLanes=":r130_6_0 :r130_1_0 :r130_2_0 :r130_7_0 :r130_4_0 :r130_5_0 :r130_c0_0 :r130_c1_0 :r130_c2_0" shape="194.50,144.50 205.50,144.50 205.50,115.50 194.50,115.50 194.25,118.25 193.50,120.50 192.25,122.25 190.50,123.50 188.25,124.25 185.50,124.50 185.50,135.50 188.25,135.75 190.50,136.50 192.25,137.75 193.50,139.50 194.25,141.75" radius="9.00">
-        <request index="0" response="100000000" foes="101001000" cont="1"/>
-        <request index="1" response="000000000" foes="011111000" cont="0"/>
-        <request index="2" response="000000000" foes="011100000" cont="0"/>
-        <request index="3" response="100000011" foes="110100011" cont="1"/>
-        <request index="4" response="010000010" foes="110000010" cont="0"/>
-        <request index="5" response="001001110" foes="101001110" cont="0"/>
-        <request index="6" response="000000111" foes="000100111" cont="0"/>
-        <request index="7" response="000001110" foes="000011110" cont="0"/>
-        <request index="8" response="000110000" foes="000111001" cont="0"/>
+    <junction id="r130" type="traffic_light" x="200.00" y="130.00" incLanes="ne_r130_0 ne_r130_1 se_r130_0 se_r130_1 m150_r130_0 m150_r130_1 :r130_w1_0 :r130_w2_0 :r130_w0_0" intLanes=":r130_6_0 :r130_1_0 :r130_2_0 :r130_7_0 :r130_8_0 :r130_9_0 :r130_c0_0 :r130_c1_0 :r130_c2_0" shape="194.50,144.50 205.50,144.50 205.50,115.50 194.50,115.50 194.25,118.25 193.50,120.50 192.25,122.25 190.50,123.50 188.25,124.25 185.50,124.50 185.50,135.50 188.25,135.75 190.50,136.50 192.25,137.75 193.50,139.50 194.25,141.75" radius="9.00">
+        <request index="0" response="101000000" foes="101001000" cont="1"/>
+        <request index="1" response="011110000" foes="011111000" cont="0"/>
+        <request index="2" response="011100000" foes="011100000" cont="0"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000010" foes="110000010" cont="1"/>
+        <request index="5" response="101001110" foes="101001110" cont="1"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="se" type="priority" x="195.90" y="4.10" incLanes="r130_se_0 r130_se_1 b150_se_0 b150_se_1 :se_w1_0" intLanes=":se_0_0 :se_1_0 :se_c0_0" shape="191.99,8.01 200.49,1.03 199.98,0.42 199.79,0.21 199.58,0.02 199.33,-0.20 198.97,-0.49" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
@@ -829,38 +925,42 @@
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="t100" type="priority" x="100.00" y="200.00" incLanes="t150_t100_0 t150_t100_1 c130_t100_0 c130_t100_1 t50_t100_0 t50_t100_1 :t100_w1_0 :t100_w2_0 :t100_w0_0" intLanes=":t100_0_0 :t100_6_0 :t100_2_0 :t100_3_0 :t100_7_0 :t100_5_0 :t100_c0_0 :t100_c1_0 :t100_c2_0" shape="114.50,205.50 114.50,194.50 111.75,194.25 109.50,193.50 107.75,192.25 106.50,190.50 105.75,188.25 105.50,185.50 94.50,185.50 94.25,188.25 93.50,190.50 92.25,192.25 90.50,193.50 88.25,194.25 85.50,194.50 85.50,205.50" radius="9.00">
-        <request index="0" response="000000000" foes="101001000" cont="0"/>
-        <request index="1" response="010110000" foes="011111000" cont="1"/>
-        <request index="2" response="001100000" foes="011100000" cont="0"/>
-        <request index="3" response="100100011" foes="110100011" cont="0"/>
-        <request index="4" response="010000000" foes="110000010" cont="1"/>
-        <request index="5" response="000000000" foes="101001110" cont="0"/>
-        <request index="6" response="000100011" foes="000100111" cont="0"/>
-        <request index="7" response="000001100" foes="000011110" cont="0"/>
-        <request index="8" response="000110001" foes="000111001" cont="0"/>
+    <junction id="t100" type="traffic_light" x="100.00" y="200.00" incLanes="t150_t100_0 t150_t100_1 c130_t100_0 c130_t100_1 t50_t100_0 t50_t100_1 :t100_w1_0 :t100_w2_0 :t100_w0_0" intLanes=":t100_0_0 :t100_6_0 :t100_7_0 :t100_8_0 :t100_9_0 :t100_5_0 :t100_c0_0 :t100_c1_0 :t100_c2_0" shape="114.50,205.50 114.50,194.50 111.75,194.25 109.50,193.50 107.75,192.25 106.50,190.50 105.75,188.25 105.50,185.50 94.50,185.50 94.25,188.25 93.50,190.50 92.25,192.25 90.50,193.50 88.25,194.25 85.50,194.50 85.50,205.50" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="0"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011100000" foes="011100000" cont="1"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000000" foes="110000010" cont="1"/>
+        <request index="5" response="101001100" foes="101001110" cont="0"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
     <junction id="t150" type="priority" x="150.00" y="200.00" incLanes="ne_t150_0 ne_t150_1 t100_t150_0 t100_t150_1 :t150_w1_0" intLanes=":t150_0_0 :t150_1_0 :t150_c0_0" shape="152.00,205.50 152.00,194.50 148.00,194.50 148.00,205.50" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="t50" type="priority" x="50.00" y="200.00" incLanes="t100_t50_0 t100_t50_1 m50_t50_0 m50_t50_1 nw_t50_0 nw_t50_1 :t50_w1_0 :t50_w2_0 :t50_w0_0" intLanes=":t50_0_0 :t50_6_0 :t50_2_0 :t50_3_0 :t50_7_0 :t50_5_0 :t50_c0_0 :t50_c1_0 :t50_c2_0" shape="64.50,205.50 64.50,194.50 61.75,194.25 59.50,193.50 57.75,192.25 56.50,190.50 55.75,188.25 55.50,185.50 44.50,185.50 44.25,188.25 43.50,190.50 42.25,192.25 40.50,193.50 38.25,194.25 35.50,194.50 35.50,205.50" radius="9.00">
-        <request index="0" response="000000000" foes="101001000" cont="0"/>
-        <request index="1" response="010110000" foes="011111000" cont="1"/>
-        <request index="2" response="001100000" foes="011100000" cont="0"/>
-        <request index="3" response="100100011" foes="110100011" cont="0"/>
-        <request index="4" response="010000000" foes="110000010" cont="1"/>
-        <request index="5" response="000000000" foes="101001110" cont="0"/>
-        <request index="6" response="000100011" foes="000100111" cont="0"/>
-        <request index="7" response="000001100" foes="000011110" cont="0"/>
-        <request index="8" response="000110001" foes="000111001" cont="0"/>
+    <junction id="t50" type="traffic_light" x="50.00" y="200.00" incLanes="t100_t50_0 t100_t50_1 m50_t50_0 m50_t50_1 nw_t50_0 nw_t50_1 :t50_w1_0 :t50_w2_0 :t50_w0_0" intLanes=":t50_0_0 :t50_6_0 :t50_7_0 :t50_8_0 :t50_9_0 :t50_5_0 :t50_c0_0 :t50_c1_0 :t50_c2_0" shape="64.50,205.50 64.50,194.50 61.75,194.25 59.50,193.50 57.75,192.25 56.50,190.50 55.75,188.25 55.50,185.50 44.50,185.50 44.25,188.25 43.50,190.50 42.25,192.25 40.50,193.50 38.25,194.25 35.50,194.50 35.50,205.50" radius="9.00">
+        <request index="0" response="101001000" foes="101001000" cont="0"/>
+        <request index="1" response="011111000" foes="011111000" cont="1"/>
+        <request index="2" response="011100000" foes="011100000" cont="1"/>
+        <request index="3" response="110100011" foes="110100011" cont="1"/>
+        <request index="4" response="110000000" foes="110000010" cont="1"/>
+        <request index="5" response="101001100" foes="101001110" cont="0"/>
+        <request index="6" response="000000000" foes="000100111" cont="0"/>
+        <request index="7" response="000000000" foes="000011110" cont="0"/>
+        <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
 
-    <junction id=":b100_6_0" type="internal" x="102.32" y="10.50" incLanes=":b100_2_0" intLanes=":b100_5_0 :b100_c0_0 :b100_c1_0"/>
-    <junction id=":b100_7_0" type="internal" x="91.51" y="-0.89" incLanes=":b100_5_0 b150_b100_1" intLanes=":b100_1_0 :b100_2_0 :b100_3_0 :b100_c0_0 :b100_c2_0"/>
-    <junction id=":b150_6_0" type="internal" x="152.32" y="10.50" incLanes=":b150_2_0" intLanes=":b150_5_0 :b150_c0_0 :b150_c1_0"/>
-    <junction id=":b150_7_0" type="internal" x="141.51" y="-0.89" incLanes=":b150_5_0 se_b150_1" intLanes=":b150_1_0 :b150_2_0 :b150_3_0 :b150_c0_0 :b150_c2_0"/>
+    <junction id=":b100_6_0" type="internal" x="89.50" y="2.32" incLanes=":b100_0_0" intLanes=":b100_3_0 :b100_c0_0 :b100_c2_0"/>
+    <junction id=":b100_7_0" type="internal" x="110.50" y="-1.18" incLanes=":b100_1_0" intLanes=":b100_3_0 :b100_4_0 :b100_5_0 :b100_c0_0 :b100_c1_0"/>
+    <junction id=":b100_8_0" type="internal" x="102.32" y="10.50" incLanes=":b100_2_0" intLanes=":b100_5_0 :b100_c0_0 :b100_c1_0"/>
+    <junction id=":b100_9_0" type="internal" x="91.51" y="-0.89" incLanes=":b100_5_0 b150_b100_1" intLanes=":b100_1_0 :b100_2_0 :b100_3_0 :b100_c0_0 :b100_c2_0"/>
+    <junction id=":b150_6_0" type="internal" x="139.50" y="2.32" incLanes=":b150_0_0" intLanes=":b150_3_0 :b150_c0_0 :b150_c2_0"/>
+    <junction id=":b150_7_0" type="internal" x="160.50" y="-1.18" incLanes=":b150_1_0" intLanes=":b150_3_0 :b150_4_0 :b150_5_0 :b150_c0_0 :b150_c1_0"/>
+    <junction id=":b150_8_0" type="internal" x="152.32" y="10.50" incLanes=":b150_2_0" intLanes=":b150_5_0 :b150_c0_0 :b150_c1_0"/>
+    <junction id=":b150_9_0" type="internal" x="141.51" y="-0.89" incLanes=":b150_5_0 se_b150_1" intLanes=":b150_1_0 :b150_2_0 :b150_3_0 :b150_c0_0 :b150_c2_0"/>
     <junction id=":c130_6_0" type="internal" x="99.11" y="138.49" incLanes=":c130_1_0 c70_c130_1" intLanes=":c130_3_0 :c130_4_0 :c130_5_0 :c130_c0_0 :c130_c1_0"/>
     <junction id=":c130_7_0" type="internal" x="102.32" y="140.50" incLanes=":c130_2_0" intLanes=":c130_5_0 :c130_c0_0 :c130_c1_0"/>
     <junction id=":c130_8_0" type="internal" x="98.82" y="119.50" incLanes=":c130_3_0" intLanes=":c130_0_0 :c130_1_0 :c130_5_0 :c130_c1_0 :c130_c2_0"/>
@@ -870,39 +970,47 @@
     <junction id=":c70_8_0" type="internal" x="97.68" y="59.50" incLanes=":c70_4_0" intLanes=":c70_1_0 :c70_c1_0 :c70_c2_0"/>
     <junction id=":c70_9_0" type="internal" x="101.18" y="80.50" incLanes=":c70_5_0" intLanes=":c70_1_0 :c70_2_0 :c70_3_0 :c70_c0_0 :c70_c2_0"/>
     <junction id=":l70_6_0" type="internal" x="-0.89" y="78.49" incLanes=":l70_1_0 sw_l70_1" intLanes=":l70_3_0 :l70_4_0 :l70_5_0 :l70_c0_0 :l70_c1_0"/>
-    <junction id=":l70_7_0" type="internal" x="10.50" y="67.68" incLanes=":l70_4_0" intLanes=":l70_1_0 :l70_c1_0 :l70_c2_0"/>
+    <junction id=":l70_7_0" type="internal" x="2.32" y="80.50" incLanes=":l70_2_0" intLanes=":l70_5_0 :l70_c0_0 :l70_c1_0"/>
+    <junction id=":l70_8_0" type="internal" x="-1.18" y="59.50" incLanes=":l70_3_0" intLanes=":l70_0_0 :l70_1_0 :l70_5_0 :l70_c1_0 :l70_c2_0"/>
+    <junction id=":l70_9_0" type="internal" x="10.50" y="67.68" incLanes=":l70_4_0" intLanes=":l70_1_0 :l70_c1_0 :l70_c2_0"/>
     <junction id=":m150_6_0" type="internal" x="158.49" y="130.89" incLanes=":m150_1_0 c130_m150_1" intLanes=":m150_3_0 :m150_4_0 :m150_5_0 :m150_c0_0 :m150_c1_0"/>
     <junction id=":m150_7_0" type="internal" x="147.68" y="119.50" incLanes=":m150_4_0" intLanes=":m150_1_0 :m150_c1_0 :m150_c2_0"/>
     <junction id=":m50_6_0" type="internal" x="52.32" y="80.50" incLanes=":m50_2_0" intLanes=":m50_5_0 :m50_c0_0 :m50_c1_0"/>
     <junction id=":m50_7_0" type="internal" x="41.51" y="69.11" incLanes=":m50_5_0 c70_m50_1" intLanes=":m50_1_0 :m50_2_0 :m50_3_0 :m50_c0_0 :m50_c2_0"/>
     <junction id=":r130_6_0" type="internal" x="189.50" y="132.32" incLanes=":r130_0_0" intLanes=":r130_3_0 :r130_c0_0 :r130_c2_0"/>
     <junction id=":r130_7_0" type="internal" x="200.89" y="121.51" incLanes=":r130_3_0 ne_r130_1" intLanes=":r130_0_0 :r130_1_0 :r130_5_0 :r130_c1_0 :r130_c2_0"/>
+    <junction id=":r130_8_0" type="internal" x="197.68" y="119.50" incLanes=":r130_4_0" intLanes=":r130_1_0 :r130_c1_0 :r130_c2_0"/>
+    <junction id=":r130_9_0" type="internal" x="201.18" y="140.50" incLanes=":r130_5_0" intLanes=":r130_1_0 :r130_2_0 :r130_3_0 :r130_c0_0 :r130_c2_0"/>
     <junction id=":t100_6_0" type="internal" x="108.49" y="200.89" incLanes=":t100_1_0 t50_t100_1" intLanes=":t100_3_0 :t100_4_0 :t100_5_0 :t100_c0_0 :t100_c1_0"/>
-    <junction id=":t100_7_0" type="internal" x="97.68" y="189.50" incLanes=":t100_4_0" intLanes=":t100_1_0 :t100_c1_0 :t100_c2_0"/>
+    <junction id=":t100_7_0" type="internal" x="110.50" y="197.68" incLanes=":t100_2_0" intLanes=":t100_5_0 :t100_c0_0 :t100_c1_0"/>
+    <junction id=":t100_8_0" type="internal" x="89.50" y="201.18" incLanes=":t100_3_0" intLanes=":t100_0_0 :t100_1_0 :t100_5_0 :t100_c1_0 :t100_c2_0"/>
+    <junction id=":t100_9_0" type="internal" x="97.68" y="189.50" incLanes=":t100_4_0" intLanes=":t100_1_0 :t100_c1_0 :t100_c2_0"/>
     <junction id=":t50_6_0" type="internal" x="58.49" y="200.89" incLanes=":t50_1_0 nw_t50_1" intLanes=":t50_3_0 :t50_4_0 :t50_5_0 :t50_c0_0 :t50_c1_0"/>
-    <junction id=":t50_7_0" type="internal" x="47.68" y="189.50" incLanes=":t50_4_0" intLanes=":t50_1_0 :t50_c1_0 :t50_c2_0"/>
+    <junction id=":t50_7_0" type="internal" x="60.50" y="197.68" incLanes=":t50_2_0" intLanes=":t50_5_0 :t50_c0_0 :t50_c1_0"/>
+    <junction id=":t50_8_0" type="internal" x="39.50" y="201.18" incLanes=":t50_3_0" intLanes=":t50_0_0 :t50_1_0 :t50_5_0 :t50_c1_0 :t50_c2_0"/>
+    <junction id=":t50_9_0" type="internal" x="47.68" y="189.50" incLanes=":t50_4_0" intLanes=":t50_1_0 :t50_c1_0 :t50_c2_0"/>
 
-    <connection from="b100_b150" to="b150_se" fromLane="1" toLane="1" via=":b150_4_0" dir="s" state="M"/>
-    <connection from="b100_b150" to="b150_m150" fromLane="1" toLane="1" via=":b150_5_0" dir="l" state="m"/>
+    <connection from="b100_b150" to="b150_se" fromLane="1" toLane="1" via=":b150_4_0" tl="b150" linkIndex="4" dir="s" state="o"/>
+    <connection from="b100_b150" to="b150_m150" fromLane="1" toLane="1" via=":b150_5_0" tl="b150" linkIndex="5" dir="l" state="o"/>
     <connection from="b100_b50" to="b50_sw" fromLane="1" toLane="1" via=":b50_0_0" dir="s" state="M"/>
     <connection from="b100_c70" to="c70_c130" fromLane="1" toLane="1" via=":c70_2_0" tl="c70" linkIndex="2" dir="s" state="o"/>
     <connection from="b100_c70" to="c70_m50" fromLane="1" toLane="1" via=":c70_3_0" tl="c70" linkIndex="3" dir="l" state="o"/>
-    <connection from="b150_b100" to="b100_c70" fromLane="1" toLane="1" via=":b100_2_0" dir="r" state="m"/>
-    <connection from="b150_b100" to="b100_b50" fromLane="1" toLane="1" via=":b100_3_0" dir="s" state="M"/>
+    <connection from="b150_b100" to="b100_c70" fromLane="1" toLane="1" via=":b100_2_0" tl="b100" linkIndex="2" dir="r" state="o"/>
+    <connection from="b150_b100" to="b100_b50" fromLane="1" toLane="1" via=":b100_3_0" tl="b100" linkIndex="3" dir="s" state="o"/>
     <connection from="b150_m150" to="m150_r130" fromLane="1" toLane="1" via=":m150_2_0" dir="r" state="m"/>
     <connection from="b150_m150" to="m150_c130" fromLane="1" toLane="1" via=":m150_3_0" dir="l" state="m"/>
     <connection from="b150_se" to="se_r130" fromLane="1" toLane="1" via=":se_1_0" dir="s" state="M"/>
-    <connection from="b50_b100" to="b100_b150" fromLane="1" toLane="1" via=":b100_4_0" dir="s" state="M"/>
-    <connection from="b50_b100" to="b100_c70" fromLane="1" toLane="1" via=":b100_5_0" dir="l" state="m"/>
+    <connection from="b50_b100" to="b100_b150" fromLane="1" toLane="1" via=":b100_4_0" tl="b100" linkIndex="4" dir="s" state="o"/>
+    <connection from="b50_b100" to="b100_c70" fromLane="1" toLane="1" via=":b100_5_0" tl="b100" linkIndex="5" dir="l" state="o"/>
     <connection from="b50_sw" to="sw_l70" fromLane="1" toLane="1" via=":sw_0_0" dir="s" state="M"/>
     <connection from="c130_c70" to="c70_m50" fromLane="1" toLane="1" via=":c70_0_0" tl="c70" linkIndex="0" dir="r" state="o"/>
     <connection from="c130_c70" to="c70_b100" fromLane="1" toLane="1" via=":c70_1_0" tl="c70" linkIndex="1" dir="s" state="o"/>
     <connection from="c130_m150" to="m150_b150" fromLane="1" toLane="1" via=":m150_4_0" dir="r" state="m"/>
     <connection from="c130_m150" to="m150_r130" fromLane="1" toLane="1" via=":m150_5_0" dir="s" state="M"/>
-    <connection from="c130_t100" to="t100_t150" fromLane="1" toLane="1" via=":t100_2_0" dir="r" state="m"/>
-    <connection from="c130_t100" to="t100_t50" fromLane="1" toLane="1" via=":t100_3_0" dir="l" state="m"/>
-    <connection from="c70_b100" to="b100_b50" fromLane="1" toLane="1" via=":b100_0_0" dir="r" state="m"/>
-    <connection from="c70_b100" to="b100_b150" fromLane="1" toLane="1" via=":b100_1_0" dir="l" state="m"/>
+    <connection from="c130_t100" to="t100_t150" fromLane="1" toLane="1" via=":t100_2_0" tl="t100" linkIndex="2" dir="r" state="o"/>
+    <connection from="c130_t100" to="t100_t50" fromLane="1" toLane="1" via=":t100_3_0" tl="t100" linkIndex="3" dir="l" state="o"/>
+    <connection from="c70_b100" to="b100_b50" fromLane="1" toLane="1" via=":b100_0_0" tl="b100" linkIndex="0" dir="r" state="o"/>
+    <connection from="c70_b100" to="b100_b150" fromLane="1" toLane="1" via=":b100_1_0" tl="b100" linkIndex="1" dir="l" state="o"/>
     <connection from="c70_c130" to="c130_m150" fromLane="1" toLane="1" via=":c130_4_0" tl="c130" linkIndex="4" dir="r" state="o"/>
     <connection from="c70_c130" to="c130_t100" fromLane="1" toLane="1" via=":c130_5_0" tl="c130" linkIndex="5" dir="s" state="o"/>
     <connection from="c70_m50" to="m50_t50" fromLane="1" toLane="1" via=":m50_2_0" dir="r" state="m"/>
@@ -911,66 +1019,70 @@
     <connection from="l70_m50" to="m50_t50" fromLane="1" toLane="1" via=":m50_5_0" dir="l" state="m"/>
     <connection from="l70_nw" to="nw_t50" fromLane="1" toLane="1" via=":nw_1_0" dir="s" state="M"/>
     <connection from="l70_sw" to="sw_b50" fromLane="1" toLane="1" via=":sw_1_0" dir="s" state="M"/>
-    <connection from="m150_b150" to="b150_b100" fromLane="1" toLane="1" via=":b150_0_0" dir="r" state="m"/>
-    <connection from="m150_b150" to="b150_se" fromLane="1" toLane="1" via=":b150_1_0" dir="l" state="m"/>
+    <connection from="m150_b150" to="b150_b100" fromLane="1" toLane="1" via=":b150_0_0" tl="b150" linkIndex="0" dir="r" state="o"/>
+    <connection from="m150_b150" to="b150_se" fromLane="1" toLane="1" via=":b150_1_0" tl="b150" linkIndex="1" dir="l" state="o"/>
     <connection from="m150_c130" to="c130_t100" fromLane="1" toLane="1" via=":c130_2_0" tl="c130" linkIndex="2" dir="r" state="o"/>
     <connection from="m150_c130" to="c130_c70" fromLane="1" toLane="1" via=":c130_3_0" tl="c130" linkIndex="3" dir="l" state="o"/>
-    <connection from="m150_r130" to="r130_se" fromLane="1" toLane="1" via=":r130_4_0" dir="r" state="m"/>
-    <connection from="m150_r130" to="r130_ne" fromLane="1" toLane="1" via=":r130_5_0" dir="l" state="m"/>
+    <connection from="m150_r130" to="r130_se" fromLane="1" toLane="1" via=":r130_4_0" tl="r130" linkIndex="4" dir="r" state="o"/>
+    <connection from="m150_r130" to="r130_ne" fromLane="1" toLane="1" via=":r130_5_0" tl="r130" linkIndex="5" dir="l" state="o"/>
     <connection from="m50_c70" to="c70_b100" fromLane="1" toLane="1" via=":c70_4_0" tl="c70" linkIndex="4" dir="r" state="o"/>
     <connection from="m50_c70" to="c70_c130" fromLane="1" toLane="1" via=":c70_5_0" tl="c70" linkIndex="5" dir="l" state="o"/>
-    <connection from="m50_l70" to="l70_nw" fromLane="1" toLane="1" via=":l70_2_0" dir="r" state="m"/>
-    <connection from="m50_l70" to="l70_sw" fromLane="1" toLane="1" via=":l70_3_0" dir="l" state="m"/>
-    <connection from="m50_t50" to="t50_t100" fromLane="1" toLane="1" via=":t50_2_0" dir="r" state="m"/>
-    <connection from="m50_t50" to="t50_nw" fromLane="1" toLane="1" via=":t50_3_0" dir="l" state="m"/>
-    <connection from="ne_r130" to="r130_m150" fromLane="1" toLane="1" via=":r130_0_0" dir="r" state="m"/>
-    <connection from="ne_r130" to="r130_se" fromLane="1" toLane="1" via=":r130_1_0" dir="s" state="M"/>
+    <connection from="m50_l70" to="l70_nw" fromLane="1" toLane="1" via=":l70_2_0" tl="l70" linkIndex="2" dir="r" state="o"/>
+    <connection from="m50_l70" to="l70_sw" fromLane="1" toLane="1" via=":l70_3_0" tl="l70" linkIndex="3" dir="l" state="o"/>
+    <connection from="m50_t50" to="t50_t100" fromLane="1" toLane="1" via=":t50_2_0" tl="t50" linkIndex="2" dir="r" state="o"/>
+    <connection from="m50_t50" to="t50_nw" fromLane="1" toLane="1" via=":t50_3_0" tl="t50" linkIndex="3" dir="l" state="o"/>
+    <connection from="ne_r130" to="r130_m150" fromLane="1" toLane="1" via=":r130_0_0" tl="r130" linkIndex="0" dir="r" state="o"/>
+    <connection from="ne_r130" to="r130_se" fromLane="1" toLane="1" via=":r130_1_0" tl="r130" linkIndex="1" dir="s" state="o"/>
     <connection from="ne_t150" to="t150_t100" fromLane="1" toLane="1" via=":t150_0_0" dir="s" state="M"/>
-    <connection from="nw_l70" to="l70_sw" fromLane="1" toLane="1" via=":l70_0_0" dir="s" state="M"/>
-    <connection from="nw_l70" to="l70_m50" fromLane="1" toLane="1" via=":l70_1_0" dir="l" state="m"/>
-    <connection from="nw_t50" to="t50_m50" fromLane="1" toLane="1" via=":t50_4_0" dir="r" state="m"/>
-    <connection from="nw_t50" to="t50_t100" fromLane="1" toLane="1" via=":t50_5_0" dir="s" state="M"/>
+    <connection from="nw_l70" to="l70_sw" fromLane="1" toLane="1" via=":l70_0_0" tl="l70" linkIndex="0" dir="s" state="o"/>
+    <connection from="nw_l70" to="l70_m50" fromLane="1" toLane="1" via=":l70_1_0" tl="l70" linkIndex="1" dir="l" state="o"/>
+    <connection from="nw_t50" to="t50_m50" fromLane="1" toLane="1" via=":t50_4_0" tl="t50" linkIndex="4" dir="r" state="o"/>
+    <connection from="nw_t50" to="t50_t100" fromLane="1" toLane="1" via=":t50_5_0" tl="t50" linkIndex="5" dir="s" state="o"/>
     <connection from="r130_m150" to="m150_c130" fromLane="1" toLane="1" via=":m150_0_0" dir="s" state="M"/>
     <connection from="r130_m150" to="m150_b150" fromLane="1" toLane="1" via=":m150_1_0" dir="l" state="m"/>
     <connection from="r130_ne" to="ne_t150" fromLane="1" toLane="1" via=":ne_0_0" dir="s" state="M"/>
     <connection from="r130_se" to="se_b150" fromLane="1" toLane="1" via=":se_0_0" dir="s" state="M"/>
-    <connection from="se_b150" to="b150_m150" fromLane="1" toLane="1" via=":b150_2_0" dir="r" state="m"/>
-    <connection from="se_b150" to="b150_b100" fromLane="1" toLane="1" via=":b150_3_0" dir="s" state="M"/>
-    <connection from="se_r130" to="r130_ne" fromLane="1" toLane="1" via=":r130_2_0" dir="s" state="M"/>
-    <connection from="se_r130" to="r130_m150" fromLane="1" toLane="1" via=":r130_3_0" dir="l" state="m"/>
+    <connection from="se_b150" to="b150_m150" fromLane="1" toLane="1" via=":b150_2_0" tl="b150" linkIndex="2" dir="r" state="o"/>
+    <connection from="se_b150" to="b150_b100" fromLane="1" toLane="1" via=":b150_3_0" tl="b150" linkIndex="3" dir="s" state="o"/>
+    <connection from="se_r130" to="r130_ne" fromLane="1" toLane="1" via=":r130_2_0" tl="r130" linkIndex="2" dir="s" state="o"/>
+    <connection from="se_r130" to="r130_m150" fromLane="1" toLane="1" via=":r130_3_0" tl="r130" linkIndex="3" dir="l" state="o"/>
     <connection from="sw_b50" to="b50_b100" fromLane="1" toLane="1" via=":b50_1_0" dir="s" state="M"/>
-    <connection from="sw_l70" to="l70_m50" fromLane="1" toLane="1" via=":l70_4_0" dir="r" state="m"/>
-    <connection from="sw_l70" to="l70_nw" fromLane="1" toLane="1" via=":l70_5_0" dir="s" state="M"/>
+    <connection from="sw_l70" to="l70_m50" fromLane="1" toLane="1" via=":l70_4_0" tl="l70" linkIndex="4" dir="r" state="o"/>
+    <connection from="sw_l70" to="l70_nw" fromLane="1" toLane="1" via=":l70_5_0" tl="l70" linkIndex="5" dir="s" state="o"/>
     <connection from="t100_c130" to="c130_c70" fromLane="1" toLane="1" via=":c130_0_0" tl="c130" linkIndex="0" dir="s" state="o"/>
     <connection from="t100_c130" to="c130_m150" fromLane="1" toLane="1" via=":c130_1_0" tl="c130" linkIndex="1" dir="l" state="o"/>
     <connection from="t100_t150" to="t150_ne" fromLane="1" toLane="1" via=":t150_1_0" dir="s" state="M"/>
-    <connection from="t100_t50" to="t50_nw" fromLane="1" toLane="1" via=":t50_0_0" dir="s" state="M"/>
-    <connection from="t100_t50" to="t50_m50" fromLane="1" toLane="1" via=":t50_1_0" dir="l" state="m"/>
+    <connection from="t100_t50" to="t50_nw" fromLane="1" toLane="1" via=":t50_0_0" tl="t50" linkIndex="0" dir="s" state="o"/>
+    <connection from="t100_t50" to="t50_m50" fromLane="1" toLane="1" via=":t50_1_0" tl="t50" linkIndex="1" dir="l" state="o"/>
     <connection from="t150_ne" to="ne_r130" fromLane="1" toLane="1" via=":ne_1_0" dir="s" state="M"/>
-    <connection from="t150_t100" to="t100_t50" fromLane="1" toLane="1" via=":t100_0_0" dir="s" state="M"/>
-    <connection from="t150_t100" to="t100_c130" fromLane="1" toLane="1" via=":t100_1_0" dir="l" state="m"/>
+    <connection from="t150_t100" to="t100_t50" fromLane="1" toLane="1" via=":t100_0_0" tl="t100" linkIndex="0" dir="s" state="o"/>
+    <connection from="t150_t100" to="t100_c130" fromLane="1" toLane="1" via=":t100_1_0" tl="t100" linkIndex="1" dir="l" state="o"/>
     <connection from="t50_m50" to="m50_l70" fromLane="1" toLane="1" via=":m50_0_0" dir="r" state="m"/>
     <connection from="t50_m50" to="m50_c70" fromLane="1" toLane="1" via=":m50_1_0" dir="l" state="m"/>
     <connection from="t50_nw" to="nw_l70" fromLane="1" toLane="1" via=":nw_0_0" dir="s" state="M"/>
-    <connection from="t50_t100" to="t100_c130" fromLane="1" toLane="1" via=":t100_4_0" dir="r" state="m"/>
-    <connection from="t50_t100" to="t100_t150" fromLane="1" toLane="1" via=":t100_5_0" dir="s" state="M"/>
+    <connection from="t50_t100" to="t100_c130" fromLane="1" toLane="1" via=":t100_4_0" tl="t100" linkIndex="4" dir="r" state="o"/>
+    <connection from="t50_t100" to="t100_t150" fromLane="1" toLane="1" via=":t100_5_0" tl="t100" linkIndex="5" dir="s" state="o"/>
 
-    <connection from=":b100_0" to="b100_b50" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":b100_1" to="b100_b150" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":b100_2" to="b100_c70" fromLane="0" toLane="1" via=":b100_6_0" dir="r" state="m"/>
-    <connection from=":b100_6" to="b100_c70" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b100_0" to="b100_b50" fromLane="0" toLane="1" via=":b100_6_0" dir="r" state="m"/>
+    <connection from=":b100_6" to="b100_b50" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b100_1" to="b100_b150" fromLane="0" toLane="1" via=":b100_7_0" dir="l" state="m"/>
+    <connection from=":b100_7" to="b100_b150" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b100_2" to="b100_c70" fromLane="0" toLane="1" via=":b100_8_0" dir="r" state="m"/>
+    <connection from=":b100_8" to="b100_c70" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":b100_3" to="b100_b50" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":b100_4" to="b100_b150" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":b100_5" to="b100_c70" fromLane="0" toLane="1" via=":b100_7_0" dir="l" state="m"/>
-    <connection from=":b100_7" to="b100_c70" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":b150_0" to="b150_b100" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":b150_1" to="b150_se" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":b150_2" to="b150_m150" fromLane="0" toLane="1" via=":b150_6_0" dir="r" state="m"/>
-    <connection from=":b150_6" to="b150_m150" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b100_5" to="b100_c70" fromLane="0" toLane="1" via=":b100_9_0" dir="l" state="m"/>
+    <connection from=":b100_9" to="b100_c70" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b150_0" to="b150_b100" fromLane="0" toLane="1" via=":b150_6_0" dir="r" state="m"/>
+    <connection from=":b150_6" to="b150_b100" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":b150_1" to="b150_se" fromLane="0" toLane="1" via=":b150_7_0" dir="l" state="m"/>
+    <connection from=":b150_7" to="b150_se" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b150_2" to="b150_m150" fromLane="0" toLane="1" via=":b150_8_0" dir="r" state="m"/>
+    <connection from=":b150_8" to="b150_m150" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":b150_3" to="b150_b100" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":b150_4" to="b150_se" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":b150_5" to="b150_m150" fromLane="0" toLane="1" via=":b150_7_0" dir="l" state="m"/>
-    <connection from=":b150_7" to="b150_m150" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":b150_5" to="b150_m150" fromLane="0" toLane="1" via=":b150_9_0" dir="l" state="m"/>
+    <connection from=":b150_9" to="b150_m150" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":b50_0" to="b50_sw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":b50_1" to="b50_b100" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":c130_0" to="c130_c70" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -996,10 +1108,12 @@
     <connection from=":l70_0" to="l70_sw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":l70_1" to="l70_m50" fromLane="0" toLane="1" via=":l70_6_0" dir="l" state="m"/>
     <connection from=":l70_6" to="l70_m50" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":l70_2" to="l70_nw" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":l70_3" to="l70_sw" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":l70_4" to="l70_m50" fromLane="0" toLane="1" via=":l70_7_0" dir="r" state="m"/>
-    <connection from=":l70_7" to="l70_m50" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":l70_2" to="l70_nw" fromLane="0" toLane="1" via=":l70_7_0" dir="r" state="m"/>
+    <connection from=":l70_7" to="l70_nw" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":l70_3" to="l70_sw" fromLane="0" toLane="1" via=":l70_8_0" dir="l" state="m"/>
+    <connection from=":l70_8" to="l70_sw" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":l70_4" to="l70_m50" fromLane="0" toLane="1" via=":l70_9_0" dir="r" state="m"/>
+    <connection from=":l70_9" to="l70_m50" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":l70_5" to="l70_nw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":m150_0" to="m150_c130" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":m150_1" to="m150_b150" fromLane="0" toLane="1" via=":m150_6_0" dir="l" state="m"/>
@@ -1027,8 +1141,10 @@
     <connection from=":r130_2" to="r130_ne" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":r130_3" to="r130_m150" fromLane="0" toLane="1" via=":r130_7_0" dir="l" state="m"/>
     <connection from=":r130_7" to="r130_m150" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":r130_4" to="r130_se" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":r130_5" to="r130_ne" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":r130_4" to="r130_se" fromLane="0" toLane="1" via=":r130_8_0" dir="r" state="m"/>
+    <connection from=":r130_8" to="r130_se" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":r130_5" to="r130_ne" fromLane="0" toLane="1" via=":r130_9_0" dir="l" state="m"/>
+    <connection from=":r130_9" to="r130_ne" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":se_0" to="se_b150" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":se_1" to="se_r130" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":sw_0" to="sw_l70" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1036,44 +1152,48 @@
     <connection from=":t100_0" to="t100_t50" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t100_1" to="t100_c130" fromLane="0" toLane="1" via=":t100_6_0" dir="l" state="m"/>
     <connection from=":t100_6" to="t100_c130" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":t100_2" to="t100_t150" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":t100_3" to="t100_t50" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":t100_4" to="t100_c130" fromLane="0" toLane="1" via=":t100_7_0" dir="r" state="m"/>
-    <connection from=":t100_7" to="t100_c130" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t100_2" to="t100_t150" fromLane="0" toLane="1" via=":t100_7_0" dir="r" state="m"/>
+    <connection from=":t100_7" to="t100_t150" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t100_3" to="t100_t50" fromLane="0" toLane="1" via=":t100_8_0" dir="l" state="m"/>
+    <connection from=":t100_8" to="t100_t50" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":t100_4" to="t100_c130" fromLane="0" toLane="1" via=":t100_9_0" dir="r" state="m"/>
+    <connection from=":t100_9" to="t100_c130" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":t100_5" to="t100_t150" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t150_0" to="t150_t100" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t150_1" to="t150_ne" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t50_0" to="t50_nw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t50_1" to="t50_m50" fromLane="0" toLane="1" via=":t50_6_0" dir="l" state="m"/>
     <connection from=":t50_6" to="t50_m50" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":t50_2" to="t50_t100" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":t50_3" to="t50_nw" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":t50_4" to="t50_m50" fromLane="0" toLane="1" via=":t50_7_0" dir="r" state="m"/>
-    <connection from=":t50_7" to="t50_m50" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t50_2" to="t50_t100" fromLane="0" toLane="1" via=":t50_7_0" dir="r" state="m"/>
+    <connection from=":t50_7" to="t50_t100" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":t50_3" to="t50_nw" fromLane="0" toLane="1" via=":t50_8_0" dir="l" state="m"/>
+    <connection from=":t50_8" to="t50_nw" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":t50_4" to="t50_m50" fromLane="0" toLane="1" via=":t50_9_0" dir="r" state="m"/>
+    <connection from=":t50_9" to="t50_m50" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":t50_5" to="t50_t100" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <connection from=":b100_c0" to=":b100_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b100_c1" to=":b100_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b100_c2" to=":b100_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b100_w0" to=":b100_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b100_w0" to=":b100_c2" fromLane="0" toLane="0" tl="b100" linkIndex="8" dir="s" state="M"/>
     <connection from=":b100_w0" to="b100_b50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c70_b100" to=":b100_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b100_w1" to=":b100_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b100_w1" to=":b100_c0" fromLane="0" toLane="0" tl="b100" linkIndex="6" dir="s" state="M"/>
     <connection from=":b100_w1" to="b100_c70" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="b150_b100" to=":b100_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b100_w2" to=":b100_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b100_w2" to=":b100_c1" fromLane="0" toLane="0" tl="b100" linkIndex="7" dir="s" state="M"/>
     <connection from=":b100_w2" to="b100_b150" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="b50_b100" to=":b100_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b150_c0" to=":b150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b150_c1" to=":b150_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b150_c2" to=":b150_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b150_w0" to=":b150_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b150_w0" to=":b150_c2" fromLane="0" toLane="0" tl="b150" linkIndex="8" dir="s" state="M"/>
     <connection from=":b150_w0" to="b150_b100" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="m150_b150" to=":b150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b150_w1" to=":b150_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b150_w1" to=":b150_c0" fromLane="0" toLane="0" tl="b150" linkIndex="6" dir="s" state="M"/>
     <connection from=":b150_w1" to="b150_m150" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="se_b150" to=":b150_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":b150_w2" to=":b150_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":b150_w2" to=":b150_c1" fromLane="0" toLane="0" tl="b150" linkIndex="7" dir="s" state="M"/>
     <connection from=":b150_w2" to="b150_se" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="b100_b150" to=":b150_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":b50_c0" to=":b50_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1109,13 +1229,13 @@
     <connection from=":l70_c0" to=":l70_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":l70_c1" to=":l70_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":l70_c2" to=":l70_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":l70_w0" to=":l70_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":l70_w0" to=":l70_c2" fromLane="0" toLane="0" tl="l70" linkIndex="8" dir="s" state="M"/>
     <connection from=":l70_w0" to="l70_sw" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="nw_l70" to=":l70_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":l70_w1" to=":l70_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":l70_w1" to=":l70_c0" fromLane="0" toLane="0" tl="l70" linkIndex="6" dir="s" state="M"/>
     <connection from=":l70_w1" to="l70_nw" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="m50_l70" to=":l70_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":l70_w2" to=":l70_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":l70_w2" to=":l70_c1" fromLane="0" toLane="0" tl="l70" linkIndex="7" dir="s" state="M"/>
     <connection from=":l70_w2" to="l70_m50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="sw_l70" to=":l70_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":m150_c0" to=":m150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1157,13 +1277,13 @@
     <connection from=":r130_c0" to=":r130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r130_c1" to=":r130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r130_c2" to=":r130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":r130_w0" to=":r130_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":r130_w0" to=":r130_c2" fromLane="0" toLane="0" tl="r130" linkIndex="8" dir="s" state="M"/>
     <connection from=":r130_w0" to="r130_m150" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="ne_r130" to=":r130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":r130_w1" to=":r130_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":r130_w1" to=":r130_c0" fromLane="0" toLane="0" tl="r130" linkIndex="6" dir="s" state="M"/>
     <connection from=":r130_w1" to="r130_ne" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="se_r130" to=":r130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":r130_w2" to=":r130_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":r130_w2" to=":r130_c1" fromLane="0" toLane="0" tl="r130" linkIndex="7" dir="s" state="M"/>
     <connection from=":r130_w2" to="r130_se" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="m150_r130" to=":r130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":se_c0" to=":se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1181,13 +1301,13 @@
     <connection from=":t100_c0" to=":t100_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t100_c1" to=":t100_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t100_c2" to=":t100_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t100_w0" to=":t100_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t100_w0" to=":t100_c2" fromLane="0" toLane="0" tl="t100" linkIndex="8" dir="s" state="M"/>
     <connection from=":t100_w0" to="t100_t50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="t150_t100" to=":t100_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t100_w1" to=":t100_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t100_w1" to=":t100_c0" fromLane="0" toLane="0" tl="t100" linkIndex="6" dir="s" state="M"/>
     <connection from=":t100_w1" to="t100_t150" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="c130_t100" to=":t100_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t100_w2" to=":t100_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t100_w2" to=":t100_c1" fromLane="0" toLane="0" tl="t100" linkIndex="7" dir="s" state="M"/>
     <connection from=":t100_w2" to="t100_c130" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="t50_t100" to=":t100_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t150_c0" to=":t150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1199,13 +1319,13 @@
     <connection from=":t50_c0" to=":t50_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t50_c1" to=":t50_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t50_c2" to=":t50_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t50_w0" to=":t50_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t50_w0" to=":t50_c2" fromLane="0" toLane="0" tl="t50" linkIndex="8" dir="s" state="M"/>
     <connection from=":t50_w0" to="t50_nw" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="t100_t50" to=":t50_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t50_w1" to=":t50_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t50_w1" to=":t50_c0" fromLane="0" toLane="0" tl="t50" linkIndex="6" dir="s" state="M"/>
     <connection from=":t50_w1" to="t50_t100" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="m50_t50" to=":t50_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":t50_w2" to=":t50_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t50_w2" to=":t50_c1" fromLane="0" toLane="0" tl="t50" linkIndex="7" dir="s" state="M"/>
     <connection from=":t50_w2" to="t50_m50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="nw_t50" to=":t50_w2" fromLane="0" toLane="0" dir="s" state="M"/>
 </net>

@@ -88,7 +88,7 @@ def stop_in_a_junction(make_env, seed: int, turn_deg: float, yield_to_ego: bool)
 
 @pytest.mark.parametrize(
     "seed, turn_deg, runs_in",
-    [(1, 0.0, "pedestrian"), (11, 40.0, "motorcycle"), (24, 40.0, "motorcycle")],
+    [(1, 0.0, "pedestrian"), (9, 40.0, "pedestrian"), (24, 40.0, "motorcycle")],
 )
 def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
     make_env, seed, turn_deg, runs_in
