@@ -244,7 +244,7 @@ class DriveVLMSumoEnv(gym.Env):
         ego_xy = (self.ego.state.x, self.ego.state.y)
         self.traffic.maintain(ego_xy, others=1)
         self.traffic.roam(ego_xy)
-        self.yielding.update(self.snapshot, self.ego.footprint(), ego_xy)
+        self.yielding.update(self.snapshot, self.ego.footprint(), ego_xy, self.ego.state.speed)
         self.session.step()
         t2 = time.perf_counter()
         background = self._background_collisions()

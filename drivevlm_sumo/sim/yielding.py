@@ -19,6 +19,17 @@ SUMO's own safe-speed rules still apply beneath the cap. The cap is lifted as so
 the ego is out of the corridor (``SimConfig.yield_to_ego=False`` turns all this off). The
 ego can still drive into anyone; only actors running into the ego are stopped, as real
 road users do.
+
+Junctions. SUMO's right of way sees the ego while it approaches a junction on a normal
+lane, but not once it drives on a junction's internal lane: a minor-road car then pulls
+out in front of it, a walker steps onto a crossing it is about to pass. So, besides the
+corridor, the junction stage asks SUMO (``lane.getInternalFoes``) which junction paths
+conflict with the ego's: the internal lane it is on, or, while it is less than
+``JUNCTION_GAP_S`` of travel (plus ``JUNCTION_MARGIN_M``) from the next junction, the
+internal lane it will take. A vehicle whose next junction path is such a foe is held at
+its stop line (capped at sqrt(2 b (d - 0.5 m)), d the distance to it) when it must give way
+(its link has no priority) or when the ego is already inside the junction; one too close
+to stop goes on. A walker on a walking area whose next crossing is a foe waits there.
 """
 
 from __future__ import annotations
@@ -29,13 +40,18 @@ import libsumo
 
 from drivevlm_sumo.config import SimConfig
 from drivevlm_sumo.sim.geometry2d import overlapping
-from drivevlm_sumo.sim.snapshot import CLASS_SIZE, Snapshot
+from drivevlm_sumo.sim.snapshot import CLASS_SIZE, EGO_ID, PEDESTRIAN, Snapshot
 
 # braking per class: the decel of vtypes.add.xml's car, motorcycle and bicycle (read once
 # here rather than from SUMO each step); pedestrians simply stop
 DECEL_MPS2 = (4.5, 6.0, 3.0, 2.0)
 CLASS_LENGTH = [float(v) for v in CLASS_SIZE[:, 0]]
 CLASS_WIDTH = [float(v) for v in CLASS_SIZE[:, 1]]
+JUNCTION_GAP_S = 3.0  # the gap road users accept before a crossing vehicle arrives
+JUNCTION_MARGIN_M = 3.0
+JUNCTION_RANGE_M = 40.0  # actors this close to the junction's centre are checked
+STOP_LINE_GAP_M = 0.5
+EMERGENCY_DECEL_MPS2 = 9.0  # vtypes.add.xml: a vehicle that cannot stop before the line goes
 
 
 def _stopping_reach(speed: float, cls: int, cfg: SimConfig) -> float:
@@ -76,20 +92,92 @@ class EgoYielding:
         self.cfg = cfg
         self.capped: dict[str, float] = {}  # actor -> speed to restore (pedestrians) or -1
         self.events = 0  # actors newly capped this episode
+        self._foe_cache: dict[str, frozenset[str]] = {}
+        self._junction_xy: dict[str, tuple[float, float]] = {}
 
     def reset(self) -> None:
         self.capped.clear()
         self.events = 0
+        self._foe_cache.clear()  # another town may be loaded
+        self._junction_xy.clear()
 
-    def update(self, snap: Snapshot, ego_corners: list[tuple], ego_xy: tuple[float, float]):
+    def update(
+        self,
+        snap: Snapshot,
+        ego_corners: list[tuple],
+        ego_xy: tuple[float, float],
+        ego_speed: float = 0.0,
+    ):
         """Cap or release every actor of ``snap`` for the coming SUMO step."""
         if not self.cfg.yield_to_ego:
             return
         blocked = blocked_actors(snap, ego_corners, ego_xy, self.cfg)
+        for aid, v_cap in self.junction_conflicts(snap, ego_speed).items():
+            blocked[aid] = min(blocked.get(aid, math.inf), v_cap)
         for aid in [a for a in self.capped if a not in blocked]:
             self._release(aid)
         for aid, v_cap in blocked.items():
             self._cap(aid, v_cap)
+
+    def _foes(self, lane: str) -> frozenset[str]:
+        foes = self._foe_cache.get(lane)
+        if foes is None:
+            foes = self._foe_cache[lane] = frozenset(libsumo.lane.getInternalFoes(lane))
+        return foes
+
+    def _ego_paths(self, ego_speed: float) -> tuple[frozenset[str], bool, str]:
+        """The junction paths the ego holds or is about to take, whether it is inside the
+        junction, and the junction's id ("" when none)."""
+        veh = libsumo.vehicle
+        try:
+            lane = veh.getLaneID(EGO_ID)
+            if lane.startswith(":"):
+                return frozenset([lane]), True, lane[1:].rsplit("_", 2)[0]
+            links = veh.getNextLinks(EGO_ID)
+            if not links or not links[0][4]:
+                return frozenset(), False, ""
+            ahead = libsumo.lane.getLength(lane) - veh.getLanePosition(EGO_ID)
+        except libsumo.TraCIException:
+            return frozenset(), False, ""
+        if ahead > ego_speed * JUNCTION_GAP_S + JUNCTION_MARGIN_M:
+            return frozenset(), False, ""
+        via = links[0][4]
+        return frozenset([via]), False, via[1:].rsplit("_", 2)[0]
+
+    def junction_conflicts(self, snap: Snapshot, ego_speed: float) -> dict[str, float]:
+        """The junction stage of the module docstring: actor -> speed cap."""
+        paths, inside, junction = self._ego_paths(ego_speed)
+        if not paths:
+            return {}
+        foes = frozenset().union(*(self._foes(p) for p in paths))
+        if junction not in self._junction_xy:
+            self._junction_xy[junction] = libsumo.junction.getPosition(junction)
+        jx, jy = self._junction_xy[junction]
+        caps: dict[str, float] = {}
+        veh = libsumo.vehicle
+        for aid, (x, y, _z, _yaw, speed, cls) in zip(snap.ids, snap.rows, strict=True):
+            if math.hypot(x - jx, y - jy) > JUNCTION_RANGE_M:
+                continue
+            try:
+                if cls == PEDESTRIAN:
+                    road = libsumo.person.getRoadID(aid)
+                    if road.startswith(":") and "_w" in road:
+                        if libsumo.person.getNextEdge(aid) + "_0" in foes:
+                            caps[aid] = 0.0
+                    continue
+                lane = veh.getLaneID(aid)
+                if lane.startswith(":"):
+                    continue  # already in the junction: the corridor stage watches it
+                links = veh.getNextLinks(aid)
+                if not links or links[0][4] not in foes or (links[0][1] and not inside):
+                    continue
+                d = libsumo.lane.getLength(lane) - veh.getLanePosition(aid)
+                if d < speed * speed / (2.0 * EMERGENCY_DECEL_MPS2):
+                    continue  # too close to stop
+                caps[aid] = math.sqrt(2.0 * DECEL_MPS2[cls] * max(0.0, d - STOP_LINE_GAP_M))
+            except libsumo.TraCIException:
+                continue  # it left the simulation
+        return caps
 
     def _cap(self, aid: str, v_cap: float) -> None:
         pedestrian = aid[0] == "p"

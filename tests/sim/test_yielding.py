@@ -108,3 +108,121 @@ def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
 def test_bad_yielding_settings_are_named(bad):
     with pytest.raises(ConfigError, match=next(iter(bad))):
         SimConfig(**bad)
+
+
+def _route3_until(make_env, edge: str, until, yield_to_ego: bool = True, **kwargs):
+    """Town01's test route 3 (straight south through the priority junction v130_240) in
+    an empty town with the autopilot, stopped once the ego is on ``edge`` and ``until``
+    holds; returns env, inner env, autopilot and the junction centre."""
+    env = make_env(
+        town="town01",
+        density="empty",
+        route=3,
+        termination={"terminate_on_collision": False},
+        sim={"yield_to_ego": yield_to_ego},
+        **kwargs,
+    )
+    inner = env.unwrapped
+    env.reset(seed=0)
+    pilot = Autopilot()
+    centre = np.array(libsumo.junction.getPosition("v130_240"))
+    for _ in range(900):
+        if libsumo.vehicle.getRoadID("ego") == edge and until(inner, centre):
+            return env, inner, pilot, centre
+        env.step(pilot(env))
+    raise AssertionError(f"the ego never reached {edge}")
+
+
+def _ego_centre_distance(inner, centre) -> float:
+    return float(np.hypot(*(inner.ego.state.xy - centre)))
+
+
+@pytest.mark.parametrize(
+    "trigger_m, yield_to_ego", [(35.0, True), (80.0, True), (35.0, False), (80.0, False)]
+)
+def test_a_minor_road_car_waits_for_the_approaching_ego(make_env, trigger_m, yield_to_ego):
+    """A car on the minor road turns left across the ego's lane at a priority junction: it
+    stops at its line and enters only once the ego has left the junction. SUMO alone lets
+    it pull out as soon as the ego is on the junction's internal lane."""
+    env, inner, pilot, centre = _route3_until(
+        make_env,
+        "t130_v130_240",
+        lambda i, c: _ego_centre_distance(i, c) < trigger_m,
+        yield_to_ego=yield_to_ego,
+    )
+    libsumo.route.add("r_minor", ["v270_240_v130_240", "v130_240_v130_165"])
+    length = libsumo.lane.getLength("v270_240_v130_240_1")
+    libsumo.vehicle.add(
+        "c_minor", "r_minor", typeID="car", departPos=str(length - 25.0), departSpeed="8"
+    )
+    slowest, entered_with_ego_at = math.inf, None
+    for _ in range(300):
+        _, _, _, _, info = env.step(pilot(env))
+        assert info["collision"] is None
+        road = libsumo.vehicle.getRoadID("c_minor")
+        if road == "v270_240_v130_240":
+            slowest = min(slowest, libsumo.vehicle.getSpeed("c_minor"))
+        elif road.startswith(":v130_240") and entered_with_ego_at is None:
+            entered_with_ego_at = libsumo.vehicle.getRoadID("ego")
+    assert entered_with_ego_at is not None
+    if yield_to_ego:
+        assert slowest < 0.5  # it waited at the line
+    assert entered_with_ego_at.startswith(":v130_240") != yield_to_ego
+
+
+def test_a_walker_at_an_unsignalised_crossing_waits_for_the_ego(make_env):
+    """A pedestrian heading over the crossing the ego is about to pass (the crossing gives
+    way to vehicles) stands on the walking area until the ego has passed it."""
+    env, inner, pilot, centre = _route3_until(
+        make_env, "t130_v130_240", lambda i, c: _ego_centre_distance(i, c) < 30.0
+    )
+    to = "v130_165_v130_240"
+    stages = libsumo.simulation.findIntermodalRoute(
+        "v130_240_v130_165", to, departPos=1.0, arrivalPos=libsumo.lane.getLength(to + "_0") - 3
+    )
+    libsumo.person.add("p_cross", "v130_240_v130_165", 1.0, typeID="pedestrian")
+    for stage in stages:
+        libsumo.person.appendStage("p_cross", stage)
+    crossing = np.array(libsumo.lane.getShape(":v130_240_c2_0")).mean(axis=0)
+    waited, ego_past_when_entered = False, None
+    for _ in range(300):
+        _, _, _, _, info = env.step(pilot(env))
+        assert info["collision"] is None
+        road = libsumo.person.getRoadID("p_cross")
+        if road == ":v130_240_w0" and libsumo.person.getSpeed("p_cross") == 0.0:
+            waited = True
+        if road == ":v130_240_c2" and ego_past_when_entered is None:
+            st = inner.ego.state
+            ahead = (crossing - st.xy) @ np.array([math.cos(st.yaw), math.sin(st.yaw)])
+            ego_past_when_entered = ahead < -0.5 * inner.cfg.ego.length_m - 2.0
+    assert waited and ego_past_when_entered
+
+
+@pytest.mark.parametrize("gap_m", [15.0, 20.0, 30.0])
+def test_a_follower_never_rear_ends_an_ego_braking_hard(make_env, gap_m):
+    """A car following at the ego's speed stops behind it when the ego brakes in full
+    from about 30 km/h (SUMO inserts a car at that speed no closer than about 14 m)."""
+    env, inner, pilot, _ = _route3_until(
+        make_env,
+        "v130_240_v130_165",
+        lambda i, c: i.ego.state.speed > 7.0 and libsumo.vehicle.getLanePosition("ego") > 35.0,
+    )
+    lane = libsumo.vehicle.getLaneID("ego")
+    back = libsumo.vehicle.getLanePosition("ego") - inner.cfg.ego.length_m - gap_m
+    libsumo.route.add("r_follow", ["v130_240_v130_165", "v130_165_v130_110"])
+    speed = inner.ego.state.speed
+    libsumo.vehicle.add(
+        "c_follow",
+        "r_follow",
+        typeID="car",
+        departLane=lane.rsplit("_", 1)[1],
+        departPos=str(back),
+        departSpeed=str(speed),
+    )
+    for _ in range(60):
+        _, _, _, _, info = env.step(np.array([0.0, -1.0], np.float32))
+        assert info["collision"] is None, info["collision"]
+    assert inner.ego.state.speed == 0.0
+    assert libsumo.vehicle.getLaneID("c_follow") == lane
+    assert libsumo.vehicle.getSpeed("c_follow") < 0.1
+    assert libsumo.vehicle.getLanePosition("c_follow") < libsumo.vehicle.getLanePosition("ego")
