@@ -10,9 +10,10 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
+from drivevlm_sumo.actors import NAMES, TRAFFIC_CLASSES
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 
-ACTOR_CLASSES = ("vehicle", "motorcycle", "bicycle", "pedestrian")
+ACTOR_CLASSES = TRAFFIC_CLASSES  # the classes a density counts (actors.py has all)
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,8 @@ DENSITIES: dict[str, TrafficCounts] = {
     "empty": TrafficCounts(0, 0, 0, 0),
     "regular": TrafficCounts(),
     "dense": TrafficCounts(vehicle=40),
+    # regular traffic with the long-tail events on (LONGTAIL_PRESET)
+    "longtail": TrafficCounts(),
 }
 
 
@@ -161,18 +164,18 @@ class TerminationConfig:
     terminate_on_collision: bool = True
     # classes whose collision ends the episode (the no-reward-after-collision mode of §4.5
     # keeps driving after pedestrians, bicycles and motorcycles)
-    collision_ends_episode: tuple[str, ...] = (*ACTOR_CLASSES, "static")
+    collision_ends_episode: tuple[str, ...] = (*NAMES, "static")
     # static infrastructure is whatever lies beyond the road, junction and sidewalk surfaces;
     # True also counts mounting the sidewalk as a static collision
     sidewalk_collision: bool = False
 
     def __post_init__(self) -> None:
         _check_positive(self, "stuck_time_s", "max_lateral_m", "max_distance_m")
-        bad = [c for c in self.collision_ends_episode if c not in (*ACTOR_CLASSES, "static")]
+        bad = [c for c in self.collision_ends_episode if c not in (*NAMES, "static")]
         if bad:
             raise ConfigError(
                 f"TerminationConfig.collision_ends_episode: unknown class(es) {bad}; "
-                f"allowed: {', '.join((*ACTOR_CLASSES, 'static'))}"
+                f"allowed: {', '.join((*NAMES, 'static'))}"
             )
         if self.max_steps is not None and (
             not isinstance(self.max_steps, int) or self.max_steps < 1
@@ -235,6 +238,39 @@ class SimConfig:
 
 
 @dataclass(frozen=True)
+class LongTailConfig:
+    """Rare, high-risk events ahead of the ego (sim/longtail.py), each at a rate per km the
+    ego drives; all off (0) by default."""
+
+    step_out_per_km: float = 0.0  # a walker on the kerb ahead steps out across the road
+    cut_in_per_km: float = 0.0  # a motorcycle beside or behind cuts into the gap ahead
+    animal_per_km: float = 0.0  # a dog, walking towards the ego, runs across the road
+    ahead_m: tuple[float, float] = (12.0, 35.0)  # where ahead of the ego an event starts
+    cut_in_gap_m: float = 4.0  # the gap a motorcycle cuts into, ahead of the ego's front
+
+    def __post_init__(self) -> None:
+        for name in ("step_out_per_km", "cut_in_per_km", "animal_per_km"):
+            v = getattr(self, name)
+            if not isinstance(v, int | float) or not math.isfinite(v) or not 0 <= v <= 1000:
+                raise ConfigError(f"LongTailConfig.{name}={v!r} must be a rate in 0..1000 per km")
+        lo, hi = (tuple(self.ahead_m) + (None, None))[:2]
+        if not (isinstance(lo, int | float) and isinstance(hi, int | float) and 0 < lo < hi):
+            raise ConfigError(
+                f"LongTailConfig.ahead_m={self.ahead_m!r} must be two distances 0 < near < far"
+            )
+        object.__setattr__(self, "ahead_m", (float(lo), float(hi)))
+        _check_positive(self, "cut_in_gap_m")
+
+    @property
+    def enabled(self) -> bool:
+        return self.step_out_per_km > 0 or self.cut_in_per_km > 0 or self.animal_per_km > 0
+
+
+# what density="longtail" turns on: about one event of each kind per 200 m driven
+LONGTAIL_PRESET = LongTailConfig(step_out_per_km=5.0, cut_in_per_km=5.0, animal_per_km=5.0)
+
+
+@dataclass(frozen=True)
 class EnvConfig:
     """Everything ``gym.make("DriveVLMSumo-v0", ...)`` accepts besides town and density."""
 
@@ -243,6 +279,7 @@ class EnvConfig:
     camera: CameraConfig = field(default_factory=CameraConfig)
     termination: TerminationConfig = field(default_factory=TerminationConfig)
     sim: SimConfig = field(default_factory=SimConfig)
+    longtail: LongTailConfig = field(default_factory=LongTailConfig)
 
 
 def build(cls: type, values: dict[str, Any] | None, where: str) -> Any:

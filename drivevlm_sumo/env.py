@@ -17,12 +17,15 @@ import libsumo
 import numpy as np
 from gymnasium import spaces
 
+from drivevlm_sumo.actors import NAMES
 from drivevlm_sumo.config import (
     ACTOR_CLASSES,
+    LONGTAIL_PRESET,
     BEVConfig,
     CameraConfig,
     EgoConfig,
     EnvConfig,
+    LongTailConfig,
     SimConfig,
     TerminationConfig,
     build,
@@ -36,9 +39,16 @@ from drivevlm_sumo.render.frame import compose_frame
 from drivevlm_sumo.render.town_map import road_network, town_map
 from drivevlm_sumo.sim.collision import actor_collisions, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
+from drivevlm_sumo.sim.longtail import LongTailEvents
 from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lane_index
 from drivevlm_sumo.sim.session import SumoSession
-from drivevlm_sumo.sim.snapshot import EGO_ID, Snapshot, read_snapshot, subscribe_around_ego
+from drivevlm_sumo.sim.snapshot import (
+    EGO_ID,
+    PREFIX_CLASS,
+    Snapshot,
+    read_snapshot,
+    subscribe_around_ego,
+)
 from drivevlm_sumo.sim.traffic import TrafficManager
 from drivevlm_sumo.sim.yielding import EgoYielding
 
@@ -62,6 +72,8 @@ class DriveVLMSumoEnv(gym.Env):
     :param max_steps: truncate after this many steps (None: only the 3000 m limit)
     :param ego, bev, camera, termination, sim: dicts or config dataclasses overriding the
         defaults
+    :param longtail: the long-tail events' rates (``LongTailConfig``; all off by default,
+        all on at ``density="longtail"``)
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -80,6 +92,7 @@ class DriveVLMSumoEnv(gym.Env):
         camera: Any = None,
         termination: Any = None,
         sim: Any = None,
+        longtail: Any = None,
     ):
         self.files = town_files(town)
         self.town = self.files.name
@@ -108,6 +121,11 @@ class DriveVLMSumoEnv(gym.Env):
             if isinstance(termination, TerminationConfig)
             else build(TerminationConfig, termination, "termination"),
             sim=sim if isinstance(sim, SimConfig) else build(SimConfig, sim, "sim"),
+            longtail=longtail
+            if isinstance(longtail, LongTailConfig)
+            else LONGTAIL_PRESET
+            if longtail is None and self.density == "longtail"
+            else build(LongTailConfig, longtail, "longtail"),
         )
         if max_steps is not None:
             self.cfg = replace(
@@ -175,7 +193,8 @@ class DriveVLMSumoEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         rng = self.np_random
-        self.session.load(int(rng.integers(1, 2**31 - 1)))
+        sumo_seed = int(rng.integers(1, 2**31 - 1))
+        self.session.load(sumo_seed)
         self.traffic = TrafficManager(
             self.network,
             self.counts,
@@ -197,6 +216,12 @@ class DriveVLMSumoEnv(gym.Env):
             first = planned
             chained = None
         self.tracker = RouteTracker(first, chained)
+        lt = self.cfg.longtail
+        self.longtail = (
+            LongTailEvents(lt, self.traffic, sumo_seed, self.cfg.sim.spawn_distance_m)
+            if lt.enabled
+            else None
+        )
         sp = self.points[first.start]
         state = EgoState(sp.x, sp.y, math.radians(90.0 - sp.angle), 0.0)
         self.ego.insert(state, list(first.edges), lane_index(sp.lane), sp.pos)
@@ -245,6 +270,11 @@ class DriveVLMSumoEnv(gym.Env):
         self.traffic.maintain(ego_xy, others=1)
         self.traffic.roam(ego_xy)
         self.yielding.update(self.snapshot, self.ego.footprint(), ego_xy, self.ego.state.speed)
+        if self.longtail is not None:
+            travelled = math.hypot(ego_xy[0] - prev_x, ego_xy[1] - prev_y)
+            nxt = self.tracker.next
+            edges = [*self.tracker.route.edges, *(nxt.edges if nxt is not None else ())]
+            self.longtail.step(self.snapshot, self.ego.state, travelled, edges, dt)
         self.session.step()
         t2 = time.perf_counter()
         background = self._background_collisions()
@@ -505,11 +535,10 @@ class DriveVLMSumoEnv(gym.Env):
     def actor_counts(self) -> dict[str, int]:
         """How many actors of each class are in the whole network now (ego excluded)."""
         counts = dict.fromkeys(ACTOR_CLASSES, 0)
-        names = {"c": "vehicle", "m": "motorcycle", "b": "bicycle"}
-        for v in libsumo.vehicle.getIDList():
-            if v[0] in names:
-                counts[names[v[0]]] += 1
-        counts["pedestrian"] = libsumo.person.getIDCount()
+        for a in (*libsumo.vehicle.getIDList(), *libsumo.person.getIDList()):
+            k = PREFIX_CLASS.get(a[0])
+            if k is not None and NAMES[k] in counts:
+                counts[NAMES[k]] += 1
         return counts
 
     def render(self):

@@ -11,7 +11,7 @@ import numpy as np
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.render.town_map import CROSSWALK, SIDEWALK
-from drivevlm_sumo.sim.snapshot import PEDESTRIAN
+from drivevlm_sumo.sim.snapshot import IS_PERSON
 
 POLICIES = ("autopilot", "stationary", "random")
 
@@ -96,6 +96,7 @@ class Autopilot:
         path = np.vstack([[0.0, 0.0], wp])
         seg_s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
         surface = env.surfaces.label_at(snap.xy[ahead])
+        waiting = env.yielding.capped
         best = math.inf
         for i, label in zip(ahead, surface, strict=True):
             p = np.array([xe[i], ye[i]])
@@ -103,9 +104,9 @@ class Autopilot:
             lateral = float(np.hypot(*(path[k] - p)))
             half_w = 0.5 * snap.size[i, 1] + 0.5 * env.cfg.ego.width_m + 0.5
             gap = seg_s[k] - 0.5 * env.cfg.ego.length_m - 0.5 * snap.size[i, 0]
-            if snap.cls[i] == PEDESTRIAN:
-                if label == SIDEWALK:
-                    continue  # on the kerb: no conflict
+            if IS_PERSON[snap.cls[i]]:
+                if label == SIDEWALK or snap.ids[i] in waiting:
+                    continue  # on the kerb, or waiting for the ego (env yielding): go on
                 if label == CROSSWALK and lateral < 6.0:
                     # someone on the crossing: wait before it, never on it (SUMO pedestrians
                     # have priority there and walk on)

@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pandas as pd
 
-EXTERNAL_CLASSES = ("pedestrian", "bicycle", "motorcycle")  # ExtCol counts these
+EXTERNAL_CLASSES = ("pedestrian", "bicycle", "motorcycle", "animal")  # ExtCol counts these
 METRIC_COLUMNS = (
     "AS",
     "TD",
@@ -46,7 +46,7 @@ def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
       per km, counting the episode's collision once); NaN for an episode without one
     - TCF_pooled, DCF_pooled: this episode's collisions per 1000 steps and per km
     - ICT: NaN here; ``with_collision_intervals`` fills it from a log of episodes in order
-    - ExtCol: collisions with pedestrians, bicycles and motorcycles; VehCol: the others
+    - ExtCol: collisions with pedestrians, bicycles, motorcycles and animals; VehCol: the others
       (vehicles and static infrastructure)
     - red_lights: red lights the ego passed; RLV: per km
     - BgCol: collisions SUMO reported between background actors (not the ego)

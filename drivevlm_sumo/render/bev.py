@@ -14,14 +14,15 @@ from typing import Any
 import cv2
 import numpy as np
 
-from drivevlm_sumo.config import ACTOR_CLASSES, BEVConfig
+from drivevlm_sumo.actors import CLASSES
+from drivevlm_sumo.config import BEVConfig
 from drivevlm_sumo.render.town_map import PALETTE, TownMap
 from drivevlm_sumo.sim.snapshot import CLASS_SIZE, Snapshot
 
 SHIFT = 2  # cv2 fixed-point bits for sub-pixel drawing
 cv2.setNumThreads(1)  # per-call thread wake-ups cost more than 224 x 224 images gain
 TL_COLOURS = {"r": PALETTE["tl_red"], "y": PALETTE["tl_yellow"], "g": PALETTE["tl_green"]}
-CLASS_COLOURS = [PALETTE[c] for c in ACTOR_CLASSES]
+CLASS_COLOURS = [c.colour for c in CLASSES]
 MIN_DRAWN_M = 0.8  # pedestrians would be a pixel wide otherwise
 
 
@@ -101,7 +102,7 @@ class BEVRenderer:
             b = np.array([cx - k * (s * ex - c * ey), cy + k * (c * ex + s * ey)])
             px = (route_ahead @ a.T + b).astype(np.int32)
             cv2.polylines(img, [px], False, PALETTE["route"], width, cv2.LINE_8, SHIFT)
-        polys: list[list] = [[], [], [], []]
+        polys: list[list] = [[] for _ in CLASS_COLOURS]
         for x, y, _, ayaw, _, kls in snap.rows:
             dx, dy = x - ex, y - ey
             if abs(dx) > radius or abs(dy) > radius:

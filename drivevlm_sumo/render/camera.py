@@ -18,14 +18,15 @@ from typing import Any
 import cv2
 import numpy as np
 
+from drivevlm_sumo.actors import CLASSES
 from drivevlm_sumo.config import CameraConfig
 from drivevlm_sumo.render.town_map import PALETTE, TownMap
 from drivevlm_sumo.sim.snapshot import Snapshot
 
 SKY = (150, 190, 235)
-COCO_NAMES = ("car", "motorcycle", "bicycle", "person")  # per snapshot class
-CLASS_HEIGHT = (1.5, 1.5, 1.7, 1.75)  # metres, riders included
-CLASS_COLOURS = [PALETTE[c] for c in ("vehicle", "motorcycle", "bicycle", "pedestrian")]
+COCO_NAMES = tuple(c.coco for c in CLASSES)  # per snapshot class
+CLASS_HEIGHT = tuple(c.height_m for c in CLASSES)  # metres, riders included
+CLASS_COLOURS = [c.colour for c in CLASSES]
 TL_COLOURS = {"r": PALETTE["tl_red"], "y": PALETTE["tl_yellow"], "g": PALETTE["tl_green"]}
 MAX_BOXES = 255  # nearest boxes kept (id 0 is "no actor")
 TL_BOX = (0.4, 0.4, 2.6, 3.6)  # length, width, bottom and top height (m) of a signal head
@@ -401,7 +402,8 @@ class CameraRenderer:
         return polys or None
 
 
-_SIZES = [(4.5, 1.8), (2.2, 0.8), (1.8, 0.65), (0.5, 0.5)]  # drawn footprint per class
+MIN_DRAWN_M = 0.5  # a walker's box is drawn at least this long and wide
+_SIZES = [(max(c.length_m, MIN_DRAWN_M), max(c.width_m, MIN_DRAWN_M)) for c in CLASSES]
 
 
 def _clip_near(pts: list[tuple], near: float) -> list[tuple]:

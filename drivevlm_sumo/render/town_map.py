@@ -11,6 +11,7 @@ import cv2
 import numpy as np
 from shapely.geometry import LineString, Polygon
 
+from drivevlm_sumo.actors import CLASSES
 from drivevlm_sumo.nets.geometry import RoadNetwork
 
 OFFROAD, SIDEWALK, ROAD, CROSSWALK = 0, 1, 2, 3
@@ -27,10 +28,7 @@ PALETTE = {  # RGB, one colour per BEV layer (SPEC §5)
     "tl_yellow": (255, 120, 0),
     "tl_green": (0, 255, 0),
     "route": (0, 200, 200),
-    "vehicle": (0, 80, 255),
-    "motorcycle": (255, 0, 200),
-    "bicycle": (120, 0, 255),
-    "pedestrian": (255, 150, 150),
+    **{c.name: c.colour for c in CLASSES},
     "ego": (255, 255, 255),
 }
 LABEL_COLOURS = np.array(

@@ -38,7 +38,8 @@ CRITICAL_CLASSES = (
     "zebra",
     "giraffe",
 )
-SUBJECT = {1: "A motorcycle", 2: "A cyclist", 3: "A pedestrian"}  # by snapshot class
+SUBJECT = {1: "A motorcycle", 2: "A cyclist", 3: "A pedestrian", 4: "An animal"}  # by class
+ANIMAL_DESCRIPTION = "An animal is on the road"
 IN_LANE_M = 1.75
 ALONG_LANE_RAD = math.radians(45)
 
@@ -51,6 +52,8 @@ def describe_actor(ctx, index: int) -> str | None:
     subject = SUBJECT.get(cls)
     if subject is None:
         return None
+    if subject == "An animal":
+        return ANIMAL_DESCRIPTION
     c, s = math.cos(st.yaw), math.sin(st.yaw)
     dx, dy = x - st.x, y - st.y
     ye = -s * dx + c * dy

@@ -9,15 +9,26 @@ import libsumo
 import numpy as np
 from libsumo import constants as tc
 
-from drivevlm_sumo.config import ACTOR_CLASSES
+from drivevlm_sumo.actors import (  # noqa: F401  (re-exported)
+    ANIMAL,
+    BICYCLE,
+    BY_PREFIX,
+    CLASSES,
+    MOTORCYCLE,
+    NAMES,
+    PEDESTRIAN,
+    VEHICLE,
+)
 
 EGO_ID = "ego"
-VEHICLE, MOTORCYCLE, BICYCLE, PEDESTRIAN = range(4)
-# vehicle ids start with a class letter (see traffic.py); persons ("p…") are pedestrians
-PREFIX_CLASS = {"c": VEHICLE, "m": MOTORCYCLE, "b": BICYCLE, "p": PEDESTRIAN}
+# actor ids start with their class's letter (actors.py)
+PREFIX_CLASS = BY_PREFIX
 # footprint (length, width) per class, as in vtypes.add.xml
-CLASS_SIZE = np.array([[4.5, 1.8], [2.2, 0.8], [1.8, 0.65], [0.3, 0.5]])
-HALF_OFFSET = (2.25, 1.1, 0.9, 0.0)  # front bumper to centre, per class
+CLASS_SIZE = np.array([[c.length_m, c.width_m] for c in CLASSES])
+# front bumper to centre: SUMO reports a vehicle's front bumper, a person's centre
+HALF_OFFSET = tuple(0.0 if c.person else 0.5 * c.length_m for c in CLASSES)
+IS_PERSON = tuple(c.person for c in CLASSES)
+__all__ = ["ANIMAL", "BICYCLE", "MOTORCYCLE", "PEDESTRIAN", "VEHICLE"]
 
 
 @dataclass
@@ -43,7 +54,7 @@ class Snapshot:
         return CLASS_SIZE[self.cls]
 
     def class_name(self, i: int) -> str:
-        return ACTOR_CLASSES[int(self.cls[i])]
+        return NAMES[int(self.cls[i])]
 
 
 CONTEXT_VARS = (tc.VAR_POSITION3D, tc.VAR_ANGLE, tc.VAR_SPEED)

@@ -275,9 +275,14 @@ class TrafficManager:
                 for _ in range(getattr(counts, kind) - present[prefix]):
                     added = self.add_vehicle(kind, focus, anywhere)
                     self.replaced += added and not anywhere
-        for _ in range(counts.pedestrian - libsumo.person.getIDCount()):
+        walkers = sum(1 for p in libsumo.person.getIDList() if p[0] == "p")  # not animals
+        for _ in range(counts.pedestrian - walkers):
             added = self.add_pedestrian(focus, anywhere)
             self.replaced += added and not anywhere
+
+    def forget_route(self, vid: str) -> None:
+        """Re-read a vehicle's route at the next roaming check (it was moved off it)."""
+        self._route_len.pop(vid, None)
 
     def drop_pending(self) -> None:
         """Withdraw the vehicles still waiting to enter (at the end of the warm-up: one of

@@ -23,4 +23,7 @@
            latAlignment="right" minGapLat="0.5" maxSpeedLat="1.0" color="40,180,80"/>
     <vType id="pedestrian" vClass="pedestrian" length="0.3" width="0.5" maxSpeed="1.5"
            color="240,60,200"/>
+    <!-- the long-tail events' dog (sim/longtail.py): a walker the size of a labrador -->
+    <vType id="dog" vClass="pedestrian" length="0.8" width="0.35" height="0.6" maxSpeed="4.0"
+           color="160,255,80"/>
 </additional>

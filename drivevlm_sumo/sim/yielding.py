@@ -29,7 +29,10 @@ conflict with the ego's: the internal lane it is on, or, while it is less than
 internal lane it will take. A vehicle whose next junction path is such a foe is held at
 its stop line (capped at sqrt(2 b (d - 0.5 m)), d the distance to it) when it must give way
 (its link has no priority) or when the ego is already inside the junction; one too close
-to stop goes on. A walker on a walking area whose next crossing is a foe waits there.
+to stop goes on. A walker on a walking area whose next crossing is a foe waits there
+while the ego moves (faster than ``WALKERS_WAIT_ABOVE_MPS``); an ego standing still lets
+it cross, as a driver who stops for a pedestrian does (holding it would leave both
+waiting for each other).
 """
 
 from __future__ import annotations
@@ -38,19 +41,21 @@ import math
 
 import libsumo
 
+from drivevlm_sumo.actors import CLASSES
 from drivevlm_sumo.config import SimConfig
 from drivevlm_sumo.sim.geometry2d import overlapping
-from drivevlm_sumo.sim.snapshot import CLASS_SIZE, EGO_ID, PEDESTRIAN, Snapshot
+from drivevlm_sumo.sim.snapshot import CLASS_SIZE, EGO_ID, IS_PERSON, PREFIX_CLASS, Snapshot
 
-# braking per class: the decel of vtypes.add.xml's car, motorcycle and bicycle (read once
-# here rather than from SUMO each step); pedestrians simply stop
-DECEL_MPS2 = (4.5, 6.0, 3.0, 2.0)
+# braking per class: its vType's decel (actors.py, read once rather than from SUMO each
+# step); persons simply stop
+DECEL_MPS2 = tuple(c.decel_mps2 for c in CLASSES)
 CLASS_LENGTH = [float(v) for v in CLASS_SIZE[:, 0]]
 CLASS_WIDTH = [float(v) for v in CLASS_SIZE[:, 1]]
 JUNCTION_GAP_S = 3.0  # the gap road users accept before a crossing vehicle arrives
 JUNCTION_MARGIN_M = 3.0
 JUNCTION_RANGE_M = 40.0  # actors this close to the junction's centre are checked
 STOP_LINE_GAP_M = 0.5
+WALKERS_WAIT_ABOVE_MPS = 1.0  # walkers wait only for an ego moving faster than this
 EMERGENCY_DECEL_MPS2 = 9.0  # vtypes.add.xml: a vehicle that cannot stop before the line goes
 
 
@@ -159,7 +164,9 @@ class EgoYielding:
             if math.hypot(x - jx, y - jy) > JUNCTION_RANGE_M:
                 continue
             try:
-                if cls == PEDESTRIAN:
+                if IS_PERSON[cls]:
+                    if ego_speed < WALKERS_WAIT_ABOVE_MPS:
+                        continue  # a standing ego lets walkers go (it waits for them)
                     road = libsumo.person.getRoadID(aid)
                     if road.startswith(":") and "_w" in road:
                         if libsumo.person.getNextEdge(aid) + "_0" in foes:
@@ -180,7 +187,7 @@ class EgoYielding:
         return caps
 
     def _cap(self, aid: str, v_cap: float) -> None:
-        pedestrian = aid[0] == "p"
+        pedestrian = IS_PERSON[PREFIX_CLASS[aid[0]]]
         try:
             if aid not in self.capped:
                 self.events += 1
@@ -200,7 +207,7 @@ class EgoYielding:
     def _release(self, aid: str) -> None:
         restore = self.capped.pop(aid)
         try:
-            if aid[0] == "p":
+            if IS_PERSON[PREFIX_CLASS[aid[0]]]:
                 libsumo.person.setSpeed(aid, restore)
             else:
                 libsumo.vehicle.setSpeed(aid, -1.0)
