@@ -7,8 +7,9 @@ only ``env.step`` is timed (the policy and resets are not), split per stage.
 
 Raw SUMO, two ways:
 - same simulation: the env's episodes replayed without the env: the same seeds, traffic
-  and ego actions, but each step only integrates the ego, tops up traffic and steps SUMO
-  (no snapshot, collisions, route tracking, BEV or info). The env/raw ratio is the env's
+  and ego actions, but each step only integrates the ego, tops up and roams the traffic
+  (its trips, as a route file would give them) and steps SUMO (no snapshot, yielding,
+  collisions, route tracking, BEV or info). The env/raw ratio is the env's
   own overhead.
 - traffic only: the same network and traffic counts with no ego at all.
 
@@ -43,12 +44,14 @@ def raw_sumo_rate(town: str, density: str, steps: int, seed: int) -> float:
     traffic = TrafficManager(network, resolve_density(density), np.random.default_rng(seed))
     xmin, ymin, xmax, ymax = network.net.getBoundary()
     focus = np.array([(xmin + xmax) / 2, (ymin + ymax) / 2])
-    for _ in range(50):
-        traffic.maintain(focus)
+    for k in range(50):
+        traffic.maintain(focus, anywhere=k == 0)
+        traffic.roam(focus)
         session.step()
     t0 = time.perf_counter()
     for _ in range(steps):
         traffic.maintain(focus)
+        traffic.roam(focus)
         session.step()
     rate = steps / (time.perf_counter() - t0)
     session.close()
@@ -111,6 +114,7 @@ def replay_rate(town: str, density: str, episodes: list[tuple[int, list]]) -> fl
         for steer, throttle in actions:
             env.ego.apply(float(steer), float(throttle), dt)
             env.traffic.maintain(env.ego.state.xy, others=1)
+            env.traffic.roam(env.ego.state.xy)  # the traffic's own trips, as in the env
             env.session.step()
         spent += time.perf_counter() - t0
         steps += len(actions)

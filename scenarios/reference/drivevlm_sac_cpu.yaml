@@ -19,8 +19,9 @@ train:
     speed_scale_kmh: 30.0
     waypoint_scale_m: 20.0
   # training episodes end after 15 s below 1 km/h instead of the paper's 90 s: with 90 s,
-  # nine tenths of the replay buffer were standing still (docs/learning.md, 9); the test
-  # protocol keeps 90 s (evaluation does not take a run's termination settings)
+  # 37-47 % of the last run's replay buffer was the 90 s of standing that ends a stuck
+  # episode (docs/learning.md, 9); the test protocol keeps 90 s (evaluation does not take
+  # a run's termination settings)
   env_kwargs:
     termination:
       stuck_time_s: 15.0
