@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="70.00,70.00,458.74,458.74" origBoundary="70.00,70.00,458.74,458.74" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-40.00,-60.00,460.00,458.74" origBoundary="-40.00,-60.00,460.00,458.74" projParameter="!"/>
 
     <edge id=":d1_0" function="internal">
         <lane id=":d1_0_0" index="0" disallow="pedestrian" speed="11.11" length="37.63" width="3.50" shape="453.48,429.36 451.27,439.21 446.52,446.52 439.21,451.27 429.36,453.48"/>
@@ -240,6 +240,50 @@
     <edge id=":five_w4" function="walkingarea">
         <lane id=":five_w4_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="323.00,312.00 321.00,312.00 312.00,321.00 312.00,323.00 315.36,322.69 318.11,321.78 320.25,320.25 321.78,318.11 322.69,315.36"/>
     </edge>
+    <edge id=":m1_0" function="internal">
+        <lane id=":m1_0_0" index="0" disallow="pedestrian" speed="13.89" length="29.09" width="3.50" shape="143.42,205.25 114.33,205.25"/>
+        <lane id=":m1_0_1" index="1" disallow="pedestrian" speed="13.89" length="29.09" width="3.50" shape="143.42,201.75 114.33,201.75"/>
+    </edge>
+    <edge id=":m1_2" function="internal">
+        <lane id=":m1_2_0" index="0" disallow="pedestrian" speed="11.91" length="4.69" width="3.50" shape="143.42,201.75 138.81,200.88"/>
+    </edge>
+    <edge id=":m1_8" function="internal">
+        <lane id=":m1_8_0" index="0" disallow="pedestrian" speed="11.91" length="24.81" width="3.50" shape="138.81,200.88 136.71,200.49 131.57,196.71 127.97,190.42 125.94,181.60"/>
+    </edge>
+    <edge id=":m1_3" function="internal">
+        <lane id=":m1_3_0" index="0" disallow="pedestrian" speed="10.27" length="21.68" width="3.50" shape="129.41,181.17 130.92,187.11 133.76,191.36 137.93,193.90 143.42,194.75"/>
+    </edge>
+    <edge id=":m1_4" function="internal">
+        <lane id=":m1_4_0" index="0" disallow="pedestrian" speed="11.08" length="30.74" width="3.50" shape="129.41,181.17 129.79,190.32 127.85,196.73 122.91,200.51 114.33,201.75"/>
+    </edge>
+    <edge id=":m1_5" function="internal">
+        <lane id=":m1_5_0" index="0" disallow="pedestrian" speed="9.16" length="16.58" width="3.50" shape="114.33,194.75 120.03,193.93 123.86,191.46 125.83,187.36 125.86,185.65"/>
+    </edge>
+    <edge id=":m1_6" function="internal">
+        <lane id=":m1_6_0" index="0" disallow="pedestrian" speed="13.89" length="29.09" width="3.50" shape="114.33,194.75 143.42,194.75"/>
+        <lane id=":m1_6_1" index="1" disallow="pedestrian" speed="13.89" length="29.09" width="3.50" shape="114.33,198.25 143.42,198.25"/>
+    </edge>
+    <edge id=":m1_9" function="internal">
+        <lane id=":m1_9_0" index="0" disallow="pedestrian" speed="9.16" length="4.04" width="3.50" shape="125.86,185.65 125.94,181.60"/>
+    </edge>
+    <edge id=":m1_c0" function="crossing" crossingEdges="m1_rW rW_m1">
+        <lane id=":m1_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="141.42,193.00 141.42,207.00" outlineShape="143.42,192.90 143.42,207.10 139.42,207.00 139.42,192.43 140.09,192.67"/>
+    </edge>
+    <edge id=":m1_c1" function="crossing" crossingEdges="m1_t0 t0_m1">
+        <lane id=":m1_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="124.45,183.81 131.39,182.94" outlineShape="124.20,181.82 131.15,180.95 131.25,180.94 131.91,184.63 132.01,184.88 124.18,185.85 124.31,185.24"/>
+    </edge>
+    <edge id=":m1_c2" function="crossing" crossingEdges="m1_w1 w1_m1">
+        <lane id=":m1_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="116.33,207.00 116.33,193.00" outlineShape="114.33,207.10 114.33,192.90 117.74,192.69 118.33,192.48 118.33,207.00"/>
+    </edge>
+    <edge id=":m1_w0" function="walkingarea">
+        <lane id=":m1_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.81" width="4.00" shape="118.33,207.00 114.33,207.00 114.33,209.00 143.42,209.00 143.42,207.00 139.42,207.00"/>
+    </edge>
+    <edge id=":m1_w1" function="walkingarea">
+        <lane id=":m1_w1_0" index="0" allow="pedestrian" speed="2.78" length="10.82" width="4.00" shape="143.42,193.00 143.42,191.00 133.13,180.71 131.15,180.95 131.91,184.63 133.18,187.65 134.97,189.99 137.27,191.66 140.09,192.67"/>
+    </edge>
+    <edge id=":m1_w2" function="walkingarea">
+        <lane id=":m1_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.36" width="4.00" shape="124.20,181.82 122.22,182.07 114.33,191.00 114.33,193.00 117.74,192.69 120.44,191.76 122.43,190.21 123.73,188.03 124.31,185.24"/>
+    </edge>
     <edge id=":n1_0" function="internal">
         <lane id=":n1_0_0" index="0" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="218.00,335.25 182.00,335.25"/>
         <lane id=":n1_0_1" index="1" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="218.00,331.75 182.00,331.75"/>
@@ -301,97 +345,152 @@
     <edge id=":nw_w1" function="walkingarea">
         <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="79.23,321.05 80.49,319.51 78.95,320.77 79.00,320.84 79.04,320.89 79.08,320.92 79.11,320.96 79.16,321.00"/>
     </edge>
+    <edge id=":q1_0" function="internal">
+        <lane id=":q1_0_0" index="0" disallow="pedestrian" speed="11.55" length="16.42" width="3.50" shape="461.12,60.17 459.17,65.70 457.08,69.86 454.87,72.64 452.53,74.06"/>
+        <lane id=":q1_0_1" index="1" disallow="pedestrian" speed="11.29" length="16.42" width="3.50" shape="461.12,60.17 459.49,64.00 457.14,67.10 454.07,69.46 450.30,71.08"/>
+    </edge>
+    <edge id=":q1_2" function="internal">
+        <lane id=":q1_2_0" index="0" disallow="pedestrian" speed="8.73" length="15.72" width="3.50" shape="445.55,64.75 450.76,64.32 454.59,63.02 457.02,60.87 458.06,57.85"/>
+    </edge>
+    <edge id=":q1_c0" function="crossing" crossingEdges="q1_q3 q3_q1">
+        <lane id=":q1_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.76" width="4.00" shape="456.12,59.66 462.21,62.59" outlineShape="456.99,57.86 463.08,60.79 461.53,64.48 454.32,61.02 454.89,60.63 455.87,59.30"/>
+    </edge>
+    <edge id=":q1_w0" function="walkingarea">
+        <lane id=":q1_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.48" width="4.00" shape="454.00,75.44 454.58,77.36 456.45,76.45 458.23,74.90 459.92,72.70 461.51,69.86 463.01,66.37 464.41,62.23 462.50,61.65 463.08,60.79 461.40,64.80 459.91,68.27 458.33,71.10 456.66,73.29 454.90,74.84"/>
+    </edge>
+    <edge id=":q1_w1" function="walkingarea">
+        <lane id=":q1_w1_0" index="0" allow="pedestrian" speed="2.78" length="10.05" width="4.00" shape="456.99,57.86 454.49,55.80 454.04,57.39 453.04,58.69 451.48,59.70 449.37,60.42 446.71,60.86 443.48,61.00 443.48,61.00 443.48,63.00 448.69,62.85 451.30,62.41 453.36,61.67 454.89,60.63 455.87,59.30"/>
+    </edge>
+    <edge id=":q2_0" function="internal">
+        <lane id=":q2_0_0" index="0" disallow="pedestrian" speed="8.73" length="15.71" width="3.50" shape="342.15,-58.06 339.13,-57.02 336.98,-54.59 335.68,-50.76 335.25,-45.55"/>
+        <lane id=":q2_0_1" index="1" disallow="pedestrian" speed="9.08" length="15.71" width="3.50" shape="342.15,-58.06 338.03,-57.09 334.96,-55.09 332.93,-52.07 331.96,-48.02"/>
+    </edge>
+    <edge id=":q2_2" function="internal">
+        <lane id=":q2_2_0" index="0" disallow="pedestrian" speed="11.55" length="16.81" width="3.50" shape="325.94,-52.53 327.36,-54.87 330.14,-57.08 334.30,-59.17 339.83,-61.12"/>
+    </edge>
+    <edge id=":q2_c0" function="crossing" crossingEdges="q2_q3 q3_q2">
+        <lane id=":q2_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.76" width="4.00" shape="337.41,-62.21 340.34,-56.12" outlineShape="339.21,-63.08 342.18,-56.90 340.70,-55.87 339.37,-54.89 338.98,-54.32 335.52,-61.53"/>
+    </edge>
+    <edge id=":q2_w0" function="walkingarea">
+        <lane id=":q2_w0_0" index="0" allow="pedestrian" speed="2.78" length="10.05" width="4.00" shape="337.00,-43.48 339.00,-43.48 339.14,-46.71 339.58,-49.37 340.30,-51.48 341.31,-53.04 342.61,-54.04 344.20,-54.49 344.01,-56.48 342.14,-56.99 340.70,-55.87 339.37,-54.89 338.33,-53.36 337.59,-51.30 337.15,-48.69"/>
+    </edge>
+    <edge id=":q2_w1" function="walkingarea">
+        <lane id=":q2_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.48" width="4.00" shape="339.21,-63.08 337.77,-64.41 333.63,-63.01 330.14,-61.51 327.30,-59.92 325.10,-58.23 323.55,-56.45 322.64,-54.58 322.64,-54.58 324.56,-54.00 325.16,-54.90 326.71,-56.66 328.90,-58.33 331.73,-59.91 335.20,-61.40"/>
+    </edge>
+    <edge id=":q3_0" function="internal">
+        <lane id=":q3_0_0" index="0" disallow="pedestrian" speed="11.11" length="0.74" width="3.50" shape="454.89,-54.37 454.75,-54.54 454.65,-54.65 454.54,-54.75 454.37,-54.89"/>
+    </edge>
+    <edge id=":q3_1" function="internal">
+        <lane id=":q3_1_0" index="0" disallow="pedestrian" speed="11.11" length="1.42" width="3.50" shape="456.59,-57.60 456.92,-57.33 457.13,-57.13 457.33,-56.92 457.60,-56.59"/>
+    </edge>
+    <edge id=":q3_c0" function="crossing" crossingEdges="q3_q1 q1_q3">
+        <lane id=":q3_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="457.68,-59.25 452.27,-54.81" outlineShape="458.95,-57.70 453.54,-53.26 452.49,-52.60 451.99,-51.99 453.46,-53.20 451.00,-56.35 456.41,-60.79 458.97,-60.49 457.70,-58.95 457.99,-58.71 458.20,-58.53 458.37,-58.37 458.53,-58.20 458.71,-57.99"/>
+    </edge>
+    <edge id=":q3_w0" function="walkingarea">
+        <lane id=":q3_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="453.26,-53.54 451.99,-51.99 453.54,-53.26 453.48,-53.33 453.44,-53.37 453.41,-53.41 453.37,-53.44 453.33,-53.48"/>
+    </edge>
+    <edge id=":q3_w1" function="walkingarea">
+        <lane id=":q3_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="458.95,-57.70 460.49,-58.97 460.20,-59.33 459.98,-59.58 459.79,-59.79 459.58,-59.98 459.33,-60.20 458.97,-60.49 457.70,-58.95 457.99,-58.71 458.20,-58.53 458.37,-58.37 458.53,-58.20 458.71,-57.99"/>
+    </edge>
     <edge id=":rE_0" function="internal">
-        <lane id=":rE_0_0" index="0" disallow="pedestrian" speed="10.42" length="21.06" width="3.50" shape="232.85,205.25 226.87,205.82 223.00,207.60 219.69,210.71 215.40,215.26"/>
+        <lane id=":rE_0_0" index="0" disallow="pedestrian" speed="11.11" length="21.01" width="3.50" shape="246.84,205.25 241.90,205.98 237.58,208.18 233.90,211.85 230.85,216.98"/>
+        <lane id=":rE_0_1" index="1" disallow="pedestrian" speed="11.11" length="25.57" width="3.50" shape="246.84,201.75 242.07,202.68 237.17,205.45 232.16,210.08 227.03,216.55"/>
     </edge>
-    <edge id=":rE_1" function="internal">
-        <lane id=":rE_1_0" index="0" disallow="pedestrian" speed="10.42" length="16.50" width="3.50" shape="215.40,184.74 220.24,189.12 224.76,192.25 228.85,194.07"/>
-        <lane id=":rE_1_1" index="1" disallow="pedestrian" speed="10.42" length="17.86" width="3.50" shape="215.40,184.74 221.55,190.65 226.51,194.87 228.85,196.44"/>
-    </edge>
-    <edge id=":rE_3" function="internal">
-        <lane id=":rE_3_0" index="0" disallow="pedestrian" speed="6.94" length="34.80" width="3.50" shape="215.40,184.74 221.12,192.37 223.03,200.00 221.12,207.63 215.40,215.26"/>
+    <edge id=":rE_2" function="internal">
+        <lane id=":rE_2_0" index="0" disallow="pedestrian" speed="11.11" length="16.97" width="3.50" shape="230.85,183.02 233.90,188.15 237.58,191.82 241.90,194.02 242.84,194.16"/>
+        <lane id=":rE_2_1" index="1" disallow="pedestrian" speed="11.11" length="19.10" width="3.50" shape="230.85,183.02 234.51,189.68 238.40,194.44 242.51,197.30 242.84,197.37"/>
     </edge>
     <edge id=":rE_4" function="internal">
-        <lane id=":rE_4_0" index="0" disallow="pedestrian" speed="10.42" length="4.06" width="3.50" shape="228.85,194.07 228.97,194.12 232.85,194.75"/>
-        <lane id=":rE_4_1" index="1" disallow="pedestrian" speed="10.42" length="4.43" width="3.50" shape="228.85,196.44 230.28,197.41 232.85,198.25"/>
+        <lane id=":rE_4_0" index="0" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="230.85,183.02 233.82,191.51 234.81,200.00 233.82,208.49 230.85,216.98"/>
+        <lane id=":rE_4_1" index="1" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="227.03,183.45 231.38,191.72 232.83,200.00 231.38,208.28 227.03,216.55"/>
+    </edge>
+    <edge id=":rE_6" function="internal">
+        <lane id=":rE_6_0" index="0" disallow="pedestrian" speed="11.11" length="4.04" width="3.50" shape="242.84,194.16 246.84,194.75"/>
+        <lane id=":rE_6_1" index="1" disallow="pedestrian" speed="11.11" length="4.10" width="3.50" shape="242.84,197.37 246.84,198.25"/>
     </edge>
     <edge id=":rE_c0" function="crossing" crossingEdges="rE_e1 e1_rE">
-        <lane id=":rE_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="230.85,193.00 230.85,207.00" outlineShape="232.85,192.90 232.85,207.10 228.85,207.24 228.85,192.20 230.53,192.74"/>
+        <lane id=":rE_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="244.84,193.00 244.84,207.00" outlineShape="246.84,192.90 246.84,207.10 243.83,207.30 242.84,207.62 242.84,192.38 243.83,192.70"/>
     </edge>
     <edge id=":rE_w0" function="walkingarea">
-        <lane id=":rE_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="217.36,215.77 218.78,217.18 232.85,209.00 232.85,207.00 228.85,207.24 225.95,207.99 223.71,209.26 221.70,211.08 219.49,213.48"/>
+        <lane id=":rE_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="232.82,216.89 234.64,217.73 246.84,209.00 246.84,207.00 243.83,207.30 241.06,208.19 238.54,209.68 236.26,211.77 234.22,214.45"/>
     </edge>
     <edge id=":rE_w1" function="walkingarea">
-        <lane id=":rE_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="232.85,193.00 232.85,191.00 218.78,182.82 217.36,184.23 219.72,186.41 222.66,188.78 225.44,190.63 228.06,191.95 230.53,192.74"/>
+        <lane id=":rE_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="246.84,193.00 246.84,191.00 234.64,182.27 232.82,183.11 234.22,185.55 236.26,188.23 238.54,190.32 241.06,191.81 243.83,192.70"/>
     </edge>
     <edge id=":rN_0" function="internal">
-        <lane id=":rN_0_0" index="0" disallow="pedestrian" speed="10.42" length="20.56" width="3.50" shape="194.75,232.85 194.12,228.97 192.25,224.76 189.12,220.24 184.74,215.40"/>
+        <lane id=":rN_0_0" index="0" disallow="pedestrian" speed="11.11" length="21.01" width="3.50" shape="194.75,246.84 194.02,241.90 191.82,237.58 188.15,233.90 183.02,230.85"/>
+        <lane id=":rN_0_1" index="1" disallow="pedestrian" speed="11.11" length="25.57" width="3.50" shape="198.25,246.84 197.32,242.07 194.55,237.17 189.92,232.16 183.45,227.03"/>
     </edge>
-    <edge id=":rN_1" function="internal">
-        <lane id=":rN_1_0" index="0" disallow="pedestrian" speed="10.42" length="16.50" width="3.50" shape="215.26,215.40 210.88,220.24 207.75,224.76 205.93,228.85"/>
-        <lane id=":rN_1_1" index="1" disallow="pedestrian" speed="10.42" length="17.86" width="3.50" shape="215.26,215.40 209.35,221.55 205.13,226.51 203.56,228.85"/>
-    </edge>
-    <edge id=":rN_3" function="internal">
-        <lane id=":rN_3_0" index="0" disallow="pedestrian" speed="6.94" length="34.80" width="3.50" shape="215.26,215.40 207.63,221.12 200.00,223.03 192.37,221.12 184.74,215.40"/>
+    <edge id=":rN_2" function="internal">
+        <lane id=":rN_2_0" index="0" disallow="pedestrian" speed="11.11" length="16.97" width="3.50" shape="216.98,230.85 211.85,233.90 208.18,237.58 205.98,241.90 205.84,242.84"/>
+        <lane id=":rN_2_1" index="1" disallow="pedestrian" speed="11.11" length="19.10" width="3.50" shape="216.98,230.85 210.32,234.51 205.56,238.40 202.70,242.51 202.63,242.84"/>
     </edge>
     <edge id=":rN_4" function="internal">
-        <lane id=":rN_4_0" index="0" disallow="pedestrian" speed="10.42" length="4.06" width="3.50" shape="205.93,228.85 205.88,228.97 205.25,232.85"/>
-        <lane id=":rN_4_1" index="1" disallow="pedestrian" speed="10.42" length="4.43" width="3.50" shape="203.56,228.85 202.59,230.28 201.75,232.85"/>
+        <lane id=":rN_4_0" index="0" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="216.98,230.85 208.49,233.82 200.00,234.81 191.51,233.82 183.02,230.85"/>
+        <lane id=":rN_4_1" index="1" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="216.55,227.03 208.28,231.38 200.00,232.83 191.72,231.38 183.45,227.03"/>
+    </edge>
+    <edge id=":rN_6" function="internal">
+        <lane id=":rN_6_0" index="0" disallow="pedestrian" speed="11.11" length="4.04" width="3.50" shape="205.84,242.84 205.25,246.84"/>
+        <lane id=":rN_6_1" index="1" disallow="pedestrian" speed="11.11" length="4.10" width="3.50" shape="202.63,242.84 201.75,246.84"/>
     </edge>
     <edge id=":rN_c0" function="crossing" crossingEdges="rN_n1 n1_rN">
-        <lane id=":rN_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="207.00,230.85 193.00,230.85" outlineShape="207.10,232.85 192.90,232.85 192.74,230.53 192.20,228.85 207.80,228.85 207.26,230.53"/>
+        <lane id=":rN_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="207.00,244.84 193.00,244.84" outlineShape="207.10,246.84 192.90,246.84 192.70,243.83 192.38,242.84 207.62,242.84 207.30,243.83"/>
     </edge>
     <edge id=":rN_w0" function="walkingarea">
-        <lane id=":rN_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="184.23,217.36 182.82,218.78 191.00,232.85 193.00,232.85 192.74,230.53 191.95,228.06 190.63,225.44 188.78,222.66 186.41,219.72"/>
+        <lane id=":rN_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="183.11,232.82 182.27,234.64 191.00,246.84 193.00,246.84 192.70,243.83 191.81,241.06 190.32,238.54 188.23,236.26 185.55,234.22"/>
     </edge>
     <edge id=":rN_w1" function="walkingarea">
-        <lane id=":rN_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="207.00,232.85 209.00,232.85 217.18,218.78 215.77,217.36 213.59,219.72 211.22,222.66 209.37,225.44 208.05,228.06 207.26,230.53"/>
+        <lane id=":rN_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="207.00,246.84 209.00,246.84 217.73,234.64 216.89,232.82 214.45,234.22 211.77,236.26 209.68,238.54 208.19,241.06 207.30,243.83"/>
     </edge>
     <edge id=":rS_0" function="internal">
-        <lane id=":rS_0_0" index="0" disallow="pedestrian" speed="10.42" length="20.56" width="3.50" shape="205.25,167.15 205.88,171.03 207.75,175.24 210.88,179.76 215.26,184.60"/>
+        <lane id=":rS_0_0" index="0" disallow="pedestrian" speed="11.11" length="21.01" width="3.50" shape="205.25,153.16 205.98,158.10 208.18,162.42 211.85,166.10 216.98,169.15"/>
+        <lane id=":rS_0_1" index="1" disallow="pedestrian" speed="11.11" length="25.57" width="3.50" shape="201.75,153.16 202.68,157.93 205.45,162.83 210.08,167.84 216.55,172.97"/>
     </edge>
-    <edge id=":rS_1" function="internal">
-        <lane id=":rS_1_0" index="0" disallow="pedestrian" speed="10.42" length="16.50" width="3.50" shape="184.74,184.60 189.12,179.76 192.25,175.24 194.07,171.15"/>
-        <lane id=":rS_1_1" index="1" disallow="pedestrian" speed="10.42" length="17.86" width="3.50" shape="184.74,184.60 190.65,178.45 194.87,173.49 196.44,171.15"/>
-    </edge>
-    <edge id=":rS_3" function="internal">
-        <lane id=":rS_3_0" index="0" disallow="pedestrian" speed="6.94" length="34.80" width="3.50" shape="184.74,184.60 192.37,178.88 200.00,176.97 207.63,178.88 215.26,184.60"/>
+    <edge id=":rS_2" function="internal">
+        <lane id=":rS_2_0" index="0" disallow="pedestrian" speed="11.11" length="16.97" width="3.50" shape="183.02,169.15 188.15,166.10 191.82,162.42 194.02,158.10 194.16,157.16"/>
+        <lane id=":rS_2_1" index="1" disallow="pedestrian" speed="11.11" length="19.10" width="3.50" shape="183.02,169.15 189.68,165.49 194.44,161.60 197.30,157.49 197.37,157.16"/>
     </edge>
     <edge id=":rS_4" function="internal">
-        <lane id=":rS_4_0" index="0" disallow="pedestrian" speed="10.42" length="4.06" width="3.50" shape="194.07,171.15 194.12,171.03 194.75,167.15"/>
-        <lane id=":rS_4_1" index="1" disallow="pedestrian" speed="10.42" length="4.43" width="3.50" shape="196.44,171.15 197.41,169.72 198.25,167.15"/>
+        <lane id=":rS_4_0" index="0" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="183.02,169.15 191.51,166.18 200.00,165.19 208.49,166.18 216.98,169.15"/>
+        <lane id=":rS_4_1" index="1" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="183.45,172.97 191.72,168.62 200.00,167.17 208.28,168.62 216.55,172.97"/>
+    </edge>
+    <edge id=":rS_6" function="internal">
+        <lane id=":rS_6_0" index="0" disallow="pedestrian" speed="11.11" length="4.04" width="3.50" shape="194.16,157.16 194.75,153.16"/>
+        <lane id=":rS_6_1" index="1" disallow="pedestrian" speed="11.11" length="4.10" width="3.50" shape="197.37,157.16 198.25,153.16"/>
     </edge>
     <edge id=":rS_c0" function="crossing" crossingEdges="rS_s1 s1_rS">
-        <lane id=":rS_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="193.00,169.15 207.00,169.15" outlineShape="192.90,167.15 207.10,167.15 207.26,169.47 207.80,171.15 192.20,171.15 192.74,169.47"/>
+        <lane id=":rS_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="193.00,155.16 207.00,155.16" outlineShape="192.90,153.16 207.10,153.16 207.30,156.17 207.62,157.16 192.38,157.16 192.70,156.17"/>
     </edge>
     <edge id=":rS_w0" function="walkingarea">
-        <lane id=":rS_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="215.77,182.64 217.18,181.22 209.00,167.15 207.00,167.15 207.26,169.47 208.05,171.94 209.37,174.56 211.22,177.34 213.59,180.28"/>
+        <lane id=":rS_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="216.89,167.18 217.73,165.36 209.00,153.16 207.00,153.16 207.30,156.17 208.19,158.94 209.68,161.46 211.77,163.74 214.45,165.78"/>
     </edge>
     <edge id=":rS_w1" function="walkingarea">
-        <lane id=":rS_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="193.00,167.15 191.00,167.15 182.82,181.22 184.23,182.64 186.41,180.28 188.78,177.34 190.63,174.56 191.95,171.94 192.74,169.47"/>
+        <lane id=":rS_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="193.00,153.16 191.00,153.16 182.27,165.36 183.11,167.18 185.55,165.78 188.23,163.74 190.32,161.46 191.81,158.94 192.70,156.17"/>
     </edge>
     <edge id=":rW_0" function="internal">
-        <lane id=":rW_0_0" index="0" disallow="pedestrian" speed="10.42" length="16.50" width="3.50" shape="184.60,215.26 179.76,210.88 175.24,207.75 171.15,205.93"/>
-        <lane id=":rW_0_1" index="1" disallow="pedestrian" speed="10.42" length="17.86" width="3.50" shape="184.60,215.26 178.45,209.35 173.49,205.13 171.15,203.56"/>
+        <lane id=":rW_0_0" index="0" disallow="pedestrian" speed="11.11" length="16.97" width="3.50" shape="169.15,216.98 166.10,211.85 162.42,208.18 158.10,205.98 157.16,205.84"/>
+        <lane id=":rW_0_1" index="1" disallow="pedestrian" speed="11.11" length="19.10" width="3.50" shape="169.15,216.98 165.49,210.32 161.60,205.56 157.49,202.70 157.16,202.63"/>
     </edge>
     <edge id=":rW_2" function="internal">
-        <lane id=":rW_2_0" index="0" disallow="pedestrian" speed="6.94" length="34.80" width="3.50" shape="184.60,215.26 178.88,207.63 176.97,200.00 178.88,192.37 184.60,184.74"/>
+        <lane id=":rW_2_0" index="0" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="169.15,216.98 166.18,208.49 165.19,200.00 166.18,191.51 169.15,183.02"/>
+        <lane id=":rW_2_1" index="1" disallow="pedestrian" speed="8.33" length="35.30" width="3.50" shape="172.97,216.55 168.62,208.28 167.17,200.00 168.62,191.72 172.97,183.45"/>
+    </edge>
+    <edge id=":rW_6" function="internal">
+        <lane id=":rW_6_0" index="0" disallow="pedestrian" speed="11.11" length="4.04" width="3.50" shape="157.16,205.84 153.16,205.25"/>
+        <lane id=":rW_6_1" index="1" disallow="pedestrian" speed="11.11" length="4.10" width="3.50" shape="157.16,202.63 153.16,201.75"/>
     </edge>
     <edge id=":rW_4" function="internal">
-        <lane id=":rW_4_0" index="0" disallow="pedestrian" speed="10.42" length="4.06" width="3.50" shape="171.15,205.93 171.03,205.88 167.15,205.25"/>
-        <lane id=":rW_4_1" index="1" disallow="pedestrian" speed="10.42" length="4.43" width="3.50" shape="171.15,203.56 169.72,202.59 167.15,201.75"/>
+        <lane id=":rW_4_0" index="0" disallow="pedestrian" speed="11.11" length="21.01" width="3.50" shape="153.16,194.75 158.10,194.02 162.42,191.82 166.10,188.15 169.15,183.02"/>
+        <lane id=":rW_4_1" index="1" disallow="pedestrian" speed="11.11" length="25.57" width="3.50" shape="153.16,198.25 157.93,197.32 162.83,194.55 167.84,189.92 172.97,183.45"/>
     </edge>
-    <edge id=":rW_3" function="internal">
-        <lane id=":rW_3_0" index="0" disallow="pedestrian" speed="10.42" length="20.56" width="3.50" shape="167.15,194.75 171.03,194.12 175.24,192.25 179.76,189.12 184.60,184.74"/>
-    </edge>
-    <edge id=":rW_c0" function="crossing" crossingEdges="rW_w1 w1_rW">
-        <lane id=":rW_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="169.15,207.00 169.15,193.00" outlineShape="167.15,207.10 167.15,192.90 169.47,192.74 171.15,192.20 171.15,207.80 169.47,207.26"/>
+    <edge id=":rW_c0" function="crossing" crossingEdges="rW_m1 m1_rW">
+        <lane id=":rW_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="155.16,207.00 155.16,193.00" outlineShape="153.16,207.10 153.16,192.90 156.17,192.70 157.16,192.38 157.16,207.62 156.17,207.30"/>
     </edge>
     <edge id=":rW_w0" function="walkingarea">
-        <lane id=":rW_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="167.15,207.00 167.15,209.00 181.22,217.18 182.64,215.77 180.28,213.59 177.34,211.22 174.56,209.37 171.94,208.05 169.47,207.26"/>
+        <lane id=":rW_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="153.16,207.00 153.16,209.00 165.36,217.73 167.18,216.89 165.78,214.45 163.74,211.77 161.46,209.68 158.94,208.19 156.17,207.30"/>
     </edge>
     <edge id=":rW_w1" function="walkingarea">
-        <lane id=":rW_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.73" width="4.00" shape="182.64,184.23 181.22,182.82 167.15,191.00 167.15,193.00 169.47,192.74 171.94,191.95 174.56,190.63 177.34,188.78 180.28,186.41"/>
+        <lane id=":rW_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.16" width="4.00" shape="167.18,183.11 165.36,182.27 153.16,191.00 153.16,193.00 156.17,192.70 158.94,191.81 161.46,190.32 163.74,188.23 165.78,185.55"/>
     </edge>
     <edge id=":s1_0" function="internal">
         <lane id=":s1_0_0" index="0" disallow="pedestrian" speed="9.55" length="16.52" width="3.50" shape="194.75,88.00 193.95,82.42 191.56,78.44 187.58,76.05 186.00,75.82"/>
@@ -438,38 +537,156 @@
         <lane id=":s1_w2_0" index="0" allow="pedestrian" speed="2.78" length="23.42" width="4.00" shape="214.00,63.00 218.00,63.00 218.00,61.00 182.00,61.00 182.00,63.00 186.00,63.00"/>
     </edge>
     <edge id=":se_0" function="internal">
-        <lane id=":se_0_0" index="0" disallow="pedestrian" speed="13.89" length="1.08" width="3.50" shape="322.40,78.12 322.26,77.95 322.16,77.84 322.05,77.74 321.88,77.60"/>
-        <lane id=":se_0_1" index="1" disallow="pedestrian" speed="13.89" length="1.08" width="3.50" shape="325.11,75.90 324.84,75.57 324.64,75.36 324.43,75.16 324.10,74.89"/>
+        <lane id=":se_0_0" index="0" disallow="pedestrian" speed="9.55" length="16.52" width="3.50" shape="324.75,88.00 323.95,82.42 321.56,78.44 317.58,76.05 316.00,75.82"/>
     </edge>
-    <edge id=":se_2" function="internal">
-        <lane id=":se_2_0" index="0" disallow="pedestrian" speed="13.89" length="2.46" width="3.50" shape="328.55,69.48 329.19,70.01 329.61,70.39 329.99,70.81 330.52,71.45"/>
-        <lane id=":se_2_1" index="1" disallow="pedestrian" speed="13.89" length="2.46" width="3.50" shape="326.33,72.19 326.81,72.59 327.12,72.88 327.41,73.19 327.81,73.67"/>
+    <edge id=":se_1" function="internal">
+        <lane id=":se_1_0" index="0" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="324.75,88.00 324.75,52.00"/>
+        <lane id=":se_1_1" index="1" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="328.25,88.00 328.25,52.00"/>
+    </edge>
+    <edge id=":se_3" function="internal">
+        <lane id=":se_3_0" index="0" disallow="pedestrian" speed="11.77" length="6.07" width="3.50" shape="328.25,88.00 329.11,81.99"/>
+    </edge>
+    <edge id=":se_16" function="internal">
+        <lane id=":se_16_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" width="3.50" shape="316.00,75.82 312.00,75.25"/>
+    </edge>
+    <edge id=":se_17" function="internal">
+        <lane id=":se_17_0" index="0" disallow="pedestrian" speed="11.77" length="25.78" width="3.50" shape="329.11,81.99 329.48,79.36 333.19,73.19 339.36,69.48 348.00,68.25"/>
+    </edge>
+    <edge id=":se_4" function="internal">
+        <lane id=":se_4_0" index="0" disallow="pedestrian" speed="9.55" length="16.52" width="3.50" shape="348.00,75.25 342.42,76.05 338.44,78.44 336.05,82.42 335.82,84.00"/>
+    </edge>
+    <edge id=":se_5" function="internal">
+        <lane id=":se_5_0" index="0" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="348.00,75.25 312.00,75.25"/>
+        <lane id=":se_5_1" index="1" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="348.00,71.75 312.00,71.75"/>
+    </edge>
+    <edge id=":se_7" function="internal">
+        <lane id=":se_7_0" index="0" disallow="pedestrian" speed="11.77" length="6.07" width="3.50" shape="348.00,71.75 341.99,70.89"/>
+    </edge>
+    <edge id=":se_18" function="internal">
+        <lane id=":se_18_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" width="3.50" shape="335.82,84.00 335.25,88.00"/>
+    </edge>
+    <edge id=":se_19" function="internal">
+        <lane id=":se_19_0" index="0" disallow="pedestrian" speed="11.77" length="25.78" width="3.50" shape="341.99,70.89 339.36,70.52 333.19,66.81 329.48,60.64 328.25,52.00"/>
+    </edge>
+    <edge id=":se_8" function="internal">
+        <lane id=":se_8_0" index="0" disallow="pedestrian" speed="9.55" length="16.52" width="3.50" shape="335.25,52.00 336.05,57.58 338.44,61.56 342.42,63.95 344.00,64.18"/>
+    </edge>
+    <edge id=":se_9" function="internal">
+        <lane id=":se_9_0" index="0" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="335.25,52.00 335.25,88.00"/>
+        <lane id=":se_9_1" index="1" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="331.75,52.00 331.75,88.00"/>
+    </edge>
+    <edge id=":se_11" function="internal">
+        <lane id=":se_11_0" index="0" disallow="pedestrian" speed="11.77" length="6.07" width="3.50" shape="331.75,52.00 330.89,58.01"/>
+    </edge>
+    <edge id=":se_20" function="internal">
+        <lane id=":se_20_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" width="3.50" shape="344.00,64.18 348.00,64.75"/>
+    </edge>
+    <edge id=":se_21" function="internal">
+        <lane id=":se_21_0" index="0" disallow="pedestrian" speed="11.77" length="25.78" width="3.50" shape="330.89,58.01 330.52,60.64 326.81,66.81 320.64,70.52 312.00,71.75"/>
+    </edge>
+    <edge id=":se_12" function="internal">
+        <lane id=":se_12_0" index="0" disallow="pedestrian" speed="9.55" length="16.52" width="3.50" shape="312.00,64.75 317.58,63.95 321.56,61.56 323.95,57.58 324.18,56.00"/>
+    </edge>
+    <edge id=":se_13" function="internal">
+        <lane id=":se_13_0" index="0" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="312.00,64.75 348.00,64.75"/>
+        <lane id=":se_13_1" index="1" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="312.00,68.25 348.00,68.25"/>
+    </edge>
+    <edge id=":se_15" function="internal">
+        <lane id=":se_15_0" index="0" disallow="pedestrian" speed="11.77" length="6.07" width="3.50" shape="312.00,68.25 318.01,69.11"/>
+    </edge>
+    <edge id=":se_22" function="internal">
+        <lane id=":se_22_0" index="0" disallow="pedestrian" speed="9.55" length="4.04" width="3.50" shape="324.18,56.00 324.75,52.00"/>
+    </edge>
+    <edge id=":se_23" function="internal">
+        <lane id=":se_23_0" index="0" disallow="pedestrian" speed="11.77" length="25.78" width="3.50" shape="318.01,69.11 320.64,69.48 326.81,73.19 330.52,79.36 331.75,88.00"/>
     </edge>
     <edge id=":se_c0" function="crossing" crossingEdges="se_e1 e1_se">
-        <lane id=":se_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="330.60,68.80 319.78,77.68" outlineShape="331.95,70.28 321.05,79.23 320.00,79.89 319.51,80.49 321.05,79.23 318.51,76.13 329.34,67.25 330.92,66.58 329.66,68.13 330.17,68.55 330.55,68.87 330.85,69.15 331.13,69.45 331.45,69.83"/>
+        <lane id=":se_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="337.00,86.00 323.00,86.00" outlineShape="337.00,88.00 323.00,88.00 322.69,84.64 322.48,84.00 337.52,84.00 337.31,84.64"/>
+    </edge>
+    <edge id=":se_c1" function="crossing" crossingEdges="se_q1 q1_se">
+        <lane id=":se_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="346.00,63.00 346.00,77.00" outlineShape="348.00,63.00 348.00,77.10 344.64,77.31 344.00,77.52 344.00,62.48 344.64,62.69"/>
+    </edge>
+    <edge id=":se_c2" function="crossing" crossingEdges="se_q2 q2_se">
+        <lane id=":se_c2_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="323.00,54.00 337.00,54.00" outlineShape="323.00,52.00 337.00,52.00 337.31,55.36 337.52,56.00 322.48,56.00 322.69,55.36"/>
+    </edge>
+    <edge id=":se_c3" function="crossing" crossingEdges="se_s1 s1_se">
+        <lane id=":se_c3_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="314.00,77.00 314.00,63.00" outlineShape="312.00,77.10 312.00,63.00 315.36,62.69 316.00,62.48 316.00,77.52 315.36,77.31"/>
     </edge>
     <edge id=":se_w0" function="walkingarea">
-        <lane id=":se_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="320.77,78.95 319.51,80.49 321.05,79.23 321.00,79.16 320.96,79.11 320.92,79.08 320.89,79.04 320.84,79.00"/>
+        <lane id=":se_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="312.00,77.00 312.00,79.00 321.00,88.00 323.00,88.00 322.69,84.64 321.78,81.89 320.25,79.75 318.11,78.22 315.36,77.31"/>
     </edge>
     <edge id=":se_w1" function="walkingarea">
-        <lane id=":se_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.35" width="4.00" shape="331.87,70.34 333.42,69.08 332.94,68.49 332.58,68.07 332.26,67.74 331.93,67.42 331.51,67.06 330.92,66.58 329.66,68.13 330.17,68.55 330.55,68.87 330.85,69.15 331.13,69.45 331.45,69.83"/>
+        <lane id=":se_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="337.00,88.00 339.00,88.00 348.00,79.00 348.00,77.00 344.64,77.31 341.89,78.22 339.75,79.75 338.22,81.89 337.31,84.64"/>
+    </edge>
+    <edge id=":se_w2" function="walkingarea">
+        <lane id=":se_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="348.00,63.00 348.00,61.00 339.00,52.00 337.00,52.00 337.31,55.36 338.22,58.11 339.75,60.25 341.89,61.78 344.64,62.69"/>
+    </edge>
+    <edge id=":se_w3" function="walkingarea">
+        <lane id=":se_w3_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="323.00,52.00 321.00,52.00 312.00,61.00 312.00,63.00 315.36,62.69 318.11,61.78 320.25,60.25 321.78,58.11 322.69,55.36"/>
     </edge>
     <edge id=":sw_0" function="internal">
-        <lane id=":sw_0_0" index="0" disallow="pedestrian" speed="13.89" length="1.08" width="3.50" shape="78.12,77.60 77.95,77.74 77.84,77.84 77.74,77.95 77.60,78.12"/>
-        <lane id=":sw_0_1" index="1" disallow="pedestrian" speed="13.89" length="1.08" width="3.50" shape="75.90,74.89 75.57,75.16 75.36,75.36 75.16,75.57 74.89,75.90"/>
+        <lane id=":sw_0_0" index="0" disallow="pedestrian" speed="8.30" length="17.05" width="3.50" shape="64.75,90.17 63.91,83.93 61.39,80.52 57.19,79.94 55.07,80.75"/>
     </edge>
-    <edge id=":sw_2" function="internal">
-        <lane id=":sw_2_0" index="0" disallow="pedestrian" speed="13.89" length="2.46" width="3.50" shape="69.48,71.45 70.01,70.81 70.39,70.39 70.81,70.01 71.45,69.48"/>
-        <lane id=":sw_2_1" index="1" disallow="pedestrian" speed="13.89" length="2.46" width="3.50" shape="72.19,73.67 72.59,73.19 72.88,72.88 73.19,72.59 73.67,72.19"/>
+    <edge id=":sw_1" function="internal">
+        <lane id=":sw_1_0" index="0" disallow="pedestrian" speed="13.03" length="39.27" width="3.50" shape="64.75,90.17 66.20,79.05 70.56,71.11 77.83,66.34 88.00,64.75"/>
+        <lane id=":sw_1_1" index="1" disallow="pedestrian" speed="12.09" length="33.62" width="3.50" shape="68.25,90.17 69.48,80.58 73.19,73.73 79.36,69.62 88.00,68.25"/>
     </edge>
-    <edge id=":sw_c0" function="crossing" crossingEdges="sw_s1 s1_sw">
-        <lane id=":sw_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="68.80,69.40 77.68,80.22" outlineShape="70.28,68.05 79.23,78.95 79.89,80.00 80.49,80.49 79.23,78.95 76.13,81.49 67.25,70.66 66.58,69.08 68.13,70.34 68.55,69.83 68.87,69.45 69.15,69.15 69.45,68.87 69.83,68.55"/>
+    <edge id=":sw_9" function="internal">
+        <lane id=":sw_9_0" index="0" disallow="pedestrian" speed="8.30" length="4.04" width="3.50" shape="55.07,80.75 51.30,82.19"/>
+    </edge>
+    <edge id=":sw_3" function="internal">
+        <lane id=":sw_3_0" index="0" disallow="pedestrian" speed="9.93" length="18.31" width="3.50" shape="88.00,75.25 82.42,76.18 78.44,78.98 76.05,83.64 75.74,86.17"/>
+        <lane id=":sw_3_1" index="1" disallow="pedestrian" speed="11.06" length="23.95" width="3.50" shape="88.00,71.75 80.89,72.90 75.81,76.36 72.77,82.11 72.25,86.17"/>
+    </edge>
+    <edge id=":sw_5" function="internal">
+        <lane id=":sw_5_0" index="0" disallow="pedestrian" speed="12.50" length="38.53" width="3.50" shape="88.00,71.75 77.17,72.71 67.32,75.18 58.63,78.54 51.30,82.19"/>
+    </edge>
+    <edge id=":sw_10" function="internal">
+        <lane id=":sw_10_0" index="0" disallow="pedestrian" speed="9.93" length="4.03" width="3.50" shape="75.74,86.17 75.25,90.17"/>
+        <lane id=":sw_10_1" index="1" disallow="pedestrian" speed="11.06" length="4.03" width="3.50" shape="72.25,86.17 71.75,90.17"/>
+    </edge>
+    <edge id=":sw_6" function="internal">
+        <lane id=":sw_6_0" index="0" disallow="pedestrian" speed="12.50" length="40.83" width="3.50" shape="49.63,79.12 57.22,74.85 66.48,70.14 76.91,66.32 88.00,64.75"/>
+        <lane id=":sw_6_1" index="1" disallow="pedestrian" speed="12.50" length="40.83" width="3.50" shape="49.63,79.12 57.22,75.40 66.48,71.89 76.91,69.27 88.00,68.25"/>
+    </edge>
+    <edge id=":sw_8" function="internal">
+        <lane id=":sw_8_0" index="0" disallow="pedestrian" speed="10.03" length="31.48" width="3.50" shape="49.63,79.12 58.17,76.14 65.21,77.03 69.99,81.73 71.75,90.17"/>
+    </edge>
+    <edge id=":sw_c0" function="crossing" crossingEdges="sw_w1 w1_sw">
+        <lane id=":sw_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="77.00,88.17 63.00,88.17" outlineShape="77.10,90.17 63.00,90.17 62.70,86.56 62.56,86.17 77.30,86.17"/>
+    </edge>
+    <edge id=":sw_c1" function="crossing" crossingEdges="sw_s1 s1_sw">
+        <lane id=":sw_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="86.00,63.00 86.00,77.00" outlineShape="88.00,63.00 88.00,77.10 84.64,77.37 84.00,77.62 84.00,63.17"/>
+    </edge>
+    <edge id=":sw_c2" function="crossing" crossingEdges="sw_t0 t0_sw">
+        <lane id=":sw_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="53.90,82.77 50.55,76.62" outlineShape="52.14,83.73 48.79,77.58 52.25,75.57 55.86,82.20 55.46,82.26"/>
     </edge>
     <edge id=":sw_w0" function="walkingarea">
-        <lane id=":sw_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="78.95,79.23 80.49,80.49 79.23,78.95 79.16,79.00 79.11,79.04 79.08,79.08 79.04,79.11 79.00,79.16"/>
+        <lane id=":sw_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.99" width="4.00" shape="52.14,83.73 53.10,85.48 61.00,90.17 63.00,90.17 62.70,86.56 61.79,83.96 60.29,82.38 58.17,81.81 55.46,82.26"/>
     </edge>
     <edge id=":sw_w1" function="walkingarea">
-        <lane id=":sw_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.35" width="4.00" shape="70.34,68.13 69.08,66.58 68.49,67.06 68.07,67.42 67.74,67.74 67.42,68.07 67.06,68.49 66.58,69.08 68.13,70.34 68.55,69.83 68.87,69.45 69.15,69.15 69.45,68.87 69.83,68.55"/>
+        <lane id=":sw_w1_0" index="0" allow="pedestrian" speed="2.78" length="10.83" width="4.00" shape="77.00,90.17 79.00,90.17 88.00,79.00 88.00,77.00 84.64,77.37 81.89,78.46 79.75,80.29 78.22,82.86 77.31,86.15"/>
+    </edge>
+    <edge id=":sw_w2" function="walkingarea">
+        <lane id=":sw_w2_0" index="0" allow="pedestrian" speed="2.78" length="27.52" width="4.00" shape="88.00,63.00 88.00,61.00 82.16,61.77 75.09,63.78 67.46,66.62 59.93,69.85 53.16,73.07 47.83,75.83 48.79,77.58 56.62,73.02 62.47,69.35 67.44,66.54 72.62,64.55 79.11,63.38"/>
+    </edge>
+    <edge id=":t0_0" function="internal">
+        <lane id=":t0_0_0" index="0" disallow="pedestrian" speed="7.00" length="19.32" width="3.50" shape="-18.43,131.75,-2.59 -23.23,130.15,-1.90 -25.66,126.34,-1.29 -25.35,121.84,-0.68 -21.90,118.14"/>
+    </edge>
+    <edge id=":t0_1" function="internal">
+        <lane id=":t0_1_0" index="0" disallow="pedestrian" speed="6.53" length="2.61" width="3.50" shape="-20.23,121.21 -22.39,122.62,-0.41"/>
+    </edge>
+    <edge id=":t0_2" function="internal">
+        <lane id=":t0_2_0" index="0" disallow="pedestrian" speed="6.53" length="13.97" width="3.50" shape="-22.39,122.62,-0.41 -24.96,124.29,-0.89 -26.23,126.49,-1.29 -24.06,127.81,-1.70 -18.43,128.25,-2.59"/>
+    </edge>
+    <edge id=":t0_c0" function="crossing" crossingEdges="t0_m1 m1_t0">
+        <lane id=":t0_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="-20.42,126.50,-2.35 -20.42,133.50,-2.35" outlineShape="-18.42,126.40,-2.35 -18.42,133.60,-2.35 -18.43,133.62,-2.59 -18.43,133.50,-2.59 -18.42,133.50,-2.35 -21.12,132.44,-2.22 -22.18,131.10,-2.01 -22.42,130.81,-2.35 -22.42,125.72,-2.35 -20.89,123.66,-0.52 -21.27,123.89,-0.65 -22.34,124.83,-1.07 -22.59,125.56,-1.29 -22.02,126.08,-1.52 -21.45,126.21,-1.69"/>
+    </edge>
+    <edge id=":t0_w0" function="walkingarea">
+        <lane id=":t0_w0_0" index="0" allow="pedestrian" speed="2.78" length="13.20" width="4.00" shape="-22.74,116.60 -23.70,114.84 -25.97,117.55,-0.37 -26.68,121.71,-0.80 -26.07,126.45,-1.29 -24.34,130.90,-1.79 -21.72,134.21,-2.22 -18.43,135.50,-2.59 -18.43,133.50,-2.59 -18.42,133.50,-2.35 -21.12,132.44,-2.22 -23.27,129.74,-1.79 -24.68,126.09,-1.29 -25.18,122.22,-0.80 -24.60,118.82,-0.37"/>
+    </edge>
+    <edge id=":t0_w1" function="walkingarea">
+        <lane id=":t0_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.47" width="4.00" shape="-18.42,126.50,-2.35 -18.43,126.50,-2.59 -18.43,124.50,-2.59 -18.43,124.50 -19.39,122.74 -21.27,123.89,-0.65 -22.34,124.83,-1.07 -22.59,125.56,-1.29 -22.02,126.08,-1.52 -20.64,126.40,-1.94"/>
     </edge>
     <edge id=":w1_0" function="internal">
         <lane id=":w1_0_0" index="0" disallow="pedestrian" speed="13.89" length="36.00" width="3.50" shape="64.75,218.00 64.75,182.00"/>
@@ -508,7 +725,7 @@
     <edge id=":w1_c0" function="crossing" crossingEdges="w1_nw nw_w1">
         <lane id=":w1_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="77.00,216.00 63.00,216.00" outlineShape="77.10,218.00 63.00,218.00 63.00,214.00 77.52,214.00 77.31,214.64"/>
     </edge>
-    <edge id=":w1_c1" function="crossing" crossingEdges="w1_rW rW_w1">
+    <edge id=":w1_c1" function="crossing" crossingEdges="w1_m1 m1_w1">
         <lane id=":w1_c1_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="86.00,193.00 86.00,207.00" outlineShape="88.00,192.90 88.00,207.10 84.64,207.31 84.00,207.52 84.00,192.48 84.64,192.69"/>
     </edge>
     <edge id=":w1_c2" function="crossing" crossingEdges="w1_sw sw_w1">
@@ -572,14 +789,14 @@
         <lane id="e1_five_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="331.75,218.00 331.75,312.00"/>
     </edge>
     <edge id="e1_rE" from="e1" to="rE" priority="3">
-        <lane id="e1_rE_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="312.00,208.00 232.85,208.00"/>
-        <lane id="e1_rE_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="312.00,205.25 232.85,205.25"/>
-        <lane id="e1_rE_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="312.00,201.75 232.85,201.75"/>
+        <lane id="e1_rE_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="312.00,208.00 246.84,208.00"/>
+        <lane id="e1_rE_1" index="1" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="312.00,205.25 246.84,205.25"/>
+        <lane id="e1_rE_2" index="2" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="312.00,201.75 246.84,201.75"/>
     </edge>
-    <edge id="e1_se" from="e1" to="se" priority="2" shape="330.00,200.00 330.00,84.00 329.73,81.27 328.93,78.64 327.64,76.22 325.90,74.10">
-        <lane id="e1_se_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="322.00,182.00 322.00,84.39 321.85,82.84 321.50,81.71 320.95,80.68 320.28,79.86"/>
-        <lane id="e1_se_1" index="1" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="324.75,182.00 324.75,84.26 324.56,82.30 324.06,80.66 323.25,79.15 322.40,78.12"/>
-        <lane id="e1_se_2" index="2" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="328.25,182.00 328.25,84.09 328.01,81.61 327.31,79.31 326.18,77.20 325.11,75.90"/>
+    <edge id="e1_se" from="e1" to="se" priority="2">
+        <lane id="e1_se_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="322.00,182.00 322.00,88.00"/>
+        <lane id="e1_se_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="324.75,182.00 324.75,88.00"/>
+        <lane id="e1_se_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="328.25,182.00 328.25,88.00"/>
     </edge>
     <edge id="five_d1" from="five" to="d1" priority="1">
         <lane id="five_d1_0" index="0" allow="pedestrian" speed="11.11" length="126.57" width="2.00" shape="348.94,342.57 438.43,432.07"/>
@@ -603,6 +820,20 @@
         <lane id="five_y1_0" index="0" allow="pedestrian" speed="11.11" length="101.22" width="2.00" shape="334.50,352.28 334.50,444.55 334.73,446.73 335.32,448.59 336.29,450.29 337.51,451.68"/>
         <lane id="five_y1_1" index="1" disallow="pedestrian" speed="11.11" length="101.22" width="3.50" shape="331.75,352.28 331.75,444.69 332.02,447.30 332.79,449.70 334.04,451.90 335.45,453.50"/>
     </edge>
+    <edge id="m1_rW" from="m1" to="rW" priority="3">
+        <lane id="m1_rW_0" index="0" allow="pedestrian" speed="13.89" length="9.74" width="2.00" shape="143.42,192.00 153.16,192.00"/>
+        <lane id="m1_rW_1" index="1" disallow="pedestrian" speed="13.89" length="9.74" width="3.50" shape="143.42,194.75 153.16,194.75"/>
+        <lane id="m1_rW_2" index="2" disallow="pedestrian" speed="13.89" length="9.74" width="3.50" shape="143.42,198.25 153.16,198.25"/>
+    </edge>
+    <edge id="m1_t0" from="m1" to="t0" priority="1" shape="130.00,200.00 125.00,160.00 110.00,130.00,-6.00 10.00,130.00,-6.00 -40.00,130.00">
+        <lane id="m1_t0_0" index="0" allow="pedestrian" speed="11.11" length="179.37" width="2.00" shape="123.21,181.95 120.63,161.32 107.22,134.50,-6.00 10.00,134.50,-6.00 -18.43,134.50,-2.59"/>
+        <lane id="m1_t0_1" index="1" disallow="pedestrian" speed="11.11" length="179.37" width="3.50" shape="125.94,181.60 123.30,160.51 108.92,131.75,-6.00 10.00,131.75,-6.00 -18.43,131.75,-2.59"/>
+    </edge>
+    <edge id="m1_w1" from="m1" to="w1" priority="3">
+        <lane id="m1_w1_0" index="0" allow="pedestrian" speed="13.89" length="26.33" width="2.00" shape="114.33,208.00 88.00,208.00"/>
+        <lane id="m1_w1_1" index="1" disallow="pedestrian" speed="13.89" length="26.33" width="3.50" shape="114.33,205.25 88.00,205.25"/>
+        <lane id="m1_w1_2" index="2" disallow="pedestrian" speed="13.89" length="26.33" width="3.50" shape="114.33,201.75 88.00,201.75"/>
+    </edge>
     <edge id="n1_five" from="n1" to="five" priority="2">
         <lane id="n1_five_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="218.00,322.00 312.00,322.00"/>
         <lane id="n1_five_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="218.00,324.75 312.00,324.75"/>
@@ -614,9 +845,9 @@
         <lane id="n1_nw_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="182.00,331.75 83.91,331.75 80.93,331.45 77.97,330.55 75.24,329.10 73.67,327.81"/>
     </edge>
     <edge id="n1_rN" from="n1" to="rN" priority="3">
-        <lane id="n1_rN_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="192.00,312.00 192.00,232.85"/>
-        <lane id="n1_rN_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="194.75,312.00 194.75,232.85"/>
-        <lane id="n1_rN_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="198.25,312.00 198.25,232.85"/>
+        <lane id="n1_rN_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="192.00,312.00 192.00,246.84"/>
+        <lane id="n1_rN_1" index="1" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="194.75,312.00 194.75,246.84"/>
+        <lane id="n1_rN_2" index="2" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="198.25,312.00 198.25,246.84"/>
     </edge>
     <edge id="nw_n1" from="nw" to="n1" priority="2" shape="74.10,325.90 76.22,327.64 78.64,328.93 81.27,329.73 84.00,330.00 200.00,330.00">
         <lane id="nw_n1_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="79.86,320.28 80.68,320.95 81.71,321.50 82.84,321.85 84.39,322.00 182.00,322.00"/>
@@ -628,91 +859,143 @@
         <lane id="nw_w1_1" index="1" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="69.48,328.55 67.97,326.71 66.20,323.38 65.10,319.76 64.75,316.26 64.75,218.00"/>
         <lane id="nw_w1_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="72.19,326.33 70.90,324.76 69.45,322.03 68.55,319.07 68.25,316.09 68.25,218.00"/>
     </edge>
-    <edge id="rE_e1" from="rE" to="e1" priority="3">
-        <lane id="rE_e1_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="232.85,192.00 312.00,192.00"/>
-        <lane id="rE_e1_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="232.85,194.75 312.00,194.75"/>
-        <lane id="rE_e1_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="232.85,198.25 312.00,198.25"/>
+    <edge id="q1_q3" from="q1" to="q3" priority="1" shape="455.90,65.90 457.64,63.78 458.93,61.36 459.73,58.73 460.00,56.00 460.00,-46.00 459.73,-48.73 458.93,-51.36 457.64,-53.78 455.90,-55.90">
+        <lane id="q1_q3_0" index="0" allow="pedestrian" speed="11.11" length="111.16" width="2.00" shape="455.49,55.90 455.50,55.78 455.50,-45.78 455.30,-47.85 454.75,-49.63 453.88,-51.27 452.77,-52.63"/>
+        <lane id="q1_q3_1" index="1" disallow="pedestrian" speed="11.11" length="111.16" width="3.50" shape="458.06,57.85 458.25,55.91 458.25,-45.91 458.01,-48.39 457.31,-50.69 456.18,-52.80 454.89,-54.37"/>
     </edge>
-    <edge id="rE_rN" from="rE" to="rN" priority="3" shape="220.00,200.00 219.70,203.47 218.79,206.84 217.32,210.00 215.32,212.86 212.86,215.32 210.00,217.32 206.84,218.79 203.47,219.70 200.00,220.00">
-        <lane id="rE_rN_0" index="0" allow="pedestrian" speed="6.94" length="1.23" width="2.00" shape="218.07,216.48 216.48,218.07"/>
-        <lane id="rE_rN_1" index="1" disallow="pedestrian" speed="6.94" length="1.23" width="3.50" shape="215.40,215.26 215.26,215.40"/>
+    <edge id="q1_se" from="q1" to="se" priority="2" shape="455.90,65.90 453.78,67.64 451.36,68.93 448.73,69.73 446.00,70.00 330.00,70.00">
+        <lane id="q1_se_0" index="0" allow="pedestrian" speed="13.89" length="104.51" width="2.00" shape="454.29,76.40 450.30,77.61 446.39,78.00 348.00,78.00"/>
+        <lane id="q1_se_1" index="1" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="452.53,74.06 449.76,74.90 446.26,75.25 348.00,75.25"/>
+        <lane id="q1_se_2" index="2" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="450.30,71.08 449.07,71.45 446.09,71.75 348.00,71.75"/>
+    </edge>
+    <edge id="q2_q3" from="q2" to="q3" priority="1" shape="334.10,-55.90 336.22,-57.64 338.64,-58.93 341.27,-59.73 344.00,-60.00 446.00,-60.00 448.73,-59.73 451.36,-58.93 453.78,-57.64 455.90,-55.90">
+        <lane id="q2_q3_0" index="0" allow="pedestrian" speed="11.11" length="119.74" width="2.00" shape="338.06,-63.46 340.39,-64.16 343.78,-64.50 446.22,-64.50 449.61,-64.16 453.09,-63.11 456.29,-61.40 458.34,-59.72"/>
+        <lane id="q2_q3_1" index="1" disallow="pedestrian" speed="11.11" length="119.74" width="3.50" shape="339.83,-61.12 340.93,-61.45 343.91,-61.75 446.09,-61.75 449.07,-61.45 452.03,-60.55 454.76,-59.10 456.59,-57.60"/>
+    </edge>
+    <edge id="q2_se" from="q2" to="se" priority="2" shape="334.10,-55.90 332.36,-53.78 331.07,-51.36 330.27,-48.73 330.00,-46.00 330.00,70.00">
+        <lane id="q2_se_0" index="0" allow="pedestrian" speed="13.89" length="97.69" width="2.00" shape="338.00,-43.48 338.00,52.00"/>
+        <lane id="q2_se_1" index="1" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="335.25,-45.55 335.25,52.00"/>
+        <lane id="q2_se_2" index="2" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="331.96,-48.02 331.75,-45.91 331.75,52.00"/>
+    </edge>
+    <edge id="q3_q1" from="q3" to="q1" priority="1" shape="455.90,-55.90 457.64,-53.78 458.93,-51.36 459.73,-48.73 460.00,-46.00 460.00,56.00 459.73,58.73 458.93,61.36 457.64,63.78 455.90,65.90">
+        <lane id="q3_q1_0" index="0" allow="pedestrian" speed="11.11" length="119.74" width="2.00" shape="459.72,-58.34 461.40,-56.29 463.11,-53.09 464.16,-49.61 464.50,-46.22 464.50,56.22 464.16,59.61 463.46,61.94"/>
+        <lane id="q3_q1_1" index="1" disallow="pedestrian" speed="11.11" length="119.74" width="3.50" shape="457.60,-56.59 459.10,-54.76 460.55,-52.03 461.45,-49.07 461.75,-46.09 461.75,56.09 461.45,59.07 461.12,60.17"/>
+    </edge>
+    <edge id="q3_q2" from="q3" to="q2" priority="1" shape="455.90,-55.90 453.78,-57.64 451.36,-58.93 448.73,-59.73 446.00,-60.00 344.00,-60.00 341.27,-59.73 338.64,-58.93 336.22,-57.64 334.10,-55.90">
+        <lane id="q3_q2_0" index="0" allow="pedestrian" speed="11.11" length="111.16" width="2.00" shape="452.63,-52.77 451.27,-53.88 449.63,-54.75 447.85,-55.30 445.78,-55.50 344.22,-55.50 344.10,-55.49"/>
+        <lane id="q3_q2_1" index="1" disallow="pedestrian" speed="11.11" length="111.16" width="3.50" shape="454.37,-54.89 452.80,-56.18 450.69,-57.31 448.39,-58.01 445.91,-58.25 344.09,-58.25 342.15,-58.06"/>
+    </edge>
+    <edge id="rE_e1" from="rE" to="e1" priority="3">
+        <lane id="rE_e1_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="246.84,192.00 312.00,192.00"/>
+        <lane id="rE_e1_1" index="1" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="246.84,194.75 312.00,194.75"/>
+        <lane id="rE_e1_2" index="2" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="246.84,198.25 312.00,198.25"/>
+    </edge>
+    <edge id="rE_rN" from="rE" to="rN" priority="3" shape="230.00,200.00 229.54,205.21 228.19,210.26 225.98,215.00 222.98,219.28 219.28,222.98 215.00,225.98 210.26,228.19 205.21,229.54 200.00,230.00">
+        <lane id="rE_rN_0" index="0" allow="pedestrian" speed="8.33" length="19.50" width="2.00" shape="233.73,217.31 232.93,219.02 229.13,224.44 224.44,229.13 219.02,232.93 217.31,233.73"/>
+        <lane id="rE_rN_1" index="1" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="230.85,216.98 230.54,217.64 227.02,222.67 222.67,227.02 217.64,230.54 216.98,230.85"/>
+        <lane id="rE_rN_2" index="2" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="227.03,216.55 224.33,220.41 220.41,224.33 216.55,227.03"/>
     </edge>
     <edge id="rN_n1" from="rN" to="n1" priority="3">
-        <lane id="rN_n1_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="208.00,232.85 208.00,312.00"/>
-        <lane id="rN_n1_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="205.25,232.85 205.25,312.00"/>
-        <lane id="rN_n1_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="201.75,232.85 201.75,312.00"/>
+        <lane id="rN_n1_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="208.00,246.84 208.00,312.00"/>
+        <lane id="rN_n1_1" index="1" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="205.25,246.84 205.25,312.00"/>
+        <lane id="rN_n1_2" index="2" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="201.75,246.84 201.75,312.00"/>
     </edge>
-    <edge id="rN_rW" from="rN" to="rW" priority="3" shape="200.00,220.00 196.53,219.70 193.16,218.79 190.00,217.32 187.14,215.32 184.68,212.86 182.68,210.00 181.21,206.84 180.30,203.47 180.00,200.00">
-        <lane id="rN_rW_0" index="0" allow="pedestrian" speed="6.94" length="1.23" width="2.00" shape="183.52,218.07 181.93,216.48"/>
-        <lane id="rN_rW_1" index="1" disallow="pedestrian" speed="6.94" length="1.23" width="3.50" shape="184.74,215.40 184.60,215.26"/>
+    <edge id="rN_rW" from="rN" to="rW" priority="3" shape="200.00,230.00 194.79,229.54 189.74,228.19 185.00,225.98 180.72,222.98 177.02,219.28 174.02,215.00 171.81,210.26 170.46,205.21 170.00,200.00">
+        <lane id="rN_rW_0" index="0" allow="pedestrian" speed="8.33" length="19.50" width="2.00" shape="182.69,233.73 180.98,232.93 175.56,229.13 170.87,224.44 167.07,219.02 166.27,217.31"/>
+        <lane id="rN_rW_1" index="1" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="183.02,230.85 182.36,230.54 177.33,227.02 172.98,222.67 169.46,217.64 169.15,216.98"/>
+        <lane id="rN_rW_2" index="2" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="183.45,227.03 179.59,224.33 175.67,220.41 172.97,216.55"/>
     </edge>
-    <edge id="rS_rE" from="rS" to="rE" priority="3" shape="200.00,180.00 203.47,180.30 206.84,181.21 210.00,182.68 212.86,184.68 215.32,187.14 217.32,190.00 218.79,193.16 219.70,196.53 220.00,200.00">
-        <lane id="rS_rE_0" index="0" allow="pedestrian" speed="6.94" length="1.23" width="2.00" shape="216.48,181.93 218.07,183.52"/>
-        <lane id="rS_rE_1" index="1" disallow="pedestrian" speed="6.94" length="1.23" width="3.50" shape="215.26,184.60 215.40,184.74"/>
+    <edge id="rS_rE" from="rS" to="rE" priority="3" shape="200.00,170.00 205.21,170.46 210.26,171.81 215.00,174.02 219.28,177.02 222.98,180.72 225.98,185.00 228.19,189.74 229.54,194.79 230.00,200.00">
+        <lane id="rS_rE_0" index="0" allow="pedestrian" speed="8.33" length="19.50" width="2.00" shape="217.31,166.27 219.02,167.07 224.44,170.87 229.13,175.56 232.93,180.98 233.73,182.69"/>
+        <lane id="rS_rE_1" index="1" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="216.98,169.15 217.64,169.46 222.67,172.98 227.02,177.33 230.54,182.36 230.85,183.02"/>
+        <lane id="rS_rE_2" index="2" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="216.55,172.97 220.41,175.67 224.33,179.59 227.03,183.45"/>
     </edge>
     <edge id="rS_s1" from="rS" to="s1" priority="3">
-        <lane id="rS_s1_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="192.00,167.15 192.00,88.00"/>
-        <lane id="rS_s1_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="194.75,167.15 194.75,88.00"/>
-        <lane id="rS_s1_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="198.25,167.15 198.25,88.00"/>
+        <lane id="rS_s1_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="192.00,153.16 192.00,88.00"/>
+        <lane id="rS_s1_1" index="1" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="194.75,153.16 194.75,88.00"/>
+        <lane id="rS_s1_2" index="2" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="198.25,153.16 198.25,88.00"/>
     </edge>
-    <edge id="rW_rS" from="rW" to="rS" priority="3" shape="180.00,200.00 180.30,196.53 181.21,193.16 182.68,190.00 184.68,187.14 187.14,184.68 190.00,182.68 193.16,181.21 196.53,180.30 200.00,180.00">
-        <lane id="rW_rS_0" index="0" allow="pedestrian" speed="6.94" length="1.23" width="2.00" shape="181.93,183.52 183.52,181.93"/>
-        <lane id="rW_rS_1" index="1" disallow="pedestrian" speed="6.94" length="1.23" width="3.50" shape="184.60,184.74 184.74,184.60"/>
+    <edge id="rW_m1" from="rW" to="m1" priority="3">
+        <lane id="rW_m1_0" index="0" allow="pedestrian" speed="13.89" length="9.74" width="2.00" shape="153.16,208.00 143.42,208.00"/>
+        <lane id="rW_m1_1" index="1" disallow="pedestrian" speed="13.89" length="9.74" width="3.50" shape="153.16,205.25 143.42,205.25"/>
+        <lane id="rW_m1_2" index="2" disallow="pedestrian" speed="13.89" length="9.74" width="3.50" shape="153.16,201.75 143.42,201.75"/>
     </edge>
-    <edge id="rW_w1" from="rW" to="w1" priority="3">
-        <lane id="rW_w1_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="167.15,208.00 88.00,208.00"/>
-        <lane id="rW_w1_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="167.15,205.25 88.00,205.25"/>
-        <lane id="rW_w1_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="167.15,201.75 88.00,201.75"/>
+    <edge id="rW_rS" from="rW" to="rS" priority="3" shape="170.00,200.00 170.46,194.79 171.81,189.74 174.02,185.00 177.02,180.72 180.72,177.02 185.00,174.02 189.74,171.81 194.79,170.46 200.00,170.00">
+        <lane id="rW_rS_0" index="0" allow="pedestrian" speed="8.33" length="19.50" width="2.00" shape="166.27,182.69 167.07,180.98 170.87,175.56 175.56,170.87 180.98,167.07 182.69,166.27"/>
+        <lane id="rW_rS_1" index="1" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="169.15,183.02 169.46,182.36 172.98,177.33 177.33,172.98 182.36,169.46 183.02,169.15"/>
+        <lane id="rW_rS_2" index="2" disallow="pedestrian" speed="8.33" length="19.50" width="3.50" shape="172.97,183.45 175.67,179.59 179.59,175.67 183.45,172.97"/>
     </edge>
     <edge id="s1_rS" from="s1" to="rS" priority="3">
-        <lane id="s1_rS_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="208.00,88.00 208.00,167.15"/>
-        <lane id="s1_rS_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="205.25,88.00 205.25,167.15"/>
-        <lane id="s1_rS_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="201.75,88.00 201.75,167.15"/>
+        <lane id="s1_rS_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="208.00,88.00 208.00,153.16"/>
+        <lane id="s1_rS_1" index="1" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="205.25,88.00 205.25,153.16"/>
+        <lane id="s1_rS_2" index="2" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="201.75,88.00 201.75,153.16"/>
     </edge>
-    <edge id="s1_se" from="s1" to="se" priority="2" shape="200.00,70.00 316.00,70.00 318.73,70.27 321.36,71.07 323.78,72.36 325.90,74.10">
-        <lane id="s1_se_0" index="0" allow="pedestrian" speed="13.89" length="111.54" width="2.00" shape="218.00,62.00 316.39,62.00 320.30,62.39 324.43,63.64 328.24,65.67 330.29,67.35"/>
-        <lane id="s1_se_1" index="1" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="218.00,64.75 316.26,64.75 319.76,65.10 323.38,66.20 326.71,67.97 328.55,69.48"/>
-        <lane id="s1_se_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="218.00,68.25 316.09,68.25 319.07,68.55 322.03,69.45 324.76,70.90 326.33,72.19"/>
+    <edge id="s1_se" from="s1" to="se" priority="2">
+        <lane id="s1_se_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="218.00,62.00 312.00,62.00"/>
+        <lane id="s1_se_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="218.00,64.75 312.00,64.75"/>
+        <lane id="s1_se_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="218.00,68.25 312.00,68.25"/>
     </edge>
-    <edge id="s1_sw" from="s1" to="sw" priority="2" shape="200.00,70.00 84.00,70.00 81.27,70.27 78.64,71.07 76.22,72.36 74.10,74.10">
-        <lane id="s1_sw_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="182.00,78.00 84.39,78.00 82.84,78.15 81.71,78.50 80.68,79.05 79.86,79.72"/>
-        <lane id="s1_sw_1" index="1" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="182.00,75.25 84.26,75.25 82.30,75.44 80.66,75.94 79.15,76.75 78.12,77.60"/>
-        <lane id="s1_sw_2" index="2" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="182.00,71.75 84.09,71.75 81.61,71.99 79.31,72.69 77.20,73.82 75.90,74.89"/>
+    <edge id="s1_sw" from="s1" to="sw" priority="2">
+        <lane id="s1_sw_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="182.00,78.00 88.00,78.00"/>
+        <lane id="s1_sw_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="182.00,75.25 88.00,75.25"/>
+        <lane id="s1_sw_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="182.00,71.75 88.00,71.75"/>
     </edge>
-    <edge id="se_e1" from="se" to="e1" priority="2" shape="325.90,74.10 327.64,76.22 328.93,78.64 329.73,81.27 330.00,84.00 330.00,200.00">
-        <lane id="se_e1_0" index="0" allow="pedestrian" speed="13.89" length="111.54" width="2.00" shape="332.65,69.71 334.33,71.76 336.36,75.57 337.61,79.70 338.00,83.61 338.00,182.00"/>
-        <lane id="se_e1_1" index="1" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="330.52,71.45 332.03,73.29 333.80,76.62 334.90,80.24 335.25,83.74 335.25,182.00"/>
-        <lane id="se_e1_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="327.81,73.67 329.10,75.24 330.55,77.97 331.45,80.93 331.75,83.91 331.75,182.00"/>
+    <edge id="se_e1" from="se" to="e1" priority="2">
+        <lane id="se_e1_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="338.00,88.00 338.00,182.00"/>
+        <lane id="se_e1_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="335.25,88.00 335.25,182.00"/>
+        <lane id="se_e1_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="331.75,88.00 331.75,182.00"/>
     </edge>
-    <edge id="se_s1" from="se" to="s1" priority="2" shape="325.90,74.10 323.78,72.36 321.36,71.07 318.73,70.27 316.00,70.00 200.00,70.00">
-        <lane id="se_s1_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="320.14,79.72 319.32,79.05 318.29,78.50 317.16,78.15 315.61,78.00 218.00,78.00"/>
-        <lane id="se_s1_1" index="1" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="321.88,77.60 320.85,76.75 319.34,75.94 317.70,75.44 315.74,75.25 218.00,75.25"/>
-        <lane id="se_s1_2" index="2" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="324.10,74.89 322.80,73.82 320.69,72.69 318.39,71.99 315.91,71.75 218.00,71.75"/>
+    <edge id="se_q1" from="se" to="q1" priority="2" shape="330.00,70.00 446.00,70.00 448.73,69.73 451.36,68.93 453.78,67.64 455.90,65.90">
+        <lane id="se_q1_0" index="0" allow="pedestrian" speed="13.89" length="97.69" width="2.00" shape="348.00,62.00 443.48,62.00"/>
+        <lane id="se_q1_1" index="1" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="348.00,64.75 445.55,64.75"/>
+        <lane id="se_q1_2" index="2" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="348.00,68.25 445.91,68.25 448.02,68.04"/>
     </edge>
-    <edge id="sw_s1" from="sw" to="s1" priority="2" shape="74.10,74.10 76.22,72.36 78.64,71.07 81.27,70.27 84.00,70.00 200.00,70.00">
-        <lane id="sw_s1_0" index="0" allow="pedestrian" speed="13.89" length="111.54" width="2.00" shape="69.71,67.35 71.76,65.67 75.57,63.64 79.70,62.39 83.61,62.00 182.00,62.00"/>
-        <lane id="sw_s1_1" index="1" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="71.45,69.48 73.29,67.97 76.62,66.20 80.24,65.10 83.74,64.75 182.00,64.75"/>
-        <lane id="sw_s1_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="73.67,72.19 75.24,70.90 77.97,69.45 80.93,68.55 83.91,68.25 182.00,68.25"/>
+    <edge id="se_q2" from="se" to="q2" priority="2" shape="330.00,70.00 330.00,-46.00 330.27,-48.73 331.07,-51.36 332.36,-53.78 334.10,-55.90">
+        <lane id="se_q2_0" index="0" allow="pedestrian" speed="13.89" length="104.51" width="2.00" shape="322.00,52.00 322.00,-46.39 322.39,-50.30 323.60,-54.29"/>
+        <lane id="se_q2_1" index="1" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="324.75,52.00 324.75,-46.26 325.10,-49.76 325.94,-52.53"/>
+        <lane id="se_q2_2" index="2" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="328.25,52.00 328.25,-46.09 328.55,-49.07 328.92,-50.30"/>
     </edge>
-    <edge id="sw_w1" from="sw" to="w1" priority="2" shape="74.10,74.10 72.36,76.22 71.07,78.64 70.27,81.27 70.00,84.00 70.00,200.00">
-        <lane id="sw_w1_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="79.72,79.86 79.05,80.68 78.50,81.71 78.15,82.84 78.00,84.39 78.00,182.00"/>
-        <lane id="sw_w1_1" index="1" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="77.60,78.12 76.75,79.15 75.94,80.66 75.44,82.30 75.25,84.26 75.25,182.00"/>
-        <lane id="sw_w1_2" index="2" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="74.89,75.90 73.82,77.20 72.69,79.31 71.99,81.61 71.75,84.09 71.75,182.00"/>
+    <edge id="se_s1" from="se" to="s1" priority="2">
+        <lane id="se_s1_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="312.00,78.00 218.00,78.00"/>
+        <lane id="se_s1_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="312.00,75.25 218.00,75.25"/>
+        <lane id="se_s1_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="312.00,71.75 218.00,71.75"/>
+    </edge>
+    <edge id="sw_s1" from="sw" to="s1" priority="2">
+        <lane id="sw_s1_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="88.00,62.00 182.00,62.00"/>
+        <lane id="sw_s1_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="88.00,64.75 182.00,64.75"/>
+        <lane id="sw_s1_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="88.00,68.25 182.00,68.25"/>
+    </edge>
+    <edge id="sw_t0" from="sw" to="t0" priority="1">
+        <lane id="sw_t0_0" index="0" allow="pedestrian" speed="11.11" length="81.48" width="2.00" shape="52.62,84.61 -18.91,123.62"/>
+        <lane id="sw_t0_1" index="1" disallow="pedestrian" speed="11.11" length="81.48" width="3.50" shape="51.30,82.19 -20.23,121.21"/>
+    </edge>
+    <edge id="sw_w1" from="sw" to="w1" priority="2">
+        <lane id="sw_w1_0" index="0" allow="pedestrian" speed="13.89" length="91.83" width="2.00" shape="78.00,90.17 78.00,182.00"/>
+        <lane id="sw_w1_1" index="1" disallow="pedestrian" speed="13.89" length="91.83" width="3.50" shape="75.25,90.17 75.25,182.00"/>
+        <lane id="sw_w1_2" index="2" disallow="pedestrian" speed="13.89" length="91.83" width="3.50" shape="71.75,90.17 71.75,182.00"/>
+    </edge>
+    <edge id="t0_m1" from="t0" to="m1" priority="1" shape="-40.00,130.00 10.00,130.00,-6.00 110.00,130.00,-6.00 125.00,160.00 130.00,200.00">
+        <lane id="t0_m1_0" index="0" allow="pedestrian" speed="11.11" length="189.16" width="2.00" shape="-18.43,125.50,-2.59 10.00,125.50,-6.00 112.78,125.50,-6.00 129.37,158.68 132.14,180.83"/>
+        <lane id="t0_m1_1" index="1" disallow="pedestrian" speed="11.11" length="189.16" width="3.50" shape="-18.43,128.25,-2.59 10.00,128.25,-6.00 111.08,128.25,-6.00 126.70,159.49 129.41,181.17"/>
+    </edge>
+    <edge id="t0_sw" from="t0" to="sw" priority="1">
+        <lane id="t0_sw_0" index="0" allow="pedestrian" speed="11.11" length="81.48" width="2.00" shape="-23.22,115.72 48.31,76.70"/>
+        <lane id="t0_sw_1" index="1" disallow="pedestrian" speed="11.11" length="81.48" width="3.50" shape="-21.90,118.14 49.63,79.12"/>
+    </edge>
+    <edge id="w1_m1" from="w1" to="m1" priority="3">
+        <lane id="w1_m1_0" index="0" allow="pedestrian" speed="13.89" length="26.33" width="2.00" shape="88.00,192.00 114.33,192.00"/>
+        <lane id="w1_m1_1" index="1" disallow="pedestrian" speed="13.89" length="26.33" width="3.50" shape="88.00,194.75 114.33,194.75"/>
+        <lane id="w1_m1_2" index="2" disallow="pedestrian" speed="13.89" length="26.33" width="3.50" shape="88.00,198.25 114.33,198.25"/>
     </edge>
     <edge id="w1_nw" from="w1" to="nw" priority="2" shape="70.00,200.00 70.00,316.00 70.27,318.73 71.07,321.36 72.36,323.78 74.10,325.90">
         <lane id="w1_nw_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="78.00,218.00 78.00,315.61 78.15,317.16 78.50,318.29 79.05,319.32 79.72,320.14"/>
         <lane id="w1_nw_1" index="1" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="75.25,218.00 75.25,315.74 75.44,317.70 75.94,319.34 76.75,320.85 77.60,321.88"/>
         <lane id="w1_nw_2" index="2" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="71.75,218.00 71.75,315.91 71.99,318.39 72.69,320.69 73.82,322.80 74.89,324.10"/>
     </edge>
-    <edge id="w1_rW" from="w1" to="rW" priority="3">
-        <lane id="w1_rW_0" index="0" allow="pedestrian" speed="13.89" length="79.15" width="2.00" shape="88.00,192.00 167.15,192.00"/>
-        <lane id="w1_rW_1" index="1" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="88.00,194.75 167.15,194.75"/>
-        <lane id="w1_rW_2" index="2" disallow="pedestrian" speed="13.89" length="79.15" width="3.50" shape="88.00,198.25 167.15,198.25"/>
-    </edge>
-    <edge id="w1_sw" from="w1" to="sw" priority="2" shape="70.00,200.00 70.00,84.00 70.27,81.27 71.07,78.64 72.36,76.22 74.10,74.10">
-        <lane id="w1_sw_0" index="0" allow="pedestrian" speed="13.89" length="111.54" width="2.00" shape="62.00,182.00 62.00,83.61 62.39,79.70 63.64,75.57 65.67,71.76 67.35,69.71"/>
-        <lane id="w1_sw_1" index="1" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="64.75,182.00 64.75,83.74 65.10,80.24 66.20,76.62 67.97,73.29 69.48,71.45"/>
-        <lane id="w1_sw_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="68.25,182.00 68.25,83.91 68.55,80.93 69.45,77.97 70.90,75.24 72.19,73.67"/>
+    <edge id="w1_sw" from="w1" to="sw" priority="2">
+        <lane id="w1_sw_0" index="0" allow="pedestrian" speed="13.89" length="91.83" width="2.00" shape="62.00,182.00 62.00,90.17"/>
+        <lane id="w1_sw_1" index="1" disallow="pedestrian" speed="13.89" length="91.83" width="3.50" shape="64.75,182.00 64.75,90.17"/>
+        <lane id="w1_sw_2" index="2" disallow="pedestrian" speed="13.89" length="91.83" width="3.50" shape="68.25,182.00 68.25,90.17"/>
     </edge>
     <edge id="x1_d1" from="x1" to="d1" priority="1" shape="455.09,334.52 456.81,336.84 458.03,339.46 458.68,342.27 458.74,345.16 450.00,450.00">
         <lane id="x1_d1_0" index="0" allow="pedestrian" speed="11.11" length="97.58" width="2.00" shape="459.05,332.31 460.70,334.53 462.31,337.99 463.17,341.71 463.24,345.30 456.22,429.59"/>
@@ -758,6 +1041,14 @@
         <phase duration="1"  state="rrrrrrrrrrrrrrrrrrrrrrrrrrr"/>
         <phase duration="5"  state="rrrrrrrrrrrrrrrrrrrrrrGGGGG"/>
         <phase duration="5"  state="rrrrrrrrrrrrrrrrrrrrrrrrrrr"/>
+    </tlLogic>
+    <tlLogic id="se" type="static" programID="0" offset="0">
+        <phase duration="37" state="gGGgrrrrgGGgrrrrrGrG"/>
+        <phase duration="5"  state="gGGgrrrrgGGgrrrrrrrr"/>
+        <phase duration="3"  state="yyyyrrrryyyyrrrrrrrr"/>
+        <phase duration="37" state="rrrrgGGgrrrrgGGgGrGr"/>
+        <phase duration="5"  state="rrrrgGGgrrrrgGGgrrrr"/>
+        <phase duration="3"  state="rrrryyyyrrrryyyyrrrr"/>
     </tlLogic>
     <tlLogic id="w1" type="static" programID="0" offset="0">
         <phase duration="37" state="GGgrrrgGGrGr"/>
@@ -822,6 +1113,19 @@
         <request index="25" response="000000000000000000000000000" foes="000000001111110000010000110" cont="0"/>
         <request index="26" response="000000000000000000000000000" foes="000001111100001100001000001" cont="0"/>
     </junction>
+    <junction id="m1" type="priority" x="130.00" y="200.00" incLanes="rW_m1_0 rW_m1_1 rW_m1_2 t0_m1_0 t0_m1_1 w1_m1_0 w1_m1_1 w1_m1_2 :m1_w1_0 :m1_w2_0 :m1_w0_0" intLanes=":m1_0_0 :m1_0_1 :m1_8_0 :m1_3_0 :m1_4_0 :m1_9_0 :m1_6_0 :m1_6_1 :m1_c0_0 :m1_c1_0 :m1_c2_0" shape="143.42,209.00 143.42,191.00 140.63,190.71 138.27,189.86 136.35,188.43 134.85,186.42 133.77,183.85 133.13,180.71 122.22,182.07 122.31,184.80 121.84,187.03 120.80,188.77 119.21,190.01 117.05,190.75 114.33,191.00 114.33,209.00" radius="9.00">
+        <request index="0"  response="00000000000" foes="10100010000" cont="0"/>
+        <request index="1"  response="00000000000" foes="10100010000" cont="0"/>
+        <request index="2"  response="01011100000" foes="01111110000" cont="1"/>
+        <request index="3"  response="00111000000" foes="01111000000" cont="0"/>
+        <request index="4"  response="10011000111" foes="11011000111" cont="0"/>
+        <request index="5"  response="01000000000" foes="11000000100" cont="1"/>
+        <request index="6"  response="00000000000" foes="10100011100" cont="0"/>
+        <request index="7"  response="00000000000" foes="10100011100" cont="0"/>
+        <request index="8"  response="00011000111" foes="00011001111" cont="0"/>
+        <request index="9"  response="00000011000" foes="00000111100" cont="0"/>
+        <request index="10" response="00011100011" foes="00011110011" cont="0"/>
+    </junction>
     <junction id="n1" type="priority" x="200.00" y="330.00" incLanes="five_n1_0 five_n1_1 five_n1_2 rN_n1_0 rN_n1_1 rN_n1_2 nw_n1_0 nw_n1_1 nw_n1_2 :n1_w1_0 :n1_w2_0 :n1_w0_0" intLanes=":n1_0_0 :n1_0_1 :n1_2_0 :n1_10_0 :n1_10_1 :n1_5_0 :n1_6_0 :n1_6_1 :n1_8_0 :n1_8_1 :n1_c0_0 :n1_c1_0 :n1_c2_0" shape="218.00,339.00 218.00,321.00 215.25,320.75 213.00,320.00 211.25,318.75 210.00,317.00 209.25,314.75 209.00,312.00 191.00,312.00 190.75,314.75 190.00,317.00 188.75,318.75 187.00,320.00 184.75,320.75 182.00,321.00 182.00,339.00" radius="9.00">
         <request index="0"  response="0000000100000" foes="1010000100000" cont="0"/>
         <request index="1"  response="0000000100000" foes="1010000100000" cont="0"/>
@@ -844,33 +1148,58 @@
         <request index="3" response="00000" foes="10000" cont="0"/>
         <request index="4" response="01111" foes="01111" cont="0"/>
     </junction>
-    <junction id="rE" type="priority" x="220.00" y="200.00" incLanes="e1_rE_0 e1_rE_1 e1_rE_2 rS_rE_0 rS_rE_1 :rE_w1_0" intLanes=":rE_0_0 :rE_4_0 :rE_4_1 :rE_3_0 :rE_c0_0" shape="232.85,209.00 232.85,191.00 230.84,190.79 228.72,190.15 226.51,189.08 224.19,187.58 221.78,185.66 219.27,183.31 212.62,184.51 218.49,189.55 222.02,194.73 223.20,200.00 222.02,205.27 218.49,210.45 212.62,215.49 219.27,216.69 221.78,214.34 224.19,212.42 226.51,210.92 228.72,209.85 230.84,209.21" radius="9.00">
-        <request index="0" response="11000" foes="11000" cont="0"/>
-        <request index="1" response="10000" foes="10000" cont="1"/>
-        <request index="2" response="10000" foes="10000" cont="1"/>
-        <request index="3" response="00000" foes="00001" cont="0"/>
-        <request index="4" response="00000" foes="00111" cont="0"/>
+    <junction id="q1" type="priority" x="455.90" y="65.90" incLanes="q3_q1_0 q3_q1_1 se_q1_0 se_q1_1 se_q1_2 :q1_w1_0" intLanes=":q1_0_0 :q1_0_1 :q1_2_0 :q1_c0_0" shape="464.31,62.59 454.50,55.15 453.19,58.40 451.56,59.54 449.27,60.35 446.33,60.84 442.73,61.00 454.91,77.24 456.81,75.96 458.58,74.21 460.21,72.00 461.71,69.33 463.07,66.19" radius="9.00">
+        <request index="0" response="0000" foes="1000" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0000" foes="1000" cont="0"/>
+        <request index="3" response="0111" foes="0111" cont="0"/>
     </junction>
-    <junction id="rN" type="priority" x="200.00" y="220.00" incLanes="n1_rN_0 n1_rN_1 n1_rN_2 rE_rN_0 rE_rN_1 :rN_w1_0" intLanes=":rN_0_0 :rN_4_0 :rN_4_1 :rN_3_0 :rN_c0_0" shape="191.00,232.85 209.00,232.85 209.21,230.84 209.85,228.72 210.92,226.51 212.42,224.19 214.34,221.78 216.69,219.27 215.49,212.62 210.45,218.49 205.27,222.02 200.00,223.20 194.73,222.02 189.55,218.49 184.51,212.62 183.31,219.27 185.66,221.78 187.58,224.19 189.08,226.51 190.15,228.72 190.79,230.84" radius="9.00">
-        <request index="0" response="11000" foes="11000" cont="0"/>
-        <request index="1" response="10000" foes="10000" cont="1"/>
-        <request index="2" response="10000" foes="10000" cont="1"/>
-        <request index="3" response="00000" foes="00001" cont="0"/>
-        <request index="4" response="00000" foes="00111" cont="0"/>
+    <junction id="q2" type="priority" x="334.10" y="-55.90" incLanes="q3_q2_0 q3_q2_1 se_q2_0 se_q2_1 se_q2_2 :q2_w1_0" intLanes=":q2_0_0 :q2_0_1 :q2_2_0 :q2_c0_0" shape="344.85,-54.50 337.41,-64.31 333.81,-63.07 330.67,-61.71 328.00,-60.21 325.79,-58.58 324.04,-56.81 322.76,-54.91 339.00,-42.73 339.16,-46.33 339.65,-49.27 340.46,-51.56 341.60,-53.19 343.07,-54.17" radius="9.00">
+        <request index="0" response="0000" foes="1000" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0000" foes="1000" cont="0"/>
+        <request index="3" response="0111" foes="0111" cont="0"/>
     </junction>
-    <junction id="rS" type="priority" x="200.00" y="180.00" incLanes="s1_rS_0 s1_rS_1 s1_rS_2 rW_rS_0 rW_rS_1 :rS_w1_0" intLanes=":rS_0_0 :rS_4_0 :rS_4_1 :rS_3_0 :rS_c0_0" shape="215.49,187.38 216.69,180.73 214.34,178.22 212.42,175.81 210.92,173.49 209.85,171.28 209.21,169.16 209.00,167.15 191.00,167.15 190.79,169.16 190.15,171.28 189.08,173.49 187.58,175.81 185.66,178.22 183.31,180.73 184.51,187.38 189.55,181.51 194.73,177.98 200.00,176.80 205.27,177.98 210.45,181.51" radius="9.00">
-        <request index="0" response="11000" foes="11000" cont="0"/>
-        <request index="1" response="10000" foes="10000" cont="1"/>
-        <request index="2" response="10000" foes="10000" cont="1"/>
-        <request index="3" response="00000" foes="00001" cont="0"/>
-        <request index="4" response="00000" foes="00111" cont="0"/>
+    <junction id="q3" type="priority" x="455.90" y="-55.90" incLanes="q1_q3_0 q1_q3_1 q2_q3_0 q2_q3_1 :q3_w1_0" intLanes=":q3_0_0 :q3_1_0 :q3_c0_0" shape="451.99,-51.99 460.49,-58.97 459.98,-59.58 459.79,-59.79 459.58,-59.98 459.33,-60.20 458.97,-60.49" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="rW" type="priority" x="180.00" y="200.00" incLanes="rN_rW_0 rN_rW_1 w1_rW_0 w1_rW_1 w1_rW_2 :rW_w0_0" intLanes=":rW_4_0 :rW_4_1 :rW_2_0 :rW_3_0 :rW_c0_0" shape="180.73,216.69 187.38,215.49 181.51,210.45 177.98,205.27 176.80,200.00 177.98,194.73 181.51,189.55 187.38,184.51 180.73,183.31 178.22,185.66 175.81,187.58 173.49,189.08 171.28,190.15 169.16,190.79 167.15,191.00 167.15,209.00 169.16,209.21 171.28,209.85 173.49,210.92 175.81,212.42 178.22,214.34" radius="9.00">
-        <request index="0" response="10000" foes="10000" cont="1"/>
-        <request index="1" response="10000" foes="10000" cont="1"/>
-        <request index="2" response="00000" foes="01000" cont="0"/>
-        <request index="3" response="10100" foes="10100" cont="0"/>
-        <request index="4" response="00000" foes="01011" cont="0"/>
+    <junction id="rE" type="priority" x="230.00" y="200.00" incLanes="e1_rE_0 e1_rE_1 e1_rE_2 rS_rE_0 rS_rE_1 rS_rE_2 :rE_w1_0" intLanes=":rE_0_0 :rE_0_1 :rE_6_0 :rE_6_1 :rE_4_0 :rE_4_1 :rE_c0_0" shape="246.84,209.00 246.84,191.00 244.25,190.77 241.89,190.06 239.76,188.89 237.87,187.26 236.21,185.15 234.78,182.57 225.05,183.67 228.23,189.11 230.14,194.56 230.77,200.00 230.14,205.44 228.23,210.89 225.05,216.33 234.78,217.43 236.21,214.85 237.87,212.74 239.76,211.11 241.89,209.94 244.25,209.23" radius="9.00">
+        <request index="0" response="1010000" foes="1010000" cont="0"/>
+        <request index="1" response="1110000" foes="1110000" cont="0"/>
+        <request index="2" response="1000000" foes="1000000" cont="1"/>
+        <request index="3" response="1000000" foes="1000000" cont="1"/>
+        <request index="4" response="0000000" foes="0000011" cont="0"/>
+        <request index="5" response="0000000" foes="0000010" cont="0"/>
+        <request index="6" response="0000000" foes="0001111" cont="0"/>
+    </junction>
+    <junction id="rN" type="priority" x="200.00" y="230.00" incLanes="n1_rN_0 n1_rN_1 n1_rN_2 rE_rN_0 rE_rN_1 rE_rN_2 :rN_w1_0" intLanes=":rN_0_0 :rN_0_1 :rN_6_0 :rN_6_1 :rN_4_0 :rN_4_1 :rN_c0_0" shape="191.00,246.84 209.00,246.84 209.23,244.25 209.94,241.89 211.11,239.76 212.74,237.87 214.85,236.21 217.43,234.78 216.33,225.05 210.89,228.23 205.44,230.14 200.00,230.77 194.56,230.14 189.11,228.23 183.67,225.05 182.57,234.78 185.15,236.21 187.26,237.87 188.89,239.76 190.06,241.89 190.77,244.25" radius="9.00">
+        <request index="0" response="1010000" foes="1010000" cont="0"/>
+        <request index="1" response="1110000" foes="1110000" cont="0"/>
+        <request index="2" response="1000000" foes="1000000" cont="1"/>
+        <request index="3" response="1000000" foes="1000000" cont="1"/>
+        <request index="4" response="0000000" foes="0000011" cont="0"/>
+        <request index="5" response="0000000" foes="0000010" cont="0"/>
+        <request index="6" response="0000000" foes="0001111" cont="0"/>
+    </junction>
+    <junction id="rS" type="priority" x="200.00" y="170.00" incLanes="s1_rS_0 s1_rS_1 s1_rS_2 rW_rS_0 rW_rS_1 rW_rS_2 :rS_w1_0" intLanes=":rS_0_0 :rS_0_1 :rS_6_0 :rS_6_1 :rS_4_0 :rS_4_1 :rS_c0_0" shape="216.33,174.95 217.43,165.22 214.85,163.79 212.74,162.13 211.11,160.24 209.94,158.11 209.23,155.75 209.00,153.16 191.00,153.16 190.77,155.75 190.06,158.11 188.89,160.24 187.26,162.13 185.15,163.79 182.57,165.22 183.67,174.95 189.11,171.77 194.56,169.86 200.00,169.23 205.44,169.86 210.89,171.77" radius="9.00">
+        <request index="0" response="1010000" foes="1010000" cont="0"/>
+        <request index="1" response="1110000" foes="1110000" cont="0"/>
+        <request index="2" response="1000000" foes="1000000" cont="1"/>
+        <request index="3" response="1000000" foes="1000000" cont="1"/>
+        <request index="4" response="0000000" foes="0000011" cont="0"/>
+        <request index="5" response="0000000" foes="0000010" cont="0"/>
+        <request index="6" response="0000000" foes="0001111" cont="0"/>
+    </junction>
+    <junction id="rW" type="priority" x="170.00" y="200.00" incLanes="rN_rW_0 rN_rW_1 rN_rW_2 m1_rW_0 m1_rW_1 m1_rW_2 :rW_w0_0" intLanes=":rW_6_0 :rW_6_1 :rW_2_0 :rW_2_1 :rW_4_0 :rW_4_1 :rW_c0_0" shape="165.22,217.43 174.95,216.33 171.77,210.89 169.86,205.44 169.23,200.00 169.86,194.56 171.77,189.11 174.95,183.67 165.22,182.57 163.79,185.15 162.13,187.26 160.24,188.89 158.11,190.06 155.75,190.77 153.16,191.00 153.16,209.00 155.75,209.23 158.11,209.94 160.24,211.11 162.13,212.74 163.79,214.85" radius="9.00">
+        <request index="0" response="1000000" foes="1000000" cont="1"/>
+        <request index="1" response="1000000" foes="1000000" cont="1"/>
+        <request index="2" response="0000000" foes="0110000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="1000100" foes="1000100" cont="0"/>
+        <request index="5" response="1001100" foes="1001100" cont="0"/>
+        <request index="6" response="0000000" foes="0110011" cont="0"/>
     </junction>
     <junction id="s1" type="priority" x="200.00" y="70.00" incLanes="rS_s1_0 rS_s1_1 rS_s1_2 se_s1_0 se_s1_1 se_s1_2 sw_s1_0 sw_s1_1 sw_s1_2 :s1_w1_0 :s1_w2_0 :s1_w0_0" intLanes=":s1_10_0 :s1_10_1 :s1_2_0 :s1_3_0 :s1_3_1 :s1_5_0 :s1_5_1 :s1_7_0 :s1_7_1 :s1_9_0 :s1_c0_0 :s1_c1_0 :s1_c2_0" shape="191.00,88.00 209.00,88.00 209.25,85.25 210.00,83.00 211.25,81.25 213.00,80.00 215.25,79.25 218.00,79.00 218.00,61.00 182.00,61.00 182.00,79.00 184.75,79.25 187.00,80.00 188.75,81.25 190.00,83.00 190.75,85.25" radius="9.00">
         <request index="0"  response="1000000000000" foes="1010001100000" cont="1"/>
@@ -887,21 +1216,48 @@
         <request index="11" response="0000111111000" foes="0000111111100" cont="0"/>
         <request index="12" response="0001111100000" foes="0001111100011" cont="0"/>
     </junction>
-    <junction id="se" type="priority" x="325.90" y="74.10" incLanes="e1_se_0 e1_se_1 e1_se_2 s1_se_0 s1_se_1 s1_se_2 :se_w1_0" intLanes=":se_0_0 :se_0_1 :se_2_0 :se_2_1 :se_c0_0" shape="319.51,80.49 333.42,69.08 332.58,68.07 332.26,67.74 331.93,67.42 331.51,67.06 330.92,66.58" radius="9.00">
-        <request index="0" response="00000" foes="10000" cont="0"/>
-        <request index="1" response="00000" foes="10000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
-        <request index="3" response="00000" foes="10000" cont="0"/>
-        <request index="4" response="01111" foes="01111" cont="0"/>
+    <junction id="se" type="traffic_light" x="330.00" y="70.00" incLanes="e1_se_0 e1_se_1 e1_se_2 q1_se_0 q1_se_1 q1_se_2 q2_se_0 q2_se_1 q2_se_2 s1_se_0 s1_se_1 s1_se_2 :se_w1_0 :se_w2_0 :se_w3_0 :se_w0_0" intLanes=":se_16_0 :se_1_0 :se_1_1 :se_17_0 :se_18_0 :se_5_0 :se_5_1 :se_19_0 :se_20_0 :se_9_0 :se_9_1 :se_21_0 :se_22_0 :se_13_0 :se_13_1 :se_23_0 :se_c0_0 :se_c1_0 :se_c2_0 :se_c3_0" shape="321.00,88.00 339.00,88.00 339.25,85.25 340.00,83.00 341.25,81.25 343.00,80.00 345.25,79.25 348.00,79.00 348.00,61.00 345.25,60.75 343.00,60.00 341.25,58.75 340.00,57.00 339.25,54.75 339.00,52.00 321.00,52.00 320.75,54.75 320.00,57.00 318.75,58.75 317.00,60.00 314.75,60.75 312.00,61.00 312.00,79.00 314.75,79.25 317.00,80.00 318.75,81.25 320.00,83.00 320.75,85.25" radius="9.00">
+        <request index="0"  response="10010000000000000000" foes="10010000000001100000" cont="1"/>
+        <request index="1"  response="01011001000000000000" foes="01011111100011100000" cont="0"/>
+        <request index="2"  response="01011000000010000000" foes="01011111100011100000" cont="0"/>
+        <request index="3"  response="00111000011010000000" foes="00111110011011100000" cont="1"/>
+        <request index="4"  response="00110000011000000000" foes="00110000011000000000" cont="1"/>
+        <request index="5"  response="10100000111000001111" foes="10101000111000001111" cont="0"/>
+        <request index="6"  response="10100000111000001111" foes="10101000111000001111" cont="0"/>
+        <request index="7"  response="01100110111000001110" foes="01100110111000001110" cont="1"/>
+        <request index="8"  response="01100000000000000000" foes="01100110000000000000" cont="1"/>
+        <request index="9"  response="01010000000010010000" foes="01011110000011111000" cont="0"/>
+        <request index="10" response="01011000000010000000" foes="01011110000011111000" cont="0"/>
+        <request index="11" response="11001000000010000110" foes="11001110000011100110" cont="1"/>
+        <request index="12" response="11000000000000000110" foes="11000000000000000110" cont="1"/>
+        <request index="13" response="10100000111100001110" foes="10100000111110001110" cont="0"/>
+        <request index="14" response="10100000111100001110" foes="10100000111110001110" cont="0"/>
+        <request index="15" response="10010000111001101110" foes="10010000111001101110" cont="1"/>
+        <request index="16" response="00000000000000000000" foes="00001000011000011111" cont="0"/>
+        <request index="17" response="00000000000000000000" foes="00000110000111111000" cont="0"/>
+        <request index="18" response="00000000000000000000" foes="00000001111110000110" cont="0"/>
+        <request index="19" response="00000000000000000000" foes="00001111100001100001" cont="0"/>
     </junction>
-    <junction id="sw" type="priority" x="74.10" y="74.10" incLanes="s1_sw_0 s1_sw_1 s1_sw_2 w1_sw_0 w1_sw_1 w1_sw_2 :sw_w1_0" intLanes=":sw_0_0 :sw_0_1 :sw_2_0 :sw_2_1 :sw_c0_0" shape="80.49,80.49 69.08,66.58 68.07,67.42 67.74,67.74 67.42,68.07 67.06,68.49 66.58,69.08" radius="9.00">
-        <request index="0" response="00000" foes="10000" cont="0"/>
-        <request index="1" response="00000" foes="10000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
-        <request index="3" response="00000" foes="10000" cont="0"/>
-        <request index="4" response="01111" foes="01111" cont="0"/>
+    <junction id="sw" type="priority" x="70.00" y="70.00" incLanes="w1_sw_0 w1_sw_1 w1_sw_2 s1_sw_0 s1_sw_1 s1_sw_2 t0_sw_0 t0_sw_1 :sw_w1_0 :sw_w2_0 :sw_w0_0" intLanes=":sw_9_0 :sw_1_0 :sw_1_1 :sw_10_0 :sw_10_1 :sw_5_0 :sw_6_0 :sw_6_1 :sw_8_0 :sw_c0_0 :sw_c1_0 :sw_c2_0" shape="61.00,90.17 79.00,90.17 79.25,86.76 80.00,83.97 81.25,81.79 83.00,80.24 85.25,79.31 88.00,79.00 88.00,61.00 78.90,61.39 72.25,62.57 66.94,64.57 61.84,67.43 55.85,71.17 47.83,75.83 53.10,85.48 55.51,84.42 57.49,84.09 59.02,84.50 60.12,85.65 60.78,87.54" radius="9.00">
+        <request index="0"  response="100000000000" foes="101000100000" cont="1"/>
+        <request index="1"  response="010000000000" foes="011111100000" cont="0"/>
+        <request index="2"  response="010000000000" foes="011111100000" cont="0"/>
+        <request index="3"  response="001000000000" foes="011100000000" cont="1"/>
+        <request index="4"  response="001000000000" foes="011100000000" cont="1"/>
+        <request index="5"  response="000000000111" foes="110100000111" cont="0"/>
+        <request index="6"  response="000000000110" foes="110000000110" cont="0"/>
+        <request index="7"  response="000000000110" foes="110000000110" cont="0"/>
+        <request index="8"  response="001000111110" foes="101000111110" cont="0"/>
+        <request index="9"  response="000000000111" foes="000100011111" cont="0"/>
+        <request index="10" response="000011111000" foes="000011111110" cont="0"/>
+        <request index="11" response="000111100000" foes="000111100001" cont="0"/>
     </junction>
-    <junction id="w1" type="traffic_light" x="70.00" y="200.00" incLanes="nw_w1_0 nw_w1_1 nw_w1_2 rW_w1_0 rW_w1_1 rW_w1_2 sw_w1_0 sw_w1_1 sw_w1_2 :w1_w1_0 :w1_w2_0 :w1_w0_0" intLanes=":w1_0_0 :w1_0_1 :w1_9_0 :w1_10_0 :w1_10_1 :w1_11_0 :w1_12_0 :w1_7_0 :w1_7_1 :w1_c0_0 :w1_c1_0 :w1_c2_0" shape="61.00,218.00 79.00,218.00 79.25,215.25 80.00,213.00 81.25,211.25 83.00,210.00 85.25,209.25 88.00,209.00 88.00,191.00 85.25,190.75 83.00,190.00 81.25,188.75 80.00,187.00 79.25,184.75 79.00,182.00 61.00,182.00" radius="9.00">
+    <junction id="t0" type="priority" x="-40.00" y="130.00" incLanes="m1_t0_0 m1_t0_1 sw_t0_0 sw_t0_1 :t0_w1_0" intLanes=":t0_0_0 :t0_2_0 :t0_c0_0" shape="-18.43,135.50 -18.43,124.50 -23.70,114.84 -34.07,121.15 -39.94,126.32 -41.32,130.34 -38.19,133.20 -30.56,134.93" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="100" foes="100" cont="1"/>
+        <request index="2" response="001" foes="011" cont="0"/>
+    </junction>
+    <junction id="w1" type="traffic_light" x="70.00" y="200.00" incLanes="nw_w1_0 nw_w1_1 nw_w1_2 m1_w1_0 m1_w1_1 m1_w1_2 sw_w1_0 sw_w1_1 sw_w1_2 :w1_w1_0 :w1_w2_0 :w1_w0_0" intLanes=":w1_0_0 :w1_0_1 :w1_9_0 :w1_10_0 :w1_10_1 :w1_11_0 :w1_12_0 :w1_7_0 :w1_7_1 :w1_c0_0 :w1_c1_0 :w1_c2_0" shape="61.00,218.00 79.00,218.00 79.25,215.25 80.00,213.00 81.25,211.25 83.00,210.00 85.25,209.25 88.00,209.00 88.00,191.00 85.25,190.75 83.00,190.00 81.25,188.75 80.00,187.00 79.25,184.75 79.00,182.00 61.00,182.00" radius="9.00">
         <request index="0"  response="101000000000" foes="101000100000" cont="0"/>
         <request index="1"  response="101000100000" foes="101000100000" cont="0"/>
         <request index="2"  response="011110100000" foes="011110100000" cont="1"/>
@@ -950,18 +1306,32 @@
     <junction id=":five_35_0" type="internal" x="324.18" y="316.00" incLanes=":five_18_0" intLanes=":five_1_0 :five_1_1 :five_7_0 :five_13_0 :five_c3_0 :five_c4_0"/>
     <junction id=":five_36_0" type="internal" x="319.75" y="329.11" incLanes=":five_20_0 x1_five_1" intLanes=":five_1_0 :five_1_1 :five_3_0 :five_4_0 :five_7_0 :five_8_0 :five_9_0 :five_10_0 :five_11_0 :five_11_1 :five_15_0 :five_16_0 :five_17_0 :five_c1_0 :five_c4_0"/>
     <junction id=":five_37_0" type="internal" x="316.97" y="329.11" incLanes=":five_21_0 x1_five_1" intLanes=":five_1_0 :five_1_1 :five_3_0 :five_4_0 :five_5_0 :five_6_0 :five_10_0 :five_11_0 :five_11_1 :five_16_0 :five_17_0 :five_c0_0 :five_c4_0"/>
+    <junction id=":m1_8_0" type="internal" x="138.81" y="200.88" incLanes=":m1_2_0 w1_m1_1 w1_m1_2" intLanes=":m1_4_0 :m1_5_0 :m1_6_0 :m1_6_1 :m1_c0_0 :m1_c1_0"/>
+    <junction id=":m1_9_0" type="internal" x="125.86" y="185.65" incLanes=":m1_5_0" intLanes=":m1_2_0 :m1_c1_0 :m1_c2_0"/>
     <junction id=":n1_10_0" type="internal" x="214.00" y="324.18" incLanes=":n1_3_0" intLanes=":n1_8_0 :n1_8_1 :n1_c0_0 :n1_c1_0"/>
     <junction id=":n1_10_1" type="internal" x="214.00" y="327.68" incLanes=":n1_3_1" intLanes=":n1_8_0 :n1_8_1 :n1_c0_0 :n1_c1_0"/>
-    <junction id=":rE_4_0" type="internal" x="228.85" y="194.07" incLanes=":rE_1_0" intLanes=":rE_c0_0"/>
-    <junction id=":rE_4_1" type="internal" x="228.85" y="196.44" incLanes=":rE_1_1" intLanes=":rE_c0_0"/>
-    <junction id=":rN_4_0" type="internal" x="205.93" y="228.85" incLanes=":rN_1_0" intLanes=":rN_c0_0"/>
-    <junction id=":rN_4_1" type="internal" x="203.56" y="228.85" incLanes=":rN_1_1" intLanes=":rN_c0_0"/>
-    <junction id=":rS_4_0" type="internal" x="194.07" y="171.15" incLanes=":rS_1_0" intLanes=":rS_c0_0"/>
-    <junction id=":rS_4_1" type="internal" x="196.44" y="171.15" incLanes=":rS_1_1" intLanes=":rS_c0_0"/>
-    <junction id=":rW_4_0" type="internal" x="171.15" y="205.93" incLanes=":rW_0_0" intLanes=":rW_c0_0"/>
-    <junction id=":rW_4_1" type="internal" x="171.15" y="203.56" incLanes=":rW_0_1" intLanes=":rW_c0_0"/>
+    <junction id=":rE_6_0" type="internal" x="242.84" y="194.16" incLanes=":rE_2_0" intLanes=":rE_c0_0"/>
+    <junction id=":rE_6_1" type="internal" x="242.84" y="197.37" incLanes=":rE_2_1" intLanes=":rE_c0_0"/>
+    <junction id=":rN_6_0" type="internal" x="205.84" y="242.84" incLanes=":rN_2_0" intLanes=":rN_c0_0"/>
+    <junction id=":rN_6_1" type="internal" x="202.63" y="242.84" incLanes=":rN_2_1" intLanes=":rN_c0_0"/>
+    <junction id=":rS_6_0" type="internal" x="194.16" y="157.16" incLanes=":rS_2_0" intLanes=":rS_c0_0"/>
+    <junction id=":rS_6_1" type="internal" x="197.37" y="157.16" incLanes=":rS_2_1" intLanes=":rS_c0_0"/>
+    <junction id=":rW_6_0" type="internal" x="157.16" y="205.84" incLanes=":rW_0_0" intLanes=":rW_c0_0"/>
+    <junction id=":rW_6_1" type="internal" x="157.16" y="202.63" incLanes=":rW_0_1" intLanes=":rW_c0_0"/>
     <junction id=":s1_10_0" type="internal" x="186.00" y="75.82" incLanes=":s1_0_0" intLanes=":s1_5_0 :s1_5_1 :s1_c0_0 :s1_c2_0"/>
     <junction id=":s1_10_1" type="internal" x="186.00" y="72.32" incLanes=":s1_0_1" intLanes=":s1_5_0 :s1_5_1 :s1_c0_0 :s1_c2_0"/>
+    <junction id=":se_16_0" type="internal" x="316.00" y="75.82" incLanes=":se_0_0" intLanes=":se_5_0 :se_5_1 :se_11_0 :se_c0_0 :se_c3_0"/>
+    <junction id=":se_17_0" type="internal" x="329.11" y="81.99" incLanes=":se_3_0 q2_se_1 q2_se_2" intLanes=":se_5_0 :se_5_1 :se_7_0 :se_8_0 :se_9_0 :se_9_1 :se_13_0 :se_13_1 :se_15_0 :se_c0_0 :se_c1_0"/>
+    <junction id=":se_18_0" type="internal" x="335.82" y="84.00" incLanes=":se_4_0" intLanes=":se_9_0 :se_9_1 :se_15_0 :se_c0_0 :se_c1_0"/>
+    <junction id=":se_19_0" type="internal" x="341.99" y="70.89" incLanes=":se_7_0 s1_se_1 s1_se_2" intLanes=":se_1_0 :se_1_1 :se_3_0 :se_9_0 :se_9_1 :se_11_0 :se_12_0 :se_13_0 :se_13_1 :se_c1_0 :se_c2_0"/>
+    <junction id=":se_20_0" type="internal" x="344.00" y="64.18" incLanes=":se_8_0" intLanes=":se_3_0 :se_13_0 :se_13_1 :se_c1_0 :se_c2_0"/>
+    <junction id=":se_21_0" type="internal" x="330.89" y="58.01" incLanes=":se_11_0 e1_se_1 e1_se_2" intLanes=":se_0_0 :se_1_0 :se_1_1 :se_5_0 :se_5_1 :se_7_0 :se_13_0 :se_13_1 :se_15_0 :se_c2_0 :se_c3_0"/>
+    <junction id=":se_22_0" type="internal" x="324.18" y="56.00" incLanes=":se_12_0" intLanes=":se_1_0 :se_1_1 :se_7_0 :se_c2_0 :se_c3_0"/>
+    <junction id=":se_23_0" type="internal" x="318.01" y="69.11" incLanes=":se_15_0 q1_se_1 q1_se_2" intLanes=":se_1_0 :se_1_1 :se_3_0 :se_4_0 :se_5_0 :se_5_1 :se_9_0 :se_9_1 :se_11_0 :se_c0_0 :se_c3_0"/>
+    <junction id=":sw_9_0" type="internal" x="55.07" y="80.75" incLanes=":sw_0_0" intLanes=":sw_5_0 :sw_c0_0 :sw_c2_0"/>
+    <junction id=":sw_10_0" type="internal" x="75.74" y="86.17" incLanes=":sw_3_0" intLanes=":sw_8_0 :sw_c0_0 :sw_c1_0"/>
+    <junction id=":sw_10_1" type="internal" x="72.25" y="86.17" incLanes=":sw_3_1" intLanes=":sw_8_0 :sw_c0_0 :sw_c1_0"/>
+    <junction id=":t0_2_0" type="internal" x="-22.39" y="122.62" z="-0.41" incLanes=":t0_1_0" intLanes=":t0_c0_0"/>
     <junction id=":w1_9_0" type="internal" x="69.11" y="211.99" incLanes=":w1_2_0 sw_w1_1 sw_w1_2" intLanes=":w1_5_0 :w1_7_0 :w1_7_1 :w1_c0_0 :w1_c1_0"/>
     <junction id=":w1_10_0" type="internal" x="75.82" y="214.00" incLanes=":w1_3_0" intLanes=":w1_7_0 :w1_7_1 :w1_c0_0 :w1_c1_0"/>
     <junction id=":w1_10_1" type="internal" x="72.32" y="214.00" incLanes=":w1_3_1" intLanes=":w1_7_0 :w1_7_1 :w1_c0_0 :w1_c1_0"/>
@@ -979,8 +1349,11 @@
     <connection from="e1_five" to="five_y1" fromLane="1" toLane="1" via=":five_16_0" tl="five" linkIndex="16" dir="s" state="o"/>
     <connection from="e1_five" to="five_n1" fromLane="2" toLane="2" via=":five_17_0" tl="five" linkIndex="17" dir="l" state="o"/>
     <connection from="e1_rE" to="rE_rN" fromLane="1" toLane="1" via=":rE_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e1_se" to="se_s1" fromLane="1" toLane="1" via=":se_0_0" dir="s" state="M"/>
-    <connection from="e1_se" to="se_s1" fromLane="2" toLane="2" via=":se_0_1" dir="s" state="M"/>
+    <connection from="e1_rE" to="rE_rN" fromLane="2" toLane="2" via=":rE_0_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="e1_se" to="se_s1" fromLane="1" toLane="1" via=":se_0_0" tl="se" linkIndex="0" dir="r" state="o"/>
+    <connection from="e1_se" to="se_q2" fromLane="1" toLane="1" via=":se_1_0" tl="se" linkIndex="1" dir="s" state="o"/>
+    <connection from="e1_se" to="se_q2" fromLane="2" toLane="2" via=":se_1_1" tl="se" linkIndex="2" dir="s" state="o"/>
+    <connection from="e1_se" to="se_q1" fromLane="2" toLane="2" via=":se_3_0" tl="se" linkIndex="3" dir="l" state="o"/>
     <connection from="five_d1" to="d1_x1" fromLane="1" toLane="1" via=":d1_2_0" dir="r" state="m"/>
     <connection from="five_d1" to="d1_y1" fromLane="1" toLane="1" via=":d1_3_0" dir="l" state="m"/>
     <connection from="five_e1" to="e1_rE" fromLane="1" toLane="1" via=":e1_0_0" tl="e1" linkIndex="0" dir="r" state="o"/>
@@ -991,6 +1364,12 @@
     <connection from="five_n1" to="n1_rN" fromLane="2" toLane="2" via=":n1_2_0" dir="l" state="m"/>
     <connection from="five_x1" to="x1_d1" fromLane="1" toLane="1" via=":x1_1_0" dir="s" state="M"/>
     <connection from="five_y1" to="y1_d1" fromLane="1" toLane="1" via=":y1_1_0" dir="s" state="M"/>
+    <connection from="m1_rW" to="rW_rS" fromLane="1" toLane="1" via=":rW_4_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="m1_rW" to="rW_rS" fromLane="2" toLane="2" via=":rW_4_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="m1_t0" to="t0_sw" fromLane="1" toLane="1" via=":t0_0_0" dir="l" state="M"/>
+    <connection from="m1_w1" to="w1_nw" fromLane="1" toLane="1" via=":w1_3_0" tl="w1" linkIndex="3" dir="r" state="o"/>
+    <connection from="m1_w1" to="w1_nw" fromLane="2" toLane="2" via=":w1_3_1" tl="w1" linkIndex="4" dir="r" state="o"/>
+    <connection from="m1_w1" to="w1_sw" fromLane="2" toLane="2" via=":w1_5_0" tl="w1" linkIndex="5" dir="l" state="o"/>
     <connection from="n1_five" to="five_e1" fromLane="1" toLane="1" via=":five_18_0" tl="five" linkIndex="18" dir="r" state="o"/>
     <connection from="n1_five" to="five_x1" fromLane="1" toLane="1" via=":five_19_0" tl="five" linkIndex="19" dir="s" state="o"/>
     <connection from="n1_five" to="five_d1" fromLane="2" toLane="1" via=":five_20_0" tl="five" linkIndex="20" dir="L" state="o"/>
@@ -998,45 +1377,70 @@
     <connection from="n1_nw" to="nw_w1" fromLane="1" toLane="1" via=":nw_0_0" dir="s" state="M"/>
     <connection from="n1_nw" to="nw_w1" fromLane="2" toLane="2" via=":nw_0_1" dir="s" state="M"/>
     <connection from="n1_rN" to="rN_rW" fromLane="1" toLane="1" via=":rN_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="n1_rN" to="rN_rW" fromLane="2" toLane="2" via=":rN_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="nw_n1" to="n1_rN" fromLane="1" toLane="1" via=":n1_6_0" dir="r" state="m"/>
     <connection from="nw_n1" to="n1_rN" fromLane="2" toLane="2" via=":n1_6_1" dir="r" state="m"/>
     <connection from="nw_n1" to="n1_five" fromLane="2" toLane="1" via=":n1_8_0" dir="s" state="m"/>
     <connection from="nw_n1" to="n1_five" fromLane="2" toLane="2" via=":n1_8_1" dir="s" state="m"/>
     <connection from="nw_w1" to="w1_sw" fromLane="1" toLane="1" via=":w1_0_0" tl="w1" linkIndex="0" dir="s" state="o"/>
     <connection from="nw_w1" to="w1_sw" fromLane="2" toLane="2" via=":w1_0_1" tl="w1" linkIndex="1" dir="s" state="o"/>
-    <connection from="nw_w1" to="w1_rW" fromLane="2" toLane="2" via=":w1_2_0" tl="w1" linkIndex="2" dir="l" state="o"/>
+    <connection from="nw_w1" to="w1_m1" fromLane="2" toLane="2" via=":w1_2_0" tl="w1" linkIndex="2" dir="l" state="o"/>
+    <connection from="q1_q3" to="q3_q2" fromLane="1" toLane="1" via=":q3_0_0" dir="s" state="M"/>
+    <connection from="q1_se" to="se_e1" fromLane="1" toLane="1" via=":se_4_0" tl="se" linkIndex="4" dir="r" state="o"/>
+    <connection from="q1_se" to="se_s1" fromLane="1" toLane="1" via=":se_5_0" tl="se" linkIndex="5" dir="s" state="o"/>
+    <connection from="q1_se" to="se_s1" fromLane="2" toLane="2" via=":se_5_1" tl="se" linkIndex="6" dir="s" state="o"/>
+    <connection from="q1_se" to="se_q2" fromLane="2" toLane="2" via=":se_7_0" tl="se" linkIndex="7" dir="l" state="o"/>
+    <connection from="q2_q3" to="q3_q1" fromLane="1" toLane="1" via=":q3_1_0" dir="s" state="M"/>
+    <connection from="q2_se" to="se_q1" fromLane="1" toLane="1" via=":se_8_0" tl="se" linkIndex="8" dir="r" state="o"/>
+    <connection from="q2_se" to="se_e1" fromLane="1" toLane="1" via=":se_9_0" tl="se" linkIndex="9" dir="s" state="o"/>
+    <connection from="q2_se" to="se_e1" fromLane="2" toLane="2" via=":se_9_1" tl="se" linkIndex="10" dir="s" state="o"/>
+    <connection from="q2_se" to="se_s1" fromLane="2" toLane="2" via=":se_11_0" tl="se" linkIndex="11" dir="l" state="o"/>
+    <connection from="q3_q1" to="q1_se" fromLane="1" toLane="1" via=":q1_0_0" dir="s" state="M"/>
+    <connection from="q3_q1" to="q1_se" fromLane="1" toLane="2" via=":q1_0_1" dir="s" state="M"/>
+    <connection from="q3_q2" to="q2_se" fromLane="1" toLane="1" via=":q2_0_0" dir="s" state="M"/>
+    <connection from="q3_q2" to="q2_se" fromLane="1" toLane="2" via=":q2_0_1" dir="s" state="M"/>
     <connection from="rE_e1" to="e1_se" fromLane="1" toLane="1" via=":e1_6_0" tl="e1" linkIndex="6" dir="r" state="o"/>
     <connection from="rE_e1" to="e1_se" fromLane="2" toLane="2" via=":e1_6_1" tl="e1" linkIndex="7" dir="r" state="o"/>
     <connection from="rE_e1" to="e1_five" fromLane="2" toLane="2" via=":e1_8_0" tl="e1" linkIndex="8" dir="l" state="o"/>
-    <connection from="rE_rN" to="rN_n1" fromLane="1" toLane="1" via=":rN_1_0" dir="r" state="m"/>
-    <connection from="rE_rN" to="rN_n1" fromLane="1" toLane="2" via=":rN_1_1" dir="r" state="m"/>
-    <connection from="rE_rN" to="rN_rW" fromLane="1" toLane="1" via=":rN_3_0" dir="s" state="M"/>
+    <connection from="rE_rN" to="rN_n1" fromLane="1" toLane="1" via=":rN_2_0" dir="r" state="m"/>
+    <connection from="rE_rN" to="rN_n1" fromLane="1" toLane="2" via=":rN_2_1" dir="r" state="m"/>
+    <connection from="rE_rN" to="rN_rW" fromLane="1" toLane="1" via=":rN_4_0" dir="s" state="M"/>
+    <connection from="rE_rN" to="rN_rW" fromLane="2" toLane="2" via=":rN_4_1" dir="s" state="M"/>
     <connection from="rN_n1" to="n1_five" fromLane="1" toLane="1" via=":n1_3_0" dir="r" state="m"/>
     <connection from="rN_n1" to="n1_five" fromLane="2" toLane="2" via=":n1_3_1" dir="r" state="m"/>
     <connection from="rN_n1" to="n1_nw" fromLane="2" toLane="2" via=":n1_5_0" dir="l" state="m"/>
-    <connection from="rN_rW" to="rW_w1" fromLane="1" toLane="1" via=":rW_0_0" dir="r" state="m"/>
-    <connection from="rN_rW" to="rW_w1" fromLane="1" toLane="2" via=":rW_0_1" dir="r" state="m"/>
+    <connection from="rN_rW" to="rW_m1" fromLane="1" toLane="1" via=":rW_0_0" dir="r" state="m"/>
+    <connection from="rN_rW" to="rW_m1" fromLane="1" toLane="2" via=":rW_0_1" dir="r" state="m"/>
     <connection from="rN_rW" to="rW_rS" fromLane="1" toLane="1" via=":rW_2_0" dir="s" state="M"/>
-    <connection from="rS_rE" to="rE_e1" fromLane="1" toLane="1" via=":rE_1_0" dir="r" state="m"/>
-    <connection from="rS_rE" to="rE_e1" fromLane="1" toLane="2" via=":rE_1_1" dir="r" state="m"/>
-    <connection from="rS_rE" to="rE_rN" fromLane="1" toLane="1" via=":rE_3_0" dir="s" state="M"/>
+    <connection from="rN_rW" to="rW_rS" fromLane="2" toLane="2" via=":rW_2_1" dir="s" state="M"/>
+    <connection from="rS_rE" to="rE_e1" fromLane="1" toLane="1" via=":rE_2_0" dir="r" state="m"/>
+    <connection from="rS_rE" to="rE_e1" fromLane="1" toLane="2" via=":rE_2_1" dir="r" state="m"/>
+    <connection from="rS_rE" to="rE_rN" fromLane="1" toLane="1" via=":rE_4_0" dir="s" state="M"/>
+    <connection from="rS_rE" to="rE_rN" fromLane="2" toLane="2" via=":rE_4_1" dir="s" state="M"/>
     <connection from="rS_s1" to="s1_sw" fromLane="1" toLane="1" via=":s1_0_0" dir="r" state="m"/>
     <connection from="rS_s1" to="s1_sw" fromLane="2" toLane="2" via=":s1_0_1" dir="r" state="m"/>
     <connection from="rS_s1" to="s1_se" fromLane="2" toLane="2" via=":s1_2_0" dir="l" state="m"/>
-    <connection from="rW_rS" to="rS_s1" fromLane="1" toLane="1" via=":rS_1_0" dir="r" state="m"/>
-    <connection from="rW_rS" to="rS_s1" fromLane="1" toLane="2" via=":rS_1_1" dir="r" state="m"/>
-    <connection from="rW_rS" to="rS_rE" fromLane="1" toLane="1" via=":rS_3_0" dir="s" state="M"/>
-    <connection from="rW_w1" to="w1_nw" fromLane="1" toLane="1" via=":w1_3_0" tl="w1" linkIndex="3" dir="r" state="o"/>
-    <connection from="rW_w1" to="w1_nw" fromLane="2" toLane="2" via=":w1_3_1" tl="w1" linkIndex="4" dir="r" state="o"/>
-    <connection from="rW_w1" to="w1_sw" fromLane="2" toLane="2" via=":w1_5_0" tl="w1" linkIndex="5" dir="l" state="o"/>
+    <connection from="rW_m1" to="m1_w1" fromLane="1" toLane="1" via=":m1_0_0" dir="s" state="M"/>
+    <connection from="rW_m1" to="m1_w1" fromLane="2" toLane="2" via=":m1_0_1" dir="s" state="M"/>
+    <connection from="rW_m1" to="m1_t0" fromLane="2" toLane="1" via=":m1_2_0" dir="l" state="m"/>
+    <connection from="rW_rS" to="rS_s1" fromLane="1" toLane="1" via=":rS_2_0" dir="r" state="m"/>
+    <connection from="rW_rS" to="rS_s1" fromLane="1" toLane="2" via=":rS_2_1" dir="r" state="m"/>
+    <connection from="rW_rS" to="rS_rE" fromLane="1" toLane="1" via=":rS_4_0" dir="s" state="M"/>
+    <connection from="rW_rS" to="rS_rE" fromLane="2" toLane="2" via=":rS_4_1" dir="s" state="M"/>
     <connection from="s1_rS" to="rS_rE" fromLane="1" toLane="1" via=":rS_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="s1_se" to="se_e1" fromLane="1" toLane="1" via=":se_2_0" dir="s" state="M"/>
-    <connection from="s1_se" to="se_e1" fromLane="2" toLane="2" via=":se_2_1" dir="s" state="M"/>
-    <connection from="s1_sw" to="sw_w1" fromLane="1" toLane="1" via=":sw_0_0" dir="s" state="M"/>
-    <connection from="s1_sw" to="sw_w1" fromLane="2" toLane="2" via=":sw_0_1" dir="s" state="M"/>
+    <connection from="s1_rS" to="rS_rE" fromLane="2" toLane="2" via=":rS_0_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="s1_se" to="se_q2" fromLane="1" toLane="1" via=":se_12_0" tl="se" linkIndex="12" dir="r" state="o"/>
+    <connection from="s1_se" to="se_q1" fromLane="1" toLane="1" via=":se_13_0" tl="se" linkIndex="13" dir="s" state="o"/>
+    <connection from="s1_se" to="se_q1" fromLane="2" toLane="2" via=":se_13_1" tl="se" linkIndex="14" dir="s" state="o"/>
+    <connection from="s1_se" to="se_e1" fromLane="2" toLane="2" via=":se_15_0" tl="se" linkIndex="15" dir="l" state="o"/>
+    <connection from="s1_sw" to="sw_w1" fromLane="1" toLane="1" via=":sw_3_0" dir="r" state="m"/>
+    <connection from="s1_sw" to="sw_w1" fromLane="2" toLane="2" via=":sw_3_1" dir="r" state="m"/>
+    <connection from="s1_sw" to="sw_t0" fromLane="2" toLane="1" via=":sw_5_0" dir="s" state="m"/>
     <connection from="se_e1" to="e1_five" fromLane="1" toLane="1" via=":e1_3_0" tl="e1" linkIndex="3" dir="s" state="o"/>
     <connection from="se_e1" to="e1_five" fromLane="2" toLane="2" via=":e1_3_1" tl="e1" linkIndex="4" dir="s" state="o"/>
     <connection from="se_e1" to="e1_rE" fromLane="2" toLane="2" via=":e1_5_0" tl="e1" linkIndex="5" dir="l" state="o"/>
+    <connection from="se_q1" to="q1_q3" fromLane="1" toLane="1" via=":q1_2_0" dir="s" state="M"/>
+    <connection from="se_q2" to="q2_q3" fromLane="1" toLane="1" via=":q2_2_0" dir="s" state="M"/>
     <connection from="se_s1" to="s1_rS" fromLane="1" toLane="1" via=":s1_3_0" dir="r" state="m"/>
     <connection from="se_s1" to="s1_rS" fromLane="2" toLane="2" via=":s1_3_1" dir="r" state="m"/>
     <connection from="se_s1" to="s1_sw" fromLane="2" toLane="1" via=":s1_5_0" dir="s" state="m"/>
@@ -1044,14 +1448,23 @@
     <connection from="sw_s1" to="s1_se" fromLane="1" toLane="1" via=":s1_7_0" dir="s" state="m"/>
     <connection from="sw_s1" to="s1_se" fromLane="2" toLane="2" via=":s1_7_1" dir="s" state="m"/>
     <connection from="sw_s1" to="s1_rS" fromLane="2" toLane="2" via=":s1_9_0" dir="l" state="m"/>
-    <connection from="sw_w1" to="w1_rW" fromLane="1" toLane="1" via=":w1_6_0" tl="w1" linkIndex="6" dir="r" state="o"/>
+    <connection from="sw_t0" to="t0_m1" fromLane="1" toLane="1" via=":t0_1_0" dir="r" state="m"/>
+    <connection from="sw_w1" to="w1_m1" fromLane="1" toLane="1" via=":w1_6_0" tl="w1" linkIndex="6" dir="r" state="o"/>
     <connection from="sw_w1" to="w1_nw" fromLane="1" toLane="1" via=":w1_7_0" tl="w1" linkIndex="7" dir="s" state="o"/>
     <connection from="sw_w1" to="w1_nw" fromLane="2" toLane="2" via=":w1_7_1" tl="w1" linkIndex="8" dir="s" state="o"/>
+    <connection from="t0_m1" to="m1_rW" fromLane="1" toLane="1" via=":m1_3_0" dir="r" state="m"/>
+    <connection from="t0_m1" to="m1_w1" fromLane="1" toLane="2" via=":m1_4_0" dir="l" state="m"/>
+    <connection from="t0_sw" to="sw_s1" fromLane="1" toLane="1" via=":sw_6_0" dir="s" state="m"/>
+    <connection from="t0_sw" to="sw_s1" fromLane="1" toLane="2" via=":sw_6_1" dir="s" state="m"/>
+    <connection from="t0_sw" to="sw_w1" fromLane="1" toLane="2" via=":sw_8_0" dir="l" state="m"/>
+    <connection from="w1_m1" to="m1_t0" fromLane="1" toLane="1" via=":m1_5_0" dir="r" state="m"/>
+    <connection from="w1_m1" to="m1_rW" fromLane="1" toLane="1" via=":m1_6_0" dir="s" state="M"/>
+    <connection from="w1_m1" to="m1_rW" fromLane="2" toLane="2" via=":m1_6_1" dir="s" state="M"/>
     <connection from="w1_nw" to="nw_n1" fromLane="1" toLane="1" via=":nw_2_0" dir="s" state="M"/>
     <connection from="w1_nw" to="nw_n1" fromLane="2" toLane="2" via=":nw_2_1" dir="s" state="M"/>
-    <connection from="w1_rW" to="rW_rS" fromLane="1" toLane="1" via=":rW_3_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="w1_sw" to="sw_s1" fromLane="1" toLane="1" via=":sw_2_0" dir="s" state="M"/>
-    <connection from="w1_sw" to="sw_s1" fromLane="2" toLane="2" via=":sw_2_1" dir="s" state="M"/>
+    <connection from="w1_sw" to="sw_t0" fromLane="1" toLane="1" via=":sw_0_0" dir="r" state="m"/>
+    <connection from="w1_sw" to="sw_s1" fromLane="1" toLane="1" via=":sw_1_0" dir="l" state="m"/>
+    <connection from="w1_sw" to="sw_s1" fromLane="2" toLane="2" via=":sw_1_1" dir="l" state="m"/>
     <connection from="x1_d1" to="d1_y1" fromLane="1" toLane="1" via=":d1_0_0" dir="L" state="M"/>
     <connection from="x1_d1" to="d1_five" fromLane="1" toLane="1" via=":d1_1_0" dir="l" state="m"/>
     <connection from="x1_five" to="five_d1" fromLane="1" toLane="1" via=":five_9_0" tl="five" linkIndex="9" dir="r" state="o"/>
@@ -1128,6 +1541,16 @@
     <connection from=":five_36" to="five_d1" fromLane="0" toLane="1" dir="L" state="m"/>
     <connection from=":five_21" to="five_y1" fromLane="0" toLane="1" via=":five_37_0" dir="l" state="m"/>
     <connection from=":five_37" to="five_y1" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":m1_0" to="m1_w1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":m1_0" to="m1_w1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":m1_2" to="m1_t0" fromLane="0" toLane="1" via=":m1_8_0" dir="l" state="m"/>
+    <connection from=":m1_8" to="m1_t0" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":m1_3" to="m1_rW" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":m1_4" to="m1_w1" fromLane="0" toLane="2" dir="l" state="M"/>
+    <connection from=":m1_5" to="m1_t0" fromLane="0" toLane="1" via=":m1_9_0" dir="r" state="m"/>
+    <connection from=":m1_9" to="m1_t0" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":m1_6" to="m1_rW" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":m1_6" to="m1_rW" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":n1_0" to="n1_nw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n1_0" to="n1_nw" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":n1_2" to="n1_rN" fromLane="0" toLane="2" dir="l" state="M"/>
@@ -1144,30 +1567,46 @@
     <connection from=":nw_0" to="nw_w1" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":nw_2" to="nw_n1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":nw_2" to="nw_n1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q1_0" to="q1_se" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q1_0" to="q1_se" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q1_2" to="q1_q3" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q2_0" to="q2_se" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q2_0" to="q2_se" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q2_2" to="q2_q3" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q3_0" to="q3_q2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q3_1" to="q3_q1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":rE_0" to="rE_rN" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":rE_1" to="rE_e1" fromLane="0" toLane="1" via=":rE_4_0" dir="r" state="m"/>
-    <connection from=":rE_4" to="rE_e1" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":rE_1" to="rE_e1" fromLane="1" toLane="2" via=":rE_4_1" dir="r" state="m"/>
-    <connection from=":rE_4" to="rE_e1" fromLane="1" toLane="2" dir="r" state="m"/>
-    <connection from=":rE_3" to="rE_rN" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":rE_0" to="rE_rN" fromLane="1" toLane="2" dir="r" state="M"/>
+    <connection from=":rE_2" to="rE_e1" fromLane="0" toLane="1" via=":rE_6_0" dir="r" state="m"/>
+    <connection from=":rE_6" to="rE_e1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":rE_2" to="rE_e1" fromLane="1" toLane="2" via=":rE_6_1" dir="r" state="m"/>
+    <connection from=":rE_6" to="rE_e1" fromLane="1" toLane="2" dir="r" state="m"/>
+    <connection from=":rE_4" to="rE_rN" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":rE_4" to="rE_rN" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":rN_0" to="rN_rW" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":rN_1" to="rN_n1" fromLane="0" toLane="1" via=":rN_4_0" dir="r" state="m"/>
-    <connection from=":rN_4" to="rN_n1" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":rN_1" to="rN_n1" fromLane="1" toLane="2" via=":rN_4_1" dir="r" state="m"/>
-    <connection from=":rN_4" to="rN_n1" fromLane="1" toLane="2" dir="r" state="m"/>
-    <connection from=":rN_3" to="rN_rW" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":rN_0" to="rN_rW" fromLane="1" toLane="2" dir="r" state="M"/>
+    <connection from=":rN_2" to="rN_n1" fromLane="0" toLane="1" via=":rN_6_0" dir="r" state="m"/>
+    <connection from=":rN_6" to="rN_n1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":rN_2" to="rN_n1" fromLane="1" toLane="2" via=":rN_6_1" dir="r" state="m"/>
+    <connection from=":rN_6" to="rN_n1" fromLane="1" toLane="2" dir="r" state="m"/>
+    <connection from=":rN_4" to="rN_rW" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":rN_4" to="rN_rW" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":rS_0" to="rS_rE" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":rS_1" to="rS_s1" fromLane="0" toLane="1" via=":rS_4_0" dir="r" state="m"/>
-    <connection from=":rS_4" to="rS_s1" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":rS_1" to="rS_s1" fromLane="1" toLane="2" via=":rS_4_1" dir="r" state="m"/>
-    <connection from=":rS_4" to="rS_s1" fromLane="1" toLane="2" dir="r" state="m"/>
-    <connection from=":rS_3" to="rS_rE" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":rW_0" to="rW_w1" fromLane="0" toLane="1" via=":rW_4_0" dir="r" state="m"/>
-    <connection from=":rW_4" to="rW_w1" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":rW_0" to="rW_w1" fromLane="1" toLane="2" via=":rW_4_1" dir="r" state="m"/>
-    <connection from=":rW_4" to="rW_w1" fromLane="1" toLane="2" dir="r" state="m"/>
+    <connection from=":rS_0" to="rS_rE" fromLane="1" toLane="2" dir="r" state="M"/>
+    <connection from=":rS_2" to="rS_s1" fromLane="0" toLane="1" via=":rS_6_0" dir="r" state="m"/>
+    <connection from=":rS_6" to="rS_s1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":rS_2" to="rS_s1" fromLane="1" toLane="2" via=":rS_6_1" dir="r" state="m"/>
+    <connection from=":rS_6" to="rS_s1" fromLane="1" toLane="2" dir="r" state="m"/>
+    <connection from=":rS_4" to="rS_rE" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":rS_4" to="rS_rE" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":rW_0" to="rW_m1" fromLane="0" toLane="1" via=":rW_6_0" dir="r" state="m"/>
+    <connection from=":rW_6" to="rW_m1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":rW_0" to="rW_m1" fromLane="1" toLane="2" via=":rW_6_1" dir="r" state="m"/>
+    <connection from=":rW_6" to="rW_m1" fromLane="1" toLane="2" dir="r" state="m"/>
     <connection from=":rW_2" to="rW_rS" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":rW_3" to="rW_rS" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":rW_2" to="rW_rS" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":rW_4" to="rW_rS" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":rW_4" to="rW_rS" fromLane="1" toLane="2" dir="r" state="M"/>
     <connection from=":s1_0" to="s1_sw" fromLane="0" toLane="1" via=":s1_10_0" dir="r" state="m"/>
     <connection from=":s1_10" to="s1_sw" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":s1_0" to="s1_sw" fromLane="1" toLane="2" via=":s1_10_1" dir="r" state="m"/>
@@ -1180,26 +1619,57 @@
     <connection from=":s1_7" to="s1_se" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":s1_7" to="s1_se" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":s1_9" to="s1_rS" fromLane="0" toLane="2" dir="l" state="M"/>
-    <connection from=":se_0" to="se_s1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":se_0" to="se_s1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":se_2" to="se_e1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":se_2" to="se_e1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":sw_0" to="sw_w1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":sw_0" to="sw_w1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":sw_2" to="sw_s1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":sw_2" to="sw_s1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":se_0" to="se_s1" fromLane="0" toLane="1" via=":se_16_0" dir="r" state="m"/>
+    <connection from=":se_16" to="se_s1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":se_1" to="se_q2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se_1" to="se_q2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":se_3" to="se_q1" fromLane="0" toLane="2" via=":se_17_0" dir="l" state="m"/>
+    <connection from=":se_17" to="se_q1" fromLane="0" toLane="2" dir="l" state="m"/>
+    <connection from=":se_4" to="se_e1" fromLane="0" toLane="1" via=":se_18_0" dir="r" state="m"/>
+    <connection from=":se_18" to="se_e1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":se_5" to="se_s1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se_5" to="se_s1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":se_7" to="se_q2" fromLane="0" toLane="2" via=":se_19_0" dir="l" state="m"/>
+    <connection from=":se_19" to="se_q2" fromLane="0" toLane="2" dir="l" state="m"/>
+    <connection from=":se_8" to="se_q1" fromLane="0" toLane="1" via=":se_20_0" dir="r" state="m"/>
+    <connection from=":se_20" to="se_q1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":se_9" to="se_e1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se_9" to="se_e1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":se_11" to="se_s1" fromLane="0" toLane="2" via=":se_21_0" dir="l" state="m"/>
+    <connection from=":se_21" to="se_s1" fromLane="0" toLane="2" dir="l" state="m"/>
+    <connection from=":se_12" to="se_q2" fromLane="0" toLane="1" via=":se_22_0" dir="r" state="m"/>
+    <connection from=":se_22" to="se_q2" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":se_13" to="se_q1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se_13" to="se_q1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":se_15" to="se_e1" fromLane="0" toLane="2" via=":se_23_0" dir="l" state="m"/>
+    <connection from=":se_23" to="se_e1" fromLane="0" toLane="2" dir="l" state="m"/>
+    <connection from=":sw_0" to="sw_t0" fromLane="0" toLane="1" via=":sw_9_0" dir="r" state="m"/>
+    <connection from=":sw_9" to="sw_t0" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":sw_1" to="sw_s1" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":sw_1" to="sw_s1" fromLane="1" toLane="2" dir="l" state="M"/>
+    <connection from=":sw_3" to="sw_w1" fromLane="0" toLane="1" via=":sw_10_0" dir="r" state="m"/>
+    <connection from=":sw_10" to="sw_w1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":sw_3" to="sw_w1" fromLane="1" toLane="2" via=":sw_10_1" dir="r" state="m"/>
+    <connection from=":sw_10" to="sw_w1" fromLane="1" toLane="2" dir="r" state="m"/>
+    <connection from=":sw_5" to="sw_t0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw_6" to="sw_s1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw_6" to="sw_s1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":sw_8" to="sw_w1" fromLane="0" toLane="2" dir="l" state="M"/>
+    <connection from=":t0_0" to="t0_sw" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":t0_1" to="t0_m1" fromLane="0" toLane="1" via=":t0_2_0" dir="r" state="m"/>
+    <connection from=":t0_2" to="t0_m1" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":w1_0" to="w1_sw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":w1_0" to="w1_sw" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":w1_2" to="w1_rW" fromLane="0" toLane="2" via=":w1_9_0" dir="l" state="m"/>
-    <connection from=":w1_9" to="w1_rW" fromLane="0" toLane="2" dir="l" state="m"/>
+    <connection from=":w1_2" to="w1_m1" fromLane="0" toLane="2" via=":w1_9_0" dir="l" state="m"/>
+    <connection from=":w1_9" to="w1_m1" fromLane="0" toLane="2" dir="l" state="m"/>
     <connection from=":w1_3" to="w1_nw" fromLane="0" toLane="1" via=":w1_10_0" dir="r" state="m"/>
     <connection from=":w1_10" to="w1_nw" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":w1_3" to="w1_nw" fromLane="1" toLane="2" via=":w1_10_1" dir="r" state="m"/>
     <connection from=":w1_10" to="w1_nw" fromLane="1" toLane="2" dir="r" state="m"/>
     <connection from=":w1_5" to="w1_sw" fromLane="0" toLane="2" via=":w1_11_0" dir="l" state="m"/>
     <connection from=":w1_11" to="w1_sw" fromLane="0" toLane="2" dir="l" state="m"/>
-    <connection from=":w1_6" to="w1_rW" fromLane="0" toLane="1" via=":w1_12_0" dir="r" state="m"/>
-    <connection from=":w1_12" to="w1_rW" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":w1_6" to="w1_m1" fromLane="0" toLane="1" via=":w1_12_0" dir="r" state="m"/>
+    <connection from=":w1_12" to="w1_m1" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":w1_7" to="w1_nw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":w1_7" to="w1_nw" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":x1_0" to="x1_five" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1251,6 +1721,18 @@
     <connection from=":five_w4" to=":five_c3" fromLane="0" toLane="0" tl="five" linkIndex="25" dir="s" state="M"/>
     <connection from=":five_w4" to="five_e1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n1_five" to=":five_w4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":m1_c0" to=":m1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":m1_c1" to=":m1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":m1_c2" to=":m1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":m1_w0" to=":m1_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":m1_w0" to="m1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="rW_m1" to=":m1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":m1_w1" to=":m1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":m1_w1" to="m1_rW" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="t0_m1" to=":m1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":m1_w2" to=":m1_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":m1_w2" to="m1_t0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="w1_m1" to=":m1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_c0" to=":n1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_c1" to=":n1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_c2" to=":n1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1269,6 +1751,24 @@
     <connection from=":nw_w1" to=":nw_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":nw_w1" to="nw_n1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="w1_nw" to=":nw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1_c0" to=":q1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1_w0" to="q1_se" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q3_q1" to=":q1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1_w1" to=":q1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q1_w1" to="q1_q3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="se_q1" to=":q1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2_c0" to=":q2_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2_w0" to="q2_se" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q3_q2" to=":q2_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2_w1" to=":q2_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q2_w1" to="q2_q3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="se_q2" to=":q2_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3_c0" to=":q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3_w0" to="q3_q2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q1_q3" to=":q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3_w1" to=":q3_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q3_w1" to="q3_q1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q2_q3" to=":q3_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":rE_c0" to=":rE_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":rE_w0" to="rE_rN" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="e1_rE" to=":rE_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1289,10 +1789,10 @@
     <connection from="rW_rS" to=":rS_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":rW_c0" to=":rW_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":rW_w0" to=":rW_c0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":rW_w0" to="rW_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":rW_w0" to="rW_m1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="rN_rW" to=":rW_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":rW_w1" to="rW_rS" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="w1_rW" to=":rW_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="m1_rW" to=":rW_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":s1_c0" to=":s1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":s1_c1" to=":s1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":s1_c2" to=":s1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1306,17 +1806,39 @@
     <connection from=":s1_w2" to="s1_se" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="sw_s1" to=":s1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":se_c0" to=":se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se_c1" to=":se_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se_c2" to=":se_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se_c3" to=":se_w3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se_w0" to=":se_c3" fromLane="0" toLane="0" tl="se" linkIndex="19" dir="s" state="M"/>
     <connection from=":se_w0" to="se_s1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="e1_se" to=":se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":se_w1" to=":se_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":se_w1" to=":se_c0" fromLane="0" toLane="0" tl="se" linkIndex="16" dir="s" state="M"/>
     <connection from=":se_w1" to="se_e1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="s1_se" to=":se_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q1_se" to=":se_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se_w2" to=":se_c1" fromLane="0" toLane="0" tl="se" linkIndex="17" dir="s" state="M"/>
+    <connection from=":se_w2" to="se_q1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q2_se" to=":se_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se_w3" to=":se_c2" fromLane="0" toLane="0" tl="se" linkIndex="18" dir="s" state="M"/>
+    <connection from=":se_w3" to="se_q2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="s1_se" to=":se_w3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":sw_c0" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":sw_w0" to="sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="s1_sw" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw_c1" to=":sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw_c2" to=":sw_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw_w0" to=":sw_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":sw_w0" to="sw_t0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="w1_sw" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":sw_w1" to=":sw_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":sw_w1" to="sw_s1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="w1_sw" to=":sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw_w1" to="sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="s1_sw" to=":sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw_w2" to=":sw_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":sw_w2" to="sw_s1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="t0_sw" to=":sw_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":t0_c0" to=":t0_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":t0_w0" to="t0_sw" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="m1_t0" to=":t0_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":t0_w1" to=":t0_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":t0_w1" to="t0_m1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="sw_t0" to=":t0_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w1_c0" to=":w1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w1_c1" to=":w1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w1_c2" to=":w1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1325,9 +1847,9 @@
     <connection from="nw_w1" to=":w1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w1_w1" to=":w1_c0" fromLane="0" toLane="0" tl="w1" linkIndex="9" dir="s" state="M"/>
     <connection from=":w1_w1" to="w1_nw" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="rW_w1" to=":w1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="m1_w1" to=":w1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w1_w2" to=":w1_c1" fromLane="0" toLane="0" tl="w1" linkIndex="10" dir="s" state="M"/>
-    <connection from=":w1_w2" to="w1_rW" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":w1_w2" to="w1_m1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="sw_w1" to=":w1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_c0" to=":x1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":x1_w0" to="x1_five" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -1,677 +1,657 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="81.15,81.15,760.00,518.85" origBoundary="81.15,81.15,760.00,518.85" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-15.43,103.27,915.43,590.00" origBoundary="-15.43,103.27,915.43,590.00" projParameter="!"/>
 
+    <edge id=":a_merge_0" function="internal">
+        <lane id=":a_merge_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="17.41" width="3.50" shape="799.75,146.12 795.30,143.72 792.22,142.17 789.05,140.79 784.37,138.90"/>
+        <lane id=":a_merge_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="17.41" width="3.50" shape="801.42,143.04 796.87,140.59 793.70,139.00 790.46,137.59 785.67,135.65"/>
+        <lane id=":a_merge_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="17.41" width="3.50" shape="803.09,139.97 798.43,137.46 795.19,135.83 791.87,134.38 786.97,132.40"/>
+    </edge>
+    <edge id=":a_off_0" function="internal">
+        <lane id=":a_off_0_0" index="0" disallow="pedestrian bicycle" speed="15.14" length="25.88" width="3.50" shape="755.43,470.08 761.72,468.04 767.10,464.80 771.58,460.36 775.16,454.72"/>
+    </edge>
+    <edge id=":a_off_1" function="internal">
+        <lane id=":a_off_1_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="27.89" width="3.50" shape="755.43,470.08 763.45,468.47 768.95,467.28 774.28,465.58 781.78,462.41"/>
+        <lane id=":a_off_1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="27.89" width="3.50" shape="756.16,473.50 764.29,471.87 769.86,470.68 775.26,468.96 782.87,465.75"/>
+        <lane id=":a_off_1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="27.89" width="3.50" shape="756.89,476.92 765.05,475.07 770.57,473.54 776.02,471.73 783.96,469.08"/>
+    </edge>
+    <edge id=":a_on_0" function="internal">
+        <lane id=":a_on_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="21.93" width="3.50" shape="874.26,222.06 871.34,216.38 869.22,212.55 866.90,208.84 863.39,203.51"/>
+        <lane id=":a_on_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="21.93" width="3.50" shape="877.38,220.48 874.40,214.69 872.25,210.79 869.89,207.01 866.30,201.58"/>
+        <lane id=":a_on_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="21.93" width="3.50" shape="880.50,218.89 877.47,213.00 875.27,209.03 872.87,205.18 869.22,199.65"/>
+    </edge>
+    <edge id=":a_on_3" function="internal">
+        <lane id=":a_on_3_0" index="0" disallow="pedestrian bicycle" speed="9.01" length="17.44" width="3.50" shape="857.78,220.67 861.16,217.34 862.74,213.70 862.51,209.73 860.47,205.44"/>
+    </edge>
+    <edge id=":ae1_0" function="internal">
+        <lane id=":ae1_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="595.29,423.02 595.36,423.08"/>
+        <lane id=":ae1_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="592.82,425.49 593.02,425.68"/>
+        <lane id=":ae1_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="590.34,427.97 590.67,428.28"/>
+    </edge>
+    <edge id=":ae2_0" function="internal">
+        <lane id=":ae2_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.29" width="3.50" shape="595.35,176.93 595.28,176.99"/>
+        <lane id=":ae2_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.29" width="3.50" shape="593.02,174.32 592.81,174.52"/>
+        <lane id=":ae2_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.29" width="3.50" shape="590.68,171.71 590.33,172.04"/>
+    </edge>
+    <edge id=":aw1_0" function="internal">
+        <lane id=":aw1_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="326.79,445.49 326.46,445.80"/>
+        <lane id=":aw1_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="324.31,443.01 324.11,443.20"/>
+        <lane id=":aw1_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="321.84,440.54 321.77,440.60"/>
+    </edge>
+    <edge id=":aw2_0" function="internal">
+        <lane id=":aw2_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="326.46,154.20 326.79,154.51"/>
+        <lane id=":aw2_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="324.11,156.80 324.31,156.99"/>
+        <lane id=":aw2_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="321.77,159.40 321.84,159.46"/>
+    </edge>
+    <edge id=":b_merge_0" function="internal">
+        <lane id=":b_merge_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="17.39" width="3.50" shape="608.33,473.27 603.85,470.49 600.84,468.52 597.92,466.40 593.73,463.21"/>
+        <lane id=":b_merge_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="17.39" width="3.50" shape="610.17,470.29 605.78,467.57 602.83,465.63 599.96,463.56 595.86,460.43"/>
+        <lane id=":b_merge_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="17.39" width="3.50" shape="612.01,467.31 607.71,464.65 604.81,462.75 602.01,460.72 597.99,457.65"/>
+    </edge>
+    <edge id=":b_off_0" function="internal">
+        <lane id=":b_off_0_0" index="0" disallow="pedestrian bicycle" speed="18.05" length="21.45" width="3.50" shape="863.01,446.81 858.78,452.43 856.28,457.51 854.92,462.02 854.08,465.98"/>
+    </edge>
+    <edge id=":b_off_1" function="internal">
+        <lane id=":b_off_1_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="21.90" width="3.50" shape="863.01,446.81 858.52,451.64 855.20,454.72 851.60,457.47 846.23,461.33"/>
+        <lane id=":b_off_1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="21.90" width="3.50" shape="860.41,444.47 855.99,449.21 852.72,452.23 849.16,454.93 843.88,458.72"/>
+        <lane id=":b_off_1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="21.90" width="3.50" shape="857.81,442.13 853.46,446.79 850.23,449.74 846.72,452.38 841.52,456.10"/>
+    </edge>
+    <edge id=":b_on_0" function="internal">
+        <lane id=":b_on_0_0" index="0" disallow="pedestrian bicycle" speed="15.53" length="19.57" width="3.50" shape="679.56,513.81 677.40,510.59 674.46,507.48 670.28,504.61 664.45,502.12"/>
+    </edge>
+    <edge id=":b_on_1" function="internal">
+        <lane id=":b_on_1_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="18.61" width="3.50" shape="684.12,502.72 678.57,501.69 674.73,501.14 670.95,500.39 665.55,498.79"/>
+        <lane id=":b_on_1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="18.61" width="3.50" shape="684.85,499.29 679.41,498.29 675.65,497.76 671.94,497.03 666.66,495.47"/>
+        <lane id=":b_on_1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="18.61" width="3.50" shape="685.57,495.87 680.25,494.89 676.57,494.38 672.93,493.67 667.76,492.15"/>
+    </edge>
+    <edge id=":be1_0" function="internal">
+        <lane id=":be1_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.23" width="3.50" shape="573.49,445.75 573.21,445.49"/>
+        <lane id=":be1_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.23" width="3.50" shape="575.85,443.17 575.69,443.01"/>
+        <lane id=":be1_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.23" width="3.50" shape="578.22,440.59 578.16,440.54"/>
+    </edge>
+    <edge id=":be2_0" function="internal">
+        <lane id=":be2_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="573.21,154.51 573.54,154.20"/>
+        <lane id=":be2_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="575.69,156.99 575.89,156.80"/>
+        <lane id=":be2_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="578.16,159.46 578.23,159.40"/>
+    </edge>
+    <edge id=":bw1_0" function="internal">
+        <lane id=":bw1_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="304.64,423.08 304.71,423.02"/>
+        <lane id=":bw1_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="306.98,425.68 307.18,425.49"/>
+        <lane id=":bw1_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="309.33,428.28 309.66,427.97"/>
+    </edge>
+    <edge id=":bw2_0" function="internal">
+        <lane id=":bw2_0_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="304.71,176.98 304.64,176.92"/>
+        <lane id=":bw2_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="307.18,174.51 306.98,174.32"/>
+        <lane id=":bw2_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="309.66,172.03 309.33,171.72"/>
+    </edge>
     <edge id=":g00_0" function="internal">
-        <lane id=":g00_0_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="28.29" width="3.50" shape="598.25,234.50 597.54,227.76 595.41,221.33 591.86,215.20 586.90,209.37"/>
+        <lane id=":g00_0_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="655.63,235.11 655.46,235.25 655.35,235.35 655.25,235.46 655.11,235.63"/>
     </edge>
     <edge id=":g00_1" function="internal">
-        <lane id=":g00_1_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="598.25,234.50 599.27,227.39 602.31,222.31 607.39,219.27 614.50,218.25"/>
+        <lane id=":g00_1_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="652.40,233.41 652.67,233.08 652.87,232.87 653.08,232.67 653.41,232.40"/>
     </edge>
-    <edge id=":g00_2" function="internal">
-        <lane id=":g00_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="614.50,221.75 608.92,222.55 604.94,224.94 602.55,228.92 602.32,230.50"/>
-    </edge>
-    <edge id=":g00_3" function="internal">
-        <lane id=":g00_3_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="3.46" width="3.50" shape="614.50,221.75 611.06,221.39"/>
-    </edge>
-    <edge id=":g00_4" function="internal">
-        <lane id=":g00_4_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="602.32,230.50 601.75,234.50"/>
-    </edge>
-    <edge id=":g00_5" function="internal">
-        <lane id=":g00_5_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="27.57" width="3.50" shape="611.06,221.39 607.07,220.98 599.99,218.66 593.26,214.79 586.90,209.37"/>
-    </edge>
-    <edge id=":g00_c0" function="crossing" crossingEdges="g00_g01 g01_g00">
-        <lane id=":g00_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="603.50,232.50 596.50,232.50" outlineShape="603.50,234.50 596.50,234.50 596.22,230.50 604.02,230.50 603.81,231.14"/>
-    </edge>
-    <edge id=":g00_c1" function="crossing" crossingEdges="g00_g10 g10_g00">
-        <lane id=":g00_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="612.50,216.50 612.50,223.50" outlineShape="614.50,216.40 614.50,223.60 611.14,223.81 610.50,224.02 610.50,216.34"/>
+    <edge id=":g00_c0" function="crossing" crossingEdges="g00_g10 g10_g00">
+        <lane id=":g00_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="650.75,232.32 655.19,237.73" outlineShape="652.30,231.05 656.74,236.46 657.40,237.51 658.01,238.01 656.80,236.54 653.65,239.00 649.21,233.59 649.51,231.03 651.05,232.30 651.29,232.01 651.47,231.80 651.63,231.63 651.80,231.47 652.01,231.29"/>
     </edge>
     <edge id=":g00_w0" function="walkingarea">
-        <lane id=":g00_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.24" width="4.00" shape="594.50,234.50 596.50,234.50 596.20,230.21 595.30,226.05 593.79,222.00 591.68,218.08 588.97,214.29"/>
+        <lane id=":g00_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="656.46,236.74 658.01,238.01 656.74,236.46 656.67,236.52 656.63,236.56 656.59,236.59 656.56,236.63 656.52,236.67"/>
     </edge>
     <edge id=":g00_w1" function="walkingarea">
-        <lane id=":g00_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="603.50,234.50 605.50,234.50 614.50,225.50 614.50,223.50 611.14,223.81 608.39,224.72 606.25,226.25 604.72,228.39 603.81,231.14"/>
-    </edge>
-    <edge id=":g00_w2" function="walkingarea">
-        <lane id=":g00_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.24" width="4.00" shape="614.50,216.50 614.50,214.50 591.19,210.69 594.78,212.78 598.91,214.41 603.57,215.57 608.77,216.27"/>
+        <lane id=":g00_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="652.30,231.05 651.03,229.51 650.67,229.80 650.42,230.02 650.21,230.21 650.02,230.42 649.80,230.67 649.51,231.03 651.05,232.30 651.29,232.01 651.47,231.80 651.63,231.63 651.80,231.47 652.01,231.29"/>
     </edge>
     <edge id=":g01_0" function="internal">
-        <lane id=":g01_0_0" index="0" disallow="pedestrian bicycle" speed="9.10" length="19.96" width="3.50" shape="598.25,314.50 597.45,309.08 595.04,305.40 591.03,303.44 585.42,303.22"/>
+        <lane id=":g01_0_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="648.25,314.50 648.25,285.50"/>
     </edge>
     <edge id=":g01_1" function="internal">
-        <lane id=":g01_1_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="598.25,314.50 598.25,285.50"/>
-    </edge>
-    <edge id=":g01_2" function="internal">
-        <lane id=":g01_2_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="598.25,314.50 599.27,307.39 602.31,302.31 607.39,299.27 614.50,298.25"/>
-    </edge>
-    <edge id=":g01_3" function="internal">
-        <lane id=":g01_3_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="614.50,301.75 608.92,302.55 604.94,304.94 602.55,308.92 602.32,310.50"/>
-    </edge>
-    <edge id=":g01_4" function="internal">
-        <lane id=":g01_4_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="29.12" width="3.50" shape="614.50,301.75 606.44,301.91 598.08,302.30 590.66,302.78 585.42,303.22"/>
-    </edge>
-    <edge id=":g01_5" function="internal">
-        <lane id=":g01_5_0" index="0" disallow="pedestrian" speed="8.33" length="7.02" width="3.50" shape="614.50,301.75 607.55,300.76"/>
-    </edge>
-    <edge id=":g01_12" function="internal">
-        <lane id=":g01_12_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="602.32,310.50 601.75,314.50"/>
-    </edge>
-    <edge id=":g01_13" function="internal">
-        <lane id=":g01_13_0" index="0" disallow="pedestrian" speed="8.33" length="19.19" width="3.50" shape="607.55,300.76 607.39,300.73 602.31,297.69 599.27,292.61 598.25,285.50"/>
+        <lane id=":g01_1_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="648.25,314.50 649.11,308.49"/>
     </edge>
     <edge id=":g01_6" function="internal">
-        <lane id=":g01_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="601.75,285.50 602.55,291.08 604.94,295.06 608.92,297.45 614.50,298.25"/>
+        <lane id=":g01_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="649.11,308.49 649.27,307.39 652.31,302.31 657.39,299.27 664.50,298.25"/>
+    </edge>
+    <edge id=":g01_2" function="internal">
+        <lane id=":g01_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="664.50,301.75 658.92,302.55 654.94,304.94 652.55,308.92 651.75,314.50"/>
+    </edge>
+    <edge id=":g01_3" function="internal">
+        <lane id=":g01_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="664.50,301.75 657.39,300.73 652.31,297.69 649.27,292.61 648.25,285.50"/>
+    </edge>
+    <edge id=":g01_4" function="internal">
+        <lane id=":g01_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="651.75,285.50 652.55,291.08 654.94,295.06 658.92,297.45 660.50,297.68"/>
+    </edge>
+    <edge id=":g01_5" function="internal">
+        <lane id=":g01_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="651.75,285.50 651.75,314.50"/>
     </edge>
     <edge id=":g01_7" function="internal">
-        <lane id=":g01_7_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="601.75,285.50 601.75,314.50"/>
-    </edge>
-    <edge id=":g01_8" function="internal">
-        <lane id=":g01_8_0" index="0" disallow="pedestrian bicycle" speed="11.28" length="26.91" width="3.50" shape="601.75,285.50 600.73,292.64 597.67,297.97 592.57,301.50 585.42,303.22"/>
-    </edge>
-    <edge id=":g01_9" function="internal">
-        <lane id=":g01_9_0" index="0" disallow="pedestrian bicycle" speed="9.17" length="16.27" width="3.50" shape="584.97,296.74 590.78,296.53 594.93,294.59 597.42,290.91 597.64,289.50"/>
-    </edge>
-    <edge id=":g01_10" function="internal">
-        <lane id=":g01_10_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="29.58" width="3.50" shape="584.97,296.74 590.27,297.18 597.85,297.68 606.37,298.08 614.50,298.25"/>
-    </edge>
-    <edge id=":g01_11" function="internal">
-        <lane id=":g01_11_0" index="0" disallow="pedestrian bicycle" speed="11.35" length="10.03" width="3.50" shape="584.97,296.74 592.31,298.48 594.37,299.87"/>
-    </edge>
-    <edge id=":g01_14" function="internal">
-        <lane id=":g01_14_0" index="0" disallow="pedestrian bicycle" speed="9.17" length="4.05" width="3.50" shape="597.64,289.50 598.25,285.50"/>
-    </edge>
-    <edge id=":g01_15" function="internal">
-        <lane id=":g01_15_0" index="0" disallow="pedestrian bicycle" speed="11.35" length="17.26" width="3.50" shape="594.37,299.87 597.55,302.02 600.70,307.36 601.75,314.50"/>
+        <lane id=":g01_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="660.50,297.68 664.50,298.25"/>
     </edge>
     <edge id=":g01_c0" function="crossing" crossingEdges="g01_g02 g02_g01">
-        <lane id=":g01_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="603.50,312.50 596.50,312.50" outlineShape="603.50,314.50 596.50,314.50 596.20,311.28 595.92,310.50 604.02,310.50 603.81,311.14"/>
+        <lane id=":g01_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="653.50,312.50 646.50,312.50" outlineShape="653.50,314.50 646.50,314.50 646.50,310.50 654.02,310.50 653.81,311.14"/>
     </edge>
     <edge id=":g01_c1" function="crossing" crossingEdges="g01_g11 g11_g01">
-        <lane id=":g01_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="612.50,296.50 612.50,303.50" outlineShape="614.50,296.50 614.50,303.50 611.14,303.81 610.50,304.02 610.50,295.98 611.14,296.19"/>
+        <lane id=":g01_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="662.50,296.50 662.50,303.50" outlineShape="664.50,296.50 664.50,303.50 661.14,303.81 660.50,304.02 660.50,295.98 661.14,296.19"/>
     </edge>
     <edge id=":g01_c2" function="crossing" crossingEdges="g01_g00 g00_g01">
-        <lane id=":g01_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="596.50,287.50 603.50,287.50" outlineShape="596.50,285.50 603.50,285.50 603.81,288.86 604.02,289.50 595.90,289.50 596.18,288.72"/>
+        <lane id=":g01_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="646.50,287.50 653.50,287.50" outlineShape="646.50,285.50 653.50,285.50 653.81,288.86 654.02,289.50 646.50,289.50"/>
     </edge>
     <edge id=":g01_w0" function="walkingarea">
-        <lane id=":g01_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.24" width="4.00" shape="594.50,314.50 596.50,314.50 596.20,311.28 595.29,308.71 593.77,306.80 591.65,305.53 588.93,304.92"/>
+        <lane id=":g01_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="646.50,289.50 646.50,285.50 644.50,285.50 644.50,314.50 646.50,314.50 646.50,310.50"/>
     </edge>
     <edge id=":g01_w1" function="walkingarea">
-        <lane id=":g01_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="603.50,314.50 605.50,314.50 614.50,305.50 614.50,303.50 611.14,303.81 608.39,304.72 606.25,306.25 604.72,308.39 603.81,311.14"/>
+        <lane id=":g01_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="653.50,314.50 655.50,314.50 664.50,305.50 664.50,303.50 661.14,303.81 658.39,304.72 656.25,306.25 654.72,308.39 653.81,311.14"/>
     </edge>
     <edge id=":g01_w2" function="walkingarea">
-        <lane id=":g01_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="614.50,296.50 614.50,294.50 605.50,285.50 603.50,285.50 603.81,288.86 604.72,291.61 606.25,293.75 608.39,295.28 611.14,296.19"/>
-    </edge>
-    <edge id=":g01_w3" function="walkingarea">
-        <lane id=":g01_w3_0" index="0" allow="pedestrian" speed="2.78" length="2.24" width="4.00" shape="596.50,285.50 594.50,285.50 588.61,295.05 591.45,294.45 593.66,293.19 595.24,291.28 596.18,288.72"/>
+        <lane id=":g01_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="664.50,296.50 664.50,294.50 655.50,285.50 653.50,285.50 653.81,288.86 654.72,291.61 656.25,293.75 658.39,295.28 661.14,296.19"/>
     </edge>
     <edge id=":g02_0" function="internal">
-        <lane id=":g02_0_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="614.50,381.75 607.39,380.73 602.31,377.69 599.27,372.61 598.25,365.50"/>
+        <lane id=":g02_0_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="653.41,367.60 653.08,367.33 652.87,367.13 652.67,366.92 652.40,366.59"/>
     </edge>
     <edge id=":g02_1" function="internal">
-        <lane id=":g02_1_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="601.75,365.50 602.55,371.08 604.94,375.06 608.92,377.45 614.50,378.25"/>
-    </edge>
-    <edge id=":g02_2" function="internal">
-        <lane id=":g02_2_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="24.27" width="3.50" shape="586.90,390.63 591.86,384.80 595.41,378.67 597.54,372.24 597.83,369.50"/>
-    </edge>
-    <edge id=":g02_3" function="internal">
-        <lane id=":g02_3_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="31.04" width="3.50" shape="586.90,390.63 593.26,385.21 599.99,381.34 607.07,379.02 614.50,378.25"/>
-    </edge>
-    <edge id=":g02_4" function="internal">
-        <lane id=":g02_4_0" index="0" disallow="pedestrian bicycle" speed="12.50" length="4.02" width="3.50" shape="597.83,369.50 598.25,365.50"/>
+        <lane id=":g02_1_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="655.11,364.37 655.25,364.54 655.35,364.65 655.46,364.75 655.63,364.89"/>
     </edge>
     <edge id=":g02_c0" function="crossing" crossingEdges="g02_g12 g12_g02">
-        <lane id=":g02_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="612.50,376.50 612.50,383.50" outlineShape="614.50,376.50 614.50,383.50 610.50,383.66 610.50,375.98 611.14,376.19"/>
-    </edge>
-    <edge id=":g02_c1" function="crossing" crossingEdges="g02_g01 g01_g02">
-        <lane id=":g02_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="596.50,367.50 603.50,367.50" outlineShape="596.50,365.50 603.50,365.50 603.81,368.86 604.02,369.50 596.22,369.50"/>
+        <lane id=":g02_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="655.19,362.27 650.75,367.68" outlineShape="656.74,363.54 652.30,368.95 649.51,368.97 649.80,369.33 650.02,369.58 650.21,369.79 650.42,369.98 650.67,370.20 651.03,370.49 652.23,369.03 649.21,366.41 653.65,361.00 657.40,362.49 656.46,363.26 656.56,363.37 656.63,363.44"/>
     </edge>
     <edge id=":g02_w0" function="walkingarea">
-        <lane id=":g02_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.24" width="4.00" shape="614.50,385.50 614.50,383.50 608.77,383.73 603.57,384.43 598.91,385.59 594.78,387.22 591.19,389.31"/>
+        <lane id=":g02_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="651.05,367.70 649.51,368.97 649.80,369.33 650.02,369.58 650.21,369.79 650.42,369.98 650.67,370.20 651.03,370.49 652.30,368.95 652.01,368.71 651.80,368.53 651.63,368.37 651.47,368.20 651.29,367.99"/>
     </edge>
     <edge id=":g02_w1" function="walkingarea">
-        <lane id=":g02_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="614.50,376.50 614.50,374.50 605.50,365.50 603.50,365.50 603.81,368.86 604.72,371.61 606.25,373.75 608.39,375.28 611.14,376.19"/>
-    </edge>
-    <edge id=":g02_w2" function="walkingarea">
-        <lane id=":g02_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.24" width="4.00" shape="596.50,365.50 594.50,365.50 588.97,385.71 591.68,381.92 593.79,378.00 595.30,373.95 596.20,369.79"/>
+        <lane id=":g02_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="656.74,363.54 658.01,361.99 656.46,363.26 656.52,363.33 656.56,363.37 656.59,363.41 656.63,363.44 656.67,363.48"/>
     </edge>
     <edge id=":g10_0" function="internal">
-        <lane id=":g10_0_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="678.25,234.50 677.45,228.92 675.06,224.94 671.08,222.55 665.50,221.75"/>
+        <lane id=":g10_0_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="718.25,244.50 717.45,238.92 715.06,234.94 711.08,232.55 705.50,231.75"/>
     </edge>
     <edge id=":g10_1" function="internal">
-        <lane id=":g10_1_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="678.25,234.50 679.27,227.39 682.31,222.31 687.39,219.27 694.50,218.25"/>
+        <lane id=":g10_1_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="718.25,244.50 719.27,237.39 722.31,232.31 727.39,229.27 734.50,228.25"/>
     </edge>
     <edge id=":g10_2" function="internal">
-        <lane id=":g10_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="694.50,221.75 688.92,222.55 684.94,224.94 682.55,228.92 682.32,230.50"/>
+        <lane id=":g10_2_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="734.50,231.75 728.92,232.55 724.94,234.94 722.55,238.92 722.32,240.50"/>
     </edge>
     <edge id=":g10_3" function="internal">
-        <lane id=":g10_3_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="694.50,221.75 665.50,221.75"/>
+        <lane id=":g10_3_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="734.50,231.75 705.50,231.75"/>
     </edge>
     <edge id=":g10_6" function="internal">
-        <lane id=":g10_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="682.32,230.50 681.75,234.50"/>
+        <lane id=":g10_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="722.32,240.50 721.75,244.50"/>
     </edge>
     <edge id=":g10_4" function="internal">
-        <lane id=":g10_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="665.50,218.25 694.50,218.25"/>
+        <lane id=":g10_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="705.50,228.25 734.50,228.25"/>
     </edge>
     <edge id=":g10_5" function="internal">
-        <lane id=":g10_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="665.50,218.25 671.51,219.11"/>
+        <lane id=":g10_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="705.50,228.25 711.51,229.11"/>
     </edge>
     <edge id=":g10_7" function="internal">
-        <lane id=":g10_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="671.51,219.11 672.61,219.27 677.69,222.31 680.73,227.39 681.75,234.50"/>
+        <lane id=":g10_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="711.51,229.11 712.61,229.27 717.69,232.31 720.73,237.39 721.75,244.50"/>
     </edge>
     <edge id=":g10_c0" function="crossing" crossingEdges="g10_g11 g11_g10">
-        <lane id=":g10_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="683.50,232.50 676.50,232.50" outlineShape="683.50,234.50 676.50,234.50 676.19,231.14 675.98,230.50 684.02,230.50 683.81,231.14"/>
+        <lane id=":g10_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="723.50,242.50 716.50,242.50" outlineShape="723.50,244.50 716.50,244.50 716.19,241.14 715.98,240.50 724.02,240.50 723.81,241.14"/>
     </edge>
     <edge id=":g10_c1" function="crossing" crossingEdges="g10_g20 g20_g10">
-        <lane id=":g10_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="692.50,216.50 692.50,223.50" outlineShape="694.50,216.40 694.50,223.60 691.14,223.81 690.50,224.02 690.50,216.50"/>
+        <lane id=":g10_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="732.50,226.50 732.50,233.50" outlineShape="734.50,226.40 734.50,233.60 731.14,233.81 730.50,234.02 730.50,226.50"/>
     </edge>
     <edge id=":g10_c2" function="crossing" crossingEdges="g10_g00 g00_g10">
-        <lane id=":g10_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="667.50,223.50 667.50,216.50" outlineShape="665.50,223.60 665.50,216.40 669.50,216.50 669.50,224.02 668.86,223.81"/>
+        <lane id=":g10_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="707.50,233.50 707.50,226.50" outlineShape="705.50,233.60 705.50,226.40 709.50,226.50 709.50,234.02 708.86,233.81"/>
     </edge>
     <edge id=":g10_w0" function="walkingarea">
-        <lane id=":g10_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="665.50,223.50 665.50,225.50 674.50,234.50 676.50,234.50 676.19,231.14 675.28,228.39 673.75,226.25 671.61,224.72 668.86,223.81"/>
+        <lane id=":g10_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="705.50,233.50 705.50,235.50 714.50,244.50 716.50,244.50 716.19,241.14 715.28,238.39 713.75,236.25 711.61,234.72 708.86,233.81"/>
     </edge>
     <edge id=":g10_w1" function="walkingarea">
-        <lane id=":g10_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="683.50,234.50 685.50,234.50 694.50,225.50 694.50,223.50 691.14,223.81 688.39,224.72 686.25,226.25 684.72,228.39 683.81,231.14"/>
+        <lane id=":g10_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="723.50,244.50 725.50,244.50 734.50,235.50 734.50,233.50 731.14,233.81 728.39,234.72 726.25,236.25 724.72,238.39 723.81,241.14"/>
     </edge>
     <edge id=":g10_w2" function="walkingarea">
-        <lane id=":g10_w2_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="690.50,216.50 694.50,216.50 694.50,214.50 665.50,214.50 665.50,216.50 669.50,216.50"/>
+        <lane id=":g10_w2_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="730.50,226.50 734.50,226.50 734.50,224.50 705.50,224.50 705.50,226.50 709.50,226.50"/>
     </edge>
     <edge id=":g11_0" function="internal">
-        <lane id=":g11_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="678.25,314.50 677.45,308.92 675.06,304.94 671.08,302.55 669.50,302.32"/>
+        <lane id=":g11_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="718.25,314.50 717.45,308.92 715.06,304.94 711.08,302.55 709.50,302.32"/>
     </edge>
     <edge id=":g11_1" function="internal">
-        <lane id=":g11_1_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="678.25,314.50 678.25,285.50"/>
+        <lane id=":g11_1_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="718.25,314.50 718.25,285.50"/>
     </edge>
     <edge id=":g11_2" function="internal">
-        <lane id=":g11_2_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="678.25,314.50 679.11,308.49"/>
+        <lane id=":g11_2_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="718.25,314.50 719.11,308.49"/>
     </edge>
     <edge id=":g11_12" function="internal">
-        <lane id=":g11_12_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="669.50,302.32 665.50,301.75"/>
+        <lane id=":g11_12_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="709.50,302.32 705.50,301.75"/>
     </edge>
     <edge id=":g11_13" function="internal">
-        <lane id=":g11_13_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="679.11,308.49 679.27,307.39 682.31,302.31 687.39,299.27 694.50,298.25"/>
+        <lane id=":g11_13_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="719.11,308.49 719.27,307.39 722.31,302.31 727.39,299.27 734.50,298.25"/>
     </edge>
     <edge id=":g11_3" function="internal">
-        <lane id=":g11_3_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="694.50,301.75 688.92,302.55 684.94,304.94 682.55,308.92 682.32,310.50"/>
+        <lane id=":g11_3_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="734.50,301.75 728.92,302.55 724.94,304.94 722.55,308.92 722.32,310.50"/>
     </edge>
     <edge id=":g11_4" function="internal">
-        <lane id=":g11_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="694.50,301.75 665.50,301.75"/>
+        <lane id=":g11_4_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="734.50,301.75 705.50,301.75"/>
     </edge>
     <edge id=":g11_5" function="internal">
-        <lane id=":g11_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="694.50,301.75 688.49,300.89"/>
+        <lane id=":g11_5_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="734.50,301.75 728.49,300.89"/>
     </edge>
     <edge id=":g11_14" function="internal">
-        <lane id=":g11_14_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="682.32,310.50 681.75,314.50"/>
+        <lane id=":g11_14_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="722.32,310.50 721.75,314.50"/>
     </edge>
     <edge id=":g11_15" function="internal">
-        <lane id=":g11_15_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="688.49,300.89 687.39,300.73 682.31,297.69 679.27,292.61 678.25,285.50"/>
+        <lane id=":g11_15_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="728.49,300.89 727.39,300.73 722.31,297.69 719.27,292.61 718.25,285.50"/>
     </edge>
     <edge id=":g11_6" function="internal">
-        <lane id=":g11_6_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="681.75,285.50 682.55,291.08 684.94,295.06 688.92,297.45 690.50,297.68"/>
+        <lane id=":g11_6_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="721.75,285.50 722.55,291.08 724.94,295.06 728.92,297.45 730.50,297.68"/>
     </edge>
     <edge id=":g11_7" function="internal">
-        <lane id=":g11_7_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="681.75,285.50 681.75,314.50"/>
+        <lane id=":g11_7_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="721.75,285.50 721.75,314.50"/>
     </edge>
     <edge id=":g11_8" function="internal">
-        <lane id=":g11_8_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="681.75,285.50 680.89,291.51"/>
+        <lane id=":g11_8_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="721.75,285.50 720.89,291.51"/>
     </edge>
     <edge id=":g11_16" function="internal">
-        <lane id=":g11_16_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="690.50,297.68 694.50,298.25"/>
+        <lane id=":g11_16_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="730.50,297.68 734.50,298.25"/>
     </edge>
     <edge id=":g11_17" function="internal">
-        <lane id=":g11_17_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="680.89,291.51 680.73,292.61 677.69,297.69 672.61,300.73 665.50,301.75"/>
+        <lane id=":g11_17_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="720.89,291.51 720.73,292.61 717.69,297.69 712.61,300.73 705.50,301.75"/>
     </edge>
     <edge id=":g11_9" function="internal">
-        <lane id=":g11_9_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="665.50,298.25 671.08,297.45 675.06,295.06 677.45,291.08 677.68,289.50"/>
+        <lane id=":g11_9_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="705.50,298.25 711.08,297.45 715.06,295.06 717.45,291.08 717.68,289.50"/>
     </edge>
     <edge id=":g11_10" function="internal">
-        <lane id=":g11_10_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="665.50,298.25 694.50,298.25"/>
+        <lane id=":g11_10_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="705.50,298.25 734.50,298.25"/>
     </edge>
     <edge id=":g11_11" function="internal">
-        <lane id=":g11_11_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="665.50,298.25 671.51,299.11"/>
+        <lane id=":g11_11_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="705.50,298.25 711.51,299.11"/>
     </edge>
     <edge id=":g11_18" function="internal">
-        <lane id=":g11_18_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="677.68,289.50 678.25,285.50"/>
+        <lane id=":g11_18_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="717.68,289.50 718.25,285.50"/>
     </edge>
     <edge id=":g11_19" function="internal">
-        <lane id=":g11_19_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="671.51,299.11 672.61,299.27 677.69,302.31 680.73,307.39 681.75,314.50"/>
+        <lane id=":g11_19_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="711.51,299.11 712.61,299.27 717.69,302.31 720.73,307.39 721.75,314.50"/>
     </edge>
     <edge id=":g11_c0" function="crossing" crossingEdges="g11_g12 g12_g11">
-        <lane id=":g11_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="683.50,312.50 676.50,312.50" outlineShape="683.50,314.50 676.50,314.50 676.19,311.14 675.98,310.50 684.02,310.50 683.81,311.14"/>
+        <lane id=":g11_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="723.50,312.50 716.50,312.50" outlineShape="723.50,314.50 716.50,314.50 716.19,311.14 715.98,310.50 724.02,310.50 723.81,311.14"/>
     </edge>
     <edge id=":g11_c1" function="crossing" crossingEdges="g11_g21 g21_g11">
-        <lane id=":g11_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="692.50,296.50 692.50,303.50" outlineShape="694.50,296.50 694.50,303.50 691.14,303.81 690.50,304.02 690.50,295.98 691.14,296.19"/>
+        <lane id=":g11_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="732.50,296.50 732.50,303.50" outlineShape="734.50,296.50 734.50,303.50 731.14,303.81 730.50,304.02 730.50,295.98 731.14,296.19"/>
     </edge>
     <edge id=":g11_c2" function="crossing" crossingEdges="g11_g10 g10_g11">
-        <lane id=":g11_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="676.50,287.50 683.50,287.50" outlineShape="676.50,285.50 683.50,285.50 683.81,288.86 684.02,289.50 675.98,289.50 676.19,288.86"/>
+        <lane id=":g11_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="716.50,287.50 723.50,287.50" outlineShape="716.50,285.50 723.50,285.50 723.81,288.86 724.02,289.50 715.98,289.50 716.19,288.86"/>
     </edge>
     <edge id=":g11_c3" function="crossing" crossingEdges="g11_g01 g01_g11">
-        <lane id=":g11_c3_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="667.50,303.50 667.50,296.50" outlineShape="665.50,303.50 665.50,296.50 668.86,296.19 669.50,295.98 669.50,304.02 668.86,303.81"/>
+        <lane id=":g11_c3_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="707.50,303.50 707.50,296.50" outlineShape="705.50,303.50 705.50,296.50 708.86,296.19 709.50,295.98 709.50,304.02 708.86,303.81"/>
     </edge>
     <edge id=":g11_w0" function="walkingarea">
-        <lane id=":g11_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="665.50,303.50 665.50,305.50 674.50,314.50 676.50,314.50 676.19,311.14 675.28,308.39 673.75,306.25 671.61,304.72 668.86,303.81"/>
+        <lane id=":g11_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="705.50,303.50 705.50,305.50 714.50,314.50 716.50,314.50 716.19,311.14 715.28,308.39 713.75,306.25 711.61,304.72 708.86,303.81"/>
     </edge>
     <edge id=":g11_w1" function="walkingarea">
-        <lane id=":g11_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="683.50,314.50 685.50,314.50 694.50,305.50 694.50,303.50 691.14,303.81 688.39,304.72 686.25,306.25 684.72,308.39 683.81,311.14"/>
+        <lane id=":g11_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="723.50,314.50 725.50,314.50 734.50,305.50 734.50,303.50 731.14,303.81 728.39,304.72 726.25,306.25 724.72,308.39 723.81,311.14"/>
     </edge>
     <edge id=":g11_w2" function="walkingarea">
-        <lane id=":g11_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="694.50,296.50 694.50,294.50 685.50,285.50 683.50,285.50 683.81,288.86 684.72,291.61 686.25,293.75 688.39,295.28 691.14,296.19"/>
+        <lane id=":g11_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="734.50,296.50 734.50,294.50 725.50,285.50 723.50,285.50 723.81,288.86 724.72,291.61 726.25,293.75 728.39,295.28 731.14,296.19"/>
     </edge>
     <edge id=":g11_w3" function="walkingarea">
-        <lane id=":g11_w3_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="676.50,285.50 674.50,285.50 665.50,294.50 665.50,296.50 668.86,296.19 671.61,295.28 673.75,293.75 675.28,291.61 676.19,288.86"/>
+        <lane id=":g11_w3_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="716.50,285.50 714.50,285.50 705.50,294.50 705.50,296.50 708.86,296.19 711.61,295.28 713.75,293.75 715.28,291.61 716.19,288.86"/>
     </edge>
     <edge id=":g12_0" function="internal">
-        <lane id=":g12_0_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="694.50,381.75 665.50,381.75"/>
+        <lane id=":g12_0_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="734.50,371.75 705.50,371.75"/>
     </edge>
     <edge id=":g12_1" function="internal">
-        <lane id=":g12_1_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="694.50,381.75 688.49,380.89"/>
+        <lane id=":g12_1_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="734.50,371.75 728.49,370.89"/>
     </edge>
     <edge id=":g12_6" function="internal">
-        <lane id=":g12_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="688.49,380.89 687.39,380.73 682.31,377.69 679.27,372.61 678.25,365.50"/>
+        <lane id=":g12_6_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="728.49,370.89 727.39,370.73 722.31,367.69 719.27,362.61 718.25,355.50"/>
     </edge>
     <edge id=":g12_2" function="internal">
-        <lane id=":g12_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="681.75,365.50 682.55,371.08 684.94,375.06 688.92,377.45 694.50,378.25"/>
+        <lane id=":g12_2_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="721.75,355.50 722.55,361.08 724.94,365.06 728.92,367.45 734.50,368.25"/>
     </edge>
     <edge id=":g12_3" function="internal">
-        <lane id=":g12_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="681.75,365.50 680.73,372.61 677.69,377.69 672.61,380.73 665.50,381.75"/>
+        <lane id=":g12_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="721.75,355.50 720.73,362.61 717.69,367.69 712.61,370.73 705.50,371.75"/>
     </edge>
     <edge id=":g12_4" function="internal">
-        <lane id=":g12_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="665.50,378.25 671.08,377.45 675.06,375.06 677.45,371.08 677.68,369.50"/>
+        <lane id=":g12_4_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="705.50,368.25 711.08,367.45 715.06,365.06 717.45,361.08 717.68,359.50"/>
     </edge>
     <edge id=":g12_5" function="internal">
-        <lane id=":g12_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="665.50,378.25 694.50,378.25"/>
+        <lane id=":g12_5_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="705.50,368.25 734.50,368.25"/>
     </edge>
     <edge id=":g12_7" function="internal">
-        <lane id=":g12_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="677.68,369.50 678.25,365.50"/>
+        <lane id=":g12_7_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="717.68,359.50 718.25,355.50"/>
     </edge>
     <edge id=":g12_c0" function="crossing" crossingEdges="g12_g22 g22_g12">
-        <lane id=":g12_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="692.50,376.50 692.50,383.50" outlineShape="694.50,376.50 694.50,383.50 690.50,383.50 690.50,375.98 691.14,376.19"/>
+        <lane id=":g12_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="732.50,366.50 732.50,373.50" outlineShape="734.50,366.50 734.50,373.50 730.50,373.50 730.50,365.98 731.14,366.19"/>
     </edge>
     <edge id=":g12_c1" function="crossing" crossingEdges="g12_g11 g11_g12">
-        <lane id=":g12_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="676.50,367.50 683.50,367.50" outlineShape="676.50,365.50 683.50,365.50 683.81,368.86 684.02,369.50 675.98,369.50 676.19,368.86"/>
+        <lane id=":g12_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="716.50,357.50 723.50,357.50" outlineShape="716.50,355.50 723.50,355.50 723.81,358.86 724.02,359.50 715.98,359.50 716.19,358.86"/>
     </edge>
     <edge id=":g12_c2" function="crossing" crossingEdges="g12_g02 g02_g12">
-        <lane id=":g12_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="667.50,383.50 667.50,376.50" outlineShape="665.50,383.50 665.50,376.50 668.86,376.19 669.50,375.98 669.50,383.50"/>
+        <lane id=":g12_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="707.50,373.50 707.50,366.50" outlineShape="705.50,373.50 705.50,366.50 708.86,366.19 709.50,365.98 709.50,373.50"/>
     </edge>
     <edge id=":g12_w0" function="walkingarea">
-        <lane id=":g12_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="669.50,383.50 665.50,383.50 665.50,385.50 694.50,385.50 694.50,383.50 690.50,383.50"/>
+        <lane id=":g12_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="709.50,373.50 705.50,373.50 705.50,375.50 734.50,375.50 734.50,373.50 730.50,373.50"/>
     </edge>
     <edge id=":g12_w1" function="walkingarea">
-        <lane id=":g12_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="694.50,376.50 694.50,374.50 685.50,365.50 683.50,365.50 683.81,368.86 684.72,371.61 686.25,373.75 688.39,375.28 691.14,376.19"/>
+        <lane id=":g12_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="734.50,366.50 734.50,364.50 725.50,355.50 723.50,355.50 723.81,358.86 724.72,361.61 726.25,363.75 728.39,365.28 731.14,366.19"/>
     </edge>
     <edge id=":g12_w2" function="walkingarea">
-        <lane id=":g12_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="676.50,365.50 674.50,365.50 665.50,374.50 665.50,376.50 668.86,376.19 671.61,375.28 673.75,373.75 675.28,371.61 676.19,368.86"/>
+        <lane id=":g12_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="716.50,355.50 714.50,355.50 705.50,364.50 705.50,366.50 708.86,366.19 711.61,365.28 713.75,363.75 715.28,361.61 716.19,358.86"/>
     </edge>
     <edge id=":g20_0" function="internal">
-        <lane id=":g20_0_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="754.89,225.63 754.75,225.46 754.65,225.35 754.54,225.25 754.37,225.11"/>
+        <lane id=":g20_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="788.25,244.50 787.45,238.92 785.06,234.94 781.08,232.55 779.50,232.32"/>
     </edge>
     <edge id=":g20_1" function="internal">
-        <lane id=":g20_1_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="756.59,222.40 756.92,222.67 757.13,222.87 757.33,223.08 757.60,223.41"/>
+        <lane id=":g20_1_0" index="0" disallow="pedestrian bicycle" speed="10.19" length="3.02" width="3.50" shape="788.25,244.50 788.68,241.51"/>
+    </edge>
+    <edge id=":g20_4" function="internal">
+        <lane id=":g20_4_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="779.50,232.32 775.50,231.75"/>
+    </edge>
+    <edge id=":g20_5" function="internal">
+        <lane id=":g20_5_0" index="0" disallow="pedestrian bicycle" speed="10.19" length="22.68" width="3.50" shape="788.68,241.51 789.27,237.42 792.35,232.64 797.47,230.16 804.64,229.99"/>
+    </edge>
+    <edge id=":g20_2" function="internal">
+        <lane id=":g20_2_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="29.21" width="3.50" shape="775.50,228.25 783.57,228.44 791.96,228.90 799.40,229.47 804.64,229.99"/>
+    </edge>
+    <edge id=":g20_3" function="internal">
+        <lane id=":g20_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="775.50,228.25 782.61,229.27 787.69,232.31 790.73,237.39 791.75,244.50"/>
     </edge>
     <edge id=":g20_c0" function="crossing" crossingEdges="g20_g21 g21_g20">
-        <lane id=":g20_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="757.68,220.75 752.27,225.19" outlineShape="758.95,222.30 753.54,226.74 752.49,227.40 751.99,228.01 753.54,226.74 751.00,223.65 756.41,219.21 758.97,219.51 757.70,221.05 757.99,221.29 758.20,221.47 758.37,221.63 758.53,221.80 758.71,222.01"/>
+        <lane id=":g20_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="793.50,242.50 786.50,242.50" outlineShape="793.50,244.50 786.50,244.50 786.19,241.14 785.98,240.50 793.78,240.50"/>
+    </edge>
+    <edge id=":g20_c1" function="crossing" crossingEdges="g20_a_on">
+        <lane id=":g20_c1_0" index="0" allow="pedestrian" speed="2.78" length="3.50" width="4.00" shape="802.87,228.02 802.45,231.49" outlineShape="804.85,228.26 804.44,231.73 801.09,231.72 800.38,231.94 800.88,227.79"/>
+    </edge>
+    <edge id=":g20_c2" function="crossing" crossingEdges="g20_g10 g10_g20">
+        <lane id=":g20_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="777.50,233.50 777.50,226.50" outlineShape="775.50,233.60 775.50,226.40 779.50,226.51 779.50,234.02 778.86,233.81"/>
     </edge>
     <edge id=":g20_w0" function="walkingarea">
-        <lane id=":g20_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="753.26,226.46 751.99,228.01 753.54,226.74 753.48,226.67 753.44,226.63 753.41,226.59 753.37,226.56 753.33,226.52"/>
+        <lane id=":g20_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="775.50,233.50 775.50,235.50 784.50,244.50 786.50,244.50 786.19,241.14 785.28,238.39 783.75,236.25 781.61,234.72 778.86,233.81"/>
     </edge>
     <edge id=":g20_w1" function="walkingarea">
-        <lane id=":g20_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="758.95,222.30 760.49,221.03 760.20,220.67 759.98,220.42 759.79,220.21 759.58,220.02 759.33,219.80 758.97,219.51 757.70,221.05 757.99,221.29 758.20,221.47 758.37,221.63 758.53,221.80 758.71,222.01"/>
+        <lane id=":g20_w1_0" index="0" allow="pedestrian" speed="2.78" length="10.56" width="4.00" shape="793.50,244.50 795.50,244.50 804.44,231.73 801.09,231.72 798.36,232.57 796.23,234.27 794.72,236.82 793.80,240.23"/>
+    </edge>
+    <edge id=":g20_w2" function="walkingarea">
+        <lane id=":g20_w2_0" index="0" allow="pedestrian" speed="2.78" length="18.38" width="4.00" shape="804.85,228.26 805.09,226.27 800.15,225.73 795.23,225.28 790.32,224.94 785.41,224.69 780.47,224.55 775.50,224.50 775.50,226.50 781.77,226.51 786.40,226.57 790.22,226.72 794.02,227.02 798.63,227.52"/>
     </edge>
     <edge id=":g21_0" function="internal">
-        <lane id=":g21_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="758.25,314.50 757.45,308.92 755.06,304.94 751.08,302.55 749.50,302.32"/>
+        <lane id=":g21_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="788.25,314.50 787.45,308.92 785.06,304.94 781.08,302.55 779.50,302.32"/>
     </edge>
     <edge id=":g21_1" function="internal">
-        <lane id=":g21_1_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="758.25,314.50 758.25,285.50"/>
+        <lane id=":g21_1_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="788.25,314.50 788.25,285.50"/>
     </edge>
     <edge id=":g21_6" function="internal">
-        <lane id=":g21_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="749.50,302.32 745.50,301.75"/>
+        <lane id=":g21_6_0" index="0" disallow="pedestrian" speed="8.33" length="4.04" width="3.50" shape="779.50,302.32 775.50,301.75"/>
     </edge>
     <edge id=":g21_2" function="internal">
-        <lane id=":g21_2_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="761.75,285.50 761.75,314.50"/>
+        <lane id=":g21_2_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="791.75,285.50 791.75,314.50"/>
     </edge>
     <edge id=":g21_3" function="internal">
-        <lane id=":g21_3_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="761.75,285.50 760.89,291.51"/>
+        <lane id=":g21_3_0" index="0" disallow="pedestrian" speed="8.33" length="6.07" width="3.50" shape="791.75,285.50 790.89,291.51"/>
     </edge>
     <edge id=":g21_7" function="internal">
-        <lane id=":g21_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="760.89,291.51 760.73,292.61 757.69,297.69 752.61,300.73 745.50,301.75"/>
+        <lane id=":g21_7_0" index="0" disallow="pedestrian" speed="8.33" length="20.13" width="3.50" shape="790.89,291.51 790.73,292.61 787.69,297.69 782.61,300.73 775.50,301.75"/>
     </edge>
     <edge id=":g21_4" function="internal">
-        <lane id=":g21_4_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="745.50,298.25 751.08,297.45 755.06,295.06 757.45,291.08 758.25,285.50"/>
+        <lane id=":g21_4_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="775.50,298.25 781.08,297.45 785.06,295.06 787.45,291.08 788.25,285.50"/>
     </edge>
     <edge id=":g21_5" function="internal">
-        <lane id=":g21_5_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="745.50,298.25 752.61,299.27 757.69,302.31 760.73,307.39 761.75,314.50"/>
+        <lane id=":g21_5_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="775.50,298.25 782.61,299.27 787.69,302.31 790.73,307.39 791.75,314.50"/>
     </edge>
     <edge id=":g21_c0" function="crossing" crossingEdges="g21_g22 g22_g21">
-        <lane id=":g21_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="763.50,312.50 756.50,312.50" outlineShape="763.50,314.50 756.50,314.50 756.19,311.14 755.98,310.50 763.50,310.50"/>
+        <lane id=":g21_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="793.50,312.50 786.50,312.50" outlineShape="793.50,314.50 786.50,314.50 786.19,311.14 785.98,310.50 793.50,310.50"/>
     </edge>
     <edge id=":g21_c1" function="crossing" crossingEdges="g21_g20 g20_g21">
-        <lane id=":g21_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="756.50,287.50 763.50,287.50" outlineShape="756.50,285.50 763.50,285.50 763.50,289.50 755.98,289.50 756.19,288.86"/>
+        <lane id=":g21_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="786.50,287.50 793.50,287.50" outlineShape="786.50,285.50 793.50,285.50 793.50,289.50 785.98,289.50 786.19,288.86"/>
     </edge>
     <edge id=":g21_c2" function="crossing" crossingEdges="g21_g11 g11_g21">
-        <lane id=":g21_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="747.50,303.50 747.50,296.50" outlineShape="745.50,303.50 745.50,296.50 748.86,296.19 749.50,295.98 749.50,304.02 748.86,303.81"/>
+        <lane id=":g21_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="777.50,303.50 777.50,296.50" outlineShape="775.50,303.50 775.50,296.50 778.86,296.19 779.50,295.98 779.50,304.02 778.86,303.81"/>
     </edge>
     <edge id=":g21_w0" function="walkingarea">
-        <lane id=":g21_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="745.50,303.50 745.50,305.50 754.50,314.50 756.50,314.50 756.19,311.14 755.28,308.39 753.75,306.25 751.61,304.72 748.86,303.81"/>
+        <lane id=":g21_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="775.50,303.50 775.50,305.50 784.50,314.50 786.50,314.50 786.19,311.14 785.28,308.39 783.75,306.25 781.61,304.72 778.86,303.81"/>
     </edge>
     <edge id=":g21_w1" function="walkingarea">
-        <lane id=":g21_w1_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="763.50,310.50 763.50,314.50 765.50,314.50 765.50,285.50 763.50,285.50 763.50,289.50"/>
+        <lane id=":g21_w1_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="793.50,310.50 793.50,314.50 795.50,314.50 795.50,285.50 793.50,285.50 793.50,289.50"/>
     </edge>
     <edge id=":g21_w2" function="walkingarea">
-        <lane id=":g21_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="756.50,285.50 754.50,285.50 745.50,294.50 745.50,296.50 748.86,296.19 751.61,295.28 753.75,293.75 755.28,291.61 756.19,288.86"/>
+        <lane id=":g21_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="786.50,285.50 784.50,285.50 775.50,294.50 775.50,296.50 778.86,296.19 781.61,295.28 783.75,293.75 785.28,291.61 786.19,288.86"/>
     </edge>
     <edge id=":g22_0" function="internal">
-        <lane id=":g22_0_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="757.60,376.59 757.33,376.92 757.13,377.13 756.92,377.33 756.59,377.60"/>
+        <lane id=":g22_0_0" index="0" disallow="pedestrian bicycle" speed="9.72" length="44.91" width="3.50" shape="788.25,411.81 787.45,394.29 785.06,381.77 781.08,374.25 775.50,371.75"/>
     </edge>
     <edge id=":g22_1" function="internal">
-        <lane id=":g22_1_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="754.37,374.89 754.54,374.75 754.65,374.65 754.75,374.54 754.89,374.37"/>
+        <lane id=":g22_1_0" index="0" disallow="pedestrian bicycle" speed="9.72" length="56.31" width="3.50" shape="788.25,411.81 788.25,355.50"/>
     </edge>
-    <edge id=":g22_c0" function="crossing" crossingEdges="g22_g21 g21_g22">
-        <lane id=":g22_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="752.27,374.81 757.68,379.25" outlineShape="753.54,373.26 758.95,377.70 758.97,380.49 759.33,380.20 759.58,379.98 759.79,379.79 759.98,379.58 760.20,379.33 760.49,378.97 759.03,377.77 756.41,380.79 751.00,376.35 752.49,372.60 753.26,373.54 753.37,373.44 753.44,373.37"/>
+    <edge id=":g22_2" function="internal">
+        <lane id=":g22_2_0" index="0" disallow="pedestrian bicycle" speed="9.72" length="56.31" width="3.50" shape="791.75,355.50 791.75,411.81"/>
+    </edge>
+    <edge id=":g22_3" function="internal">
+        <lane id=":g22_3_0" index="0" disallow="pedestrian" speed="8.33" length="26.21" width="3.50" shape="791.75,355.50 790.73,362.61 787.69,367.69 782.61,370.73 775.50,371.75"/>
+    </edge>
+    <edge id=":g22_4" function="internal">
+        <lane id=":g22_4_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="775.50,368.25 781.08,367.45 785.06,365.06 787.45,361.08 788.25,355.50"/>
+    </edge>
+    <edge id=":g22_5" function="internal">
+        <lane id=":g22_5_0" index="0" disallow="pedestrian bicycle" speed="9.72" length="50.27" width="3.50" shape="775.50,368.25 782.61,370.97 787.69,379.14 790.73,392.75 791.75,411.81"/>
+    </edge>
+    <edge id=":g22_6" function="internal">
+        <lane id=":g22_6_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="39.40" width="3.50" shape="783.81,411.58 784.88,394.15 783.85,381.71 780.73,374.24 779.50,373.65"/>
+    </edge>
+    <edge id=":g22_7" function="internal">
+        <lane id=":g22_7_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="56.26" width="3.50" shape="783.81,411.58 784.72,402.12 786.23,385.42 787.63,367.78 788.25,355.50"/>
+    </edge>
+    <edge id=":g22_8" function="internal">
+        <lane id=":g22_8_0" index="0" disallow="pedestrian bicycle" speed="5.20" length="11.19" width="3.50" shape="783.81,411.58 785.24,409.14 787.95,408.39 790.57,409.30 791.75,411.81"/>
+    </edge>
+    <edge id=":g22_9" function="internal">
+        <lane id=":g22_9_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="4.43" width="3.50" shape="779.50,373.65 775.50,371.75"/>
+    </edge>
+    <edge id=":g22_c0" function="crossing" crossingEdges="g22_o1 o1_g22">
+        <lane id=":g22_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="793.50,409.82,0.20 786.50,409.82,0.20" outlineShape="793.50,411.82,0.20 786.50,411.82,0.20 786.50,407.82,0.20 786.50,411.82,0.20 786.50,407.82,0.20 793.50,407.82,0.20"/>
+    </edge>
+    <edge id=":g22_c1" function="crossing" crossingEdges="g22_g21 g21_g22">
+        <lane id=":g22_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="786.50,357.50 793.50,357.50" outlineShape="786.50,355.50 793.50,355.50 793.50,359.50 785.98,359.50 786.19,358.86"/>
+    </edge>
+    <edge id=":g22_c2" function="crossing" crossingEdges="g22_g12 g12_g22">
+        <lane id=":g22_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="777.50,373.50 777.50,366.50" outlineShape="775.50,373.50 775.50,366.50 778.86,366.19 779.50,365.98 779.50,375.74 778.63,374.55"/>
+    </edge>
+    <edge id=":g22_c3" function="crossing" crossingEdges="a_off_g22">
+        <lane id=":g22_c3_0" index="0" allow="pedestrian" speed="2.78" length="3.50" width="4.00" shape="785.76,409.77 782.28,409.40" outlineShape="785.55,411.76 782.07,411.39 782.39,407.40 785.97,407.78 785.66,411.77,0.02 785.55,411.76 785.97,407.80"/>
     </edge>
     <edge id=":g22_w0" function="walkingarea">
-        <lane id=":g22_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="757.70,378.95 758.97,380.49 759.33,380.20 759.58,379.98 759.79,379.79 759.98,379.58 760.20,379.33 760.49,378.97 758.95,377.70 758.71,377.99 758.53,378.20 758.37,378.37 758.20,378.53 757.99,378.71"/>
+        <lane id=":g22_w0_0" index="0" allow="pedestrian" speed="2.78" length="36.30" width="4.00" shape="793.50,407.82,0.20 793.50,411.82,0.20 795.50,355.50 793.50,355.50 793.50,359.50"/>
     </edge>
     <edge id=":g22_w1" function="walkingarea">
-        <lane id=":g22_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="753.54,373.26 751.99,371.99 753.26,373.54 753.33,373.48 753.37,373.44 753.41,373.41 753.44,373.37 753.48,373.33"/>
+        <lane id=":g22_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="786.50,355.50 784.50,355.50 775.50,364.50 775.50,366.50 778.86,366.19 781.61,365.28 783.75,363.75 785.28,361.61 786.19,358.86"/>
     </edge>
-    <edge id=":h0_0" function="internal">
-        <lane id=":h0_0_0" index="0" disallow="pedestrian bicycle" speed="11.04" length="21.63" width="3.50" shape="539.06,303.66 534.05,304.02 529.71,306.13 526.02,310.02 522.98,315.68"/>
+    <edge id=":g22_w2" function="walkingarea">
+        <lane id=":g22_w2_0" index="0" allow="pedestrian" speed="2.78" length="24.67" width="4.00" shape="775.50,373.50 775.50,375.50 782.07,411.39 783.01,399.81 783.13,390.34 782.44,382.97 780.94,377.71 778.63,374.55"/>
     </edge>
-    <edge id=":h0_1" function="internal">
-        <lane id=":h0_1_0" index="0" disallow="pedestrian bicycle" speed="15.20" length="33.62" width="3.50" shape="539.06,303.66 528.16,301.88 519.69,298.96 513.65,294.89 510.05,289.68"/>
-        <lane id=":h0_1_1" index="1" disallow="pedestrian bicycle" speed="14.73" length="31.51" width="3.50" shape="539.06,303.66 529.84,301.95 522.48,298.82 516.95,294.28 513.28,288.34"/>
+    <edge id=":g22_w3" function="walkingarea">
+        <lane id=":g22_w3_0" index="0" allow="pedestrian" speed="2.78" length="0.74" width="4.00" shape="786.50,407.82,0.20 786.50,411.82,0.20 785.55,411.76 785.97,407.78"/>
     </edge>
-    <edge id=":h0_3" function="internal">
-        <lane id=":h0_3_0" index="0" disallow="pedestrian bicycle" speed="10.94" length="21.23" width="3.50" shape="522.98,284.32 525.99,289.98 529.59,293.88 533.79,296.01 538.58,296.38"/>
+    <edge id=":o1_0" function="internal">
+        <lane id=":o1_0_0" index="0" disallow="pedestrian bicycle" speed="13.82" length="26.04" width="3.50" shape="801.10,581.37 795.65,585.79 789.88,588.47 783.78,589.42 777.34,588.64"/>
     </edge>
-    <edge id=":h0_4" function="internal">
-        <lane id=":h0_4_0" index="0" disallow="pedestrian bicycle" speed="18.66" length="32.67" width="3.50" shape="522.98,284.32 526.21,293.12 527.28,300.00 526.21,306.88 522.98,315.68"/>
-        <lane id=":h0_4_1" index="1" disallow="pedestrian bicycle" speed="17.89" length="29.97" width="3.50" shape="519.75,285.66 522.83,293.87 523.86,300.00 522.83,306.13 519.75,314.34"/>
-        <lane id=":h0_4_2" index="2" disallow="pedestrian bicycle" speed="17.05" length="27.17" width="3.50" shape="516.51,287.00 519.31,294.44 520.24,300.00 519.31,305.56 516.51,313.00"/>
+    <edge id=":o1_1" function="internal">
+        <lane id=":o1_1_0" index="0" disallow="pedestrian bicycle" speed="7.85" length="21.63" width="3.50" shape="801.10,581.37 795.48,585.95 791.46,586.83 789.05,584.01 788.25,577.50"/>
     </edge>
-    <edge id=":h0_7" function="internal">
-        <lane id=":h0_7_0" index="0" disallow="pedestrian bicycle" speed="14.22" length="18.78" width="3.50" shape="506.81,308.99 508.74,303.84 509.39,300.00 508.74,296.16 506.81,291.01"/>
-        <lane id=":h0_7_1" index="1" disallow="pedestrian bicycle" speed="15.22" length="21.58" width="3.50" shape="510.05,310.32 512.27,304.41 513.01,300.00 512.27,295.59 510.05,289.68"/>
-    </edge>
-    <edge id=":h0_9" function="internal">
-        <lane id=":h0_9_0" index="0" disallow="pedestrian bicycle" speed="14.63" length="4.56" width="3.50" shape="513.28,311.66 515.66,307.78"/>
-    </edge>
-    <edge id=":h0_10" function="internal">
-        <lane id=":h0_10_0" index="0" disallow="pedestrian bicycle" speed="14.63" length="26.51" width="3.50" shape="515.66,307.78 516.92,305.72 522.36,301.19 529.58,298.08 538.58,296.38"/>
-    </edge>
-    <edge id=":h1_0" function="internal">
-        <lane id=":h1_0_0" index="0" disallow="pedestrian bicycle" speed="7.00" length="16.33" width="3.50" shape="472.44,437.80 471.05,442.74 471.79,445.68 474.68,446.61 479.70,445.53"/>
-    </edge>
-    <edge id=":h1_1" function="internal">
-        <lane id=":h1_1_0" index="0" disallow="pedestrian bicycle" speed="20.94" length="41.32" width="3.50" shape="472.44,437.80 467.02,448.92 460.91,457.80 454.11,464.42 446.61,468.79"/>
-        <lane id=":h1_1_1" index="1" disallow="pedestrian bicycle" speed="20.24" length="38.58" width="3.50" shape="469.20,436.46 464.11,446.96 458.43,455.31 452.15,461.51 445.27,465.56"/>
-        <lane id=":h1_1_2" index="2" disallow="pedestrian bicycle" speed="19.51" length="35.83" width="3.50" shape="465.97,435.12 461.21,445.00 455.95,452.83 450.19,458.60 443.93,462.32"/>
-    </edge>
-    <edge id=":h1_4" function="internal">
-        <lane id=":h1_4_0" index="0" disallow="pedestrian bicycle" speed="17.16" length="27.61" width="3.50" shape="439.92,452.62 444.31,449.88 448.50,445.38 452.48,439.12 456.27,431.11"/>
-        <lane id=":h1_4_1" index="1" disallow="pedestrian bicycle" speed="17.98" length="30.35" width="3.50" shape="441.25,455.86 446.27,452.79 450.98,447.87 455.39,441.08 459.50,432.44"/>
-        <lane id=":h1_4_2" index="2" disallow="pedestrian bicycle" speed="18.34" length="31.61" width="3.50" shape="441.25,455.86 448.18,452.16 454.07,447.25 458.92,441.13 462.74,433.78"/>
-    </edge>
-    <edge id=":h1_7" function="internal">
-        <lane id=":h1_7_0" index="0" disallow="pedestrian bicycle" speed="20.84" length="39.50" width="3.50" shape="442.59,459.09 479.70,445.53"/>
-    </edge>
-    <edge id=":h2_0" function="internal">
-        <lane id=":h2_0_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="300.96,527.56 300.38,527.59 299.99,527.60 299.59,527.59 299.02,527.56"/>
-        <lane id=":h2_0_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="300.79,524.07 300.31,524.09 299.99,524.10 299.67,524.09 299.20,524.07"/>
-        <lane id=":h2_0_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="300.61,520.57 300.24,520.59 299.99,520.59 299.74,520.59 299.37,520.57"/>
-    </edge>
-    <edge id=":h2_3" function="internal">
-        <lane id=":h2_3_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="299.91,510.08 299.96,510.09 300.00,510.09 300.03,510.09 300.09,510.08"/>
-        <lane id=":h2_3_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="299.73,513.58 299.89,513.59 300.00,513.59 300.10,513.59 300.26,513.58"/>
-        <lane id=":h2_3_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="299.55,517.07 299.82,517.09 300.00,517.09 300.17,517.09 300.44,517.08"/>
-    </edge>
-    <edge id=":h3_0" function="internal">
-        <lane id=":h3_0_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="1.44" width="3.50" shape="139.67,461.56 139.28,461.21 139.03,460.96 138.78,460.70 138.43,460.32"/>
-        <lane id=":h3_0_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="1.44" width="3.50" shape="142.03,458.97 141.71,458.69 141.50,458.48 141.30,458.27 141.01,457.96"/>
-        <lane id=":h3_0_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="1.44" width="3.50" shape="144.39,456.39 144.14,456.17 143.98,456.01 143.82,455.85 143.60,455.60"/>
-    </edge>
-    <edge id=":h3_3" function="internal">
-        <lane id=":h3_3_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="0.48" width="3.50" shape="151.36,448.53 151.39,448.56 151.41,448.58 151.44,448.61 151.47,448.64"/>
-        <lane id=":h3_3_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="0.48" width="3.50" shape="148.77,450.88 148.87,450.99 148.94,451.06 149.01,451.13 149.11,451.22"/>
-        <lane id=":h3_3_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="0.48" width="3.50" shape="146.19,453.24 146.35,453.42 146.46,453.53 146.58,453.65 146.75,453.81"/>
-    </edge>
-    <edge id=":h4_0" function="internal">
-        <lane id=":h4_0_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="72.44,300.96 72.41,300.38 72.40,299.99 72.41,299.59 72.44,299.02"/>
-        <lane id=":h4_0_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="75.93,300.79 75.91,300.31 75.90,299.99 75.91,299.67 75.93,299.20"/>
-        <lane id=":h4_0_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="79.43,300.61 79.41,300.24 79.41,299.99 79.41,299.74 79.43,299.37"/>
-    </edge>
-    <edge id=":h4_3" function="internal">
-        <lane id=":h4_3_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="89.92,299.91 89.91,299.96 89.91,300.00 89.91,300.03 89.92,300.09"/>
-        <lane id=":h4_3_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="86.42,299.73 86.41,299.89 86.41,300.00 86.41,300.10 86.42,300.26"/>
-        <lane id=":h4_3_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="82.93,299.55 82.91,299.82 82.91,300.00 82.91,300.17 82.92,300.44"/>
-    </edge>
-    <edge id=":h5_0" function="internal">
-        <lane id=":h5_0_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="0.48" width="3.50" shape="151.47,151.36 151.44,151.39 151.42,151.41 151.39,151.44 151.36,151.47"/>
-        <lane id=":h5_0_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="0.48" width="3.50" shape="149.12,148.77 149.01,148.87 148.94,148.94 148.87,149.01 148.78,149.11"/>
-        <lane id=":h5_0_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="0.48" width="3.50" shape="146.76,146.19 146.58,146.35 146.47,146.46 146.35,146.58 146.19,146.75"/>
-    </edge>
-    <edge id=":h5_3" function="internal">
-        <lane id=":h5_3_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="1.44" width="3.50" shape="138.44,139.67 138.79,139.28 139.04,139.03 139.30,138.78 139.68,138.43"/>
-        <lane id=":h5_3_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="1.44" width="3.50" shape="141.03,142.03 141.31,141.71 141.52,141.50 141.73,141.30 142.04,141.01"/>
-        <lane id=":h5_3_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="1.44" width="3.50" shape="143.61,144.39 143.83,144.14 143.99,143.98 144.15,143.82 144.40,143.60"/>
-    </edge>
-    <edge id=":h6_0" function="internal">
-        <lane id=":h6_0_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="300.09,89.92 300.04,89.91 300.00,89.91 299.97,89.91 299.91,89.92"/>
-        <lane id=":h6_0_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="300.27,86.42 300.11,86.41 300.00,86.41 299.90,86.41 299.74,86.42"/>
-        <lane id=":h6_0_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="0.53" width="3.50" shape="300.45,82.93 300.18,82.91 300.00,82.91 299.83,82.91 299.56,82.92"/>
-    </edge>
-    <edge id=":h6_3" function="internal">
-        <lane id=":h6_3_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="299.04,72.44 299.62,72.41 300.01,72.40 300.41,72.41 300.98,72.44"/>
-        <lane id=":h6_3_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="299.21,75.93 299.69,75.91 300.01,75.90 300.33,75.91 300.80,75.93"/>
-        <lane id=":h6_3_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="1.59" width="3.50" shape="299.39,79.43 299.76,79.41 300.01,79.41 300.26,79.41 300.63,79.43"/>
-    </edge>
-    <edge id=":h7_0" function="internal">
-        <lane id=":h7_0_0" index="0" disallow="pedestrian bicycle" speed="17.16" length="27.61" width="3.50" shape="456.27,168.89 452.48,160.88 448.50,154.62 444.31,150.12 439.92,147.38"/>
-        <lane id=":h7_0_1" index="1" disallow="pedestrian bicycle" speed="17.98" length="30.35" width="3.50" shape="459.50,167.56 455.39,158.92 450.98,152.13 446.27,147.21 441.25,144.14"/>
-        <lane id=":h7_0_2" index="2" disallow="pedestrian bicycle" speed="18.76" length="33.09" width="3.50" shape="462.74,166.22 458.30,156.96 453.46,149.65 448.23,144.30 442.59,140.91"/>
-    </edge>
-    <edge id=":h7_3" function="internal">
-        <lane id=":h7_3_0" index="0" disallow="pedestrian bicycle" speed="7.00" length="16.33" width="3.50" shape="479.70,154.47 474.68,153.39 471.79,154.32 471.05,157.26 472.44,162.20"/>
-    </edge>
-    <edge id=":h7_4" function="internal">
-        <lane id=":h7_4_0" index="0" disallow="pedestrian bicycle" speed="20.84" length="39.94" width="3.50" shape="479.70,154.47 473.43,153.48 463.23,152.47 451.31,150.68 439.92,147.38"/>
-        <lane id=":h7_4_1" index="1" disallow="pedestrian bicycle" speed="20.84" length="39.94" width="3.50" shape="479.70,154.47 441.25,144.14"/>
-        <lane id=":h7_4_2" index="2" disallow="pedestrian bicycle" speed="20.84" length="39.94" width="3.50" shape="479.70,154.47 442.59,140.91"/>
-    </edge>
-    <edge id=":h7_7" function="internal">
-        <lane id=":h7_7_0" index="0" disallow="pedestrian bicycle" speed="20.94" length="41.32" width="3.50" shape="446.61,131.21 454.11,135.58 460.91,142.20 467.02,151.08 472.44,162.20"/>
-        <lane id=":h7_7_1" index="1" disallow="pedestrian bicycle" speed="20.24" length="38.58" width="3.50" shape="445.27,134.44 452.15,138.49 458.43,144.69 464.11,153.04 469.20,163.54"/>
-        <lane id=":h7_7_2" index="2" disallow="pedestrian bicycle" speed="19.51" length="35.83" width="3.50" shape="443.93,137.68 450.19,141.40 455.95,147.17 461.21,155.00 465.97,164.88"/>
+    <edge id=":o1_2" function="internal">
+        <lane id=":o1_2_0" index="0" disallow="pedestrian bicycle" speed="9.13" length="22.19" width="3.50" shape="791.75,577.50 790.85,583.72 788.15,587.66 783.65,589.29 777.34,588.64"/>
     </edge>
 
-    <edge id="g00_g01" from="g00" to="g01" priority="1">
-        <lane id="g00_g01_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="604.50,234.50 604.50,285.50"/>
-        <lane id="g00_g01_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="601.75,234.50 601.75,285.50"/>
+    <edge id="a_merge_ae2" from="a_merge" to="ae2" priority="5" shape="796.04,134.15 777.18,126.60 757.60,121.18 737.54,117.97 717.25,117.01 696.97,118.29 676.97,121.82 657.48,127.55 638.74,135.39 620.99,145.27 604.44,157.05 589.30,170.60">
+        <lane id="a_merge_ae2_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="208.27" width="3.50" shape="784.37,138.90 774.38,134.90 755.74,129.74 736.64,126.69 717.32,125.77 698.01,126.99 678.97,130.35 660.41,135.81 642.57,143.27 625.67,152.68 609.91,163.90 595.35,176.93"/>
+        <lane id="a_merge_ae2_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="208.27" width="3.50" shape="785.67,135.65 775.50,131.58 756.48,126.32 737.00,123.20 717.29,122.27 697.59,123.51 678.17,126.94 659.24,132.51 641.04,140.12 623.80,149.72 607.72,161.16 593.02,174.32"/>
+        <lane id="a_merge_ae2_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="208.27" width="3.50" shape="786.97,132.40 776.62,128.26 757.23,122.89 737.36,119.71 717.26,118.76 697.18,120.03 677.37,123.53 658.07,129.20 639.51,136.97 621.93,146.75 605.53,158.42 590.68,171.71"/>
     </edge>
-    <edge id="g00_g10" from="g00" to="g10" priority="1">
-        <lane id="g00_g10_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="614.50,215.50 665.50,215.50"/>
-        <lane id="g00_g10_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="614.50,218.25 665.50,218.25"/>
+    <edge id="a_off_a_on" from="a_off" to="a_on" priority="5" shape="766.06,476.76 784.81,470.64 802.78,462.54 819.78,452.55 835.61,440.79 850.08,427.39 863.02,412.52 874.29,396.34 883.75,379.04 891.30,360.82 896.84,341.90 900.31,322.49 901.68,302.82 900.92,283.11 898.04,263.61 893.09,244.52 886.11,226.08 877.18,208.50">
+        <lane id="a_off_a_on_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="295.97" width="3.50" shape="781.78,462.41 798.75,454.76 814.94,445.24 830.01,434.05 843.79,421.29 856.11,407.13 866.84,391.73 875.85,375.26 883.04,357.91 888.31,339.89 891.61,321.41 892.92,302.68 892.19,283.92 889.45,265.35 884.74,247.17 878.09,229.62 874.26,222.06"/>
+        <lane id="a_off_a_on_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="295.97" width="3.50" shape="782.87,465.75 800.36,457.87 816.88,448.17 832.25,436.75 846.31,423.73 858.87,409.29 869.82,393.57 879.01,376.77 886.34,359.07 891.72,340.70 895.09,321.84 896.42,302.74 895.68,283.60 892.89,264.66 888.08,246.11 881.30,228.20 877.38,220.48"/>
+        <lane id="a_off_a_on_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="295.97" width="3.50" shape="783.96,469.08 784.18,469.01 801.97,460.98 818.81,451.09 834.49,439.44 848.82,426.17 861.64,411.44 872.80,395.42 882.17,378.28 889.65,360.24 895.13,341.50 898.57,322.27 899.93,302.79 899.17,283.27 896.32,263.96 891.42,245.05 884.51,226.79 880.50,218.89"/>
     </edge>
-    <edge id="g00_h7" from="g00" to="h7" priority="2" shape="600.00,220.00 560.00,180.00 455.60,144.40">
-        <lane id="g00_h7_0" index="0" disallow="pedestrian bicycle" speed="16.67" length="123.22" width="3.50" shape="586.90,209.37 559.05,181.53 479.70,154.47"/>
+    <edge id="a_off_g22" from="a_off" to="g22" priority="2" shape="766.06,476.76 782.00,445.00 790.00,370.00">
+        <lane id="a_off_g22_0" index="0" disallow="pedestrian bicycle" speed="13.89" length="44.55" width="3.50" shape="775.16,454.72 780.29,444.50 783.81,411.58"/>
     </edge>
-    <edge id="g01_g00" from="g01" to="g00" priority="1">
-        <lane id="g01_g00_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="595.50,285.50 595.50,234.50"/>
-        <lane id="g01_g00_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="598.25,285.50 598.25,234.50"/>
+    <edge id="a_on_a_merge" from="a_on" to="a_merge" priority="5" shape="877.18,208.50 864.85,189.87 850.34,172.88 833.87,157.78 815.68,144.81 796.04,134.15">
+        <lane id="a_on_a_merge_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="87.55" width="3.50" shape="860.47,205.44 855.05,197.26 841.51,181.40 826.15,167.32 809.18,155.22 798.08,149.19"/>
+        <lane id="a_on_a_merge_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="87.55" width="3.50" shape="863.39,203.51 857.85,195.15 844.03,178.97 828.35,164.59 811.04,152.25 799.75,146.12"/>
+        <lane id="a_on_a_merge_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="87.55" width="3.50" shape="866.30,201.58 860.65,193.04 846.56,176.53 830.56,161.87 812.89,149.27 801.42,143.04"/>
+        <lane id="a_on_a_merge_3" index="3" disallow="pedestrian bicycle" speed="22.22" length="87.55" width="3.50" shape="869.22,199.65 863.45,190.93 849.08,174.10 832.77,159.14 814.75,146.30 803.09,139.97"/>
     </edge>
-    <edge id="g01_g02" from="g01" to="g02" priority="1">
-        <lane id="g01_g02_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="604.50,314.50 604.50,365.50"/>
-        <lane id="g01_g02_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="601.75,314.50 601.75,365.50"/>
+    <edge id="ae1_a_off" from="ae1" to="a_off" priority="5" shape="589.30,429.40 603.53,442.22 619.03,453.48 635.62,463.05 653.12,470.85 671.34,476.76 690.07,480.75 709.12,482.75 728.28,482.75 747.33,480.75 766.06,476.76">
+        <lane id="ae1_a_off_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="177.32" width="3.50" shape="595.36,423.08 609.04,435.41 623.80,446.13 639.60,455.24 656.26,462.67 673.61,468.30 691.44,472.10 709.58,474.00 727.82,474.00 745.96,472.10 755.43,470.08"/>
+        <lane id="ae1_a_off_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="177.32" width="3.50" shape="593.02,425.68 606.84,438.13 621.89,449.07 638.01,458.37 655.00,465.94 672.70,471.68 690.89,475.56 709.39,477.50 728.01,477.50 746.51,475.56 756.16,473.50"/>
+        <lane id="ae1_a_off_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="177.32" width="3.50" shape="590.67,428.28 604.63,440.86 619.98,452.01 636.42,461.49 653.75,469.21 671.79,475.07 690.34,479.02 709.21,481.00 728.19,481.00 747.06,479.02 756.89,476.92"/>
+    </edge>
+    <edge id="ae2_aw1" from="ae2" to="aw1" priority="5" shape="589.30,170.60 564.55,195.35 486.77,273.13,8.00 423.13,336.77,8.00 345.35,414.55 320.60,439.30">
+        <lane id="ae2_aw1_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="380.29" width="3.50" shape="595.28,176.99 570.74,201.54 492.96,279.32,8.00 429.32,342.96,8.00 351.54,420.74 326.79,445.49"/>
+        <lane id="ae2_aw1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="380.29" width="3.50" shape="592.81,174.52 568.26,199.06 490.48,276.84,8.00 426.84,340.48,8.00 349.06,418.26 324.31,443.01"/>
+        <lane id="ae2_aw1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="380.29" width="3.50" shape="590.33,172.04 565.79,196.59 488.01,274.37,8.00 424.37,338.01,8.00 346.59,415.79 321.84,440.54"/>
+    </edge>
+    <edge id="aw1_aw2" from="aw1" to="aw2" priority="5" shape="320.60,439.30 305.28,453.10 288.59,465.22 270.74,475.53 251.90,483.92 232.29,490.29 212.12,494.57 191.61,496.73 170.99,496.73 150.48,494.57 130.31,490.29 110.70,483.92 91.86,475.53 74.01,465.22 57.32,453.10 42.00,439.30 28.20,423.98 16.08,407.29 5.77,389.44 -2.62,370.60 -8.99,350.99 -13.27,330.82 -15.43,310.31 -15.43,289.69 -13.27,269.18 -8.99,249.01 -2.62,229.40 5.77,210.56 16.08,192.71 28.20,176.02 42.00,160.70 57.32,146.90 74.01,134.78 91.86,124.47 110.70,116.08 130.31,109.71 150.48,105.43 170.99,103.27 191.61,103.27 212.12,105.43 232.29,109.71 251.90,116.08 270.74,124.47 288.59,134.78 305.28,146.90 320.60,160.70">
+        <lane id="aw1_aw2_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="952.14" width="3.50" shape="326.46,445.80 310.79,459.91 293.36,472.57 274.72,483.34 255.04,492.10 234.56,498.75 213.49,503.22 192.07,505.48 170.53,505.48 149.11,503.22 128.04,498.75 107.56,492.10 87.88,483.34 69.24,472.57 51.81,459.91 35.80,445.50 21.39,429.49 8.73,412.06 -2.04,393.42 -10.80,373.74 -17.45,353.26 -21.92,332.19 -24.18,310.77 -24.18,289.23 -21.92,267.81 -17.45,246.74 -10.80,226.26 -2.04,206.58 8.73,187.94 21.39,170.51 35.80,154.50 51.81,140.09 69.24,127.43 87.88,116.66 107.56,107.90 128.04,101.25 149.11,96.78 170.53,94.52 192.07,94.52 213.49,96.78 234.56,101.25 255.04,107.90 274.72,116.66 293.36,127.43 310.79,140.09 326.46,154.20"/>
+        <lane id="aw1_aw2_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="952.14" width="3.50" shape="324.11,443.20 308.59,457.19 291.45,469.63 273.13,480.21 253.78,488.83 233.65,495.37 212.94,499.76 191.89,501.98 170.71,501.98 149.66,499.76 128.95,495.37 108.82,488.83 89.47,480.21 71.15,469.63 54.01,457.19 38.28,443.02 24.11,427.29 11.67,410.15 1.09,391.83 -7.53,372.48 -14.07,352.35 -18.46,331.64 -20.68,310.59 -20.68,289.41 -18.46,268.36 -14.07,247.65 -7.53,227.52 1.09,208.17 11.67,189.85 24.11,172.71 38.28,156.98 54.01,142.81 71.15,130.37 89.47,119.79 108.82,111.17 128.95,104.63 149.66,100.24 170.71,98.02 191.89,98.02 212.94,100.24 233.65,104.63 253.78,111.17 273.13,119.79 291.45,130.37 308.59,142.81 324.11,156.80"/>
+        <lane id="aw1_aw2_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="952.14" width="3.50" shape="321.77,440.60 306.38,454.46 289.54,466.69 271.54,477.09 252.53,485.56 232.74,491.98 212.39,496.30 191.70,498.48 170.90,498.48 150.21,496.30 129.86,491.98 110.07,485.56 91.06,477.09 73.06,466.69 56.22,454.46 40.76,440.54 26.84,425.08 14.61,408.24 4.21,390.24 -4.26,371.23 -10.68,351.44 -15.00,331.09 -17.18,310.40 -17.18,289.60 -15.00,268.91 -10.68,248.56 -4.26,228.77 4.21,209.76 14.61,191.76 26.84,174.92 40.76,159.46 56.22,145.54 73.06,133.31 91.06,122.91 110.07,114.44 129.86,108.02 150.21,103.70 170.90,101.52 191.70,101.52 212.39,103.70 232.74,108.02 252.53,114.44 271.54,122.91 289.54,133.31 306.38,145.54 321.77,159.40"/>
+    </edge>
+    <edge id="aw2_ae1" from="aw2" to="ae1" priority="5">
+        <lane id="aw2_ae1_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="379.73" width="3.50" shape="326.79,154.51 595.29,423.02"/>
+        <lane id="aw2_ae1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="379.73" width="3.50" shape="324.31,156.99 592.82,425.49"/>
+        <lane id="aw2_ae1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="379.73" width="3.50" shape="321.84,159.46 590.34,427.97"/>
+    </edge>
+    <edge id="b_merge_be1" from="b_merge" to="be1" priority="5" shape="605.71,461.37 592.07,450.91 579.40,439.30">
+        <lane id="b_merge_be1_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="26.44" width="3.50" shape="593.73,463.21 586.44,457.62 573.49,445.75"/>
+        <lane id="b_merge_be1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="26.44" width="3.50" shape="595.86,460.43 588.69,454.94 575.85,443.17"/>
+        <lane id="b_merge_be1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="26.44" width="3.50" shape="597.99,457.65 590.94,452.25 578.22,440.59"/>
+    </edge>
+    <edge id="b_off_b_on" from="b_off" to="b_on" priority="5" shape="858.00,439.30 842.68,453.10 825.99,465.22 808.14,475.53 789.30,483.92 769.69,490.29 749.52,494.57 729.01,496.73 708.39,496.73 687.88,494.57 667.71,490.29">
+        <lane id="b_off_b_on_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="169.02" width="3.50" shape="846.23,461.33 830.76,472.57 812.12,483.34 792.44,492.10 771.96,498.75 750.89,503.22 729.47,505.48 707.93,505.48 686.51,503.22 684.12,502.72"/>
+        <lane id="b_off_b_on_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="169.02" width="3.50" shape="843.88,458.72 828.85,469.63 810.53,480.21 791.18,488.83 771.05,495.37 750.34,499.76 729.29,501.98 708.11,501.98 687.06,499.76 684.85,499.29"/>
+        <lane id="b_off_b_on_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="169.02" width="3.50" shape="841.52,456.10 826.94,466.69 808.94,477.09 789.93,485.56 770.14,491.98 749.79,496.30 729.10,498.48 708.30,498.48 687.61,496.30 685.57,495.87"/>
+    </edge>
+    <edge id="b_off_o1" from="b_off" to="o1" priority="2" shape="858.00,439.30 845.00,500.00 815.00,565.00 790.00,590.00">
+        <lane id="b_off_o1_0" index="0" disallow="pedestrian bicycle" speed="13.89" length="129.18" width="3.50" shape="854.08,465.98 846.67,500.56 816.46,566.02 801.10,581.37"/>
+    </edge>
+    <edge id="b_on_b_merge" from="b_on" to="b_merge" priority="5" shape="667.71,490.29 645.97,483.08 625.20,473.40 605.71,461.37">
+        <lane id="b_on_b_merge_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="62.51" width="3.50" acceleration="1" shape="664.45,502.12 641.44,494.48 619.38,484.20 606.49,476.25"/>
+        <lane id="b_on_b_merge_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="62.51" width="3.50" shape="665.55,498.79 642.73,491.23 621.04,481.11 608.33,473.27"/>
+        <lane id="b_on_b_merge_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="62.51" width="3.50" shape="666.66,495.47 644.03,487.97 622.70,478.03 610.17,470.29"/>
+        <lane id="b_on_b_merge_3" index="3" disallow="pedestrian bicycle" speed="22.22" length="62.51" width="3.50" shape="667.76,492.15 645.32,484.71 624.37,474.94 612.01,467.31"/>
+    </edge>
+    <edge id="be1_bw2" from="be1" to="bw2" priority="5">
+        <lane id="be1_bw2_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="379.73" width="3.50" shape="573.21,445.49 304.71,176.98"/>
+        <lane id="be1_bw2_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="379.73" width="3.50" shape="575.69,443.01 307.18,174.51"/>
+        <lane id="be1_bw2_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="379.73" width="3.50" shape="578.16,440.54 309.66,172.03"/>
+    </edge>
+    <edge id="be2_b_off" from="be2" to="b_off" priority="5" shape="579.40,160.70 594.72,146.90 611.41,134.78 629.26,124.47 648.10,116.08 667.71,109.71 687.88,105.43 708.39,103.27 729.01,103.27 749.52,105.43 769.69,109.71 789.30,116.08 808.14,124.47 825.99,134.78 842.68,146.90 858.00,160.70 871.80,176.02 883.92,192.71 894.23,210.56 902.62,229.40 908.99,249.01 913.27,269.18 915.43,289.69 915.43,310.31 913.27,330.82 908.99,350.99 902.62,370.60 894.23,389.44 883.92,407.29 871.80,423.98 858.00,439.30">
+        <lane id="be2_b_off_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="636.80" width="3.50" shape="573.54,154.20 589.21,140.09 606.64,127.43 625.28,116.66 644.96,107.90 665.44,101.25 686.51,96.78 707.93,94.52 729.47,94.52 750.89,96.78 771.96,101.25 792.44,107.90 812.12,116.66 830.76,127.43 848.19,140.09 864.20,154.50 878.61,170.51 891.27,187.94 902.04,206.58 910.80,226.26 917.45,246.74 921.92,267.81 924.18,289.23 924.18,310.77 921.92,332.19 917.45,353.26 910.80,373.74 902.04,393.42 891.27,412.06 878.61,429.49 863.01,446.81"/>
+        <lane id="be2_b_off_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="636.80" width="3.50" shape="575.89,156.80 591.41,142.81 608.55,130.37 626.87,119.79 646.22,111.17 666.35,104.63 687.06,100.24 708.11,98.02 729.29,98.02 750.34,100.24 771.05,104.63 791.18,111.17 810.53,119.79 828.85,130.37 845.99,142.81 861.72,156.98 875.89,172.71 888.33,189.85 898.91,208.17 907.53,227.52 914.07,247.65 918.46,268.36 920.68,289.41 920.68,310.59 918.46,331.64 914.07,352.35 907.53,372.48 898.91,391.83 888.33,410.15 875.89,427.29 860.41,444.47"/>
+        <lane id="be2_b_off_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="636.80" width="3.50" shape="578.23,159.40 593.62,145.54 610.46,133.31 628.46,122.91 647.47,114.44 667.26,108.02 687.61,103.70 708.30,101.52 729.10,101.52 749.79,103.70 770.14,108.02 789.93,114.44 808.94,122.91 826.94,133.31 843.78,145.54 859.24,159.46 873.16,174.92 885.39,191.76 895.79,209.76 904.26,228.77 910.68,248.56 915.00,268.91 917.18,289.60 917.18,310.40 915.00,331.09 910.68,351.44 904.26,371.23 895.79,390.24 885.39,408.24 873.16,425.08 857.81,442.13"/>
+    </edge>
+    <edge id="bw1_be2" from="bw1" to="be2" priority="5" shape="310.70,429.40 335.45,404.65 413.23,326.87,8.00 476.87,263.23,8.00 554.65,185.45 579.40,160.70">
+        <lane id="bw1_be2_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="380.31" width="3.50" shape="304.71,423.02 329.26,398.46 407.04,320.68,8.00 470.68,257.04,8.00 548.46,179.26 573.21,154.51"/>
+        <lane id="bw1_be2_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="380.31" width="3.50" shape="307.18,425.49 331.74,400.94 409.52,323.16,8.00 473.16,259.52,8.00 550.94,181.74 575.69,156.99"/>
+        <lane id="bw1_be2_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="380.31" width="3.50" shape="309.66,427.97 334.21,403.41 411.99,325.63,8.00 475.63,261.99,8.00 553.41,184.21 578.16,159.46"/>
+    </edge>
+    <edge id="bw2_bw1" from="bw2" to="bw1" priority="5" shape="310.70,170.60 296.47,157.78 280.97,146.52 264.38,136.95 246.88,129.15 228.66,123.24 209.93,119.25 190.88,117.25 171.72,117.25 152.67,119.25 133.94,123.24 115.72,129.15 98.22,136.95 81.63,146.52 66.13,157.78 51.90,170.60 39.08,184.83 27.82,200.33 18.25,216.92 10.45,234.42 4.54,252.64 0.55,271.37 -1.45,290.42 -1.45,309.58 0.55,328.63 4.54,347.36 10.45,365.58 18.25,383.08 27.82,399.67 39.08,415.17 51.90,429.40 66.13,442.22 81.63,453.48 98.22,463.05 115.72,470.85 133.94,476.76 152.67,480.75 171.72,482.75 190.88,482.75 209.93,480.75 228.66,476.76 246.88,470.85 264.38,463.05 280.97,453.48 296.47,442.22 310.70,429.40">
+        <lane id="bw2_bw1_0" index="0" disallow="pedestrian bicycle" speed="22.22" length="837.22" width="3.50" shape="304.64,176.92 290.96,164.59 276.20,153.87 260.40,144.76 243.74,137.33 226.39,131.70 208.56,127.90 190.42,126.00 172.18,126.00 154.04,127.90 136.21,131.70 118.86,137.33 102.20,144.76 86.40,153.87 71.64,164.59 58.10,176.80 45.89,190.34 35.17,205.10 26.06,220.90 18.63,237.56 13.00,254.91 9.20,272.74 7.30,290.88 7.30,309.12 9.20,327.26 13.00,345.09 18.63,362.44 26.06,379.10 35.17,394.90 45.89,409.66 58.10,423.20 71.64,435.41 86.40,446.13 102.20,455.24 118.86,462.67 136.21,468.30 154.04,472.10 172.18,474.00 190.42,474.00 208.56,472.10 226.39,468.30 243.74,462.67 260.40,455.24 276.20,446.13 290.96,435.41 304.64,423.08"/>
+        <lane id="bw2_bw1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="837.22" width="3.50" shape="306.98,174.32 293.16,161.87 278.11,150.93 261.99,141.63 245.00,134.06 227.30,128.32 209.11,124.44 190.61,122.50 171.99,122.50 153.49,124.44 135.30,128.32 117.60,134.06 100.61,141.63 84.49,150.93 69.44,161.87 55.62,174.32 43.17,188.14 32.23,203.19 22.93,219.31 15.36,236.30 9.62,254.00 5.74,272.19 3.80,290.69 3.80,309.31 5.74,327.81 9.62,346.00 15.36,363.70 22.93,380.69 32.23,396.81 43.17,411.86 55.62,425.68 69.44,438.13 84.49,449.07 100.61,458.37 117.60,465.94 135.30,471.68 153.49,475.56 171.99,477.50 190.61,477.50 209.11,475.56 227.30,471.68 245.00,465.94 261.99,458.37 278.11,449.07 293.16,438.13 306.98,425.68"/>
+        <lane id="bw2_bw1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="837.22" width="3.50" shape="309.33,171.72 295.37,159.14 280.02,147.99 263.58,138.51 246.25,130.79 228.21,124.93 209.66,120.98 190.79,119.00 171.81,119.00 152.94,120.98 134.39,124.93 116.35,130.79 99.02,138.51 82.58,147.99 67.23,159.14 53.14,171.84 40.44,185.93 29.29,201.28 19.81,217.72 12.09,235.05 6.23,253.09 2.28,271.64 0.30,290.51 0.30,309.49 2.28,328.36 6.23,346.91 12.09,364.95 19.81,382.28 29.29,398.72 40.44,414.07 53.14,428.16 67.23,440.86 82.58,452.01 99.02,461.49 116.35,469.21 134.39,475.07 152.94,479.02 171.81,481.00 190.79,481.00 209.66,479.02 228.21,475.07 246.25,469.21 263.58,461.49 280.02,452.01 295.37,440.86 309.33,428.28"/>
+    </edge>
+    <edge id="g00_g01" from="g00" to="g01" priority="1" shape="654.10,234.10 652.36,236.22 651.07,238.64 650.27,241.27 650.00,244.00 650.00,300.00">
+        <lane id="g00_g01_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="657.23,237.37 656.12,238.73 655.25,240.37 654.70,242.15 654.50,244.22 654.50,285.50"/>
+        <lane id="g00_g01_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="655.11,235.63 653.82,237.20 652.69,239.31 651.99,241.61 651.75,244.09 651.75,285.50"/>
+    </edge>
+    <edge id="g00_g10" from="g00" to="g10" priority="1" shape="654.10,234.10 656.22,232.36 658.64,231.07 661.27,230.27 664.00,230.00 720.00,230.00">
+        <lane id="g00_g10_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="651.66,230.28 653.71,228.60 656.91,226.89 660.39,225.84 663.78,225.50 705.50,225.50"/>
+        <lane id="g00_g10_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="653.41,232.40 655.24,230.90 657.97,229.45 660.93,228.55 663.91,228.25 705.50,228.25"/>
+    </edge>
+    <edge id="g01_g00" from="g01" to="g00" priority="1" shape="650.00,300.00 650.00,244.00 650.27,241.27 651.07,238.64 652.36,236.22 654.10,234.10">
+        <lane id="g01_g00_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="645.50,285.50 645.50,243.78 645.84,240.39 646.89,236.91 648.60,233.71 650.28,231.66"/>
+        <lane id="g01_g00_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="648.25,285.50 648.25,243.91 648.55,240.93 649.45,237.97 650.90,235.24 652.40,233.41"/>
+    </edge>
+    <edge id="g01_g02" from="g01" to="g02" priority="1" shape="650.00,300.00 650.00,356.00 650.27,358.73 651.07,361.36 652.36,363.78 654.10,365.90">
+        <lane id="g01_g02_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="654.50,314.50 654.50,355.78 654.70,357.85 655.25,359.63 656.12,361.27 657.23,362.63"/>
+        <lane id="g01_g02_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="651.75,314.50 651.75,355.91 651.99,358.39 652.69,360.69 653.82,362.80 655.11,364.37"/>
     </edge>
     <edge id="g01_g11" from="g01" to="g11" priority="1">
-        <lane id="g01_g11_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="614.50,295.50 665.50,295.50"/>
-        <lane id="g01_g11_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="614.50,298.25 665.50,298.25"/>
+        <lane id="g01_g11_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="664.50,295.50 705.50,295.50"/>
+        <lane id="g01_g11_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="664.50,298.25 705.50,298.25"/>
     </edge>
-    <edge id="g01_h0" from="g01" to="h0" priority="2" shape="600.00,300.00 560.00,304.00 520.00,300.00">
-        <lane id="g01_h0_0" index="0" disallow="pedestrian bicycle" speed="16.67" length="46.60" width="3.50" shape="585.42,303.22 560.00,305.76 539.06,303.66"/>
+    <edge id="g02_g01" from="g02" to="g01" priority="1" shape="654.10,365.90 652.36,363.78 651.07,361.36 650.27,358.73 650.00,356.00 650.00,300.00">
+        <lane id="g02_g01_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="650.28,368.34 648.60,366.29 646.89,363.09 645.84,359.61 645.50,356.22 645.50,314.50"/>
+        <lane id="g02_g01_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="652.40,366.59 650.90,364.76 649.45,362.03 648.55,359.07 648.25,356.09 648.25,314.50"/>
     </edge>
-    <edge id="g02_g01" from="g02" to="g01" priority="1">
-        <lane id="g02_g01_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="595.50,365.50 595.50,314.50"/>
-        <lane id="g02_g01_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="598.25,365.50 598.25,314.50"/>
+    <edge id="g02_g12" from="g02" to="g12" priority="1" shape="654.10,365.90 656.22,367.64 658.64,368.93 661.27,369.73 664.00,370.00 720.00,370.00">
+        <lane id="g02_g12_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="657.37,362.77 658.73,363.88 660.37,364.75 662.15,365.30 664.22,365.50 705.50,365.50"/>
+        <lane id="g02_g12_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="655.63,364.89 657.20,366.18 659.31,367.31 661.61,368.01 664.09,368.25 705.50,368.25"/>
     </edge>
-    <edge id="g02_g12" from="g02" to="g12" priority="1">
-        <lane id="g02_g12_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="614.50,375.50 665.50,375.50"/>
-        <lane id="g02_g12_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="614.50,378.25 665.50,378.25"/>
-    </edge>
-    <edge id="g10_g00" from="g10" to="g00" priority="1">
-        <lane id="g10_g00_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="665.50,224.50 614.50,224.50"/>
-        <lane id="g10_g00_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="665.50,221.75 614.50,221.75"/>
+    <edge id="g10_g00" from="g10" to="g00" priority="1" shape="720.00,230.00 664.00,230.00 661.27,230.27 658.64,231.07 656.22,232.36 654.10,234.10">
+        <lane id="g10_g00_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="705.50,234.50 664.22,234.50 662.15,234.70 660.37,235.25 658.73,236.12 657.37,237.23"/>
+        <lane id="g10_g00_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="705.50,231.75 664.09,231.75 661.61,231.99 659.31,232.69 657.20,233.82 655.63,235.11"/>
     </edge>
     <edge id="g10_g11" from="g10" to="g11" priority="1">
-        <lane id="g10_g11_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="684.50,234.50 684.50,285.50"/>
-        <lane id="g10_g11_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="681.75,234.50 681.75,285.50"/>
+        <lane id="g10_g11_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="724.50,244.50 724.50,285.50"/>
+        <lane id="g10_g11_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="721.75,244.50 721.75,285.50"/>
     </edge>
-    <edge id="g10_g20" from="g10" to="g20" priority="1" shape="680.00,220.00 746.00,220.00 748.73,220.27 751.36,221.07 753.78,222.36 755.90,224.10">
-        <lane id="g10_g20_0" index="0" allow="pedestrian" speed="8.33" length="64.09" width="2.00" shape="694.50,215.50 746.22,215.50 749.61,215.84 753.09,216.89 756.29,218.60 758.34,220.28"/>
-        <lane id="g10_g20_1" index="1" disallow="pedestrian" speed="8.33" length="64.09" width="3.50" shape="694.50,218.25 746.09,218.25 749.07,218.55 752.03,219.45 754.76,220.90 756.59,222.40"/>
+    <edge id="g10_g20" from="g10" to="g20" priority="1">
+        <lane id="g10_g20_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="734.50,225.50 775.50,225.50"/>
+        <lane id="g10_g20_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="734.50,228.25 775.50,228.25"/>
     </edge>
     <edge id="g11_g01" from="g11" to="g01" priority="1">
-        <lane id="g11_g01_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="665.50,304.50 614.50,304.50"/>
-        <lane id="g11_g01_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="665.50,301.75 614.50,301.75"/>
+        <lane id="g11_g01_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="705.50,304.50 664.50,304.50"/>
+        <lane id="g11_g01_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="705.50,301.75 664.50,301.75"/>
     </edge>
     <edge id="g11_g10" from="g11" to="g10" priority="1">
-        <lane id="g11_g10_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="675.50,285.50 675.50,234.50"/>
-        <lane id="g11_g10_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="678.25,285.50 678.25,234.50"/>
+        <lane id="g11_g10_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="715.50,285.50 715.50,244.50"/>
+        <lane id="g11_g10_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="718.25,285.50 718.25,244.50"/>
     </edge>
     <edge id="g11_g12" from="g11" to="g12" priority="1">
-        <lane id="g11_g12_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="684.50,314.50 684.50,365.50"/>
-        <lane id="g11_g12_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="681.75,314.50 681.75,365.50"/>
+        <lane id="g11_g12_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="724.50,314.50 724.50,355.50"/>
+        <lane id="g11_g12_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="721.75,314.50 721.75,355.50"/>
     </edge>
     <edge id="g11_g21" from="g11" to="g21" priority="1">
-        <lane id="g11_g21_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="694.50,295.50 745.50,295.50"/>
-        <lane id="g11_g21_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="694.50,298.25 745.50,298.25"/>
+        <lane id="g11_g21_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="734.50,295.50 775.50,295.50"/>
+        <lane id="g11_g21_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="734.50,298.25 775.50,298.25"/>
     </edge>
-    <edge id="g12_g02" from="g12" to="g02" priority="1">
-        <lane id="g12_g02_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="665.50,384.50 614.50,384.50"/>
-        <lane id="g12_g02_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="665.50,381.75 614.50,381.75"/>
+    <edge id="g12_g02" from="g12" to="g02" priority="1" shape="720.00,370.00 664.00,370.00 661.27,369.73 658.64,368.93 656.22,367.64 654.10,365.90">
+        <lane id="g12_g02_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="705.50,374.50 663.78,374.50 660.39,374.16 656.91,373.11 653.71,371.40 651.66,369.72"/>
+        <lane id="g12_g02_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="705.50,371.75 663.91,371.75 660.93,371.45 657.97,370.55 655.24,369.10 653.41,367.60"/>
     </edge>
     <edge id="g12_g11" from="g12" to="g11" priority="1">
-        <lane id="g12_g11_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="675.50,365.50 675.50,314.50"/>
-        <lane id="g12_g11_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="678.25,365.50 678.25,314.50"/>
+        <lane id="g12_g11_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="715.50,355.50 715.50,314.50"/>
+        <lane id="g12_g11_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="718.25,355.50 718.25,314.50"/>
     </edge>
-    <edge id="g12_g22" from="g12" to="g22" priority="1" shape="680.00,380.00 746.00,380.00 748.73,379.73 751.36,378.93 753.78,377.64 755.90,375.90">
-        <lane id="g12_g22_0" index="0" allow="pedestrian" speed="8.33" length="59.78" width="2.00" shape="694.50,375.50 745.78,375.50 747.85,375.30 749.63,374.75 751.27,373.88 752.63,372.77"/>
-        <lane id="g12_g22_1" index="1" disallow="pedestrian" speed="8.33" length="59.78" width="3.50" shape="694.50,378.25 745.91,378.25 748.39,378.01 750.69,377.31 752.80,376.18 754.37,374.89"/>
+    <edge id="g12_g22" from="g12" to="g22" priority="1">
+        <lane id="g12_g22_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="734.50,365.50 775.50,365.50"/>
+        <lane id="g12_g22_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="734.50,368.25 775.50,368.25"/>
     </edge>
-    <edge id="g20_g10" from="g20" to="g10" priority="1" shape="755.90,224.10 753.78,222.36 751.36,221.07 748.73,220.27 746.00,220.00 680.00,220.00">
-        <lane id="g20_g10_0" index="0" allow="pedestrian" speed="8.33" length="59.78" width="2.00" shape="752.63,227.23 751.27,226.12 749.63,225.25 747.85,224.70 745.78,224.50 694.50,224.50"/>
-        <lane id="g20_g10_1" index="1" disallow="pedestrian" speed="8.33" length="59.78" width="3.50" shape="754.37,225.11 752.80,223.82 750.69,222.69 748.39,221.99 745.91,221.75 694.50,221.75"/>
+    <edge id="g20_a_on" from="g20" to="a_on" priority="2" shape="790.00,230.00 840.00,236.00 877.18,208.50">
+        <lane id="g20_a_on_0" index="0" disallow="pedestrian bicycle" speed="13.89" length="57.84" width="3.50" shape="804.64,229.99 839.52,234.18 857.78,220.67"/>
     </edge>
-    <edge id="g20_g21" from="g20" to="g21" priority="1" shape="755.90,224.10 757.64,226.22 758.93,228.64 759.73,231.27 760.00,234.00 760.00,300.00">
-        <lane id="g20_g21_0" index="0" allow="pedestrian" speed="8.33" length="64.09" width="2.00" shape="759.72,221.66 761.40,223.71 763.11,226.91 764.16,230.39 764.50,233.78 764.50,285.50"/>
-        <lane id="g20_g21_1" index="1" disallow="pedestrian" speed="8.33" length="64.09" width="3.50" shape="757.60,223.41 759.10,225.24 760.55,227.97 761.45,230.93 761.75,233.91 761.75,285.50"/>
+    <edge id="g20_g10" from="g20" to="g10" priority="1">
+        <lane id="g20_g10_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="775.50,234.50 734.50,234.50"/>
+        <lane id="g20_g10_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="775.50,231.75 734.50,231.75"/>
+    </edge>
+    <edge id="g20_g21" from="g20" to="g21" priority="1">
+        <lane id="g20_g21_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="794.50,244.50 794.50,285.50"/>
+        <lane id="g20_g21_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="791.75,244.50 791.75,285.50"/>
     </edge>
     <edge id="g21_g11" from="g21" to="g11" priority="1">
-        <lane id="g21_g11_0" index="0" allow="pedestrian" speed="8.33" length="51.00" width="2.00" shape="745.50,304.50 694.50,304.50"/>
-        <lane id="g21_g11_1" index="1" disallow="pedestrian" speed="8.33" length="51.00" width="3.50" shape="745.50,301.75 694.50,301.75"/>
+        <lane id="g21_g11_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="775.50,304.50 734.50,304.50"/>
+        <lane id="g21_g11_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="775.50,301.75 734.50,301.75"/>
     </edge>
-    <edge id="g21_g20" from="g21" to="g20" priority="1" shape="760.00,300.00 760.00,234.00 759.73,231.27 758.93,228.64 757.64,226.22 755.90,224.10">
-        <lane id="g21_g20_0" index="0" allow="pedestrian" speed="8.33" length="59.78" width="2.00" shape="755.50,285.50 755.50,234.22 755.30,232.15 754.75,230.37 753.88,228.73 752.77,227.37"/>
-        <lane id="g21_g20_1" index="1" disallow="pedestrian" speed="8.33" length="59.78" width="3.50" shape="758.25,285.50 758.25,234.09 758.01,231.61 757.31,229.31 756.18,227.20 754.89,225.63"/>
+    <edge id="g21_g20" from="g21" to="g20" priority="1">
+        <lane id="g21_g20_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="785.50,285.50 785.50,244.50"/>
+        <lane id="g21_g20_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="788.25,285.50 788.25,244.50"/>
     </edge>
-    <edge id="g21_g22" from="g21" to="g22" priority="1" shape="760.00,300.00 760.00,366.00 759.73,368.73 758.93,371.36 757.64,373.78 755.90,375.90">
-        <lane id="g21_g22_0" index="0" allow="pedestrian" speed="8.33" length="64.09" width="2.00" shape="764.50,314.50 764.50,366.22 764.16,369.61 763.11,373.09 761.40,376.29 759.72,378.34"/>
-        <lane id="g21_g22_1" index="1" disallow="pedestrian" speed="8.33" length="64.09" width="3.50" shape="761.75,314.50 761.75,366.09 761.45,369.07 760.55,372.03 759.10,374.76 757.60,376.59"/>
+    <edge id="g21_g22" from="g21" to="g22" priority="1">
+        <lane id="g21_g22_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="794.50,314.50 794.50,355.50"/>
+        <lane id="g21_g22_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="791.75,314.50 791.75,355.50"/>
     </edge>
-    <edge id="g22_g12" from="g22" to="g12" priority="1" shape="755.90,375.90 753.78,377.64 751.36,378.93 748.73,379.73 746.00,380.00 680.00,380.00">
-        <lane id="g22_g12_0" index="0" allow="pedestrian" speed="8.33" length="64.09" width="2.00" shape="758.34,379.72 756.29,381.40 753.09,383.11 749.61,384.16 746.22,384.50 694.50,384.50"/>
-        <lane id="g22_g12_1" index="1" disallow="pedestrian" speed="8.33" length="64.09" width="3.50" shape="756.59,377.60 754.76,379.10 752.03,380.55 749.07,381.45 746.09,381.75 694.50,381.75"/>
+    <edge id="g22_g12" from="g22" to="g12" priority="1">
+        <lane id="g22_g12_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="775.50,374.50 734.50,374.50"/>
+        <lane id="g22_g12_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="775.50,371.75 734.50,371.75"/>
     </edge>
-    <edge id="g22_g21" from="g22" to="g21" priority="1" shape="755.90,375.90 757.64,373.78 758.93,371.36 759.73,368.73 760.00,366.00 760.00,300.00">
-        <lane id="g22_g21_0" index="0" allow="pedestrian" speed="8.33" length="59.78" width="2.00" shape="752.77,372.63 753.88,371.27 754.75,369.63 755.30,367.85 755.50,365.78 755.50,314.50"/>
-        <lane id="g22_g21_1" index="1" disallow="pedestrian" speed="8.33" length="59.78" width="3.50" shape="754.89,374.37 756.18,372.80 757.31,370.69 758.01,368.39 758.25,365.91 758.25,314.50"/>
+    <edge id="g22_g21" from="g22" to="g21" priority="1">
+        <lane id="g22_g21_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="785.50,355.50 785.50,314.50"/>
+        <lane id="g22_g21_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="788.25,355.50 788.25,314.50"/>
     </edge>
-    <edge id="h0_g01" from="h0" to="g01" priority="2" shape="520.00,300.00 560.00,296.00 600.00,300.00">
-        <lane id="h0_g01_0" index="0" disallow="pedestrian bicycle" speed="16.67" length="46.61" width="3.50" shape="538.58,296.38 560.00,294.24 584.97,296.74"/>
+    <edge id="g22_o1" from="g22" to="o1" priority="2" shape="790.00,370.00 790.00,440.00,-2.82 790.00,471.81,-6.00 790.00,525.00,-6.00 790.00,550.00 790.00,590.00">
+        <lane id="g22_o1_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="166.70" width="3.50" shape="791.75,411.81 791.75,440.00,-2.82 791.75,471.81,-6.00 791.75,525.00,-6.00 791.75,550.00 791.75,577.50"/>
     </edge>
-    <edge id="h0_h1" from="h0" to="h1" priority="5">
-        <lane id="h0_h1_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="522.98,315.68 472.44,437.80"/>
-        <lane id="h0_h1_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="519.75,314.34 469.20,436.46"/>
-        <lane id="h0_h1_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="516.51,313.00 465.97,435.12"/>
+    <edge id="o1_b_on" from="o1" to="b_on" priority="2" shape="790.00,590.00 750.00,580.00 700.00,545.00 667.71,490.29">
+        <lane id="o1_b_on_0" index="0" disallow="pedestrian bicycle" speed="13.89" length="128.31" width="3.50" shape="777.34,588.64 749.26,581.62 698.69,546.22 679.56,513.81"/>
     </edge>
-    <edge id="h0_h7" from="h0" to="h7" priority="5">
-        <lane id="h0_h7_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="506.81,291.01 456.27,168.89"/>
-        <lane id="h0_h7_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="510.05,289.68 459.50,167.56"/>
-        <lane id="h0_h7_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="513.28,288.34 462.74,166.22"/>
-    </edge>
-    <edge id="h1_g02" from="h1" to="g02" priority="2" shape="455.60,455.60 560.00,420.00 600.00,380.00">
-        <lane id="h1_g02_0" index="0" disallow="pedestrian bicycle" speed="16.67" length="123.22" width="3.50" shape="479.70,445.53 559.05,418.47 586.90,390.63"/>
-    </edge>
-    <edge id="h1_h0" from="h1" to="h0" priority="5">
-        <lane id="h1_h0_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="456.27,431.11 506.81,308.99"/>
-        <lane id="h1_h0_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="459.50,432.44 510.05,310.32"/>
-        <lane id="h1_h0_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="462.74,433.78 513.28,311.66"/>
-    </edge>
-    <edge id="h1_h2" from="h1" to="h2" priority="5" shape="455.60,455.60 305.35,517.78 304.06,518.25 302.73,518.58 301.37,518.78 300.00,518.85">
-        <lane id="h1_h2_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="156.02" width="3.50" shape="446.61,468.79 308.69,525.87 306.62,526.63 304.42,527.17 302.23,527.50 300.96,527.56"/>
-        <lane id="h1_h2_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="156.02" width="3.50" shape="445.27,465.56 307.36,522.63 305.60,523.28 303.75,523.74 301.89,524.01 300.79,524.07"/>
-        <lane id="h1_h2_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="156.02" width="3.50" shape="443.93,462.32 306.02,519.40 304.57,519.93 303.07,520.30 301.54,520.52 300.61,520.57"/>
-    </edge>
-    <edge id="h2_h1" from="h2" to="h1" priority="5" shape="300.00,518.85 301.37,518.78 302.73,518.58 304.06,518.25 305.35,517.78 455.60,455.60">
-        <lane id="h2_h1_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="152.42" width="3.50" shape="300.09,510.08 300.51,510.06 301.04,509.99 301.50,509.87 302.18,509.62 439.92,452.62"/>
-        <lane id="h2_h1_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="152.42" width="3.50" shape="300.26,513.58 300.85,513.55 301.71,513.42 302.52,513.22 303.45,512.89 441.25,455.86"/>
-        <lane id="h2_h1_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="152.42" width="3.50" shape="300.44,517.08 301.20,517.04 302.39,516.86 303.55,516.57 304.72,516.15 442.59,459.09"/>
-    </edge>
-    <edge id="h2_h3" from="h2" to="h3" priority="5" shape="300.00,518.85 298.63,518.78 297.27,518.58 295.94,518.25 294.65,517.78 149.76,457.82 148.52,457.23 147.34,456.53 146.24,455.71 145.22,454.78">
-        <lane id="h2_h3_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="299.02,527.56 297.77,527.50 295.58,527.17 293.38,526.63 291.48,525.94 146.41,465.90 144.40,464.96 142.48,463.82 140.66,462.47 139.67,461.56"/>
-        <lane id="h2_h3_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="299.20,524.07 298.11,524.01 296.25,523.74 294.40,523.28 292.75,522.67 147.75,462.67 146.05,461.87 144.42,460.90 142.89,459.76 142.03,458.97"/>
-        <lane id="h2_h3_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="299.37,520.57 298.46,520.52 296.93,520.30 295.43,519.93 294.02,519.41 149.09,459.44 147.70,458.78 146.37,457.99 145.12,457.06 144.39,456.39"/>
-    </edge>
-    <edge id="h3_h2" from="h3" to="h2" priority="5" shape="145.22,454.78 146.24,455.71 147.34,456.53 148.52,457.23 149.76,457.82 294.65,517.78 295.94,518.25 297.27,518.58 298.63,518.78 300.00,518.85">
-        <lane id="h3_h2_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="151.47,448.64 151.82,448.95 152.20,449.24 152.64,449.50 153.32,449.82 297.99,509.69 298.50,509.87 298.96,509.99 299.49,510.06 299.91,510.08"/>
-        <lane id="h3_h2_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="149.11,451.22 149.59,451.66 150.26,452.16 150.99,452.59 151.89,453.02 296.66,512.93 297.48,513.22 298.29,513.42 299.15,513.55 299.73,513.58"/>
-        <lane id="h3_h2_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="146.75,453.81 147.36,454.36 148.31,455.07 149.34,455.68 150.47,456.22 295.32,516.16 296.45,516.57 297.61,516.86 298.80,517.04 299.55,517.07"/>
-    </edge>
-    <edge id="h3_h4" from="h3" to="h4" priority="5" shape="145.22,454.78 144.29,453.76 143.47,452.66 142.77,451.48 142.18,450.24 82.22,305.35 81.75,304.06 81.42,302.73 81.22,301.37 81.15,300.00">
-        <lane id="h3_h4_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="138.43,460.32 137.53,459.34 136.18,457.52 135.04,455.60 134.18,453.80 74.13,308.69 73.37,306.62 72.83,304.42 72.50,302.23 72.44,300.96"/>
-        <lane id="h3_h4_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="141.01,457.96 140.24,457.11 139.10,455.58 138.13,453.95 137.38,452.37 77.37,307.36 76.72,305.60 76.26,303.75 75.99,301.89 75.93,300.79"/>
-        <lane id="h3_h4_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="143.60,455.60 142.94,454.88 142.01,453.63 141.22,452.30 140.58,450.95 80.60,306.02 80.07,304.57 79.70,303.07 79.48,301.54 79.43,300.61"/>
-    </edge>
-    <edge id="h4_h3" from="h4" to="h3" priority="5" shape="81.15,300.00 81.22,301.37 81.42,302.73 81.75,304.06 82.22,305.35 142.18,450.24 142.77,451.48 143.47,452.66 144.29,453.76 145.22,454.78">
-        <lane id="h4_h3_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="89.92,300.09 89.94,300.51 90.01,301.04 90.13,301.50 90.38,302.18 150.26,446.89 150.50,447.36 150.76,447.80 151.05,448.18 151.36,448.53"/>
-        <lane id="h4_h3_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="86.42,300.26 86.45,300.85 86.58,301.71 86.78,302.52 87.11,303.45 147.03,448.23 147.41,449.01 147.84,449.74 148.34,450.41 148.77,450.88"/>
-        <lane id="h4_h3_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="82.92,300.44 82.96,301.20 83.14,302.39 83.43,303.55 83.85,304.72 143.80,449.57 144.32,450.66 144.93,451.69 145.64,452.64 146.19,453.24"/>
-    </edge>
-    <edge id="h4_h5" from="h4" to="h5" priority="5" shape="81.15,300.00 81.22,298.63 81.42,297.27 81.75,295.94 82.22,294.65 142.18,149.76 142.77,148.52 143.47,147.34 144.29,146.24 145.22,145.22">
-        <lane id="h4_h5_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="72.44,299.02 72.50,297.77 72.83,295.58 73.37,293.38 74.06,291.48 134.10,146.41 135.04,144.40 136.18,142.48 137.53,140.66 138.44,139.67"/>
-        <lane id="h4_h5_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="75.93,299.20 75.99,298.11 76.26,296.25 76.72,294.40 77.33,292.75 137.33,147.75 138.13,146.05 139.10,144.42 140.24,142.89 141.03,142.03"/>
-        <lane id="h4_h5_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="79.43,299.37 79.48,298.46 79.70,296.93 80.07,295.43 80.59,294.02 140.56,149.09 141.22,147.70 142.01,146.37 142.94,145.12 143.61,144.39"/>
-    </edge>
-    <edge id="h5_h4" from="h5" to="h4" priority="5" shape="145.22,145.22 144.29,146.24 143.47,147.34 142.77,148.52 142.18,149.76 82.22,294.65 81.75,295.94 81.42,297.27 81.22,298.63 81.15,300.00">
-        <lane id="h5_h4_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="151.36,151.47 151.05,151.82 150.76,152.20 150.50,152.64 150.18,153.32 90.31,297.99 90.13,298.50 90.01,298.96 89.94,299.49 89.92,299.91"/>
-        <lane id="h5_h4_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="148.78,149.11 148.34,149.59 147.84,150.26 147.41,150.99 146.98,151.89 87.07,296.66 86.78,297.48 86.58,298.29 86.45,299.15 86.42,299.73"/>
-        <lane id="h5_h4_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="146.19,146.75 145.64,147.36 144.93,148.31 144.32,149.34 143.78,150.47 83.84,295.32 83.43,296.45 83.14,297.61 82.96,298.80 82.93,299.55"/>
-    </edge>
-    <edge id="h5_h6" from="h5" to="h6" priority="5" shape="145.22,145.22 146.24,144.29 147.34,143.47 148.52,142.77 149.76,142.18 294.65,82.22 295.94,81.75 297.27,81.42 298.63,81.22 300.00,81.15">
-        <lane id="h5_h6_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="139.68,138.43 140.66,137.53 142.48,136.18 144.40,135.04 146.20,134.18 291.31,74.13 293.38,73.37 295.58,72.83 297.77,72.50 299.04,72.44"/>
-        <lane id="h5_h6_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="142.04,141.01 142.89,140.24 144.42,139.10 146.05,138.13 147.63,137.38 292.64,77.37 294.40,76.72 296.25,76.26 298.11,75.99 299.21,75.93"/>
-        <lane id="h5_h6_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="170.41" width="3.50" shape="144.40,143.60 145.12,142.94 146.37,142.01 147.70,141.22 149.05,140.58 293.98,80.60 295.43,80.07 296.93,79.70 298.46,79.48 299.39,79.43"/>
-    </edge>
-    <edge id="h6_h5" from="h6" to="h5" priority="5" shape="300.00,81.15 298.63,81.22 297.27,81.42 295.94,81.75 294.65,82.22 149.76,142.18 148.52,142.77 147.34,143.47 146.24,144.29 145.22,145.22">
-        <lane id="h6_h5_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="299.91,89.92 299.49,89.94 298.96,90.01 298.50,90.13 297.82,90.38 153.11,150.26 152.64,150.50 152.20,150.76 151.82,151.05 151.47,151.36"/>
-        <lane id="h6_h5_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="299.74,86.42 299.15,86.45 298.29,86.58 297.48,86.78 296.55,87.11 151.77,147.03 150.99,147.41 150.26,147.84 149.59,148.34 149.12,148.77"/>
-        <lane id="h6_h5_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="163.16" width="3.50" shape="299.56,82.92 298.80,82.96 297.61,83.14 296.45,83.43 295.28,83.85 150.43,143.80 149.34,144.32 148.31,144.93 147.36,145.64 146.76,146.19"/>
-    </edge>
-    <edge id="h6_h7" from="h6" to="h7" priority="5" shape="300.00,81.15 301.37,81.22 302.73,81.42 304.06,81.75 305.35,82.22 455.60,144.40">
-        <lane id="h6_h7_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="156.00" width="3.50" shape="300.98,72.44 302.23,72.50 304.42,72.83 306.62,73.37 308.52,74.06 446.61,131.21"/>
-        <lane id="h6_h7_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="156.00" width="3.50" shape="300.80,75.93 301.89,75.99 303.75,76.26 305.60,76.72 307.25,77.33 445.27,134.44"/>
-        <lane id="h6_h7_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="156.00" width="3.50" shape="300.63,79.43 301.54,79.48 303.07,79.70 304.57,80.07 305.98,80.59 443.93,137.68"/>
-    </edge>
-    <edge id="h7_h0" from="h7" to="h0" priority="5">
-        <lane id="h7_h0_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="472.44,162.20 522.98,284.32"/>
-        <lane id="h7_h0_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="469.20,163.54 519.75,285.66"/>
-        <lane id="h7_h0_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="132.17" width="3.50" shape="465.97,164.88 516.51,287.00"/>
-    </edge>
-    <edge id="h7_h6" from="h7" to="h6" priority="5" shape="455.60,144.40 305.35,82.22 304.06,81.75 302.73,81.42 301.37,81.22 300.00,81.15">
-        <lane id="h7_h6_0" index="0" disallow="pedestrian bicycle" speed="25.00" length="152.42" width="3.50" shape="439.92,147.38 302.01,90.31 301.50,90.13 301.04,90.01 300.51,89.94 300.09,89.92"/>
-        <lane id="h7_h6_1" index="1" disallow="pedestrian bicycle" speed="25.00" length="152.42" width="3.50" shape="441.25,144.14 303.34,87.07 302.52,86.78 301.71,86.58 300.85,86.45 300.27,86.42"/>
-        <lane id="h7_h6_2" index="2" disallow="pedestrian bicycle" speed="25.00" length="152.42" width="3.50" shape="442.59,140.91 304.68,83.84 303.55,83.43 302.39,83.14 301.20,82.96 300.45,82.93"/>
+    <edge id="o1_g22" from="o1" to="g22" priority="2" shape="790.00,590.00 790.00,550.00 790.00,525.00,-6.00 790.00,471.81,-6.00 790.00,440.00,-2.82 790.00,370.00">
+        <lane id="o1_g22_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="166.70" width="3.50" shape="788.25,577.50 788.25,550.00 788.25,525.00,-6.00 788.25,471.81,-6.00 788.25,440.00,-2.82 788.25,411.81"/>
     </edge>
 
     <tlLogic id="g11" type="static" programID="0" offset="0">
@@ -685,40 +665,102 @@
         <phase duration="1"  state="rrrrrrrrrrrrrrrr"/>
     </tlLogic>
 
-    <junction id="g00" type="priority" x="600.00" y="220.00" incLanes="g01_g00_0 g01_g00_1 g10_g00_0 g10_g00_1 :g00_w1_0 :g00_w2_0" intLanes=":g00_0_0 :g00_1_0 :g00_4_0 :g00_5_0 :g00_c0_0 :g00_c1_0" shape="594.50,234.50 605.50,234.50 605.75,231.75 606.50,229.50 607.75,227.75 609.50,226.50 611.75,225.75 614.50,225.50 614.50,214.50 608.21,214.32 602.68,213.79 597.91,212.91 593.89,211.67 590.64,210.08 588.14,208.14 585.66,210.61 588.36,213.73 590.57,217.19 592.29,221.00 593.52,225.16 594.25,229.66" radius="9.00">
-        <request index="0" response="000000" foes="011000" cont="0"/>
-        <request index="1" response="100000" foes="111000" cont="0"/>
-        <request index="2" response="010000" foes="110000" cont="1"/>
-        <request index="3" response="000011" foes="100011" cont="1"/>
-        <request index="4" response="000011" foes="000111" cont="0"/>
-        <request index="5" response="001100" foes="001110" cont="0"/>
+    <junction id="a_merge" type="priority" x="796.04" y="134.15" incLanes="a_on_a_merge_0 a_on_a_merge_1 a_on_a_merge_2 a_on_a_merge_3" intLanes=":a_merge_0_0 :a_merge_0_1 :a_merge_0_2" shape="797.24,150.73 803.92,138.43 800.55,136.60 798.04,135.28 795.94,134.25 793.80,133.30 791.18,132.21 787.62,130.78 783.72,140.53 786.93,142.10 789.07,143.67 790.64,145.29 792.17,146.99 794.20,148.79" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="g01" type="priority" x="600.00" y="300.00" incLanes="g02_g01_0 g02_g01_1 g11_g01_0 g11_g01_1 g00_g01_0 g00_g01_1 h0_g01_0 :g01_w1_0 :g01_w2_0 :g01_w3_0" intLanes=":g01_0_0 :g01_1_0 :g01_2_0 :g01_12_0 :g01_4_0 :g01_13_0 :g01_6_0 :g01_7_0 :g01_8_0 :g01_14_0 :g01_10_0 :g01_15_0 :g01_c0_0 :g01_c1_0 :g01_c2_0" shape="594.50,314.50 605.50,314.50 605.75,311.75 606.50,309.50 607.75,307.75 609.50,306.50 611.75,305.75 614.50,305.50 614.50,294.50 611.75,294.25 609.50,293.50 607.75,292.25 606.50,290.50 605.75,288.25 605.50,285.50 594.50,285.50 594.23,288.66 593.43,291.19 592.09,293.08 590.21,294.34 587.79,294.97 584.84,294.97 585.54,304.96 588.28,304.98 590.52,305.62 592.26,306.90 593.50,308.80 594.25,311.34" radius="9.00">
-        <request index="0"  response="000000000010000" foes="001000100010000" cont="0"/>
-        <request index="1"  response="000111000110000" foes="101111100110000" cont="0"/>
-        <request index="2"  response="010110011110000" foes="011110011110000" cont="0"/>
-        <request index="3"  response="001000000000000" foes="011100010000000" cont="1"/>
-        <request index="4"  response="000000000000000" foes="010100110000111" cont="0"/>
-        <request index="5"  response="100011000000000" foes="110011110000110" cont="1"/>
-        <request index="6"  response="010010000000000" foes="110010000000100" cont="0"/>
-        <request index="7"  response="000110000111000" foes="101110000111100" cont="0"/>
-        <request index="8"  response="000110000110011" foes="100110000110011" cont="0"/>
-        <request index="9"  response="100000000000000" foes="100000000100010" cont="1"/>
-        <request index="10" response="000000000000000" foes="010000111100110" cont="0"/>
-        <request index="11" response="001000000011000" foes="001000110011110" cont="1"/>
-        <request index="12" response="000000010000111" foes="000100010001111" cont="0"/>
-        <request index="13" response="000010000111000" foes="000010001111100" cont="0"/>
-        <request index="14" response="000000111000010" foes="000001111100010" cont="0"/>
+    <junction id="a_off" type="priority" x="766.06" y="476.76" incLanes="ae1_a_off_0 ae1_a_off_1 ae1_a_off_2" intLanes=":a_off_0_0 :a_off_1_0 :a_off_1_1 :a_off_1_2" shape="784.50,470.74 781.24,460.73 778.55,461.74 776.64,462.00 775.50,461.50 775.13,460.26 775.54,458.26 776.73,455.51 773.60,453.94 771.45,457.60 768.92,460.76 766.02,463.41 762.75,465.57 759.10,467.22 755.07,468.37 757.26,478.64 763.16,477.33 767.49,476.25 771.03,475.23 774.53,474.09 778.77,472.65" radius="9.00">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
-    <junction id="g02" type="priority" x="600.00" y="380.00" incLanes="g12_g02_0 g12_g02_1 g01_g02_0 g01_g02_1 h1_g02_0 :g02_w1_0 :g02_w2_0" intLanes=":g02_0_0 :g02_1_0 :g02_4_0 :g02_3_0 :g02_c0_0 :g02_c1_0" shape="614.50,385.50 614.50,374.50 611.75,374.25 609.50,373.50 607.75,372.25 606.50,370.50 605.75,368.25 605.50,365.50 594.50,365.50 594.47,371.07 594.21,375.35 593.46,378.84 591.96,382.02 589.44,385.38 585.66,389.39 588.14,391.86 590.64,389.92 593.89,388.33 597.91,387.09 602.68,386.21 608.21,385.68" radius="9.00">
-        <request index="0" response="101100" foes="111100" cont="0"/>
-        <request index="1" response="011000" foes="111000" cont="0"/>
-        <request index="2" response="100000" foes="100001" cont="1"/>
-        <request index="3" response="010000" foes="010011" cont="0"/>
-        <request index="4" response="000001" foes="001011" cont="0"/>
-        <request index="5" response="000010" foes="000111" cont="0"/>
+    <junction id="a_on" type="priority" x="877.18" y="208.50" incLanes="a_off_a_on_0 a_off_a_on_1 a_off_a_on_2 g20_a_on_0" intLanes=":a_on_0_0 :a_on_0_1 :a_on_0_2 :a_on_3_0" shape="872.70,222.86 882.06,218.10 879.88,213.83 878.22,210.69 876.79,208.15 875.26,205.66 873.33,202.68 870.68,198.68 859.01,206.41 860.32,208.85 860.96,211.17 860.92,213.38 860.21,215.46 858.81,217.42 856.74,219.27 858.82,222.08 861.93,220.09 864.72,218.94 867.19,218.65 869.34,219.20 871.18,220.61" radius="9.00">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
-    <junction id="g10" type="priority" x="680.00" y="220.00" incLanes="g11_g10_0 g11_g10_1 g20_g10_0 g20_g10_1 g00_g10_0 g00_g10_1 :g10_w1_0 :g10_w2_0 :g10_w0_0" intLanes=":g10_0_0 :g10_1_0 :g10_6_0 :g10_3_0 :g10_4_0 :g10_7_0 :g10_c0_0 :g10_c1_0 :g10_c2_0" shape="674.50,234.50 685.50,234.50 685.75,231.75 686.50,229.50 687.75,227.75 689.50,226.50 691.75,225.75 694.50,225.50 694.50,214.50 665.50,214.50 665.50,225.50 668.25,225.75 670.50,226.50 672.25,227.75 673.50,229.50 674.25,231.75" radius="9.00">
+    <junction id="ae1" type="priority" x="589.30" y="429.40" incLanes="aw2_ae1_0 aw2_ae1_1 aw2_ae1_2" intLanes=":ae1_0_0 :ae1_0_1 :ae1_0_2" shape="589.50,429.58 596.53,421.78 589.11,429.21" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="ae2" type="priority" x="589.30" y="170.60" incLanes="a_merge_ae2_0 a_merge_ae2_1 a_merge_ae2_2" intLanes=":ae2_0_0 :ae2_0_1 :ae2_0_2" shape="596.52,178.23 589.52,170.41 589.09,170.81" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="aw1" type="priority" x="320.60" y="439.30" incLanes="ae2_aw1_0 ae2_aw1_1 ae2_aw1_2" intLanes=":aw1_0_0 :aw1_0_1 :aw1_0_2" shape="328.02,446.72 320.60,439.30 327.63,447.10" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="aw2" type="priority" x="320.60" y="160.70" incLanes="aw1_aw2_0 aw1_aw2_1 aw1_aw2_2" intLanes=":aw2_0_0 :aw2_0_1 :aw2_0_2" shape="320.60,160.70 328.02,153.28 327.63,152.90" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="b_merge" type="priority" x="605.71" y="461.37" incLanes="b_on_b_merge_0 b_on_b_merge_1 b_on_b_merge_2 b_on_b_merge_3" intLanes=":b_merge_0_0 :b_merge_0_1 :b_merge_0_2" shape="605.57,477.74 612.93,465.82 609.87,463.94 607.63,462.52 605.81,461.31 604.03,460.04 601.90,458.44 599.05,456.26 592.66,464.60 595.61,467.18 597.52,469.42 598.92,471.45 600.37,473.43 602.40,475.47" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="b_off" type="priority" x="858.00" y="439.30" incLanes="be2_b_off_0 be2_b_off_1 be2_b_off_2" intLanes=":b_off_0_0 :b_off_1_0 :b_off_1_1 :b_off_1_2" shape="864.31,447.98 856.51,440.95 853.44,444.29 851.07,446.67 848.99,448.50 846.78,450.19 844.04,452.15 840.34,454.80 847.41,462.64 849.39,461.39 850.90,460.84 851.96,460.98 852.55,461.82 852.69,463.37 852.37,465.61 855.79,466.34 856.68,462.07 857.43,458.86 858.30,456.27 859.56,453.89 861.48,451.27" radius="9.00">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="b_on" type="priority" x="667.71" y="490.29" incLanes="o1_b_on_0 b_off_b_on_0 b_off_b_on_1 b_off_b_on_2" intLanes=":b_on_0_0 :b_on_1_0 :b_on_1_1 :b_on_1_2" shape="678.06,514.70 681.07,512.93 679.44,509.81 678.65,507.37 678.68,505.62 679.54,504.54 681.24,504.15 683.76,504.43 685.94,494.16 682.17,493.43 679.35,493.01 677.02,492.69 674.72,492.28 671.97,491.61 668.31,490.49 663.90,503.78 667.58,505.03 670.33,506.15 672.46,507.41 674.25,509.07 676.02,511.42" radius="9.00">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="be1" type="priority" x="579.40" y="439.30" incLanes="b_merge_be1_0 b_merge_be1_1 b_merge_be1_2" intLanes=":be1_0_0 :be1_0_1 :be1_0_2" shape="572.38,447.11 579.47,439.37 579.33,439.23 571.90,446.65" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="be2" type="priority" x="579.40" y="160.70" incLanes="bw1_be2_0 bw1_be2_1 bw1_be2_2" intLanes=":be2_0_0 :be2_0_1 :be2_0_2" shape="579.40,160.70 572.37,152.90 571.98,153.28" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="bw1" type="priority" x="310.70" y="429.40" incLanes="bw2_bw1_0 bw2_bw1_1 bw2_bw1_2" intLanes=":bw1_0_0 :bw1_0_1 :bw1_0_2" shape="310.89,429.21 303.47,421.78 310.50,429.58" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="bw2" type="priority" x="310.70" y="170.60" incLanes="be1_bw2_0 be1_bw2_1 be1_bw2_2" intLanes=":bw2_0_0 :bw2_0_1 :bw2_0_2" shape="303.47,178.22 310.89,170.79 310.50,170.42" radius="9.00">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="g00" type="priority" x="654.10" y="234.10" incLanes="g10_g00_0 g10_g00_1 g01_g00_0 g01_g00_1 :g00_w1_0" intLanes=":g00_0_0 :g00_1_0 :g00_c0_0" shape="658.01,238.01 651.03,229.51 650.42,230.02 650.21,230.21 650.02,230.42 649.80,230.67 649.51,231.03" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="g01" type="priority" x="650.00" y="300.00" incLanes="g02_g01_0 g02_g01_1 g11_g01_0 g11_g01_1 g00_g01_0 g00_g01_1 :g01_w1_0 :g01_w2_0 :g01_w0_0" intLanes=":g01_0_0 :g01_6_0 :g01_2_0 :g01_3_0 :g01_7_0 :g01_5_0 :g01_c0_0 :g01_c1_0 :g01_c2_0" shape="644.50,314.50 655.50,314.50 655.75,311.75 656.50,309.50 657.75,307.75 659.50,306.50 661.75,305.75 664.50,305.50 664.50,294.50 661.75,294.25 659.50,293.50 657.75,292.25 656.50,290.50 655.75,288.25 655.50,285.50 644.50,285.50" radius="9.00">
+        <request index="0" response="000000000" foes="101001000" cont="0"/>
+        <request index="1" response="010110000" foes="011111000" cont="1"/>
+        <request index="2" response="001100000" foes="011100000" cont="0"/>
+        <request index="3" response="100100011" foes="110100011" cont="0"/>
+        <request index="4" response="010000000" foes="110000010" cont="1"/>
+        <request index="5" response="000000000" foes="101001110" cont="0"/>
+        <request index="6" response="000100011" foes="000100111" cont="0"/>
+        <request index="7" response="000001100" foes="000011110" cont="0"/>
+        <request index="8" response="000110001" foes="000111001" cont="0"/>
+    </junction>
+    <junction id="g02" type="priority" x="654.10" y="365.90" incLanes="g12_g02_0 g12_g02_1 g01_g02_0 g01_g02_1 :g02_w1_0" intLanes=":g02_0_0 :g02_1_0 :g02_c0_0" shape="651.03,370.49 658.01,361.99 649.51,368.97 650.02,369.58 650.21,369.79 650.42,369.98 650.67,370.20" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="g10" type="priority" x="720.00" y="230.00" incLanes="g11_g10_0 g11_g10_1 g20_g10_0 g20_g10_1 g00_g10_0 g00_g10_1 :g10_w1_0 :g10_w2_0 :g10_w0_0" intLanes=":g10_0_0 :g10_1_0 :g10_6_0 :g10_3_0 :g10_4_0 :g10_7_0 :g10_c0_0 :g10_c1_0 :g10_c2_0" shape="714.50,244.50 725.50,244.50 725.75,241.75 726.50,239.50 727.75,237.75 729.50,236.50 731.75,235.75 734.50,235.50 734.50,224.50 705.50,224.50 705.50,235.50 708.25,235.75 710.50,236.50 712.25,237.75 713.50,239.50 714.25,241.75" radius="9.00">
         <request index="0" response="100001000" foes="101001000" cont="0"/>
         <request index="1" response="010111000" foes="011111000" cont="0"/>
         <request index="2" response="001000000" foes="011100000" cont="1"/>
@@ -729,7 +771,7 @@
         <request index="7" response="000011100" foes="000011110" cont="0"/>
         <request index="8" response="000111000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="g11" type="traffic_light" x="680.00" y="300.00" incLanes="g12_g11_0 g12_g11_1 g21_g11_0 g21_g11_1 g10_g11_0 g10_g11_1 g01_g11_0 g01_g11_1 :g11_w1_0 :g11_w2_0 :g11_w3_0 :g11_w0_0" intLanes=":g11_12_0 :g11_1_0 :g11_13_0 :g11_14_0 :g11_4_0 :g11_15_0 :g11_16_0 :g11_7_0 :g11_17_0 :g11_18_0 :g11_10_0 :g11_19_0 :g11_c0_0 :g11_c1_0 :g11_c2_0 :g11_c3_0" shape="674.50,314.50 685.50,314.50 685.75,311.75 686.50,309.50 687.75,307.75 689.50,306.50 691.75,305.75 694.50,305.50 694.50,294.50 691.75,294.25 689.50,293.50 687.75,292.25 686.50,290.50 685.75,288.25 685.50,285.50 674.50,285.50 674.25,288.25 673.50,290.50 672.25,292.25 670.50,293.50 668.25,294.25 665.50,294.50 665.50,305.50 668.25,305.75 670.50,306.50 672.25,307.75 673.50,309.50 674.25,311.75" radius="9.00">
+    <junction id="g11" type="traffic_light" x="720.00" y="300.00" incLanes="g12_g11_0 g12_g11_1 g21_g11_0 g21_g11_1 g10_g11_0 g10_g11_1 g01_g11_0 g01_g11_1 :g11_w1_0 :g11_w2_0 :g11_w3_0 :g11_w0_0" intLanes=":g11_12_0 :g11_1_0 :g11_13_0 :g11_14_0 :g11_4_0 :g11_15_0 :g11_16_0 :g11_7_0 :g11_17_0 :g11_18_0 :g11_10_0 :g11_19_0 :g11_c0_0 :g11_c1_0 :g11_c2_0 :g11_c3_0" shape="714.50,314.50 725.50,314.50 725.75,311.75 726.50,309.50 727.75,307.75 729.50,306.50 731.75,305.75 734.50,305.50 734.50,294.50 731.75,294.25 729.50,293.50 727.75,292.25 726.50,290.50 725.75,288.25 725.50,285.50 714.50,285.50 714.25,288.25 713.50,290.50 712.25,292.25 710.50,293.50 708.25,294.25 705.50,294.50 705.50,305.50 708.25,305.75 710.50,306.50 712.25,307.75 713.50,309.50 714.25,311.75" radius="9.00">
         <request index="0"  response="1001000000000000" foes="1001000100010000" cont="1"/>
         <request index="1"  response="0101101000100000" foes="0101111100110000" cont="0"/>
         <request index="2"  response="0011100011100000" foes="0011110011110000" cont="1"/>
@@ -747,7 +789,7 @@
         <request index="14" response="0000000000000000" foes="0000001111100010" cont="0"/>
         <request index="15" response="0000000000000000" foes="0000111100010001" cont="0"/>
     </junction>
-    <junction id="g12" type="priority" x="680.00" y="380.00" incLanes="g22_g12_0 g22_g12_1 g11_g12_0 g11_g12_1 g02_g12_0 g02_g12_1 :g12_w1_0 :g12_w2_0 :g12_w0_0" intLanes=":g12_0_0 :g12_6_0 :g12_2_0 :g12_3_0 :g12_7_0 :g12_5_0 :g12_c0_0 :g12_c1_0 :g12_c2_0" shape="694.50,385.50 694.50,374.50 691.75,374.25 689.50,373.50 687.75,372.25 686.50,370.50 685.75,368.25 685.50,365.50 674.50,365.50 674.25,368.25 673.50,370.50 672.25,372.25 670.50,373.50 668.25,374.25 665.50,374.50 665.50,385.50" radius="9.00">
+    <junction id="g12" type="priority" x="720.00" y="370.00" incLanes="g22_g12_0 g22_g12_1 g11_g12_0 g11_g12_1 g02_g12_0 g02_g12_1 :g12_w1_0 :g12_w2_0 :g12_w0_0" intLanes=":g12_0_0 :g12_6_0 :g12_2_0 :g12_3_0 :g12_7_0 :g12_5_0 :g12_c0_0 :g12_c1_0 :g12_c2_0" shape="734.50,375.50 734.50,364.50 731.75,364.25 729.50,363.50 727.75,362.25 726.50,360.50 725.75,358.25 725.50,355.50 714.50,355.50 714.25,358.25 713.50,360.50 712.25,362.25 710.50,363.50 708.25,364.25 705.50,364.50 705.50,375.50" radius="9.00">
         <request index="0" response="000000000" foes="101001000" cont="0"/>
         <request index="1" response="010110000" foes="011111000" cont="1"/>
         <request index="2" response="001100000" foes="011100000" cont="0"/>
@@ -758,12 +800,16 @@
         <request index="7" response="000001100" foes="000011110" cont="0"/>
         <request index="8" response="000110001" foes="000111001" cont="0"/>
     </junction>
-    <junction id="g20" type="priority" x="755.90" y="224.10" incLanes="g21_g20_0 g21_g20_1 g10_g20_0 g10_g20_1 :g20_w1_0" intLanes=":g20_0_0 :g20_1_0 :g20_c0_0" shape="751.99,228.01 760.49,221.03 759.98,220.42 759.79,220.21 759.58,220.02 759.33,219.80 758.97,219.51" radius="9.00">
-        <request index="0" response="000" foes="100" cont="0"/>
-        <request index="1" response="000" foes="100" cont="0"/>
-        <request index="2" response="011" foes="011" cont="0"/>
+    <junction id="g20" type="priority" x="790.00" y="230.00" incLanes="g21_g20_0 g21_g20_1 g10_g20_0 g10_g20_1 :g20_w1_0 :g20_w2_0 :g20_w0_0" intLanes=":g20_4_0 :g20_5_0 :g20_2_0 :g20_3_0 :g20_c0_0 :g20_c1_0 :g20_c2_0" shape="784.50,244.50 795.50,244.50 795.75,240.30 796.49,236.93 797.73,234.39 799.47,232.67 801.71,231.79 804.44,231.73 804.85,228.26 798.61,227.37 794.00,226.50 790.22,225.72 786.42,225.08 781.79,224.66 775.50,224.50 775.50,235.50 778.25,235.75 780.50,236.50 782.25,237.75 783.50,239.50 784.25,241.75" radius="9.00">
+        <request index="0" response="1000000" foes="1010000" cont="1"/>
+        <request index="1" response="0101100" foes="0111100" cont="1"/>
+        <request index="2" response="0000000" foes="1100010" cont="0"/>
+        <request index="3" response="0010000" foes="1010010" cont="0"/>
+        <request index="4" response="0000011" foes="0001011" cont="0"/>
+        <request index="5" response="0000100" foes="0000110" cont="0"/>
+        <request index="6" response="0001100" foes="0001101" cont="0"/>
     </junction>
-    <junction id="g21" type="priority" x="760.00" y="300.00" incLanes="g22_g21_0 g22_g21_1 g20_g21_0 g20_g21_1 g11_g21_0 g11_g21_1 :g21_w1_0 :g21_w2_0 :g21_w0_0" intLanes=":g21_6_0 :g21_1_0 :g21_2_0 :g21_7_0 :g21_4_0 :g21_5_0 :g21_c0_0 :g21_c1_0 :g21_c2_0" shape="754.50,314.50 765.50,314.50 765.50,285.50 754.50,285.50 754.25,288.25 753.50,290.50 752.25,292.25 750.50,293.50 748.25,294.25 745.50,294.50 745.50,305.50 748.25,305.75 750.50,306.50 752.25,307.75 753.50,309.50 754.25,311.75" radius="9.00">
+    <junction id="g21" type="priority" x="790.00" y="300.00" incLanes="g22_g21_0 g22_g21_1 g20_g21_0 g20_g21_1 g11_g21_0 g11_g21_1 :g21_w1_0 :g21_w2_0 :g21_w0_0" intLanes=":g21_6_0 :g21_1_0 :g21_2_0 :g21_7_0 :g21_4_0 :g21_5_0 :g21_c0_0 :g21_c1_0 :g21_c2_0" shape="784.50,314.50 795.50,314.50 795.50,285.50 784.50,285.50 784.25,288.25 783.50,290.50 782.25,292.25 780.50,293.50 778.25,294.25 775.50,294.50 775.50,305.50 778.25,305.75 780.50,306.50 782.25,307.75 783.50,309.50 784.25,311.75" radius="9.00">
         <request index="0" response="100000000" foes="101001000" cont="1"/>
         <request index="1" response="000000000" foes="011111000" cont="0"/>
         <request index="2" response="000000000" foes="011100000" cont="0"/>
@@ -774,152 +820,130 @@
         <request index="7" response="000001110" foes="000011110" cont="0"/>
         <request index="8" response="000110000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="g22" type="priority" x="755.90" y="375.90" incLanes="g21_g22_0 g21_g22_1 g12_g22_0 g12_g22_1 :g22_w1_0" intLanes=":g22_0_0 :g22_1_0 :g22_c0_0" shape="760.49,378.97 751.99,371.99 758.97,380.49 759.58,379.98 759.79,379.79 759.98,379.58 760.20,379.33" radius="9.00">
+    <junction id="g22" type="priority" x="790.00" y="370.00" incLanes="o1_g22_0 g21_g22_0 g21_g22_1 g12_g22_0 g12_g22_1 a_off_g22_0 :g22_w0_0 :g22_w1_0 :g22_w2_0 :g22_w3_0" intLanes=":g22_0_0 :g22_1_0 :g22_2_0 :g22_3_0 :g22_4_0 :g22_5_0 :g22_9_0 :g22_7_0 :g22_8_0 :g22_c0_0 :g22_c1_0 :g22_c2_0 :g22_c3_0" shape="786.50,411.81 793.50,411.81 795.50,355.50 784.50,355.50 784.25,358.25 783.50,360.50 782.25,362.25 780.50,363.50 778.25,364.25 775.50,364.50 775.50,375.50 779.14,376.76 781.53,380.33 782.84,385.89 783.24,393.13 782.93,401.73 782.07,411.39 785.55,411.76" radius="9.00">
+        <request index="0"  response="0100111000000" foes="0101111001000" cont="0"/>
+        <request index="1"  response="0000110110000" foes="0011110111000" cont="0"/>
+        <request index="2"  response="0000100000000" foes="0011100100000" cont="0"/>
+        <request index="3"  response="0100011000011" foes="0110011100011" cont="0"/>
+        <request index="4"  response="0010010000000" foes="0110010000010" cont="0"/>
+        <request index="5"  response="0001110001100" foes="0101110001110" cont="0"/>
+        <request index="6"  response="0100000000000" foes="1100000001001" cont="1"/>
+        <request index="7"  response="0000000000000" foes="1010000111011" cont="0"/>
+        <request index="8"  response="0001000000000" foes="1001000100111" cont="0"/>
+        <request index="9"  response="0000000000111" foes="0000100100111" cont="0"/>
+        <request index="10" response="0000010001110" foes="0000010011110" cont="0"/>
+        <request index="11" response="0000000110000" foes="0000001111001" cont="0"/>
+        <request index="12" response="0000111000000" foes="0000111000000" cont="0"/>
+    </junction>
+    <junction id="o1" type="priority" x="790.00" y="590.00" incLanes="b_off_o1_0 g22_o1_0" intLanes=":o1_0_0 :o1_1_0 :o1_2_0" shape="802.34,582.61 799.86,580.14 797.92,581.83 796.33,582.67 795.09,582.66 794.21,581.79 793.68,580.07 793.50,577.50 786.50,577.50 786.26,580.99 785.53,583.72 784.32,585.67 782.62,586.86 780.44,587.29 777.77,586.94 776.92,590.34 781.56,591.11 786.03,591.05 790.35,590.18 794.51,588.48 798.50,585.95" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="h0" type="priority" x="520.00" y="300.00" incLanes="g01_h0_0 h7_h0_0 h7_h0_1 h7_h0_2 h1_h0_0 h1_h0_1 h1_h0_2" intLanes=":h0_0_0 :h0_1_0 :h0_1_1 :h0_3_0 :h0_4_0 :h0_4_1 :h0_4_2 :h0_7_0 :h0_7_1 :h0_10_0" shape="539.17,305.43 538.47,294.64 535.60,294.58 532.95,293.81 530.52,292.34 528.32,290.15 526.35,287.26 524.60,283.65 505.19,291.68 506.52,295.05 507.31,297.70 507.58,300.00 507.31,302.30 506.52,304.95 505.19,308.32 524.60,316.35 526.37,312.74 528.40,309.86 530.70,307.68 533.26,306.22 536.09,305.47" radius="9.00">
-        <request index="0" response="0001110000" foes="0001110000" cont="0"/>
-        <request index="1" response="1111110000" foes="1111110000" cont="0"/>
-        <request index="2" response="1111110000" foes="1111110000" cont="0"/>
-        <request index="3" response="0000000000" foes="1000000000" cont="0"/>
-        <request index="4" response="0000000000" foes="1000000111" cont="0"/>
-        <request index="5" response="0000000000" foes="1000000111" cont="0"/>
-        <request index="6" response="0000000000" foes="1000000111" cont="0"/>
-        <request index="7" response="0000000000" foes="0000000110" cont="0"/>
-        <request index="8" response="0000000000" foes="0000000110" cont="0"/>
-        <request index="9" response="0001111000" foes="0001111110" cont="1"/>
-    </junction>
-    <junction id="h1" type="priority" x="455.60" y="455.60" incLanes="h0_h1_0 h0_h1_1 h0_h1_2 h2_h1_0 h2_h1_1 h2_h1_2" intLanes=":h1_0_0 :h1_1_0 :h1_1_1 :h1_1_2 :h1_4_0 :h1_4_1 :h1_4_2 :h1_7_0" shape="480.26,447.19 479.13,443.88 476.62,444.53 474.78,444.57 473.60,443.98 473.09,442.76 473.24,440.93 474.05,438.47 454.65,430.44 452.25,435.76 449.79,440.33 447.26,444.14 444.65,447.19 441.98,449.48 439.25,451.00 447.28,470.41 454.87,466.46 459.87,462.41 463.60,458.35 467.37,454.39 472.48,450.64" radius="9.00">
-        <request index="0" response="00000000" foes="10000000" cont="0"/>
-        <request index="1" response="00000000" foes="10000000" cont="0"/>
-        <request index="2" response="00000000" foes="10000000" cont="0"/>
-        <request index="3" response="00000000" foes="10000000" cont="0"/>
-        <request index="4" response="00000000" foes="00000000" cont="0"/>
-        <request index="5" response="00000000" foes="00000000" cont="0"/>
-        <request index="6" response="00000000" foes="00000000" cont="0"/>
-        <request index="7" response="00001111" foes="00001111" cont="0"/>
-    </junction>
-    <junction id="h2" type="priority" x="300.00" y="518.85" incLanes="h1_h2_0 h1_h2_1 h1_h2_2 h3_h2_0 h3_h2_1 h3_h2_2" intLanes=":h2_0_0 :h2_0_1 :h2_0_2 :h2_3_0 :h2_3_1 :h2_3_2" shape="301.05,529.31 300.00,508.34 298.93,529.31 299.71,529.35 299.99,529.35 300.26,529.35 300.60,529.33" radius="9.00">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000000" cont="0"/>
-        <request index="5" response="000000" foes="000000" cont="0"/>
-    </junction>
-    <junction id="h3" type="priority" x="145.22" y="454.78" incLanes="h2_h3_0 h2_h3_1 h2_h3_2 h4_h3_0 h4_h3_1 h4_h3_2" intLanes=":h3_0_0 :h3_0_1 :h3_0_2 :h3_3_0 :h3_3_1 :h3_3_2" shape="138.49,462.85 152.65,447.35 137.13,461.50 137.61,462.02 137.79,462.20 137.97,462.37 138.19,462.58" radius="9.00">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000000" cont="0"/>
-        <request index="5" response="000000" foes="000000" cont="0"/>
-    </junction>
-    <junction id="h4" type="priority" x="81.15" y="300.00" incLanes="h3_h4_0 h3_h4_1 h3_h4_2 h5_h4_0 h5_h4_1 h5_h4_2" intLanes=":h4_0_0 :h4_0_1 :h4_0_2 :h4_3_0 :h4_3_1 :h4_3_2" shape="70.69,301.05 91.66,300.00 70.69,298.93 70.65,299.71 70.65,299.99 70.65,300.26 70.67,300.60" radius="9.00">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000000" cont="0"/>
-        <request index="5" response="000000" foes="000000" cont="0"/>
-    </junction>
-    <junction id="h5" type="priority" x="145.22" y="145.22" incLanes="h6_h5_0 h6_h5_1 h6_h5_2 h4_h5_0 h4_h5_1 h4_h5_2" intLanes=":h5_0_0 :h5_0_1 :h5_0_2 :h5_3_0 :h5_3_1 :h5_3_2" shape="152.65,152.65 138.50,137.13 137.98,137.61 137.80,137.79 137.63,137.97 137.42,138.19 137.15,138.49" radius="9.00">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000000" cont="0"/>
-        <request index="5" response="000000" foes="000000" cont="0"/>
-    </junction>
-    <junction id="h6" type="priority" x="300.00" y="81.15" incLanes="h7_h6_0 h7_h6_1 h7_h6_2 h5_h6_0 h5_h6_1 h5_h6_2" intLanes=":h6_0_0 :h6_0_1 :h6_0_2 :h6_3_0 :h6_3_1 :h6_3_2" shape="300.00,91.66 301.07,70.69 300.29,70.65 300.01,70.65 299.74,70.65 299.40,70.67 298.95,70.69" radius="9.00">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000000" cont="0"/>
-        <request index="5" response="000000" foes="000000" cont="0"/>
-    </junction>
-    <junction id="h7" type="priority" x="455.60" y="144.40" incLanes="h0_h7_0 h0_h7_1 h0_h7_2 g00_h7_0 h6_h7_0 h6_h7_1 h6_h7_2" intLanes=":h7_0_0 :h7_0_1 :h7_0_2 :h7_3_0 :h7_4_0 :h7_4_1 :h7_4_2 :h7_7_0 :h7_7_1 :h7_7_2" shape="454.65,169.56 474.05,161.53 473.24,159.07 473.09,157.24 473.60,156.02 474.78,155.43 476.62,155.47 479.13,156.12 480.26,152.81 472.48,149.36 467.37,145.61 463.60,141.65 459.87,137.59 454.87,133.54 447.28,129.59 439.25,149.00 441.98,150.52 444.65,152.81 447.26,155.86 449.79,159.67 452.25,164.24" radius="9.00">
-        <request index="0" response="0000000000" foes="0001110000" cont="0"/>
-        <request index="1" response="0000000000" foes="0001110000" cont="0"/>
-        <request index="2" response="0000000000" foes="0001110000" cont="0"/>
-        <request index="3" response="1110000000" foes="1110000000" cont="0"/>
-        <request index="4" response="1110000111" foes="1110000111" cont="0"/>
-        <request index="5" response="1110000111" foes="1110000111" cont="0"/>
-        <request index="6" response="1110000111" foes="1110000111" cont="0"/>
-        <request index="7" response="0000000000" foes="0001111000" cont="0"/>
-        <request index="8" response="0000000000" foes="0001111000" cont="0"/>
-        <request index="9" response="0000000000" foes="0001111000" cont="0"/>
-    </junction>
 
-    <junction id=":g00_4_0" type="internal" x="602.32" y="230.50" incLanes=":g00_2_0" intLanes=":g00_c0_0 :g00_c1_0"/>
-    <junction id=":g00_5_0" type="internal" x="611.06" y="221.39" incLanes=":g00_3_0 g01_g00_1" intLanes=":g00_0_0 :g00_1_0 :g00_c1_0"/>
-    <junction id=":g01_12_0" type="internal" x="602.32" y="310.50" incLanes=":g01_3_0" intLanes=":g01_7_0 :g01_11_0 :g01_c0_0 :g01_c1_0"/>
-    <junction id=":g01_13_0" type="internal" x="607.55" y="300.76" incLanes=":g01_5_0 h0_g01_0" intLanes=":g01_1_0 :g01_2_0 :g01_7_0 :g01_8_0 :g01_9_0 :g01_10_0 :g01_c1_0 :g01_c2_0"/>
-    <junction id=":g01_14_0" type="internal" x="597.64" y="289.50" incLanes=":g01_9_0" intLanes=":g01_1_0 :g01_5_0 :g01_c2_0"/>
-    <junction id=":g01_15_0" type="internal" x="594.37" y="299.87" incLanes=":g01_11_0 g11_g01_1" intLanes=":g01_1_0 :g01_2_0 :g01_3_0 :g01_4_0 :g01_7_0 :g01_8_0 :g01_c0_0"/>
-    <junction id=":g02_4_0" type="internal" x="597.83" y="369.50" incLanes=":g02_2_0" intLanes=":g02_0_0 :g02_c1_0"/>
-    <junction id=":g10_6_0" type="internal" x="682.32" y="230.50" incLanes=":g10_2_0" intLanes=":g10_5_0 :g10_c0_0 :g10_c1_0"/>
-    <junction id=":g10_7_0" type="internal" x="671.51" y="219.11" incLanes=":g10_5_0 g20_g10_1" intLanes=":g10_1_0 :g10_2_0 :g10_3_0 :g10_c0_0 :g10_c2_0"/>
-    <junction id=":g11_12_0" type="internal" x="669.50" y="302.32" incLanes=":g11_0_0" intLanes=":g11_4_0 :g11_8_0 :g11_c0_0 :g11_c3_0"/>
-    <junction id=":g11_13_0" type="internal" x="679.11" y="308.49" incLanes=":g11_2_0 g10_g11_1" intLanes=":g11_4_0 :g11_5_0 :g11_6_0 :g11_7_0 :g11_10_0 :g11_11_0 :g11_c0_0 :g11_c1_0"/>
-    <junction id=":g11_14_0" type="internal" x="682.32" y="310.50" incLanes=":g11_3_0" intLanes=":g11_7_0 :g11_11_0 :g11_c0_0 :g11_c1_0"/>
-    <junction id=":g11_15_0" type="internal" x="688.49" y="300.89" incLanes=":g11_5_0 g01_g11_1" intLanes=":g11_1_0 :g11_2_0 :g11_7_0 :g11_8_0 :g11_9_0 :g11_10_0 :g11_c1_0 :g11_c2_0"/>
-    <junction id=":g11_16_0" type="internal" x="690.50" y="297.68" incLanes=":g11_6_0" intLanes=":g11_2_0 :g11_10_0 :g11_c1_0 :g11_c2_0"/>
-    <junction id=":g11_17_0" type="internal" x="680.89" y="291.51" incLanes=":g11_8_0 g12_g11_1" intLanes=":g11_0_0 :g11_1_0 :g11_4_0 :g11_5_0 :g11_10_0 :g11_11_0 :g11_c2_0 :g11_c3_0"/>
-    <junction id=":g11_18_0" type="internal" x="677.68" y="289.50" incLanes=":g11_9_0" intLanes=":g11_1_0 :g11_5_0 :g11_c2_0 :g11_c3_0"/>
-    <junction id=":g11_19_0" type="internal" x="671.51" y="299.11" incLanes=":g11_11_0 g21_g11_1" intLanes=":g11_1_0 :g11_2_0 :g11_3_0 :g11_4_0 :g11_7_0 :g11_8_0 :g11_c0_0 :g11_c3_0"/>
-    <junction id=":g12_6_0" type="internal" x="688.49" y="380.89" incLanes=":g12_1_0 g02_g12_1" intLanes=":g12_3_0 :g12_4_0 :g12_5_0 :g12_c0_0 :g12_c1_0"/>
-    <junction id=":g12_7_0" type="internal" x="677.68" y="369.50" incLanes=":g12_4_0" intLanes=":g12_1_0 :g12_c1_0 :g12_c2_0"/>
-    <junction id=":g21_6_0" type="internal" x="749.50" y="302.32" incLanes=":g21_0_0" intLanes=":g21_3_0 :g21_c0_0 :g21_c2_0"/>
-    <junction id=":g21_7_0" type="internal" x="760.89" y="291.51" incLanes=":g21_3_0 g22_g21_1" intLanes=":g21_0_0 :g21_1_0 :g21_5_0 :g21_c1_0 :g21_c2_0"/>
-    <junction id=":h0_10_0" type="internal" x="515.66" y="307.78" incLanes=":h0_9_0 h7_h0_0 h7_h0_1 h7_h0_2" intLanes=":h0_1_0 :h0_1_1 :h0_3_0 :h0_4_0 :h0_4_1 :h0_4_2"/>
+    <junction id=":g01_6_0" type="internal" x="649.11" y="308.49" incLanes=":g01_1_0 g00_g01_1" intLanes=":g01_3_0 :g01_4_0 :g01_5_0 :g01_c0_0 :g01_c1_0"/>
+    <junction id=":g01_7_0" type="internal" x="660.50" y="297.68" incLanes=":g01_4_0" intLanes=":g01_1_0 :g01_c1_0 :g01_c2_0"/>
+    <junction id=":g10_6_0" type="internal" x="722.32" y="240.50" incLanes=":g10_2_0" intLanes=":g10_5_0 :g10_c0_0 :g10_c1_0"/>
+    <junction id=":g10_7_0" type="internal" x="711.51" y="229.11" incLanes=":g10_5_0 g20_g10_1" intLanes=":g10_1_0 :g10_2_0 :g10_3_0 :g10_c0_0 :g10_c2_0"/>
+    <junction id=":g11_12_0" type="internal" x="709.50" y="302.32" incLanes=":g11_0_0" intLanes=":g11_4_0 :g11_8_0 :g11_c0_0 :g11_c3_0"/>
+    <junction id=":g11_13_0" type="internal" x="719.11" y="308.49" incLanes=":g11_2_0 g10_g11_1" intLanes=":g11_4_0 :g11_5_0 :g11_6_0 :g11_7_0 :g11_10_0 :g11_11_0 :g11_c0_0 :g11_c1_0"/>
+    <junction id=":g11_14_0" type="internal" x="722.32" y="310.50" incLanes=":g11_3_0" intLanes=":g11_7_0 :g11_11_0 :g11_c0_0 :g11_c1_0"/>
+    <junction id=":g11_15_0" type="internal" x="728.49" y="300.89" incLanes=":g11_5_0 g01_g11_1" intLanes=":g11_1_0 :g11_2_0 :g11_7_0 :g11_8_0 :g11_9_0 :g11_10_0 :g11_c1_0 :g11_c2_0"/>
+    <junction id=":g11_16_0" type="internal" x="730.50" y="297.68" incLanes=":g11_6_0" intLanes=":g11_2_0 :g11_10_0 :g11_c1_0 :g11_c2_0"/>
+    <junction id=":g11_17_0" type="internal" x="720.89" y="291.51" incLanes=":g11_8_0 g12_g11_1" intLanes=":g11_0_0 :g11_1_0 :g11_4_0 :g11_5_0 :g11_10_0 :g11_11_0 :g11_c2_0 :g11_c3_0"/>
+    <junction id=":g11_18_0" type="internal" x="717.68" y="289.50" incLanes=":g11_9_0" intLanes=":g11_1_0 :g11_5_0 :g11_c2_0 :g11_c3_0"/>
+    <junction id=":g11_19_0" type="internal" x="711.51" y="299.11" incLanes=":g11_11_0 g21_g11_1" intLanes=":g11_1_0 :g11_2_0 :g11_3_0 :g11_4_0 :g11_7_0 :g11_8_0 :g11_c0_0 :g11_c3_0"/>
+    <junction id=":g12_6_0" type="internal" x="728.49" y="370.89" incLanes=":g12_1_0 g02_g12_1" intLanes=":g12_3_0 :g12_4_0 :g12_5_0 :g12_c0_0 :g12_c1_0"/>
+    <junction id=":g12_7_0" type="internal" x="717.68" y="359.50" incLanes=":g12_4_0" intLanes=":g12_1_0 :g12_c1_0 :g12_c2_0"/>
+    <junction id=":g20_4_0" type="internal" x="779.50" y="232.32" incLanes=":g20_0_0" intLanes=":g20_c0_0 :g20_c2_0"/>
+    <junction id=":g20_5_0" type="internal" x="788.68" y="241.51" incLanes=":g20_1_0 g10_g20_1" intLanes=":g20_2_0 :g20_3_0 :g20_c0_0 :g20_c1_0"/>
+    <junction id=":g21_6_0" type="internal" x="779.50" y="302.32" incLanes=":g21_0_0" intLanes=":g21_3_0 :g21_c0_0 :g21_c2_0"/>
+    <junction id=":g21_7_0" type="internal" x="790.89" y="291.51" incLanes=":g21_3_0 g22_g21_1" intLanes=":g21_0_0 :g21_1_0 :g21_5_0 :g21_c1_0 :g21_c2_0"/>
+    <junction id=":g22_9_0" type="internal" x="779.50" y="373.65" incLanes=":g22_6_0" intLanes=":g22_0_0 :g22_3_0 :g22_c2_0 :g22_c3_0"/>
 
-    <connection from="g00_g01" to="g01_g11" fromLane="1" toLane="1" via=":g01_6_0" dir="r" state="m"/>
-    <connection from="g00_g01" to="g01_g02" fromLane="1" toLane="1" via=":g01_7_0" dir="s" state="m"/>
-    <connection from="g00_g01" to="g01_h0" fromLane="1" toLane="0" via=":g01_8_0" dir="l" state="m"/>
+    <connection from="a_merge_ae2" to="ae2_aw1" fromLane="0" toLane="0" via=":ae2_0_0" dir="s" state="M"/>
+    <connection from="a_merge_ae2" to="ae2_aw1" fromLane="1" toLane="1" via=":ae2_0_1" dir="s" state="M"/>
+    <connection from="a_merge_ae2" to="ae2_aw1" fromLane="2" toLane="2" via=":ae2_0_2" dir="s" state="M"/>
+    <connection from="a_off_a_on" to="a_on_a_merge" fromLane="0" toLane="1" via=":a_on_0_0" dir="s" state="M"/>
+    <connection from="a_off_a_on" to="a_on_a_merge" fromLane="1" toLane="2" via=":a_on_0_1" dir="s" state="M"/>
+    <connection from="a_off_a_on" to="a_on_a_merge" fromLane="2" toLane="3" via=":a_on_0_2" dir="s" state="M"/>
+    <connection from="a_off_g22" to="g22_g12" fromLane="0" toLane="1" via=":g22_6_0" dir="r" state="m"/>
+    <connection from="a_off_g22" to="g22_g21" fromLane="0" toLane="1" via=":g22_7_0" dir="s" state="M"/>
+    <connection from="a_off_g22" to="g22_o1" fromLane="0" toLane="0" via=":g22_8_0" dir="l" state="m"/>
+    <connection from="a_on_a_merge" to="a_merge_ae2" fromLane="1" toLane="0" via=":a_merge_0_0" dir="s" state="M"/>
+    <connection from="a_on_a_merge" to="a_merge_ae2" fromLane="2" toLane="1" via=":a_merge_0_1" dir="s" state="M"/>
+    <connection from="a_on_a_merge" to="a_merge_ae2" fromLane="3" toLane="2" via=":a_merge_0_2" dir="s" state="M"/>
+    <connection from="ae1_a_off" to="a_off_g22" fromLane="0" toLane="0" via=":a_off_0_0" dir="r" state="M"/>
+    <connection from="ae1_a_off" to="a_off_a_on" fromLane="0" toLane="0" via=":a_off_1_0" dir="s" state="M"/>
+    <connection from="ae1_a_off" to="a_off_a_on" fromLane="1" toLane="1" via=":a_off_1_1" dir="s" state="M"/>
+    <connection from="ae1_a_off" to="a_off_a_on" fromLane="2" toLane="2" via=":a_off_1_2" dir="s" state="M"/>
+    <connection from="ae2_aw1" to="aw1_aw2" fromLane="0" toLane="0" via=":aw1_0_0" dir="s" state="M"/>
+    <connection from="ae2_aw1" to="aw1_aw2" fromLane="1" toLane="1" via=":aw1_0_1" dir="s" state="M"/>
+    <connection from="ae2_aw1" to="aw1_aw2" fromLane="2" toLane="2" via=":aw1_0_2" dir="s" state="M"/>
+    <connection from="aw1_aw2" to="aw2_ae1" fromLane="0" toLane="0" via=":aw2_0_0" dir="s" state="M"/>
+    <connection from="aw1_aw2" to="aw2_ae1" fromLane="1" toLane="1" via=":aw2_0_1" dir="s" state="M"/>
+    <connection from="aw1_aw2" to="aw2_ae1" fromLane="2" toLane="2" via=":aw2_0_2" dir="s" state="M"/>
+    <connection from="aw2_ae1" to="ae1_a_off" fromLane="0" toLane="0" via=":ae1_0_0" dir="s" state="M"/>
+    <connection from="aw2_ae1" to="ae1_a_off" fromLane="1" toLane="1" via=":ae1_0_1" dir="s" state="M"/>
+    <connection from="aw2_ae1" to="ae1_a_off" fromLane="2" toLane="2" via=":ae1_0_2" dir="s" state="M"/>
+    <connection from="b_merge_be1" to="be1_bw2" fromLane="0" toLane="0" via=":be1_0_0" dir="s" state="M"/>
+    <connection from="b_merge_be1" to="be1_bw2" fromLane="1" toLane="1" via=":be1_0_1" dir="s" state="M"/>
+    <connection from="b_merge_be1" to="be1_bw2" fromLane="2" toLane="2" via=":be1_0_2" dir="s" state="M"/>
+    <connection from="b_off_b_on" to="b_on_b_merge" fromLane="0" toLane="1" via=":b_on_1_0" dir="s" state="M"/>
+    <connection from="b_off_b_on" to="b_on_b_merge" fromLane="1" toLane="2" via=":b_on_1_1" dir="s" state="M"/>
+    <connection from="b_off_b_on" to="b_on_b_merge" fromLane="2" toLane="3" via=":b_on_1_2" dir="s" state="M"/>
+    <connection from="b_off_o1" to="o1_b_on" fromLane="0" toLane="0" via=":o1_0_0" dir="L" state="M"/>
+    <connection from="b_off_o1" to="o1_g22" fromLane="0" toLane="0" via=":o1_1_0" dir="l" state="M"/>
+    <connection from="b_on_b_merge" to="b_merge_be1" fromLane="1" toLane="0" via=":b_merge_0_0" dir="s" state="M"/>
+    <connection from="b_on_b_merge" to="b_merge_be1" fromLane="2" toLane="1" via=":b_merge_0_1" dir="s" state="M"/>
+    <connection from="b_on_b_merge" to="b_merge_be1" fromLane="3" toLane="2" via=":b_merge_0_2" dir="s" state="M"/>
+    <connection from="be1_bw2" to="bw2_bw1" fromLane="0" toLane="0" via=":bw2_0_0" dir="s" state="M"/>
+    <connection from="be1_bw2" to="bw2_bw1" fromLane="1" toLane="1" via=":bw2_0_1" dir="s" state="M"/>
+    <connection from="be1_bw2" to="bw2_bw1" fromLane="2" toLane="2" via=":bw2_0_2" dir="s" state="M"/>
+    <connection from="be2_b_off" to="b_off_o1" fromLane="0" toLane="0" via=":b_off_0_0" dir="R" state="M"/>
+    <connection from="be2_b_off" to="b_off_b_on" fromLane="0" toLane="0" via=":b_off_1_0" dir="s" state="M"/>
+    <connection from="be2_b_off" to="b_off_b_on" fromLane="1" toLane="1" via=":b_off_1_1" dir="s" state="M"/>
+    <connection from="be2_b_off" to="b_off_b_on" fromLane="2" toLane="2" via=":b_off_1_2" dir="s" state="M"/>
+    <connection from="bw1_be2" to="be2_b_off" fromLane="0" toLane="0" via=":be2_0_0" dir="s" state="M"/>
+    <connection from="bw1_be2" to="be2_b_off" fromLane="1" toLane="1" via=":be2_0_1" dir="s" state="M"/>
+    <connection from="bw1_be2" to="be2_b_off" fromLane="2" toLane="2" via=":be2_0_2" dir="s" state="M"/>
+    <connection from="bw2_bw1" to="bw1_be2" fromLane="0" toLane="0" via=":bw1_0_0" dir="s" state="M"/>
+    <connection from="bw2_bw1" to="bw1_be2" fromLane="1" toLane="1" via=":bw1_0_1" dir="s" state="M"/>
+    <connection from="bw2_bw1" to="bw1_be2" fromLane="2" toLane="2" via=":bw1_0_2" dir="s" state="M"/>
+    <connection from="g00_g01" to="g01_g11" fromLane="1" toLane="1" via=":g01_4_0" dir="r" state="m"/>
+    <connection from="g00_g01" to="g01_g02" fromLane="1" toLane="1" via=":g01_5_0" dir="s" state="M"/>
     <connection from="g00_g10" to="g10_g20" fromLane="1" toLane="1" via=":g10_4_0" dir="s" state="M"/>
     <connection from="g00_g10" to="g10_g11" fromLane="1" toLane="1" via=":g10_5_0" dir="l" state="m"/>
-    <connection from="g00_h7" to="h7_h0" fromLane="0" toLane="0" via=":h7_3_0" dir="r" state="m"/>
-    <connection from="g00_h7" to="h7_h6" fromLane="0" toLane="0" via=":h7_4_0" dir="s" state="m"/>
-    <connection from="g00_h7" to="h7_h6" fromLane="0" toLane="1" via=":h7_4_1" dir="s" state="m"/>
-    <connection from="g00_h7" to="h7_h6" fromLane="0" toLane="2" via=":h7_4_2" dir="s" state="m"/>
-    <connection from="g01_g00" to="g00_h7" fromLane="1" toLane="0" via=":g00_0_0" dir="r" state="M"/>
-    <connection from="g01_g00" to="g00_g10" fromLane="1" toLane="1" via=":g00_1_0" dir="l" state="m"/>
-    <connection from="g01_g02" to="g02_g12" fromLane="1" toLane="1" via=":g02_1_0" dir="r" state="m"/>
+    <connection from="g01_g00" to="g00_g10" fromLane="1" toLane="1" via=":g00_1_0" dir="s" state="M"/>
+    <connection from="g01_g02" to="g02_g12" fromLane="1" toLane="1" via=":g02_1_0" dir="s" state="M"/>
     <connection from="g01_g11" to="g11_g10" fromLane="1" toLane="1" via=":g11_9_0" tl="g11" linkIndex="9" dir="r" state="o"/>
     <connection from="g01_g11" to="g11_g21" fromLane="1" toLane="1" via=":g11_10_0" tl="g11" linkIndex="10" dir="s" state="o"/>
     <connection from="g01_g11" to="g11_g12" fromLane="1" toLane="1" via=":g11_11_0" tl="g11" linkIndex="11" dir="l" state="o"/>
-    <connection from="g01_h0" to="h0_h1" fromLane="0" toLane="0" via=":h0_0_0" dir="r" state="m"/>
-    <connection from="g01_h0" to="h0_h7" fromLane="0" toLane="1" via=":h0_1_0" dir="l" state="m"/>
-    <connection from="g01_h0" to="h0_h7" fromLane="0" toLane="2" via=":h0_1_1" dir="l" state="m"/>
-    <connection from="g02_g01" to="g01_h0" fromLane="1" toLane="0" via=":g01_0_0" dir="r" state="m"/>
-    <connection from="g02_g01" to="g01_g00" fromLane="1" toLane="1" via=":g01_1_0" dir="s" state="m"/>
-    <connection from="g02_g01" to="g01_g11" fromLane="1" toLane="1" via=":g01_2_0" dir="l" state="m"/>
+    <connection from="g02_g01" to="g01_g00" fromLane="1" toLane="1" via=":g01_0_0" dir="s" state="M"/>
+    <connection from="g02_g01" to="g01_g11" fromLane="1" toLane="1" via=":g01_1_0" dir="l" state="m"/>
     <connection from="g02_g12" to="g12_g11" fromLane="1" toLane="1" via=":g12_4_0" dir="r" state="m"/>
     <connection from="g02_g12" to="g12_g22" fromLane="1" toLane="1" via=":g12_5_0" dir="s" state="M"/>
-    <connection from="g10_g00" to="g00_g01" fromLane="1" toLane="1" via=":g00_2_0" dir="r" state="m"/>
-    <connection from="g10_g00" to="g00_h7" fromLane="1" toLane="0" via=":g00_3_0" dir="l" state="m"/>
+    <connection from="g10_g00" to="g00_g01" fromLane="1" toLane="1" via=":g00_0_0" dir="s" state="M"/>
     <connection from="g10_g11" to="g11_g21" fromLane="1" toLane="1" via=":g11_6_0" tl="g11" linkIndex="6" dir="r" state="o"/>
     <connection from="g10_g11" to="g11_g12" fromLane="1" toLane="1" via=":g11_7_0" tl="g11" linkIndex="7" dir="s" state="o"/>
     <connection from="g10_g11" to="g11_g01" fromLane="1" toLane="1" via=":g11_8_0" tl="g11" linkIndex="8" dir="l" state="o"/>
-    <connection from="g10_g20" to="g20_g21" fromLane="1" toLane="1" via=":g20_1_0" dir="s" state="M"/>
-    <connection from="g11_g01" to="g01_g02" fromLane="1" toLane="1" via=":g01_3_0" dir="r" state="m"/>
-    <connection from="g11_g01" to="g01_h0" fromLane="1" toLane="0" via=":g01_4_0" dir="s" state="M"/>
-    <connection from="g11_g01" to="g01_g00" fromLane="1" toLane="1" via=":g01_5_0" dir="l" state="m"/>
+    <connection from="g10_g20" to="g20_a_on" fromLane="1" toLane="0" via=":g20_2_0" dir="s" state="M"/>
+    <connection from="g10_g20" to="g20_g21" fromLane="1" toLane="1" via=":g20_3_0" dir="l" state="m"/>
+    <connection from="g11_g01" to="g01_g02" fromLane="1" toLane="1" via=":g01_2_0" dir="r" state="m"/>
+    <connection from="g11_g01" to="g01_g00" fromLane="1" toLane="1" via=":g01_3_0" dir="l" state="m"/>
     <connection from="g11_g10" to="g10_g00" fromLane="1" toLane="1" via=":g10_0_0" dir="r" state="m"/>
     <connection from="g11_g10" to="g10_g20" fromLane="1" toLane="1" via=":g10_1_0" dir="l" state="m"/>
     <connection from="g11_g12" to="g12_g22" fromLane="1" toLane="1" via=":g12_2_0" dir="r" state="m"/>
     <connection from="g11_g12" to="g12_g02" fromLane="1" toLane="1" via=":g12_3_0" dir="l" state="m"/>
     <connection from="g11_g21" to="g21_g20" fromLane="1" toLane="1" via=":g21_4_0" dir="r" state="m"/>
     <connection from="g11_g21" to="g21_g22" fromLane="1" toLane="1" via=":g21_5_0" dir="l" state="m"/>
-    <connection from="g12_g02" to="g02_g01" fromLane="1" toLane="1" via=":g02_0_0" dir="l" state="m"/>
+    <connection from="g12_g02" to="g02_g01" fromLane="1" toLane="1" via=":g02_0_0" dir="s" state="M"/>
     <connection from="g12_g11" to="g11_g01" fromLane="1" toLane="1" via=":g11_0_0" tl="g11" linkIndex="0" dir="r" state="o"/>
     <connection from="g12_g11" to="g11_g10" fromLane="1" toLane="1" via=":g11_1_0" tl="g11" linkIndex="1" dir="s" state="o"/>
     <connection from="g12_g11" to="g11_g21" fromLane="1" toLane="1" via=":g11_2_0" tl="g11" linkIndex="2" dir="l" state="o"/>
-    <connection from="g12_g22" to="g22_g21" fromLane="1" toLane="1" via=":g22_1_0" dir="s" state="M"/>
+    <connection from="g12_g22" to="g22_g21" fromLane="1" toLane="1" via=":g22_4_0" dir="r" state="m"/>
+    <connection from="g12_g22" to="g22_o1" fromLane="1" toLane="0" via=":g22_5_0" dir="l" state="m"/>
+    <connection from="g20_a_on" to="a_on_a_merge" fromLane="0" toLane="0" via=":a_on_3_0" dir="r" state="M"/>
     <connection from="g20_g10" to="g10_g11" fromLane="1" toLane="1" via=":g10_2_0" dir="r" state="m"/>
     <connection from="g20_g10" to="g10_g00" fromLane="1" toLane="1" via=":g10_3_0" dir="s" state="M"/>
     <connection from="g20_g21" to="g21_g22" fromLane="1" toLane="1" via=":g21_2_0" dir="s" state="M"/>
@@ -927,96 +951,77 @@
     <connection from="g21_g11" to="g11_g12" fromLane="1" toLane="1" via=":g11_3_0" tl="g11" linkIndex="3" dir="r" state="o"/>
     <connection from="g21_g11" to="g11_g01" fromLane="1" toLane="1" via=":g11_4_0" tl="g11" linkIndex="4" dir="s" state="o"/>
     <connection from="g21_g11" to="g11_g10" fromLane="1" toLane="1" via=":g11_5_0" tl="g11" linkIndex="5" dir="l" state="o"/>
-    <connection from="g21_g20" to="g20_g10" fromLane="1" toLane="1" via=":g20_0_0" dir="s" state="M"/>
-    <connection from="g21_g22" to="g22_g12" fromLane="1" toLane="1" via=":g22_0_0" dir="s" state="M"/>
+    <connection from="g21_g20" to="g20_g10" fromLane="1" toLane="1" via=":g20_0_0" dir="r" state="m"/>
+    <connection from="g21_g20" to="g20_a_on" fromLane="1" toLane="0" via=":g20_1_0" dir="l" state="m"/>
+    <connection from="g21_g22" to="g22_o1" fromLane="1" toLane="0" via=":g22_2_0" dir="s" state="m"/>
+    <connection from="g21_g22" to="g22_g12" fromLane="1" toLane="1" via=":g22_3_0" dir="l" state="m"/>
     <connection from="g22_g12" to="g12_g02" fromLane="1" toLane="1" via=":g12_0_0" dir="s" state="M"/>
     <connection from="g22_g12" to="g12_g11" fromLane="1" toLane="1" via=":g12_1_0" dir="l" state="m"/>
     <connection from="g22_g21" to="g21_g11" fromLane="1" toLane="1" via=":g21_0_0" dir="r" state="m"/>
     <connection from="g22_g21" to="g21_g20" fromLane="1" toLane="1" via=":g21_1_0" dir="s" state="M"/>
-    <connection from="h0_g01" to="g01_g00" fromLane="0" toLane="1" via=":g01_9_0" dir="r" state="m"/>
-    <connection from="h0_g01" to="g01_g11" fromLane="0" toLane="1" via=":g01_10_0" dir="s" state="M"/>
-    <connection from="h0_g01" to="g01_g02" fromLane="0" toLane="1" via=":g01_11_0" dir="l" state="m"/>
-    <connection from="h0_h1" to="h1_g02" fromLane="0" toLane="0" via=":h1_0_0" dir="r" state="M"/>
-    <connection from="h0_h1" to="h1_h2" fromLane="0" toLane="0" via=":h1_1_0" dir="l" state="M"/>
-    <connection from="h0_h1" to="h1_h2" fromLane="1" toLane="1" via=":h1_1_1" dir="l" state="M"/>
-    <connection from="h0_h1" to="h1_h2" fromLane="2" toLane="2" via=":h1_1_2" dir="l" state="M"/>
-    <connection from="h0_h7" to="h7_h6" fromLane="0" toLane="0" via=":h7_0_0" dir="r" state="M"/>
-    <connection from="h0_h7" to="h7_h6" fromLane="1" toLane="1" via=":h7_0_1" dir="r" state="M"/>
-    <connection from="h0_h7" to="h7_h6" fromLane="2" toLane="2" via=":h7_0_2" dir="r" state="M"/>
-    <connection from="h1_g02" to="g02_g01" fromLane="0" toLane="1" via=":g02_2_0" dir="r" state="m"/>
-    <connection from="h1_g02" to="g02_g12" fromLane="0" toLane="1" via=":g02_3_0" dir="l" state="m"/>
-    <connection from="h1_h0" to="h0_h7" fromLane="0" toLane="0" via=":h0_7_0" dir="r" state="M"/>
-    <connection from="h1_h0" to="h0_h7" fromLane="1" toLane="1" via=":h0_7_1" dir="r" state="M"/>
-    <connection from="h1_h0" to="h0_g01" fromLane="2" toLane="0" via=":h0_9_0" dir="l" state="m"/>
-    <connection from="h1_h2" to="h2_h3" fromLane="0" toLane="0" via=":h2_0_0" dir="s" state="M"/>
-    <connection from="h1_h2" to="h2_h3" fromLane="1" toLane="1" via=":h2_0_1" dir="s" state="M"/>
-    <connection from="h1_h2" to="h2_h3" fromLane="2" toLane="2" via=":h2_0_2" dir="s" state="M"/>
-    <connection from="h2_h1" to="h1_h0" fromLane="0" toLane="0" via=":h1_4_0" dir="r" state="M"/>
-    <connection from="h2_h1" to="h1_h0" fromLane="1" toLane="1" via=":h1_4_1" dir="r" state="M"/>
-    <connection from="h2_h1" to="h1_h0" fromLane="1" toLane="2" via=":h1_4_2" dir="r" state="M"/>
-    <connection from="h2_h1" to="h1_g02" fromLane="2" toLane="0" via=":h1_7_0" dir="s" state="m"/>
-    <connection from="h2_h3" to="h3_h4" fromLane="0" toLane="0" via=":h3_0_0" dir="s" state="M"/>
-    <connection from="h2_h3" to="h3_h4" fromLane="1" toLane="1" via=":h3_0_1" dir="s" state="M"/>
-    <connection from="h2_h3" to="h3_h4" fromLane="2" toLane="2" via=":h3_0_2" dir="s" state="M"/>
-    <connection from="h3_h2" to="h2_h1" fromLane="0" toLane="0" via=":h2_3_0" dir="s" state="M"/>
-    <connection from="h3_h2" to="h2_h1" fromLane="1" toLane="1" via=":h2_3_1" dir="s" state="M"/>
-    <connection from="h3_h2" to="h2_h1" fromLane="2" toLane="2" via=":h2_3_2" dir="s" state="M"/>
-    <connection from="h3_h4" to="h4_h5" fromLane="0" toLane="0" via=":h4_0_0" dir="s" state="M"/>
-    <connection from="h3_h4" to="h4_h5" fromLane="1" toLane="1" via=":h4_0_1" dir="s" state="M"/>
-    <connection from="h3_h4" to="h4_h5" fromLane="2" toLane="2" via=":h4_0_2" dir="s" state="M"/>
-    <connection from="h4_h3" to="h3_h2" fromLane="0" toLane="0" via=":h3_3_0" dir="s" state="M"/>
-    <connection from="h4_h3" to="h3_h2" fromLane="1" toLane="1" via=":h3_3_1" dir="s" state="M"/>
-    <connection from="h4_h3" to="h3_h2" fromLane="2" toLane="2" via=":h3_3_2" dir="s" state="M"/>
-    <connection from="h4_h5" to="h5_h6" fromLane="0" toLane="0" via=":h5_3_0" dir="s" state="M"/>
-    <connection from="h4_h5" to="h5_h6" fromLane="1" toLane="1" via=":h5_3_1" dir="s" state="M"/>
-    <connection from="h4_h5" to="h5_h6" fromLane="2" toLane="2" via=":h5_3_2" dir="s" state="M"/>
-    <connection from="h5_h4" to="h4_h3" fromLane="0" toLane="0" via=":h4_3_0" dir="s" state="M"/>
-    <connection from="h5_h4" to="h4_h3" fromLane="1" toLane="1" via=":h4_3_1" dir="s" state="M"/>
-    <connection from="h5_h4" to="h4_h3" fromLane="2" toLane="2" via=":h4_3_2" dir="s" state="M"/>
-    <connection from="h5_h6" to="h6_h7" fromLane="0" toLane="0" via=":h6_3_0" dir="s" state="M"/>
-    <connection from="h5_h6" to="h6_h7" fromLane="1" toLane="1" via=":h6_3_1" dir="s" state="M"/>
-    <connection from="h5_h6" to="h6_h7" fromLane="2" toLane="2" via=":h6_3_2" dir="s" state="M"/>
-    <connection from="h6_h5" to="h5_h4" fromLane="0" toLane="0" via=":h5_0_0" dir="s" state="M"/>
-    <connection from="h6_h5" to="h5_h4" fromLane="1" toLane="1" via=":h5_0_1" dir="s" state="M"/>
-    <connection from="h6_h5" to="h5_h4" fromLane="2" toLane="2" via=":h5_0_2" dir="s" state="M"/>
-    <connection from="h6_h7" to="h7_h0" fromLane="0" toLane="0" via=":h7_7_0" dir="l" state="M"/>
-    <connection from="h6_h7" to="h7_h0" fromLane="1" toLane="1" via=":h7_7_1" dir="l" state="M"/>
-    <connection from="h6_h7" to="h7_h0" fromLane="2" toLane="2" via=":h7_7_2" dir="l" state="M"/>
-    <connection from="h7_h0" to="h0_g01" fromLane="0" toLane="0" via=":h0_3_0" dir="r" state="M"/>
-    <connection from="h7_h0" to="h0_h1" fromLane="0" toLane="0" via=":h0_4_0" dir="l" state="M"/>
-    <connection from="h7_h0" to="h0_h1" fromLane="1" toLane="1" via=":h0_4_1" dir="l" state="M"/>
-    <connection from="h7_h0" to="h0_h1" fromLane="2" toLane="2" via=":h0_4_2" dir="l" state="M"/>
-    <connection from="h7_h6" to="h6_h5" fromLane="0" toLane="0" via=":h6_0_0" dir="s" state="M"/>
-    <connection from="h7_h6" to="h6_h5" fromLane="1" toLane="1" via=":h6_0_1" dir="s" state="M"/>
-    <connection from="h7_h6" to="h6_h5" fromLane="2" toLane="2" via=":h6_0_2" dir="s" state="M"/>
+    <connection from="g22_o1" to="o1_b_on" fromLane="0" toLane="0" via=":o1_2_0" dir="l" state="m"/>
+    <connection from="o1_b_on" to="b_on_b_merge" fromLane="0" toLane="0" via=":b_on_0_0" dir="s" state="M"/>
+    <connection from="o1_g22" to="g22_g12" fromLane="0" toLane="1" via=":g22_0_0" dir="r" state="m"/>
+    <connection from="o1_g22" to="g22_g21" fromLane="0" toLane="1" via=":g22_1_0" dir="s" state="m"/>
 
-    <connection from=":g00_0" to="g00_h7" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":g00_1" to="g00_g10" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":g00_2" to="g00_g01" fromLane="0" toLane="1" via=":g00_4_0" dir="r" state="m"/>
-    <connection from=":g00_4" to="g00_g01" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":g00_3" to="g00_h7" fromLane="0" toLane="0" via=":g00_5_0" dir="l" state="m"/>
-    <connection from=":g00_5" to="g00_h7" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":g01_0" to="g01_h0" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":g01_1" to="g01_g00" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g01_2" to="g01_g11" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":g01_3" to="g01_g02" fromLane="0" toLane="1" via=":g01_12_0" dir="r" state="m"/>
-    <connection from=":g01_12" to="g01_g02" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":g01_4" to="g01_h0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g01_5" to="g01_g00" fromLane="0" toLane="1" via=":g01_13_0" dir="l" state="m"/>
-    <connection from=":g01_13" to="g01_g00" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":g01_6" to="g01_g11" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":g01_7" to="g01_g02" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g01_8" to="g01_h0" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":g01_9" to="g01_g00" fromLane="0" toLane="1" via=":g01_14_0" dir="r" state="m"/>
-    <connection from=":g01_14" to="g01_g00" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":g01_10" to="g01_g11" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g01_11" to="g01_g02" fromLane="0" toLane="1" via=":g01_15_0" dir="l" state="m"/>
-    <connection from=":g01_15" to="g01_g02" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":g02_0" to="g02_g01" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":g02_1" to="g02_g12" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":g02_2" to="g02_g01" fromLane="0" toLane="1" via=":g02_4_0" dir="r" state="m"/>
-    <connection from=":g02_4" to="g02_g01" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":g02_3" to="g02_g12" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":a_merge_0" to="a_merge_ae2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":a_merge_0" to="a_merge_ae2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":a_merge_0" to="a_merge_ae2" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":a_off_0" to="a_off_g22" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":a_off_1" to="a_off_a_on" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":a_off_1" to="a_off_a_on" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":a_off_1" to="a_off_a_on" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":a_on_0" to="a_on_a_merge" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":a_on_0" to="a_on_a_merge" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":a_on_0" to="a_on_a_merge" fromLane="2" toLane="3" dir="s" state="M"/>
+    <connection from=":a_on_3" to="a_on_a_merge" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ae1_0" to="ae1_a_off" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ae1_0" to="ae1_a_off" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":ae1_0" to="ae1_a_off" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":ae2_0" to="ae2_aw1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ae2_0" to="ae2_aw1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":ae2_0" to="ae2_aw1" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":aw1_0" to="aw1_aw2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":aw1_0" to="aw1_aw2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":aw1_0" to="aw1_aw2" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":aw2_0" to="aw2_ae1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":aw2_0" to="aw2_ae1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":aw2_0" to="aw2_ae1" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":b_merge_0" to="b_merge_be1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":b_merge_0" to="b_merge_be1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":b_merge_0" to="b_merge_be1" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":b_off_0" to="b_off_o1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":b_off_1" to="b_off_b_on" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":b_off_1" to="b_off_b_on" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":b_off_1" to="b_off_b_on" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":b_on_0" to="b_on_b_merge" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":b_on_1" to="b_on_b_merge" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":b_on_1" to="b_on_b_merge" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":b_on_1" to="b_on_b_merge" fromLane="2" toLane="3" dir="s" state="M"/>
+    <connection from=":be1_0" to="be1_bw2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":be1_0" to="be1_bw2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":be1_0" to="be1_bw2" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":be2_0" to="be2_b_off" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":be2_0" to="be2_b_off" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":be2_0" to="be2_b_off" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":bw1_0" to="bw1_be2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bw1_0" to="bw1_be2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":bw1_0" to="bw1_be2" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":bw2_0" to="bw2_bw1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":bw2_0" to="bw2_bw1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":bw2_0" to="bw2_bw1" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":g00_0" to="g00_g01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g00_1" to="g00_g10" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g01_0" to="g01_g00" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g01_1" to="g01_g11" fromLane="0" toLane="1" via=":g01_6_0" dir="l" state="m"/>
+    <connection from=":g01_6" to="g01_g11" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":g01_2" to="g01_g02" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":g01_3" to="g01_g00" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":g01_4" to="g01_g11" fromLane="0" toLane="1" via=":g01_7_0" dir="r" state="m"/>
+    <connection from=":g01_7" to="g01_g11" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":g01_5" to="g01_g02" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g02_0" to="g02_g01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g02_1" to="g02_g12" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":g10_0" to="g10_g00" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":g10_1" to="g10_g20" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":g10_2" to="g10_g11" fromLane="0" toLane="1" via=":g10_6_0" dir="r" state="m"/>
@@ -1053,8 +1058,12 @@
     <connection from=":g12_4" to="g12_g11" fromLane="0" toLane="1" via=":g12_7_0" dir="r" state="m"/>
     <connection from=":g12_7" to="g12_g11" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":g12_5" to="g12_g22" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g20_0" to="g20_g10" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g20_1" to="g20_g21" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g20_0" to="g20_g10" fromLane="0" toLane="1" via=":g20_4_0" dir="r" state="m"/>
+    <connection from=":g20_4" to="g20_g10" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":g20_1" to="g20_a_on" fromLane="0" toLane="0" via=":g20_5_0" dir="l" state="m"/>
+    <connection from=":g20_5" to="g20_a_on" fromLane="0" toLane="0" dir="l" state="m"/>
+    <connection from=":g20_2" to="g20_a_on" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g20_3" to="g20_g21" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":g21_0" to="g21_g11" fromLane="0" toLane="1" via=":g21_6_0" dir="r" state="m"/>
     <connection from=":g21_6" to="g21_g11" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":g21_1" to="g21_g20" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1063,79 +1072,31 @@
     <connection from=":g21_7" to="g21_g11" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":g21_4" to="g21_g20" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":g21_5" to="g21_g22" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":g22_0" to="g22_g12" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g22_0" to="g22_g12" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":g22_1" to="g22_g21" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":h0_0" to="h0_h1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":h0_1" to="h0_h7" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":h0_1" to="h0_h7" fromLane="1" toLane="2" dir="l" state="M"/>
-    <connection from=":h0_3" to="h0_g01" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":h0_4" to="h0_h1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":h0_4" to="h0_h1" fromLane="1" toLane="1" dir="l" state="M"/>
-    <connection from=":h0_4" to="h0_h1" fromLane="2" toLane="2" dir="l" state="M"/>
-    <connection from=":h0_7" to="h0_h7" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":h0_7" to="h0_h7" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":h0_9" to="h0_g01" fromLane="0" toLane="0" via=":h0_10_0" dir="l" state="m"/>
-    <connection from=":h0_10" to="h0_g01" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":h1_0" to="h1_g02" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":h1_1" to="h1_h2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":h1_1" to="h1_h2" fromLane="1" toLane="1" dir="l" state="M"/>
-    <connection from=":h1_1" to="h1_h2" fromLane="2" toLane="2" dir="l" state="M"/>
-    <connection from=":h1_4" to="h1_h0" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":h1_4" to="h1_h0" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":h1_4" to="h1_h0" fromLane="2" toLane="2" dir="r" state="M"/>
-    <connection from=":h1_7" to="h1_g02" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h2_0" to="h2_h3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h2_0" to="h2_h3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h2_0" to="h2_h3" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h2_3" to="h2_h1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h2_3" to="h2_h1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h2_3" to="h2_h1" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h3_0" to="h3_h4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h3_0" to="h3_h4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h3_0" to="h3_h4" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h3_3" to="h3_h2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h3_3" to="h3_h2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h3_3" to="h3_h2" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h4_0" to="h4_h5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h4_0" to="h4_h5" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h4_0" to="h4_h5" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h4_3" to="h4_h3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h4_3" to="h4_h3" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h4_3" to="h4_h3" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h5_0" to="h5_h4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h5_0" to="h5_h4" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h5_0" to="h5_h4" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h5_3" to="h5_h6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h5_3" to="h5_h6" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h5_3" to="h5_h6" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h6_0" to="h6_h5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h6_0" to="h6_h5" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h6_0" to="h6_h5" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h6_3" to="h6_h7" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h6_3" to="h6_h7" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h6_3" to="h6_h7" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h7_0" to="h7_h6" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":h7_0" to="h7_h6" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":h7_0" to="h7_h6" fromLane="2" toLane="2" dir="r" state="M"/>
-    <connection from=":h7_3" to="h7_h0" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":h7_4" to="h7_h6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":h7_4" to="h7_h6" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":h7_4" to="h7_h6" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":h7_7" to="h7_h0" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":h7_7" to="h7_h0" fromLane="1" toLane="1" dir="l" state="M"/>
-    <connection from=":h7_7" to="h7_h0" fromLane="2" toLane="2" dir="l" state="M"/>
+    <connection from=":g22_2" to="g22_o1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_3" to="g22_g12" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":g22_4" to="g22_g21" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":g22_5" to="g22_o1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":g22_6" to="g22_g12" fromLane="0" toLane="1" via=":g22_9_0" dir="r" state="m"/>
+    <connection from=":g22_9" to="g22_g12" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":g22_7" to="g22_g21" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g22_8" to="g22_o1" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":o1_0" to="o1_b_on" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":o1_1" to="o1_g22" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":o1_2" to="o1_b_on" fromLane="0" toLane="0" dir="l" state="M"/>
 
     <connection from=":g00_c0" to=":g00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g00_c1" to=":g00_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="g01_g00" to=":g00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00_w0" to="g00_g01" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g10_g00" to=":g00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g00_w1" to=":g00_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":g00_w1" to="g00_g01" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="g10_g00" to=":g00_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g00_w2" to=":g00_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":g00_w2" to="g00_g10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00_w1" to="g00_g10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g01_g00" to=":g00_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g01_c0" to=":g01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g01_c1" to=":g01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g01_c2" to=":g01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g01_w0" to=":g01_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":g01_w0" to="g01_g00" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g02_g01" to=":g01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g01_w1" to=":g01_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g01_w1" to="g01_g02" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1143,16 +1104,12 @@
     <connection from=":g01_w2" to=":g01_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g01_w2" to="g01_g11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g00_g01" to=":g01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g01_w3" to=":g01_c2" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":g01_w3" to="g01_g00" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g02_c0" to=":g02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g02_c1" to=":g02_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g02_w0" to="g02_g01" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g12_g02" to=":g02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g02_w1" to=":g02_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g02_w1" to="g02_g12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g01_g02" to=":g02_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g02_w2" to=":g02_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":g02_w2" to="g02_g01" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g10_c0" to=":g10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g10_c1" to=":g10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g10_c2" to=":g10_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1194,11 +1151,15 @@
     <connection from=":g12_w2" to="g12_g11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g02_g12" to=":g12_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g20_c0" to=":g20_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g20_c1" to=":g20_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g20_c2" to=":g20_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g20_w0" to=":g20_c2" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g20_w0" to="g20_g10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g21_g20" to=":g20_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g20_w1" to=":g20_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g20_w1" to="g20_g21" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="g10_g20" to=":g20_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g20_w2" to=":g20_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from="g10_g20" to=":g20_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g21_c0" to=":g21_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g21_c1" to=":g21_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g21_c2" to=":g21_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1211,10 +1172,16 @@
     <connection from=":g21_w2" to=":g21_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g21_w2" to="g21_g20" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g11_g21" to=":g21_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g22_c0" to=":g22_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g22_w0" to="g22_g12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_c0" to=":g22_w3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_c1" to=":g22_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_c2" to=":g22_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_c3" to=":g22_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_w0" to=":g22_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from="g21_g22" to=":g22_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g22_w1" to=":g22_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":g22_w1" to=":g22_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g22_w1" to="g22_g21" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g12_g22" to=":g22_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_w2" to=":g22_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":g22_w2" to="g22_g12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g22_w3" to=":g22_c3" fromLane="0" toLane="0" dir="s" state="m"/>
 </net>

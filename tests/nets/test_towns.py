@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from shapely.geometry import LineString
 
-from drivevlm_sumo.nets.geometry import RoadNetwork
+from drivevlm_sumo.nets.geometry import RoadNetwork, resample
 from drivevlm_sumo.nets.registry import TOWNS, town_files
 
 
@@ -98,22 +98,61 @@ def test_town03_roundabout_five_arm_junction_and_two_lane_arterials():
     assert any(car_lanes(e) == 2 for e in net.drivable_edges())
 
 
-def test_town04_highway_loop_with_three_lanes_and_ramps_into_a_town():
+def test_town03_two_lane_roundabout_multi_lane_signalised_cross_and_a_tunnel():
+    net = load("town03")
+    ring = [net.net.getEdge(e) for r in net.net.getRoundabouts() for e in r.getEdges()]
+    assert ring and all(car_lanes(e) == 2 and e.getLength() > 10.0 for e in ring)
+    signalised_cross = [
+        n
+        for n in net.net.getNodes()
+        if n.getType() == "traffic_light"
+        and arms(n) == 4
+        and all(car_lanes(e) >= 2 for e in n.getIncoming() if not e.getID().startswith(":"))
+    ]
+    assert signalised_cross
+    crossings = _grade_separated(net)
+    # a tunnel: the lower road runs below ground where the two cross
+    assert any(min(za, zb) <= -4.0 for _, _, za, zb in crossings), crossings
+
+
+def test_town04_divided_figure_eight_with_an_overpass_merge_lanes_and_ramps_into_a_town():
     net = load("town04")
-    highway = [e for e in net.drivable_edges() if car_lanes(e) >= 3 and e.getSpeed() >= 80 / 3.6]
+    highway = [e for e in net.drivable_edges() if car_lanes(e) >= 3 and e.getSpeed() >= 75 / 3.6]
     assert len(highway) >= 8
-    # the highway edges of one direction form a closed loop
     ids = {e.getID() for e in highway}
+    # divided: each carriageway is one-way (no highway edge has a reverse twin)
+    pairs = {(e.getFromNode().getID(), e.getToNode().getID()) for e in highway}
+    assert not any((b, a) in pairs for a, b in pairs)
+    # each carriageway is a closed loop of highway edges (a figure-8 traversed one way)
     start = highway[0]
     seen, e = set(), start
     while e.getID() not in seen:
         seen.add(e.getID())
-        nxt = [
-            o for o in e.getOutgoing() if o.getID() in ids and o.getToNode() is not e.getFromNode()
-        ]
+        nxt = [o for o in e.getOutgoing() if o.getID() in ids]
         assert nxt, f"highway breaks after {e.getID()}"
         e = nxt[0]
     assert e is start and len(seen) >= 4
+    # highway-radius curves: no highway lane bends tighter than 150 m (circles through
+    # points 20 m apart, the lane's ends, where lanes are added or dropped, left out)
+    for e in highway:
+        pts = resample(np.array(net.driving_lane(e).getShape()), 20.0)[1:-1]
+        for a, b, c in zip(pts[:-2], pts[1:-1], pts[2:], strict=True):
+            ab, bc, ca = np.linalg.norm(b - a), np.linalg.norm(c - b), np.linalg.norm(a - c)
+            u, v = b - a, c - a
+            area = abs(u[0] * v[1] - u[1] * v[0]) / 2
+            if area > 1e-3:
+                assert ab * bc * ca / (4 * area) > 150.0, e.getID()
+    # the figure-8 crosses itself on an overpass
+    assert any(e in ids and o in ids for e, o, _, _ in _grade_separated(net))
+    # merge lanes: a 4-lane stretch where an on-ramp joins, dropping back to 3
+    merges = [
+        e
+        for e in net.drivable_edges()
+        if car_lanes(e) == 4
+        and any(car_lanes(i) == 1 for i in e.getFromNode().getIncoming())
+        and all(car_lanes(o) == 3 for o in e.getOutgoing())
+    ]
+    assert len(merges) == 2
     highway_nodes = {n.getID() for e in highway for n in (e.getFromNode(), e.getToNode())}
     ramps = [
         e
@@ -122,17 +161,15 @@ def test_town04_highway_loop_with_three_lanes_and_ramps_into_a_town():
         and e.getID() not in ids
         and (e.getFromNode().getID() in highway_nodes) != (e.getToNode().getID() in highway_nodes)
     ]
-    assert len(ramps) >= 2
+    assert len(ramps) >= 4
     assert any(arms(n) >= 3 and n.getID() not in highway_nodes for n in net.net.getNodes())
 
 
-def test_town05_grid_with_multi_lane_cross_junctions_and_a_bridge():
-    net = load("town05")
-    assert junction_arms(net).count(4) >= 4
-    assert {2, 3} <= {car_lanes(e) for e in net.drivable_edges()}
-    # grade-separated: two driving lanes cross in plan, without a common node, 4 m+ apart in z
+def _grade_separated(net) -> list[tuple]:
+    """Pairs of driving lanes that cross in plan, without a common node, 4 m+ apart in z:
+    (edge, edge, z of one, z of the other) where they cross."""
     lanes = [(e, net.driving_lane(e)) for e in net.drivable_edges()]
-    bridges = []
+    found = []
     for i, (e, a) in enumerate(lanes):
         for o, b in lanes[i + 1 :]:
             if {e.getFromNode(), e.getToNode()} & {o.getFromNode(), o.getToNode()}:
@@ -145,5 +182,12 @@ def test_town05_grid_with_multi_lane_cross_junctions_and_a_bridge():
             za = la.interpolate(la.project(p)).z
             zb = lb.interpolate(lb.project(p)).z
             if abs(za - zb) >= 4.0:
-                bridges.append((e.getID(), o.getID()))
-    assert bridges, "no road crosses over another one"
+                found.append((e.getID(), o.getID(), za, zb))
+    return found
+
+
+def test_town05_grid_with_multi_lane_cross_junctions_and_a_bridge():
+    net = load("town05")
+    assert junction_arms(net).count(4) >= 4
+    assert {2, 3} <= {car_lanes(e) for e in net.drivable_edges()}
+    assert _grade_separated(net), "no road crosses over another one"
