@@ -18,13 +18,14 @@ train:
   features:
     speed_scale_kmh: 30.0
     waypoint_scale_m: 20.0
-  # training episodes end after 15 s below 1 km/h instead of the paper's 90 s: with 90 s,
+  # training episodes end after 60 s below 1 km/h instead of the paper's 90 s: with 90 s,
   # 37-47 % of the last run's replay buffer was the 90 s of standing that ends a stuck
-  # episode (docs/learning.md, 9); the test protocol keeps 90 s (evaluation does not take
-  # a run's termination settings)
+  # episode; 60 s still covers a wait at a red light (15 s did not: the agent never saw
+  # a light turn green after a long wait) (docs/learning.md, 9). The test protocol keeps
+  # 90 s (evaluation does not take a run's termination settings)
   env_kwargs:
     termination:
-      stuck_time_s: 15.0
+      stuck_time_s: 60.0
   # one update per 4 env steps (the CPU profile: 8): twice the updates of the last run
   algo_kwargs:
     train_freq: 4
