@@ -29,9 +29,9 @@ import numpy as np
 
 import drivevlm_sumo  # noqa: F401  (registers the env)
 from drivevlm_sumo.config import SimConfig, resolve_density
+from drivevlm_sumo.nets.geometry import road_network
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.policies import Autopilot
-from drivevlm_sumo.render.town_map import road_network
 from drivevlm_sumo.sim.session import SumoSession
 from drivevlm_sumo.sim.traffic import TrafficManager
 

@@ -13,8 +13,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from drivevlm_sumo.nets.geometry import road_network  # noqa: E402
 from drivevlm_sumo.nets.registry import TOWNS, town_files  # noqa: E402
-from drivevlm_sumo.render.town_map import road_network, town_map  # noqa: E402
+from drivevlm_sumo.render.town_map import town_map  # noqa: E402
 
 PPM = 1.0
 OUT = Path(__file__).with_name("towns.png")

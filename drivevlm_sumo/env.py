@@ -32,11 +32,13 @@ from drivevlm_sumo.config import (
     resolve_density,
 )
 from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.nets.geometry import road_network
 from drivevlm_sumo.nets.registry import town_files
+from drivevlm_sumo.nets.surfaces import surface_map
 from drivevlm_sumo.render.bev import BEVRenderer
 from drivevlm_sumo.render.camera import CameraRenderer
 from drivevlm_sumo.render.frame import compose_frame
-from drivevlm_sumo.render.town_map import road_network, town_map
+from drivevlm_sumo.render.town_map import town_map
 from drivevlm_sumo.sim.collision import actor_collisions, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
 from drivevlm_sumo.sim.longtail import LongTailEvents
@@ -145,7 +147,7 @@ class DriveVLMSumoEnv(gym.Env):
                     f"0..{len(self.routes) - 1}"
                 )
         self.route_mode = route
-        self.surfaces = town_map(self.files.net, COLLISION_GRID_PPM)
+        self.surfaces = surface_map(self.files.net, COLLISION_GRID_PPM)
         self.bev_renderer = BEVRenderer(
             town_map(self.files.net, self.cfg.bev.pixels_per_m),
             self.cfg.bev,

@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
-from drivevlm_sumo.render.town_map import CROSSWALK, SIDEWALK
+from drivevlm_sumo.nets.surfaces import CROSSWALK, SIDEWALK
 from drivevlm_sumo.sim.snapshot import IS_PERSON
 
 POLICIES = ("autopilot", "stationary", "random")

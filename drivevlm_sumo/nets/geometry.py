@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -178,3 +178,9 @@ def _blend(a: np.ndarray, b: np.ndarray, s_from: float, s_to: float) -> np.ndarr
     w = np.clip((s - s_from) / max(s_to - s_from, 1e-6), 0.0, 1.0)
     w = (3 * w**2 - 2 * w**3)[:, None]  # smooth start and end of the lane change
     return (1 - w) * ra[:n] + w * rb[:n]
+
+
+@lru_cache(maxsize=16)
+def road_network(net_path: Path) -> RoadNetwork:
+    """The parsed network, read once per process and shared by rasters, envs and tools."""
+    return RoadNetwork(net_path)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from drivevlm_sumo.render.town_map import OFFROAD, SIDEWALK, TownMap
+from drivevlm_sumo.nets.surfaces import OFFROAD, SIDEWALK, SurfaceMap
 from drivevlm_sumo.sim.geometry2d import corners, overlapping
 from drivevlm_sumo.sim.snapshot import CLASS_SIZE, Snapshot
 
@@ -36,7 +36,7 @@ def actor_collisions(
 
 
 def static_collision(
-    ego_corners: list[tuple], surfaces: TownMap, sidewalk_collision: bool
+    ego_corners: list[tuple], surfaces: SurfaceMap, sidewalk_collision: bool
 ) -> str | None:
     """'offroad' when part of the footprint leaves the road, junction and sidewalk surfaces;
     'sidewalk' when it is on a sidewalk and ``sidewalk_collision`` is set.
