@@ -33,6 +33,12 @@ to stop goes on. A walker on a walking area whose next crossing is a foe waits t
 while the ego moves (faster than ``WALKERS_WAIT_ABOVE_MPS``); an ego standing still lets
 it cross, as a driver who stops for a pedestrian does (holding it would leave both
 waiting for each other).
+
+Letting pass. The corridor is straight but a vehicle's lane path may curve away from the
+ego (a turning motorcycle facing the ego's side in a junction): when a held vehicle and
+the ego have both stood still for ``HOLD_LIMIT_S``, the vehicle's path along its lanes
+(``LANE_LOOK_M``) is tested against the ego's footprint, and a vehicle whose path is clear
+drives on (SUMO's own rules still apply) instead of waiting for an ego that waits for it.
 """
 
 from __future__ import annotations
@@ -40,6 +46,7 @@ from __future__ import annotations
 import math
 
 import libsumo
+from shapely.geometry import LineString, Polygon
 
 from drivevlm_sumo.actors import CLASSES
 from drivevlm_sumo.config import SimConfig
@@ -57,6 +64,8 @@ JUNCTION_RANGE_M = 40.0  # actors this close to the junction's centre are checke
 STOP_LINE_GAP_M = 0.5
 WALKERS_WAIT_ABOVE_MPS = 1.0  # walkers wait only for an ego moving faster than this
 EMERGENCY_DECEL_MPS2 = 9.0  # vtypes.add.xml: a vehicle that cannot stop before the line goes
+HOLD_LIMIT_S = 3.0  # a vehicle and the ego both standing this long: check its own lane path
+LANE_LOOK_M = 8.0  # how far along its lanes a held vehicle's path is checked
 
 
 def _stopping_reach(speed: float, cls: int, cfg: SimConfig) -> float:
@@ -89,6 +98,34 @@ def blocked_actors(
     return blocked
 
 
+def _from_position(shape: list[tuple], pos: float) -> list[tuple]:
+    """The part of a lane shape from arc length ``pos`` on."""
+    out, s = [], 0.0
+    for (x0, y0), (x1, y1) in zip(shape, shape[1:], strict=False):
+        seg = math.hypot(x1 - x0, y1 - y0)
+        if s + seg >= pos:
+            t = (pos - s) / seg if seg > 0 and pos > s else 0.0
+            if not out:
+                out.append((x0 + t * (x1 - x0), y0 + t * (y1 - y0)))
+            out.append((x1, y1))
+        s += seg
+    return out or shape[-1:]
+
+
+def _cut(pts: list[tuple], length: float) -> list[tuple]:
+    """The first ``length`` metres of a polyline."""
+    out, s = pts[:1], 0.0
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:], strict=False):
+        seg = math.hypot(x1 - x0, y1 - y0)
+        if s + seg >= length:
+            t = (length - s) / seg if seg > 0 else 0.0
+            out.append((x0 + t * (x1 - x0), y0 + t * (y1 - y0)))
+            return out
+        out.append((x1, y1))
+        s += seg
+    return out
+
+
 class EgoYielding:
     """Caps the speed of actors whose path the ego blocks (module docstring); one per
     simulation."""
@@ -99,10 +136,16 @@ class EgoYielding:
         self.events = 0  # actors newly capped this episode
         self._foe_cache: dict[str, frozenset[str]] = {}
         self._junction_xy: dict[str, tuple[float, float]] = {}
+        self._held: dict[str, int] = {}  # vehicle -> steps held standing by a standing ego
+        self.passing: set[str] = set()  # vehicles whose own lane path clears the ego
+        self.let_pass = 0  # vehicles let go this episode
 
     def reset(self) -> None:
         self.capped.clear()
         self.events = 0
+        self._held.clear()
+        self.passing.clear()
+        self.let_pass = 0
         self._foe_cache.clear()  # another town may be loaded
         self._junction_xy.clear()
 
@@ -117,12 +160,68 @@ class EgoYielding:
         if not self.cfg.yield_to_ego:
             return
         blocked = blocked_actors(snap, ego_corners, ego_xy, self.cfg)
+        self._let_pass(blocked, snap, ego_corners, ego_speed)
         for aid, v_cap in self.junction_conflicts(snap, ego_speed).items():
             blocked[aid] = min(blocked.get(aid, math.inf), v_cap)
         for aid in [a for a in self.capped if a not in blocked]:
             self._release(aid)
         for aid, v_cap in blocked.items():
             self._cap(aid, v_cap)
+
+    def _let_pass(
+        self, blocked: dict[str, float], snap: Snapshot, ego_corners: list[tuple], ego_speed: float
+    ) -> None:
+        """The corridor is straight, the vehicle's lane may not be: a vehicle held still
+        for ``HOLD_LIMIT_S`` by an ego that stands too (each may be waiting for the other)
+        is let go when its own lane path over the next ``LANE_LOOK_M`` clears the ego's
+        footprint. Walkers stay held: SUMO's would walk into the ego."""
+        speeds = dict(zip(snap.ids, snap.speed.tolist(), strict=True))
+        for aid in [a for a in self._held if a not in blocked]:
+            del self._held[aid]
+        self.passing &= set(blocked)
+        for aid in blocked:
+            if aid in self.passing:
+                continue
+            if IS_PERSON[PREFIX_CLASS[aid[0]]] or ego_speed > 0.3 or speeds.get(aid, 0) > 0.3:
+                self._held.pop(aid, None)
+                continue
+            self._held[aid] = self._held.get(aid, 0) + 1
+            if self._held[aid] * self.cfg.step_length_s >= HOLD_LIMIT_S:
+                self._held[aid] = 0  # checked again after another HOLD_LIMIT_S if not clear
+                if not self._lane_path_hits(aid, ego_corners):
+                    self.passing.add(aid)
+                    self.let_pass += 1
+        for aid in self.passing:
+            del blocked[aid]
+
+    def _lane_path_hits(self, aid: str, ego_corners: list[tuple]) -> bool:
+        """Whether the vehicle's next ``LANE_LOOK_M`` along its lanes (its width plus the
+        corridor margin) overlap the ego."""
+        veh, lane_api = libsumo.vehicle, libsumo.lane
+        try:
+            lane = veh.getLaneID(aid)
+            pos = veh.getLanePosition(aid)
+            width = veh.getWidth(aid)
+            lanes = [lane]
+            if lane.startswith(":"):  # in a junction: the lane it leads onto
+                lanes += [link[0] for link in lane_api.getLinks(lane)[:1]]
+            else:  # before one: the junction's lane on its route and the one after
+                links = veh.getNextLinks(aid)
+                if links:
+                    lanes += [ln for ln in (links[0][4], links[0][0]) if ln]
+            pts: list[tuple[float, float]] = []
+            for k, ln in enumerate(lanes):
+                shape = [p[:2] for p in lane_api.getShape(ln)]
+                if k == 0:
+                    shape = _from_position(shape, pos)
+                pts += shape
+        except libsumo.TraCIException:
+            return True  # keep it held
+        path = _cut(pts, LANE_LOOK_M)
+        if len(path) < 2:
+            return True
+        corridor = LineString(path).buffer(0.5 * width + self.cfg.yield_margin_m)
+        return corridor.intersects(Polygon(ego_corners))
 
     def _foes(self, lane: str) -> frozenset[str]:
         foes = self._foe_cache.get(lane)

@@ -83,7 +83,7 @@ def stop_in_a_junction(make_env, seed: int, turn_deg: float, yield_to_ego: bool)
         if info["collision"]:
             hits.append((info["collision"]["other_class"], info["speed_kmh"]))
     assert stopped is not None, "the autopilot never reached a junction"
-    return hits, inner.yielding.events
+    return hits, inner.yielding.events, inner.yielding.let_pass
 
 
 @pytest.mark.parametrize(
@@ -95,11 +95,20 @@ def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
 ):
     """Without the yielding stage SUMO's actors run into the standing ego (the scene is a
     real conflict); with it nobody does, and actors were held back."""
-    hits, _ = stop_in_a_junction(make_env, seed, turn_deg, yield_to_ego=False)
+    hits, _, _ = stop_in_a_junction(make_env, seed, turn_deg, yield_to_ego=False)
     assert (runs_in, 0.0) in hits
-    hits, capped = stop_in_a_junction(make_env, seed, turn_deg, yield_to_ego=True)
+    hits, capped, _ = stop_in_a_junction(make_env, seed, turn_deg, yield_to_ego=True)
     assert hits == []
     assert capped >= 1
+
+
+@pytest.mark.parametrize("seed", [12, 18])
+def test_a_vehicle_whose_lane_path_clears_a_standing_ego_is_let_go(make_env, seed):
+    """Dense traffic, the ego standing at 40 degrees inside a junction: vehicles held by
+    its straight corridor, whose own lane path turns clear of it, drive on after 3 s
+    instead of waiting for an ego that waits for them, and nobody hits the ego."""
+    hits, _, let_pass = stop_in_a_junction(make_env, seed, 40.0, yield_to_ego=True)
+    assert let_pass >= 1 and hits == []
 
 
 @pytest.mark.parametrize(
