@@ -1,4 +1,4 @@
-"""The ``drivevlm-sumo`` command line (SPEC §10)."""
+"""The ``drivevlm-sumo`` command line (README: Command line)."""
 
 from __future__ import annotations
 

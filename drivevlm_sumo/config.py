@@ -1,6 +1,6 @@
 """Typed configuration: frozen dataclasses with defaults in one place, validated on creation.
 
-Densities (SPEC §3) are a registry of named per-class counts; ``resolve_density`` also
+Densities are a registry of named per-class counts; ``resolve_density`` also
 accepts a dict of counts. Every error names the field, the bad value and what is allowed.
 """
 
@@ -110,7 +110,7 @@ class EgoConfig:
 
 @dataclass(frozen=True)
 class BEVConfig:
-    """Bird's-eye view raster (SPEC §5): ego-centred, heading-up."""
+    """Bird's-eye view raster: ego-centred, heading-up (the paper's §4.1.1 BEV)."""
 
     size: int = 224
     pixels_per_m: float = 4.0
@@ -129,7 +129,7 @@ class BEVConfig:
 
 @dataclass(frozen=True)
 class CameraConfig:
-    """Pseudo front camera (SPEC §5): a pinhole camera at the driver's position."""
+    """Pseudo front camera: a pinhole camera at the driver's position (README: Camera)."""
 
     width: int = 224
     height: int = 224

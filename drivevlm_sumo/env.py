@@ -1,4 +1,4 @@
-"""The gymnasium environment ``DriveVLMSumo-v0`` (SPEC §4, §5, §10).
+"""The gymnasium environment ``DriveVLMSumo-v0`` (README: Python API, Configuration).
 
 One step flows one way: action -> ego dynamics -> SUMO step -> snapshot -> collisions,
 route progress and termination -> observation and info.

@@ -1,4 +1,4 @@
-"""Per-episode metrics of §4.2 (SPEC §8) computed from a per-step log.
+"""Per-episode metrics of the paper's §4.2 computed from a per-step log.
 
 ``steps`` is a DataFrame with one row per env step (the columns of ``steps.parquet``).
 """

@@ -1,4 +1,4 @@
-"""Spawn points and fixed evaluation routes of a town (SPEC §2)."""
+"""Spawn points and fixed evaluation routes of a town (README: Towns)."""
 
 from __future__ import annotations
 

@@ -3,7 +3,7 @@
 A spec lists nodes (``id: [x, y]`` or ``[x, y, z]``), roads between them (two-way unless
 ``oneway``), optional roundabouts (a centre, a radius and the ring's nodes with their
 angles), the signalised nodes, and how many spawn points and evaluation routes the built
-town gets. :func:`build_town` writes SUMO plain-XML files and runs ``netconvert`` with a fixed
+town gets. :func:`build_net` writes SUMO plain-XML files and runs ``netconvert`` with a fixed
 option set, so the same spec always gives the same network.
 """
 

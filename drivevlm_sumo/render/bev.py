@@ -1,4 +1,4 @@
-"""Ego-centred, heading-up semantic bird's-eye view (SPEC §5).
+"""Ego-centred, heading-up semantic bird's-eye view (the paper's §4.1.1).
 
 The static layers (road, sidewalks, crosswalks, lane markings) come from the cached town
 raster, rotated into the ego frame with one ``warpAffine``; per step only the dynamic

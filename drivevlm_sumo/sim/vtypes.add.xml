@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Actor types of the testbed (SPEC §3). The ego is driven by the product, not by SUMO.
+<!-- Actor types of the testbed (drivevlm_sumo/actors.py has their table). The ego is driven
+     by the product, not by SUMO.
      SUMO sees the ego 0.5 m wider than it is (EgoConfig.width_m is what collides): SUMO
      assumes a vehicle lies along its lane, and the ego may not, so traffic keeps a margin. -->
 <additional>
