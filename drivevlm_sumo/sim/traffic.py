@@ -1,5 +1,5 @@
-"""Background traffic (README: Simulation): cars, motorcycles, bicycles and pedestrians at a constant
-population that never pops in or out of the ego's view.
+"""Background traffic (README: Simulation): cars, motorcycles, bicycles and pedestrians at a
+constant population that never pops in or out of the ego's view.
 
 - At reset the town is populated anywhere (before the episode's first observation).
 - Actors then roam: before a vehicle reaches the end of its route it is given a new

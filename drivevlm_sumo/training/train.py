@@ -2,8 +2,9 @@
 
 A run lives in one folder: ``run.json`` (its configuration), ``checkpoints/`` (model and,
 for SAC, replay buffer every ``checkpoint_every`` steps), ``progress.csv`` and TensorBoard
-event files (the training metrics of the paper's Table 2 and the mean reward terms), ``model.zip`` at the
-end. Starting the same command again resumes from the newest checkpoint.
+event files (the training metrics of the paper's Table 2 and the mean reward terms),
+``model.zip`` at the end. Starting the same command again resumes from the newest
+checkpoint.
 """
 
 from __future__ import annotations
@@ -154,8 +155,9 @@ class AtomicCheckpoint(BaseCallback):
 
 
 class TrainingMetrics(BaseCallback):
-    """Training-time metrics of the paper's §4.2 and Table 2 (``evaluation.metrics.training_metrics``: CR,
-    ExtCR, ExtCol, AS, RC, TD, CS, ICT, DCF, TCF over the last 100 episodes) and the mean
+    """Training-time metrics of the paper's §4.2 and Table 2
+    (``evaluation.metrics.training_metrics``: CR, ExtCR, ExtCol, AS, RC, TD, CS, ICT, DCF,
+    TCF over the last 100 episodes) and the mean
     reward terms, logged as ``drive/*`` and ``reward/*``. Every finished episode is also
     appended to ``training_episodes.csv`` in the run folder (the training curves)."""
 
