@@ -40,18 +40,11 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
-from rich.progress import (
-    BarColumn,
-    MofNCompleteColumn,
-    Progress,
-    TextColumn,
-    TimeElapsedColumn,
-    TimeRemainingColumn,
-)
 
 from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell, model_stamp
 from drivevlm_sumo.evaluation.runner import write_parquet
+from drivevlm_sumo.progress import progress_bar
 
 BACKENDS = ("local", "ray")
 SWEEP_KEYS = {"name", "protocol", "description", "train", "evaluate"}
@@ -345,15 +338,7 @@ def run_sweep(
         return todo
 
     counts = {"done": 0, "failed": 0, "running": 0}
-    bar = Progress(
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("running {task.fields[running]}, failed {task.fields[failed]}"),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        disable=not progress,
-    )
+    bar = progress_bar(progress, "running {task.fields[running]}, failed {task.fields[failed]}")
     with bar:
         task = bar.add_task(f"sweep {sweep.name}", total=None, running=0, failed=0)
 

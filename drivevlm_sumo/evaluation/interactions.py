@@ -37,19 +37,12 @@ from typing import Any
 import gymnasium as gym
 import libsumo
 import numpy as np
-from rich.progress import (
-    BarColumn,
-    MofNCompleteColumn,
-    Progress,
-    TextColumn,
-    TimeElapsedColumn,
-    TimeRemainingColumn,
-)
 
 from drivevlm_sumo.config import resolve_density
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.policies import Autopilot
+from drivevlm_sumo.progress import progress_bar
 from drivevlm_sumo.sim.snapshot import BICYCLE, MOTORCYCLE, PEDESTRIAN
 
 VIEW_RADIUS_M = 60.0  # the camera draws nothing farther away (CameraConfig.range_m)
@@ -238,15 +231,7 @@ def traffic_stats(
             raise ConfigError(f"{name}={value!r} must be a positive integer")
     counter = InteractionCounter()
     pilot = Autopilot()
-    bar = Progress(
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("{task.fields[rate]:>7.0f} steps/s"),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        disable=not progress,
-    )
+    bar = progress_bar(progress, "{task.fields[rate]:>7.0f} steps/s")
     with bar:
         task = bar.add_task(f"autopilot on {town} ({density})", total=episodes, rate=0.0)
         t0 = time.perf_counter()

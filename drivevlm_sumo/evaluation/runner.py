@@ -13,17 +13,10 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import pandas as pd
-from rich.progress import (
-    BarColumn,
-    MofNCompleteColumn,
-    Progress,
-    TextColumn,
-    TimeElapsedColumn,
-    TimeRemainingColumn,
-)
 
 from drivevlm_sumo.evaluation.metrics import episode_metrics, with_collision_intervals
 from drivevlm_sumo.policies import TrainedPolicy, make_policy
+from drivevlm_sumo.progress import progress_bar
 
 STEP_COLUMNS = (
     "episode",
@@ -97,16 +90,7 @@ def run_job(
     rows: list[dict] = []
     episodes: list[dict] = []
     route_for = (lambda k: "random") if job.routes == "random" else (lambda k: k % 10)
-    bar = Progress(
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("{task.fields[rate]:>7.0f} steps/s"),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        disable=not progress,
-        transient=False,
-    )
+    bar = progress_bar(progress, "{task.fields[rate]:>7.0f} steps/s")
     with bar:
         name = job.labels.get("run", job.policy)
         task = bar.add_task(f"{name} on {job.town}", total=job.episodes, rate=0.0)
