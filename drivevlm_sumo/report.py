@@ -21,7 +21,6 @@ an evaluation seed), as the paper's "over 3 seeds".
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import matplotlib
@@ -31,7 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from drivevlm_sumo.atomic import write_text  # noqa: E402
+from drivevlm_sumo.atomic import replacing, write_text  # noqa: E402
 from drivevlm_sumo.evaluation.evaluate import run_model_name  # noqa: E402
 from drivevlm_sumo.evaluation.metrics import (  # noqa: E402
     NRAC_TRAIN_COLUMNS,
@@ -179,11 +178,9 @@ def training_curves(root: Path, path: Path) -> Path | None:
     axes.flat[0].legend(fontsize=8)
     fig.suptitle("Training curves (rolling over the last 100 episodes; mean ± std over runs)")
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.tmp.png")
-    fig.savefig(tmp, dpi=110)
+    with replacing(path) as tmp:
+        fig.savefig(tmp, dpi=110)
     plt.close(fig)
-    os.replace(tmp, path)
     return path
 
 

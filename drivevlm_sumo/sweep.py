@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import json
 import multiprocessing
-import os
 import time
 import traceback
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -41,6 +40,7 @@ from typing import Any
 
 import pandas as pd
 
+from drivevlm_sumo.atomic import replacing, write_json
 from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell, model_stamp
 from drivevlm_sumo.evaluation.runner import write_parquet
@@ -214,9 +214,7 @@ def _resolve_model(model: str, out: Path) -> str:
 
 
 def _write_json(path: Path, data: dict[str, Any]) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(data, indent=1, default=str))
-    os.replace(tmp, path)
+    write_json(path, data)
 
 
 def _finished(cell: Cell, status: dict[str, Any] | None, out: Path) -> bool:
@@ -381,9 +379,8 @@ def run_sweep(
         ]
     )
     gather(sweep, out)
-    tmp = out / ".cells.csv.tmp"
-    table.to_csv(tmp, index=False)
-    os.replace(tmp, out / "cells.csv")
+    with replacing(out / "cells.csv") as tmp:
+        table.to_csv(tmp, index=False)
     return table
 
 

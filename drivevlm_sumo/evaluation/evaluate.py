@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
+from drivevlm_sumo.atomic import write_text
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.evaluation.metrics import TEST_COLUMNS, format_table, summarize
 from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
@@ -183,9 +183,7 @@ def _cached_cell(
     steps, eps = evaluate_cell(cell, progress)
     write_parquet(steps, folder / "steps.parquet")
     write_parquet(eps, folder / "episodes.parquet")
-    tmp = folder / ".cell.json.tmp"
-    tmp.write_text(settings)
-    os.replace(tmp, marker)
+    write_text(marker, settings)
     return steps, eps
 
 

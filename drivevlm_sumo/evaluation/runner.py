@@ -4,7 +4,6 @@ termination reason ``error`` and its message, not dropped."""
 
 from __future__ import annotations
 
-import os
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -14,6 +13,7 @@ import gymnasium as gym
 import numpy as np
 import pandas as pd
 
+from drivevlm_sumo.atomic import replacing
 from drivevlm_sumo.evaluation.metrics import episode_metrics, with_collision_intervals
 from drivevlm_sumo.policies import TrainedPolicy, make_policy
 from drivevlm_sumo.progress import progress_bar
@@ -162,7 +162,5 @@ def _now() -> float:
 
 def write_parquet(df: pd.DataFrame, path: Path) -> None:
     """Write atomically: a temporary sibling, then a rename."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    df.to_parquet(tmp, index=False)
-    os.replace(tmp, path)
+    with replacing(path) as tmp:
+        df.to_parquet(tmp, index=False)

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 import sumolib
 
+from drivevlm_sumo.atomic import write_text
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.nets.geometry import PASSENGER, RoadNetwork
 
@@ -144,9 +144,7 @@ def evaluation_routes(
 
 def write_json(path: Path, payload: object) -> None:
     """Write JSON atomically (write a sibling file, then rename)."""
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(payload, indent=1) + "\n")
-    os.replace(tmp, path)
+    write_text(path, json.dumps(payload, indent=1) + "\n")
 
 
 def save_points(path: Path, points: list[SpawnPoint]) -> None:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -10,6 +9,7 @@ import cv2
 import numpy as np
 from PIL import Image
 
+from drivevlm_sumo.atomic import replacing
 from drivevlm_sumo.errors import ConfigError
 
 VIDEO_SUFFIXES = (".mp4", ".gif")
@@ -29,8 +29,12 @@ def write_video(frames: Iterable[np.ndarray], path: Path, fps: float = 10.0) -> 
     """
     path = Path(path)
     check_video_path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    with replacing(path) as tmp:
+        count = _write_frames(frames, path, tmp, fps)
+    return count
+
+
+def _write_frames(frames, path: Path, tmp: Path, fps: int) -> int:
     count = 0
     if path.suffix.lower() == ".mp4":
         writer = None
@@ -53,5 +57,4 @@ def write_video(frames: Iterable[np.ndarray], path: Path, fps: float = 10.0) -> 
             )
     if count == 0:
         raise ValueError("no frames to write")
-    os.replace(tmp, path)
     return count

@@ -10,7 +10,6 @@ checkpoint.
 from __future__ import annotations
 
 import json
-import os
 import re
 from collections import deque
 from functools import partial
@@ -26,6 +25,7 @@ from stable_baselines3.common.logger import configure
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
+from drivevlm_sumo.atomic import replacing, write_text
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.evaluation.metrics import EXTERNAL_CLASSES, training_metrics
 from drivevlm_sumo.training.annotation import (
@@ -129,14 +129,10 @@ class AtomicCheckpoint(BaseCallback):
         if self.annotator is not None:
             self.annotator.flush()
         if self.with_buffer:
-            final = self.folder / f"model_replay_buffer_{steps}_steps.pkl"
-            tmp = final.with_name(f".{final.name}.tmp.pkl")
-            model.save_replay_buffer(tmp)
-            os.replace(tmp, final)
-        final = self.folder / f"model_{steps}_steps.zip"
-        tmp = final.with_name(f".{final.stem}.tmp.zip")
-        model.save(tmp)
-        os.replace(tmp, final)
+            with replacing(self.folder / f"model_replay_buffer_{steps}_steps.pkl") as tmp:
+                model.save_replay_buffer(tmp)
+        with replacing(self.folder / f"model_{steps}_steps.zip") as tmp:
+            model.save(tmp)
         self._last = steps
         self._prune_buffers()
 
@@ -326,9 +322,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
                 f"{run_dir} holds a run with other settings ({changed}); "
                 "use another --out or the same settings to resume"
             )
-    tmp = saved.with_suffix(".tmp")
-    tmp.write_text(json.dumps(cfg.to_dict(), indent=1, default=str))
-    os.replace(tmp, saved)
+    write_text(saved, json.dumps(cfg.to_dict(), indent=1, default=str))
     env = make_vec_env(cfg)
     algo = algo_class(cfg)
     found = latest_checkpoint(run_dir)
@@ -352,9 +346,8 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     finally:
         if annotator is not None:
             annotator.close()
-    tmp = run_dir / ".model.tmp.zip"
-    model.save(tmp)
-    os.replace(tmp, run_dir / "model.zip")
+    with replacing(run_dir / "model.zip") as tmp:
+        model.save(tmp)
     env.close()
     return model
 
