@@ -20,10 +20,11 @@ import time
 from pathlib import Path
 
 from drivevlm_sumo.evaluation.evaluate import evaluate
+from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.training.config import load_scenario
 from drivevlm_sumo.training.train import train
 
-SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "quickstart.yaml"
+SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
 
 
 def main() -> int:

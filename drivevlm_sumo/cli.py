@@ -14,6 +14,7 @@ from rich.console import Console
 from rich.table import Table
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.resources import REFERENCE_RUN, SCENARIOS_DIR
 
 app = typer.Typer(
     add_completion=False,
@@ -527,8 +528,7 @@ def report(
     console.print(f"wrote {out or results / 'report'}")
 
 
-QUICKSTART_SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "quickstart.yaml"
-REFERENCE_RUN = Path(__file__).resolve().parents[1] / "reference" / "drivevlm_sac_cpu"
+QUICKSTART_SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
 
 
 @app.command()

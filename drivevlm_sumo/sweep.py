@@ -45,6 +45,7 @@ from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell, model_stamp
 from drivevlm_sumo.evaluation.runner import write_parquet
 from drivevlm_sumo.progress import progress_bar
+from drivevlm_sumo.resources import scenario_path
 
 BACKENDS = ("local", "ray")
 SWEEP_KEYS = {"name", "protocol", "description", "train", "evaluate"}
@@ -87,7 +88,7 @@ def load_sweep(path: str | Path) -> Sweep:
     """Read and expand a sweep file, naming what is wrong in it."""
     from drivevlm_sumo.nets.registry import TOWNS
 
-    path = Path(path)
+    path = scenario_path(path)  # a file, or a packaged one (scenarios/sweeps/density.yaml)
     data = read_yaml(path, "sweep")
     if not isinstance(data, dict):
         raise ConfigError(f"sweep file {str(path)!r} must hold a mapping")

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pandas as pd
 import pytest
 from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.sweep import load_sweep, run_sweep
 
 SWEEP = """
@@ -31,9 +34,8 @@ def _write(tmp_path, models="[autopilot, stationary]"):
 
 
 def test_the_paper_sweeps_expand_into_their_grids():
-    from pathlib import Path
 
-    folder = Path(__file__).parents[1] / "scenarios" / "sweeps"
+    folder = SCENARIOS_DIR / "sweeps"
     cross = load_sweep(folder / "cross_town.yaml")
     towns = {c.spec["town"] for c in cross.cells if c.kind == "evaluate"}
     assert towns == {"town01", "town02", "town03", "town04", "town05"}
@@ -104,9 +106,8 @@ def test_the_ray_backend_gives_the_local_results(tmp_path):
 
 
 def test_a_sweep_trains_its_runs_then_evaluates_them(tmp_path):
-    from pathlib import Path
 
-    scenario = Path(__file__).parents[1] / "scenarios" / "train" / "chatscene_ppo.yaml"
+    scenario = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
     path = tmp_path / "sweep.yaml"
     path.write_text(
         f"""
@@ -145,3 +146,21 @@ evaluate:
 
     run = json.loads((tmp_path / "out" / "train" / "chatscene_ppo_s0" / "run.json").read_text())
     assert run["total_steps"] == 128
+
+
+def test_scenario_paths_fall_back_to_the_packaged_files(tmp_path, monkeypatch):
+    from drivevlm_sumo.resources import scenario_path
+
+    monkeypatch.chdir(tmp_path)  # no scenarios/ here
+    packaged = SCENARIOS_DIR / "train" / "drivevlm_sac.yaml"
+    assert scenario_path("scenarios/train/drivevlm_sac.yaml") == packaged
+    assert scenario_path("train/drivevlm_sac.yaml") == packaged
+    own = tmp_path / "scenarios" / "train" / "drivevlm_sac.yaml"
+    own.parent.mkdir(parents=True)
+    own.write_text("train: {total_steps: 5}\n")
+    assert scenario_path("scenarios/train/drivevlm_sac.yaml") == Path(
+        "scenarios/train/drivevlm_sac.yaml"
+    )
+    with pytest.raises(ConfigError, match=r"'train/nope.yaml' does not exist.*quickstart.yaml"):
+        scenario_path("train/nope.yaml")
+    assert load_sweep("scenarios/sweeps/density.yaml").name

@@ -18,9 +18,10 @@ from drivevlm_sumo.nets.points import (
     spawn_points,
 )
 from drivevlm_sumo.nets.spec import TownSpec, build_net, load_spec
+from drivevlm_sumo.resources import TOWNS_DIR
 
 TOWNS = ("town01", "town02", "town03", "town04", "town05")
-NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
+NETS_DIR = TOWNS_DIR  # the built towns, shipped in the package
 
 
 @dataclass(frozen=True)

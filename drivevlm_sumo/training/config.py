@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
+from drivevlm_sumo.resources import scenario_path
 
 ALGOS = ("sac", "ppo")
 ANNOTATION_MODES = ("async", "sync")
@@ -201,8 +202,9 @@ class TrainConfig:
 
 
 def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:
-    """A TrainConfig from a scenario YAML file (its ``train:`` mapping), then overrides."""
-    path = Path(path)
+    """A TrainConfig from a scenario YAML file (its ``train:`` mapping), then overrides.
+    ``path`` may name a packaged scenario (``scenarios/train/drivevlm_sac.yaml``)."""
+    path = scenario_path(path)
     data = read_yaml(path, "scenario")
     if not isinstance(data, dict):
         raise ConfigError(f"scenario file {str(path)!r} must hold a mapping")

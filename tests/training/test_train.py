@@ -7,7 +7,6 @@ import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -16,12 +15,12 @@ import torch
 from stable_baselines3 import PPO, SAC
 
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.training.config import TrainConfig, load_scenario
 from drivevlm_sumo.training.policy import DriveFeatures
 from drivevlm_sumo.training.train import latest_checkpoint, train
 
-ROOT = Path(__file__).parents[2]
-SCENARIOS = ROOT / "scenarios" / "train"
+SCENARIOS = SCENARIOS_DIR / "train"
 SMALL_SAC = {
     "learning_starts": 64,
     "batch_size": 16,
@@ -236,11 +235,11 @@ def test_the_cpu_profile_fills_defaults_under_the_runs_own_settings():
     ppo = TrainConfig(algo="ppo", profile="cpu")
     assert ppo.algo_settings()["n_epochs"] == CPU_PROFILE["ppo"]["n_epochs"]
     # every paper experiment has a CPU-profile scenario beside it
-    paper = {p.name for p in (ROOT / "scenarios" / "train").glob("*.yaml")}
-    cpu = {p.name for p in (ROOT / "scenarios" / "train_cpu").glob("*.yaml")}
+    paper = {p.name for p in (SCENARIOS_DIR / "train").glob("*.yaml")}
+    cpu = {p.name for p in (SCENARIOS_DIR / "train_cpu").glob("*.yaml")}
     assert paper == cpu
     for name in cpu:
-        c = load_scenario(ROOT / "scenarios" / "train_cpu" / name)
+        c = load_scenario(SCENARIOS_DIR / "train_cpu" / name)
         assert c.profile == "cpu" and c.device == "cpu"
 
 
