@@ -7,11 +7,12 @@ accepts a dict of counts. Every error names the field, the bad value and what is
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields
-from typing import Any
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields, is_dataclass
+from typing import Any, get_args, get_origin, get_type_hints
 
 from drivevlm_sumo.actors import NAMES, TRAFFIC_CLASSES
-from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.errors import ConfigError, check_keys, unknown_choice
 
 ACTOR_CLASSES = TRAFFIC_CLASSES  # the classes a density counts (actors.py has all)
 
@@ -282,11 +283,36 @@ class EnvConfig:
     longtail: LongTailConfig = field(default_factory=LongTailConfig)
 
 
-def build(cls: type, values: dict[str, Any] | None, where: str) -> Any:
-    """Build a config dataclass from a dict, naming unknown keys."""
-    values = dict(values or {})
-    names = {f.name for f in fields(cls)}
-    bad = sorted(set(values) - names)
-    if bad:
-        raise ConfigError(f"unknown {where} option(s) {bad}; allowed: {sorted(names)}")
-    return cls(**values)
+def _dataclass_in(hint: Any) -> type | None:
+    """The dataclass a field's type names (itself, or inside ``X | None``)."""
+    if is_dataclass(hint):
+        return hint
+    for arg in get_args(hint):
+        if is_dataclass(arg):
+            return arg
+    return None
+
+
+def typed(cls: type, values: Any, where: str) -> Any:
+    """The one loader from mappings to the typed configs: ``values`` (a mapping, an
+    instance of ``cls`` or None for the defaults) into ``cls``, nested dataclass fields
+    from nested mappings, lists into tuple fields; unknown keys are named with what is
+    allowed (``unknown ego option(s) [...]``), nested ones by their field's name."""
+    if isinstance(values, cls):
+        return values
+    if values is None:
+        return cls()
+    if not isinstance(values, Mapping):
+        raise ConfigError(f"{where} must be a mapping of {cls.__name__} fields, got {values!r}")
+    hints = get_type_hints(cls)
+    check_keys(values, hints.keys() & {f.name for f in fields(cls)}, f"{where} option")
+    out = {}
+    for name, value in values.items():
+        hint = hints[name]
+        inner = _dataclass_in(hint)
+        if inner is not None and not (value is None and inner is not hint):
+            value = typed(inner, value, name)  # a mapping, or refused with the field's name
+        elif get_origin(hint) is tuple and isinstance(value, list):
+            value = tuple(value)
+        out[name] = value
+    return cls(**out)

@@ -28,8 +28,8 @@ from drivevlm_sumo.config import (
     LongTailConfig,
     SimConfig,
     TerminationConfig,
-    build,
     resolve_density,
+    typed,
 )
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.nets.geometry import road_network
@@ -114,20 +114,14 @@ class DriveVLMSumoEnv(gym.Env):
             raise unknown_choice("render_mode", render_mode, [None, "rgb_array"])
         self.render_mode = render_mode
         self.cfg = EnvConfig(
-            ego=ego if isinstance(ego, EgoConfig) else build(EgoConfig, ego, "ego"),
-            bev=bev if isinstance(bev, BEVConfig) else build(BEVConfig, bev, "bev"),
-            camera=camera
-            if isinstance(camera, CameraConfig)
-            else build(CameraConfig, camera, "camera"),
-            termination=termination
-            if isinstance(termination, TerminationConfig)
-            else build(TerminationConfig, termination, "termination"),
-            sim=sim if isinstance(sim, SimConfig) else build(SimConfig, sim, "sim"),
-            longtail=longtail
-            if isinstance(longtail, LongTailConfig)
-            else LONGTAIL_PRESET
+            ego=typed(EgoConfig, ego, "ego"),
+            bev=typed(BEVConfig, bev, "bev"),
+            camera=typed(CameraConfig, camera, "camera"),
+            termination=typed(TerminationConfig, termination, "termination"),
+            sim=typed(SimConfig, sim, "sim"),
+            longtail=LONGTAIL_PRESET
             if longtail is None and self.density == "longtail"
-            else build(LongTailConfig, longtail, "longtail"),
+            else typed(LongTailConfig, longtail, "longtail"),
         )
         if max_steps is not None:
             self.cfg = replace(

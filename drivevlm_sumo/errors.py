@@ -25,3 +25,13 @@ def read_yaml(path: str | Path, what: str) -> Any:
         raise ConfigError(f"{what} file {str(path)!r} does not exist") from None
     except yaml.YAMLError as exc:
         raise ConfigError(f"{what} file {str(path)!r} is not valid YAML: {exc}") from None
+
+
+def check_keys(values: Iterable[str], allowed: Iterable[str], what: str, where: str = "") -> None:
+    """The one check for a mapping's keys: a ConfigError naming the unknown ones and what
+    is allowed, e.g. ``unknown reward option(s) ['alpa']; allowed: [...]``."""
+    allowed = sorted(allowed)
+    bad = sorted(set(values) - set(allowed))
+    if bad:
+        prefix = f"{where}: " if where else ""
+        raise ConfigError(f"{prefix}unknown {what}(s) {bad}; allowed: {allowed}")

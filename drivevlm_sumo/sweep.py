@@ -41,7 +41,7 @@ from typing import Any
 import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
-from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
+from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml, unknown_choice
 from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell, model_stamp
 from drivevlm_sumo.evaluation.runner import write_parquet
 from drivevlm_sumo.progress import progress_bar
@@ -78,12 +78,6 @@ def _as_list(value: Any, where: str) -> list:
     return items
 
 
-def _check_keys(data: dict, allowed: set[str], where: str) -> None:
-    bad = sorted(set(data) - allowed)
-    if bad:
-        raise ConfigError(f"sweep {where}: unknown key(s) {bad}; allowed: {sorted(allowed)}")
-
-
 def load_sweep(path: str | Path) -> Sweep:
     """Read and expand a sweep file, naming what is wrong in it."""
     from drivevlm_sumo.nets.registry import TOWNS
@@ -92,7 +86,7 @@ def load_sweep(path: str | Path) -> Sweep:
     data = read_yaml(path, "sweep")
     if not isinstance(data, dict):
         raise ConfigError(f"sweep file {str(path)!r} must hold a mapping")
-    _check_keys(data, SWEEP_KEYS, str(path))
+    check_keys(data, SWEEP_KEYS, "key", f"sweep {path}")
     if "train" not in data and "evaluate" not in data:
         raise ConfigError(f"sweep file {str(path)!r} has neither 'train' nor 'evaluate'")
     name = str(data.get("name", path.stem))
@@ -100,14 +94,11 @@ def load_sweep(path: str | Path) -> Sweep:
     cells: list[Cell] = []
     if "train" in data:
         tr = data["train"] or {}
-        _check_keys(tr, TRAIN_KEYS, "train")
+        check_keys(tr, TRAIN_KEYS, "key", "sweep train")
         overrides = dict(tr.get("overrides") or {})
         from drivevlm_sumo.training.config import TrainConfig, load_scenario
 
-        known = {f.name for f in fields(TrainConfig)}
-        bad = sorted(set(overrides) - known)
-        if bad:
-            raise ConfigError(f"sweep train.overrides: unknown key(s) {bad}")
+        check_keys(overrides, [f.name for f in fields(TrainConfig)], "key", "sweep train.overrides")
         for scenario, seed in product(
             _as_list(tr.get("scenarios"), "train.scenarios"),
             _as_list(tr.get("seeds", [0]), "train.seeds"),
@@ -125,7 +116,7 @@ def load_sweep(path: str | Path) -> Sweep:
             )
     if "evaluate" in data:
         ev = data["evaluate"] or {}
-        _check_keys(ev, EVAL_KEYS, "evaluate")
+        check_keys(ev, EVAL_KEYS, "key", "sweep evaluate")
         towns = _as_list(ev.get("towns", ["town02"]), "evaluate.towns")
         for t in towns:
             if t not in TOWNS:

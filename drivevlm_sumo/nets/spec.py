@@ -19,7 +19,7 @@ from typing import Any
 
 import yaml
 
-from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.errors import ConfigError, check_keys
 
 
 @dataclass(frozen=True)
@@ -94,9 +94,7 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
         "defaults",
         "character",
     }
-    unknown = sorted(set(data) - allowed)
-    if unknown:
-        raise ConfigError(f"{source}: unknown key(s) {unknown}; allowed: {sorted(allowed)}")
+    check_keys(data, allowed, "key", source)
     for key in ("name", "nodes", "roads"):
         if key not in data:
             raise ConfigError(f"{source}: missing required key {key!r}")

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
+from drivevlm_sumo.config import typed
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.rewards.baseline_config import (
-    BASELINE_CONFIGS,
     ASAPConfig,
     ChatSceneConfig,
     ChenConfig,
@@ -171,35 +171,8 @@ class RewardConfig:
 
 
 def reward_config(values: dict[str, Any] | RewardConfig | None) -> RewardConfig:
-    """A RewardConfig from a (nested) dict, naming unknown keys."""
-    if isinstance(values, RewardConfig):
-        return values
-    values = dict(values or {})
-    known = {f.name for f in fields(RewardConfig)}
-    bad = sorted(set(values) - known)
-    if bad:
-        raise ConfigError(f"unknown reward option(s) {bad}; allowed: {sorted(known)}")
-    if isinstance(values.get("shaping"), dict):
-        values["shaping"] = _build(ShapingConfig, values["shaping"], "shaping")
-    if isinstance(values.get("semantics"), dict):
-        sem = dict(values["semantics"])
-        if isinstance(sem.get("noise"), dict):
-            sem["noise"] = _build(GroundTruthNoise, sem["noise"], "noise")
-        values["semantics"] = _build(SemanticConfig, sem, "semantics")
-    for name, cls in BASELINE_CONFIGS.items():
-        if isinstance(values.get(name), dict):
-            values[name] = _build(cls, values[name], name)
-    if "critical_classes" in values:
-        values["critical_classes"] = tuple(values["critical_classes"])
-    return RewardConfig(**values)
-
-
-def _build(cls, values: dict, where: str):
-    known = {f.name for f in fields(cls)}
-    bad = sorted(set(values) - known)
-    if bad:
-        raise ConfigError(f"unknown {where} option(s) {bad}; allowed: {sorted(known)}")
-    return cls(**values)
+    """A RewardConfig from a (nested) dict, naming unknown keys (config.typed)."""
+    return typed(RewardConfig, values, "reward")
 
 
 @dataclass

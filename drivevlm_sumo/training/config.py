@@ -6,7 +6,8 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
+from drivevlm_sumo.config import typed
+from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml, unknown_choice
 from drivevlm_sumo.resources import scenario_path
 
 ALGOS = ("sac", "ppo")
@@ -150,10 +151,8 @@ class TrainConfig:
             v = getattr(self, name)
             if not isinstance(v, int) or v < 1:
                 raise ConfigError(f"TrainConfig.{name}={v!r} must be a positive integer")
-        allowed = set(SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS)
-        bad = sorted(set(self.algo_kwargs) - allowed)
-        if bad:
-            raise ConfigError(f"unknown {self.algo} option(s) {bad}; allowed: {sorted(allowed)}")
+        allowed = SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS
+        check_keys(self.algo_kwargs, allowed, f"{self.algo} option")
         if self.profile == "cpu":
             for name, defaults in (
                 ("env_kwargs", CPU_PROFILE["env_kwargs"]),
@@ -161,9 +160,7 @@ class TrainConfig:
                 ("algo_kwargs", CPU_PROFILE[self.algo]),
             ):
                 object.__setattr__(self, name, _merge(defaults, getattr(self, name)))
-        bad = sorted(set(self.features) - set(FEATURE_KEYS))
-        if bad:
-            raise ConfigError(f"unknown features option(s) {bad}; allowed: {sorted(FEATURE_KEYS)}")
+        check_keys(self.features, FEATURE_KEYS, "features option")
         schedule = self.algo_settings()["lr_schedule"]
         if schedule not in ("linear", "constant"):
             raise unknown_choice("lr_schedule", schedule, ("linear", "constant"))
@@ -211,11 +208,9 @@ def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:
     values = data.get("train", data)
     if not isinstance(values, dict):
         raise ConfigError(f"scenario file {str(path)!r}: 'train' must be a mapping")
-    known = {f.name for f in fields(TrainConfig)}
-    bad = sorted(set(values) - known - {"description", "paper"})
-    if bad:
-        raise ConfigError(
-            f"scenario file {str(path)!r}: unknown key(s) {bad}; allowed: {sorted(known)}"
-        )
-    cfg = TrainConfig(**{k: v for k, v in values.items() if k in known})
+    values = {k: v for k, v in values.items() if k not in ("description", "paper")}
+    try:
+        cfg = typed(TrainConfig, values, "train")
+    except ConfigError as exc:
+        raise ConfigError(f"scenario file {str(path)!r}: {exc}") from None
     return replace(cfg, **{k: v for k, v in overrides.items() if v is not None})

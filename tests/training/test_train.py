@@ -181,7 +181,7 @@ def test_bad_training_settings_are_named(tmp_path):
         TrainConfig(reward="fun")
     bad = tmp_path / "x.yaml"
     bad.write_text("train: {algo: sac, epochs: 3}\n")
-    with pytest.raises(ConfigError, match="unknown key.*'epochs'"):
+    with pytest.raises(ConfigError, match="scenario file .*unknown train option.*'epochs'"):
         load_scenario(bad)
 
 
