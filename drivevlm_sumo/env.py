@@ -39,6 +39,7 @@ from drivevlm_sumo.render.bev import BEVRenderer
 from drivevlm_sumo.render.camera import CameraRenderer
 from drivevlm_sumo.render.frame import compose_frame
 from drivevlm_sumo.render.town_map import town_map
+from drivevlm_sumo.rewards.context import Scene
 from drivevlm_sumo.sim.collision import actor_collisions, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
 from drivevlm_sumo.sim.longtail import LongTailEvents
@@ -67,7 +68,8 @@ class DriveVLMSumoEnv(gym.Env):
 
     :param town: ``town01`` … ``town05`` or a path to a ``.net.xml`` made by ``make-nets``
     :param density: ``empty`` | ``regular`` | ``dense`` or a dict of per-class counts
-    :param reward: reward name; ``"none"`` gives 0 (reward wrappers add the rest)
+    :param reward: ``"none"`` only: the env's reward is 0; ``gym.make`` / ``make_env`` wrap
+        it with a named reward (a name here is refused rather than silently giving 0)
     :param observations: subset of ``("bev", "ego_state", "waypoints", "camera")``
     :param route: ``"random"`` (random spawn points, routes chained on arrival) or the index
         of one of the town's fixed evaluation routes (the episode ends on arrival)
@@ -76,6 +78,8 @@ class DriveVLMSumoEnv(gym.Env):
         defaults
     :param longtail: the long-tail events' rates (``LongTailConfig``; all off by default,
         all on at ``density="longtail"``)
+    :param camera_every_step: draw the camera each step although it is not observed (a
+        reward that reads camera frames needs it; ``make_env`` sets it)
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -95,6 +99,7 @@ class DriveVLMSumoEnv(gym.Env):
         termination: Any = None,
         sim: Any = None,
         longtail: Any = None,
+        camera_every_step: bool = False,
     ):
         self.files = town_files(town)
         self.town = self.files.name
@@ -104,7 +109,12 @@ class DriveVLMSumoEnv(gym.Env):
 
         if reward not in reward_names():
             raise unknown_choice("reward", reward, reward_names())
-        self.reward_name = reward
+        if reward != "none":
+            raise ConfigError(
+                f"DriveVLMSumoEnv(reward={reward!r}) computes no reward itself: use "
+                f"gym.make('DriveVLMSumo-v0', reward={reward!r}) or drivevlm_sumo.env.make_env, "
+                "which wrap the env with the reward"
+            )
         observations = tuple(observations)
         bad = [o for o in observations if o not in OBSERVATION_KEYS]
         if bad or not observations:
@@ -151,8 +161,9 @@ class DriveVLMSumoEnv(gym.Env):
             town_map(self.files.net, self.cfg.bev.pixels_per_m), self.cfg.camera
         )
         # the camera is drawn each step when observed or asked for (a reward that reads
-        # it sets this); otherwise only on demand, so BEV-only runs pay nothing for it
-        self.camera_every_step = "camera" in self.observation_keys
+        # it); otherwise only on demand, so BEV-only runs pay nothing for it
+        self.camera_every_step = bool(camera_every_step) or "camera" in self.observation_keys
+        self._last_bev: np.ndarray | None = None
         self._camera: tuple[int, np.ndarray, list] | None = None
         self._detect_cache: tuple[int, list] | None = None
         self._last_action = (0.0, 0.0)
@@ -513,6 +524,20 @@ class DriveVLMSumoEnv(gym.Env):
             self.timings["camera"] += time.perf_counter() - t0
         return self._camera[1], self._camera[2]
 
+    def scene(self) -> Scene:
+        """This step's world as rewards read it (the env-reward contract, rewards/context.py):
+        detections and the camera frame are drawn only if a reward asks for them."""
+        assert self.snapshot is not None
+        return Scene(
+            self.snapshot,
+            self.ego.state,
+            self.cfg.ego.length_m,
+            self.cfg.ego.width_m,
+            bev=self._last_bev,
+            detect=self.detect,
+            camera=lambda: self.camera_frame()[0],
+        )
+
     def detect(self) -> list[dict[str, Any]]:
         """Ground-truth detections of the current step without drawing the camera.
 
@@ -565,16 +590,17 @@ def make_env(
     from drivevlm_sumo.rewards import make_reward
     from drivevlm_sumo.rewards.wrapper import RewardWrapper
 
-    env = DriveVLMSumoEnv(reward=reward, **kwargs)
     if reward == "none":
         if reward_config:
             raise ConfigError("reward_config needs a reward name other than 'none'")
-        return env
+        return DriveVLMSumoEnv(**kwargs)
     fn = make_reward(reward, reward_config)
+    # the env is built with what the reward needs, never patched afterwards
     if fn.cfg.no_reward_after_collision:
-        term = replace(env.cfg.termination, collision_ends_episode=("vehicle", "static"))
-        env.cfg = replace(env.cfg, termination=term)
-    return RewardWrapper(env, fn, deferred=deferred_reward)
+        term = typed(TerminationConfig, kwargs.pop("termination", None), "termination")
+        kwargs["termination"] = replace(term, collision_ends_episode=("vehicle", "static"))
+    kwargs["camera_every_step"] = kwargs.get("camera_every_step", False) or fn.needs_camera
+    return RewardWrapper(DriveVLMSumoEnv(**kwargs), fn, deferred=deferred_reward)
 
 
 def _route_from_current(edges: tuple[str, ...]) -> list[str]:

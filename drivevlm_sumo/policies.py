@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -14,6 +14,14 @@ from drivevlm_sumo.nets.surfaces import CROSSWALK, SIDEWALK
 from drivevlm_sumo.sim.snapshot import IS_PERSON
 
 POLICIES = ("autopilot", "stationary", "random")
+
+
+class Policy(Protocol):
+    """What drives the ego in ``drive``, ``evaluate`` and the runner: the env in (its
+    observation is ``env.unwrapped._last_obs``), an action ``[steer, throttle]`` in [-1, 1]
+    out."""
+
+    def __call__(self, env: Any) -> np.ndarray: ...
 
 
 class Autopilot:
@@ -159,7 +167,7 @@ class TrainedPolicy:
         return np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0)
 
 
-def make_policy(name: str, env, seed: int = 0):
+def make_policy(name: str, env, seed: int = 0) -> Policy:
     """A callable ``policy(env) -> action``: a reference policy by name, or the path of a
     trained run's folder."""
     if name == "autopilot":

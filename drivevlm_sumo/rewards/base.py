@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -196,7 +197,7 @@ class Pending:
         return self.reward is not None
 
 
-class Reward:
+class Reward(ABC):
     """A reward by name, called once per step with the step's context.
 
     A step's reward is computed in two parts (§3.5.2): ``capture(ctx)`` runs in the env
@@ -231,11 +232,12 @@ class Reward:
     def semantics(self, value: Any) -> None:
         self._semantics = value
 
-    def reset(self) -> None:
+    def reset(self) -> None:  # noqa: B027 (stateless rewards keep nothing per episode)
         """A new episode begins."""
 
+    @abstractmethod
     def compute(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
-        raise NotImplementedError
+        """The step's reward and its terms from a context (live or detached)."""
 
     def capture(self, ctx: RewardContext, detached: bool = True) -> Pending:
         """The env-loop part: everything for a deferred reward, nothing else to wait for

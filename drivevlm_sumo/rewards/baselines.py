@@ -141,13 +141,15 @@ class ASAP(_Expert):
         return sum(terms.values()), terms
 
     def _overtakes(self, ctx) -> int:
-        env, c = ctx.env, self.cfg.asap
-        if env is None:
+        scene, c = ctx.scene, self.cfg.asap
+        if scene is None:
             return 0
-        st = env.ego.state
+        st = scene.ego
         cy, sy = math.cos(st.yaw), math.sin(st.yaw)
         ahead, count = set(), 0
-        for key, (x, y, _, _, speed, cls) in zip(env.snapshot.ids, env.snapshot.rows, strict=True):
+        for key, (x, y, _, _, speed, cls) in zip(
+            scene.snapshot.ids, scene.snapshot.rows, strict=True
+        ):
             if cls != 0:
                 continue
             dx, dy = x - st.x, y - st.y
@@ -259,14 +261,14 @@ class RevolveAuto(_Expert):
 
     def front_distance(self, ctx) -> float:
         view = self.cfg.revolve_auto.view_m
-        env = ctx.env
-        if env is None:
+        scene = ctx.scene
+        if scene is None:
             return view
-        st = env.ego.state
-        half_w = 0.5 * env.cfg.ego.width_m
+        st = scene.ego
+        half_w = 0.5 * scene.ego_width_m
         cy, sy = math.cos(st.yaw), math.sin(st.yaw)
         best = view
-        for x, y, _, _, _, cls in env.snapshot.rows:
+        for x, y, _, _, _, cls in scene.snapshot.rows:
             dx, dy = x - st.x, y - st.y
             xe, ye = cy * dx + sy * dy, -sy * dx + cy * dy
             length, width = CLASS_SIZE_LIST[cls]

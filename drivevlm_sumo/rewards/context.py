@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -14,9 +14,9 @@ import numpy as np
 class RewardContext:
     """One step as rewards read it (built by the reward wrapper from the env).
 
+    ``scene`` is the world at this step (snapshot, ego, BEV, detections on demand);
     ``camera_window`` holds the last K+1 camera frames (oldest first) when the semantic
-    back end needs images; ``detections`` the camera's ground-truth detections when the
-    camera was drawn this step (else None).
+    back end needs images.
     """
 
     step: int
@@ -27,10 +27,8 @@ class RewardContext:
     speed_kmh: float
     prev_speed_kmh: float
     yaw_rate: float  # rad/s
-    env: Any  # the unwrapped DriveVLMSumoEnv (snapshot, ego, cameras)
-    bev: np.ndarray | None = None
+    scene: Scene | None  # None only in hand-made contexts of rewards that read no scene
     camera_window: list[np.ndarray] = field(default_factory=list)
-    detections: list[dict[str, Any]] | None = None
 
     @property
     def collision(self) -> dict[str, Any] | None:
@@ -59,25 +57,73 @@ def wrap_angle(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-class SceneRecord:
-    """What the ground-truth back ends read from the env at one step, without the live
-    simulator: the snapshot, the ego state and length, the step's raw detections and the
-    BEV. Small and picklable; stands in for ``ctx.env`` in a detached context."""
+class Scene:
+    """The world at one step as rewards read it: the contract between the env and the
+    rewards (docs/architecture.md). The env makes it (``DriveVLMSumoEnv.scene``); it asks
+    the env for the camera's detections and frame only when a reward needs them.
+    ``detached`` gives the same type without the env (small and picklable) for the reward
+    worker, so any reward runs inline or deferred on the same object."""
 
-    def __init__(self, env: Any, detections: list[dict[str, Any]] | None, bev: np.ndarray | None):
-        self.snapshot = env.snapshot  # a new object every step, never changed afterwards
-        self.ego = SimpleNamespace(state=env.ego.state)  # EgoState is replaced each step
-        self.cfg = SimpleNamespace(ego=SimpleNamespace(length_m=env.cfg.ego.length_m))
-        self._detections = detections
-        self._last_bev = bev
+    __slots__ = (
+        "snapshot",
+        "ego",
+        "ego_length_m",
+        "ego_width_m",
+        "bev",
+        "_dets",
+        "_detect",
+        "_camera",
+    )
+
+    def __init__(
+        self,
+        snapshot: Any,
+        ego: Any,
+        ego_length_m: float,
+        ego_width_m: float,
+        bev: np.ndarray | None = None,
+        detections: list[dict[str, Any]] | None = None,
+        detect: Callable[[], list[dict[str, Any]]] | None = None,
+        camera: Callable[[], np.ndarray] | None = None,
+    ):
+        self.snapshot = snapshot  # sim.snapshot.Snapshot: every actor near the ego
+        self.ego = ego  # sim.ego.EgoState
+        self.ego_length_m = ego_length_m
+        self.ego_width_m = ego_width_m
+        self.bev = bev  # the step's BEV (None when not drawn)
+        self._dets = detections
+        self._detect = detect
+        self._camera = camera
 
     def detect(self) -> list[dict[str, Any]]:
-        if self._detections is None:
-            raise RuntimeError("this step was captured without detections")
-        return self._detections
+        """The step's ground-truth camera detections (``cls``, ``bbox``, ``distance_m``,
+        ``actor_id``, ``visible_fraction``)."""
+        if self._dets is None:
+            if self._detect is None:
+                raise RuntimeError("this step was captured without detections")
+            self._dets = self._detect()
+        return self._dets
 
-    def camera_frame(self):
-        raise RuntimeError("a detached step has only the camera frames captured with it")
+    def camera(self) -> np.ndarray:
+        """The step's front camera frame (drawn on demand in the live env)."""
+        if self._camera is None:
+            raise RuntimeError("a detached step has only the camera frames captured with it")
+        return self._camera()
+
+    def detached(self, detections: bool, images: bool) -> Scene:
+        """This scene without the env: the detections resolved (``detections``) and the BEV
+        copied (``images``)."""
+        bev = np.array(self.bev) if images and self.bev is not None else None
+        dets = self.detect() if detections else None
+        return Scene(self.snapshot, self.ego, self.ego_length_m, self.ego_width_m, bev, dets)
+
+    def __getstate__(self):
+        if self._detect is not None or self._camera is not None:
+            raise TypeError("a live Scene refers to the env: pickle scene.detached(...)")
+        return (self.snapshot, self.ego, self.ego_length_m, self.ego_width_m, self.bev, self._dets)
+
+    def __setstate__(self, state) -> None:
+        self.__init__(*state)
 
 
 def detach(ctx: RewardContext, detections: bool, images: bool) -> RewardContext:
@@ -86,21 +132,10 @@ def detach(ctx: RewardContext, detections: bool, images: bool) -> RewardContext:
     ``detections``: keep the step's ground-truth detections (the camera's, or its quick
     pass); ``images``: keep the BEV and the camera window (copied).
     """
-    env = ctx.env
-    dets = None
-    if detections:
-        dets = ctx.detections if ctx.detections is not None else env.detect()
-    bev = None
-    window: list[np.ndarray] = []
-    if images:
-        bev = np.array(ctx.bev if ctx.bev is not None else env._last_bev)
-        window = [np.array(f) for f in ctx.camera_window]
     info = {k: v for k, v in ctx.info.items() if k != "reward_pending"}
     return replace(
         ctx,
         info=info,
-        env=SceneRecord(env, dets, bev),
-        bev=bev,
-        camera_window=window,
-        detections=dets if ctx.detections is not None else None,
+        scene=ctx.scene.detached(detections, images) if ctx.scene is not None else None,
+        camera_window=[np.array(f) for f in ctx.camera_window] if images else [],
     )

@@ -87,6 +87,10 @@ class DriveVLMReward(Reward):
     def reset(self) -> None:
         self.shaping.reset()
 
+    def compute(self, ctx: RewardContext) -> tuple[float, dict[str, Any]]:
+        """Capture and annotate at once (the synchronous mode)."""
+        return self.annotate(self.capture(ctx, detached=False))
+
     def capture(self, ctx: RewardContext, detached: bool = True) -> Pending:
         state = self.shaping.state_factors(ctx.lateral_m, ctx.heading_error_rad)
         return Pending(ctx=self._detach(ctx, detached), state=state)
@@ -136,9 +140,7 @@ class DriveVLMReward(Reward):
         gates = [self._gate(ctx) for ctx in ctxs]
         asked = [(c, d) for c, (d, g, _) in zip(ctxs, gates, strict=True) if g]
         answers = iter(
-            describer.describe_many(
-                [(c.camera_window or [c.env.camera_frame()[0]], d) for c, d in asked]
-            )
+            describer.describe_many([(c.camera_window or [c.scene.camera()], d) for c, d in asked])
         )
         return [
             self.annotate(p, (d, g, next(answers) if g else None))

@@ -46,8 +46,7 @@ ALONG_LANE_RAD = math.radians(45)
 
 def describe_actor(ctx, index: int) -> str | None:
     """The reference description of snapshot actor ``index``, or None for a car."""
-    env = ctx.env
-    snap, st = env.snapshot, env.ego.state
+    snap, st = ctx.scene.snapshot, ctx.scene.ego
     x, y, _, yaw, _, cls = snap.rows[index]
     subject = SUBJECT.get(cls)
     if subject is None:

@@ -21,6 +21,9 @@ class RewardWrapper(gym.Wrapper):
     ``deferred=True`` (asynchronous annotation, §3.5.2): the step's reward is NaN and
     ``info["reward_pending"]`` holds the captured step (a ``Pending``) for the reward
     worker, which finishes it with ``reward.annotate``.
+
+    A reward that reads images needs the camera every step: the env must be built with
+    ``camera_every_step=True`` (``make_env`` does so from ``reward.needs_camera``).
     """
 
     def __init__(self, env: gym.Env, reward: Reward, deferred: bool = False):
@@ -30,8 +33,11 @@ class RewardWrapper(gym.Wrapper):
         self._first = True
         inner = env.unwrapped
         self.window: deque = deque(maxlen=reward.cfg.window)
-        if reward.needs_camera:
-            inner.camera_every_step = True  # type: ignore[attr-defined]
+        if reward.needs_camera and not inner.camera_every_step:
+            raise ValueError(
+                f"reward {reward.name!r} reads camera frames: build the env with "
+                "camera_every_step=True (gym.make / make_env do)"
+            )
         self.time_in_reward = 0.0
 
     def reset(self, **kwargs):
@@ -53,8 +59,7 @@ class RewardWrapper(gym.Wrapper):
         prev_action, prev_speed, prev_yaw = self._prev
         dt = inner.cfg.sim.step_length_s
         if self.reward_fn.needs_camera:
-            frame, _ = inner.camera_frame()
-            self.window.append(frame)
+            self.window.append(inner.camera_frame()[0])
         ctx = RewardContext(
             step=info["step"],
             dt=dt,
@@ -64,10 +69,8 @@ class RewardWrapper(gym.Wrapper):
             speed_kmh=st.speed * 3.6,
             prev_speed_kmh=prev_speed,
             yaw_rate=wrap_angle(st.yaw - prev_yaw) / dt,
-            env=inner,
-            bev=obs.get("bev") if isinstance(obs, dict) else None,
+            scene=inner.scene(),
             camera_window=list(self.window),
-            detections=info.get("detections"),
         )
         self._prev = ((st.steer, st.throttle), st.speed * 3.6, st.yaw)
         if self.deferred:

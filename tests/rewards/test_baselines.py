@@ -4,7 +4,6 @@ collision step)."""
 from __future__ import annotations
 
 import math
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -13,22 +12,19 @@ from helpers import snapshot
 from drivevlm_sumo.config import EgoConfig
 from drivevlm_sumo.rewards import make_reward
 from drivevlm_sumo.rewards.baselines import RunningStd
-from drivevlm_sumo.rewards.context import RewardContext
+from drivevlm_sumo.rewards.context import RewardContext, Scene
 from drivevlm_sumo.rewards.semantics.groundtruth import S_HI, S_LO, S_MID
 from drivevlm_sumo.sim.ego import EgoState
 
 HIT = {"other_class": "vehicle", "other_id": "c1", "ego_speed_kmh": 20.0}
 
 
-def scene(cars: list[tuple[float, float, float]]) -> SimpleNamespace:
+def scene(cars: list[tuple[float, float, float]]) -> Scene:
     """A recorded scene: the ego at the origin heading east, cars at (x, y, speed m/s)."""
     rows = [(x, y, 0.0, 0.0, v, 0) for x, y, v in cars]
     snap = snapshot(rows, [f"c{i}" for i in range(len(rows))])
-    return SimpleNamespace(
-        snapshot=snap,
-        ego=SimpleNamespace(state=EgoState(0.0, 0.0, 0.0, 8.0)),
-        cfg=SimpleNamespace(ego=EgoConfig()),
-    )
+    ego = EgoConfig()
+    return Scene(snap, EgoState(0.0, 0.0, 0.0, 8.0), ego.length_m, ego.width_m)
 
 
 def ctx(
@@ -37,7 +33,7 @@ def ctx(
     heading=0.0,
     collision=None,
     action=(0.0, 0.0),
-    env=None,
+    scene=None,
     **info,
 ):
     return RewardContext(
@@ -54,7 +50,7 @@ def ctx(
         speed_kmh=speed,
         prev_speed_kmh=speed,
         yaw_rate=0.0,
-        env=env,
+        scene=scene,
     )
 
 
@@ -98,8 +94,8 @@ def test_asap_progress_arrival_overtake_and_crash():
     assert r(ctx(distance_m=15.0, routes_completed=1.0, collision=HIT))[0] == -5.0
     # a slower car 5 m ahead in the lane, then 5 m behind: one overtake, +0.1
     r.reset()
-    r(ctx(distance_m=0.0, routes_completed=0.0, env=scene([(5.0, 0.5, 4.0)])))
-    value, terms = r(ctx(distance_m=0.0, routes_completed=0.0, env=scene([(-5.0, 0.5, 4.0)])))
+    r(ctx(distance_m=0.0, routes_completed=0.0, scene=scene([(5.0, 0.5, 4.0)])))
+    value, terms = r(ctx(distance_m=0.0, routes_completed=0.0, scene=scene([(-5.0, 0.5, 4.0)])))
     assert terms["r_overtake"] == pytest.approx(0.1) and value == pytest.approx(0.1)
 
 
@@ -120,14 +116,15 @@ def test_revolve_as_the_reference_code():
 def test_revolve_auto_as_the_reference_code():
     r = make_reward("revolve_auto")
     r.reset()
-    r(ctx(speed=36.0, action=(0.0, 0.0), env=scene([])))
+    r(ctx(speed=36.0, action=(0.0, 0.0), scene=scene([])))
     # 2 m off, 10 m/s, steering std 0.2, a car 10 m ahead (its rear 7.75 m away)
-    value, terms = r(ctx(speed=36.0, lateral=2.0, action=(0.4, 0.0), env=scene([(10.0, 0.0, 3.0)])))
+    car_ahead = scene([(10.0, 0.0, 3.0)])
+    value, terms = r(ctx(speed=36.0, lateral=2.0, action=(0.4, 0.0), scene=car_ahead))
     assert terms["r_front"] == pytest.approx(7.75 / 20)
     expected = math.exp(-4.0) + math.exp(-5.0) + math.exp(-2.0) + 7.75 / 20
     assert value == pytest.approx(expected)
-    assert r(ctx(speed=3.6, env=scene([])))[0] == -1.0  # inactivity
-    assert r(ctx(speed=36.0, collision=HIT, env=scene([])))[0] == -1.0
+    assert r(ctx(speed=3.6, scene=scene([])))[0] == -1.0  # inactivity
+    assert r(ctx(speed=36.0, collision=HIT, scene=scene([])))[0] == -1.0
 
 
 def test_running_std_is_numpys():

@@ -60,7 +60,7 @@ def ctx(speed=15.0, lateral=0.0, heading=0.0, collision=None, **info):
         speed_kmh=speed,
         prev_speed_kmh=speed,
         yaw_rate=0.0,
-        env=None,
+        scene=None,
     )
 
 

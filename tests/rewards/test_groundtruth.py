@@ -110,24 +110,17 @@ def test_autopilot_earns_more_drivevlm_reward_than_stationary_and_random():
     assert means["autopilot"] > means["random"]
 
 
-def _person_ahead(gap_m: float, ego_speed: float):
+def _person_ahead(gap_m: float, ego_speed: float, seen: bool = True):
     """A recorded scene: the ego (4.6 m long) heading east at ``ego_speed`` m/s and a
     pedestrian standing in its lane ``gap_m`` beyond its front bumper, detected."""
-    from types import SimpleNamespace
-
     from drivevlm_sumo.config import EgoConfig
-    from drivevlm_sumo.rewards.context import RewardContext
+    from drivevlm_sumo.rewards.context import RewardContext, Scene
     from drivevlm_sumo.sim.ego import EgoState
     from drivevlm_sumo.sim.snapshot import PEDESTRIAN
 
     x = 2.3 + 0.15 + gap_m  # ego half length + pedestrian half length (0.3 m deep)
     rows = [(x, 0.0, 0.0, 0.0, 0.0, PEDESTRIAN)]
     snap = snapshot(rows, ["p0"], time_s=12.5)
-    env = SimpleNamespace(
-        snapshot=snap,
-        ego=SimpleNamespace(state=EgoState(0.0, 0.0, 0.0, ego_speed)),
-        cfg=SimpleNamespace(ego=EgoConfig()),
-    )
     det = {
         "cls": "person",
         "bbox": (100, 60, 120, 160),
@@ -145,8 +138,13 @@ def _person_ahead(gap_m: float, ego_speed: float):
         ego_speed * 3.6,
         ego_speed * 3.6,
         0.0,
-        env,
-        detections=[det],
+        Scene(
+            snap,
+            EgoState(0.0, 0.0, 0.0, ego_speed),
+            EgoConfig().length_m,
+            EgoConfig().width_m,
+            detections=[det] if seen else [],
+        ),
     )
 
 
@@ -178,8 +176,7 @@ def test_a_shut_gate_gives_zero_and_the_detector_misses_small_and_hidden_boxes()
     from drivevlm_sumo.rewards.semantics.groundtruth import detector_recall
 
     reward = make_reward("drivevlm", {"semantics": {"detector": "oracle"}})
-    c = _person_ahead(5.0, 0.0)
-    c.detections = []
+    c = _person_ahead(5.0, 0.0, seen=False)
     _, terms = reward(c)
     assert terms["gate"] == 0.0 and terms["r_dynamic"] == 0.0
     assert detector_recall(18.0, 1.0) == pytest.approx(0.45)  # H50: half of R_MAX

@@ -355,7 +355,7 @@ def test_openclip_rewards_annotated_later_equal_the_synchronous_ones():
         pendings = [later.step(a[0])[4]["reward_pending"] for a in actions]
     finally:
         later.close()
-    assert pendings[-1].ctx.bev is not None and len(pendings[-1].ctx.camera_window) == 4
+    assert pendings[-1].ctx.scene.bev is not None and len(pendings[-1].ctx.camera_window) == 4
     worker = RewardAnnotator("drivevlm", cfg, n_envs=1, threaded=False)
     worker.rewards[0].semantics = live_reward.semantics  # the same (random) CLIP weights
     got = [r for r, _ in worker.rewards[0].annotate_batch(pendings)]

@@ -6,16 +6,43 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, Protocol
 
 from drivevlm_sumo.rewards.context import RewardContext
 from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthSemantics
 
 
+class Similarity(Protocol):
+    """Image-text similarity (§3.3.1, §3.3.2): one score per text for the step's ``view``
+    (``"bev"`` or ``"camera"``), and text-to-text similarity."""
+
+    needs_images: bool
+
+    def similarity(self, view: str, ctx: RewardContext, texts: list[str]) -> Sequence[float]: ...
+
+    def text_similarity(self, a: str, b: str) -> float: ...
+
+
+class Detector(Protocol):
+    """The attentional gate's detector (§3.3.2): the step's detections."""
+
+    needs_images: bool
+
+    def detect(self, ctx: RewardContext) -> list[dict[str, Any]]: ...
+
+
+class Describer(Protocol):
+    """The dynamic language goal (§3.3.2): a description of the detected scene."""
+
+    needs_images: bool
+
+    def describe(self, ctx: RewardContext, detections: list[dict[str, Any]]) -> str: ...
+
+
 class Semantics:
     """The three semantic questions a reward asks, each answered by its back end."""
 
-    def __init__(self, similarity, detector, describer):
+    def __init__(self, similarity: Similarity, detector: Detector, describer: Describer):
         self.similarity_backend = similarity
         self.detector = detector
         self.describer = describer

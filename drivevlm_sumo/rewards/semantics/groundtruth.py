@@ -110,8 +110,8 @@ class GroundTruthNoise:
 
 def actor_risk(ctx: RewardContext, index: int) -> float:
     """Ground-truth risk of snapshot actor ``index`` for the ego (see module docstring)."""
-    env = ctx.env
-    snap, st = env.snapshot, env.ego.state
+    scene = ctx.scene
+    snap, st = scene.snapshot, scene.ego
     x, y, _, yaw, speed, cls = snap.rows[index]
     dx, dy = x - st.x, y - st.y
     if dx * dx + dy * dy > RISK_RANGE_M**2:
@@ -123,8 +123,8 @@ def actor_risk(ctx: RewardContext, index: int) -> float:
     closing_lat = -v_lat if ye > 0 else v_lat  # > 0: moving towards the ego's axis
     in_path = abs(ye) < CORRIDOR_M or (abs(ye) < APPROACH_M and closing_lat > 0.3)
     length = float(CLASS_SIZE[cls][0])
-    gap = xe - 0.5 * env.cfg.ego.length_m - 0.5 * length
-    if not in_path or xe < -0.5 * env.cfg.ego.length_m:
+    gap = xe - 0.5 * scene.ego_length_m - 0.5 * length
+    if not in_path or xe < -0.5 * scene.ego_length_m:
         return 0.0
     gap = max(gap, 0.0)
     closing = st.speed - v_along
@@ -154,7 +154,7 @@ class GroundTruthSemantics:
         self._cache: list[Any] = [None, None, None, None]
 
     def _step_cache(self, ctx: RewardContext) -> list[Any]:
-        snap = ctx.env.snapshot
+        snap = ctx.scene.snapshot
         if self._cache[0] is not snap:
             self._cache = [snap, [actor_risk(ctx, i) for i in range(len(snap.ids))], None, None]
         return self._cache
@@ -172,11 +172,9 @@ class GroundTruthSemantics:
         return cache[2]
 
     def _detect(self, ctx: RewardContext) -> list[dict[str, Any]]:
-        dets = ctx.detections
-        if dets is None:
-            dets = ctx.env.detect()
+        dets = ctx.scene.detect()
         if not self.oracle:
-            t = ctx.env.snapshot.time_s
+            t = ctx.scene.snapshot.time_s
             dets = [
                 d
                 for d in dets
@@ -207,7 +205,7 @@ class GroundTruthSemantics:
         if cache[3] is None:
             dets = self.detect(ctx)
             ids = {d["actor_id"] for d in dets if d["distance_m"] <= DESCRIPTION_RANGE_M}
-            snap, risks = ctx.env.snapshot, cache[1]
+            snap, risks = ctx.scene.snapshot, cache[1]
             best, best_r = None, -1.0
             for i, key in enumerate(snap.ids):
                 if key in ids and snap.rows[i][5] in SUBJECT and risks[i] > best_r:

@@ -137,7 +137,7 @@ class LVLMDescriber:
         return parse_selection(answer)
 
     def describe(self, ctx, detections) -> str:
-        frames = ctx.camera_window or [ctx.env.camera_frame()[0]]
+        frames = ctx.camera_window or [ctx.scene.camera()]
         return self.ask(frames, detections)
 
     def describe_many(self, requests: Sequence[tuple[Sequence[np.ndarray], Any]]) -> list[str]:

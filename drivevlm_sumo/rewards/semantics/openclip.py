@@ -83,9 +83,9 @@ class OpenCLIPSimilarity:
     def similarity(self, view: str, ctx: Any, texts: list[str]) -> list[float]:
         """Eq. 3: cosine similarity of the view's image to each text."""
         if view == "bev":
-            image = ctx.bev if ctx.bev is not None else ctx.env._last_bev
+            image = ctx.scene.bev
         else:
-            image = ctx.camera_window[-1] if ctx.camera_window else ctx.env.camera_frame()[0]
+            image = ctx.camera_window[-1] if ctx.camera_window else ctx.scene.camera()
         img = self.encode_images([image])[0]
         return [float(v) for v in self.encode_texts(texts) @ img]
 

@@ -30,7 +30,7 @@ class YoloDetector:
         self.confidence = confidence
 
     def detect(self, ctx) -> list[dict[str, Any]]:
-        frame = ctx.camera_window[-1] if ctx.camera_window else ctx.env.camera_frame()[0]
+        frame = ctx.camera_window[-1] if ctx.camera_window else ctx.scene.camera()
         result = self.model.predict(frame, conf=self.confidence, verbose=False)[0]
         names = result.names
         out = []
