@@ -40,3 +40,10 @@ NAMES = tuple(c.name for c in CLASSES)
 TRAFFIC_CLASSES = NAMES[:4]  # the classes a density counts
 BY_PREFIX = {c.prefix: i for i, c in enumerate(CLASSES)}
 VEHICLE, MOTORCYCLE, BICYCLE, PEDESTRIAN, ANIMAL = range(len(CLASSES))
+
+# Renderers draw small actors no smaller than this (length and width), so that a walker
+# (0.3 m x 0.5 m above, the footprint collisions and rewards use) stays visible: the BEV at
+# 1.6 px/m (the CPU profile) would give it under a pixel, the camera a sliver at 30 m.
+# Drawing only: physics, collisions, risks and metrics use the footprint above.
+MIN_DRAWN_BEV_M = 0.8
+MIN_DRAWN_CAMERA_M = 0.5

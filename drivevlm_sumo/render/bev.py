@@ -14,7 +14,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from drivevlm_sumo.actors import CLASSES
+from drivevlm_sumo.actors import CLASSES, MIN_DRAWN_BEV_M
 from drivevlm_sumo.config import BEVConfig
 from drivevlm_sumo.render.town_map import PALETTE, TownMap
 from drivevlm_sumo.sim.snapshot import CLASS_SIZE, Snapshot
@@ -23,7 +23,7 @@ SHIFT = 2  # cv2 fixed-point bits for sub-pixel drawing
 cv2.setNumThreads(1)  # per-call thread wake-ups cost more than 224 x 224 images gain
 TL_COLOURS = {"r": PALETTE["tl_red"], "y": PALETTE["tl_yellow"], "g": PALETTE["tl_green"]}
 CLASS_COLOURS = [c.colour for c in CLASSES]
-MIN_DRAWN_M = 0.8  # pedestrians would be a pixel wide otherwise
+MIN_DRAWN_M = MIN_DRAWN_BEV_M  # actors.py: drawing only
 
 
 class BEVRenderer:

@@ -18,7 +18,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from drivevlm_sumo.actors import CLASSES
+from drivevlm_sumo.actors import CLASSES, MIN_DRAWN_CAMERA_M
 from drivevlm_sumo.config import CameraConfig
 from drivevlm_sumo.render.town_map import PALETTE, TownMap
 from drivevlm_sumo.sim.snapshot import Snapshot
@@ -402,7 +402,7 @@ class CameraRenderer:
         return polys or None
 
 
-MIN_DRAWN_M = 0.5  # a walker's box is drawn at least this long and wide
+MIN_DRAWN_M = MIN_DRAWN_CAMERA_M  # actors.py: drawing only
 _SIZES = [(max(c.length_m, MIN_DRAWN_M), max(c.width_m, MIN_DRAWN_M)) for c in CLASSES]
 
 
