@@ -35,6 +35,52 @@ METRIC_COLUMNS = (
 )
 
 
+STEP_COLUMNS = (
+    "episode",
+    "step",
+    "time_s",
+    "speed_kmh",
+    "distance_m",
+    "routes_completed",
+    "lateral_deviation_m",
+    "heading_error_rad",
+    "collision",
+    "collision_class",
+    "collision_speed_kmh",
+    "termination_reason",
+    "red_light",
+    "background_collisions",
+    "sumo_on_route",
+)
+
+
+def step_row(episode: int, info: dict, reward: float | None) -> dict:
+    """One row of the step log (``STEP_COLUMNS``, then the reward and its terms) from an
+    env step's info: what ``drive`` and ``evaluate`` write and training summarises."""
+    c = info["collision"]
+    row = {
+        "episode": episode,
+        "step": info["step"],
+        "time_s": info["time_s"],
+        "speed_kmh": info["speed_kmh"],
+        "distance_m": info["distance_m"],
+        "routes_completed": info["routes_completed"],
+        "lateral_deviation_m": info["lateral_deviation_m"],
+        "heading_error_rad": info["heading_error_rad"],
+        "collision": c is not None,
+        "collision_class": c["other_class"] if c else None,
+        "collision_speed_kmh": c["ego_speed_kmh"] if c else np.nan,
+        "termination_reason": info["termination_reason"],
+        "red_light": bool(info.get("red_light", False)),
+        "background_collisions": int(info.get("background_collisions", 0)),
+        "sumo_on_route": bool(info.get("sumo_on_route", True)),
+    }
+    if reward is not None:
+        row["reward"] = reward
+        row.update(info.get("reward_terms") or {})
+    return row
+
+
 def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
     """The §4.2 metrics of one episode from its steps.
 

@@ -10,31 +10,17 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
-import numpy as np
 import pandas as pd
 
 from drivevlm_sumo.atomic import replacing
-from drivevlm_sumo.evaluation.metrics import episode_metrics, with_collision_intervals
+from drivevlm_sumo.evaluation.metrics import (
+    STEP_COLUMNS,
+    episode_metrics,
+    step_row,
+    with_collision_intervals,
+)
 from drivevlm_sumo.policies import TrainedPolicy, make_policy
 from drivevlm_sumo.progress import progress_bar
-
-STEP_COLUMNS = (
-    "episode",
-    "step",
-    "time_s",
-    "speed_kmh",
-    "distance_m",
-    "routes_completed",
-    "lateral_deviation_m",
-    "heading_error_rad",
-    "collision",
-    "collision_class",
-    "collision_speed_kmh",
-    "termination_reason",
-    "red_light",
-    "background_collisions",
-    "sumo_on_route",
-)
 
 
 @dataclass
@@ -51,31 +37,6 @@ class DriveJob:
     reward: str = "none"
     env_kwargs: dict = field(default_factory=dict)
     labels: dict = field(default_factory=dict)  # episode columns to set (run, algo, seed, ...)
-
-
-def step_row(episode: int, info: dict, reward: float | None) -> dict:
-    c = info["collision"]
-    row = {
-        "episode": episode,
-        "step": info["step"],
-        "time_s": info["time_s"],
-        "speed_kmh": info["speed_kmh"],
-        "distance_m": info["distance_m"],
-        "routes_completed": info["routes_completed"],
-        "lateral_deviation_m": info["lateral_deviation_m"],
-        "heading_error_rad": info["heading_error_rad"],
-        "collision": c is not None,
-        "collision_class": c["other_class"] if c else None,
-        "collision_speed_kmh": c["ego_speed_kmh"] if c else np.nan,
-        "termination_reason": info["termination_reason"],
-        "red_light": bool(info.get("red_light", False)),
-        "background_collisions": int(info.get("background_collisions", 0)),
-        "sumo_on_route": bool(info.get("sumo_on_route", True)),
-    }
-    if reward is not None:
-        row["reward"] = reward
-        row.update(info.get("reward_terms") or {})
-    return row
 
 
 def run_job(

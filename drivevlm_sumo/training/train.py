@@ -27,7 +27,12 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from drivevlm_sumo.atomic import replacing, write_text
 from drivevlm_sumo.errors import ConfigError
-from drivevlm_sumo.evaluation.metrics import EXTERNAL_CLASSES, training_metrics
+from drivevlm_sumo.evaluation.metrics import (
+    STEP_COLUMNS,
+    episode_metrics,
+    step_row,
+    training_metrics,
+)
 from drivevlm_sumo.training.annotation import (
     AnnotatedPPO,
     AnnotatedReplayBuffer,
@@ -178,55 +183,32 @@ class TrainingMetrics(BaseCallback):
         self.log = log
         self.episodes: deque = deque(maxlen=ROLLING)
         self.ext_total = 0
-        self._open = [self._blank() for _ in range(n_envs)]
+        self._open: list[list[dict[str, Any]]] = [[] for _ in range(n_envs)]  # step rows
         self._terms: dict[str, list[float]] = {}
         if log is not None and log.exists():
             done = pd.read_csv(log, on_bad_lines="skip")
             self.episodes.extend(done.tail(ROLLING).to_dict("records"))
             self.ext_total = int(done["ExtCol"].sum())
 
-    @staticmethod
-    def _blank() -> dict[str, Any]:
-        return {"steps": 0, "AC": 0, "ext": 0, "speed": 0.0, "TD": 0.0, "RC": 0.0, "impact": 0.0}
-
     def _on_step(self) -> bool:
         for i, (info, done) in enumerate(
             zip(self.locals["infos"], self.locals["dones"], strict=True)
         ):
-            ep = self._open[i]
-            ep["steps"] += 1
-            ep["speed"] += info.get("speed_kmh", 0.0)
-            ep["TD"] = info.get("distance_m", ep["TD"])
-            ep["RC"] = info.get("routes_completed", ep["RC"])
-            hit = info.get("collision")
-            if hit:
-                ep["AC"] += 1
-                ep["impact"] += hit.get("ego_speed_kmh", 0.0)
-                if hit["other_class"] in EXTERNAL_CLASSES:
-                    ep["ext"] += 1
-                    self.ext_total += 1
+            self._open[i].append(step_row(0, info, None))
             for k, v in (info.get("reward_terms") or {}).items():
                 if isinstance(v, int | float):
                     self._terms.setdefault(k, []).append(float(v))
             if done:
-                ep["termination_reason"] = info.get("termination_reason") or ""
-                self._finish(ep)
-                self._open[i] = self._blank()
+                self._finish(self._open[i])
+                self._open[i] = []
         return True
 
-    def _finish(self, ep: dict[str, Any]) -> None:
-        row = {
-            "total_steps": self.num_timesteps,
-            "AS": ep["speed"] / max(ep["steps"], 1),
-            "TD": ep["TD"],
-            "RC": ep["RC"],
-            "CS": ep["impact"] / ep["AC"] if ep["AC"] else float("nan"),
-            "AC": ep["AC"],
-            "collided": ep["AC"] > 0,
-            "ExtCol": ep["ext"],
-            "steps": ep["steps"],
-            "termination_reason": ep.get("termination_reason", ""),
-        }
+    def _finish(self, steps: list[dict[str, Any]]) -> None:
+        """An episode's row: its §4.2 metrics from evaluation/metrics.py."""
+        m = episode_metrics(pd.DataFrame(steps, columns=STEP_COLUMNS))
+        m["termination_reason"] = m["termination_reason"] or ""
+        row = {"total_steps": self.num_timesteps, **{c: m[c] for c in self.COLUMNS[1:]}}
+        self.ext_total += int(m["ExtCol"])
         self.episodes.append(row)
         if self.log is not None:
             new = not self.log.exists()

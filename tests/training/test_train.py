@@ -10,6 +10,7 @@ import time
 
 import gymnasium as gym
 import numpy as np
+import pandas as pd
 import pytest
 import torch
 from stable_baselines3 import PPO, SAC
@@ -343,3 +344,40 @@ def test_the_drive_critic_gives_sb3s_sac_updates_with_one_cnn_backward_less(make
     cnn_grads = [[p.grad for p in m.critic.features_extractor.parameters()] for m in (ours, sb3)]
     assert all(g is None for g in cnn_grads[0])
     assert any(g is not None and g.abs().sum() > 0 for g in cnn_grads[1])
+
+
+def test_training_episode_rows_are_the_evaluation_metrics_of_their_steps(tmp_path):
+    from drivevlm_sumo.training.train import TrainingMetrics
+
+    def info(step, speed, dist, hit=None, reason=None):
+        return {
+            "step": step,
+            "time_s": step * 0.1,
+            "speed_kmh": speed,
+            "distance_m": dist,
+            "routes_completed": dist / 400.0,
+            "lateral_deviation_m": 0.0,
+            "heading_error_rad": 0.0,
+            "termination_reason": reason,
+            "collision": {"other_class": hit, "ego_speed_kmh": speed} if hit else None,
+        }
+
+    log = tmp_path / "training_episodes.csv"
+    cb = TrainingMetrics(1, log=log)
+    episode = [
+        info(1, 10.0, 1.0),
+        info(2, 20.0, 3.0, hit="pedestrian"),
+        info(3, 30.0, 6.0, hit="vehicle", reason="collision"),
+    ]
+    for k, i in enumerate(episode):
+        cb.locals = {"infos": [i], "dones": [k == len(episode) - 1]}
+        cb.num_timesteps = 100 + k
+        cb._on_step()
+    row = pd.read_csv(log).iloc[0]
+    assert row["total_steps"] == 102 and row["steps"] == 3
+    assert row["AS"] == pytest.approx(20.0) and row["TD"] == 6.0
+    assert row["RC"] == pytest.approx(6.0 / 400.0)
+    assert row["AC"] == 2 and row["ExtCol"] == 1 and bool(row["collided"])
+    assert row["CS"] == pytest.approx(25.0)  # mean ego speed over the two impacts
+    assert row["termination_reason"] == "collision"
+    assert cb.summary()["CR"] == 1.0 and cb.ext_total == 1
