@@ -32,7 +32,7 @@ import json
 import multiprocessing
 import time
 import traceback
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field, fields, replace
 from itertools import product
 from pathlib import Path
@@ -242,25 +242,50 @@ def cell_status(cell: Cell, out: Path) -> dict[str, Any] | None:
 
 
 # --------------------------------------------------------------------------- back ends
+def _schedule(
+    cells: list[Cell],
+    out: Path,
+    jobs: int,
+    submit,
+    wait_one,
+    result,
+    failed: str,
+    on_start,
+    on_done,
+) -> None:
+    """The one scheduler loop of both back ends: at most ``jobs`` cells running, each done
+    cell reported as it finishes; a worker that dies is recorded as the cell's failure."""
+    queue = list(cells)
+    running: dict[Any, Cell] = {}
+    while queue or running:
+        while queue and len(running) < jobs:
+            cell = queue.pop(0)
+            running[submit(cell)] = cell
+            on_start(cell)
+        for handle in wait_one(list(running)):
+            cell = running.pop(handle)
+            try:
+                status = result(handle)
+            except Exception as exc:  # the worker itself died
+                status = _record_failure(cell, out, f"{failed}: {exc!r}")
+            on_done(cell, status)
+
+
 def _run_local(cells: list[Cell], out: Path, jobs: int, on_start, on_done) -> None:
     """Each cell in a fresh process (libsumo: one simulation per process)."""
     ctx = multiprocessing.get_context("forkserver")
     with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, max_tasks_per_child=1) as pool:
-        queue = list(cells)
-        running: dict[Future, Cell] = {}
-        while queue or running:
-            while queue and len(running) < jobs:
-                cell = queue.pop(0)
-                running[pool.submit(run_cell, cell, out)] = cell
-                on_start(cell)
-            finished, _ = wait(list(running), return_when=FIRST_COMPLETED)
-            for fut in finished:
-                cell = running.pop(fut)
-                try:
-                    status = fut.result()
-                except Exception as exc:  # the worker process itself died
-                    status = _record_failure(cell, out, f"worker process failed: {exc!r}")
-                on_done(cell, status)
+        _schedule(
+            cells,
+            out,
+            jobs,
+            submit=lambda cell: pool.submit(run_cell, cell, out),
+            wait_one=lambda handles: wait(handles, return_when=FIRST_COMPLETED)[0],
+            result=lambda fut: fut.result(),
+            failed="worker process failed",
+            on_start=on_start,
+            on_done=on_done,
+        )
 
 
 def _run_ray(
@@ -278,21 +303,17 @@ def _run_ray(
             ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False)
     remote = ray.remote(max_calls=1, num_cpus=1)(run_cell)  # a fresh worker per cell
     try:
-        queue = list(cells)
-        running: dict[Any, Cell] = {}
-        while queue or running:
-            while queue and len(running) < jobs:
-                cell = queue.pop(0)
-                running[remote.remote(cell, out)] = cell
-                on_start(cell)
-            ready, _ = ray.wait(list(running), num_returns=1)
-            for ref in ready:
-                cell = running.pop(ref)
-                try:
-                    status = ray.get(ref)
-                except Exception as exc:
-                    status = _record_failure(cell, out, f"ray task failed: {exc!r}")
-                on_done(cell, status)
+        _schedule(
+            cells,
+            out,
+            jobs,
+            submit=lambda cell: remote.remote(cell, out),
+            wait_one=lambda refs: ray.wait(refs, num_returns=1)[0],
+            result=ray.get,
+            failed="ray task failed",
+            on_start=on_start,
+            on_done=on_done,
+        )
     finally:
         if started_here:
             ray.shutdown()
