@@ -6,22 +6,41 @@ import json
 import math
 from pathlib import Path
 
-import cv2
-import numpy as np
 import pandas as pd
 import typer
 from rich.console import Console
 from rich.table import Table
+from typer.core import TyperGroup
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.resources import REFERENCE_RUN, SCENARIOS_DIR
 
+console = Console()
+
+
+class _Commands(TyperGroup):
+    """Every command's one error handler: a ConfigError (a bad value, file, town or
+    model) is one red line and exit status 2, never a traceback."""
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except ConfigError as exc:
+            _fail(exc)
+
+
 app = typer.Typer(
+    cls=_Commands,
     add_completion=False,
     no_args_is_help=True,
     help="drivevlm-sumo: the DriveVLM-RL testbed on Eclipse SUMO.",
 )
-console = Console()
+
+# options that several commands share
+TOWN = typer.Option("town02", help="town01 … town05 or a .net.xml path")
+DENSITY = typer.Option("regular", help="empty | regular | dense | longtail, or a JSON dict")
+PROGRESS = typer.Option(True, help="show progress")
+SEED = typer.Option(0, help="seed of the first episode (then +1 per episode)")
 SUMMARY = ("episode", "route", "termination_reason", "steps", "TD", "AS", "RC", "AC", "CS", "SR")
 
 
@@ -60,43 +79,36 @@ def make_nets(
     from drivevlm_sumo.nets.registry import TOWNS, make_builtin, make_town, write_spec
     from drivevlm_sumo.nets.spec import parse_spec
 
-    try:
-        if generate:
-            if out is None:
-                raise ConfigError("--generate needs --out DIR")
-            params = {
-                "rows": rows,
-                "cols": cols,
-                "block_m": block_m,
-                "arms": arms,
-                "rings": rings,
-                "lanes": lanes,
-            }
-            if generate == "radial":
-                params = {k: params[k] for k in ("arms", "rings", "lanes")}
-            else:
-                params.pop("arms"), params.pop("rings")
-            spec_dict = generate_spec(generate, name or out.name, seed=seed, **params)
-            write_spec(spec_dict, out / "town.yaml")
-            files = make_town(parse_spec(spec_dict, str(out / "town.yaml")), out)
-            console.print(
-                f"built {files.net} ({len(files.load_points())} spawn points, "
-                f"{len(files.load_routes())} routes)"
-            )
-            return
-        names = list(TOWNS) if all_towns else [town] if town else []
-        if not names:
-            raise ConfigError("give --town NAME, --all or --generate grid|radial|random")
-        for t in names:
-            if t not in TOWNS:
-                raise unknown_choice("town", t, TOWNS)
-            files = make_builtin(t)
-            console.print(
-                f"built {files.net} ({len(files.load_points())} spawn points, "
-                f"{len(files.load_routes())} routes)"
-            )
-    except ConfigError as exc:
-        _fail(exc)
+    if generate:
+        if out is None:
+            raise ConfigError("--generate needs --out DIR")
+        params = {  # nets/generate.py takes those of its generator, refuses the others
+            "rows": rows,
+            "cols": cols,
+            "block_m": block_m,
+            "arms": arms,
+            "rings": rings,
+            "lanes": lanes,
+        }
+        spec_dict = generate_spec(generate, name or out.name, seed=seed, **params)
+        write_spec(spec_dict, out / "town.yaml")
+        files = make_town(parse_spec(spec_dict, str(out / "town.yaml")), out)
+        console.print(
+            f"built {files.net} ({len(files.load_points())} spawn points, "
+            f"{len(files.load_routes())} routes)"
+        )
+        return
+    names = list(TOWNS) if all_towns else [town] if town else []
+    if not names:
+        raise ConfigError("give --town NAME, --all or --generate grid|radial|random")
+    for t in names:
+        if t not in TOWNS:
+            raise unknown_choice("town", t, TOWNS)
+        files = make_builtin(t)
+        console.print(
+            f"built {files.net} ({len(files.load_points())} spawn points, "
+            f"{len(files.load_routes())} routes)"
+        )
 
 
 def _summary(episodes: pd.DataFrame) -> None:
@@ -161,6 +173,8 @@ def _drive(
     write_parquet(eps, out / "episodes.parquet")
     _summary(eps)
     if strip and frames:
+        from drivevlm_sumo.render.frame import write_strip
+
         path = out / "bev_strip.png"
         write_strip(frames, path)
         console.print(f"BEV strip: {path}")
@@ -171,65 +185,41 @@ def _drive(
     return eps
 
 
-def write_strip(frames: list, path: Path, count: int = 8) -> None:
-    """A row of BEV frames sampled evenly over the run, separated by white bars."""
-    idx = np.linspace(0, len(frames) - 1, min(count, len(frames))).round().astype(int)
-    tiles = []
-    for i in idx:
-        ep, step, img = frames[i]
-        tile = img.copy()
-        cv2.putText(
-            tile,
-            f"ep{ep} t={step}",
-            (4, 14),
-            cv2.FONT_HERSHEY_SIMPLEX,
-            0.4,
-            (255, 255, 255),
-            1,
-            cv2.LINE_AA,
-        )
-        tiles += [tile, np.full((img.shape[0], 4, 3), 255, np.uint8)]
-    cv2.imwrite(str(path), np.hstack(tiles[:-1])[:, :, ::-1])
-
-
 @app.command()
 def drive(
     policy: str = typer.Option(
         "autopilot", help="autopilot | stationary | random, or a trained run's folder"
     ),
-    town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),
-    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    town: str = TOWN,
+    density: str = DENSITY,
     episodes: int = typer.Option(2, help="number of episodes"),
     out: Path = typer.Option(Path("runs/drive"), help="output folder"),
-    seed: int = typer.Option(0, help="seed of the first episode (then +1 per episode)"),
+    seed: int = SEED,
     routes: str = typer.Option("random", help="random | test (the town's 10 fixed routes)"),
     max_steps: int = typer.Option(3000, help="step limit per episode"),
     reward: str = typer.Option("none", help="a reward name: its value and terms are logged"),
     strip: bool = typer.Option(False, help="also write bev_strip.png (BEV frames of the run)"),
 ) -> None:
     """Run a reference policy; writes steps.parquet and episodes.parquet."""
-    try:
-        _drive(
-            policy,
-            town,
-            density,
-            episodes,
-            out,
-            seed,
-            routes,
-            max_steps,
-            strip=strip,
-            reward=reward,
-        )
-    except ConfigError as exc:
-        _fail(exc)
+    _drive(
+        policy,
+        town,
+        density,
+        episodes,
+        out,
+        seed,
+        routes,
+        max_steps,
+        strip=strip,
+        reward=reward,
+    )
 
 
 @app.command()
 def render(
     policy: str = typer.Option("autopilot", help="autopilot | stationary | random"),
-    town: str = typer.Option("town02", help="town01 … town05 or a .net.xml path"),
-    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    town: str = TOWN,
+    density: str = DENSITY,
     steps: int = typer.Option(300, help="at most this many steps (the episode may end first)"),
     out: Path = typer.Option(Path("episode.mp4"), help="video file: .mp4 or .gif"),
     seed: int = typer.Option(0, help="episode seed"),
@@ -243,33 +233,30 @@ def render(
     from drivevlm_sumo.policies import make_policy
     from drivevlm_sumo.render.video import check_video_path, write_video
 
-    try:
-        check_video_path(out)
-        if steps < 1:
-            raise ConfigError(f"--steps must be >= 1, got {steps}")
-        env = gym.make(
-            "DriveVLMSumo-v0",
-            town=town,
-            density=_density(density),
-            route=route if route == "random" else _route_index(route),
-            render_mode="rgb_array",
-            reward=reward,
-        )
-        act = make_policy(policy, env, seed=seed)
+    check_video_path(out)
+    if steps < 1:
+        raise ConfigError(f"--steps must be >= 1, got {steps}")
+    env = gym.make(
+        "DriveVLMSumo-v0",
+        town=town,
+        density=_density(density),
+        route=route if route == "random" else _route_index(route),
+        render_mode="rgb_array",
+        reward=reward,
+    )
+    act = make_policy(policy, env, seed=seed)
 
-        def frames():
-            env.reset(seed=seed)
-            for _ in range(steps):
-                _, _, terminated, truncated, _ = env.step(act(env))
-                yield env.render()
-                if terminated or truncated:
-                    break
+    def frames():
+        env.reset(seed=seed)
+        for _ in range(steps):
+            _, _, terminated, truncated, _ = env.step(act(env))
+            yield env.render()
+            if terminated or truncated:
+                break
 
-        count = write_video(frames(), out, fps)
-        env.close()
-        console.print(f"wrote {out} ({count} frames)")
-    except ConfigError as exc:
-        _fail(exc)
+    count = write_video(frames(), out, fps)
+    env.close()
+    console.print(f"wrote {out} ({count} frames)")
 
 
 def _route_index(text: str) -> int:
@@ -308,44 +295,41 @@ def train(
     from drivevlm_sumo.training.config import TrainConfig, load_scenario
     from drivevlm_sumo.training.train import train as run_training
 
-    try:
-        algo_kwargs = {}
-        for item in set_:
-            key, sep, value = item.partition("=")
-            if not sep:
-                raise ConfigError(f"--set {item!r} must look like KEY=VALUE")
-            try:
-                algo_kwargs[key] = json.loads(value)
-            except json.JSONDecodeError:
-                algo_kwargs[key] = value
-        overrides = {
-            "algo": algo,
-            "reward": reward,
-            "town": town,
-            "density": _density(density) if density else None,
-            "total_steps": total_steps,
-            "n_envs": n_envs,
-            "seed": seed,
-            "checkpoint_every": checkpoint_every,
-            "max_episode_steps": max_episode_steps,
-            "annotation": annotation,
-            "annotation_delta": annotation_delta,
-            "n_warmup": n_warmup,
-            "profile": profile,
-            "device": device,
-        }
-        if scenario is not None:
-            cfg = load_scenario(scenario, **overrides)
-        else:
-            cfg = TrainConfig(**{k: v for k, v in overrides.items() if v is not None})
-        if algo_kwargs:
-            from dataclasses import replace
+    algo_kwargs = {}
+    for item in set_:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise ConfigError(f"--set {item!r} must look like KEY=VALUE")
+        try:
+            algo_kwargs[key] = json.loads(value)
+        except json.JSONDecodeError:
+            algo_kwargs[key] = value
+    overrides = {
+        "algo": algo,
+        "reward": reward,
+        "town": town,
+        "density": _density(density) if density else None,
+        "total_steps": total_steps,
+        "n_envs": n_envs,
+        "seed": seed,
+        "checkpoint_every": checkpoint_every,
+        "max_episode_steps": max_episode_steps,
+        "annotation": annotation,
+        "annotation_delta": annotation_delta,
+        "n_warmup": n_warmup,
+        "profile": profile,
+        "device": device,
+    }
+    if scenario is not None:
+        cfg = load_scenario(scenario, **overrides)
+    else:
+        cfg = TrainConfig(**{k: v for k, v in overrides.items() if v is not None})
+    if algo_kwargs:
+        from dataclasses import replace
 
-            cfg = replace(cfg, algo_kwargs={**cfg.algo_kwargs, **algo_kwargs})
-        model = run_training(cfg, out, progress=progress)
-        console.print(f"trained {cfg.algo} for {model.num_timesteps} steps: {out / 'model.zip'}")
-    except ConfigError as exc:
-        _fail(exc)
+        cfg = replace(cfg, algo_kwargs={**cfg.algo_kwargs, **algo_kwargs})
+    model = run_training(cfg, out, progress=progress)
+    console.print(f"trained {cfg.algo} for {model.num_timesteps} steps: {out / 'model.zip'}")
 
 
 @app.command("plot-rewards")
@@ -357,14 +341,11 @@ def plot_rewards(
     """Per-step static, dynamic and combined reward and the gate over one episode."""
     from drivevlm_sumo.evaluation.plots import plot_reward_terms
 
-    try:
-        if not steps.is_file():
-            raise ConfigError(f"steps file {str(steps)!r} does not exist")
-        df = pd.read_parquet(steps)
-        plot_reward_terms(df, episode, out)
-        console.print(f"wrote {out}")
-    except ConfigError as exc:
-        _fail(exc)
+    if not steps.is_file():
+        raise ConfigError(f"steps file {str(steps)!r} does not exist")
+    df = pd.read_parquet(steps)
+    plot_reward_terms(df, episode, out)
+    console.print(f"wrote {out}")
 
 
 def _seeds(text: str) -> tuple[int, ...]:
@@ -391,13 +372,13 @@ def _test_table(episodes: pd.DataFrame, by: tuple[str, ...] = ("model",)) -> Non
 def evaluate(
     model: str = typer.Option(..., help="a trained run's folder, or autopilot|stationary|random"),
     town: str = typer.Option("town02", help="town01 … town05"),
-    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    density: str = DENSITY,
     routes: str = typer.Option("test", help="test: the town's 10 fixed routes"),
     seeds: str = typer.Option("0,1,2", help="evaluation seeds, comma-separated"),
     episodes: int = typer.Option(10, help="test routes per seed"),
     max_steps: int = typer.Option(3000, help="step limit per route"),
     out: Path = typer.Option(Path("runs/eval"), help="output folder"),
-    progress: bool = typer.Option(True, help="show progress"),
+    progress: bool = PROGRESS,
 ) -> None:
     """A policy on the test routes over several seeds, with the paper's test table.
 
@@ -406,16 +387,13 @@ def evaluate(
     """
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
 
-    try:
-        if routes != "test":
-            raise unknown_choice("routes", routes, ["test"])
-        if episodes < 1:
-            raise ConfigError(f"--episodes must be >= 1, got {episodes}")
-        _, eps = run_evaluation(
-            model, town, _density(density), _seeds(seeds), out, episodes, max_steps, progress
-        )
-    except ConfigError as exc:
-        _fail(exc)
+    if routes != "test":
+        raise unknown_choice("routes", routes, ["test"])
+    if episodes < 1:
+        raise ConfigError(f"--episodes must be >= 1, got {episodes}")
+    _, eps = run_evaluation(
+        model, town, _density(density), _seeds(seeds), out, episodes, max_steps, progress
+    )
     _test_table(eps)
     console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")
 
@@ -429,25 +407,19 @@ def sweep(
     jobs: int = typer.Option(1, help="cells at a time"),
     backend: str = typer.Option("local", help="local (processes) | ray"),
     ray_address: str = typer.Option(None, help="an existing Ray cluster (default: local Ray)"),
-    progress: bool = typer.Option(True, help="show progress"),
+    progress: bool = PROGRESS,
     list_cells: bool = typer.Option(False, "--list", help="list the cells and their status"),
 ) -> None:
     """Run a sweep's grid of training and evaluation cells, resumably."""
     from drivevlm_sumo.sweep import cell_status, load_sweep, run_sweep
 
     if list_cells:
-        try:
-            grid = load_sweep(file)
-        except ConfigError as exc:
-            _fail(exc)
+        grid = load_sweep(file)
         for cell in grid.cells:
             st = cell_status(cell, out)
             console.print(f"{cell.id}  {st['status'] if st else 'to run'}", markup=False)
         return
-    try:
-        cells = run_sweep(file, out, jobs, backend, ray_address, progress)
-    except ConfigError as exc:
-        _fail(exc)
+    cells = run_sweep(file, out, jobs, backend, ray_address, progress)
     done = int((cells["status"] == "done").sum())
     skipped = int(cells["skipped"].sum())
     failed = cells[cells["status"] != "done"]
@@ -480,22 +452,19 @@ TRAFFIC_ROWS = (
 
 @app.command("traffic-stats")
 def traffic_stats(
-    town: str = typer.Option("town02", help="town01 ... town05 or a .net.xml path"),
-    density: str = typer.Option("regular", help="empty | regular | dense, or a JSON dict"),
+    town: str = TOWN,
+    density: str = DENSITY,
     episodes: int = typer.Option(None, help="episodes (default: each test route once)"),
     seed: int = typer.Option(0, help="reset seeds seed * 1000 + episode, as evaluate"),
     max_steps: int = typer.Option(3000, help="steps per episode at most"),
     out: Path = typer.Option(None, help="also write the figures to this JSON file"),
-    progress: bool = typer.Option(True, help="show progress"),
+    progress: bool = PROGRESS,
 ) -> None:
     """Interactions around the autopilot on the test routes, per km driven."""
     from drivevlm_sumo.atomic import write_text
     from drivevlm_sumo.evaluation.interactions import traffic_stats as measure
 
-    try:
-        figures = measure(town, _density(density), episodes, seed, max_steps, progress)
-    except ConfigError as exc:
-        _fail(exc)
+    figures = measure(town, _density(density), episodes, seed, max_steps, progress)
     table = Table(title=f"{town}, {density}: {figures['km']:.2f} km by the autopilot")
     table.add_column("per km driven")
     table.add_column("count", justify="right")
@@ -529,49 +498,59 @@ def report(
 
 
 QUICKSTART_SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
+QUICKSTART_EVALUATION = {"town", "density", "seeds", "routes", "max_steps"}
 
 
 @app.command()
 def quickstart(
     out: Path = typer.Option(Path("quickstart_out"), help="output folder"),
     total_steps: int = typer.Option(None, help="SAC training steps (default: the scenario's)"),
-    routes: int = typer.Option(10, help="test routes to evaluate on"),
-    max_steps: int = typer.Option(1500, help="step limit per test route"),
+    routes: int = typer.Option(None, help="test routes to evaluate on (default: the scenario's)"),
+    max_steps: int = typer.Option(None, help="step limit per test route (default: the scenario's)"),
     max_episode_steps: int = typer.Option(None, help="truncate training episodes at this"),
-    progress: bool = typer.Option(True, help="show progress"),
+    progress: bool = PROGRESS,
 ) -> None:
     """The main job (~8 minutes on 2 cores): train, evaluate, report.
 
     A short SAC run with the DriveVLM-RL reward (ground truth) at the CPU profile on
-    town02 (scenarios/quickstart.yaml), then it, the committed reference policy and the
-    autopilot on the town02 test routes; writes the tables and the training curves.
+    town02, then it, the committed reference policy and the autopilot on the test routes
+    (both parts configured in scenarios/quickstart.yaml); writes the tables and the
+    training curves.
     """
+    from drivevlm_sumo.errors import check_keys, read_yaml
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
     from drivevlm_sumo.report import report as make_report
     from drivevlm_sumo.training.config import load_scenario
     from drivevlm_sumo.training.train import train as run_training
 
-    try:
-        cfg = load_scenario(
-            QUICKSTART_SCENARIO, total_steps=total_steps, max_episode_steps=max_episode_steps
+    cfg = load_scenario(
+        QUICKSTART_SCENARIO, total_steps=total_steps, max_episode_steps=max_episode_steps
+    )
+    ev = dict(read_yaml(QUICKSTART_SCENARIO, "scenario").get("evaluate") or {})
+    check_keys(ev, QUICKSTART_EVALUATION, "key", f"{QUICKSTART_SCENARIO} evaluate")
+    ev.update({k: v for k, v in {"routes": routes, "max_steps": max_steps}.items() if v})
+    console.rule(f"1/3 training SAC with the DriveVLM-RL reward for {cfg.total_steps} steps")
+    run_training(cfg, out / "train" / "drivevlm_sac", progress=progress)
+    console.rule("2/3 evaluating it, the reference policy and the autopilot (test routes)")
+    parts = []
+    models = [(str(out / "train" / "drivevlm_sac"), "trained")]
+    if (REFERENCE_RUN / "model.zip").is_file():  # the committed 2-hour policy
+        models.append((str(REFERENCE_RUN), "reference"))
+    models.append(("autopilot", "autopilot"))
+    for model, name in models:
+        _, eps = run_evaluation(
+            model,
+            ev.get("town", cfg.town),
+            ev.get("density", cfg.density),
+            tuple(ev.get("seeds", (0,))),
+            out / "eval" / name,
+            int(ev.get("routes", 10)),
+            int(ev.get("max_steps", 1500)),
+            progress,
         )
-        console.rule(f"1/3 training SAC with the DriveVLM-RL reward for {cfg.total_steps} steps")
-        run_training(cfg, out / "train" / "drivevlm_sac", progress=progress)
-        console.rule("2/3 evaluating it, the reference policy and the autopilot (test routes)")
-        parts = []
-        models = [(str(out / "train" / "drivevlm_sac"), "trained")]
-        if (REFERENCE_RUN / "model.zip").is_file():  # the committed 2-hour policy
-            models.append((str(REFERENCE_RUN), "reference"))
-        models.append(("autopilot", "autopilot"))
-        for model, name in models:
-            _, eps = run_evaluation(
-                model, "town02", "regular", (0,), out / "eval" / name, routes, max_steps, progress
-            )
-            parts.append(eps)
-        console.rule("3/3 report")
-        make_report(out)
-    except ConfigError as exc:
-        _fail(exc)
+        parts.append(eps)
+    console.rule("3/3 report")
+    make_report(out)
     _test_table(pd.concat(parts, ignore_index=True))
     console.print(
         f"tables: {out / 'report'} (report.md), curves: {out / 'report' / 'training_curves.png'}"

@@ -6,11 +6,12 @@ so a generated town is built, stored and reproduced exactly like town01 … town
 
 from __future__ import annotations
 
+import inspect
 import math
 
 import numpy as np
 
-from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.errors import ConfigError, check_keys, unknown_choice
 
 GENERATORS = ("grid", "radial", "random")
 
@@ -141,9 +142,12 @@ def _connected(nodes: dict, roads: list) -> bool:
 
 
 def generate_spec(kind: str, name: str, seed: int = 0, **params) -> dict:
-    """A spec dict from the generator ``kind`` (grid | radial | random)."""
+    """A spec dict from the generator ``kind`` (grid | radial | random). ``params`` that are
+    None take the generator's defaults; one the generator does not take is refused."""
     makers = {"grid": grid_spec, "radial": radial_spec, "random": random_spec}
     if kind not in makers:
         raise unknown_choice("generator", kind, GENERATORS)
     params = {k: v for k, v in params.items() if v is not None}
+    taken = set(inspect.signature(makers[kind]).parameters) - {"name", "seed"}
+    check_keys(params, taken, f"{kind} generator option")
     return makers[kind](name, seed=seed, **params)

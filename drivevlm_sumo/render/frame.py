@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import cv2
@@ -86,3 +87,24 @@ def compose_frame(
         )
     top = np.hstack([bev, np.full((bev.shape[0], 2, 3), 255, np.uint8), cam])
     return np.vstack([top, status_strip(top.shape[1], info, action)])
+
+
+def write_strip(frames: list, path: Path, count: int = 8) -> None:
+    """A row of BEV frames sampled evenly over the run, separated by white bars."""
+    idx = np.linspace(0, len(frames) - 1, min(count, len(frames))).round().astype(int)
+    tiles = []
+    for i in idx:
+        ep, step, img = frames[i]
+        tile = img.copy()
+        cv2.putText(
+            tile,
+            f"ep{ep} t={step}",
+            (4, 14),
+            cv2.FONT_HERSHEY_SIMPLEX,
+            0.4,
+            (255, 255, 255),
+            1,
+            cv2.LINE_AA,
+        )
+        tiles += [tile, np.full((img.shape[0], 4, 3), 255, np.uint8)]
+    cv2.imwrite(str(path), np.hstack(tiles[:-1])[:, :, ::-1])

@@ -14,3 +14,11 @@ train:
   seed: 0
   checkpoint_every: 10000
   name: drivevlm-sac (quick start)
+# then the trained policy, the committed reference policy and the autopilot on the test
+# routes (one seed: a quick look; evaluate --seeds 0,1,2 gives the paper's protocol)
+evaluate:
+  town: town02
+  density: regular
+  seeds: [0]
+  routes: 10
+  max_steps: 1500

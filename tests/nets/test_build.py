@@ -55,6 +55,9 @@ def test_radial_generator_has_a_junction_with_every_arm():
 def test_unknown_generator_is_named():
     with pytest.raises(ConfigError, match="unknown generator 'hexagon'.*grid, radial, random"):
         generate_spec("hexagon", "x")
+    with pytest.raises(ConfigError, match=r"unknown grid generator option\(s\) \['arms'\]"):
+        generate_spec("grid", "x", arms=3)
+    assert generate_spec("grid", "x", arms=None, rows=3)["name"] == "x"  # None: the default
 
 
 def test_malformed_specs_name_the_problem(tmp_path):
