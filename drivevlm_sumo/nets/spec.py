@@ -17,9 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from drivevlm_sumo.errors import ConfigError, check_keys
+from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml
 
 
 @dataclass(frozen=True)
@@ -177,13 +175,7 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
 
 def load_spec(path: str | Path) -> TownSpec:
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ConfigError(f"town spec {str(path)!r} does not exist") from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"town spec {str(path)!r} is not valid YAML: {exc}") from None
-    return parse_spec(data, str(path))
+    return parse_spec(read_yaml(path, "town spec"), str(path))
 
 
 def _arc(center: tuple[float, float], radius: float, a0: float, a1: float) -> list[tuple]:

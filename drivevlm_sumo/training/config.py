@@ -104,6 +104,30 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+# what TrainConfig itself sets on the env, refused in env_kwargs
+ENV_SET_BY_TRAINING = ("town", "density", "reward", "reward_config", "deferred_reward")
+
+
+def check_env_kwargs(env_kwargs: dict[str, Any]) -> None:
+    """A run's ``env_kwargs`` checked when the configuration is built: keys of the env,
+    each config section loaded (config.typed), so a typo fails here and not in an env
+    subprocess."""
+    import inspect
+
+    from drivevlm_sumo.config import EnvConfig
+    from drivevlm_sumo.env import DriveVLMSumoEnv
+
+    if not isinstance(env_kwargs, dict):
+        raise ConfigError(f"TrainConfig.env_kwargs must be a mapping, got {env_kwargs!r}")
+    allowed = set(inspect.signature(DriveVLMSumoEnv.__init__).parameters) - {"self"}
+    allowed -= set(ENV_SET_BY_TRAINING)
+    check_keys(env_kwargs, allowed, "env_kwargs key")
+    sections = {f.name: f for f in fields(EnvConfig)}
+    for key, value in env_kwargs.items():
+        if key in sections and value is not None:
+            typed(sections[key].default_factory, value, key)  # type: ignore[misc]
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """Everything one training run needs; ``algo_kwargs`` override the algorithm defaults."""
@@ -161,6 +185,10 @@ class TrainConfig:
             ):
                 object.__setattr__(self, name, _merge(defaults, getattr(self, name)))
         check_keys(self.features, FEATURE_KEYS, "features option")
+        check_env_kwargs(self.env_kwargs)
+        from drivevlm_sumo.rewards.base import reward_config
+
+        reward_config(self.reward_config)  # a bad constant fails here, not in a worker
         schedule = self.algo_settings()["lr_schedule"]
         if schedule not in ("linear", "constant"):
             raise unknown_choice("lr_schedule", schedule, ("linear", "constant"))

@@ -381,3 +381,16 @@ def test_training_episode_rows_are_the_evaluation_metrics_of_their_steps(tmp_pat
     assert row["CS"] == pytest.approx(25.0)  # mean ego speed over the two impacts
     assert row["termination_reason"] == "collision"
     assert cb.summary()["CR"] == 1.0 and cb.ext_total == 1
+
+
+def test_env_kwargs_and_reward_constants_are_checked_when_the_run_is_configured():
+    with pytest.raises(ConfigError, match=r"unknown env_kwargs key\(s\) \['bevv'\]"):
+        TrainConfig(env_kwargs={"bevv": {}})
+    with pytest.raises(ConfigError, match=r"unknown env_kwargs key\(s\) \['town'\]"):
+        TrainConfig(env_kwargs={"town": "town01"})  # TrainConfig.town sets it
+    with pytest.raises(ConfigError, match=r"unknown termination option\(s\) \['stuck_s'\]"):
+        TrainConfig(profile="cpu", env_kwargs={"termination": {"stuck_s": 60}})
+    with pytest.raises(ConfigError, match=r"unknown reward option\(s\) \['alpa'\]"):
+        TrainConfig(reward_config={"alpa": 1.0})
+    ok = TrainConfig(profile="cpu", env_kwargs={"termination": {"stuck_time_s": 60.0}})
+    assert ok.env_kwargs["termination"] == {"stuck_time_s": 60.0} and "bev" in ok.env_kwargs
