@@ -63,6 +63,16 @@ def resolve_density(density: str | dict[str, int] | TrafficCounts) -> TrafficCou
     raise ConfigError(f"density must be a preset name or a dict of counts, got {density!r}")
 
 
+def density_label(density: str | dict[str, int] | TrafficCounts) -> str:
+    """The one name of a density in tables, file names and infos: the preset's name, or
+    ``custom-`` and every class's count (``custom-vehicle40-pedestrian5-...``)."""
+    if isinstance(density, str):
+        resolve_density(density)
+        return density
+    counts = resolve_density(density).as_dict()
+    return "custom-" + "-".join(f"{k}{v}" for k, v in counts.items())
+
+
 def _check_positive(obj: Any, *names: str) -> None:
     for name in names:
         v = getattr(obj, name)

@@ -28,6 +28,7 @@ from drivevlm_sumo.config import (
     LongTailConfig,
     SimConfig,
     TerminationConfig,
+    density_label,
     resolve_density,
     typed,
 )
@@ -104,7 +105,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.files = town_files(town)
         self.town = self.files.name
         self.counts = resolve_density(density)
-        self.density = density if isinstance(density, str) else "custom"
+        self.density = density_label(density)
         from drivevlm_sumo.rewards import names as reward_names
 
         if reward not in reward_names():

@@ -9,7 +9,6 @@ seed and protocol columns.
 
 from __future__ import annotations
 
-import hashlib
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -18,6 +17,7 @@ from typing import Any
 import pandas as pd
 
 from drivevlm_sumo.atomic import write_text
+from drivevlm_sumo.config import density_label
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.evaluation.metrics import TEST_COLUMNS, format_table, summarize
 from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
@@ -40,11 +40,7 @@ class EvalCell:
 
     def key(self) -> str:
         """A file-name-safe id for the cell."""
-        if isinstance(self.density, str):
-            density = self.density
-        else:  # a dict of counts: a short digest keeps different mixes apart
-            text = json.dumps(self.density, sort_keys=True, default=str)
-            density = "custom" + hashlib.sha1(text.encode()).hexdigest()[:8]
+        density = density_label(self.density)
         return f"{model_label(self.model)}__{self.town}__{density}__s{self.seed}"
 
     def to_dict(self) -> dict[str, Any]:

@@ -13,6 +13,7 @@ import gymnasium as gym
 import pandas as pd
 
 from drivevlm_sumo.atomic import replacing
+from drivevlm_sumo.config import density_label
 from drivevlm_sumo.evaluation.metrics import (
     STEP_COLUMNS,
     episode_metrics,
@@ -62,7 +63,7 @@ def run_job(
             meta = {
                 "episode": ep,
                 "town": job.town,
-                "density": str(job.density),
+                "density": density_label(job.density),
                 "policy": job.policy,
                 "reward": job.reward,
                 "algo": None,

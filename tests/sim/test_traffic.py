@@ -99,6 +99,12 @@ def test_density_presets_and_custom_counts():
     )
     custom = resolve_density({"vehicle": 5, "bicycle": 0})
     assert (custom.vehicle, custom.bicycle, custom.pedestrian) == (5, 0, 20)
+    from drivevlm_sumo.config import density_label
+
+    label = "custom-vehicle5-pedestrian20-motorcycle20-bicycle0"
+    assert density_label({"vehicle": 5, "bicycle": 0}) == label
+    assert density_label({"bicycle": 0, "vehicle": 5}) == label  # one mix, one name
+    assert density_label("dense") == "dense"
     with pytest.raises(ConfigError, match="unknown density 'heavy'.*empty, regular, dense"):
         resolve_density("heavy")
     with pytest.raises(ConfigError, match="unknown traffic class.*'trucks'"):
