@@ -141,7 +141,7 @@ def _drive(
     strip: bool,
     reward: str = "none",
 ) -> pd.DataFrame:
-    from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
+    from drivevlm_sumo.evaluation.runner import DriveJob, run_job
     from drivevlm_sumo.policies import POLICIES
 
     if policy not in POLICIES and not Path(policy).is_dir():
@@ -167,10 +167,8 @@ def _drive(
         env_kwargs=env_kwargs,
     )
     frames: list = []
-    steps, eps = run_job(job, frames=frames if strip else None)
-    out.mkdir(parents=True, exist_ok=True)
-    write_parquet(steps, out / "steps.parquet")
-    write_parquet(eps, out / "episodes.parquet")
+    # episodes land in OUT as they finish; the same command again drives only the rest
+    steps, eps = run_job(job, frames=frames if strip else None, out=out)
     _summary(eps)
     if strip and frames:
         from drivevlm_sumo.render.frame import write_strip
@@ -178,11 +176,21 @@ def _drive(
         path = out / "bev_strip.png"
         write_strip(frames, path)
         console.print(f"BEV strip: {path}")
-    errors = eps[eps["termination_reason"] == "error"]
-    for _, row in errors.iterrows():
-        console.print(f"[red]episode {row['episode']} failed:[/red] {row['error']}")
     console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")
+    _exit_on_failures(eps, out / "episodes.parquet")
     return eps
+
+
+def _exit_on_failures(episodes: pd.DataFrame, where: Path) -> None:
+    """Exit status 1 with one line per failed episode when any failed."""
+    from drivevlm_sumo.evaluation.runner import failures
+
+    failed = failures(episodes)
+    for line in failed:
+        console.print(f"[red]failed[/red] {line}", markup=True, soft_wrap=True)
+    if failed:
+        console.print(f"{len(failed)} of {len(episodes)} episodes failed; details: {where}")
+        raise typer.Exit(1)
 
 
 @app.command()
@@ -396,6 +404,7 @@ def evaluate(
     )
     _test_table(eps)
     console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")
+    _exit_on_failures(eps, out / "episodes.parquet")
 
 
 @app.command()

@@ -159,7 +159,13 @@ class TrainedPolicy:
         if (run_dir / "run.json").is_file():
             algo = json.loads((run_dir / "run.json").read_text()).get("algo", "sac")
         algos: dict[str, Any] = {"sac": SAC, "ppo": PPO}
-        self.model = algos[algo].load(model_file, device="cpu")
+        try:
+            self.model = algos[algo].load(model_file, device="cpu")
+        except Exception as exc:  # a truncated or foreign file
+            raise ConfigError(
+                f"{str(model_file)!r} cannot be loaded as a {algo} model "
+                f"({type(exc).__name__}: {exc}); retrain or restore it"
+            ) from None
 
     def __call__(self, env) -> np.ndarray:
         obs = env.unwrapped._last_obs

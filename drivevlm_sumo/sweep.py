@@ -42,8 +42,8 @@ import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
 from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml, unknown_choice
-from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell, model_stamp
-from drivevlm_sumo.evaluation.runner import write_parquet
+from drivevlm_sumo.evaluation.evaluate import EvalCell, cell_job, evaluate_cell
+from drivevlm_sumo.evaluation.runner import failures, job_inputs, write_parquet
 from drivevlm_sumo.progress import progress_bar
 from drivevlm_sumo.resources import scenario_path
 
@@ -171,10 +171,14 @@ def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
         else:
             spec = dict(cell.spec)
             spec["model"] = _resolve_model(spec["model"], out)
-            status["model_zip"] = model_stamp(spec["model"])
-            steps, episodes = evaluate_cell(EvalCell(**spec), progress=False)
-            write_parquet(steps, folder / "steps.parquet")
-            write_parquet(episodes, folder / "episodes.parquet")
+            # episode by episode into the cell's folder; an earlier partial run resumes
+            _, episodes = evaluate_cell(EvalCell(**spec), progress=False, out=folder)
+            failed = failures(episodes)
+            if failed:
+                raise RuntimeError(
+                    f"{len(failed)} of {len(episodes)} episodes failed (episodes.parquet, "
+                    f"column error); first: {failed[0]}"
+                )
         status.update(status="done", error=None)
     except Exception as exc:
         status.update(
@@ -217,8 +221,14 @@ def _finished(cell: Cell, status: dict[str, Any] | None, out: Path) -> bool:
         cell.spec, sort_keys=True, default=str
     ):
         return False
-    if cell.kind == "evaluate":
-        return status.get("model_zip") == model_stamp(_resolve_model(cell.spec["model"], out))
+    if cell.kind == "evaluate":  # the same inputs: town files, model file, version
+        spec = {**cell.spec, "model": _resolve_model(cell.spec["model"], out)}
+        marker = out / "cells" / cell.id / "job.json"
+        try:
+            kept = json.loads(marker.read_text())
+            return kept == job_inputs(cell_job(EvalCell(**spec)))
+        except (OSError, json.JSONDecodeError, ConfigError):
+            return False
     return True
 
 

@@ -16,7 +16,6 @@ from typing import Any
 
 import pandas as pd
 
-from drivevlm_sumo.atomic import write_text
 from drivevlm_sumo.config import density_label
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.evaluation.metrics import TEST_COLUMNS, format_table, summarize
@@ -62,16 +61,6 @@ def run_model_name(cfg: dict[str, Any]) -> str:
     return f"{cfg.get('reward')}-{cfg.get('algo')}" + ("-nrac" if nrac else "")
 
 
-def model_stamp(model: str) -> list[int] | None:
-    """Size and mtime of a trained run's model.zip (None for a reference policy or a run
-    not trained yet): kept results of a run whose model changed are redone."""
-    path = Path(model) / "model.zip"
-    if model in POLICIES or not path.is_file():
-        return None
-    st = path.stat()
-    return [st.st_size, st.st_mtime_ns]
-
-
 def model_info(model: str) -> dict[str, Any]:
     """Labels and env settings of a model: reference policies have no reward or algo;
     a trained run reports its training reward and algorithm and the env settings it was
@@ -102,8 +91,9 @@ def model_info(model: str) -> dict[str, Any]:
     }
 
 
-def evaluate_cell(cell: EvalCell, progress: bool = True) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The steps and episodes of one cell (env reset seeds ``seed * 1000 + route``)."""
+def cell_job(cell: EvalCell) -> DriveJob:
+    """What one cell drives: the test routes in turn, env reset seeds ``seed * 1000 +
+    route``, a trained run in the env settings it was trained with."""
     info = model_info(cell.model)
     labels = {
         "run": info["run"],
@@ -114,7 +104,7 @@ def evaluate_cell(cell: EvalCell, progress: bool = True) -> tuple[pd.DataFrame, 
         "seed": cell.seed,
         "protocol": cell.protocol,
     }
-    job = DriveJob(
+    return DriveJob(
         policy=cell.model,
         town=cell.town,
         density=cell.density,
@@ -125,9 +115,17 @@ def evaluate_cell(cell: EvalCell, progress: bool = True) -> tuple[pd.DataFrame, 
         env_kwargs=info["env_kwargs"],
         labels=labels,
     )
-    steps, episodes = run_job(job, progress=progress)
+
+
+def evaluate_cell(
+    cell: EvalCell, progress: bool = True, out: Path | None = None
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The steps and episodes of one cell. ``out``: the cell's folder, written episode by
+    episode and resumed (runner.run_job)."""
+    job = cell_job(cell)
+    steps, episodes = run_job(job, progress=progress, out=out)
     for key in ("run", "seed", "town", "density", "protocol"):
-        steps[key] = episodes[key].iloc[0] if len(episodes) else labels.get(key)
+        steps[key] = episodes[key].iloc[0] if len(episodes) else job.labels.get(key)
     return steps, episodes
 
 
@@ -143,10 +141,10 @@ def evaluate(
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Every seed's cell in turn; returns (steps, episodes).
 
-    With ``out``, each seed's results are kept under ``out/cells/<cell>/`` as soon as it is
-    done (parquet files, then ``cell.json``, atomically), so a re-run after an
-    interruption skips the seeds already evaluated with the same settings; the combined
-    ``steps.parquet`` and ``episodes.parquet`` are written at the end.
+    With ``out``, each seed's episodes are kept under ``out/cells/<cell>/`` as each one
+    finishes (atomically), so a re-run after an interruption drives only the episodes not
+    yet done (or failed) with the same inputs; the combined ``steps.parquet`` and
+    ``episodes.parquet`` are written at the end.
     """
     if not seeds:
         raise ConfigError("evaluate needs at least one seed")
@@ -166,21 +164,10 @@ def evaluate(
 def _cached_cell(
     cell: EvalCell, out: Path | None, progress: bool
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    if out is None:
-        return evaluate_cell(cell, progress)
-    folder = out / "cells" / cell.key()
-    marker = folder / "cell.json"
-    stamp = {**cell.to_dict(), "model_zip": model_stamp(cell.model)}
-    settings = json.dumps(stamp, sort_keys=True, default=str)
-    if marker.is_file() and marker.read_text() == settings:
-        return pd.read_parquet(folder / "steps.parquet"), pd.read_parquet(
-            folder / "episodes.parquet"
-        )
-    steps, eps = evaluate_cell(cell, progress)
-    write_parquet(steps, folder / "steps.parquet")
-    write_parquet(eps, folder / "episodes.parquet")
-    write_text(marker, settings)
-    return steps, eps
+    """A cell run in its own folder: episodes kept from an earlier run with the same
+    inputs (settings, town files, model file, package version) are reused, failed ones
+    redone."""
+    return evaluate_cell(cell, progress, None if out is None else out / "cells" / cell.key())
 
 
 def summary_markdown(episodes: pd.DataFrame, by: tuple[str, ...] = ("model",)) -> str:

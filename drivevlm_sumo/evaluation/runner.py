@@ -1,19 +1,24 @@
-"""Run a policy for episodes and keep every step: the engine behind ``drive`` and
-``quickstart``. Results are written atomically; an episode that fails is recorded with
-termination reason ``error`` and its message, not dropped."""
+"""Run a policy for episodes and keep every step: the engine behind ``drive``,
+``evaluate`` and the sweeps. A configuration error stops the job at once; an episode that
+fails at run time is recorded with termination reason ``error`` and its message, not
+dropped. With an output folder, episodes are written as they finish (atomically), and a
+re-run with the same inputs resumes after them, redoing the failed ones."""
 
 from __future__ import annotations
 
+import hashlib
+import json
 import traceback
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import pandas as pd
 
-from drivevlm_sumo.atomic import replacing
+from drivevlm_sumo.atomic import replacing, write_json
 from drivevlm_sumo.config import density_label
+from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.evaluation.metrics import (
     STEP_COLUMNS,
     episode_metrics,
@@ -40,25 +45,94 @@ class DriveJob:
     labels: dict = field(default_factory=dict)  # episode columns to set (run, algo, seed, ...)
 
 
+def job_inputs(job: DriveJob) -> dict[str, Any]:
+    """Everything a job's results depend on: its settings, the town's files, the trained
+    model's file and the package version. Kept results are reused only when all match."""
+    from drivevlm_sumo import __version__
+    from drivevlm_sumo.nets.registry import town_files
+
+    files = town_files(job.town)
+    digest = hashlib.sha1()
+    for path in (files.net, files.spawn_points, files.routes):
+        digest.update(path.read_bytes() if path.is_file() else b"-")
+    model = Path(job.policy) / "model.zip"
+    model_stamp = None
+    if model.is_file():
+        st = model.stat()
+        model_stamp = [st.st_size, st.st_mtime_ns]
+    return {
+        "job": json.loads(json.dumps(asdict(job), sort_keys=True, default=str)),
+        "town_files": digest.hexdigest(),
+        "model_zip": model_stamp,
+        "version": __version__,
+    }
+
+
+def _kept(out: Path, inputs: dict[str, Any]) -> tuple[list[dict], list[dict]]:
+    """The steps and episodes a previous run with the same inputs left in ``out`` (failed
+    episodes dropped: they are redone); anything else there is removed, so that no earlier
+    run's files look current."""
+    marker, steps_file, eps_file = out / "job.json", out / "steps.parquet", out / "episodes.parquet"
+    same = False
+    if marker.is_file():
+        try:
+            same = json.loads(marker.read_text()) == inputs
+        except json.JSONDecodeError:
+            same = False
+    if same and eps_file.is_file() and steps_file.is_file():
+        eps = pd.read_parquet(eps_file)
+        eps = eps[eps["termination_reason"] != "error"]
+        steps = pd.read_parquet(steps_file)
+        steps = steps[steps["episode"].isin(eps["episode"])]
+        return steps.to_dict("records"), eps.to_dict("records")
+    for path in (steps_file, eps_file, marker):
+        path.unlink(missing_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
+    write_json(marker, inputs)
+    return [], []
+
+
+def _frames(rows: list[dict], episodes: list[dict]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    steps_df = pd.DataFrame(
+        rows, columns=list(STEP_COLUMNS) + sorted({k for r in rows for k in r} - set(STEP_COLUMNS))
+    )
+    eps = pd.DataFrame(episodes)
+    if len(eps):
+        eps = eps.sort_values("episode", kind="stable").reset_index(drop=True)
+        steps_df = steps_df.sort_values(["episode", "step"], kind="stable").reset_index(drop=True)
+        eps = with_collision_intervals(eps)
+    return steps_df, eps
+
+
 def run_job(
     job: DriveJob,
     frames: list | None = None,
     progress: bool = True,
+    out: Path | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Drive ``job.episodes`` episodes; returns (steps, episodes) DataFrames.
 
-    ``frames``, if given, collects (episode, step, BEV image) every 25 steps.
+    ``frames``, if given, collects (episode, step, BEV image) every 25 steps. ``out``: the
+    folder where ``steps.parquet`` and ``episodes.parquet`` grow episode by episode
+    (``job.json`` holds the inputs they belong to); episodes already there with the same
+    inputs are not driven again.
     """
     rows: list[dict] = []
     episodes: list[dict] = []
+    if out is not None:
+        rows, episodes = _kept(out, job_inputs(job))
+    done = {int(e["episode"]) for e in episodes}
     route_for = (lambda k: "random") if job.routes == "random" else (lambda k: k % 10)
     bar = progress_bar(progress, "{task.fields[rate]:>7.0f} steps/s")
     with bar:
         name = job.labels.get("run", job.policy)
         task = bar.add_task(f"{name} on {job.town}", total=job.episodes, rate=0.0)
+        bar.update(task, advance=len(done))
         steps_done, t_start = 0, _now()
         policy = None
         for ep in range(job.episodes):
+            if ep in done:
+                continue
             route = route_for(ep)
             meta = {
                 "episode": ep,
@@ -97,6 +171,8 @@ def run_job(
                     if terminated or truncated:
                         break
                 meta.update(episode_metrics(pd.DataFrame(ep_rows)), error=None)
+            except ConfigError:  # a bad setting fails every episode alike: stop now
+                raise
             except Exception as exc:  # recorded, not dropped: a sweep must see its failures
                 meta.update(episode_metrics(pd.DataFrame(ep_rows, columns=STEP_COLUMNS)))
                 meta.update(
@@ -109,11 +185,22 @@ def run_job(
             rows.extend(ep_rows)
             episodes.append(meta)
             steps_done += len(ep_rows)
+            if out is not None:  # the finished episode is on disk before the next begins
+                steps_df, eps_df = _frames(rows, episodes)
+                write_parquet(steps_df, out / "steps.parquet")
+                write_parquet(eps_df, out / "episodes.parquet")
             bar.update(task, advance=1, rate=steps_done / max(_now() - t_start, 1e-9))
-    steps_df = pd.DataFrame(
-        rows, columns=list(STEP_COLUMNS) + sorted({k for r in rows for k in r} - set(STEP_COLUMNS))
-    )
-    return steps_df, with_collision_intervals(pd.DataFrame(episodes))
+    return _frames(rows, episodes)
+
+
+def failures(episodes: pd.DataFrame) -> list[str]:
+    """One line per failed episode: its number and the first line of its error."""
+    if "termination_reason" not in episodes or "error" not in episodes:
+        return []
+    bad = episodes[episodes["termination_reason"] == "error"]
+    return [
+        f"episode {int(r['episode'])}: {str(r['error']).splitlines()[0]}" for _, r in bad.iterrows()
+    ]
 
 
 def _now() -> float:
