@@ -315,7 +315,10 @@ class AnnotatedReplayBuffer(_Attached, DictReplayBuffer):
         if rows < self.buffer_size:
 
             def grow(arr: np.ndarray, fill: Any = 0) -> np.ndarray:
-                full = np.full((self.buffer_size, *arr.shape[1:]), fill, dtype=arr.dtype)
+                # np.zeros leaves the unfilled rows unallocated until written (np.full would
+                # touch the whole allocation: 15.8 GB on resuming a run of 1 207 steps)
+                shape = (self.buffer_size, *arr.shape[1:])
+                full = np.zeros(shape, arr.dtype) if fill == 0 else np.full(shape, fill, arr.dtype)
                 full[:rows] = arr
                 return full
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import re
+import warnings
 from collections import deque
 from functools import partial
 from pathlib import Path
@@ -21,7 +22,7 @@ import numpy as np
 import pandas as pd
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
-from stable_baselines3.common.logger import configure
+from stable_baselines3.common.logger import KVWriter, configure, filter_excluded_keys
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
@@ -89,16 +90,89 @@ def algo_class(cfg: TrainConfig) -> Any:
     return ALGO_CLASSES[cfg.algo]
 
 
-def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
+def checkpoint_files(run_dir: Path) -> list[tuple[Path, int]]:
+    """A run's checkpoints (model file, env steps), newest first."""
     found = []
     for p in (run_dir / "checkpoints").glob("model_*_steps.zip"):
         m = CHECKPOINT_RE.search(p.name)
         if m:
             found.append((int(m.group(1)), p))
-    if not found:
-        return None
-    steps, path = max(found)
-    return path, steps
+    return [(path, steps) for steps, path in sorted(found, reverse=True)]
+
+
+def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
+    found = checkpoint_files(run_dir)
+    return found[0] if found else None
+
+
+def resume(algo, cfg: TrainConfig, env, run_dir: Path):
+    """The model of the newest checkpoint that loads whole (SAC: with its replay buffer),
+    and its step; a corrupt or incomplete newer one is passed over with a warning naming
+    the file. None when the run has no checkpoint yet."""
+    found = checkpoint_files(run_dir)
+    for path, steps in found:
+        buffer = run_dir / "checkpoints" / f"model_replay_buffer_{steps}_steps.pkl"
+        if cfg.algo == "sac" and not buffer.is_file():
+            warnings.warn(f"{buffer} is missing: trying the checkpoint before", stacklevel=2)
+            continue
+        try:
+            model = algo.load(path, env=env, device=cfg.device)
+        except Exception as exc:
+            warnings.warn(f"{path} cannot be loaded ({exc!r}): trying the one before", stacklevel=2)
+            continue
+        if cfg.algo == "sac":
+            try:
+                model.load_replay_buffer(buffer)
+            except Exception as exc:
+                warnings.warn(
+                    f"{buffer} cannot be loaded ({exc!r}): trying the checkpoint before",
+                    stacklevel=2,
+                )
+                continue
+        return model, steps
+    if found:
+        raise ConfigError(
+            f"no checkpoint of {run_dir} loads whole (newest: {found[0][0]}); "
+            "delete the run folder's checkpoints/ to start again"
+        )
+    return None
+
+
+def trim_logs(run_dir: Path, steps: int) -> None:
+    """Before a resumed run logs again: its logs lose the rows past the checkpoint's step
+    (they are trained again), keep all the others."""
+    for name, column in (
+        ("training_episodes.csv", "total_steps"),
+        ("progress.csv", "time/total_timesteps"),
+    ):
+        path = run_dir / name
+        if not path.is_file() or path.stat().st_size == 0:
+            continue
+        log = pd.read_csv(path, on_bad_lines="skip")
+        if column in log:
+            log = log[pd.to_numeric(log[column], errors="coerce") <= steps]
+        with replacing(path) as tmp:
+            log.to_csv(tmp, index=False)
+
+
+class ResumableCSV(KVWriter):
+    """progress.csv that a resumed run continues instead of overwriting (SB3's CSV writer
+    truncates the file): the rows so far plus each new one, rewritten atomically."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.rows: list[dict[str, Any]] = []
+        if path.is_file() and path.stat().st_size > 0:
+            self.rows = pd.read_csv(path, on_bad_lines="skip").to_dict("records")
+
+    def write(self, key_values, key_excluded, step: int = 0) -> None:
+        values = filter_excluded_keys(key_values, key_excluded, "csv")
+        self.rows.append({k: v for k, v in values.items() if isinstance(v, int | float | str)})
+        with replacing(self.path) as tmp:
+            pd.DataFrame(self.rows).to_csv(tmp, index=False)
+
+    def close(self) -> None:
+        pass
 
 
 class AtomicCheckpoint(BaseCallback):
@@ -307,16 +381,17 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     write_text(saved, json.dumps(cfg.to_dict(), indent=1, default=str))
     env = make_vec_env(cfg)
     algo = algo_class(cfg)
-    found = latest_checkpoint(run_dir)
+    found = resume(algo, cfg, env, run_dir)
     if found is not None:
-        path, steps = found
-        model = algo.load(path, env=env, device=cfg.device)
-        buffer = run_dir / "checkpoints" / f"model_replay_buffer_{steps}_steps.pkl"
-        if cfg.algo == "sac" and buffer.exists():
-            model.load_replay_buffer(buffer)
+        model, steps = found
+        trim_logs(run_dir, steps)
     else:
         model = build_model(cfg, env, run_dir)
-    model.set_logger(configure(str(run_dir), ["csv", "tensorboard"]))
+        for name in ("progress.csv", "training_episodes.csv"):  # a run killed before
+            (run_dir / name).unlink(missing_ok=True)  # its first checkpoint starts over
+    logger = configure(str(run_dir), ["tensorboard"])
+    logger.output_formats.append(ResumableCSV(run_dir / "progress.csv"))
+    model.set_logger(logger)
     annotator = attach_annotator(model, cfg, env)
     remaining = cfg.total_steps - model.num_timesteps
     metrics = TrainingMetrics(cfg.n_envs, annotator, run_dir / "training_episodes.csv")
@@ -344,6 +419,7 @@ def _learn(model, cfg, run_dir, remaining, resumed, checkpoints, metrics, progre
             log_interval=1 if cfg.algo == "ppo" else max(cfg.log_every // 1000, 1),
         )
         metrics.record()
+        model.logger.record("time/total_timesteps", model.num_timesteps)
         model.logger.dump(model.num_timesteps)
         newest = latest_checkpoint(run_dir)
         if newest is None or newest[1] != model.num_timesteps:

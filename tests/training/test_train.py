@@ -138,6 +138,10 @@ def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):
         proc.wait()
     _, reached = latest_checkpoint(out)
     before = {p.name: p.stat().st_mtime_ns for p in (out / "checkpoints").glob("model_*.zip")}
+    logged = pd.read_csv(out / "progress.csv")
+    logged = logged[logged["time/total_timesteps"] <= reached]
+    episodes = pd.read_csv(out / "training_episodes.csv", on_bad_lines="skip")
+    episodes = episodes[episodes["total_steps"] <= reached]
     # start it again, asking for 60 steps more than the checkpoint holds
     cfg = load_scenario(
         SCENARIOS / "tirl_sac.yaml",
@@ -158,6 +162,69 @@ def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):
     assert all(after[name] == mtime for name, mtime in before.items())
     new_steps = {int(n.split("_")[1]) for n in set(after) - set(before)}
     assert new_steps and min(new_steps) > reached and max(new_steps) == model.num_timesteps
+    # the logs continue: every row up to the checkpoint kept, nothing after it twice
+    progress = pd.read_csv(out / "progress.csv")
+    steps = progress["time/total_timesteps"]
+    assert steps.is_monotonic_increasing and steps.iloc[-1] >= reached + 60
+    kept = progress[steps <= reached]
+    assert list(kept["time/total_timesteps"]) == list(logged["time/total_timesteps"])
+    log = pd.read_csv(out / "training_episodes.csv")
+    assert log["total_steps"].is_monotonic_increasing
+    assert list(log[log["total_steps"] <= reached]["total_steps"]) == list(episodes["total_steps"])
+
+
+def _small_sac_run(tmp_path, total):
+    from dataclasses import replace
+
+    cfg = load_scenario(
+        SCENARIOS / "tirl_sac.yaml",
+        density="empty",
+        total_steps=total,
+        checkpoint_every=60,
+        max_episode_steps=80,
+    )
+    return train(replace(cfg, algo_kwargs=SMALL_SAC), tmp_path, progress=False)
+
+
+def test_a_corrupt_or_incomplete_newest_checkpoint_falls_back_to_the_one_before(tmp_path):
+    _small_sac_run(tmp_path, 180)
+    ckpt = tmp_path / "checkpoints"
+    assert latest_checkpoint(tmp_path)[1] == 192  # SAC collects 16 steps at a time
+    (ckpt / "model_192_steps.zip").write_bytes(b"PK\x03\x04 torn")
+    with pytest.warns(UserWarning, match="model_192_steps.zip cannot be loaded"):
+        model = _small_sac_run(tmp_path, 240)
+    assert 240 <= model.num_timesteps < 240 + 16  # from the 128-step checkpoint on
+    newest = latest_checkpoint(tmp_path)[1]
+    (ckpt / f"model_replay_buffer_{newest}_steps.pkl").unlink()
+    with pytest.warns(UserWarning, match=f"model_replay_buffer_{newest}_steps.pkl is missing"):
+        model = _small_sac_run(tmp_path, 300)
+    assert model.num_timesteps >= 300
+
+
+def test_a_resumed_buffer_allocates_only_its_filled_rows():
+    import pickle
+
+    import psutil
+    from gymnasium import spaces
+
+    from drivevlm_sumo.training.annotation import AnnotatedReplayBuffer
+
+    obs = spaces.Dict({"bev": spaces.Box(0, 255, (64, 64, 3), np.uint8)})
+    act = spaces.Box(-1.0, 1.0, (2,), np.float32)
+    buf = AnnotatedReplayBuffer(40_000, obs, act, "cpu")  # 490 MB of BEVs when full
+    buf.observations["bev"][:500] = 7
+    buf.pos = 499
+    blob = pickle.dumps(buf)
+    del buf
+    proc = psutil.Process()
+    rss0 = proc.memory_info().rss
+    back = pickle.loads(blob)
+    grown = proc.memory_info().rss - rss0
+    assert back.observations["bev"].shape[0] == 40_000
+    assert (back.observations["bev"][:500] == 7).all() and (
+        back.observations["bev"][500:] == 0
+    ).all()
+    assert grown < 60e6, f"resume touched {grown / 1e6:.0f} MB"
 
 
 def test_every_scenario_file_loads():
