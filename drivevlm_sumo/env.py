@@ -32,7 +32,7 @@ from drivevlm_sumo.config import (
     resolve_density,
     typed,
 )
-from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.errors import ConfigError, SimulationError, unknown_choice
 from drivevlm_sumo.nets.geometry import road_network
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.nets.surfaces import surface_map
@@ -267,6 +267,16 @@ class DriveVLMSumoEnv(gym.Env):
         steer, throttle = validate_action(action)
         if self.snapshot is None:
             raise RuntimeError("call reset() before step()")
+        try:
+            return self._step(steer, throttle)
+        except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
+            self.snapshot = None  # no step until reset() has started a new simulation
+            raise SimulationError(
+                f"SUMO failed at step {self.step_count + 1} of this episode "
+                f"({type(exc).__name__}: {exc}); env.reset() starts a new simulation"
+            ) from exc
+
+    def _step(self, steer: float, throttle: float):
         self._last_action = (steer, throttle)
         dt = self.cfg.sim.step_length_s
         tm = self.timings

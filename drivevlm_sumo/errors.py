@@ -11,6 +11,10 @@ class ConfigError(ValueError):
     """A bad configuration value, scenario file, town or network."""
 
 
+class SimulationError(RuntimeError):
+    """SUMO failed inside an env step; ``reset()`` starts a new simulation."""
+
+
 def unknown_choice(kind: str, value: object, allowed: Iterable[object]) -> ConfigError:
     """The standard error for a name that is not in a registry."""
     return ConfigError(f"unknown {kind} {value!r}; allowed: {', '.join(map(str, allowed))}")

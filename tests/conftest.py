@@ -1,4 +1,5 @@
-"""Shared fixtures: every env a test makes is closed afterwards (one SUMO per process)."""
+"""Shared fixtures: every env a test makes is closed afterwards, and the one before it is
+closed when it makes the next (libsumo: one open simulation per process)."""
 
 from __future__ import annotations
 
@@ -18,6 +19,8 @@ def make_env():
     made = []
 
     def _make(**kwargs):
+        for earlier in made:
+            earlier.close()
         env = gym.make("DriveVLMSumo-v0", **kwargs)
         made.append(env)
         return env

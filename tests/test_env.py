@@ -142,3 +142,43 @@ def test_bad_actions_are_named_by_step(make_env, action, match):
     env.reset(seed=0)
     with pytest.raises(ConfigError, match=match):
         env.unwrapped.step(np.array(action))
+
+
+def test_a_second_open_env_in_the_process_is_refused_and_allowed_once_the_first_closes():
+    from drivevlm_sumo.env import make_env as build
+
+    a = build(town="town02", density="empty")
+    b = build(town="town01", density="empty")
+    try:
+        a.reset(seed=0)
+        with pytest.raises(ConfigError, match="another DriveVLMSumoEnv.*subprocesses"):
+            b.reset(seed=0)
+        pose = a.step([0.0, 0.5])[4]["ego_pose"]  # A is untouched by B's attempt
+        assert a.step([0.0, 0.5])[4]["ego_pose"] != pose
+        a.close()
+        b.reset(seed=0)
+        assert b.unwrapped.town == "town01" and b.step([0.0, 0.0])[4]["step"] == 1
+    finally:
+        a.close()
+        b.close()
+
+
+def test_a_sumo_fault_inside_a_step_is_one_error_that_says_reset_recovers():
+    import libsumo
+
+    from drivevlm_sumo.env import make_env as build
+    from drivevlm_sumo.errors import SimulationError
+
+    env = build(town="town02", density="regular")
+    try:
+        env.reset(seed=3)
+        env.step([0.0, 0.5])
+        libsumo.close()  # the simulation dies under the env
+        with pytest.raises(SimulationError, match=r"SUMO failed at step 2.*reset\(\) starts"):
+            env.step([0.0, 0.5])
+        with pytest.raises(RuntimeError, match="call reset"):
+            env.step([0.0, 0.5])
+        env.reset(seed=3)
+        assert env.step([0.0, 0.5])[4]["step"] == 1
+    finally:
+        env.close()

@@ -8,6 +8,7 @@ from pathlib import Path
 import libsumo
 
 from drivevlm_sumo.config import SimConfig
+from drivevlm_sumo.errors import ConfigError
 
 VTYPES = Path(__file__).with_name("vtypes.add.xml")
 _active: SumoSession | None = None
@@ -54,8 +55,8 @@ def sumo_args(net: Path, seed: int, sim: SimConfig) -> list[str]:
 class SumoSession:
     """Owns the process's libsumo simulation.
 
-    libsumo allows one simulation per process, so a second session in the same process
-    takes it over; parallel environments must run in subprocesses.
+    libsumo allows one simulation per process: a second session is refused while the first
+    is open; parallel environments run in subprocesses.
     """
 
     def __init__(self, net: Path, sim: SimConfig):
@@ -64,11 +65,16 @@ class SumoSession:
         self.running = False
 
     def load(self, seed: int) -> None:
-        """Start, or reload for a new episode, with ``seed``; clears all actors."""
+        """Start, or reload for a new episode, with ``seed``; clears all actors. Refused
+        while another session of this process still holds the simulation."""
         global _active
         args = sumo_args(self.net, seed, self.sim)
-        if _active is not None and _active is not self:
-            _active.running = False
+        if _active is not None and _active is not self and _active.running:
+            raise ConfigError(
+                "another DriveVLMSumoEnv in this process holds the SUMO simulation (libsumo "
+                "runs one per process): close it first, or run parallel envs in subprocesses "
+                "(SB3's SubprocVecEnv, train --n-envs)"
+            )
         if libsumo.isLoaded():
             libsumo.load(args[1:])
         else:
