@@ -12,13 +12,14 @@ from dataclasses import dataclass, field, fields, is_dataclass
 from typing import Any, get_args, get_origin, get_type_hints
 
 from drivevlm_sumo.actors import NAMES, TRAFFIC_CLASSES
+from drivevlm_sumo.checked import Checked
 from drivevlm_sumo.errors import ConfigError, check_keys, unknown_choice
 
 ACTOR_CLASSES = TRAFFIC_CLASSES  # the classes a density counts (actors.py has all)
 
 
 @dataclass(frozen=True)
-class TrafficCounts:
+class TrafficCounts(Checked):
     """Target population of each class, kept constant during an episode."""
 
     vehicle: int = 20
@@ -27,6 +28,7 @@ class TrafficCounts:
     bicycle: int = 20
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         for f in fields(self):
             v = getattr(self, f.name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 0 or v > 500:
@@ -81,7 +83,7 @@ def _check_positive(obj: Any, *names: str) -> None:
 
 
 @dataclass(frozen=True)
-class EgoConfig:
+class EgoConfig(Checked):
     """Kinematic bicycle model of the ego with physical limits (README Simulation: Ego)."""
 
     length_m: float = 4.6
@@ -104,6 +106,7 @@ class EgoConfig:
     max_speed_kmh: float = 120.0
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         _check_positive(
             self,
             "length_m",
@@ -120,7 +123,7 @@ class EgoConfig:
 
 
 @dataclass(frozen=True)
-class BEVConfig:
+class BEVConfig(Checked):
     """Bird's-eye view raster: ego-centred, heading-up (the paper's §4.1.1 BEV)."""
 
     size: int = 224
@@ -131,6 +134,7 @@ class BEVConfig:
     forward_view: float = 0.5
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         if not isinstance(self.size, int) or not 32 <= self.size <= 2048:
             raise ConfigError(f"BEVConfig.size={self.size!r} must be an integer in 32..2048")
         _check_positive(self, "pixels_per_m")
@@ -139,7 +143,7 @@ class BEVConfig:
 
 
 @dataclass(frozen=True)
-class CameraConfig:
+class CameraConfig(Checked):
     """Pseudo front camera: a pinhole camera at the driver's position (README: Camera)."""
 
     width: int = 224
@@ -152,6 +156,7 @@ class CameraConfig:
     near_m: float = 0.3  # near clipping plane
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         for name in ("width", "height"):
             v = getattr(self, name)
             if not isinstance(v, int) or not 16 <= v <= 2048:
@@ -164,7 +169,7 @@ class CameraConfig:
 
 
 @dataclass(frozen=True)
-class TerminationConfig:
+class TerminationConfig(Checked):
     """When an episode ends (§4.1.4)."""
 
     stuck_speed_kmh: float = 1.0
@@ -181,6 +186,7 @@ class TerminationConfig:
     sidewalk_collision: bool = False
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         _check_positive(self, "stuck_time_s", "max_lateral_m", "max_distance_m")
         bad = [c for c in self.collision_ends_episode if c not in (*NAMES, "static")]
         if bad:
@@ -197,7 +203,7 @@ class TerminationConfig:
 
 
 @dataclass(frozen=True)
-class SimConfig:
+class SimConfig(Checked):
     """SUMO options of one simulation."""
 
     step_length_s: float = 0.1
@@ -220,6 +226,7 @@ class SimConfig:
     yield_margin_m: float = 0.3  # its path's half-width beyond its own
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         _check_positive(
             self,
             "step_length_s",
@@ -249,7 +256,7 @@ class SimConfig:
 
 
 @dataclass(frozen=True)
-class LongTailConfig:
+class LongTailConfig(Checked):
     """Rare, high-risk events ahead of the ego (sim/longtail.py), each at a rate per km the
     ego drives; all off (0) by default."""
 
@@ -260,6 +267,7 @@ class LongTailConfig:
     cut_in_gap_m: float = 4.0  # the gap a motorcycle cuts into, ahead of the ego's front
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         for name in ("step_out_per_km", "cut_in_per_km", "animal_per_km"):
             v = getattr(self, name)
             if not isinstance(v, int | float) or not math.isfinite(v) or not 0 <= v <= 1000:
@@ -282,7 +290,7 @@ LONGTAIL_PRESET = LongTailConfig(step_out_per_km=5.0, cut_in_per_km=5.0, animal_
 
 
 @dataclass(frozen=True)
-class EnvConfig:
+class EnvConfig(Checked):
     """Everything ``gym.make("DriveVLMSumo-v0", ...)`` accepts besides town and density."""
 
     ego: EgoConfig = field(default_factory=EgoConfig)

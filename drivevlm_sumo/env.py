@@ -34,6 +34,7 @@ from drivevlm_sumo.config import (
 )
 from drivevlm_sumo.errors import ConfigError, SimulationError, unknown_choice
 from drivevlm_sumo.nets.geometry import road_network
+from drivevlm_sumo.nets.points import check_points
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.nets.surfaces import surface_map
 from drivevlm_sumo.render.bev import BEVRenderer
@@ -141,6 +142,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.network = road_network(self.files.net)
         self.points = self.files.load_points()
         self.routes = self.files.load_routes()
+        check_points(self.files.spawn_points, self.points, self.routes, self.network)
         if route != "random":
             if (
                 isinstance(route, bool)

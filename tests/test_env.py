@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import gymnasium as gym
 import libsumo
 import numpy as np
@@ -182,3 +184,52 @@ def test_a_sumo_fault_inside_a_step_is_one_error_that_says_reset_recovers():
         assert env.step([0.0, 0.5])[4]["step"] == 1
     finally:
         env.close()
+
+
+def test_values_that_used_to_slip_through_are_named_at_construction(tmp_path):
+    from drivevlm_sumo.config import EgoConfig, LongTailConfig
+    from drivevlm_sumo.env import make_env as build
+    from drivevlm_sumo.rewards import make_reward
+    from drivevlm_sumo.sim.ego import validate_action
+    from drivevlm_sumo.training.config import TrainConfig, load_scenario
+
+    cases = [
+        (lambda: build(town="town02", bev=5), "bev must be a mapping of BEVConfig fields"),
+        (lambda: make_reward("drivevlm", {"alpha": "x"}), r"RewardConfig.alpha='x' must be"),
+        (lambda: make_reward("drivevlm", {"alpha": math.nan}), "alpha=nan must be a finite"),
+        (lambda: make_reward("drivevlm", {"penalty": "x"}), "penalty='x' must be a finite"),
+        (lambda: EgoConfig(max_accel=math.inf), "max_accel=inf must be a finite number"),
+        (lambda: LongTailConfig(ahead_m=[3, "x"]), "ahead_m=.*must be a list"),
+        (lambda: TrainConfig(algo_kwargs={"batch_size": "abc"}), "batch_size='abc' must be an"),
+        (lambda: TrainConfig(features={"bev_dim": -3}), "bev_dim=-3 must be an integer >= 0"),
+        (lambda: validate_action([True, 0.0]), "action must be 2 numbers"),
+        (lambda: validate_action(np.array([1j, 0.0])), "action must be 2 numbers"),
+    ]
+    for make, message in cases:
+        with pytest.raises(ConfigError, match=message):
+            make()
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("")
+    with pytest.raises(ConfigError, match="is empty"):
+        load_scenario(empty)
+
+
+def test_spawn_points_that_do_not_fit_the_net_are_refused(tmp_path):
+    import json
+    import shutil
+
+    from drivevlm_sumo.env import DriveVLMSumoEnv
+    from drivevlm_sumo.nets.registry import town_files
+
+    files = town_files("town02")
+    net = tmp_path / "town02.net.xml"
+    shutil.copy(files.net, net)
+    shutil.copy(files.routes, tmp_path / "routes.json")
+    (tmp_path / "spawn_points.json").write_text("[]")
+    with pytest.raises(ConfigError, match="holds no spawn points"):
+        DriveVLMSumoEnv(town=str(net))
+    points = json.loads(files.spawn_points.read_text())
+    points[3]["lane"] = "nowhere_0"
+    (tmp_path / "spawn_points.json").write_text(json.dumps(points))
+    with pytest.raises(ConfigError, match=r"point 3 is on lane 'nowhere_0'"):
+        DriveVLMSumoEnv(town=str(net))

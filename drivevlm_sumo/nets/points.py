@@ -167,6 +167,31 @@ def load_points(path: Path) -> list[SpawnPoint]:
         raise ConfigError(f"spawn-point file {str(path)!r} is malformed: {exc}") from None
 
 
+def check_points(path: Path, points: list[SpawnPoint], routes: list[EvalRoute], network) -> None:
+    """Spawn points and routes that fit the network, or a ConfigError naming the file and
+    the first point or route that does not (an empty file, a lane or edge the net lacks)."""
+    if not points:
+        raise ConfigError(
+            f"spawn-point file {str(path)!r} holds no spawn points; "
+            "run `drivevlm-sumo make-nets` to rebuild it"
+        )
+    net = network.net
+    for i, p in enumerate(points):
+        lanes = {ln.getID() for ln in net.getEdge(p.edge).getLanes()} if net.hasEdge(p.edge) else ()
+        if p.lane not in lanes:
+            raise ConfigError(
+                f"spawn-point file {str(path)!r}: point {i} is on lane {p.lane!r}, which "
+                f"{network.path.name} lacks; rebuild it with `drivevlm-sumo make-nets`"
+            )
+    for i, r in enumerate(routes):
+        bad = [e for e in r.edges if not net.hasEdge(e)]
+        if bad or not 0 <= r.start < len(points) or not 0 <= r.end < len(points):
+            raise ConfigError(
+                f"route {i} does not fit the network and its spawn points "
+                f"(unknown edges {bad[:3]}, start {r.start}, end {r.end}); rebuild with make-nets"
+            )
+
+
 def load_routes(path: Path) -> list[EvalRoute]:
     try:
         raw = json.loads(Path(path).read_text())

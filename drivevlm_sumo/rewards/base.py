@@ -6,6 +6,7 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import Any
 
+from drivevlm_sumo.checked import Checked
 from drivevlm_sumo.config import typed
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.rewards.baseline_config import (
@@ -35,7 +36,7 @@ TERMINAL_FAILURES = ("collision", "off_lane", "stuck")
 
 
 @dataclass(frozen=True)
-class SemanticConfig:
+class SemanticConfig(Checked):
     """Which back end answers each semantic question, and their settings."""
 
     similarity: str = "groundtruth"  # image-text similarity: groundtruth | openclip
@@ -55,6 +56,7 @@ class SemanticConfig:
     yolo_weights: str | None = None  # a local ultralytics .pt file
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         for name, allowed in (
             ("similarity", SIMILARITY_BACKENDS),
             ("detector", DETECTOR_BACKENDS),
@@ -90,7 +92,7 @@ class SemanticConfig:
 
 
 @dataclass(frozen=True)
-class RewardConfig:
+class RewardConfig(Checked):
     """Every constant of the semantic rewards, with the paper's or reference code's values.
 
     alpha, beta: Eq. 2 and 6 weights; theta_min/max: Eq. 9 bounds; shaping: Eq. 10;
@@ -123,6 +125,7 @@ class RewardConfig:
     lord: LORDConfig = field(default_factory=LORDConfig)
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         lo, hi = self.semantics.theta
         if self.theta_min is None:
             object.__setattr__(self, "theta_min", lo)

@@ -9,14 +9,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from drivevlm_sumo.checked import Checked
+
 
 @dataclass(frozen=True)
-class TIRLConfig:
+class TIRLConfig(Checked):
     collision: float = -1.0  # the only non-zero reward
 
 
 @dataclass(frozen=True)
-class ChenConfig:
+class ChenConfig(Checked):
     w_collision: float = 200.0  # times r_c = -1 on a collision
     w_speed: float = 1.0  # times the speed (m/s)
     w_fast: float = 10.0  # times r_f = -1 above fast_mps
@@ -29,7 +31,7 @@ class ChenConfig:
 
 
 @dataclass(frozen=True)
-class ASAPConfig:
+class ASAPConfig(Checked):
     progress_per_m: float = 0.1  # 1 per 10 m driven
     arrival: float = 1.0  # on reaching a destination
     crash: float = -5.0  # on a collision (vehicles, road users, kerbs)
@@ -39,7 +41,7 @@ class ASAPConfig:
 
 
 @dataclass(frozen=True)
-class ChatSceneConfig:
+class ChatSceneConfig(Checked):
     w_collision: float = 1.0  # times r_c = -1
     w_speed: float = 1.0  # times the speed along the lane (m/s)
     w_fast: float = 10.0  # times -1 above desired_mps along the lane
@@ -51,7 +53,7 @@ class ChatSceneConfig:
 
 
 @dataclass(frozen=True)
-class RevolveConfig:
+class RevolveConfig(Checked):
     collision: float = -100.0  # takes precedence, then clipped to -1
     inactivity: float = -10.0  # below inactive_mps; second precedence
     inactive_mps: float = 1.5
@@ -66,7 +68,7 @@ class RevolveConfig:
 
 
 @dataclass(frozen=True)
-class RevolveAutoConfig:
+class RevolveAutoConfig(Checked):
     temp_collision: float = 5.0
     temp_inactivity: float = 10.0
     inactive_mps: float = 1.5
@@ -80,7 +82,7 @@ class RevolveAutoConfig:
 
 
 @dataclass(frozen=True)
-class VLMSRConfig:
+class VLMSRConfig(Checked):
     task: str = "A car is driving safely"
     threshold: float = 0.32  # on the similarity to the task; real CLIP scale
     success: float = 1.0
@@ -88,7 +90,7 @@ class VLMSRConfig:
 
 
 @dataclass(frozen=True)
-class RoboCLIPConfig:
+class RoboCLIPConfig(Checked):
     task: str = "A car is driving safely"
     # True: the RoboCLIP paper's sparse reward (the episode's mean similarity at its last
     # step); False: the reference code's per-step similarity
@@ -96,14 +98,14 @@ class RoboCLIPConfig:
 
 
 @dataclass(frozen=True)
-class VLMRMConfig:
+class VLMRMConfig(Checked):
     task: str = "A car is driving safely"
     baseline: str = "A car"
     alpha: float = 0.5  # partial projection onto the baseline-to-task direction
 
 
 @dataclass(frozen=True)
-class LORDConfig:
+class LORDConfig(Checked):
     pass  # 1 - sim(BEV, l_neg) with RewardConfig.l_neg
 
 

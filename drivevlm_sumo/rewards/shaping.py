@@ -7,9 +7,11 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
+from drivevlm_sumo.checked import Checked
+
 
 @dataclass(frozen=True)
-class ShapingConfig:
+class ShapingConfig(Checked):
     v_max_kmh: float = 25.0
     center_max_m: float = 3.0  # f_center reaches 0 at this lateral deviation
     angle_max_deg: float = 90.0  # f_angle reaches 0 at this heading error

@@ -40,7 +40,12 @@ def validate_action(action) -> tuple[float, float]:
     try:
         if len(action) != 2:
             raise TypeError
-        steer, throttle = float(action[0]), float(action[1])
+        a, b = action[0], action[1]
+        if isinstance(a, bool | complex | np.bool_ | np.complexfloating) or isinstance(
+            b, bool | complex | np.bool_ | np.complexfloating
+        ):
+            raise TypeError
+        steer, throttle = float(a), float(b)
     except (TypeError, ValueError):
         raise ConfigError(
             f"action must be 2 numbers (steer, throttle/brake), got {action!r}"

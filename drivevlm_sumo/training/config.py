@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
+from drivevlm_sumo.checked import Checked
 from drivevlm_sumo.config import typed
 from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml, unknown_choice
 from drivevlm_sumo.resources import scenario_path
@@ -104,6 +106,49 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+def _check_like(name: str, value: Any, default: Any) -> None:
+    """An algorithm option against the type of its default (a string default, such as
+    SAC's ``ent_coef="auto"``, also takes numbers)."""
+    number = isinstance(value, int | float) and not isinstance(value, bool)
+    if isinstance(default, bool):
+        ok = isinstance(value, bool)
+    elif isinstance(default, int):
+        ok = number and float(value).is_integer() and value >= 0
+    elif isinstance(default, float):
+        ok = number and math.isfinite(value)
+    elif isinstance(default, list):
+        ok = isinstance(value, list)
+    else:
+        ok = isinstance(value, str) or (number and math.isfinite(value))
+    if not ok:
+        kinds = {bool: "true or false", int: "an integer >= 0", float: "a finite number"}
+        kind = kinds.get(
+            type(default), "a list" if isinstance(default, list) else "a string or a number"
+        )
+        raise ConfigError(f"{name}={value!r} must be {kind}, like its default {default!r}")
+
+
+def _check_features(features: dict[str, Any]) -> None:
+    for key in ("bev_dim", "vector_dim"):
+        v = features.get(key)
+        if v is not None and (not isinstance(v, int) or isinstance(v, bool) or v < 0):
+            raise ConfigError(f"features option {key}={v!r} must be an integer >= 0")
+    for key in ("conv_channels", "conv_kernels", "conv_strides"):
+        v = features.get(key)
+        if v is not None and (
+            not isinstance(v, list | tuple)
+            or not v
+            or not all(isinstance(x, int) and not isinstance(x, bool) and x > 0 for x in v)
+        ):
+            raise ConfigError(f"features option {key}={v!r} must be a list of positive integers")
+    for key in ("speed_scale_kmh", "waypoint_scale_m"):
+        v = features.get(key)
+        if v is not None and (
+            not isinstance(v, int | float) or isinstance(v, bool) or not math.isfinite(v) or v <= 0
+        ):
+            raise ConfigError(f"features option {key}={v!r} must be a positive number or None")
+
+
 # what TrainConfig itself sets on the env, refused in env_kwargs
 ENV_SET_BY_TRAINING = ("town", "density", "reward", "reward_config", "deferred_reward")
 
@@ -129,7 +174,7 @@ def check_env_kwargs(env_kwargs: dict[str, Any]) -> None:
 
 
 @dataclass(frozen=True)
-class TrainConfig:
+class TrainConfig(Checked):
     """Everything one training run needs; ``algo_kwargs`` override the algorithm defaults."""
 
     algo: str = "sac"
@@ -157,6 +202,7 @@ class TrainConfig:
     name: str | None = None  # its row in the tables (None: <reward>-<algo>[-nrac])
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         if self.profile not in PROFILES:
             raise unknown_choice("training profile", self.profile, PROFILES)
         if self.device not in DEVICES:
@@ -177,6 +223,8 @@ class TrainConfig:
                 raise ConfigError(f"TrainConfig.{name}={v!r} must be a positive integer")
         allowed = SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS
         check_keys(self.algo_kwargs, allowed, f"{self.algo} option")
+        for key, value in self.algo_kwargs.items():
+            _check_like(f"{self.algo} option {key}", value, allowed[key])
         if self.profile == "cpu":
             for name, defaults in (
                 ("env_kwargs", CPU_PROFILE["env_kwargs"]),
@@ -185,6 +233,7 @@ class TrainConfig:
             ):
                 object.__setattr__(self, name, _merge(defaults, getattr(self, name)))
         check_keys(self.features, FEATURE_KEYS, "features option")
+        _check_features(self.features)
         check_env_kwargs(self.env_kwargs)
         from drivevlm_sumo.rewards.base import reward_config
 
@@ -231,6 +280,8 @@ def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:
     ``path`` may name a packaged scenario (``scenarios/train/drivevlm_sac.yaml``)."""
     path = scenario_path(path)
     data = read_yaml(path, "scenario")
+    if data == {}:
+        raise ConfigError(f"scenario file {str(path)!r} is empty: it needs a 'train:' mapping")
     if not isinstance(data, dict):
         raise ConfigError(f"scenario file {str(path)!r} must hold a mapping")
     values = data.get("train", data)

@@ -362,8 +362,9 @@ def attach_annotator(model: Any, cfg: TrainConfig, env: VecEnv) -> RewardAnnotat
 
 
 def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
-    """Train, or resume the run in ``run_dir``; returns the model."""
-    run_dir.mkdir(parents=True, exist_ok=True)
+    """Train, or resume the run in ``run_dir``; returns the model. ``run.json`` is written
+    once the env and the model are built: a run that fails before leaves nothing behind."""
+    created = not run_dir.exists()
     saved = run_dir / "run.json"
     if saved.exists():
         before = json.loads(saved.read_text())
@@ -378,17 +379,26 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
                 f"{run_dir} holds a run with other settings ({changed}); "
                 "use another --out or the same settings to resume"
             )
+    env = None
+    try:
+        env = make_vec_env(cfg)
+        algo = algo_class(cfg)
+        found = resume(algo, cfg, env, run_dir) if run_dir.exists() else None
+        run_dir.mkdir(parents=True, exist_ok=True)
+        if found is not None:
+            model, steps = found
+            trim_logs(run_dir, steps)
+        else:
+            model = build_model(cfg, env, run_dir)
+            for name in ("progress.csv", "training_episodes.csv"):  # a run killed before
+                (run_dir / name).unlink(missing_ok=True)  # its first checkpoint starts over
+    except BaseException:
+        if env is not None:
+            env.close()
+        if created and run_dir.exists() and not any(run_dir.iterdir()):
+            run_dir.rmdir()
+        raise
     write_text(saved, json.dumps(cfg.to_dict(), indent=1, default=str))
-    env = make_vec_env(cfg)
-    algo = algo_class(cfg)
-    found = resume(algo, cfg, env, run_dir)
-    if found is not None:
-        model, steps = found
-        trim_logs(run_dir, steps)
-    else:
-        model = build_model(cfg, env, run_dir)
-        for name in ("progress.csv", "training_episodes.csv"):  # a run killed before
-            (run_dir / name).unlink(missing_ok=True)  # its first checkpoint starts over
     logger = configure(str(run_dir), ["tensorboard"])
     logger.output_formats.append(ResumableCSV(run_dir / "progress.csv"))
     model.set_logger(logger)

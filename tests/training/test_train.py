@@ -461,3 +461,20 @@ def test_env_kwargs_and_reward_constants_are_checked_when_the_run_is_configured(
         TrainConfig(reward_config={"alpa": 1.0})
     ok = TrainConfig(profile="cpu", env_kwargs={"termination": {"stuck_time_s": 60.0}})
     assert ok.env_kwargs["termination"] == {"stuck_time_s": 60.0} and "bev" in ok.env_kwargs
+
+
+def test_a_run_that_fails_before_training_leaves_nothing_behind(tmp_path):
+    import shutil
+
+    from drivevlm_sumo.nets.registry import town_files
+
+    files = town_files("town02")
+    net = tmp_path / "net" / "town02.net.xml"
+    net.parent.mkdir()
+    shutil.copy(files.net, net)
+    shutil.copy(files.routes, net.parent / "routes.json")
+    (net.parent / "spawn_points.json").write_text("[]")
+    cfg = TrainConfig(town=str(net), density="empty", total_steps=100, algo_kwargs=SMALL_SAC)
+    with pytest.raises(ConfigError, match="holds no spawn points"):
+        train(cfg, tmp_path / "run", progress=False)
+    assert not (tmp_path / "run").exists()  # no run.json to refuse the corrected command

@@ -59,6 +59,7 @@ from typing import Any
 
 import numpy as np
 
+from drivevlm_sumo.checked import Checked
 from drivevlm_sumo.rewards.context import RewardContext, wrap_angle
 from drivevlm_sumo.rewards.vocabulary import (
     CLEAR_ROAD,
@@ -99,7 +100,7 @@ def _uniform(seed: int, actor_id: str, time_s: float) -> float:
 
 
 @dataclass(frozen=True)
-class GroundTruthNoise:
+class GroundTruthNoise(Checked):
     """Injected errors for sensitivity studies (all off by default)."""
 
     miss_rate: float = 0.0  # each detection dropped with this probability
