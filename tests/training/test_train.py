@@ -478,3 +478,55 @@ def test_a_run_that_fails_before_training_leaves_nothing_behind(tmp_path):
     with pytest.raises(ConfigError, match="holds no spawn points"):
         train(cfg, tmp_path / "run", progress=False)
     assert not (tmp_path / "run").exists()  # no run.json to refuse the corrected command
+
+
+def test_a_run_killed_before_its_first_checkpoint_starts_over_with_clean_logs(tmp_path):
+    out = tmp_path / "run"
+    args = [
+        sys.executable,
+        "-m",
+        "drivevlm_sumo.cli",
+        "train",
+        "--algo",
+        "sac",
+        "--reward",
+        "tirl",
+        "--density",
+        "empty",
+        "--total-steps",
+        "100000",
+        "--checkpoint-every",
+        "100000",
+        "--max-episode-steps",
+        "20",
+        "--no-progress",
+        "--out",
+        str(out),
+    ]
+    for k, v in SMALL_SAC.items():
+        args += ["--set", f"{k}={v}".replace(" ", "")]
+    proc = subprocess.Popen(args, start_new_session=True)
+    try:
+        deadline = time.time() + 240
+        log = out / "training_episodes.csv"
+        while not (log.exists() and len(log.read_text().splitlines()) >= 3):
+            assert time.time() < deadline and proc.poll() is None
+            time.sleep(0.1)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert latest_checkpoint(out) is None and (out / "run.json").is_file()
+    from dataclasses import replace
+
+    cfg = load_scenario(
+        SCENARIOS / "tirl_sac.yaml",
+        density="empty",
+        total_steps=100,
+        checkpoint_every=100000,
+        max_episode_steps=20,
+    )
+    cfg = replace(cfg, total_steps=112, algo_kwargs=SMALL_SAC)  # the same run, shorter
+    model = train(cfg, out, progress=False)
+    assert model.num_timesteps == 112  # from step 0: nothing was kept
+    log = pd.read_csv(out / "training_episodes.csv")
+    assert log["total_steps"].is_monotonic_increasing and log["total_steps"].max() <= 112
