@@ -242,18 +242,23 @@ class TrafficManager:
             n = self._route_len.get(vid)
             if n is None:
                 n = self._route_len[vid] = len(veh.getRoute(vid))
-            if n - veh.getRouteIndex(vid) > ROAM_EDGES_LEFT:
-                continue
+            index = veh.getRouteIndex(vid)
+            if n - index > ROAM_EDGES_LEFT or veh.getRoadID(vid).startswith(":"):
+                continue  # not yet, or inside a junction (the next call sees it on an edge)
+            # the route is extended beyond its last edge, never changed before it: giving a
+            # vehicle at a stop line another link through the junction (what changeTarget
+            # does) crashes SUMO 1.28 (a segfault in the next step, town02 reset seed 385)
+            route = veh.getRoute(vid)
+            vtype = VEHICLE_KINDS[kind][0]
             ids = pools[kind].ids
             for _ in range(5):
                 target = ids[int(self.rng.integers(len(ids)))]
-                try:
-                    veh.changeTarget(vid, target)
-                except libsumo.TraCIException:
-                    continue  # not reachable from where it is
-                self._route_len[vid] = len(veh.getRoute(vid))
-                if self._route_len[vid] > ROAM_EDGES_LEFT + 1:
-                    break
+                tail = libsumo.simulation.findRoute(route[-1], target, vtype).edges
+                if len(tail) < 2:
+                    continue  # not reachable from its destination, or the same edge
+                veh.setRoute(vid, [*route[index:], *tail[1:]])
+                self._route_len[vid] = n - index + len(tail) - 1
+                break
         for pid in libsumo.person.getIDList():
             if libsumo.person.getRemainingStages(pid) <= ROAM_STAGES_LEFT:
                 self._extend_walk(pid, focus)

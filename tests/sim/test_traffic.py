@@ -171,3 +171,21 @@ def test_replacements_are_inserted_out_of_view(make_env):
     new_vehicles = [d for k, d in first_seen.items() if k[0] != "p"]
     assert len(new_people) == len(removed_people) and len(new_vehicles) >= 1
     assert min(first_seen.values()) > VIEW_RADIUS_M, first_seen
+
+
+def test_extending_a_route_at_a_stop_line_does_not_crash_sumo():
+    """town02 reset seed 385: a car at its stop line used to get a new route through
+    another link of the junction (changeTarget), and SUMO 1.28 segfaulted a step later.
+    Run in a subprocess, so that a crash fails this test and not the whole suite."""
+    import subprocess
+    import sys
+
+    code = (
+        "import gymnasium as gym, drivevlm_sumo\n"
+        "env = gym.make('DriveVLMSumo-v0', town='town02', density='regular')\n"
+        "env.reset(seed=385)\n"
+        "for _ in range(100): env.step([0.0, 0.0])\n"
+        "print('ok')\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0 and res.stdout.strip() == "ok", (res.returncode, res.stderr[-500:])
