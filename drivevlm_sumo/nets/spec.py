@@ -63,6 +63,9 @@ class TownSpec:
     sidewalk_width_m: float = 2.0
     seed: int = 0
     character: dict[str, Any] = field(default_factory=dict)
+    # bends as their own edges with a speed limit SUMO drivers keep (see _bend_speed_kmh);
+    # False: the arcs are part of the roads' edges, driven at the roads' limits
+    bend_speeds: bool = False
 
 
 def _num(value: Any, where: str) -> float:
@@ -91,6 +94,7 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
         "seed",
         "defaults",
         "character",
+        "bend_speeds",
     }
     check_keys(data, allowed, "key", source)
     for key in ("name", "nodes", "roads"):
@@ -170,6 +174,7 @@ def parse_spec(data: dict[str, Any], source: str = "<spec>") -> TownSpec:
         sidewalk_width_m=float(data.get("sidewalk_width_m", 2.0)),
         seed=int(data.get("seed", 0)),
         character=dict(data.get("character") or {}),
+        bend_speeds=bool(data.get("bend_speeds", False)),
     )
 
 
@@ -193,9 +198,22 @@ def _arc(center: tuple[float, float], radius: float, a0: float, a1: float) -> li
 BEND_RADIUS_M = 14.0  # corners of two-road nodes are rounded into arcs of this radius
 
 
+@dataclass(frozen=True)
+class Bend:
+    """The rounded corner at a node where exactly two roads meet."""
+
+    node: str
+    p: str  # the two neighbours, sorted
+    q: str
+    points: tuple[tuple[float, float], ...]  # the arc from the p side to the q side
+    radius: float
+
+
 def _fillets(
     spec: TownSpec,
-) -> tuple[dict[str, tuple[float, float, float]], dict[tuple[str, str], list[tuple]]]:
+) -> tuple[
+    dict[str, tuple[float, float, float]], dict[tuple[str, str], list[tuple]], dict[str, Bend]
+]:
     """Round the corners where exactly two straight roads meet.
 
     netconvert would join them at a sharp corner with a tiny turning radius. Instead the
@@ -213,6 +231,7 @@ def _fillets(
     ring = {n for rb in spec.roundabouts for n, _ in rb.nodes}
     moved: dict[str, tuple[float, float, float]] = {}
     arcs: dict[tuple[str, str], list[tuple]] = {}
+    bends: dict[str, Bend] = {}
     for nid, nbrs in neighbours.items():
         if len(nbrs) != 2 or nid in shaped or nid in ring or nid in spec.traffic_lights:
             continue
@@ -243,13 +262,86 @@ def _fillets(
         moved[nid] = (pts[4][0], pts[4][1], n[2])
         arcs[(nid, p_id)] = list(reversed(pts[:4]))  # from the node back towards p
         arcs[(nid, q_id)] = pts[5:]  # from the node on towards q
-    return moved, arcs
+        bends[nid] = Bend(nid, p_id, q_id, tuple(pts), radius)
+    return moved, arcs, bends
+
+
+# the lateral acceleration bends are limited to: the value netconvert's
+# --junctions.limit-turn-speed applies to turns inside junctions (its default), so that
+# bends between junctions and turns through them share one limit
+BEND_LATERAL_ACCEL = 5.5
+
+
+def _bend_speed_kmh(radius_m: float, lanes: int, lane_width_m: float, limit_kmh: float) -> float:
+    """The road's limit, or what its tightest lane takes at ``BEND_LATERAL_ACCEL``."""
+    tightest = max(radius_m - lanes * lane_width_m, 3.0)
+    return min(limit_kmh, 3.6 * math.sqrt(BEND_LATERAL_ACCEL * tightest))
+
+
+def _min_radius(points: list[tuple]) -> float:
+    """The smallest radius along a polyline, each over at least 6 m of it."""
+    best = math.inf
+    segs = [
+        (math.atan2(b[1] - a[1], b[0] - a[0]), math.hypot(b[0] - a[0], b[1] - a[1]))
+        for a, b in zip(points, points[1:], strict=False)
+        if math.hypot(b[0] - a[0], b[1] - a[1]) > 0.01
+    ]
+    for i in range(len(segs)):
+        turn = dist = 0.0
+        for j in range(i + 1, len(segs)):
+            turn += (segs[j][0] - segs[j - 1][0] + math.pi) % (2 * math.pi) - math.pi
+            dist += 0.5 * (segs[j - 1][1] + segs[j][1])
+            if dist >= 6.0:
+                if abs(turn) > 1e-3:
+                    best = min(best, dist / abs(turn))
+                break
+    return best
+
+
+def _add_bend_edges(spec: TownSpec, bends: dict[str, Bend], add_edge) -> None:
+    """Per bend and direction an edge ``<node>.<from>.<to>`` along the arc, at the speed its
+    tightest lane takes (``_bend_speed_kmh``); the roads it joins keep their ids."""
+    roads = {}
+    for road in spec.roads:
+        roads[(road.src, road.dst)] = (road, road.lanes)
+        if not road.oneway:
+            roads[(road.dst, road.src)] = (road, road.back_lanes or road.lanes)
+    for b in bends.values():
+        for a, c, pts in ((b.p, b.q, b.points), (b.q, b.p, tuple(reversed(b.points)))):
+            if (a, b.node) not in roads or (b.node, c) not in roads:
+                continue  # a one-way corner: no road leads this way
+            into, lanes = roads[(a, b.node)]
+            out, _ = roads[(b.node, c)]
+            limit = min(into.speed_kmh, out.speed_kmh)
+            add_edge(
+                f"{b.node}.{a}.{c}",
+                f"{b.node}.{a}",
+                f"{b.node}.{c}",
+                lanes,
+                _bend_speed_kmh(b.radius, lanes, spec.lane_width_m, limit),
+                into.sidewalk and out.sidewalk,
+                into.priority,
+                list(pts[1:-1]),
+                into.disallow,
+            )
 
 
 def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
     """Write ``.nod.xml`` and ``.edg.xml`` for ``spec`` into ``out_dir``."""
-    moved, arcs = _fillets(spec)
+    moved, arcs, bends = _fillets(spec)
     spec_nodes = {**spec.nodes, **moved}
+    if spec.bend_speeds:  # each bend its own edge between nodes at the arc's two ends
+        arcs = {}
+        for b in bends.values():
+            del spec_nodes[b.node]
+            z = spec.nodes[b.node][2]
+            spec_nodes[f"{b.node}.{b.p}"] = (*b.points[0], z)
+            spec_nodes[f"{b.node}.{b.q}"] = (*b.points[-1], z)
+
+    def end(node: str, other: str) -> str:
+        """The network node where the road from ``node`` towards ``other`` begins."""
+        return f"{node}.{other}" if spec.bend_speeds and node in bends else node
+
     nodes = ET.Element("nodes")
     for nid in sorted(spec_nodes):
         x, y, z = spec_nodes[nid]
@@ -291,6 +383,10 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
             attrs["disallow"] = disallow
         if sidewalk:
             attrs["sidewalkWidth"] = f"{spec.sidewalk_width_m:.2f}"
+        if spec.bend_speeds and shape:  # a shaped road at what its tightest curve takes
+            pts = [spec_nodes[src][:2], *(p[:2] for p in shape), spec_nodes[dst][:2]]
+            limit = _bend_speed_kmh(_min_radius(pts), lanes, spec.lane_width_m, speed_kmh)
+            attrs["speed"] = f"{limit / 3.6:.3f}"
         head = arcs.get((src, dst), [])
         tail = list(reversed(arcs.get((dst, src), [])))
         if shape or head or tail:
@@ -309,8 +405,8 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
         shape = list(road.shape) or None
         add_edge(
             f"{road.src}_{road.dst}",
-            road.src,
-            road.dst,
+            end(road.src, road.dst),
+            end(road.dst, road.src),
             road.lanes,
             road.speed_kmh,
             road.sidewalk,
@@ -322,8 +418,8 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
             back = list(reversed(shape)) if shape else None
             add_edge(
                 f"{road.dst}_{road.src}",
-                road.dst,
-                road.src,
+                end(road.dst, road.src),
+                end(road.src, road.dst),
                 road.back_lanes or road.lanes,
                 road.speed_kmh,
                 road.sidewalk,
@@ -331,6 +427,8 @@ def write_plain_xml(spec: TownSpec, out_dir: Path) -> tuple[Path, Path]:
                 back,
                 road.disallow,
             )
+    if spec.bend_speeds:
+        _add_bend_edges(spec, bends, add_edge)
     for rb in spec.roundabouts:
         ring_edges = []
         for k, (nid, ang) in enumerate(rb.nodes):

@@ -191,3 +191,71 @@ def test_town05_grid_with_multi_lane_cross_junctions_and_a_bridge():
     assert junction_arms(net).count(4) >= 4
     assert {2, 3} <= {car_lanes(e) for e in net.drivable_edges()}
     assert _grade_separated(net), "no road crosses over another one"
+
+
+def _corner_speeds(net_path, route: list[str], corner_xy, seconds: float = 60.0) -> list[float]:
+    """A SUMO car (speed factor 1) driven along ``route``: its speeds within 6 m of the
+    corner ``corner_xy``."""
+    import libsumo
+
+    from drivevlm_sumo.sim.session import VTYPES
+
+    libsumo.start(
+        [
+            "sumo",
+            "-n",
+            str(net_path),
+            "--additional-files",
+            str(VTYPES),
+            "--step-length",
+            "0.1",
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+        ]
+    )
+    try:
+        libsumo.route.add("r", route)
+        libsumo.vehicle.add("c", "r", typeID="car", departSpeed="max")
+        libsumo.vehicle.setSpeedFactor("c", 1.0)
+        speeds = []
+        for _ in range(int(seconds / 0.1)):
+            libsumo.simulationStep()
+            if "c" not in libsumo.vehicle.getIDList():
+                break
+            x, y = libsumo.vehicle.getPosition("c")
+            if np.hypot(x - corner_xy[0], y - corner_xy[1]) < 6.0:
+                speeds.append(libsumo.vehicle.getSpeed("c"))
+        return speeds
+    finally:
+        libsumo.close()
+
+
+def test_bend_speeds_split_the_bends_into_edges_whose_limit_sumo_cars_keep(tmp_path):
+    """The spec key ``bend_speeds``: each rounded corner becomes an edge whose limit is
+    what its tightest lane takes at 5.5 m/s^2 (netconvert's turn limit); a SUMO car slows
+    for it, where on a town without it it takes the corner at the road's limit."""
+    import dataclasses
+    import math
+
+    import sumolib
+
+    from drivevlm_sumo.nets.registry import make_town
+    from drivevlm_sumo.nets.spec import load_spec
+
+    spec = load_spec(town_files("town02").net.parent / "town.yaml")
+    files = make_town(dataclasses.replace(spec, bend_speeds=True), tmp_path / "bends")
+    net = sumolib.net.readNet(str(files.net))
+    bend = net.getEdge("ne.r130.t150")
+    radius = 14.0 - spec.lane_width_m  # the fillet radius less the one lane's width
+    limit = math.sqrt(5.5 * radius)
+    assert bend.getSpeed() == pytest.approx(limit, abs=0.01)
+    assert net.getEdge("r130_ne").getSpeed() == pytest.approx(30 / 3.6, abs=0.01)  # unchanged
+    assert len(files.load_points()) > 50 and len(files.load_routes()) == 10
+    corner = bend.getShape()[len(bend.getShape()) // 2]
+    with_bends = _corner_speeds(files.net, ["r130_ne", "ne.r130.t150", "ne_t150"], corner)
+    without = _corner_speeds(town_files("town02").net, ["r130_ne", "ne_t150"], corner)
+    assert with_bends and without
+    assert max(with_bends) <= limit + 0.05  # it keeps the bend's limit
+    assert max(without) > limit + 0.5  # the committed town: the road's 30 km/h
