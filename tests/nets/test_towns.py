@@ -235,7 +235,7 @@ def _corner_speeds(net_path, route: list[str], corner_xy, seconds: float = 60.0)
 def test_bend_speeds_split_the_bends_into_edges_whose_limit_sumo_cars_keep(tmp_path):
     """The spec key ``bend_speeds``: each rounded corner becomes an edge whose limit is
     what its tightest lane takes at 5.5 m/s^2 (netconvert's turn limit); a SUMO car slows
-    for it, where on a town without it it takes the corner at the road's limit."""
+    for it, where without it it takes the corner at the road's limit."""
     import dataclasses
     import math
 
@@ -246,6 +246,7 @@ def test_bend_speeds_split_the_bends_into_edges_whose_limit_sumo_cars_keep(tmp_p
 
     spec = load_spec(town_files("town02").net.parent / "town.yaml")
     files = make_town(dataclasses.replace(spec, bend_speeds=True), tmp_path / "bends")
+    plain = make_town(dataclasses.replace(spec, bend_speeds=False), tmp_path / "plain")
     net = sumolib.net.readNet(str(files.net))
     bend = net.getEdge("ne.r130.t150")
     radius = 14.0 - spec.lane_width_m  # the fillet radius less the one lane's width
@@ -255,7 +256,7 @@ def test_bend_speeds_split_the_bends_into_edges_whose_limit_sumo_cars_keep(tmp_p
     assert len(files.load_points()) > 50 and len(files.load_routes()) == 10
     corner = bend.getShape()[len(bend.getShape()) // 2]
     with_bends = _corner_speeds(files.net, ["r130_ne", "ne.r130.t150", "ne_t150"], corner)
-    without = _corner_speeds(town_files("town02").net, ["r130_ne", "ne_t150"], corner)
+    without = _corner_speeds(plain.net, ["r130_ne", "ne_t150"], corner)
     assert with_bends and without
     assert max(with_bends) <= limit + 0.05  # it keeps the bend's limit
-    assert max(without) > limit + 0.5  # the committed town: the road's 30 km/h
+    assert max(without) > limit + 0.5  # without: the road's 30 km/h
