@@ -257,7 +257,8 @@ class TrafficManager:
                 if len(tail) < 2:
                     continue  # not reachable from its destination, or the same edge
                 veh.setRoute(vid, [*route[index:], *tail[1:]])
-                self._route_len[vid] = n - index + len(tail) - 1
+                # SUMO keeps the edges already passed in front of the new route
+                self._route_len[vid] = n + len(tail) - 1
                 break
         for pid in libsumo.person.getIDList():
             if libsumo.person.getRemainingStages(pid) <= ROAM_STAGES_LEFT:
