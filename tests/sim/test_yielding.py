@@ -102,7 +102,7 @@ def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
     assert capped >= 1
 
 
-@pytest.mark.parametrize("seed", [12, 18])
+@pytest.mark.parametrize("seed", [2, 8])
 def test_a_vehicle_whose_lane_path_clears_a_standing_ego_is_let_go(make_env, seed):
     """Dense traffic, the ego standing at 40 degrees inside a junction: vehicles held by
     its straight corridor, whose own lane path turns clear of it, drive on after 3 s
