@@ -101,31 +101,20 @@ def test_a_short_ppo_run_finishes(tmp_path):
     assert "reward/r_speed" in header
 
 
-def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):
-    out = tmp_path / "run"
-    args = [
-        sys.executable,
-        "-m",
-        "drivevlm_sumo.cli",
-        "train",
-        "--algo",
-        "sac",
-        "--reward",
-        "tirl",
-        "--density",
-        "empty",
-        "--total-steps",
-        "100000",
-        "--checkpoint-every",
-        "60",
-        "--max-episode-steps",
-        "80",
-        "--no-progress",
-        "--out",
-        str(out),
-    ]
+def _train_command(out, checkpoint_every: int, max_episode_steps: int) -> list[str]:
+    """A small SAC run (TIRL reward, empty town) through the CLI, to be killed."""
+    args = [sys.executable, "-m", "drivevlm_sumo.cli", "train", "--algo", "sac", "--reward",
+            "tirl", "--density", "empty", "--total-steps", "100000", "--checkpoint-every",
+            str(checkpoint_every), "--max-episode-steps", str(max_episode_steps),
+            "--no-progress", "--out", str(out)]  # fmt: skip
     for k, v in SMALL_SAC.items():
         args += ["--set", f"{k}={v}".replace(" ", "")]
+    return args
+
+
+def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):
+    out = tmp_path / "run"
+    args = _train_command(out, checkpoint_every=60, max_episode_steps=80)
     proc = subprocess.Popen(args, start_new_session=True)
     try:
         deadline = time.time() + 240
@@ -482,29 +471,7 @@ def test_a_run_that_fails_before_training_leaves_nothing_behind(tmp_path):
 
 def test_a_run_killed_before_its_first_checkpoint_starts_over_with_clean_logs(tmp_path):
     out = tmp_path / "run"
-    args = [
-        sys.executable,
-        "-m",
-        "drivevlm_sumo.cli",
-        "train",
-        "--algo",
-        "sac",
-        "--reward",
-        "tirl",
-        "--density",
-        "empty",
-        "--total-steps",
-        "100000",
-        "--checkpoint-every",
-        "100000",
-        "--max-episode-steps",
-        "20",
-        "--no-progress",
-        "--out",
-        str(out),
-    ]
-    for k, v in SMALL_SAC.items():
-        args += ["--set", f"{k}={v}".replace(" ", "")]
+    args = _train_command(out, checkpoint_every=100000, max_episode_steps=20)
     proc = subprocess.Popen(args, start_new_session=True)
     try:
         deadline = time.time() + 240
