@@ -280,6 +280,8 @@ class LongTailEvents:
                     aid, "", -1, fx, fy, 90.0 - math.degrees(heading), keepRoute=2
                 )
                 libsumo.vehicle.setSpeed(aid, math.hypot(dxe, dye) / dt)
+                # moveToXY replaces its route with the edge it is put on: roaming re-reads it
+                self.traffic.forget_route(aid)
                 if cut.k >= cut.steps:
                     del self.cut_ins[aid]
                     libsumo.vehicle.setSpeed(aid, -1.0)

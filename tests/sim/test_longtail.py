@@ -22,8 +22,15 @@ from drivevlm_sumo.sim.longtail import _ego_frame
 RATES = {"step_out_per_km": 40.0, "cut_in_per_km": 40.0, "animal_per_km": 20.0}
 
 
+LONGTAIL_SEED = 3  # a reset whose 2 500 steps play every kind of event
+
+
 @pytest.fixture(scope="module")
 def longtail_run():
+    return drive_with_events(LONGTAIL_SEED)
+
+
+def drive_with_events(seed: int):
     """The autopilot on random town02 routes, regular traffic, every event frequent."""
     env = gym.make(
         "DriveVLMSumo-v0",
@@ -34,7 +41,7 @@ def longtail_run():
         termination={"terminate_on_collision": False, "stuck_time_s": 1000.0},
     )
     inner = env.unwrapped
-    env.reset(seed=4)
+    env.reset(seed=seed)
     counter = InteractionCounter()
     counter.start(inner)
     pilot, lt = Autopilot(), inner.longtail

@@ -10,6 +10,7 @@ import pytest
 
 from drivevlm_sumo.config import SimConfig
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.policies import Autopilot
 from drivevlm_sumo.sim.ego import EgoState
 from drivevlm_sumo.sim.geometry2d import corners
@@ -88,7 +89,7 @@ def stop_in_a_junction(make_env, seed: int, turn_deg: float, yield_to_ego: bool)
 
 @pytest.mark.parametrize(
     "seed, turn_deg, runs_in",
-    [(1, 0.0, "pedestrian"), (9, 40.0, "pedestrian"), (24, 40.0, "motorcycle")],
+    [(1, 0.0, "pedestrian"), (8, 40.0, "pedestrian"), (43, 40.0, "motorcycle")],
 )
 def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
     make_env, seed, turn_deg, runs_in
@@ -102,7 +103,7 @@ def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
     assert capped >= 1
 
 
-@pytest.mark.parametrize("seed", [2, 8])
+@pytest.mark.parametrize("seed", [27, 34])
 def test_a_vehicle_whose_lane_path_clears_a_standing_ego_is_let_go(make_env, seed):
     """Dense traffic, the ego standing at 40 degrees inside a junction: vehicles held by
     its straight corridor, whose own lane path turns clear of it, drive on after 3 s
@@ -119,14 +120,28 @@ def test_bad_yielding_settings_are_named(bad):
         SimConfig(**bad)
 
 
-def _route3_until(make_env, edge: str, until, yield_to_ego: bool = True, **kwargs):
-    """Town01's test route 3 (straight south through the priority junction v130_240) in
-    an empty town with the autopilot, stopped once the ego is on ``edge`` and ``until``
+SOUTH_THROUGH = ["t130_v130_240", "v130_240_v130_165"]  # straight through v130_240
+
+
+def _south_route() -> int:
+    """The first town01 test route that drives straight south through the priority
+    junction v130_240 (found by its edges, so a rebuilt town keeps the scene)."""
+    for i, route in enumerate(town_files("town01").load_routes()):
+        edges = list(route.edges)
+        for k in range(len(edges) - 1):
+            if edges[k : k + 2] == SOUTH_THROUGH:
+                return i
+    raise AssertionError(f"no town01 test route drives {SOUTH_THROUGH}")
+
+
+def _south_until(make_env, edge: str, until, yield_to_ego: bool = True, **kwargs):
+    """A town01 test route straight south through the priority junction v130_240 in an
+    empty town with the autopilot, stopped once the ego is on ``edge`` and ``until``
     holds; returns env, inner env, autopilot and the junction centre."""
     env = make_env(
         town="town01",
         density="empty",
-        route=3,
+        route=_south_route(),
         termination={"terminate_on_collision": False},
         sim={"yield_to_ego": yield_to_ego},
         **kwargs,
@@ -153,7 +168,7 @@ def test_a_minor_road_car_waits_for_the_approaching_ego(make_env, trigger_m, yie
     """A car on the minor road turns left across the ego's lane at a priority junction: it
     stops at its line and enters only once the ego has left the junction. SUMO alone lets
     it pull out as soon as the ego is on the junction's internal lane."""
-    env, inner, pilot, centre = _route3_until(
+    env, inner, pilot, centre = _south_until(
         make_env,
         "t130_v130_240",
         lambda i, c: _ego_centre_distance(i, c) < trigger_m,
@@ -182,7 +197,7 @@ def test_a_minor_road_car_waits_for_the_approaching_ego(make_env, trigger_m, yie
 def test_a_walker_at_an_unsignalised_crossing_waits_for_the_ego(make_env):
     """A pedestrian heading over the crossing the ego is about to pass (the crossing gives
     way to vehicles) stands on the walking area until the ego has passed it."""
-    env, inner, pilot, centre = _route3_until(
+    env, inner, pilot, centre = _south_until(
         make_env, "t130_v130_240", lambda i, c: _ego_centre_distance(i, c) < 30.0
     )
     to = "v130_165_v130_240"
@@ -211,7 +226,7 @@ def test_a_walker_at_an_unsignalised_crossing_waits_for_the_ego(make_env):
 def test_a_follower_never_rear_ends_an_ego_braking_hard(make_env, gap_m):
     """A car following at the ego's speed stops behind it when the ego brakes in full
     from about 30 km/h (SUMO inserts a car at that speed no closer than about 14 m)."""
-    env, inner, pilot, _ = _route3_until(
+    env, inner, pilot, _ = _south_until(
         make_env,
         "v130_240_v130_165",
         lambda i, c: i.ego.state.speed > 7.0 and libsumo.vehicle.getLanePosition("ego") > 35.0,

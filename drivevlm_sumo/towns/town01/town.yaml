@@ -51,3 +51,4 @@ roads:
   - {from: v130_110, to: v270_110}
   - {from: v130_240, to: v270_240}
   - {from: v270_220, to: r220}
+bend_speeds: true

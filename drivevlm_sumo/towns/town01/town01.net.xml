@@ -99,65 +99,125 @@
     <edge id=":b270_w2" function="walkingarea">
         <lane id=":b270_w2_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="280.50,-3.50 284.50,-3.50 284.50,-5.50 255.50,-5.50 255.50,-3.50 259.50,-3.50"/>
     </edge>
-    <edge id=":c00_0" function="internal">
-        <lane id=":c00_0_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="5.63,5.11 5.46,5.25 5.35,5.35 5.25,5.46 5.11,5.63"/>
+    <edge id=":c00.b130_0" function="internal">
+        <lane id=":c00.b130_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="14.27,1.75 14.16,1.75 14.09,1.75 14.01,1.76 13.90,1.77"/>
     </edge>
-    <edge id=":c00_1" function="internal">
-        <lane id=":c00_1_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="2.40,3.41 2.67,3.08 2.87,2.87 3.08,2.67 3.41,2.40"/>
+    <edge id=":c00.b130_1" function="internal">
+        <lane id=":c00.b130_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="13.56,-1.71 13.77,-1.74 13.91,-1.75 14.06,-1.75 14.27,-1.75"/>
     </edge>
-    <edge id=":c00_c0" function="crossing" crossingEdges="c00_b130 b130_c00">
-        <lane id=":c00_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="0.75,2.32 5.19,7.73" outlineShape="2.30,1.05 6.74,6.46 7.40,7.51 8.01,8.01 6.80,6.54 3.65,9.00 -0.79,3.59 -0.49,1.03 1.05,2.30 1.29,2.01 1.47,1.80 1.63,1.63 1.80,1.47 2.01,1.29"/>
+    <edge id=":c00.b130_c0" function="crossing" crossingEdges="c00_b130 b130_c00">
+        <lane id=":c00.b130_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="12.27,-3.50 12.27,3.50" outlineShape="14.27,-3.50 14.27,3.50 14.23,5.11 14.27,5.50 14.27,3.50 10.27,3.50 10.27,-3.50 13.19,-5.45 13.39,-3.46 13.57,-3.47 13.71,-3.49 13.83,-3.49 13.94,-3.50 14.08,-3.50"/>
     </edge>
-    <edge id=":c00_w0" function="walkingarea">
-        <lane id=":c00_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="6.46,6.74 8.01,8.01 6.74,6.46 6.67,6.52 6.63,6.56 6.59,6.59 6.56,6.63 6.52,6.67"/>
+    <edge id=":c00.b130_w0" function="walkingarea">
+        <lane id=":c00.b130_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="14.07,3.51 14.27,5.50 14.27,3.50 14.23,3.50 14.20,3.50 14.17,3.50 14.15,3.50 14.12,3.51"/>
     </edge>
-    <edge id=":c00_w1" function="walkingarea">
-        <lane id=":c00_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="2.30,1.05 1.03,-0.49 0.67,-0.20 0.42,0.02 0.21,0.21 0.02,0.42 -0.20,0.67 -0.49,1.03 1.05,2.30 1.29,2.01 1.47,1.80 1.63,1.63 1.80,1.47 2.01,1.29"/>
+    <edge id=":c00.b130_w1" function="walkingarea">
+        <lane id=":c00.b130_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="14.27,-3.50 14.27,-5.50 14.04,-5.50 13.87,-5.50 13.73,-5.49 13.59,-5.48 13.42,-5.47 13.19,-5.45 13.39,-3.46 13.57,-3.47 13.71,-3.49 13.83,-3.49 13.94,-3.50 14.08,-3.50"/>
     </edge>
-    <edge id=":c01_0" function="internal">
-        <lane id=":c01_0_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="3.41,327.60 3.08,327.33 2.87,327.13 2.67,326.92 2.40,326.59"/>
+    <edge id=":c00.l165_0" function="internal">
+        <lane id=":c00.l165_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="-1.75,14.27 -1.75,14.06 -1.75,13.91 -1.74,13.77 -1.71,13.56"/>
     </edge>
-    <edge id=":c01_1" function="internal">
-        <lane id=":c01_1_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="5.11,324.37 5.25,324.54 5.35,324.65 5.46,324.75 5.63,324.89"/>
+    <edge id=":c00.l165_1" function="internal">
+        <lane id=":c00.l165_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="1.77,13.90 1.76,14.01 1.75,14.09 1.75,14.16 1.75,14.27"/>
     </edge>
-    <edge id=":c01_c0" function="crossing" crossingEdges="c01_t130 t130_c01">
-        <lane id=":c01_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="5.19,322.27 0.75,327.68" outlineShape="6.74,323.54 2.30,328.95 -0.49,328.97 -0.20,329.33 0.02,329.58 0.21,329.79 0.42,329.98 0.67,330.20 1.03,330.49 2.23,329.03 -0.79,326.41 3.65,321.00 7.40,322.49 6.46,323.26 6.56,323.37 6.63,323.44"/>
+    <edge id=":c00.l165_c0" function="crossing" crossingEdges="c00_l165 l165_c00">
+        <lane id=":c00.l165_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,12.27 -3.50,12.27" outlineShape="3.50,14.27 -3.60,14.27 -5.45,13.19 -5.47,13.42 -5.48,13.59 -5.49,13.73 -5.50,13.87 -5.50,14.04 -5.50,14.27 -3.60,14.27 -3.50,10.27 3.50,10.27 5.11,14.23 3.51,14.07"/>
     </edge>
-    <edge id=":c01_w0" function="walkingarea">
-        <lane id=":c01_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="1.05,327.70 -0.49,328.97 -0.20,329.33 0.02,329.58 0.21,329.79 0.42,329.98 0.67,330.20 1.03,330.49 2.30,328.95 2.01,328.71 1.80,328.53 1.63,328.37 1.47,328.20 1.29,327.99"/>
+    <edge id=":c00.l165_w0" function="walkingarea">
+        <lane id=":c00.l165_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="-3.46,13.39 -5.45,13.19 -5.47,13.42 -5.48,13.59 -5.49,13.73 -5.50,13.87 -5.50,14.04 -5.50,14.27 -3.50,14.27 -3.50,14.08 -3.50,13.94 -3.49,13.83 -3.49,13.71 -3.47,13.57"/>
     </edge>
-    <edge id=":c01_w1" function="walkingarea">
-        <lane id=":c01_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="6.74,323.54 8.01,321.99 6.46,323.26 6.52,323.33 6.56,323.37 6.59,323.41 6.63,323.44 6.67,323.48"/>
+    <edge id=":c00.l165_w1" function="walkingarea">
+        <lane id=":c00.l165_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="3.50,14.27 5.50,14.27 3.51,14.07 3.51,14.12 3.50,14.15 3.50,14.17 3.50,14.20 3.50,14.23"/>
     </edge>
-    <edge id=":c10_0" function="internal">
-        <lane id=":c10_0_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="394.89,5.63 394.75,5.46 394.65,5.35 394.54,5.25 394.37,5.11"/>
+    <edge id=":c01.l165_0" function="internal">
+        <lane id=":c01.l165_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="-1.71,316.44 -1.74,316.23 -1.75,316.09 -1.75,315.94 -1.75,315.73"/>
     </edge>
-    <edge id=":c10_1" function="internal">
-        <lane id=":c10_1_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="396.59,2.40 396.92,2.67 397.13,2.87 397.33,3.08 397.60,3.41"/>
+    <edge id=":c01.l165_1" function="internal">
+        <lane id=":c01.l165_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="1.75,315.73 1.75,315.84 1.75,315.91 1.76,315.99 1.77,316.10"/>
     </edge>
-    <edge id=":c10_c0" function="crossing" crossingEdges="c10_r220 r220_c10">
-        <lane id=":c10_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="397.68,0.75 392.27,5.19" outlineShape="398.95,2.30 393.54,6.74 392.49,7.40 391.99,8.01 393.46,6.80 391.00,3.65 396.41,-0.79 398.97,-0.49 397.70,1.05 397.99,1.29 398.20,1.47 398.37,1.63 398.53,1.80 398.71,2.01"/>
+    <edge id=":c01.l165_c0" function="crossing" crossingEdges="c01.l165.t130 c01.t130.l165">
+        <lane id=":c01.l165_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.31,313.94 -3.65,314.62" outlineShape="3.51,315.93 -3.56,316.62 -5.50,315.73 -5.50,315.96 -5.50,316.13 -5.49,316.27 -5.48,316.41 -5.47,316.58 -5.45,316.81 -3.46,316.61 -3.85,312.63 3.12,311.94 5.11,315.73 3.50,315.73"/>
     </edge>
-    <edge id=":c10_w0" function="walkingarea">
-        <lane id=":c10_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="393.26,6.46 391.99,8.01 393.54,6.74 393.48,6.67 393.44,6.63 393.41,6.59 393.37,6.56 393.33,6.52"/>
+    <edge id=":c01.l165_w0" function="walkingarea">
+        <lane id=":c01.l165_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="-3.50,315.73 -5.50,315.73 -5.50,315.96 -5.50,316.13 -5.49,316.27 -5.48,316.41 -5.47,316.58 -5.45,316.81 -3.46,316.61 -3.47,316.43 -3.49,316.29 -3.49,316.17 -3.50,316.06 -3.50,315.92"/>
     </edge>
-    <edge id=":c10_w1" function="walkingarea">
-        <lane id=":c10_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="398.95,2.30 400.49,1.03 400.20,0.67 399.98,0.42 399.79,0.21 399.58,0.02 399.33,-0.20 398.97,-0.49 397.70,1.05 397.99,1.29 398.20,1.47 398.37,1.63 398.53,1.80 398.71,2.01"/>
+    <edge id=":c01.l165_w1" function="walkingarea">
+        <lane id=":c01.l165_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="3.51,315.93 5.50,315.73 3.50,315.73 3.50,315.77 3.50,315.80 3.50,315.83 3.50,315.85 3.51,315.88"/>
     </edge>
-    <edge id=":c11_0" function="internal">
-        <lane id=":c11_0_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="397.60,326.59 397.33,326.92 397.13,327.13 396.92,327.33 396.59,327.60"/>
+    <edge id=":c01.t130_0" function="internal">
+        <lane id=":c01.t130_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="14.27,331.75 14.06,331.75 13.91,331.75 13.77,331.74 13.56,331.71"/>
     </edge>
-    <edge id=":c11_1" function="internal">
-        <lane id=":c11_1_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="394.37,324.89 394.54,324.75 394.65,324.65 394.75,324.54 394.89,324.37"/>
+    <edge id=":c01.t130_1" function="internal">
+        <lane id=":c01.t130_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="13.90,328.23 14.01,328.24 14.09,328.25 14.16,328.25 14.27,328.25"/>
     </edge>
-    <edge id=":c11_c0" function="crossing" crossingEdges="c11_r220 r220_c11">
-        <lane id=":c11_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="392.27,324.81 397.68,329.25" outlineShape="393.54,323.26 398.95,327.70 398.97,330.49 399.33,330.20 399.58,329.98 399.79,329.79 399.98,329.58 400.20,329.33 400.49,328.97 399.03,327.77 396.41,330.79 391.00,326.35 392.49,322.60 393.26,323.54 393.37,323.44 393.44,323.37"/>
+    <edge id=":c01.t130_c0" function="crossing" crossingEdges="c01_t130 t130_c01">
+        <lane id=":c01.t130_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="12.27,326.50 12.27,333.50" outlineShape="14.27,326.50 14.27,333.50 13.19,335.45 13.42,335.47 13.59,335.48 13.73,335.49 13.87,335.50 14.04,335.50 14.27,335.50 14.27,333.55 10.27,333.50 10.27,326.50 14.23,324.89 14.07,326.49"/>
     </edge>
-    <edge id=":c11_w0" function="walkingarea">
-        <lane id=":c11_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="397.70,328.95 398.97,330.49 399.33,330.20 399.58,329.98 399.79,329.79 399.98,329.58 400.20,329.33 400.49,328.97 398.95,327.70 398.71,327.99 398.53,328.20 398.37,328.37 398.20,328.53 397.99,328.71"/>
+    <edge id=":c01.t130_w0" function="walkingarea">
+        <lane id=":c01.t130_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="13.39,333.46 13.19,335.45 13.42,335.47 13.59,335.48 13.73,335.49 13.87,335.50 14.04,335.50 14.27,335.50 14.27,333.50 14.08,333.50 13.94,333.50 13.83,333.49 13.71,333.49 13.57,333.47"/>
     </edge>
-    <edge id=":c11_w1" function="walkingarea">
-        <lane id=":c11_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="393.54,323.26 391.99,321.99 393.26,323.54 393.33,323.48 393.37,323.44 393.41,323.41 393.44,323.37 393.48,323.33"/>
+    <edge id=":c01.t130_w1" function="walkingarea">
+        <lane id=":c01.t130_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="14.27,326.50 14.27,324.50 14.07,326.49 14.12,326.49 14.15,326.50 14.17,326.50 14.20,326.50 14.23,326.50"/>
+    </edge>
+    <edge id=":c10.b270_0" function="internal">
+        <lane id=":c10.b270_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="386.10,1.77 385.99,1.76 385.91,1.75 385.84,1.75 385.73,1.75"/>
+    </edge>
+    <edge id=":c10.b270_1" function="internal">
+        <lane id=":c10.b270_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="385.73,-1.75 385.94,-1.75 386.09,-1.75 386.23,-1.74 386.44,-1.71"/>
+    </edge>
+    <edge id=":c10.b270_c0" function="crossing" crossingEdges="c10.b270.r220 c10.r220.b270">
+        <lane id=":c10.b270_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="384.62,-3.65 383.94,3.31" outlineShape="386.61,-3.46 385.93,3.51 385.73,5.11 385.73,5.50 385.93,3.51 381.94,3.12 382.63,-3.85 385.73,-5.50 385.73,-3.50 385.92,-3.50 386.06,-3.50 386.17,-3.49 386.29,-3.49 386.43,-3.47"/>
+    </edge>
+    <edge id=":c10.b270_w0" function="walkingarea">
+        <lane id=":c10.b270_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="385.73,3.50 385.73,5.50 385.93,3.51 385.88,3.51 385.85,3.50 385.83,3.50 385.80,3.50 385.77,3.50"/>
+    </edge>
+    <edge id=":c10.b270_w1" function="walkingarea">
+        <lane id=":c10.b270_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="386.61,-3.46 386.81,-5.45 386.58,-5.47 386.41,-5.48 386.27,-5.49 386.13,-5.50 385.96,-5.50 385.73,-5.50 385.73,-3.50 385.92,-3.50 386.06,-3.50 386.17,-3.49 386.29,-3.49 386.43,-3.47"/>
+    </edge>
+    <edge id=":c10.r220_0" function="internal">
+        <lane id=":c10.r220_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="398.25,14.27 398.25,14.16 398.25,14.09 398.24,14.01 398.23,13.90"/>
+    </edge>
+    <edge id=":c10.r220_1" function="internal">
+        <lane id=":c10.r220_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="401.71,13.56 401.74,13.77 401.75,13.91 401.75,14.06 401.75,14.27"/>
+    </edge>
+    <edge id=":c10.r220_c0" function="crossing" crossingEdges="c10_r220 r220_c10">
+        <lane id=":c10.r220_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="403.50,12.27 396.50,12.27" outlineShape="403.50,14.27 396.50,14.27 394.89,14.23 394.50,14.27 396.50,14.27 396.50,10.27 403.50,10.27 405.45,13.19 403.46,13.39 403.47,13.57 403.49,13.71 403.49,13.83 403.50,13.94 403.50,14.08"/>
+    </edge>
+    <edge id=":c10.r220_w0" function="walkingarea">
+        <lane id=":c10.r220_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="396.49,14.07 394.50,14.27 396.50,14.27 396.50,14.23 396.50,14.20 396.50,14.17 396.50,14.15 396.49,14.12"/>
+    </edge>
+    <edge id=":c10.r220_w1" function="walkingarea">
+        <lane id=":c10.r220_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="403.50,14.27 405.50,14.27 405.50,14.04 405.50,13.87 405.49,13.73 405.48,13.59 405.47,13.42 405.45,13.19 403.46,13.39 403.47,13.57 403.49,13.71 403.49,13.83 403.50,13.94 403.50,14.08"/>
+    </edge>
+    <edge id=":c11.r220_0" function="internal">
+        <lane id=":c11.r220_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="401.75,315.73 401.75,315.94 401.75,316.09 401.74,316.23 401.71,316.44"/>
+    </edge>
+    <edge id=":c11.r220_1" function="internal">
+        <lane id=":c11.r220_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="398.23,316.10 398.24,315.99 398.25,315.91 398.25,315.84 398.25,315.73"/>
+    </edge>
+    <edge id=":c11.r220_c0" function="crossing" crossingEdges="c11_r220 r220_c11">
+        <lane id=":c11.r220_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="396.50,317.73 403.50,317.73" outlineShape="396.50,315.73 403.50,315.73 405.45,316.81 405.47,316.58 405.48,316.41 405.49,316.27 405.50,316.13 405.50,315.96 405.50,315.73 403.55,315.73 403.50,319.73 396.50,319.73 394.89,315.77 396.49,315.93"/>
+    </edge>
+    <edge id=":c11.r220_w0" function="walkingarea">
+        <lane id=":c11.r220_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="403.46,316.61 405.45,316.81 405.47,316.58 405.48,316.41 405.49,316.27 405.50,316.13 405.50,315.96 405.50,315.73 403.50,315.73 403.50,315.92 403.50,316.06 403.49,316.17 403.49,316.29 403.47,316.43"/>
+    </edge>
+    <edge id=":c11.r220_w1" function="walkingarea">
+        <lane id=":c11.r220_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="396.50,315.73 394.50,315.73 396.49,315.93 396.49,315.88 396.50,315.85 396.50,315.83 396.50,315.80 396.50,315.77"/>
+    </edge>
+    <edge id=":c11.t270_0" function="internal">
+        <lane id=":c11.t270_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="386.44,331.71 386.23,331.74 386.09,331.75 385.94,331.75 385.73,331.75"/>
+    </edge>
+    <edge id=":c11.t270_1" function="internal">
+        <lane id=":c11.t270_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="385.73,328.25 385.84,328.25 385.91,328.25 385.99,328.24 386.10,328.23"/>
+    </edge>
+    <edge id=":c11.t270_c0" function="crossing" crossingEdges="c11.t270.r220 c11.r220.t270">
+        <lane id=":c11.t270_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="383.94,326.69 384.62,333.65" outlineShape="385.93,326.49 386.61,333.46 385.73,335.50 385.96,335.50 386.13,335.50 386.27,335.49 386.41,335.48 386.58,335.47 386.81,335.45 386.62,333.56 382.63,333.85 381.94,326.88 385.73,324.89 385.73,326.50"/>
+    </edge>
+    <edge id=":c11.t270_w0" function="walkingarea">
+        <lane id=":c11.t270_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="385.73,333.50 385.73,335.50 385.96,335.50 386.13,335.50 386.27,335.49 386.41,335.48 386.58,335.47 386.81,335.45 386.61,333.46 386.43,333.47 386.29,333.49 386.17,333.49 386.06,333.50 385.92,333.50"/>
+    </edge>
+    <edge id=":c11.t270_w1" function="walkingarea">
+        <lane id=":c11.t270_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="385.93,326.49 385.73,324.50 385.73,326.50 385.77,326.50 385.80,326.50 385.83,326.50 385.85,326.50 385.88,326.49"/>
     </edge>
     <edge id=":l165_0" function="internal">
         <lane id=":l165_0_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="-1.75,179.50 -1.75,150.50"/>
@@ -620,9 +680,9 @@
         <lane id="b130_b270_0" index="0" allow="pedestrian" speed="8.33" length="111.00" width="2.00" shape="144.50,-4.50 255.50,-4.50"/>
         <lane id="b130_b270_1" index="1" disallow="pedestrian" speed="8.33" length="111.00" width="3.50" shape="144.50,-1.75 255.50,-1.75"/>
     </edge>
-    <edge id="b130_c00" from="b130" to="c00" priority="2" shape="130.00,0.00 14.00,0.00 11.27,0.27 8.64,1.07 6.22,2.36 4.10,4.10">
-        <lane id="b130_c00_0" index="0" allow="pedestrian" speed="8.33" length="109.78" width="2.00" shape="115.50,4.50 14.22,4.50 12.15,4.70 10.37,5.25 8.73,6.12 7.37,7.23"/>
-        <lane id="b130_c00_1" index="1" disallow="pedestrian" speed="8.33" length="109.78" width="3.50" shape="115.50,1.75 14.09,1.75 11.61,1.99 9.31,2.69 7.20,3.82 5.63,5.11"/>
+    <edge id="b130_c00" from="b130" to="c00.b130" priority="2">
+        <lane id="b130_c00_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="115.50,4.50 14.27,4.50"/>
+        <lane id="b130_c00_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="115.50,1.75 14.27,1.75"/>
     </edge>
     <edge id="b130_v130_110" from="b130" to="v130_110" priority="2">
         <lane id="b130_v130_110_0" index="0" allow="pedestrian" speed="8.33" length="81.00" width="2.00" shape="134.50,14.50 134.50,95.50"/>
@@ -632,73 +692,105 @@
         <lane id="b270_b130_0" index="0" allow="pedestrian" speed="8.33" length="111.00" width="2.00" shape="255.50,4.50 144.50,4.50"/>
         <lane id="b270_b130_1" index="1" disallow="pedestrian" speed="8.33" length="111.00" width="3.50" shape="255.50,1.75 144.50,1.75"/>
     </edge>
-    <edge id="b270_c10" from="b270" to="c10" priority="2" shape="270.00,0.00 386.00,0.00 388.73,0.27 391.36,1.07 393.78,2.36 395.90,4.10">
-        <lane id="b270_c10_0" index="0" allow="pedestrian" speed="8.33" length="114.09" width="2.00" shape="284.50,-4.50 386.22,-4.50 389.61,-4.16 393.09,-3.11 396.29,-1.40 398.34,0.28"/>
-        <lane id="b270_c10_1" index="1" disallow="pedestrian" speed="8.33" length="114.09" width="3.50" shape="284.50,-1.75 386.09,-1.75 389.07,-1.45 392.03,-0.55 394.76,0.90 396.59,2.40"/>
+    <edge id="b270_c10" from="b270" to="c10.b270" priority="2">
+        <lane id="b270_c10_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="284.50,-4.50 385.73,-4.50"/>
+        <lane id="b270_c10_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="284.50,-1.75 385.73,-1.75"/>
     </edge>
     <edge id="b270_v270_110" from="b270" to="v270_110" priority="2">
         <lane id="b270_v270_110_0" index="0" allow="pedestrian" speed="8.33" length="81.00" width="2.00" shape="274.50,14.50 274.50,95.50"/>
         <lane id="b270_v270_110_1" index="1" disallow="pedestrian" speed="8.33" length="81.00" width="3.50" shape="271.75,14.50 271.75,95.50"/>
     </edge>
-    <edge id="c00_b130" from="c00" to="b130" priority="2" shape="4.10,4.10 6.22,2.36 8.64,1.07 11.27,0.27 14.00,0.00 130.00,0.00">
-        <lane id="c00_b130_0" index="0" allow="pedestrian" speed="8.33" length="114.09" width="2.00" shape="1.66,0.28 3.71,-1.40 6.91,-3.11 10.39,-4.16 13.78,-4.50 115.50,-4.50"/>
-        <lane id="c00_b130_1" index="1" disallow="pedestrian" speed="8.33" length="114.09" width="3.50" shape="3.41,2.40 5.24,0.90 7.97,-0.55 10.93,-1.45 13.91,-1.75 115.50,-1.75"/>
+    <edge id="c00.b130.l165" from="c00.b130" to="c00.l165" priority="2" shape="14.00,0.00 11.27,0.27 8.64,1.07 6.22,2.36 4.10,4.10 2.36,6.22 1.07,8.64 0.27,11.27 0.00,14.00">
+        <lane id="c00.b130.l165_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="14.17,4.50 12.15,4.70 10.37,5.25 8.73,6.12 7.30,7.30 6.12,8.73 5.25,10.37 4.70,12.15 4.50,14.17"/>
+        <lane id="c00.b130.l165_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="13.90,1.77 11.61,1.99 9.31,2.69 7.20,3.82 5.34,5.34 3.82,7.20 2.69,9.31 1.99,11.61 1.77,13.90"/>
     </edge>
-    <edge id="c00_l165" from="c00" to="l165" priority="2" shape="4.10,4.10 2.36,6.22 1.07,8.64 0.27,11.27 0.00,14.00 0.00,165.00">
-        <lane id="c00_l165_0" index="0" allow="pedestrian" speed="8.33" length="144.78" width="2.00" shape="7.23,7.37 6.12,8.73 5.25,10.37 4.70,12.15 4.50,14.22 4.50,150.50"/>
-        <lane id="c00_l165_1" index="1" disallow="pedestrian" speed="8.33" length="144.78" width="3.50" shape="5.11,5.63 3.82,7.20 2.69,9.31 1.99,11.61 1.75,14.09 1.75,150.50"/>
+    <edge id="c00.l165.b130" from="c00.l165" to="c00.b130" priority="2" shape="0.00,14.00 0.27,11.27 1.07,8.64 2.36,6.22 4.10,4.10 6.22,2.36 8.64,1.07 11.27,0.27 14.00,0.00">
+        <lane id="c00.l165.b130_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="-4.45,13.29 -4.16,10.39 -3.11,6.91 -1.40,3.71 0.90,0.90 3.71,-1.40 6.91,-3.11 10.39,-4.16 13.29,-4.45"/>
+        <lane id="c00.l165.b130_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="-1.71,13.56 -1.45,10.93 -0.55,7.97 0.90,5.24 2.86,2.86 5.24,0.90 7.97,-0.55 10.93,-1.45 13.56,-1.71"/>
     </edge>
-    <edge id="c01_l165" from="c01" to="l165" priority="2" shape="4.10,325.90 2.36,323.78 1.07,321.36 0.27,318.73 0.00,316.00 0.00,165.00">
-        <lane id="c01_l165_0" index="0" allow="pedestrian" speed="8.33" length="149.09" width="2.00" shape="0.28,328.34 -1.40,326.29 -3.11,323.09 -4.16,319.61 -4.50,316.22 -4.50,179.50"/>
-        <lane id="c01_l165_1" index="1" disallow="pedestrian" speed="8.33" length="149.09" width="3.50" shape="2.40,326.59 0.90,324.76 -0.55,322.03 -1.45,319.07 -1.75,316.09 -1.75,179.50"/>
+    <edge id="c00_b130" from="c00.b130" to="b130" priority="2">
+        <lane id="c00_b130_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="14.27,-4.50 115.50,-4.50"/>
+        <lane id="c00_b130_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="14.27,-1.75 115.50,-1.75"/>
     </edge>
-    <edge id="c01_t130" from="c01" to="t130" priority="2" shape="4.10,325.90 6.22,327.64 8.64,328.93 11.27,329.73 14.00,330.00 130.00,330.00">
-        <lane id="c01_t130_0" index="0" allow="pedestrian" speed="8.33" length="109.78" width="2.00" shape="7.37,322.77 8.73,323.88 10.37,324.75 12.15,325.30 14.22,325.50 115.50,325.50"/>
-        <lane id="c01_t130_1" index="1" disallow="pedestrian" speed="8.33" length="109.78" width="3.50" shape="5.63,324.89 7.20,326.18 9.31,327.31 11.61,328.01 14.09,328.25 115.50,328.25"/>
+    <edge id="c00_l165" from="c00.l165" to="l165" priority="2">
+        <lane id="c00_l165_0" index="0" allow="pedestrian" speed="8.33" length="136.23" width="2.00" shape="4.50,14.27 4.50,150.50"/>
+        <lane id="c00_l165_1" index="1" disallow="pedestrian" speed="8.33" length="136.23" width="3.50" shape="1.75,14.27 1.75,150.50"/>
     </edge>
-    <edge id="c10_b270" from="c10" to="b270" priority="2" shape="395.90,4.10 393.78,2.36 391.36,1.07 388.73,0.27 386.00,0.00 270.00,0.00">
-        <lane id="c10_b270_0" index="0" allow="pedestrian" speed="8.33" length="109.78" width="2.00" shape="392.63,7.23 391.27,6.12 389.63,5.25 387.85,4.70 385.78,4.50 284.50,4.50"/>
-        <lane id="c10_b270_1" index="1" disallow="pedestrian" speed="8.33" length="109.78" width="3.50" shape="394.37,5.11 392.80,3.82 390.69,2.69 388.39,1.99 385.91,1.75 284.50,1.75"/>
+    <edge id="c01.l165.t130" from="c01.l165" to="c01.t130" priority="2" shape="0.00,316.00 0.27,318.73 1.07,321.36 2.36,323.78 4.10,325.90 6.22,327.64 8.64,328.93 11.27,329.73 14.00,330.00">
+        <lane id="c01.l165.t130_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="4.50,315.83 4.70,317.85 5.25,319.63 6.12,321.27 7.30,322.70 8.73,323.88 10.37,324.75 12.15,325.30 14.17,325.50"/>
+        <lane id="c01.l165.t130_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="1.77,316.10 1.99,318.39 2.69,320.69 3.82,322.80 5.34,324.66 7.20,326.18 9.31,327.31 11.61,328.01 13.90,328.23"/>
     </edge>
-    <edge id="c10_r220" from="c10" to="r220" priority="2" shape="395.90,4.10 397.64,6.22 398.93,8.64 399.73,11.27 400.00,14.00 400.00,220.00">
-        <lane id="c10_r220_0" index="0" allow="pedestrian" speed="8.33" length="204.09" width="2.00" shape="399.72,1.66 401.40,3.71 403.11,6.91 404.16,10.39 404.50,13.78 404.50,205.50"/>
-        <lane id="c10_r220_1" index="1" disallow="pedestrian" speed="8.33" length="204.09" width="3.50" shape="397.60,3.41 399.10,5.24 400.55,7.97 401.45,10.93 401.75,13.91 401.75,205.50"/>
+    <edge id="c01.t130.l165" from="c01.t130" to="c01.l165" priority="2" shape="14.00,330.00 11.27,329.73 8.64,328.93 6.22,327.64 4.10,325.90 2.36,323.78 1.07,321.36 0.27,318.73 0.00,316.00">
+        <lane id="c01.t130.l165_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="13.29,334.45 10.39,334.16 6.91,333.11 3.71,331.40 0.90,329.10 -1.40,326.29 -3.11,323.09 -4.16,319.61 -4.45,316.71"/>
+        <lane id="c01.t130.l165_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="13.56,331.71 10.93,331.45 7.97,330.55 5.24,329.10 2.86,327.14 0.90,324.76 -0.55,322.03 -1.45,319.07 -1.71,316.44"/>
     </edge>
-    <edge id="c11_r220" from="c11" to="r220" priority="2" shape="395.90,325.90 397.64,323.78 398.93,321.36 399.73,318.73 400.00,316.00 400.00,220.00">
-        <lane id="c11_r220_0" index="0" allow="pedestrian" speed="8.33" length="89.78" width="2.00" shape="392.77,322.63 393.88,321.27 394.75,319.63 395.30,317.85 395.50,315.78 395.50,234.50"/>
-        <lane id="c11_r220_1" index="1" disallow="pedestrian" speed="8.33" length="89.78" width="3.50" shape="394.89,324.37 396.18,322.80 397.31,320.69 398.01,318.39 398.25,315.91 398.25,234.50"/>
+    <edge id="c01_l165" from="c01.l165" to="l165" priority="2">
+        <lane id="c01_l165_0" index="0" allow="pedestrian" speed="8.33" length="136.23" width="2.00" shape="-4.50,315.73 -4.50,179.50"/>
+        <lane id="c01_l165_1" index="1" disallow="pedestrian" speed="8.33" length="136.23" width="3.50" shape="-1.75,315.73 -1.75,179.50"/>
     </edge>
-    <edge id="c11_t270" from="c11" to="t270" priority="2" shape="395.90,325.90 393.78,327.64 391.36,328.93 388.73,329.73 386.00,330.00 270.00,330.00">
-        <lane id="c11_t270_0" index="0" allow="pedestrian" speed="8.33" length="114.09" width="2.00" shape="398.34,329.72 396.29,331.40 393.09,333.11 389.61,334.16 386.22,334.50 284.50,334.50"/>
-        <lane id="c11_t270_1" index="1" disallow="pedestrian" speed="8.33" length="114.09" width="3.50" shape="396.59,327.60 394.76,329.10 392.03,330.55 389.07,331.45 386.09,331.75 284.50,331.75"/>
+    <edge id="c01_t130" from="c01.t130" to="t130" priority="2">
+        <lane id="c01_t130_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="14.27,325.50 115.50,325.50"/>
+        <lane id="c01_t130_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="14.27,328.25 115.50,328.25"/>
     </edge>
-    <edge id="l165_c00" from="l165" to="c00" priority="2" shape="0.00,165.00 0.00,14.00 0.27,11.27 1.07,8.64 2.36,6.22 4.10,4.10">
-        <lane id="l165_c00_0" index="0" allow="pedestrian" speed="8.33" length="149.09" width="2.00" shape="-4.50,150.50 -4.50,13.78 -4.16,10.39 -3.11,6.91 -1.40,3.71 0.28,1.66"/>
-        <lane id="l165_c00_1" index="1" disallow="pedestrian" speed="8.33" length="149.09" width="3.50" shape="-1.75,150.50 -1.75,13.91 -1.45,10.93 -0.55,7.97 0.90,5.24 2.40,3.41"/>
+    <edge id="c10.b270.r220" from="c10.b270" to="c10.r220" priority="2" shape="386.00,0.00 388.73,0.27 391.36,1.07 393.78,2.36 395.90,4.10 397.64,6.22 398.93,8.64 399.73,11.27 400.00,14.00">
+        <lane id="c10.b270.r220_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="386.71,-4.45 389.61,-4.16 393.09,-3.11 396.29,-1.40 399.10,0.90 401.40,3.71 403.11,6.91 404.16,10.39 404.45,13.29"/>
+        <lane id="c10.b270.r220_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="386.44,-1.71 389.07,-1.45 392.03,-0.55 394.76,0.90 397.14,2.86 399.10,5.24 400.55,7.97 401.45,10.93 401.71,13.56"/>
     </edge>
-    <edge id="l165_c01" from="l165" to="c01" priority="2" shape="0.00,165.00 0.00,316.00 0.27,318.73 1.07,321.36 2.36,323.78 4.10,325.90">
-        <lane id="l165_c01_0" index="0" allow="pedestrian" speed="8.33" length="144.78" width="2.00" shape="4.50,179.50 4.50,315.78 4.70,317.85 5.25,319.63 6.12,321.27 7.23,322.63"/>
-        <lane id="l165_c01_1" index="1" disallow="pedestrian" speed="8.33" length="144.78" width="3.50" shape="1.75,179.50 1.75,315.91 1.99,318.39 2.69,320.69 3.82,322.80 5.11,324.37"/>
+    <edge id="c10.r220.b270" from="c10.r220" to="c10.b270" priority="2" shape="400.00,14.00 399.73,11.27 398.93,8.64 397.64,6.22 395.90,4.10 393.78,2.36 391.36,1.07 388.73,0.27 386.00,0.00">
+        <lane id="c10.r220.b270_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="395.50,14.17 395.30,12.15 394.75,10.37 393.88,8.73 392.70,7.30 391.27,6.12 389.63,5.25 387.85,4.70 385.83,4.50"/>
+        <lane id="c10.r220.b270_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="398.23,13.90 398.01,11.61 397.31,9.31 396.18,7.20 394.66,5.34 392.80,3.82 390.69,2.69 388.39,1.99 386.10,1.77"/>
+    </edge>
+    <edge id="c10_b270" from="c10.b270" to="b270" priority="2">
+        <lane id="c10_b270_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="385.73,4.50 284.50,4.50"/>
+        <lane id="c10_b270_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="385.73,1.75 284.50,1.75"/>
+    </edge>
+    <edge id="c10_r220" from="c10.r220" to="r220" priority="2">
+        <lane id="c10_r220_0" index="0" allow="pedestrian" speed="8.33" length="191.23" width="2.00" shape="404.50,14.27 404.50,205.50"/>
+        <lane id="c10_r220_1" index="1" disallow="pedestrian" speed="8.33" length="191.23" width="3.50" shape="401.75,14.27 401.75,205.50"/>
+    </edge>
+    <edge id="c11.r220.t270" from="c11.r220" to="c11.t270" priority="2" shape="400.00,316.00 399.73,318.73 398.93,321.36 397.64,323.78 395.90,325.90 393.78,327.64 391.36,328.93 388.73,329.73 386.00,330.00">
+        <lane id="c11.r220.t270_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="404.45,316.71 404.16,319.61 403.11,323.09 401.40,326.29 399.10,329.10 396.29,331.40 393.09,333.11 389.61,334.16 386.71,334.45"/>
+        <lane id="c11.r220.t270_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="401.71,316.44 401.45,319.07 400.55,322.03 399.10,324.76 397.14,327.14 394.76,329.10 392.03,330.55 389.07,331.45 386.44,331.71"/>
+    </edge>
+    <edge id="c11.t270.r220" from="c11.t270" to="c11.r220" priority="2" shape="386.00,330.00 388.73,329.73 391.36,328.93 393.78,327.64 395.90,325.90 397.64,323.78 398.93,321.36 399.73,318.73 400.00,316.00">
+        <lane id="c11.t270.r220_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="385.83,325.50 387.85,325.30 389.63,324.75 391.27,323.88 392.70,322.70 393.88,321.27 394.75,319.63 395.30,317.85 395.50,315.83"/>
+        <lane id="c11.t270.r220_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="386.10,328.23 388.39,328.01 390.69,327.31 392.80,326.18 394.66,324.66 396.18,322.80 397.31,320.69 398.01,318.39 398.23,316.10"/>
+    </edge>
+    <edge id="c11_r220" from="c11.r220" to="r220" priority="2">
+        <lane id="c11_r220_0" index="0" allow="pedestrian" speed="8.33" length="81.23" width="2.00" shape="395.50,315.73 395.50,234.50"/>
+        <lane id="c11_r220_1" index="1" disallow="pedestrian" speed="8.33" length="81.23" width="3.50" shape="398.25,315.73 398.25,234.50"/>
+    </edge>
+    <edge id="c11_t270" from="c11.t270" to="t270" priority="2">
+        <lane id="c11_t270_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="385.73,334.50 284.50,334.50"/>
+        <lane id="c11_t270_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="385.73,331.75 284.50,331.75"/>
+    </edge>
+    <edge id="l165_c00" from="l165" to="c00.l165" priority="2">
+        <lane id="l165_c00_0" index="0" allow="pedestrian" speed="8.33" length="136.23" width="2.00" shape="-4.50,150.50 -4.50,14.27"/>
+        <lane id="l165_c00_1" index="1" disallow="pedestrian" speed="8.33" length="136.23" width="3.50" shape="-1.75,150.50 -1.75,14.27"/>
+    </edge>
+    <edge id="l165_c01" from="l165" to="c01.l165" priority="2">
+        <lane id="l165_c01_0" index="0" allow="pedestrian" speed="8.33" length="136.23" width="2.00" shape="4.50,179.50 4.50,315.73"/>
+        <lane id="l165_c01_1" index="1" disallow="pedestrian" speed="8.33" length="136.23" width="3.50" shape="1.75,179.50 1.75,315.73"/>
     </edge>
     <edge id="l165_v130_165" from="l165" to="v130_165" priority="1">
         <lane id="l165_v130_165_0" index="0" allow="pedestrian" speed="8.33" length="101.00" width="2.00" shape="14.50,160.50 115.50,160.50"/>
         <lane id="l165_v130_165_1" index="1" disallow="pedestrian" speed="8.33" length="101.00" width="3.50" shape="14.50,163.25 115.50,163.25"/>
     </edge>
-    <edge id="r220_c10" from="r220" to="c10" priority="2" shape="400.00,220.00 400.00,14.00 399.73,11.27 398.93,8.64 397.64,6.22 395.90,4.10">
-        <lane id="r220_c10_0" index="0" allow="pedestrian" speed="8.33" length="199.78" width="2.00" shape="395.50,205.50 395.50,14.22 395.30,12.15 394.75,10.37 393.88,8.73 392.77,7.37"/>
-        <lane id="r220_c10_1" index="1" disallow="pedestrian" speed="8.33" length="199.78" width="3.50" shape="398.25,205.50 398.25,14.09 398.01,11.61 397.31,9.31 396.18,7.20 394.89,5.63"/>
+    <edge id="r220_c10" from="r220" to="c10.r220" priority="2">
+        <lane id="r220_c10_0" index="0" allow="pedestrian" speed="8.33" length="191.23" width="2.00" shape="395.50,205.50 395.50,14.27"/>
+        <lane id="r220_c10_1" index="1" disallow="pedestrian" speed="8.33" length="191.23" width="3.50" shape="398.25,205.50 398.25,14.27"/>
     </edge>
-    <edge id="r220_c11" from="r220" to="c11" priority="2" shape="400.00,220.00 400.00,316.00 399.73,318.73 398.93,321.36 397.64,323.78 395.90,325.90">
-        <lane id="r220_c11_0" index="0" allow="pedestrian" speed="8.33" length="94.09" width="2.00" shape="404.50,234.50 404.50,316.22 404.16,319.61 403.11,323.09 401.40,326.29 399.72,328.34"/>
-        <lane id="r220_c11_1" index="1" disallow="pedestrian" speed="8.33" length="94.09" width="3.50" shape="401.75,234.50 401.75,316.09 401.45,319.07 400.55,322.03 399.10,324.76 397.60,326.59"/>
+    <edge id="r220_c11" from="r220" to="c11.r220" priority="2">
+        <lane id="r220_c11_0" index="0" allow="pedestrian" speed="8.33" length="81.23" width="2.00" shape="404.50,234.50 404.50,315.73"/>
+        <lane id="r220_c11_1" index="1" disallow="pedestrian" speed="8.33" length="81.23" width="3.50" shape="401.75,234.50 401.75,315.73"/>
     </edge>
     <edge id="r220_v270_220" from="r220" to="v270_220" priority="1">
         <lane id="r220_v270_220_0" index="0" allow="pedestrian" speed="8.33" length="101.00" width="2.00" shape="385.50,224.50 284.50,224.50"/>
         <lane id="r220_v270_220_1" index="1" disallow="pedestrian" speed="8.33" length="101.00" width="3.50" shape="385.50,221.75 284.50,221.75"/>
     </edge>
-    <edge id="t130_c01" from="t130" to="c01" priority="2" shape="130.00,330.00 14.00,330.00 11.27,329.73 8.64,328.93 6.22,327.64 4.10,325.90">
-        <lane id="t130_c01_0" index="0" allow="pedestrian" speed="8.33" length="114.09" width="2.00" shape="115.50,334.50 13.78,334.50 10.39,334.16 6.91,333.11 3.71,331.40 1.66,329.72"/>
-        <lane id="t130_c01_1" index="1" disallow="pedestrian" speed="8.33" length="114.09" width="3.50" shape="115.50,331.75 13.91,331.75 10.93,331.45 7.97,330.55 5.24,329.10 3.41,327.60"/>
+    <edge id="t130_c01" from="t130" to="c01.t130" priority="2">
+        <lane id="t130_c01_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="115.50,334.50 14.27,334.50"/>
+        <lane id="t130_c01_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="115.50,331.75 14.27,331.75"/>
     </edge>
     <edge id="t130_t270" from="t130" to="t270" priority="2">
         <lane id="t130_t270_0" index="0" allow="pedestrian" speed="8.33" length="111.00" width="2.00" shape="144.50,325.50 255.50,325.50"/>
@@ -708,9 +800,9 @@
         <lane id="t130_v130_240_0" index="0" allow="pedestrian" speed="8.33" length="61.00" width="2.00" shape="125.50,315.50 125.50,254.50"/>
         <lane id="t130_v130_240_1" index="1" disallow="pedestrian" speed="8.33" length="61.00" width="3.50" shape="128.25,315.50 128.25,254.50"/>
     </edge>
-    <edge id="t270_c11" from="t270" to="c11" priority="2" shape="270.00,330.00 386.00,330.00 388.73,329.73 391.36,328.93 393.78,327.64 395.90,325.90">
-        <lane id="t270_c11_0" index="0" allow="pedestrian" speed="8.33" length="109.78" width="2.00" shape="284.50,325.50 385.78,325.50 387.85,325.30 389.63,324.75 391.27,323.88 392.63,322.77"/>
-        <lane id="t270_c11_1" index="1" disallow="pedestrian" speed="8.33" length="109.78" width="3.50" shape="284.50,328.25 385.91,328.25 388.39,328.01 390.69,327.31 392.80,326.18 394.37,324.89"/>
+    <edge id="t270_c11" from="t270" to="c11.t270" priority="2">
+        <lane id="t270_c11_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="284.50,325.50 385.73,325.50"/>
+        <lane id="t270_c11_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="284.50,328.25 385.73,328.25"/>
     </edge>
     <edge id="t270_t130" from="t270" to="t130" priority="2">
         <lane id="t270_t130_0" index="0" allow="pedestrian" speed="8.33" length="111.00" width="2.00" shape="255.50,334.50 144.50,334.50"/>
@@ -895,22 +987,42 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="c00" type="priority" x="4.10" y="4.10" incLanes="b130_c00_0 b130_c00_1 l165_c00_0 l165_c00_1 :c00_w1_0" intLanes=":c00_0_0 :c00_1_0 :c00_c0_0" shape="8.01,8.01 1.03,-0.49 0.42,0.02 0.21,0.21 0.02,0.42 -0.20,0.67 -0.49,1.03" radius="9.00">
+    <junction id="c00.b130" type="priority" x="14.00" y="0.00" incLanes="b130_c00_0 b130_c00_1 c00.l165.b130_0 c00.l165.b130_1 :c00.b130_w1_0" intLanes=":c00.b130_0_0 :c00.b130_1_0 :c00.b130_c0_0" shape="14.27,5.50 14.27,-5.50 13.87,-5.50 13.73,-5.49 13.59,-5.48 13.19,-5.45" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="c01" type="priority" x="4.10" y="325.90" incLanes="t130_c01_0 t130_c01_1 l165_c01_0 l165_c01_1 :c01_w1_0" intLanes=":c01_0_0 :c01_1_0 :c01_c0_0" shape="1.03,330.49 8.01,321.99 -0.49,328.97 0.02,329.58 0.21,329.79 0.42,329.98 0.67,330.20" radius="9.00">
+    <junction id="c00.l165" type="priority" x="0.00" y="14.00" incLanes="l165_c00_0 l165_c00_1 c00.b130.l165_0 c00.b130.l165_1 :c00.l165_w1_0" intLanes=":c00.l165_0_0 :c00.l165_1_0 :c00.l165_c0_0" shape="-5.50,14.27 5.50,14.27 -5.45,13.19 -5.48,13.59 -5.49,13.73 -5.50,13.87" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="c10" type="priority" x="395.90" y="4.10" incLanes="r220_c10_0 r220_c10_1 b270_c10_0 b270_c10_1 :c10_w1_0" intLanes=":c10_0_0 :c10_1_0 :c10_c0_0" shape="391.99,8.01 400.49,1.03 399.98,0.42 399.79,0.21 399.58,0.02 399.33,-0.20 398.97,-0.49" radius="9.00">
+    <junction id="c01.l165" type="priority" x="0.00" y="316.00" incLanes="c01.t130.l165_0 c01.t130.l165_1 l165_c01_0 l165_c01_1 :c01.l165_w1_0" intLanes=":c01.l165_0_0 :c01.l165_1_0 :c01.l165_c0_0" shape="-5.45,316.81 5.50,315.73 -5.50,315.73 -5.50,316.13 -5.49,316.27 -5.48,316.41" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="c11" type="priority" x="395.90" y="325.90" incLanes="r220_c11_0 r220_c11_1 t270_c11_0 t270_c11_1 :c11_w1_0" intLanes=":c11_0_0 :c11_1_0 :c11_c0_0" shape="400.49,328.97 391.99,321.99 398.97,330.49 399.58,329.98 399.79,329.79 399.98,329.58 400.20,329.33" radius="9.00">
+    <junction id="c01.t130" type="priority" x="14.00" y="330.00" incLanes="t130_c01_0 t130_c01_1 c01.l165.t130_0 c01.l165.t130_1 :c01.t130_w1_0" intLanes=":c01.t130_0_0 :c01.t130_1_0 :c01.t130_c0_0" shape="14.27,335.50 14.27,324.50 13.19,335.45 13.59,335.48 13.73,335.49 13.87,335.50" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="c10.b270" type="priority" x="386.00" y="0.00" incLanes="c10.r220.b270_0 c10.r220.b270_1 b270_c10_0 b270_c10_1 :c10.b270_w1_0" intLanes=":c10.b270_0_0 :c10.b270_1_0 :c10.b270_c0_0" shape="385.73,5.50 386.81,-5.45 386.41,-5.48 386.27,-5.49 386.13,-5.50 385.73,-5.50" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="c10.r220" type="priority" x="400.00" y="14.00" incLanes="r220_c10_0 r220_c10_1 c10.b270.r220_0 c10.b270.r220_1 :c10.r220_w1_0" intLanes=":c10.r220_0_0 :c10.r220_1_0 :c10.r220_c0_0" shape="394.50,14.27 405.50,14.27 405.50,13.87 405.49,13.73 405.48,13.59 405.45,13.19" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="c11.r220" type="priority" x="400.00" y="316.00" incLanes="r220_c11_0 r220_c11_1 c11.t270.r220_0 c11.t270.r220_1 :c11.r220_w1_0" intLanes=":c11.r220_0_0 :c11.r220_1_0 :c11.r220_c0_0" shape="405.50,315.73 394.50,315.73 405.45,316.81 405.48,316.41 405.49,316.27 405.50,316.13" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="c11.t270" type="priority" x="386.00" y="330.00" incLanes="c11.r220.t270_0 c11.r220.t270_1 t270_c11_0 t270_c11_1 :c11.t270_w1_0" intLanes=":c11.t270_0_0 :c11.t270_1_0 :c11.t270_c0_0" shape="386.81,335.45 385.73,324.50 385.73,335.50 386.13,335.50 386.27,335.49 386.41,335.48" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
@@ -1069,44 +1181,52 @@
 
     <connection from="b130_b270" to="b270_c10" fromLane="1" toLane="1" via=":b270_4_0" tl="b270" linkIndex="4" dir="s" state="o"/>
     <connection from="b130_b270" to="b270_v270_110" fromLane="1" toLane="1" via=":b270_5_0" tl="b270" linkIndex="5" dir="l" state="o"/>
-    <connection from="b130_c00" to="c00_l165" fromLane="1" toLane="1" via=":c00_0_0" dir="s" state="M"/>
+    <connection from="b130_c00" to="c00.b130.l165" fromLane="1" toLane="1" via=":c00.b130_0_0" dir="s" state="M"/>
     <connection from="b130_v130_110" to="v130_110_v270_110" fromLane="1" toLane="1" via=":v130_110_4_0" dir="r" state="m"/>
     <connection from="b130_v130_110" to="v130_110_v130_165" fromLane="1" toLane="1" via=":v130_110_5_0" dir="s" state="M"/>
     <connection from="b270_b130" to="b130_v130_110" fromLane="1" toLane="1" via=":b130_2_0" tl="b130" linkIndex="2" dir="r" state="o"/>
     <connection from="b270_b130" to="b130_c00" fromLane="1" toLane="1" via=":b130_3_0" tl="b130" linkIndex="3" dir="s" state="o"/>
-    <connection from="b270_c10" to="c10_r220" fromLane="1" toLane="1" via=":c10_1_0" dir="s" state="M"/>
+    <connection from="b270_c10" to="c10.b270.r220" fromLane="1" toLane="1" via=":c10.b270_1_0" dir="s" state="M"/>
     <connection from="b270_v270_110" to="v270_110_v270_220" fromLane="1" toLane="1" via=":v270_110_2_0" dir="s" state="M"/>
     <connection from="b270_v270_110" to="v270_110_v130_110" fromLane="1" toLane="1" via=":v270_110_3_0" dir="l" state="m"/>
+    <connection from="c00.b130.l165" to="c00_l165" fromLane="1" toLane="1" via=":c00.l165_1_0" dir="s" state="M"/>
+    <connection from="c00.l165.b130" to="c00_b130" fromLane="1" toLane="1" via=":c00.b130_1_0" dir="s" state="M"/>
     <connection from="c00_b130" to="b130_b270" fromLane="1" toLane="1" via=":b130_4_0" tl="b130" linkIndex="4" dir="s" state="o"/>
     <connection from="c00_b130" to="b130_v130_110" fromLane="1" toLane="1" via=":b130_5_0" tl="b130" linkIndex="5" dir="l" state="o"/>
     <connection from="c00_l165" to="l165_v130_165" fromLane="1" toLane="1" via=":l165_4_0" tl="l165" linkIndex="4" dir="r" state="o"/>
     <connection from="c00_l165" to="l165_c01" fromLane="1" toLane="1" via=":l165_5_0" tl="l165" linkIndex="5" dir="s" state="o"/>
+    <connection from="c01.l165.t130" to="c01_t130" fromLane="1" toLane="1" via=":c01.t130_1_0" dir="s" state="M"/>
+    <connection from="c01.t130.l165" to="c01_l165" fromLane="1" toLane="1" via=":c01.l165_0_0" dir="s" state="M"/>
     <connection from="c01_l165" to="l165_c00" fromLane="1" toLane="1" via=":l165_0_0" tl="l165" linkIndex="0" dir="s" state="o"/>
     <connection from="c01_l165" to="l165_v130_165" fromLane="1" toLane="1" via=":l165_1_0" tl="l165" linkIndex="1" dir="l" state="o"/>
     <connection from="c01_t130" to="t130_v130_240" fromLane="1" toLane="1" via=":t130_4_0" tl="t130" linkIndex="4" dir="r" state="o"/>
     <connection from="c01_t130" to="t130_t270" fromLane="1" toLane="1" via=":t130_5_0" tl="t130" linkIndex="5" dir="s" state="o"/>
+    <connection from="c10.b270.r220" to="c10_r220" fromLane="1" toLane="1" via=":c10.r220_1_0" dir="s" state="M"/>
+    <connection from="c10.r220.b270" to="c10_b270" fromLane="1" toLane="1" via=":c10.b270_0_0" dir="s" state="M"/>
     <connection from="c10_b270" to="b270_v270_110" fromLane="1" toLane="1" via=":b270_2_0" tl="b270" linkIndex="2" dir="r" state="o"/>
     <connection from="c10_b270" to="b270_b130" fromLane="1" toLane="1" via=":b270_3_0" tl="b270" linkIndex="3" dir="s" state="o"/>
     <connection from="c10_r220" to="r220_c11" fromLane="1" toLane="1" via=":r220_2_0" tl="r220" linkIndex="2" dir="s" state="o"/>
     <connection from="c10_r220" to="r220_v270_220" fromLane="1" toLane="1" via=":r220_3_0" tl="r220" linkIndex="3" dir="l" state="o"/>
+    <connection from="c11.r220.t270" to="c11_t270" fromLane="1" toLane="1" via=":c11.t270_0_0" dir="s" state="M"/>
+    <connection from="c11.t270.r220" to="c11_r220" fromLane="1" toLane="1" via=":c11.r220_1_0" dir="s" state="M"/>
     <connection from="c11_r220" to="r220_v270_220" fromLane="1" toLane="1" via=":r220_0_0" tl="r220" linkIndex="0" dir="r" state="o"/>
     <connection from="c11_r220" to="r220_c10" fromLane="1" toLane="1" via=":r220_1_0" tl="r220" linkIndex="1" dir="s" state="o"/>
     <connection from="c11_t270" to="t270_t130" fromLane="1" toLane="1" via=":t270_0_0" tl="t270" linkIndex="0" dir="s" state="o"/>
     <connection from="c11_t270" to="t270_v270_240" fromLane="1" toLane="1" via=":t270_1_0" tl="t270" linkIndex="1" dir="l" state="o"/>
-    <connection from="l165_c00" to="c00_b130" fromLane="1" toLane="1" via=":c00_1_0" dir="s" state="M"/>
-    <connection from="l165_c01" to="c01_t130" fromLane="1" toLane="1" via=":c01_1_0" dir="s" state="M"/>
+    <connection from="l165_c00" to="c00.l165.b130" fromLane="1" toLane="1" via=":c00.l165_0_0" dir="s" state="M"/>
+    <connection from="l165_c01" to="c01.l165.t130" fromLane="1" toLane="1" via=":c01.l165_1_0" dir="s" state="M"/>
     <connection from="l165_v130_165" to="v130_165_v130_110" fromLane="1" toLane="1" via=":v130_165_4_0" tl="v130_165" linkIndex="4" dir="r" state="o"/>
     <connection from="l165_v130_165" to="v130_165_v130_240" fromLane="1" toLane="1" via=":v130_165_5_0" tl="v130_165" linkIndex="5" dir="l" state="o"/>
-    <connection from="r220_c10" to="c10_b270" fromLane="1" toLane="1" via=":c10_0_0" dir="s" state="M"/>
-    <connection from="r220_c11" to="c11_t270" fromLane="1" toLane="1" via=":c11_0_0" dir="s" state="M"/>
+    <connection from="r220_c10" to="c10.r220.b270" fromLane="1" toLane="1" via=":c10.r220_0_0" dir="s" state="M"/>
+    <connection from="r220_c11" to="c11.r220.t270" fromLane="1" toLane="1" via=":c11.r220_0_0" dir="s" state="M"/>
     <connection from="r220_v270_220" to="v270_220_v270_240" fromLane="1" toLane="1" via=":v270_220_2_0" tl="v270_220" linkIndex="2" dir="r" state="o"/>
     <connection from="r220_v270_220" to="v270_220_v270_110" fromLane="1" toLane="1" via=":v270_220_3_0" tl="v270_220" linkIndex="3" dir="l" state="o"/>
-    <connection from="t130_c01" to="c01_l165" fromLane="1" toLane="1" via=":c01_0_0" dir="s" state="M"/>
+    <connection from="t130_c01" to="c01.t130.l165" fromLane="1" toLane="1" via=":c01.t130_0_0" dir="s" state="M"/>
     <connection from="t130_t270" to="t270_v270_240" fromLane="1" toLane="1" via=":t270_4_0" tl="t270" linkIndex="4" dir="r" state="o"/>
     <connection from="t130_t270" to="t270_c11" fromLane="1" toLane="1" via=":t270_5_0" tl="t270" linkIndex="5" dir="s" state="o"/>
     <connection from="t130_v130_240" to="v130_240_v130_165" fromLane="1" toLane="1" via=":v130_240_0_0" dir="s" state="M"/>
     <connection from="t130_v130_240" to="v130_240_v270_240" fromLane="1" toLane="1" via=":v130_240_1_0" dir="l" state="m"/>
-    <connection from="t270_c11" to="c11_r220" fromLane="1" toLane="1" via=":c11_1_0" dir="s" state="M"/>
+    <connection from="t270_c11" to="c11.t270.r220" fromLane="1" toLane="1" via=":c11.t270_1_0" dir="s" state="M"/>
     <connection from="t270_t130" to="t130_c01" fromLane="1" toLane="1" via=":t130_0_0" tl="t130" linkIndex="0" dir="s" state="o"/>
     <connection from="t270_t130" to="t130_v130_240" fromLane="1" toLane="1" via=":t130_1_0" tl="t130" linkIndex="1" dir="l" state="o"/>
     <connection from="t270_v270_240" to="v270_240_v130_240" fromLane="1" toLane="1" via=":v270_240_0_0" dir="r" state="m"/>
@@ -1168,14 +1288,22 @@
     <connection from=":b270_4" to="b270_c10" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":b270_5" to="b270_v270_110" fromLane="0" toLane="1" via=":b270_9_0" dir="l" state="m"/>
     <connection from=":b270_9" to="b270_v270_110" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":c00_0" to="c00_l165" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":c00_1" to="c00_b130" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":c01_0" to="c01_l165" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":c01_1" to="c01_t130" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":c10_0" to="c10_b270" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":c10_1" to="c10_r220" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":c11_0" to="c11_t270" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":c11_1" to="c11_r220" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c00.b130_0" to="c00.b130.l165" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c00.b130_1" to="c00_b130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c00.l165_0" to="c00.l165.b130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c00.l165_1" to="c00_l165" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c01.l165_0" to="c01_l165" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c01.l165_1" to="c01.l165.t130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c01.t130_0" to="c01.t130.l165" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c01.t130_1" to="c01_t130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c10.b270_0" to="c10_b270" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c10.b270_1" to="c10.b270.r220" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c10.r220_0" to="c10.r220.b270" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c10.r220_1" to="c10_r220" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c11.r220_0" to="c11.r220.t270" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c11.r220_1" to="c11_r220" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c11.t270_0" to="c11_t270" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":c11.t270_1" to="c11.t270.r220" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":l165_0" to="l165_c00" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":l165_1" to="l165_v130_165" fromLane="0" toLane="1" via=":l165_6_0" dir="l" state="m"/>
     <connection from=":l165_6" to="l165_v130_165" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -1293,30 +1421,54 @@
     <connection from=":b270_w2" to=":b270_c1" fromLane="0" toLane="0" tl="b270" linkIndex="7" dir="s" state="M"/>
     <connection from=":b270_w2" to="b270_c10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="b130_b270" to=":b270_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c00_c0" to=":c00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c00_w0" to="c00_l165" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="b130_c00" to=":c00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c00_w1" to=":c00_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":c00_w1" to="c00_b130" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="l165_c00" to=":c00_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c01_c0" to=":c01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c01_w0" to="c01_l165" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="t130_c01" to=":c01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c01_w1" to=":c01_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":c01_w1" to="c01_t130" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="l165_c01" to=":c01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c10_c0" to=":c10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c10_w0" to="c10_b270" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="r220_c10" to=":c10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c10_w1" to=":c10_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":c10_w1" to="c10_r220" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="b270_c10" to=":c10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c11_c0" to=":c11_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c11_w0" to="c11_t270" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="r220_c11" to=":c11_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":c11_w1" to=":c11_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":c11_w1" to="c11_r220" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="t270_c11" to=":c11_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c00.b130_c0" to=":c00.b130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c00.b130_w0" to="c00.b130.l165" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="b130_c00" to=":c00.b130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c00.b130_w1" to=":c00.b130_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c00.b130_w1" to="c00_b130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c00.l165.b130" to=":c00.b130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c00.l165_c0" to=":c00.l165_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c00.l165_w0" to="c00.l165.b130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="l165_c00" to=":c00.l165_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c00.l165_w1" to=":c00.l165_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c00.l165_w1" to="c00_l165" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c00.b130.l165" to=":c00.l165_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c01.l165_c0" to=":c01.l165_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c01.l165_w0" to="c01_l165" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c01.t130.l165" to=":c01.l165_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c01.l165_w1" to=":c01.l165_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c01.l165_w1" to="c01.l165.t130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="l165_c01" to=":c01.l165_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c01.t130_c0" to=":c01.t130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c01.t130_w0" to="c01.t130.l165" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="t130_c01" to=":c01.t130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c01.t130_w1" to=":c01.t130_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c01.t130_w1" to="c01_t130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c01.l165.t130" to=":c01.t130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c10.b270_c0" to=":c10.b270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c10.b270_w0" to="c10_b270" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c10.r220.b270" to=":c10.b270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c10.b270_w1" to=":c10.b270_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c10.b270_w1" to="c10.b270.r220" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="b270_c10" to=":c10.b270_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c10.r220_c0" to=":c10.r220_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c10.r220_w0" to="c10.r220.b270" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="r220_c10" to=":c10.r220_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c10.r220_w1" to=":c10.r220_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c10.r220_w1" to="c10_r220" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c10.b270.r220" to=":c10.r220_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c11.r220_c0" to=":c11.r220_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c11.r220_w0" to="c11.r220.t270" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="r220_c11" to=":c11.r220_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c11.r220_w1" to=":c11.r220_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c11.r220_w1" to="c11_r220" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c11.t270.r220" to=":c11.r220_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c11.t270_c0" to=":c11.t270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c11.t270_w0" to="c11_t270" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="c11.r220.t270" to=":c11.t270_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":c11.t270_w1" to=":c11.t270_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":c11.t270_w1" to="c11.t270.r220" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="t270_c11" to=":c11.t270_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":l165_c0" to=":l165_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":l165_c1" to=":l165_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":l165_c2" to=":l165_w2" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -51,3 +51,4 @@ roads:
   - {from: c130, to: m150}
   - {from: m150, to: r130}
   - {from: b150, to: m150}
+bend_speeds: true

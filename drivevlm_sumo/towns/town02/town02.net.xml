@@ -342,35 +342,65 @@
     <edge id=":m50_w2" function="walkingarea">
         <lane id=":m50_w2_0" index="0" allow="pedestrian" speed="2.78" length="18.75" width="4.00" shape="60.50,66.50 64.50,66.50 64.50,64.50 35.50,64.50 35.50,66.50 39.50,66.50"/>
     </edge>
-    <edge id=":ne_0" function="internal">
-        <lane id=":ne_0_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="197.60,196.59 197.33,196.92 197.13,197.13 196.92,197.33 196.59,197.60"/>
+    <edge id=":ne.r130_0" function="internal">
+        <lane id=":ne.r130_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="201.75,185.73 201.75,185.94 201.75,186.09 201.74,186.23 201.71,186.44"/>
     </edge>
-    <edge id=":ne_1" function="internal">
-        <lane id=":ne_1_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="194.37,194.89 194.54,194.75 194.65,194.65 194.75,194.54 194.89,194.37"/>
+    <edge id=":ne.r130_1" function="internal">
+        <lane id=":ne.r130_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="198.23,186.10 198.24,185.99 198.25,185.91 198.25,185.84 198.25,185.73"/>
     </edge>
-    <edge id=":ne_c0" function="crossing" crossingEdges="ne_r130 r130_ne">
-        <lane id=":ne_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="192.27,194.81 197.68,199.25" outlineShape="193.54,193.26 198.95,197.70 198.97,200.49 199.33,200.20 199.58,199.98 199.79,199.79 199.98,199.58 200.20,199.33 200.49,198.97 199.03,197.77 196.41,200.79 191.00,196.35 192.49,192.60 193.26,193.54 193.37,193.44 193.44,193.37"/>
+    <edge id=":ne.r130_c0" function="crossing" crossingEdges="ne_r130 r130_ne">
+        <lane id=":ne.r130_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="196.50,187.73 203.50,187.73" outlineShape="196.40,185.73 203.60,185.73 205.45,186.81 205.47,186.58 205.48,186.41 205.49,186.27 205.50,186.13 205.50,185.96 205.50,185.73 203.60,185.73 203.50,189.73 196.50,189.73 194.89,185.77 196.49,185.93 196.50,185.80"/>
     </edge>
-    <edge id=":ne_w0" function="walkingarea">
-        <lane id=":ne_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="197.70,198.95 198.97,200.49 199.33,200.20 199.58,199.98 199.79,199.79 199.98,199.58 200.20,199.33 200.49,198.97 198.95,197.70 198.71,197.99 198.53,198.20 198.37,198.37 198.20,198.53 197.99,198.71"/>
+    <edge id=":ne.r130_w0" function="walkingarea">
+        <lane id=":ne.r130_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="203.46,186.61 205.45,186.81 205.47,186.58 205.48,186.41 205.49,186.27 205.50,186.13 205.50,185.96 205.50,185.73 203.50,185.73 203.50,185.92 203.50,186.06 203.49,186.17 203.49,186.29 203.47,186.43"/>
     </edge>
-    <edge id=":ne_w1" function="walkingarea">
-        <lane id=":ne_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="193.54,193.26 191.99,191.99 193.26,193.54 193.33,193.48 193.37,193.44 193.41,193.41 193.44,193.37 193.48,193.33"/>
+    <edge id=":ne.r130_w1" function="walkingarea">
+        <lane id=":ne.r130_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="196.50,185.73 194.50,185.73 196.49,185.93 196.49,185.88 196.50,185.85 196.50,185.83 196.50,185.80 196.50,185.77"/>
     </edge>
-    <edge id=":nw_0" function="internal">
-        <lane id=":nw_0_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="3.41,197.60 3.08,197.33 2.87,197.13 2.67,196.92 2.40,196.59"/>
+    <edge id=":ne.t150_0" function="internal">
+        <lane id=":ne.t150_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="186.44,201.71 186.23,201.74 186.09,201.75 185.94,201.75 185.73,201.75"/>
     </edge>
-    <edge id=":nw_1" function="internal">
-        <lane id=":nw_1_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="5.11,194.37 5.25,194.54 5.35,194.65 5.46,194.75 5.63,194.89"/>
+    <edge id=":ne.t150_1" function="internal">
+        <lane id=":ne.t150_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="185.73,198.25 185.84,198.25 185.91,198.25 185.99,198.24 186.10,198.23"/>
     </edge>
-    <edge id=":nw_c0" function="crossing" crossingEdges="nw_t50 t50_nw">
-        <lane id=":nw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="5.19,192.27 0.75,197.68" outlineShape="6.74,193.54 2.30,198.95 -0.49,198.97 -0.20,199.33 0.02,199.58 0.21,199.79 0.42,199.98 0.67,200.20 1.03,200.49 2.23,199.03 -0.79,196.41 3.65,191.00 7.40,192.49 6.46,193.26 6.56,193.37 6.63,193.44"/>
+    <edge id=":ne.t150_c0" function="crossing" crossingEdges="ne.t150.r130 ne.r130.t150">
+        <lane id=":ne.t150_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="183.94,196.69 184.62,203.65" outlineShape="185.93,196.49 186.61,203.46 185.73,205.50 185.96,205.50 186.13,205.50 186.27,205.49 186.41,205.48 186.58,205.47 186.81,205.45 186.62,203.56 182.63,203.85 181.94,196.88 185.73,194.89 185.73,196.50"/>
     </edge>
-    <edge id=":nw_w0" function="walkingarea">
-        <lane id=":nw_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="1.05,197.70 -0.49,198.97 -0.20,199.33 0.02,199.58 0.21,199.79 0.42,199.98 0.67,200.20 1.03,200.49 2.30,198.95 2.01,198.71 1.80,198.53 1.63,198.37 1.47,198.20 1.29,197.99"/>
+    <edge id=":ne.t150_w0" function="walkingarea">
+        <lane id=":ne.t150_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="185.73,203.50 185.73,205.50 185.96,205.50 186.13,205.50 186.27,205.49 186.41,205.48 186.58,205.47 186.81,205.45 186.61,203.46 186.43,203.47 186.29,203.49 186.17,203.49 186.06,203.50 185.92,203.50"/>
     </edge>
-    <edge id=":nw_w1" function="walkingarea">
-        <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="6.74,193.54 8.01,191.99 6.46,193.26 6.52,193.33 6.56,193.37 6.59,193.41 6.63,193.44 6.67,193.48"/>
+    <edge id=":ne.t150_w1" function="walkingarea">
+        <lane id=":ne.t150_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="185.93,196.49 185.73,194.50 185.73,196.50 185.77,196.50 185.80,196.50 185.83,196.50 185.85,196.50 185.88,196.49"/>
+    </edge>
+    <edge id=":nw.l70_0" function="internal">
+        <lane id=":nw.l70_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="-1.71,186.44 -1.74,186.23 -1.75,186.09 -1.75,185.94 -1.75,185.73"/>
+    </edge>
+    <edge id=":nw.l70_1" function="internal">
+        <lane id=":nw.l70_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="1.75,185.73 1.75,185.84 1.75,185.91 1.76,185.99 1.77,186.10"/>
+    </edge>
+    <edge id=":nw.l70_c0" function="crossing" crossingEdges="nw.l70.t50 nw.t50.l70">
+        <lane id=":nw.l70_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.31,183.94 -3.65,184.62" outlineShape="3.51,185.93 -3.46,186.61 -5.50,185.73 -5.50,185.96 -5.50,186.13 -5.49,186.27 -5.48,186.41 -5.47,186.58 -5.45,186.81 -3.56,186.62 -3.85,182.63 3.12,181.94 5.11,185.73 3.50,185.73"/>
+    </edge>
+    <edge id=":nw.l70_w0" function="walkingarea">
+        <lane id=":nw.l70_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="-3.50,185.73 -5.50,185.73 -5.50,185.96 -5.50,186.13 -5.49,186.27 -5.48,186.41 -5.47,186.58 -5.45,186.81 -3.46,186.61 -3.47,186.43 -3.49,186.29 -3.49,186.17 -3.50,186.06 -3.50,185.92"/>
+    </edge>
+    <edge id=":nw.l70_w1" function="walkingarea">
+        <lane id=":nw.l70_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="3.51,185.93 5.50,185.73 3.50,185.73 3.50,185.77 3.50,185.80 3.50,185.83 3.50,185.85 3.51,185.88"/>
+    </edge>
+    <edge id=":nw.t50_0" function="internal">
+        <lane id=":nw.t50_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="14.27,201.75 14.06,201.75 13.91,201.75 13.77,201.74 13.56,201.71"/>
+    </edge>
+    <edge id=":nw.t50_1" function="internal">
+        <lane id=":nw.t50_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="13.90,198.23 14.01,198.24 14.09,198.25 14.16,198.25 14.27,198.25"/>
+    </edge>
+    <edge id=":nw.t50_c0" function="crossing" crossingEdges="nw_t50 t50_nw">
+        <lane id=":nw.t50_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="12.27,196.50 12.27,203.50" outlineShape="14.27,196.40 14.27,203.60 13.19,205.45 13.42,205.47 13.59,205.48 13.73,205.49 13.87,205.50 14.04,205.50 14.27,205.50 14.27,203.60 10.27,203.50 10.27,196.50 14.23,194.89 14.07,196.49 14.20,196.50"/>
+    </edge>
+    <edge id=":nw.t50_w0" function="walkingarea">
+        <lane id=":nw.t50_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="13.39,203.46 13.19,205.45 13.42,205.47 13.59,205.48 13.73,205.49 13.87,205.50 14.04,205.50 14.27,205.50 14.27,203.50 14.08,203.50 13.94,203.50 13.83,203.49 13.71,203.49 13.57,203.47"/>
+    </edge>
+    <edge id=":nw.t50_w1" function="walkingarea">
+        <lane id=":nw.t50_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="14.27,196.50 14.27,194.50 14.07,196.49 14.12,196.49 14.15,196.50 14.17,196.50 14.20,196.50 14.23,196.50"/>
     </edge>
     <edge id=":r130_0" function="internal">
         <lane id=":r130_0_0" index="0" disallow="pedestrian" speed="8.33" length="16.52" width="3.50" shape="198.25,144.50 197.45,138.92 195.06,134.94 191.08,132.55 189.50,132.32"/>
@@ -420,35 +450,65 @@
     <edge id=":r130_w2" function="walkingarea">
         <lane id=":r130_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="196.50,115.50 194.50,115.50 185.50,124.50 185.50,126.50 188.86,126.19 191.61,125.28 193.75,123.75 195.28,121.61 196.19,118.86"/>
     </edge>
-    <edge id=":se_0" function="internal">
-        <lane id=":se_0_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="194.89,5.63 194.75,5.46 194.65,5.35 194.54,5.25 194.37,5.11"/>
+    <edge id=":se.b150_0" function="internal">
+        <lane id=":se.b150_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="186.10,1.77 185.99,1.76 185.91,1.75 185.84,1.75 185.73,1.75"/>
     </edge>
-    <edge id=":se_1" function="internal">
-        <lane id=":se_1_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="196.59,2.40 196.92,2.67 197.13,2.87 197.33,3.08 197.60,3.41"/>
+    <edge id=":se.b150_1" function="internal">
+        <lane id=":se.b150_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="185.73,-1.75 185.94,-1.75 186.09,-1.75 186.23,-1.74 186.44,-1.71"/>
     </edge>
-    <edge id=":se_c0" function="crossing" crossingEdges="se_r130 r130_se">
-        <lane id=":se_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="197.68,0.75 192.27,5.19" outlineShape="198.95,2.30 193.54,6.74 192.49,7.40 191.99,8.01 193.54,6.74 191.00,3.65 196.41,-0.79 198.97,-0.49 197.70,1.05 197.99,1.29 198.20,1.47 198.37,1.63 198.53,1.80 198.71,2.01"/>
+    <edge id=":se.b150_c0" function="crossing" crossingEdges="se.b150.r130 se.r130.b150">
+        <lane id=":se.b150_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="184.62,-3.65 183.94,3.31" outlineShape="186.61,-3.46 185.93,3.51 185.73,5.11 185.73,5.50 185.93,3.51 181.94,3.12 182.63,-3.85 185.73,-5.50 185.73,-3.50 185.92,-3.50 186.06,-3.50 186.17,-3.49 186.29,-3.49 186.43,-3.47"/>
     </edge>
-    <edge id=":se_w0" function="walkingarea">
-        <lane id=":se_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="193.26,6.46 191.99,8.01 193.54,6.74 193.48,6.67 193.44,6.63 193.41,6.59 193.37,6.56 193.33,6.52"/>
+    <edge id=":se.b150_w0" function="walkingarea">
+        <lane id=":se.b150_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="185.73,3.50 185.73,5.50 185.93,3.51 185.88,3.51 185.85,3.50 185.83,3.50 185.80,3.50 185.77,3.50"/>
     </edge>
-    <edge id=":se_w1" function="walkingarea">
-        <lane id=":se_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="198.95,2.30 200.49,1.03 200.20,0.67 199.98,0.42 199.79,0.21 199.58,0.02 199.33,-0.20 198.97,-0.49 197.70,1.05 197.99,1.29 198.20,1.47 198.37,1.63 198.53,1.80 198.71,2.01"/>
+    <edge id=":se.b150_w1" function="walkingarea">
+        <lane id=":se.b150_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="186.61,-3.46 186.81,-5.45 186.58,-5.47 186.41,-5.48 186.27,-5.49 186.13,-5.50 185.96,-5.50 185.73,-5.50 185.73,-3.50 185.92,-3.50 186.06,-3.50 186.17,-3.49 186.29,-3.49 186.43,-3.47"/>
     </edge>
-    <edge id=":sw_0" function="internal">
-        <lane id=":sw_0_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="5.63,5.11 5.46,5.25 5.35,5.35 5.25,5.46 5.11,5.63"/>
+    <edge id=":se.r130_0" function="internal">
+        <lane id=":se.r130_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="198.25,14.27 198.25,14.16 198.25,14.09 198.24,14.01 198.23,13.90"/>
     </edge>
-    <edge id=":sw_1" function="internal">
-        <lane id=":sw_1_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="2.40,3.41 2.67,3.08 2.87,2.87 3.08,2.67 3.41,2.40"/>
+    <edge id=":se.r130_1" function="internal">
+        <lane id=":se.r130_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="201.71,13.56 201.74,13.77 201.75,13.91 201.75,14.06 201.75,14.27"/>
     </edge>
-    <edge id=":sw_c0" function="crossing" crossingEdges="sw_b50 b50_sw">
-        <lane id=":sw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="0.75,2.32 5.19,7.73" outlineShape="2.30,1.05 6.74,6.46 7.40,7.51 8.01,8.01 6.80,6.54 3.65,9.00 -0.79,3.59 -0.49,1.03 1.05,2.30 1.29,2.01 1.47,1.80 1.63,1.63 1.80,1.47 2.01,1.29"/>
+    <edge id=":se.r130_c0" function="crossing" crossingEdges="se_r130 r130_se">
+        <lane id=":se.r130_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="203.50,12.27 196.50,12.27" outlineShape="203.60,14.27 196.40,14.27 194.89,14.23 194.50,14.27 196.50,14.27 196.50,10.27 203.50,10.27 205.45,13.19 203.46,13.39 203.47,13.57 203.49,13.71 203.49,13.83 203.50,13.94 203.50,14.08"/>
     </edge>
-    <edge id=":sw_w0" function="walkingarea">
-        <lane id=":sw_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="6.46,6.74 8.01,8.01 6.74,6.46 6.67,6.52 6.63,6.56 6.59,6.59 6.56,6.63 6.52,6.67"/>
+    <edge id=":se.r130_w0" function="walkingarea">
+        <lane id=":se.r130_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="196.49,14.07 194.50,14.27 196.50,14.27 196.50,14.23 196.50,14.20 196.50,14.17 196.50,14.15 196.49,14.12"/>
     </edge>
-    <edge id=":sw_w1" function="walkingarea">
-        <lane id=":sw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="2.30,1.05 1.03,-0.49 0.67,-0.20 0.42,0.02 0.21,0.21 0.02,0.42 -0.20,0.67 -0.49,1.03 1.05,2.30 1.29,2.01 1.47,1.80 1.63,1.63 1.80,1.47 2.01,1.29"/>
+    <edge id=":se.r130_w1" function="walkingarea">
+        <lane id=":se.r130_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="203.50,14.27 205.50,14.27 205.50,14.04 205.50,13.87 205.49,13.73 205.48,13.59 205.47,13.42 205.45,13.19 203.46,13.39 203.47,13.57 203.49,13.71 203.49,13.83 203.50,13.94 203.50,14.08"/>
+    </edge>
+    <edge id=":sw.b50_0" function="internal">
+        <lane id=":sw.b50_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="14.27,1.75 14.16,1.75 14.09,1.75 14.01,1.76 13.90,1.77"/>
+    </edge>
+    <edge id=":sw.b50_1" function="internal">
+        <lane id=":sw.b50_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="13.56,-1.71 13.77,-1.74 13.91,-1.75 14.06,-1.75 14.27,-1.75"/>
+    </edge>
+    <edge id=":sw.b50_c0" function="crossing" crossingEdges="sw_b50 b50_sw">
+        <lane id=":sw.b50_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="12.27,-3.50 12.27,3.50" outlineShape="14.27,-3.50 14.27,3.50 14.23,5.11 14.27,5.50 14.27,3.50 10.27,3.50 10.27,-3.50 13.19,-5.45 13.39,-3.46 13.57,-3.47 13.71,-3.49 13.83,-3.49 13.94,-3.50 14.08,-3.50"/>
+    </edge>
+    <edge id=":sw.b50_w0" function="walkingarea">
+        <lane id=":sw.b50_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="14.07,3.51 14.27,5.50 14.27,3.50 14.23,3.50 14.20,3.50 14.17,3.50 14.15,3.50 14.12,3.51"/>
+    </edge>
+    <edge id=":sw.b50_w1" function="walkingarea">
+        <lane id=":sw.b50_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="14.27,-3.50 14.27,-5.50 14.04,-5.50 13.87,-5.50 13.73,-5.49 13.59,-5.48 13.42,-5.47 13.19,-5.45 13.39,-3.46 13.57,-3.47 13.71,-3.49 13.83,-3.49 13.94,-3.50 14.08,-3.50"/>
+    </edge>
+    <edge id=":sw.l70_0" function="internal">
+        <lane id=":sw.l70_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="-1.75,14.27 -1.75,14.06 -1.75,13.91 -1.74,13.77 -1.71,13.56"/>
+    </edge>
+    <edge id=":sw.l70_1" function="internal">
+        <lane id=":sw.l70_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="1.77,13.90 1.76,14.01 1.75,14.09 1.75,14.16 1.75,14.27"/>
+    </edge>
+    <edge id=":sw.l70_c0" function="crossing" crossingEdges="sw_l70 l70_sw">
+        <lane id=":sw.l70_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,12.27 -3.50,12.27" outlineShape="3.50,14.27 -3.50,14.27 -5.45,13.19 -5.47,13.42 -5.48,13.59 -5.49,13.73 -5.50,13.87 -5.50,14.04 -5.50,14.27 -3.50,14.27 -3.50,10.27 3.50,10.27 5.11,14.23 3.51,14.07"/>
+    </edge>
+    <edge id=":sw.l70_w0" function="walkingarea">
+        <lane id=":sw.l70_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="-3.46,13.39 -5.45,13.19 -5.47,13.42 -5.48,13.59 -5.49,13.73 -5.50,13.87 -5.50,14.04 -5.50,14.27 -3.50,14.27 -3.50,14.08 -3.50,13.94 -3.49,13.83 -3.49,13.71 -3.47,13.57"/>
+    </edge>
+    <edge id=":sw.l70_w1" function="walkingarea">
+        <lane id=":sw.l70_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="3.50,14.27 5.50,14.27 3.51,14.07 3.51,14.12 3.50,14.15 3.50,14.17 3.50,14.20 3.50,14.23"/>
     </edge>
     <edge id=":t100_0" function="internal">
         <lane id=":t100_0_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="114.50,201.75 85.50,201.75"/>
@@ -582,17 +642,17 @@
         <lane id="b150_m150_0" index="0" allow="pedestrian" speed="8.33" length="101.00" width="2.00" shape="154.50,14.50 154.50,115.50"/>
         <lane id="b150_m150_1" index="1" disallow="pedestrian" speed="8.33" length="101.00" width="3.50" shape="151.75,14.50 151.75,115.50"/>
     </edge>
-    <edge id="b150_se" from="b150" to="se" priority="2" shape="150.00,0.00 186.00,0.00 188.73,0.27 191.36,1.07 193.78,2.36 195.90,4.10">
-        <lane id="b150_se_0" index="0" allow="pedestrian" speed="8.33" length="34.09" width="2.00" shape="164.50,-4.50 186.22,-4.50 189.61,-4.16 193.09,-3.11 196.29,-1.40 198.34,0.28"/>
-        <lane id="b150_se_1" index="1" disallow="pedestrian" speed="8.33" length="34.09" width="3.50" shape="164.50,-1.75 186.09,-1.75 189.07,-1.45 192.03,-0.55 194.76,0.90 196.59,2.40"/>
+    <edge id="b150_se" from="b150" to="se.b150" priority="2">
+        <lane id="b150_se_0" index="0" allow="pedestrian" speed="8.33" length="21.23" width="2.00" shape="164.50,-4.50 185.73,-4.50"/>
+        <lane id="b150_se_1" index="1" disallow="pedestrian" speed="8.33" length="21.23" width="3.50" shape="164.50,-1.75 185.73,-1.75"/>
     </edge>
     <edge id="b50_b100" from="b50" to="b100" priority="2">
         <lane id="b50_b100_0" index="0" allow="pedestrian" speed="8.33" length="33.50" width="2.00" shape="52.00,-4.50 85.50,-4.50"/>
         <lane id="b50_b100_1" index="1" disallow="pedestrian" speed="8.33" length="33.50" width="3.50" shape="52.00,-1.75 85.50,-1.75"/>
     </edge>
-    <edge id="b50_sw" from="b50" to="sw" priority="2" shape="50.00,0.00 14.00,0.00 11.27,0.27 8.64,1.07 6.22,2.36 4.10,4.10">
-        <lane id="b50_sw_0" index="0" allow="pedestrian" speed="8.33" length="42.28" width="2.00" shape="48.00,4.50 14.22,4.50 12.15,4.70 10.37,5.25 8.73,6.12 7.37,7.23"/>
-        <lane id="b50_sw_1" index="1" disallow="pedestrian" speed="8.33" length="42.28" width="3.50" shape="48.00,1.75 14.09,1.75 11.61,1.99 9.31,2.69 7.20,3.82 5.63,5.11"/>
+    <edge id="b50_sw" from="b50" to="sw.b50" priority="2">
+        <lane id="b50_sw_0" index="0" allow="pedestrian" speed="8.33" length="33.73" width="2.00" shape="48.00,4.50 14.27,4.50"/>
+        <lane id="b50_sw_1" index="1" disallow="pedestrian" speed="8.33" length="33.73" width="3.50" shape="48.00,1.75 14.27,1.75"/>
     </edge>
     <edge id="c130_c70" from="c130" to="c70" priority="2">
         <lane id="c130_c70_0" index="0" allow="pedestrian" speed="8.33" length="31.00" width="2.00" shape="95.50,115.50 95.50,84.50"/>
@@ -622,13 +682,13 @@
         <lane id="l70_m50_0" index="0" allow="pedestrian" speed="8.33" length="21.00" width="2.00" shape="14.50,65.50 35.50,65.50"/>
         <lane id="l70_m50_1" index="1" disallow="pedestrian" speed="8.33" length="21.00" width="3.50" shape="14.50,68.25 35.50,68.25"/>
     </edge>
-    <edge id="l70_nw" from="l70" to="nw" priority="2" shape="0.00,70.00 0.00,186.00 0.27,188.73 1.07,191.36 2.36,193.78 4.10,195.90">
-        <lane id="l70_nw_0" index="0" allow="pedestrian" speed="8.33" length="109.78" width="2.00" shape="4.50,84.50 4.50,185.78 4.70,187.85 5.25,189.63 6.12,191.27 7.23,192.63"/>
-        <lane id="l70_nw_1" index="1" disallow="pedestrian" speed="8.33" length="109.78" width="3.50" shape="1.75,84.50 1.75,185.91 1.99,188.39 2.69,190.69 3.82,192.80 5.11,194.37"/>
+    <edge id="l70_nw" from="l70" to="nw.l70" priority="2">
+        <lane id="l70_nw_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="4.50,84.50 4.50,185.73"/>
+        <lane id="l70_nw_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="1.75,84.50 1.75,185.73"/>
     </edge>
-    <edge id="l70_sw" from="l70" to="sw" priority="2" shape="0.00,70.00 0.00,14.00 0.27,11.27 1.07,8.64 2.36,6.22 4.10,4.10">
-        <lane id="l70_sw_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="-4.50,55.50 -4.50,13.78 -4.16,10.39 -3.11,6.91 -1.40,3.71 0.28,1.66"/>
-        <lane id="l70_sw_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="-1.75,55.50 -1.75,13.91 -1.45,10.93 -0.55,7.97 0.90,5.24 2.40,3.41"/>
+    <edge id="l70_sw" from="l70" to="sw.l70" priority="2">
+        <lane id="l70_sw_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="-4.50,55.50 -4.50,14.27"/>
+        <lane id="l70_sw_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="-1.75,55.50 -1.75,14.27"/>
     </edge>
     <edge id="m150_b150" from="m150" to="b150" priority="1">
         <lane id="m150_b150_0" index="0" allow="pedestrian" speed="8.33" length="101.00" width="2.00" shape="145.50,115.50 145.50,14.50"/>
@@ -654,49 +714,81 @@
         <lane id="m50_t50_0" index="0" allow="pedestrian" speed="8.33" length="101.00" width="2.00" shape="54.50,84.50 54.50,185.50"/>
         <lane id="m50_t50_1" index="1" disallow="pedestrian" speed="8.33" length="101.00" width="3.50" shape="51.75,84.50 51.75,185.50"/>
     </edge>
-    <edge id="ne_r130" from="ne" to="r130" priority="2" shape="195.90,195.90 197.64,193.78 198.93,191.36 199.73,188.73 200.00,186.00 200.00,130.00">
-        <lane id="ne_r130_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="192.77,192.63 193.88,191.27 194.75,189.63 195.30,187.85 195.50,185.78 195.50,144.50"/>
-        <lane id="ne_r130_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="194.89,194.37 196.18,192.80 197.31,190.69 198.01,188.39 198.25,185.91 198.25,144.50"/>
+    <edge id="ne.r130.t150" from="ne.r130" to="ne.t150" priority="2" shape="200.00,186.00 199.73,188.73 198.93,191.36 197.64,193.78 195.90,195.90 193.78,197.64 191.36,198.93 188.73,199.73 186.00,200.00">
+        <lane id="ne.r130.t150_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="204.45,186.71 204.16,189.61 203.11,193.09 201.40,196.29 199.10,199.10 196.29,201.40 193.09,203.11 189.61,204.16 186.71,204.45"/>
+        <lane id="ne.r130.t150_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="201.71,186.44 201.45,189.07 200.55,192.03 199.10,194.76 197.14,197.14 194.76,199.10 192.03,200.55 189.07,201.45 186.44,201.71"/>
     </edge>
-    <edge id="ne_t150" from="ne" to="t150" priority="2" shape="195.90,195.90 193.78,197.64 191.36,198.93 188.73,199.73 186.00,200.00 150.00,200.00">
-        <lane id="ne_t150_0" index="0" allow="pedestrian" speed="8.33" length="46.59" width="2.00" shape="198.34,199.72 196.29,201.40 193.09,203.11 189.61,204.16 186.22,204.50 152.00,204.50"/>
-        <lane id="ne_t150_1" index="1" disallow="pedestrian" speed="8.33" length="46.59" width="3.50" shape="196.59,197.60 194.76,199.10 192.03,200.55 189.07,201.45 186.09,201.75 152.00,201.75"/>
+    <edge id="ne.t150.r130" from="ne.t150" to="ne.r130" priority="2" shape="186.00,200.00 188.73,199.73 191.36,198.93 193.78,197.64 195.90,195.90 197.64,193.78 198.93,191.36 199.73,188.73 200.00,186.00">
+        <lane id="ne.t150.r130_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="185.83,195.50 187.85,195.30 189.63,194.75 191.27,193.88 192.70,192.70 193.88,191.27 194.75,189.63 195.30,187.85 195.50,185.83"/>
+        <lane id="ne.t150.r130_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="186.10,198.23 188.39,198.01 190.69,197.31 192.80,196.18 194.66,194.66 196.18,192.80 197.31,190.69 198.01,188.39 198.23,186.10"/>
     </edge>
-    <edge id="nw_l70" from="nw" to="l70" priority="2" shape="4.10,195.90 2.36,193.78 1.07,191.36 0.27,188.73 0.00,186.00 0.00,70.00">
-        <lane id="nw_l70_0" index="0" allow="pedestrian" speed="8.33" length="114.09" width="2.00" shape="0.28,198.34 -1.40,196.29 -3.11,193.09 -4.16,189.61 -4.50,186.22 -4.50,84.50"/>
-        <lane id="nw_l70_1" index="1" disallow="pedestrian" speed="8.33" length="114.09" width="3.50" shape="2.40,196.59 0.90,194.76 -0.55,192.03 -1.45,189.07 -1.75,186.09 -1.75,84.50"/>
+    <edge id="ne_r130" from="ne.r130" to="r130" priority="2">
+        <lane id="ne_r130_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="195.50,185.73 195.50,144.50"/>
+        <lane id="ne_r130_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="198.25,185.73 198.25,144.50"/>
     </edge>
-    <edge id="nw_t50" from="nw" to="t50" priority="2" shape="4.10,195.90 6.22,197.64 8.64,198.93 11.27,199.73 14.00,200.00 50.00,200.00">
-        <lane id="nw_t50_0" index="0" allow="pedestrian" speed="8.33" length="29.78" width="2.00" shape="7.37,192.77 8.73,193.88 10.37,194.75 12.15,195.30 14.22,195.50 35.50,195.50"/>
-        <lane id="nw_t50_1" index="1" disallow="pedestrian" speed="8.33" length="29.78" width="3.50" shape="5.63,194.89 7.20,196.18 9.31,197.31 11.61,198.01 14.09,198.25 35.50,198.25"/>
+    <edge id="ne_t150" from="ne.t150" to="t150" priority="2">
+        <lane id="ne_t150_0" index="0" allow="pedestrian" speed="8.33" length="33.73" width="2.00" shape="185.73,204.50 152.00,204.50"/>
+        <lane id="ne_t150_1" index="1" disallow="pedestrian" speed="8.33" length="33.73" width="3.50" shape="185.73,201.75 152.00,201.75"/>
+    </edge>
+    <edge id="nw.l70.t50" from="nw.l70" to="nw.t50" priority="2" shape="0.00,186.00 0.27,188.73 1.07,191.36 2.36,193.78 4.10,195.90 6.22,197.64 8.64,198.93 11.27,199.73 14.00,200.00">
+        <lane id="nw.l70.t50_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="4.50,185.83 4.70,187.85 5.25,189.63 6.12,191.27 7.30,192.70 8.73,193.88 10.37,194.75 12.15,195.30 14.17,195.50"/>
+        <lane id="nw.l70.t50_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="1.77,186.10 1.99,188.39 2.69,190.69 3.82,192.80 5.34,194.66 7.20,196.18 9.31,197.31 11.61,198.01 13.90,198.23"/>
+    </edge>
+    <edge id="nw.t50.l70" from="nw.t50" to="nw.l70" priority="2" shape="14.00,200.00 11.27,199.73 8.64,198.93 6.22,197.64 4.10,195.90 2.36,193.78 1.07,191.36 0.27,188.73 0.00,186.00">
+        <lane id="nw.t50.l70_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="13.29,204.45 10.39,204.16 6.91,203.11 3.71,201.40 0.90,199.10 -1.40,196.29 -3.11,193.09 -4.16,189.61 -4.45,186.71"/>
+        <lane id="nw.t50.l70_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="13.56,201.71 10.93,201.45 7.97,200.55 5.24,199.10 2.86,197.14 0.90,194.76 -0.55,192.03 -1.45,189.07 -1.71,186.44"/>
+    </edge>
+    <edge id="nw_l70" from="nw.l70" to="l70" priority="2">
+        <lane id="nw_l70_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="-4.50,185.73 -4.50,84.50"/>
+        <lane id="nw_l70_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="-1.75,185.73 -1.75,84.50"/>
+    </edge>
+    <edge id="nw_t50" from="nw.t50" to="t50" priority="2">
+        <lane id="nw_t50_0" index="0" allow="pedestrian" speed="8.33" length="21.23" width="2.00" shape="14.27,195.50 35.50,195.50"/>
+        <lane id="nw_t50_1" index="1" disallow="pedestrian" speed="8.33" length="21.23" width="3.50" shape="14.27,198.25 35.50,198.25"/>
     </edge>
     <edge id="r130_m150" from="r130" to="m150" priority="1">
         <lane id="r130_m150_0" index="0" allow="pedestrian" speed="8.33" length="21.00" width="2.00" shape="185.50,134.50 164.50,134.50"/>
         <lane id="r130_m150_1" index="1" disallow="pedestrian" speed="8.33" length="21.00" width="3.50" shape="185.50,131.75 164.50,131.75"/>
     </edge>
-    <edge id="r130_ne" from="r130" to="ne" priority="2" shape="200.00,130.00 200.00,186.00 199.73,188.73 198.93,191.36 197.64,193.78 195.90,195.90">
-        <lane id="r130_ne_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="204.50,144.50 204.50,186.22 204.16,189.61 203.11,193.09 201.40,196.29 199.72,198.34"/>
-        <lane id="r130_ne_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="201.75,144.50 201.75,186.09 201.45,189.07 200.55,192.03 199.10,194.76 197.60,196.59"/>
+    <edge id="r130_ne" from="r130" to="ne.r130" priority="2">
+        <lane id="r130_ne_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="204.50,144.50 204.50,185.73"/>
+        <lane id="r130_ne_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="201.75,144.50 201.75,185.73"/>
     </edge>
-    <edge id="r130_se" from="r130" to="se" priority="2" shape="200.00,130.00 200.00,14.00 199.73,11.27 198.93,8.64 197.64,6.22 195.90,4.10">
-        <lane id="r130_se_0" index="0" allow="pedestrian" speed="8.33" length="109.78" width="2.00" shape="195.50,115.50 195.50,14.22 195.30,12.15 194.75,10.37 193.88,8.73 192.77,7.37"/>
-        <lane id="r130_se_1" index="1" disallow="pedestrian" speed="8.33" length="109.78" width="3.50" shape="198.25,115.50 198.25,14.09 198.01,11.61 197.31,9.31 196.18,7.20 194.89,5.63"/>
+    <edge id="r130_se" from="r130" to="se.r130" priority="2">
+        <lane id="r130_se_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="195.50,115.50 195.50,14.27"/>
+        <lane id="r130_se_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="198.25,115.50 198.25,14.27"/>
     </edge>
-    <edge id="se_b150" from="se" to="b150" priority="2" shape="195.90,4.10 193.78,2.36 191.36,1.07 188.73,0.27 186.00,0.00 150.00,0.00">
-        <lane id="se_b150_0" index="0" allow="pedestrian" speed="8.33" length="29.78" width="2.00" shape="192.63,7.23 191.27,6.12 189.63,5.25 187.85,4.70 185.78,4.50 164.50,4.50"/>
-        <lane id="se_b150_1" index="1" disallow="pedestrian" speed="8.33" length="29.78" width="3.50" shape="194.37,5.11 192.80,3.82 190.69,2.69 188.39,1.99 185.91,1.75 164.50,1.75"/>
+    <edge id="se.b150.r130" from="se.b150" to="se.r130" priority="2" shape="186.00,0.00 188.73,0.27 191.36,1.07 193.78,2.36 195.90,4.10 197.64,6.22 198.93,8.64 199.73,11.27 200.00,14.00">
+        <lane id="se.b150.r130_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="186.71,-4.45 189.61,-4.16 193.09,-3.11 196.29,-1.40 199.10,0.90 201.40,3.71 203.11,6.91 204.16,10.39 204.45,13.29"/>
+        <lane id="se.b150.r130_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="186.44,-1.71 189.07,-1.45 192.03,-0.55 194.76,0.90 197.14,2.86 199.10,5.24 200.55,7.97 201.45,10.93 201.71,13.56"/>
     </edge>
-    <edge id="se_r130" from="se" to="r130" priority="2" shape="195.90,4.10 197.64,6.22 198.93,8.64 199.73,11.27 200.00,14.00 200.00,130.00">
-        <lane id="se_r130_0" index="0" allow="pedestrian" speed="8.33" length="114.09" width="2.00" shape="199.72,1.66 201.40,3.71 203.11,6.91 204.16,10.39 204.50,13.78 204.50,115.50"/>
-        <lane id="se_r130_1" index="1" disallow="pedestrian" speed="8.33" length="114.09" width="3.50" shape="197.60,3.41 199.10,5.24 200.55,7.97 201.45,10.93 201.75,13.91 201.75,115.50"/>
+    <edge id="se.r130.b150" from="se.r130" to="se.b150" priority="2" shape="200.00,14.00 199.73,11.27 198.93,8.64 197.64,6.22 195.90,4.10 193.78,2.36 191.36,1.07 188.73,0.27 186.00,0.00">
+        <lane id="se.r130.b150_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="195.50,14.17 195.30,12.15 194.75,10.37 193.88,8.73 192.70,7.30 191.27,6.12 189.63,5.25 187.85,4.70 185.83,4.50"/>
+        <lane id="se.r130.b150_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="198.23,13.90 198.01,11.61 197.31,9.31 196.18,7.20 194.66,5.34 192.80,3.82 190.69,2.69 188.39,1.99 186.10,1.77"/>
     </edge>
-    <edge id="sw_b50" from="sw" to="b50" priority="2" shape="4.10,4.10 6.22,2.36 8.64,1.07 11.27,0.27 14.00,0.00 50.00,0.00">
-        <lane id="sw_b50_0" index="0" allow="pedestrian" speed="8.33" length="46.59" width="2.00" shape="1.66,0.28 3.71,-1.40 6.91,-3.11 10.39,-4.16 13.78,-4.50 48.00,-4.50"/>
-        <lane id="sw_b50_1" index="1" disallow="pedestrian" speed="8.33" length="46.59" width="3.50" shape="3.41,2.40 5.24,0.90 7.97,-0.55 10.93,-1.45 13.91,-1.75 48.00,-1.75"/>
+    <edge id="se_b150" from="se.b150" to="b150" priority="2">
+        <lane id="se_b150_0" index="0" allow="pedestrian" speed="8.33" length="21.23" width="2.00" shape="185.73,4.50 164.50,4.50"/>
+        <lane id="se_b150_1" index="1" disallow="pedestrian" speed="8.33" length="21.23" width="3.50" shape="185.73,1.75 164.50,1.75"/>
     </edge>
-    <edge id="sw_l70" from="sw" to="l70" priority="2" shape="4.10,4.10 2.36,6.22 1.07,8.64 0.27,11.27 0.00,14.00 0.00,70.00">
-        <lane id="sw_l70_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="7.23,7.37 6.12,8.73 5.25,10.37 4.70,12.15 4.50,14.22 4.50,55.50"/>
-        <lane id="sw_l70_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="5.11,5.63 3.82,7.20 2.69,9.31 1.99,11.61 1.75,14.09 1.75,55.50"/>
+    <edge id="se_r130" from="se.r130" to="r130" priority="2">
+        <lane id="se_r130_0" index="0" allow="pedestrian" speed="8.33" length="101.23" width="2.00" shape="204.50,14.27 204.50,115.50"/>
+        <lane id="se_r130_1" index="1" disallow="pedestrian" speed="8.33" length="101.23" width="3.50" shape="201.75,14.27 201.75,115.50"/>
+    </edge>
+    <edge id="sw.b50.l70" from="sw.b50" to="sw.l70" priority="2" shape="14.00,0.00 11.27,0.27 8.64,1.07 6.22,2.36 4.10,4.10 2.36,6.22 1.07,8.64 0.27,11.27 0.00,14.00">
+        <lane id="sw.b50.l70_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="14.17,4.50 12.15,4.70 10.37,5.25 8.73,6.12 7.30,7.30 6.12,8.73 5.25,10.37 4.70,12.15 4.50,14.17"/>
+        <lane id="sw.b50.l70_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="13.90,1.77 11.61,1.99 9.31,2.69 7.20,3.82 5.34,5.34 3.82,7.20 2.69,9.31 1.99,11.61 1.77,13.90"/>
+    </edge>
+    <edge id="sw.l70.b50" from="sw.l70" to="sw.b50" priority="2" shape="0.00,14.00 0.27,11.27 1.07,8.64 2.36,6.22 4.10,4.10 6.22,2.36 8.64,1.07 11.27,0.27 14.00,0.00">
+        <lane id="sw.l70.b50_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="-4.45,13.29 -4.16,10.39 -3.11,6.91 -1.40,3.71 0.90,0.90 3.71,-1.40 6.91,-3.11 10.39,-4.16 13.29,-4.45"/>
+        <lane id="sw.l70.b50_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="-1.71,13.56 -1.45,10.93 -0.55,7.97 0.90,5.24 2.86,2.86 5.24,0.90 7.97,-0.55 10.93,-1.45 13.56,-1.71"/>
+    </edge>
+    <edge id="sw_b50" from="sw.b50" to="b50" priority="2">
+        <lane id="sw_b50_0" index="0" allow="pedestrian" speed="8.33" length="33.73" width="2.00" shape="14.27,-4.50 48.00,-4.50"/>
+        <lane id="sw_b50_1" index="1" disallow="pedestrian" speed="8.33" length="33.73" width="3.50" shape="14.27,-1.75 48.00,-1.75"/>
+    </edge>
+    <edge id="sw_l70" from="sw.l70" to="l70" priority="2">
+        <lane id="sw_l70_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="4.50,14.27 4.50,55.50"/>
+        <lane id="sw_l70_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="1.75,14.27 1.75,55.50"/>
     </edge>
     <edge id="t100_c130" from="t100" to="c130" priority="2">
         <lane id="t100_c130_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="95.50,185.50 95.50,144.50"/>
@@ -710,9 +802,9 @@
         <lane id="t100_t50_0" index="0" allow="pedestrian" speed="8.33" length="21.00" width="2.00" shape="85.50,204.50 64.50,204.50"/>
         <lane id="t100_t50_1" index="1" disallow="pedestrian" speed="8.33" length="21.00" width="3.50" shape="85.50,201.75 64.50,201.75"/>
     </edge>
-    <edge id="t150_ne" from="t150" to="ne" priority="2" shape="150.00,200.00 186.00,200.00 188.73,199.73 191.36,198.93 193.78,197.64 195.90,195.90">
-        <lane id="t150_ne_0" index="0" allow="pedestrian" speed="8.33" length="42.28" width="2.00" shape="152.00,195.50 185.78,195.50 187.85,195.30 189.63,194.75 191.27,193.88 192.63,192.77"/>
-        <lane id="t150_ne_1" index="1" disallow="pedestrian" speed="8.33" length="42.28" width="3.50" shape="152.00,198.25 185.91,198.25 188.39,198.01 190.69,197.31 192.80,196.18 194.37,194.89"/>
+    <edge id="t150_ne" from="t150" to="ne.t150" priority="2">
+        <lane id="t150_ne_0" index="0" allow="pedestrian" speed="8.33" length="33.73" width="2.00" shape="152.00,195.50 185.73,195.50"/>
+        <lane id="t150_ne_1" index="1" disallow="pedestrian" speed="8.33" length="33.73" width="3.50" shape="152.00,198.25 185.73,198.25"/>
     </edge>
     <edge id="t150_t100" from="t150" to="t100" priority="2">
         <lane id="t150_t100_0" index="0" allow="pedestrian" speed="8.33" length="33.50" width="2.00" shape="148.00,204.50 114.50,204.50"/>
@@ -722,9 +814,9 @@
         <lane id="t50_m50_0" index="0" allow="pedestrian" speed="8.33" length="101.00" width="2.00" shape="45.50,185.50 45.50,84.50"/>
         <lane id="t50_m50_1" index="1" disallow="pedestrian" speed="8.33" length="101.00" width="3.50" shape="48.25,185.50 48.25,84.50"/>
     </edge>
-    <edge id="t50_nw" from="t50" to="nw" priority="2" shape="50.00,200.00 14.00,200.00 11.27,199.73 8.64,198.93 6.22,197.64 4.10,195.90">
-        <lane id="t50_nw_0" index="0" allow="pedestrian" speed="8.33" length="34.09" width="2.00" shape="35.50,204.50 13.78,204.50 10.39,204.16 6.91,203.11 3.71,201.40 1.66,199.72"/>
-        <lane id="t50_nw_1" index="1" disallow="pedestrian" speed="8.33" length="34.09" width="3.50" shape="35.50,201.75 13.91,201.75 10.93,201.45 7.97,200.55 5.24,199.10 3.41,197.60"/>
+    <edge id="t50_nw" from="t50" to="nw.t50" priority="2">
+        <lane id="t50_nw_0" index="0" allow="pedestrian" speed="8.33" length="21.23" width="2.00" shape="35.50,204.50 14.27,204.50"/>
+        <lane id="t50_nw_1" index="1" disallow="pedestrian" speed="8.33" length="21.23" width="3.50" shape="35.50,201.75 14.27,201.75"/>
     </edge>
     <edge id="t50_t100" from="t50" to="t100" priority="2">
         <lane id="t50_t100_0" index="0" allow="pedestrian" speed="8.33" length="21.00" width="2.00" shape="64.50,195.50 85.50,195.50"/>
@@ -894,12 +986,22 @@
         <request index="7" response="000011100" foes="000011110" cont="0"/>
         <request index="8" response="000111000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="ne" type="priority" x="195.90" y="195.90" incLanes="r130_ne_0 r130_ne_1 t150_ne_0 t150_ne_1 :ne_w1_0" intLanes=":ne_0_0 :ne_1_0 :ne_c0_0" shape="200.49,198.97 191.99,191.99 198.97,200.49 199.58,199.98 199.79,199.79 199.98,199.58 200.20,199.33" radius="9.00">
+    <junction id="ne.r130" type="priority" x="200.00" y="186.00" incLanes="r130_ne_0 r130_ne_1 ne.t150.r130_0 ne.t150.r130_1 :ne.r130_w1_0" intLanes=":ne.r130_0_0 :ne.r130_1_0 :ne.r130_c0_0" shape="205.50,185.73 194.50,185.73 205.45,186.81 205.48,186.41 205.49,186.27 205.50,186.13" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="nw" type="priority" x="4.10" y="195.90" incLanes="t50_nw_0 t50_nw_1 l70_nw_0 l70_nw_1 :nw_w1_0" intLanes=":nw_0_0 :nw_1_0 :nw_c0_0" shape="1.03,200.49 8.01,191.99 -0.49,198.97 0.02,199.58 0.21,199.79 0.42,199.98 0.67,200.20" radius="9.00">
+    <junction id="ne.t150" type="priority" x="186.00" y="200.00" incLanes="ne.r130.t150_0 ne.r130.t150_1 t150_ne_0 t150_ne_1 :ne.t150_w1_0" intLanes=":ne.t150_0_0 :ne.t150_1_0 :ne.t150_c0_0" shape="186.81,205.45 185.73,194.50 185.73,205.50 186.13,205.50 186.27,205.49 186.41,205.48" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="nw.l70" type="priority" x="0.00" y="186.00" incLanes="nw.t50.l70_0 nw.t50.l70_1 l70_nw_0 l70_nw_1 :nw.l70_w1_0" intLanes=":nw.l70_0_0 :nw.l70_1_0 :nw.l70_c0_0" shape="-5.45,186.81 5.50,185.73 -5.50,185.73 -5.50,186.13 -5.49,186.27 -5.48,186.41" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="nw.t50" type="priority" x="14.00" y="200.00" incLanes="t50_nw_0 t50_nw_1 nw.l70.t50_0 nw.l70.t50_1 :nw.t50_w1_0" intLanes=":nw.t50_0_0 :nw.t50_1_0 :nw.t50_c0_0" shape="14.27,205.50 14.27,194.50 13.19,205.45 13.59,205.48 13.73,205.49 13.87,205.50" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
@@ -915,12 +1017,22 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="se" type="priority" x="195.90" y="4.10" incLanes="r130_se_0 r130_se_1 b150_se_0 b150_se_1 :se_w1_0" intLanes=":se_0_0 :se_1_0 :se_c0_0" shape="191.99,8.01 200.49,1.03 199.98,0.42 199.79,0.21 199.58,0.02 199.33,-0.20 198.97,-0.49" radius="9.00">
+    <junction id="se.b150" type="priority" x="186.00" y="0.00" incLanes="se.r130.b150_0 se.r130.b150_1 b150_se_0 b150_se_1 :se.b150_w1_0" intLanes=":se.b150_0_0 :se.b150_1_0 :se.b150_c0_0" shape="185.73,5.50 186.81,-5.45 186.41,-5.48 186.27,-5.49 186.13,-5.50 185.73,-5.50" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="sw" type="priority" x="4.10" y="4.10" incLanes="b50_sw_0 b50_sw_1 l70_sw_0 l70_sw_1 :sw_w1_0" intLanes=":sw_0_0 :sw_1_0 :sw_c0_0" shape="8.01,8.01 1.03,-0.49 0.42,0.02 0.21,0.21 0.02,0.42 -0.20,0.67 -0.49,1.03" radius="9.00">
+    <junction id="se.r130" type="priority" x="200.00" y="14.00" incLanes="r130_se_0 r130_se_1 se.b150.r130_0 se.b150.r130_1 :se.r130_w1_0" intLanes=":se.r130_0_0 :se.r130_1_0 :se.r130_c0_0" shape="194.50,14.27 205.50,14.27 205.50,13.87 205.49,13.73 205.48,13.59 205.45,13.19" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="sw.b50" type="priority" x="14.00" y="0.00" incLanes="b50_sw_0 b50_sw_1 sw.l70.b50_0 sw.l70.b50_1 :sw.b50_w1_0" intLanes=":sw.b50_0_0 :sw.b50_1_0 :sw.b50_c0_0" shape="14.27,5.50 14.27,-5.50 13.87,-5.50 13.73,-5.49 13.59,-5.48 13.19,-5.45" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="sw.l70" type="priority" x="0.00" y="14.00" incLanes="l70_sw_0 l70_sw_1 sw.b50.l70_0 sw.b50.l70_1 :sw.l70_w1_0" intLanes=":sw.l70_0_0 :sw.l70_1_0 :sw.l70_c0_0" shape="-5.50,14.27 5.50,14.27 -5.45,13.19 -5.48,13.59 -5.49,13.73 -5.50,13.87" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
@@ -999,10 +1111,10 @@
     <connection from="b150_b100" to="b100_b50" fromLane="1" toLane="1" via=":b100_3_0" tl="b100" linkIndex="3" dir="s" state="o"/>
     <connection from="b150_m150" to="m150_r130" fromLane="1" toLane="1" via=":m150_2_0" dir="r" state="m"/>
     <connection from="b150_m150" to="m150_c130" fromLane="1" toLane="1" via=":m150_3_0" dir="l" state="m"/>
-    <connection from="b150_se" to="se_r130" fromLane="1" toLane="1" via=":se_1_0" dir="s" state="M"/>
+    <connection from="b150_se" to="se.b150.r130" fromLane="1" toLane="1" via=":se.b150_1_0" dir="s" state="M"/>
     <connection from="b50_b100" to="b100_b150" fromLane="1" toLane="1" via=":b100_4_0" tl="b100" linkIndex="4" dir="s" state="o"/>
     <connection from="b50_b100" to="b100_c70" fromLane="1" toLane="1" via=":b100_5_0" tl="b100" linkIndex="5" dir="l" state="o"/>
-    <connection from="b50_sw" to="sw_l70" fromLane="1" toLane="1" via=":sw_0_0" dir="s" state="M"/>
+    <connection from="b50_sw" to="sw.b50.l70" fromLane="1" toLane="1" via=":sw.b50_0_0" dir="s" state="M"/>
     <connection from="c130_c70" to="c70_m50" fromLane="1" toLane="1" via=":c70_0_0" tl="c70" linkIndex="0" dir="r" state="o"/>
     <connection from="c130_c70" to="c70_b100" fromLane="1" toLane="1" via=":c70_1_0" tl="c70" linkIndex="1" dir="s" state="o"/>
     <connection from="c130_m150" to="m150_b150" fromLane="1" toLane="1" via=":m150_4_0" dir="r" state="m"/>
@@ -1017,8 +1129,8 @@
     <connection from="c70_m50" to="m50_l70" fromLane="1" toLane="1" via=":m50_3_0" dir="s" state="M"/>
     <connection from="l70_m50" to="m50_c70" fromLane="1" toLane="1" via=":m50_4_0" dir="s" state="M"/>
     <connection from="l70_m50" to="m50_t50" fromLane="1" toLane="1" via=":m50_5_0" dir="l" state="m"/>
-    <connection from="l70_nw" to="nw_t50" fromLane="1" toLane="1" via=":nw_1_0" dir="s" state="M"/>
-    <connection from="l70_sw" to="sw_b50" fromLane="1" toLane="1" via=":sw_1_0" dir="s" state="M"/>
+    <connection from="l70_nw" to="nw.l70.t50" fromLane="1" toLane="1" via=":nw.l70_1_0" dir="s" state="M"/>
+    <connection from="l70_sw" to="sw.l70.b50" fromLane="1" toLane="1" via=":sw.l70_0_0" dir="s" state="M"/>
     <connection from="m150_b150" to="b150_b100" fromLane="1" toLane="1" via=":b150_0_0" tl="b150" linkIndex="0" dir="r" state="o"/>
     <connection from="m150_b150" to="b150_se" fromLane="1" toLane="1" via=":b150_1_0" tl="b150" linkIndex="1" dir="l" state="o"/>
     <connection from="m150_c130" to="c130_t100" fromLane="1" toLane="1" via=":c130_2_0" tl="c130" linkIndex="2" dir="r" state="o"/>
@@ -1031,21 +1143,29 @@
     <connection from="m50_l70" to="l70_sw" fromLane="1" toLane="1" via=":l70_3_0" tl="l70" linkIndex="3" dir="l" state="o"/>
     <connection from="m50_t50" to="t50_t100" fromLane="1" toLane="1" via=":t50_2_0" tl="t50" linkIndex="2" dir="r" state="o"/>
     <connection from="m50_t50" to="t50_nw" fromLane="1" toLane="1" via=":t50_3_0" tl="t50" linkIndex="3" dir="l" state="o"/>
+    <connection from="ne.r130.t150" to="ne_t150" fromLane="1" toLane="1" via=":ne.t150_0_0" dir="s" state="M"/>
+    <connection from="ne.t150.r130" to="ne_r130" fromLane="1" toLane="1" via=":ne.r130_1_0" dir="s" state="M"/>
     <connection from="ne_r130" to="r130_m150" fromLane="1" toLane="1" via=":r130_0_0" tl="r130" linkIndex="0" dir="r" state="o"/>
     <connection from="ne_r130" to="r130_se" fromLane="1" toLane="1" via=":r130_1_0" tl="r130" linkIndex="1" dir="s" state="o"/>
     <connection from="ne_t150" to="t150_t100" fromLane="1" toLane="1" via=":t150_0_0" dir="s" state="M"/>
+    <connection from="nw.l70.t50" to="nw_t50" fromLane="1" toLane="1" via=":nw.t50_1_0" dir="s" state="M"/>
+    <connection from="nw.t50.l70" to="nw_l70" fromLane="1" toLane="1" via=":nw.l70_0_0" dir="s" state="M"/>
     <connection from="nw_l70" to="l70_sw" fromLane="1" toLane="1" via=":l70_0_0" tl="l70" linkIndex="0" dir="s" state="o"/>
     <connection from="nw_l70" to="l70_m50" fromLane="1" toLane="1" via=":l70_1_0" tl="l70" linkIndex="1" dir="l" state="o"/>
     <connection from="nw_t50" to="t50_m50" fromLane="1" toLane="1" via=":t50_4_0" tl="t50" linkIndex="4" dir="r" state="o"/>
     <connection from="nw_t50" to="t50_t100" fromLane="1" toLane="1" via=":t50_5_0" tl="t50" linkIndex="5" dir="s" state="o"/>
     <connection from="r130_m150" to="m150_c130" fromLane="1" toLane="1" via=":m150_0_0" dir="s" state="M"/>
     <connection from="r130_m150" to="m150_b150" fromLane="1" toLane="1" via=":m150_1_0" dir="l" state="m"/>
-    <connection from="r130_ne" to="ne_t150" fromLane="1" toLane="1" via=":ne_0_0" dir="s" state="M"/>
-    <connection from="r130_se" to="se_b150" fromLane="1" toLane="1" via=":se_0_0" dir="s" state="M"/>
+    <connection from="r130_ne" to="ne.r130.t150" fromLane="1" toLane="1" via=":ne.r130_0_0" dir="s" state="M"/>
+    <connection from="r130_se" to="se.r130.b150" fromLane="1" toLane="1" via=":se.r130_0_0" dir="s" state="M"/>
+    <connection from="se.b150.r130" to="se_r130" fromLane="1" toLane="1" via=":se.r130_1_0" dir="s" state="M"/>
+    <connection from="se.r130.b150" to="se_b150" fromLane="1" toLane="1" via=":se.b150_0_0" dir="s" state="M"/>
     <connection from="se_b150" to="b150_m150" fromLane="1" toLane="1" via=":b150_2_0" tl="b150" linkIndex="2" dir="r" state="o"/>
     <connection from="se_b150" to="b150_b100" fromLane="1" toLane="1" via=":b150_3_0" tl="b150" linkIndex="3" dir="s" state="o"/>
     <connection from="se_r130" to="r130_ne" fromLane="1" toLane="1" via=":r130_2_0" tl="r130" linkIndex="2" dir="s" state="o"/>
     <connection from="se_r130" to="r130_m150" fromLane="1" toLane="1" via=":r130_3_0" tl="r130" linkIndex="3" dir="l" state="o"/>
+    <connection from="sw.b50.l70" to="sw_l70" fromLane="1" toLane="1" via=":sw.l70_1_0" dir="s" state="M"/>
+    <connection from="sw.l70.b50" to="sw_b50" fromLane="1" toLane="1" via=":sw.b50_1_0" dir="s" state="M"/>
     <connection from="sw_b50" to="b50_b100" fromLane="1" toLane="1" via=":b50_1_0" dir="s" state="M"/>
     <connection from="sw_l70" to="l70_m50" fromLane="1" toLane="1" via=":l70_4_0" tl="l70" linkIndex="4" dir="r" state="o"/>
     <connection from="sw_l70" to="l70_nw" fromLane="1" toLane="1" via=":l70_5_0" tl="l70" linkIndex="5" dir="s" state="o"/>
@@ -1054,12 +1174,12 @@
     <connection from="t100_t150" to="t150_ne" fromLane="1" toLane="1" via=":t150_1_0" dir="s" state="M"/>
     <connection from="t100_t50" to="t50_nw" fromLane="1" toLane="1" via=":t50_0_0" tl="t50" linkIndex="0" dir="s" state="o"/>
     <connection from="t100_t50" to="t50_m50" fromLane="1" toLane="1" via=":t50_1_0" tl="t50" linkIndex="1" dir="l" state="o"/>
-    <connection from="t150_ne" to="ne_r130" fromLane="1" toLane="1" via=":ne_1_0" dir="s" state="M"/>
+    <connection from="t150_ne" to="ne.t150.r130" fromLane="1" toLane="1" via=":ne.t150_1_0" dir="s" state="M"/>
     <connection from="t150_t100" to="t100_t50" fromLane="1" toLane="1" via=":t100_0_0" tl="t100" linkIndex="0" dir="s" state="o"/>
     <connection from="t150_t100" to="t100_c130" fromLane="1" toLane="1" via=":t100_1_0" tl="t100" linkIndex="1" dir="l" state="o"/>
     <connection from="t50_m50" to="m50_l70" fromLane="1" toLane="1" via=":m50_0_0" dir="r" state="m"/>
     <connection from="t50_m50" to="m50_c70" fromLane="1" toLane="1" via=":m50_1_0" dir="l" state="m"/>
-    <connection from="t50_nw" to="nw_l70" fromLane="1" toLane="1" via=":nw_0_0" dir="s" state="M"/>
+    <connection from="t50_nw" to="nw.t50.l70" fromLane="1" toLane="1" via=":nw.t50_0_0" dir="s" state="M"/>
     <connection from="t50_t100" to="t100_c130" fromLane="1" toLane="1" via=":t100_4_0" tl="t100" linkIndex="4" dir="r" state="o"/>
     <connection from="t50_t100" to="t100_t150" fromLane="1" toLane="1" via=":t100_5_0" tl="t100" linkIndex="5" dir="s" state="o"/>
 
@@ -1131,10 +1251,14 @@
     <connection from=":m50_4" to="m50_c70" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":m50_5" to="m50_t50" fromLane="0" toLane="1" via=":m50_7_0" dir="l" state="m"/>
     <connection from=":m50_7" to="m50_t50" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":ne_0" to="ne_t150" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":ne_1" to="ne_r130" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":nw_0" to="nw_l70" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":nw_1" to="nw_t50" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":ne.r130_0" to="ne.r130.t150" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":ne.r130_1" to="ne_r130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":ne.t150_0" to="ne_t150" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":ne.t150_1" to="ne.t150.r130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.l70_0" to="nw_l70" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.l70_1" to="nw.l70.t50" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.t50_0" to="nw.t50.l70" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.t50_1" to="nw_t50" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":r130_0" to="r130_m150" fromLane="0" toLane="1" via=":r130_6_0" dir="r" state="m"/>
     <connection from=":r130_6" to="r130_m150" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":r130_1" to="r130_se" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1145,10 +1269,14 @@
     <connection from=":r130_8" to="r130_se" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":r130_5" to="r130_ne" fromLane="0" toLane="1" via=":r130_9_0" dir="l" state="m"/>
     <connection from=":r130_9" to="r130_ne" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":se_0" to="se_b150" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":se_1" to="se_r130" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":sw_0" to="sw_l70" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":sw_1" to="sw_b50" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se.b150_0" to="se_b150" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se.b150_1" to="se.b150.r130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se.r130_0" to="se.r130.b150" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se.r130_1" to="se_r130" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw.b50_0" to="sw.b50.l70" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw.b50_1" to="sw_b50" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw.l70_0" to="sw.l70.b50" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw.l70_1" to="sw_l70" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t100_0" to="t100_t50" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":t100_1" to="t100_c130" fromLane="0" toLane="1" via=":t100_6_0" dir="l" state="m"/>
     <connection from=":t100_6" to="t100_c130" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -1262,18 +1390,30 @@
     <connection from=":m50_w2" to=":m50_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":m50_w2" to="m50_c70" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="l70_m50" to=":m50_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ne_c0" to=":ne_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ne_w0" to="ne_t150" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="r130_ne" to=":ne_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ne_w1" to=":ne_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":ne_w1" to="ne_r130" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="t150_ne" to=":ne_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":nw_c0" to=":nw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":nw_w0" to="nw_l70" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="t50_nw" to=":nw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":nw_w1" to=":nw_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":nw_w1" to="nw_t50" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="l70_nw" to=":nw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ne.r130_c0" to=":ne.r130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ne.r130_w0" to="ne.r130.t150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="r130_ne" to=":ne.r130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ne.r130_w1" to=":ne.r130_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":ne.r130_w1" to="ne_r130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="ne.t150.r130" to=":ne.r130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ne.t150_c0" to=":ne.t150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ne.t150_w0" to="ne_t150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="ne.r130.t150" to=":ne.t150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ne.t150_w1" to=":ne.t150_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":ne.t150_w1" to="ne.t150.r130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="t150_ne" to=":ne.t150_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.l70_c0" to=":nw.l70_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.l70_w0" to="nw_l70" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="nw.t50.l70" to=":nw.l70_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.l70_w1" to=":nw.l70_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":nw.l70_w1" to="nw.l70.t50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="l70_nw" to=":nw.l70_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.t50_c0" to=":nw.t50_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.t50_w0" to="nw.t50.l70" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="t50_nw" to=":nw.t50_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.t50_w1" to=":nw.t50_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":nw.t50_w1" to="nw_t50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="nw.l70.t50" to=":nw.t50_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r130_c0" to=":r130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r130_c1" to=":r130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":r130_c2" to=":r130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1286,18 +1426,30 @@
     <connection from=":r130_w2" to=":r130_c1" fromLane="0" toLane="0" tl="r130" linkIndex="7" dir="s" state="M"/>
     <connection from=":r130_w2" to="r130_se" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="m150_r130" to=":r130_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":se_c0" to=":se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":se_w0" to="se_b150" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="r130_se" to=":se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":se_w1" to=":se_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":se_w1" to="se_r130" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="b150_se" to=":se_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":sw_c0" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":sw_w0" to="sw_l70" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="b50_sw" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":sw_w1" to=":sw_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":sw_w1" to="sw_b50" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="l70_sw" to=":sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se.b150_c0" to=":se.b150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se.b150_w0" to="se_b150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="se.r130.b150" to=":se.b150_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se.b150_w1" to=":se.b150_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":se.b150_w1" to="se.b150.r130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="b150_se" to=":se.b150_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se.r130_c0" to=":se.r130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se.r130_w0" to="se.r130.b150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="r130_se" to=":se.r130_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":se.r130_w1" to=":se.r130_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":se.r130_w1" to="se_r130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="se.b150.r130" to=":se.r130_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw.b50_c0" to=":sw.b50_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw.b50_w0" to="sw.b50.l70" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="b50_sw" to=":sw.b50_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw.b50_w1" to=":sw.b50_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":sw.b50_w1" to="sw_b50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="sw.l70.b50" to=":sw.b50_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw.l70_c0" to=":sw.l70_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw.l70_w0" to="sw.l70.b50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="l70_sw" to=":sw.l70_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw.l70_w1" to=":sw.l70_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":sw.l70_w1" to="sw_l70" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="sw.b50.l70" to=":sw.l70_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t100_c0" to=":t100_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t100_c1" to=":t100_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":t100_c2" to=":t100_w2" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -66,3 +66,4 @@ roads:
   # the tunnel: down to -6 m under the ring road's western side, up again to m1
   - {from: t0, to: m1, speed_kmh: 40, shape: [[10, 130, -6], [110, 130, -6], [125, 160]]}
   - {from: t0, to: sw}
+bend_speeds: true

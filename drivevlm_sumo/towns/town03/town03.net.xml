@@ -328,69 +328,133 @@
     <edge id=":n1_w2" function="walkingarea">
         <lane id=":n1_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="193.00,312.00 191.00,312.00 182.00,321.00 182.00,323.00 185.36,322.69 188.11,321.78 190.25,320.25 191.78,318.11 192.69,315.36"/>
     </edge>
-    <edge id=":nw_0" function="internal">
-        <lane id=":nw_0_0" index="0" disallow="pedestrian" speed="13.89" length="2.46" width="3.50" shape="71.45,330.52 70.81,329.99 70.39,329.61 70.01,329.19 69.48,328.55"/>
-        <lane id=":nw_0_1" index="1" disallow="pedestrian" speed="13.89" length="2.46" width="3.50" shape="73.67,327.81 73.19,327.41 72.88,327.12 72.59,326.81 72.19,326.33"/>
+    <edge id=":nw.n1_0" function="internal">
+        <lane id=":nw.n1_0_0" index="0" disallow="pedestrian" speed="10.04" length="1.23" width="3.50" shape="84.44,335.25 84.03,335.25 83.74,335.24 83.46,335.22 83.04,335.18"/>
+        <lane id=":nw.n1_0_1" index="1" disallow="pedestrian" speed="10.04" length="1.23" width="3.50" shape="84.44,331.75 84.13,331.75 83.91,331.74 83.70,331.73 83.39,331.70"/>
     </edge>
-    <edge id=":nw_2" function="internal">
-        <lane id=":nw_2_0" index="0" disallow="pedestrian" speed="13.89" length="1.08" width="3.50" shape="77.60,321.88 77.74,322.05 77.84,322.16 77.95,322.26 78.12,322.40"/>
-        <lane id=":nw_2_1" index="1" disallow="pedestrian" speed="13.89" length="1.08" width="3.50" shape="74.89,324.10 75.16,324.43 75.36,324.64 75.57,324.84 75.90,325.11"/>
+    <edge id=":nw.n1_2" function="internal">
+        <lane id=":nw.n1_2_0" index="0" disallow="pedestrian" speed="10.04" length="0.54" width="3.50" shape="84.07,324.73 84.18,324.74 84.26,324.75 84.33,324.75 84.44,324.75"/>
+        <lane id=":nw.n1_2_1" index="1" disallow="pedestrian" speed="10.04" length="0.54" width="3.50" shape="83.73,328.21 83.94,328.24 84.09,328.25 84.23,328.25 84.44,328.25"/>
     </edge>
-    <edge id=":nw_c0" function="crossing" crossingEdges="nw_n1 n1_nw">
-        <lane id=":nw_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="77.68,319.78 68.80,330.60" outlineShape="79.23,321.05 70.34,331.87 66.58,330.92 67.06,331.51 67.42,331.93 67.74,332.26 68.07,332.58 68.49,332.94 69.08,333.42 70.28,331.95 67.25,329.34 76.13,318.51 79.89,320.00 78.95,320.77 79.04,320.89 79.11,320.96"/>
+    <edge id=":nw.n1_c0" function="crossing" crossingEdges="nw_n1 n1_nw">
+        <lane id=":nw.n1_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="82.44,323.00 82.44,337.00" outlineShape="84.44,323.00 84.44,337.00 82.67,338.91 83.05,338.95 83.33,338.97 83.56,338.99 83.79,339.00 84.07,339.00 84.44,339.00 84.44,337.05 80.44,337.00 80.44,323.00 84.41,321.39 84.25,322.99"/>
     </edge>
-    <edge id=":nw_w0" function="walkingarea">
-        <lane id=":nw_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.35" width="4.00" shape="68.13,329.66 66.58,330.92 67.06,331.51 67.42,331.93 67.74,332.26 68.07,332.58 68.49,332.94 69.08,333.42 70.34,331.87 69.83,331.45 69.45,331.13 69.15,330.85 68.87,330.55 68.55,330.17"/>
+    <edge id=":nw.n1_w0" function="walkingarea">
+        <lane id=":nw.n1_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="82.87,336.92 82.67,338.91 83.05,338.95 83.33,338.97 83.56,338.99 83.79,339.00 84.07,339.00 84.44,339.00 84.44,337.00 84.11,337.00 83.86,337.00 83.66,336.99 83.45,336.98 83.20,336.96"/>
     </edge>
-    <edge id=":nw_w1" function="walkingarea">
-        <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="79.23,321.05 80.49,319.51 78.95,320.77 79.00,320.84 79.04,320.89 79.08,320.92 79.11,320.96 79.16,321.00"/>
+    <edge id=":nw.n1_w1" function="walkingarea">
+        <lane id=":nw.n1_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="84.44,323.00 84.44,321.00 84.25,322.99 84.29,322.99 84.32,323.00 84.35,323.00 84.37,323.00 84.40,323.00"/>
     </edge>
-    <edge id=":q1_0" function="internal">
-        <lane id=":q1_0_0" index="0" disallow="pedestrian" speed="11.55" length="16.42" width="3.50" shape="461.12,60.17 459.17,65.70 457.08,69.86 454.87,72.64 452.53,74.06"/>
-        <lane id=":q1_0_1" index="1" disallow="pedestrian" speed="11.29" length="16.42" width="3.50" shape="461.12,60.17 459.49,64.00 457.14,67.10 454.07,69.46 450.30,71.08"/>
+    <edge id=":nw.w1_0" function="internal">
+        <lane id=":nw.w1_0_0" index="0" disallow="pedestrian" speed="10.04" length="1.23" width="3.50" shape="64.82,316.96 64.78,316.54 64.76,316.26 64.75,315.97 64.75,315.56"/>
+        <lane id=":nw.w1_0_1" index="1" disallow="pedestrian" speed="10.04" length="1.23" width="3.50" shape="68.30,316.61 68.27,316.30 68.26,316.09 68.25,315.87 68.25,315.56"/>
     </edge>
-    <edge id=":q1_2" function="internal">
-        <lane id=":q1_2_0" index="0" disallow="pedestrian" speed="8.73" length="15.72" width="3.50" shape="445.55,64.75 450.76,64.32 454.59,63.02 457.02,60.87 458.06,57.85"/>
+    <edge id=":nw.w1_2" function="internal">
+        <lane id=":nw.w1_2_0" index="0" disallow="pedestrian" speed="10.04" length="0.54" width="3.50" shape="75.25,315.56 75.25,315.67 75.25,315.74 75.26,315.82 75.27,315.93"/>
+        <lane id=":nw.w1_2_1" index="1" disallow="pedestrian" speed="10.04" length="0.54" width="3.50" shape="71.75,315.56 71.75,315.77 71.75,315.91 71.76,316.06 71.79,316.27"/>
     </edge>
-    <edge id=":q1_c0" function="crossing" crossingEdges="q1_q3 q3_q1">
-        <lane id=":q1_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.76" width="4.00" shape="456.12,59.66 462.21,62.59" outlineShape="456.99,57.86 463.08,60.79 461.53,64.48 454.32,61.02 454.89,60.63 455.87,59.30"/>
+    <edge id=":nw.w1_c0" function="crossing" crossingEdges="nw.w1.n1 nw.n1.w1">
+        <lane id=":nw.w1_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="76.81,313.76 62.88,315.14" outlineShape="77.01,315.75 63.08,317.13 61.00,315.56 61.00,315.93 61.00,316.21 61.01,316.44 61.03,316.67 61.05,316.95 61.09,317.33 62.98,317.14 62.68,313.15 76.62,311.77 78.61,315.56 77.00,315.56"/>
     </edge>
-    <edge id=":q1_w0" function="walkingarea">
-        <lane id=":q1_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.48" width="4.00" shape="454.00,75.44 454.58,77.36 456.45,76.45 458.23,74.90 459.92,72.70 461.51,69.86 463.01,66.37 464.41,62.23 462.50,61.65 463.08,60.79 461.40,64.80 459.91,68.27 458.33,71.10 456.66,73.29 454.90,74.84"/>
+    <edge id=":nw.w1_w0" function="walkingarea">
+        <lane id=":nw.w1_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="63.00,315.56 61.00,315.56 61.00,315.93 61.00,316.21 61.01,316.44 61.03,316.67 61.05,316.95 61.09,317.33 63.08,317.13 63.04,316.80 63.02,316.55 63.01,316.34 63.00,316.14 63.00,315.89"/>
     </edge>
-    <edge id=":q1_w1" function="walkingarea">
-        <lane id=":q1_w1_0" index="0" allow="pedestrian" speed="2.78" length="10.05" width="4.00" shape="456.99,57.86 454.49,55.80 454.04,57.39 453.04,58.69 451.48,59.70 449.37,60.42 446.71,60.86 443.48,61.00 443.48,61.00 443.48,63.00 448.69,62.85 451.30,62.41 453.36,61.67 454.89,60.63 455.87,59.30"/>
+    <edge id=":nw.w1_w1" function="walkingarea">
+        <lane id=":nw.w1_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="77.01,315.75 79.00,315.56 77.00,315.56 77.00,315.60 77.00,315.63 77.00,315.65 77.00,315.68 77.01,315.71"/>
     </edge>
-    <edge id=":q2_0" function="internal">
-        <lane id=":q2_0_0" index="0" disallow="pedestrian" speed="8.73" length="15.71" width="3.50" shape="342.15,-58.06 339.13,-57.02 336.98,-54.59 335.68,-50.76 335.25,-45.55"/>
-        <lane id=":q2_0_1" index="1" disallow="pedestrian" speed="9.08" length="15.71" width="3.50" shape="342.15,-58.06 338.03,-57.09 334.96,-55.09 332.93,-52.07 331.96,-48.02"/>
+    <edge id=":q1.q3_0" function="internal">
+        <lane id=":q1.q3_0_0" index="0" disallow="pedestrian" speed="9.35" length="17.40" width="3.50" shape="461.75,47.16 461.96,52.34 462.12,55.98 461.52,59.44 459.47,64.06"/>
     </edge>
-    <edge id=":q2_2" function="internal">
-        <lane id=":q2_2_0" index="0" disallow="pedestrian" speed="11.55" length="16.81" width="3.50" shape="325.94,-52.53 327.36,-54.87 330.14,-57.08 334.30,-59.17 339.83,-61.12"/>
+    <edge id=":q1.q3_1" function="internal">
+        <lane id=":q1.q3_1_0" index="0" disallow="pedestrian" speed="8.65" length="16.65" width="3.50" shape="452.24,62.08 455.33,58.26 457.16,55.30 458.03,52.01 458.25,47.16"/>
     </edge>
-    <edge id=":q2_c0" function="crossing" crossingEdges="q2_q3 q3_q2">
-        <lane id=":q2_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.76" width="4.00" shape="337.41,-62.21 340.34,-56.12" outlineShape="339.21,-63.08 342.18,-56.90 340.70,-55.87 339.37,-54.89 338.98,-54.32 335.52,-61.53"/>
+    <edge id=":q1.q3_c0" function="crossing" crossingEdges="q1_q3 q3_q1">
+        <lane id=":q1.q3_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="456.50,49.16 463.50,49.16" outlineShape="456.50,47.16 463.50,47.16 463.61,51.03 463.62,51.16 456.31,51.16 456.41,50.37"/>
     </edge>
-    <edge id=":q2_w0" function="walkingarea">
-        <lane id=":q2_w0_0" index="0" allow="pedestrian" speed="2.78" length="10.05" width="4.00" shape="337.00,-43.48 339.00,-43.48 339.14,-46.71 339.58,-49.37 340.30,-51.48 341.31,-53.04 342.61,-54.04 344.20,-54.49 344.01,-56.48 342.14,-56.99 340.70,-55.87 339.37,-54.89 338.33,-53.36 337.59,-51.30 337.15,-48.69"/>
+    <edge id=":q1.q3_w0" function="walkingarea">
+        <lane id=":q1.q3_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.83" width="4.00" shape="461.37,64.22 463.13,65.16 464.79,61.68 465.65,58.95 465.92,56.56 465.84,54.08 465.62,51.09 465.50,47.16 463.50,47.16 463.61,51.03 463.79,53.97 463.84,56.41 463.53,58.77 462.66,61.45"/>
     </edge>
-    <edge id=":q2_w1" function="walkingarea">
-        <lane id=":q2_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.48" width="4.00" shape="339.21,-63.08 337.77,-64.41 333.63,-63.01 330.14,-61.51 327.30,-59.92 325.10,-58.23 323.55,-56.45 322.64,-54.58 322.64,-54.58 324.56,-54.00 325.16,-54.90 326.71,-56.66 328.90,-58.33 331.73,-59.91 335.20,-61.40"/>
+    <edge id=":q1.q3_w1" function="walkingarea">
+        <lane id=":q1.q3_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.36" width="4.00" shape="456.50,47.16 454.50,47.16 450.01,59.74 451.93,60.33 452.95,58.46 454.45,56.48 455.47,54.70 456.10,52.77 456.41,50.37"/>
     </edge>
-    <edge id=":q3_0" function="internal">
-        <lane id=":q3_0_0" index="0" disallow="pedestrian" speed="11.11" length="0.74" width="3.50" shape="454.89,-54.37 454.75,-54.54 454.65,-54.65 454.54,-54.75 454.37,-54.89"/>
+    <edge id=":q1.se_0" function="internal">
+        <lane id=":q1.se_0_0" index="0" disallow="pedestrian" speed="10.74" length="17.80" width="3.50" shape="454.06,69.47 449.35,72.15 446.00,73.94 442.46,74.94 437.16,75.25"/>
+        <lane id=":q1.se_0_1" index="1" disallow="pedestrian" speed="10.74" length="17.80" width="3.50" shape="454.06,69.47 449.44,71.52 445.98,72.12 442.34,71.96 437.16,71.75"/>
     </edge>
-    <edge id=":q3_1" function="internal">
-        <lane id=":q3_1_0" index="0" disallow="pedestrian" speed="11.11" length="1.42" width="3.50" shape="456.59,-57.60 456.92,-57.33 457.13,-57.13 457.33,-56.92 457.60,-56.59"/>
+    <edge id=":q1.se_2" function="internal">
+        <lane id=":q1.se_2_0" index="0" disallow="pedestrian" speed="10.04" length="16.15" width="3.50" shape="437.16,64.75 442.93,64.59 447.34,64.12 450.41,63.34 452.12,62.23"/>
+        <lane id=":q1.se_2_1" index="1" disallow="pedestrian" speed="10.04" length="16.15" width="3.50" shape="437.16,68.25 442.21,68.60 445.88,68.97 449.21,68.38 453.23,65.83"/>
     </edge>
-    <edge id=":q3_c0" function="crossing" crossingEdges="q3_q1 q1_q3">
-        <lane id=":q3_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="457.68,-59.25 452.27,-54.81" outlineShape="458.95,-57.70 453.54,-53.26 452.49,-52.60 451.99,-51.99 453.46,-53.20 451.00,-56.35 456.41,-60.79 458.97,-60.49 457.70,-58.95 457.99,-58.71 458.20,-58.53 458.37,-58.37 458.53,-58.20 458.71,-57.99"/>
+    <edge id=":q1.se_c0" function="crossing" crossingEdges="q1.se.q3 q1.q3.se">
+        <lane id=":q1.se_c0_0" index="0" allow="pedestrian" speed="2.78" length="9.97" width="4.00" shape="449.49,62.67 453.12,71.96" outlineShape="451.32,61.85 455.02,71.33 451.37,72.98 447.25,62.41 451.36,61.94 451.87,60.52 449.96,59.94 437.16,61.00 437.16,63.00 440.89,62.95 444.03,62.79 446.59,62.53 447.25,62.41"/>
     </edge>
-    <edge id=":q3_w0" function="walkingarea">
-        <lane id=":q3_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="453.26,-53.54 451.99,-51.99 453.54,-53.26 453.48,-53.33 453.44,-53.37 453.41,-53.41 453.37,-53.44 453.33,-53.48"/>
+    <edge id=":q1.se_w0" function="walkingarea">
+        <lane id=":q1.se_w0_0" index="0" allow="pedestrian" speed="2.78" length="12.37" width="4.00" shape="437.16,77.00 437.16,79.00 441.20,78.87 444.18,78.47 446.58,77.74 448.89,76.64 451.59,75.12 455.16,73.13 454.22,71.37 454.98,71.23 451.35,72.99 448.70,74.52 446.43,75.66 444.08,76.43 441.14,76.86"/>
     </edge>
-    <edge id=":q3_w1" function="walkingarea">
-        <lane id=":q3_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="458.95,-57.70 460.49,-58.97 460.20,-59.33 459.98,-59.58 459.79,-59.79 459.58,-59.98 459.33,-60.20 458.97,-60.49 457.70,-58.95 457.99,-58.71 458.20,-58.53 458.37,-58.37 458.53,-58.20 458.71,-57.99"/>
+    <edge id=":q1.se_w1" function="walkingarea">
+        <lane id=":q1.se_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.68" width="4.00" shape="451.36,61.94 451.87,60.52 449.96,59.94 437.16,61.00 437.16,63.00 440.89,62.95 444.03,62.79 446.59,62.53 448.57,62.17 449.96,61.70"/>
+    </edge>
+    <edge id=":q2.q3_0" function="internal">
+        <lane id=":q2.q3_0_0" index="0" disallow="pedestrian" speed="9.35" length="17.22" width="3.50" shape="352.67,-58.25 347.52,-58.55 343.79,-58.83 340.42,-58.12 336.33,-55.46"/>
+    </edge>
+    <edge id=":q2.q3_1" function="internal">
+        <lane id=":q2.q3_1_0" index="0" disallow="pedestrian" speed="8.65" length="18.06" width="3.50" shape="335.22,-63.06 339.97,-64.59 343.56,-63.95 347.34,-62.53 352.67,-61.75"/>
+    </edge>
+    <edge id=":q2.q3_c0" function="crossing" crossingEdges="q2_q3 q3_q2">
+        <lane id=":q2.q3_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="350.67,-63.50 350.67,-56.50" outlineShape="352.67,-63.50 352.67,-56.50 349.28,-56.66 348.67,-56.73 348.67,-63.89"/>
+    </edge>
+    <edge id=":q2.q3_w0" function="walkingarea">
+        <lane id=":q2.q3_w0_0" index="0" allow="pedestrian" speed="2.78" length="10.56" width="4.00" shape="336.55,-53.37 338.10,-52.11 352.67,-54.50 352.67,-56.50 349.28,-56.66 346.62,-56.97 344.40,-57.14 342.32,-56.90 340.10,-55.99"/>
+    </edge>
+    <edge id=":q2.q3_w1" function="walkingarea">
+        <lane id=":q2.q3_w1_0" index="0" allow="pedestrian" speed="2.78" length="12.08" width="4.00" shape="352.67,-63.50 352.67,-65.50 348.68,-65.90 345.63,-66.81 343.09,-67.79 340.64,-68.41 337.86,-68.23 334.33,-66.83 335.27,-65.06 337.92,-66.01 340.69,-66.23 343.13,-65.66 345.66,-64.74 348.70,-63.88"/>
+    </edge>
+    <edge id=":q2.se_0" function="internal">
+        <lane id=":q2.se_0_0" index="0" disallow="pedestrian" speed="10.04" length="17.68" width="3.50" shape="324.75,-37.33 324.51,-42.67 324.30,-46.44 324.86,-50.02 326.94,-54.78"/>
+        <lane id=":q2.se_0_1" index="1" disallow="pedestrian" speed="10.04" length="17.68" width="3.50" shape="328.25,-37.33 328.06,-42.52 327.93,-46.16 328.56,-49.62 330.62,-54.24"/>
+    </edge>
+    <edge id=":q2.se_2" function="internal">
+        <lane id=":q2.se_2_0" index="0" disallow="pedestrian" speed="10.74" length="17.22" width="3.50" shape="334.54,-53.67 332.46,-49.60 332.95,-46.20 334.41,-42.44 335.25,-37.33"/>
+        <lane id=":q2.se_2_1" index="1" disallow="pedestrian" speed="10.74" length="17.22" width="3.50" shape="334.54,-53.67 331.88,-49.58 331.17,-46.21 331.45,-42.48 331.75,-37.33"/>
+    </edge>
+    <edge id=":q2.se_c0" function="crossing" crossingEdges="q2_se se_q2">
+        <lane id=":q2.se_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="337.00,-39.33 323.00,-39.33" outlineShape="337.00,-37.33 323.00,-37.33 322.88,-41.32 336.36,-41.33 336.58,-40.70"/>
+    </edge>
+    <edge id=":q2.se_w0" function="walkingarea">
+        <lane id=":q2.se_w0_0" index="0" allow="pedestrian" speed="2.78" length="12.05" width="4.00" shape="324.94,-54.73 323.17,-55.67 321.50,-52.13 320.68,-49.35 320.46,-46.91 320.60,-44.38 320.86,-41.33 321.00,-37.33 323.00,-37.33 322.88,-41.32 322.66,-44.36 322.57,-46.87 322.85,-49.30 323.72,-52.07"/>
+    </edge>
+    <edge id=":q2.se_w1" function="walkingarea">
+        <lane id=":q2.se_w1_0" index="0" allow="pedestrian" speed="2.78" length="10.26" width="4.00" shape="337.00,-37.33 339.00,-37.33 337.97,-51.95 336.43,-53.22 334.29,-49.91 334.02,-47.69 334.63,-45.60 335.64,-43.36 336.58,-40.70"/>
+    </edge>
+    <edge id=":q3.q1_0" function="internal">
+        <lane id=":q3.q1_0_0" index="0" disallow="pedestrian" speed="9.35" length="0.37" width="3.50" shape="458.25,-45.73 458.25,-45.84 458.25,-45.91 458.24,-45.99 458.23,-46.10"/>
+    </edge>
+    <edge id=":q3.q1_1" function="internal">
+        <lane id=":q3.q1_1_0" index="0" disallow="pedestrian" speed="9.35" length="0.71" width="3.50" shape="461.71,-46.44 461.74,-46.23 461.75,-46.09 461.75,-45.94 461.75,-45.73"/>
+    </edge>
+    <edge id=":q3.q1_c0" function="crossing" crossingEdges="q3_q1 q1_q3">
+        <lane id=":q3.q1_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="463.50,-47.73 456.50,-47.73" outlineShape="463.50,-45.73 456.50,-45.73 454.89,-45.77 454.50,-45.73 456.45,-45.73 456.50,-49.73 463.50,-49.73 465.45,-46.81 463.46,-46.61 463.47,-46.43 463.49,-46.29 463.49,-46.17 463.50,-46.06 463.50,-45.92"/>
+    </edge>
+    <edge id=":q3.q1_w0" function="walkingarea">
+        <lane id=":q3.q1_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="456.49,-45.93 454.50,-45.73 456.50,-45.73 456.50,-45.77 456.50,-45.80 456.50,-45.83 456.50,-45.85 456.49,-45.88"/>
+    </edge>
+    <edge id=":q3.q1_w1" function="walkingarea">
+        <lane id=":q3.q1_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="463.50,-45.73 465.50,-45.73 465.50,-45.96 465.50,-46.13 465.49,-46.27 465.48,-46.41 465.47,-46.58 465.45,-46.81 463.46,-46.61 463.47,-46.43 463.49,-46.29 463.49,-46.17 463.50,-46.06 463.50,-45.92"/>
+    </edge>
+    <edge id=":q3.q2_0" function="internal">
+        <lane id=":q3.q2_0_0" index="0" disallow="pedestrian" speed="9.35" length="0.37" width="3.50" shape="446.10,-58.23 445.99,-58.24 445.91,-58.25 445.84,-58.25 445.73,-58.25"/>
+    </edge>
+    <edge id=":q3.q2_1" function="internal">
+        <lane id=":q3.q2_1_0" index="0" disallow="pedestrian" speed="9.35" length="0.71" width="3.50" shape="445.73,-61.75 445.94,-61.75 446.09,-61.75 446.23,-61.74 446.44,-61.71"/>
+    </edge>
+    <edge id=":q3.q2_c0" function="crossing" crossingEdges="q3.q2.q1 q3.q1.q2">
+        <lane id=":q3.q2_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="444.62,-63.65 443.94,-56.69" outlineShape="446.61,-63.46 445.93,-56.49 445.73,-54.89 445.73,-54.50 445.92,-56.39 441.94,-56.88 442.63,-63.85 445.73,-65.50 445.73,-63.50 445.92,-63.50 446.06,-63.50 446.17,-63.49 446.29,-63.49 446.43,-63.47"/>
+    </edge>
+    <edge id=":q3.q2_w0" function="walkingarea">
+        <lane id=":q3.q2_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="445.73,-56.50 445.73,-54.50 445.93,-56.49 445.88,-56.49 445.85,-56.50 445.83,-56.50 445.80,-56.50 445.77,-56.50"/>
+    </edge>
+    <edge id=":q3.q2_w1" function="walkingarea">
+        <lane id=":q3.q2_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="446.61,-63.46 446.81,-65.45 446.58,-65.47 446.41,-65.48 446.27,-65.49 446.13,-65.50 445.96,-65.50 445.73,-65.50 445.73,-63.50 445.92,-63.50 446.06,-63.50 446.17,-63.49 446.29,-63.49 446.43,-63.47"/>
     </edge>
     <edge id=":rE_0" function="internal">
         <lane id=":rE_0_0" index="0" disallow="pedestrian" speed="11.11" length="21.01" width="3.50" shape="246.84,205.25 241.90,205.98 237.58,208.18 233.90,211.85 230.85,216.98"/>
@@ -740,48 +804,78 @@
     <edge id=":w1_w2" function="walkingarea">
         <lane id=":w1_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="88.00,193.00 88.00,191.00 79.00,182.00 77.00,182.00 77.31,185.36 78.22,188.11 79.75,190.25 81.89,191.78 84.64,192.69"/>
     </edge>
-    <edge id=":x1_0" function="internal">
-        <lane id=":x1_0_0" index="0" disallow="pedestrian" speed="11.11" length="0.79" width="3.50" shape="454.03,336.03 453.89,335.84 453.79,335.72 453.67,335.61 453.50,335.45"/>
+    <edge id=":x1.d1_0" function="internal">
+        <lane id=":x1.d1_0_0" index="0" disallow="pedestrian" speed="9.35" length="0.75" width="3.50" shape="460.48,344.84 460.49,345.06 460.49,345.21 460.48,345.37 460.46,345.59"/>
     </edge>
-    <edge id=":x1_1" function="internal">
-        <lane id=":x1_1_0" index="0" disallow="pedestrian" speed="11.11" length="1.53" width="3.50" shape="455.81,332.82 456.15,333.12 456.37,333.34 456.57,333.58 456.84,333.95"/>
+    <edge id=":x1.d1_1" function="internal">
+        <lane id=":x1.d1_1_0" index="0" disallow="pedestrian" speed="9.35" length="0.39" width="3.50" shape="456.97,345.30 456.98,345.18 456.99,345.11 456.99,345.03 456.98,344.91"/>
     </edge>
-    <edge id=":x1_c0" function="crossing" crossingEdges="x1_d1 d1_x1">
-        <lane id=":x1_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="457.06,331.30 451.43,335.47" outlineShape="458.25,332.90 452.63,337.07 451.57,337.63 451.02,338.26 452.55,337.13 450.24,333.86 455.87,329.69 458.29,330.01 456.97,331.51 457.27,331.78 457.49,331.98 457.66,332.15 457.82,332.34 458.01,332.58"/>
+    <edge id=":x1.d1_c0" function="crossing" crossingEdges="x1.d1.five x1.five.d1">
+        <lane id=":x1.d1_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="455.28,346.95 462.27,346.80" outlineShape="455.23,344.95 462.23,344.80 464.20,345.90 464.22,345.66 464.23,345.48 464.24,345.33 464.24,345.18 464.24,345.00 464.23,344.76 462.33,344.80 462.32,348.80 455.32,348.95 453.65,345.02 455.23,345.15 455.24,345.05"/>
     </edge>
-    <edge id=":x1_w0" function="walkingarea">
-        <lane id=":x1_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="452.34,336.76 451.02,338.26 452.63,337.07 452.57,337.00 452.53,336.95 452.50,336.91 452.46,336.87 452.41,336.82"/>
+    <edge id=":x1.d1_w0" function="walkingarea">
+        <lane id=":x1.d1_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="462.20,345.74 464.20,345.90 464.22,345.66 464.23,345.48 464.24,345.33 464.24,345.18 464.24,345.00 464.23,344.76 462.23,344.80 462.24,345.00 462.24,345.15 462.24,345.27 462.23,345.39 462.22,345.54"/>
     </edge>
-    <edge id=":x1_w1" function="walkingarea">
-        <lane id=":x1_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.71" width="4.00" shape="458.25,332.90 459.86,331.71 459.56,331.32 459.34,331.03 459.14,330.80 458.93,330.58 458.66,330.33 458.29,330.01 456.97,331.51 457.27,331.78 457.49,331.98 457.66,332.15 457.82,332.34 458.01,332.58"/>
+    <edge id=":x1.d1_w1" function="walkingarea">
+        <lane id=":x1.d1_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="455.23,344.95 453.24,344.99 455.23,345.15 455.23,345.11 455.23,345.08 455.24,345.05 455.24,345.02 455.24,344.99"/>
     </edge>
-    <edge id=":y1_0" function="internal">
-        <lane id=":y1_0_0" index="0" disallow="pedestrian" speed="11.11" length="1.53" width="3.50" shape="333.95,456.84 333.58,456.57 333.34,456.37 333.12,456.15 332.82,455.81"/>
+    <edge id=":x1.five_0" function="internal">
+        <lane id=":x1.five_0_0" index="0" disallow="pedestrian" speed="9.35" length="0.39" width="3.50" shape="444.88,331.77 444.77,331.76 444.69,331.75 444.61,331.75 444.49,331.75"/>
     </edge>
-    <edge id=":y1_1" function="internal">
-        <lane id=":y1_1_0" index="0" disallow="pedestrian" speed="11.11" length="0.79" width="3.50" shape="335.45,453.50 335.61,453.67 335.72,453.79 335.84,453.89 336.03,454.03"/>
+    <edge id=":x1.five_1" function="internal">
+        <lane id=":x1.five_1_0" index="0" disallow="pedestrian" speed="9.35" length="0.75" width="3.50" shape="444.49,328.25 444.72,328.25 444.87,328.25 445.02,328.27 445.25,328.29"/>
     </edge>
-    <edge id=":y1_c0" function="crossing" crossingEdges="y1_d1 d1_y1">
-        <lane id=":y1_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="335.47,451.43 331.30,457.06" outlineShape="337.13,452.55 332.84,458.33 330.01,458.29 330.33,458.66 330.58,458.93 330.80,459.14 331.03,459.34 331.32,459.56 331.71,459.86 332.90,458.25 329.69,455.87 333.86,450.24 337.63,451.57 336.76,452.34 336.87,452.46 336.95,452.53"/>
+    <edge id=":x1.five_c0" function="crossing" crossingEdges="x1.five.d1 x1.d1.five">
+        <lane id=":x1.five_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="443.44,326.34 442.71,333.30" outlineShape="445.43,326.55 444.70,333.51 444.49,335.09 444.49,335.50 444.70,333.51 440.72,333.10 441.45,326.13 444.49,324.50 444.49,326.50 444.69,326.50 444.84,326.50 444.96,326.51 445.08,326.51 445.23,326.53"/>
     </edge>
-    <edge id=":y1_w0" function="walkingarea">
-        <lane id=":y1_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.71" width="4.00" shape="331.51,456.97 330.01,458.29 330.33,458.66 330.58,458.93 330.80,459.14 331.03,459.34 331.32,459.56 331.71,459.86 332.90,458.25 332.58,458.01 332.34,457.82 332.15,457.66 331.98,457.49 331.78,457.27"/>
+    <edge id=":x1.five_w0" function="walkingarea">
+        <lane id=":x1.five_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="444.49,333.50 444.49,335.50 444.70,333.51 444.66,333.51 444.62,333.50 444.60,333.50 444.57,333.50 444.54,333.50"/>
     </edge>
-    <edge id=":y1_w1" function="walkingarea">
-        <lane id=":y1_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="337.07,452.63 338.26,451.02 336.76,452.34 336.82,452.41 336.87,452.46 336.91,452.50 336.95,452.53 337.00,452.57"/>
+    <edge id=":x1.five_w1" function="walkingarea">
+        <lane id=":x1.five_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="445.43,326.55 445.63,324.56 445.39,324.53 445.21,324.52 445.07,324.51 444.92,324.50 444.74,324.50 444.49,324.50 444.49,326.50 444.69,326.50 444.84,326.50 444.96,326.51 445.08,326.51 445.23,326.53"/>
+    </edge>
+    <edge id=":y1.d1_0" function="internal">
+        <lane id=":y1.d1_0_0" index="0" disallow="pedestrian" speed="9.35" length="0.75" width="3.50" shape="345.59,460.46 345.37,460.48 345.21,460.49 345.06,460.49 344.84,460.48"/>
+    </edge>
+    <edge id=":y1.d1_1" function="internal">
+        <lane id=":y1.d1_1_0" index="0" disallow="pedestrian" speed="9.35" length="0.39" width="3.50" shape="344.91,456.98 345.03,456.99 345.11,456.99 345.18,456.98 345.30,456.97"/>
+    </edge>
+    <edge id=":y1.d1_c0" function="crossing" crossingEdges="y1_d1 d1_y1">
+        <lane id=":y1.d1_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="343.16,455.39 343.74,462.37" outlineShape="345.15,455.23 345.74,462.20 344.76,464.23 345.00,464.24 345.18,464.24 345.33,464.24 345.48,464.23 345.66,464.22 345.90,464.20 345.74,462.20 341.75,462.54 341.17,455.56 344.98,453.65 344.95,455.23 345.05,455.24"/>
+    </edge>
+    <edge id=":y1.d1_w0" function="walkingarea">
+        <lane id=":y1.d1_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="344.80,462.23 344.76,464.23 345.00,464.24 345.18,464.24 345.33,464.24 345.48,464.23 345.66,464.22 345.90,464.20 345.74,462.20 345.54,462.22 345.39,462.23 345.27,462.24 345.15,462.24 345.00,462.24"/>
+    </edge>
+    <edge id=":y1.d1_w1" function="walkingarea">
+        <lane id=":y1.d1_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="345.15,455.23 344.99,453.24 344.95,455.23 344.99,455.24 345.02,455.24 345.05,455.24 345.08,455.23 345.11,455.23"/>
+    </edge>
+    <edge id=":y1.five_0" function="internal">
+        <lane id=":y1.five_0_0" index="0" disallow="pedestrian" speed="9.35" length="0.75" width="3.50" shape="328.29,445.25 328.27,445.02 328.25,444.87 328.25,444.72 328.25,444.49"/>
+    </edge>
+    <edge id=":y1.five_1" function="internal">
+        <lane id=":y1.five_1_0" index="0" disallow="pedestrian" speed="9.35" length="0.39" width="3.50" shape="331.75,444.49 331.75,444.61 331.75,444.69 331.76,444.77 331.77,444.88"/>
+    </edge>
+    <edge id=":y1.five_c0" function="crossing" crossingEdges="y1.five.d1 y1.d1.five">
+        <lane id=":y1.five_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="333.30,442.71 326.34,443.44" outlineShape="333.51,444.70 326.55,445.43 324.50,444.49 324.50,444.74 324.50,444.92 324.51,445.07 324.52,445.21 324.53,445.39 324.56,445.63 326.45,445.44 326.13,441.45 333.10,440.72 335.09,444.49 333.50,444.49 333.50,444.60"/>
+    </edge>
+    <edge id=":y1.five_w0" function="walkingarea">
+        <lane id=":y1.five_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="326.50,444.49 324.50,444.49 324.50,444.74 324.50,444.92 324.51,445.07 324.52,445.21 324.53,445.39 324.56,445.63 326.55,445.43 326.53,445.23 326.51,445.08 326.51,444.96 326.50,444.84 326.50,444.69"/>
+    </edge>
+    <edge id=":y1.five_w1" function="walkingarea">
+        <lane id=":y1.five_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="333.51,444.70 335.50,444.49 333.50,444.49 333.50,444.54 333.50,444.57 333.50,444.60 333.50,444.62 333.51,444.66"/>
     </edge>
 
     <edge id="d1_five" from="d1" to="five" priority="1">
         <lane id="d1_five_0" index="0" allow="pedestrian" speed="11.11" length="126.57" width="2.00" shape="432.07,438.43 342.57,348.94"/>
         <lane id="d1_five_1" index="1" disallow="pedestrian" speed="11.11" length="126.57" width="3.50" shape="434.01,436.49 344.52,346.99"/>
     </edge>
-    <edge id="d1_x1" from="d1" to="x1" priority="1" shape="450.00,450.00 458.74,345.16 458.68,342.27 458.03,339.46 456.81,336.84 455.09,334.52">
-        <lane id="d1_x1_0" index="0" allow="pedestrian" speed="11.11" length="93.06" width="2.00" shape="447.25,428.84 454.24,345.02 454.19,342.83 453.75,340.93 452.92,339.15 451.82,337.67"/>
-        <lane id="d1_x1_1" index="1" disallow="pedestrian" speed="11.11" length="93.06" width="3.50" shape="449.99,429.07 456.99,345.11 456.93,342.49 456.37,340.03 455.30,337.74 454.03,336.03"/>
+    <edge id="d1_x1" from="d1" to="x1.d1" priority="1">
+        <lane id="d1_x1_0" index="0" allow="pedestrian" speed="11.11" length="84.06" width="2.00" shape="447.25,428.84 454.23,345.07"/>
+        <lane id="d1_x1_1" index="1" disallow="pedestrian" speed="11.11" length="84.06" width="3.50" shape="449.99,429.07 456.97,345.30"/>
     </edge>
-    <edge id="d1_y1" from="d1" to="y1" priority="1" shape="450.00,450.00 345.16,458.74 342.27,458.68 339.46,458.03 336.84,456.81 334.52,455.09">
-        <lane id="d1_y1_0" index="0" allow="pedestrian" speed="11.11" length="97.58" width="2.00" shape="429.59,456.22 345.30,463.24 341.71,463.17 337.99,462.31 334.53,460.70 332.31,459.05"/>
-        <lane id="d1_y1_1" index="1" disallow="pedestrian" speed="11.11" length="97.58" width="3.50" shape="429.36,453.48 345.21,460.49 342.05,460.43 338.89,459.69 335.94,458.32 333.95,456.84"/>
+    <edge id="d1_y1" from="d1" to="y1.d1" priority="1">
+        <lane id="d1_y1_0" index="0" allow="pedestrian" speed="11.11" length="84.06" width="2.00" shape="429.59,456.22 345.82,463.20"/>
+        <lane id="d1_y1_1" index="1" disallow="pedestrian" speed="11.11" length="84.06" width="3.50" shape="429.36,453.48 345.59,460.46"/>
     </edge>
     <edge id="e1_five" from="e1" to="five" priority="2">
         <lane id="e1_five_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="338.00,218.00 338.00,312.00"/>
@@ -812,13 +906,13 @@
         <lane id="five_n1_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="312.00,335.25 218.00,335.25"/>
         <lane id="five_n1_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="312.00,331.75 218.00,331.75"/>
     </edge>
-    <edge id="five_x1" from="five" to="x1" priority="1" shape="330.00,330.00 444.78,330.00 447.66,330.30 450.41,331.18 452.92,332.61 455.09,334.52">
-        <lane id="five_x1_0" index="0" allow="pedestrian" speed="11.11" length="105.74" width="2.00" shape="352.28,325.50 445.01,325.50 448.59,325.87 452.23,327.04 455.55,328.93 457.63,330.76"/>
-        <lane id="five_x1_1" index="1" disallow="pedestrian" speed="11.11" length="105.74" width="3.50" shape="352.28,328.25 444.87,328.25 448.02,328.58 451.12,329.57 453.94,331.18 455.81,332.82"/>
+    <edge id="five_x1" from="five" to="x1.five" priority="1">
+        <lane id="five_x1_0" index="0" allow="pedestrian" speed="11.11" length="92.22" width="2.00" shape="352.28,325.50 444.49,325.50"/>
+        <lane id="five_x1_1" index="1" disallow="pedestrian" speed="11.11" length="92.22" width="3.50" shape="352.28,328.25 444.49,328.25"/>
     </edge>
-    <edge id="five_y1" from="five" to="y1" priority="1" shape="330.00,330.00 330.00,444.78 330.30,447.66 331.18,450.41 332.61,452.92 334.52,455.09">
-        <lane id="five_y1_0" index="0" allow="pedestrian" speed="11.11" length="101.22" width="2.00" shape="334.50,352.28 334.50,444.55 334.73,446.73 335.32,448.59 336.29,450.29 337.51,451.68"/>
-        <lane id="five_y1_1" index="1" disallow="pedestrian" speed="11.11" length="101.22" width="3.50" shape="331.75,352.28 331.75,444.69 332.02,447.30 332.79,449.70 334.04,451.90 335.45,453.50"/>
+    <edge id="five_y1" from="five" to="y1.five" priority="1">
+        <lane id="five_y1_0" index="0" allow="pedestrian" speed="11.11" length="92.22" width="2.00" shape="334.50,352.28 334.50,444.49"/>
+        <lane id="five_y1_1" index="1" disallow="pedestrian" speed="11.11" length="92.22" width="3.50" shape="331.75,352.28 331.75,444.49"/>
     </edge>
     <edge id="m1_rW" from="m1" to="rW" priority="3">
         <lane id="m1_rW_0" index="0" allow="pedestrian" speed="13.89" length="9.74" width="2.00" shape="143.42,192.00 153.16,192.00"/>
@@ -839,51 +933,87 @@
         <lane id="n1_five_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="218.00,324.75 312.00,324.75"/>
         <lane id="n1_five_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="218.00,328.25 312.00,328.25"/>
     </edge>
-    <edge id="n1_nw" from="n1" to="nw" priority="2" shape="200.00,330.00 84.00,330.00 81.27,329.73 78.64,328.93 76.22,327.64 74.10,325.90">
-        <lane id="n1_nw_0" index="0" allow="pedestrian" speed="13.89" length="111.54" width="2.00" shape="182.00,338.00 83.61,338.00 79.70,337.61 75.57,336.36 71.76,334.33 69.71,332.65"/>
-        <lane id="n1_nw_1" index="1" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="182.00,335.25 83.74,335.25 80.24,334.90 76.62,333.80 73.29,332.03 71.45,330.52"/>
-        <lane id="n1_nw_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="182.00,331.75 83.91,331.75 80.93,331.45 77.97,330.55 75.24,329.10 73.67,327.81"/>
+    <edge id="n1_nw" from="n1" to="nw.n1" priority="2">
+        <lane id="n1_nw_0" index="0" allow="pedestrian" speed="13.89" length="97.56" width="2.00" shape="182.00,338.00 84.44,338.00"/>
+        <lane id="n1_nw_1" index="1" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="182.00,335.25 84.44,335.25"/>
+        <lane id="n1_nw_2" index="2" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="182.00,331.75 84.44,331.75"/>
     </edge>
     <edge id="n1_rN" from="n1" to="rN" priority="3">
         <lane id="n1_rN_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="192.00,312.00 192.00,246.84"/>
         <lane id="n1_rN_1" index="1" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="194.75,312.00 194.75,246.84"/>
         <lane id="n1_rN_2" index="2" disallow="pedestrian" speed="13.89" length="65.16" width="3.50" shape="198.25,312.00 198.25,246.84"/>
     </edge>
-    <edge id="nw_n1" from="nw" to="n1" priority="2" shape="74.10,325.90 76.22,327.64 78.64,328.93 81.27,329.73 84.00,330.00 200.00,330.00">
-        <lane id="nw_n1_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="79.86,320.28 80.68,320.95 81.71,321.50 82.84,321.85 84.39,322.00 182.00,322.00"/>
-        <lane id="nw_n1_1" index="1" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="78.12,322.40 79.15,323.25 80.66,324.06 82.30,324.56 84.26,324.75 182.00,324.75"/>
-        <lane id="nw_n1_2" index="2" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="75.90,325.11 77.20,326.18 79.31,327.31 81.61,328.01 84.09,328.25 182.00,328.25"/>
+    <edge id="nw.n1.w1" from="nw.n1" to="nw.w1" priority="2" shape="84.00,330.00 81.27,329.73 78.64,328.93 76.22,327.64 74.10,325.90 72.36,323.78 71.07,321.36 70.27,318.73 70.00,316.00">
+        <lane id="nw.n1.w1_0" index="0" allow="pedestrian" speed="6.20" length="27.96" width="2.00" shape="82.77,337.92 79.70,337.61 75.57,336.36 71.76,334.33 68.42,331.58 65.67,328.24 63.64,324.43 62.39,320.30 62.08,317.23"/>
+        <lane id="nw.n1.w1_1" index="1" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="83.04,335.18 80.24,334.90 76.62,333.80 73.29,332.03 70.37,329.63 67.97,326.71 66.20,323.38 65.10,319.76 64.82,316.96"/>
+        <lane id="nw.n1.w1_2" index="2" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="83.39,331.70 80.93,331.45 77.97,330.55 75.24,329.10 72.86,327.14 70.90,324.76 69.45,322.03 68.55,319.07 68.30,316.61"/>
     </edge>
-    <edge id="nw_w1" from="nw" to="w1" priority="2" shape="74.10,325.90 72.36,323.78 71.07,321.36 70.27,318.73 70.00,316.00 70.00,200.00">
-        <lane id="nw_w1_0" index="0" allow="pedestrian" speed="13.89" length="111.54" width="2.00" shape="67.35,330.29 65.67,328.24 63.64,324.43 62.39,320.30 62.00,316.39 62.00,218.00"/>
-        <lane id="nw_w1_1" index="1" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="69.48,328.55 67.97,326.71 66.20,323.38 65.10,319.76 64.75,316.26 64.75,218.00"/>
-        <lane id="nw_w1_2" index="2" disallow="pedestrian" speed="13.89" length="111.54" width="3.50" shape="72.19,326.33 70.90,324.76 69.45,322.03 68.55,319.07 68.25,316.09 68.25,218.00"/>
+    <edge id="nw.w1.n1" from="nw.w1" to="nw.n1" priority="2" shape="70.00,316.00 70.27,318.73 71.07,321.36 72.36,323.78 74.10,325.90 76.22,327.64 78.64,328.93 81.27,329.73 84.00,330.00">
+        <lane id="nw.w1.n1_0" index="0" allow="pedestrian" speed="6.20" length="14.18" width="2.00" shape="78.00,315.65 78.15,317.16 78.50,318.29 79.05,319.32 79.78,320.22 80.68,320.95 81.71,321.50 82.84,321.85 84.35,322.00"/>
+        <lane id="nw.w1.n1_1" index="1" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="75.27,315.93 75.44,317.70 75.94,319.34 76.75,320.85 77.83,322.17 79.15,323.25 80.66,324.06 82.30,324.56 84.07,324.73"/>
+        <lane id="nw.w1.n1_2" index="2" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="71.79,316.27 71.99,318.39 72.69,320.69 73.82,322.80 75.34,324.66 77.20,326.18 79.31,327.31 81.61,328.01 83.73,328.21"/>
     </edge>
-    <edge id="q1_q3" from="q1" to="q3" priority="1" shape="455.90,65.90 457.64,63.78 458.93,61.36 459.73,58.73 460.00,56.00 460.00,-46.00 459.73,-48.73 458.93,-51.36 457.64,-53.78 455.90,-55.90">
-        <lane id="q1_q3_0" index="0" allow="pedestrian" speed="11.11" length="111.16" width="2.00" shape="455.49,55.90 455.50,55.78 455.50,-45.78 455.30,-47.85 454.75,-49.63 453.88,-51.27 452.77,-52.63"/>
-        <lane id="q1_q3_1" index="1" disallow="pedestrian" speed="11.11" length="111.16" width="3.50" shape="458.06,57.85 458.25,55.91 458.25,-45.91 458.01,-48.39 457.31,-50.69 456.18,-52.80 454.89,-54.37"/>
+    <edge id="nw_n1" from="nw.n1" to="n1" priority="2">
+        <lane id="nw_n1_0" index="0" allow="pedestrian" speed="13.89" length="97.56" width="2.00" shape="84.44,322.00 182.00,322.00"/>
+        <lane id="nw_n1_1" index="1" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="84.44,324.75 182.00,324.75"/>
+        <lane id="nw_n1_2" index="2" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="84.44,328.25 182.00,328.25"/>
     </edge>
-    <edge id="q1_se" from="q1" to="se" priority="2" shape="455.90,65.90 453.78,67.64 451.36,68.93 448.73,69.73 446.00,70.00 330.00,70.00">
-        <lane id="q1_se_0" index="0" allow="pedestrian" speed="13.89" length="104.51" width="2.00" shape="454.29,76.40 450.30,77.61 446.39,78.00 348.00,78.00"/>
-        <lane id="q1_se_1" index="1" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="452.53,74.06 449.76,74.90 446.26,75.25 348.00,75.25"/>
-        <lane id="q1_se_2" index="2" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="450.30,71.08 449.07,71.45 446.09,71.75 348.00,71.75"/>
+    <edge id="nw_w1" from="nw.w1" to="w1" priority="2">
+        <lane id="nw_w1_0" index="0" allow="pedestrian" speed="13.89" length="97.56" width="2.00" shape="62.00,315.56 62.00,218.00"/>
+        <lane id="nw_w1_1" index="1" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="64.75,315.56 64.75,218.00"/>
+        <lane id="nw_w1_2" index="2" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="68.25,315.56 68.25,218.00"/>
     </edge>
-    <edge id="q2_q3" from="q2" to="q3" priority="1" shape="334.10,-55.90 336.22,-57.64 338.64,-58.93 341.27,-59.73 344.00,-60.00 446.00,-60.00 448.73,-59.73 451.36,-58.93 453.78,-57.64 455.90,-55.90">
-        <lane id="q2_q3_0" index="0" allow="pedestrian" speed="11.11" length="119.74" width="2.00" shape="338.06,-63.46 340.39,-64.16 343.78,-64.50 446.22,-64.50 449.61,-64.16 453.09,-63.11 456.29,-61.40 458.34,-59.72"/>
-        <lane id="q2_q3_1" index="1" disallow="pedestrian" speed="11.11" length="119.74" width="3.50" shape="339.83,-61.12 340.93,-61.45 343.91,-61.75 446.09,-61.75 449.07,-61.45 452.03,-60.55 454.76,-59.10 456.59,-57.60"/>
+    <edge id="q1.q3.se" from="q1.q3" to="q1.se" priority="1" shape="460.00,56.00 459.73,58.73 458.93,61.36 457.64,63.78 455.90,65.90 453.78,67.64 451.36,68.93 448.73,69.73 446.00,70.00">
+        <lane id="q1.q3.se_0" index="0" allow="pedestrian" speed="7.59" length="9.32" width="2.00" shape="462.25,64.69 461.40,66.29 459.10,69.10 456.29,71.40 454.69,72.25"/>
+        <lane id="q1.q3.se_1" index="1" disallow="pedestrian" speed="7.59" length="9.32" width="3.50" shape="459.47,64.06 459.10,64.76 457.14,67.14 454.76,69.10 454.06,69.47"/>
     </edge>
-    <edge id="q2_se" from="q2" to="se" priority="2" shape="334.10,-55.90 332.36,-53.78 331.07,-51.36 330.27,-48.73 330.00,-46.00 330.00,70.00">
-        <lane id="q2_se_0" index="0" allow="pedestrian" speed="13.89" length="97.69" width="2.00" shape="338.00,-43.48 338.00,52.00"/>
-        <lane id="q2_se_1" index="1" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="335.25,-45.55 335.25,52.00"/>
-        <lane id="q2_se_2" index="2" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="331.96,-48.02 331.75,-45.91 331.75,52.00"/>
+    <edge id="q1.se.q3" from="q1.se" to="q1.q3" priority="2" shape="446.00,70.00 448.73,69.73 451.36,68.93 453.78,67.64 455.90,65.90 457.64,63.78 458.93,61.36 459.73,58.73 460.00,56.00">
+        <lane id="q1.se.q3_0" index="0" allow="pedestrian" speed="6.20" length="1.37" width="2.00" shape="450.91,60.23 450.97,60.04"/>
+        <lane id="q1.se.q3_1" index="1" disallow="pedestrian" speed="6.20" length="1.37" width="3.50" shape="452.12,62.23 452.24,62.08"/>
+        <lane id="q1.se.q3_2" index="2" disallow="pedestrian" speed="6.20" length="1.37" width="3.50" shape="453.23,65.83 454.66,64.66 455.83,63.23"/>
     </edge>
-    <edge id="q3_q1" from="q3" to="q1" priority="1" shape="455.90,-55.90 457.64,-53.78 458.93,-51.36 459.73,-48.73 460.00,-46.00 460.00,56.00 459.73,58.73 458.93,61.36 457.64,63.78 455.90,65.90">
-        <lane id="q3_q1_0" index="0" allow="pedestrian" speed="11.11" length="119.74" width="2.00" shape="459.72,-58.34 461.40,-56.29 463.11,-53.09 464.16,-49.61 464.50,-46.22 464.50,56.22 464.16,59.61 463.46,61.94"/>
-        <lane id="q3_q1_1" index="1" disallow="pedestrian" speed="11.11" length="119.74" width="3.50" shape="457.60,-56.59 459.10,-54.76 460.55,-52.03 461.45,-49.07 461.75,-46.09 461.75,56.09 461.45,59.07 461.12,60.17"/>
+    <edge id="q1_q3" from="q1.q3" to="q3.q1" priority="1">
+        <lane id="q1_q3_0" index="0" allow="pedestrian" speed="11.11" length="92.89" width="2.00" shape="455.50,47.16 455.50,-45.73"/>
+        <lane id="q1_q3_1" index="1" disallow="pedestrian" speed="11.11" length="92.89" width="3.50" shape="458.25,47.16 458.25,-45.73"/>
     </edge>
-    <edge id="q3_q2" from="q3" to="q2" priority="1" shape="455.90,-55.90 453.78,-57.64 451.36,-58.93 448.73,-59.73 446.00,-60.00 344.00,-60.00 341.27,-59.73 338.64,-58.93 336.22,-57.64 334.10,-55.90">
-        <lane id="q3_q2_0" index="0" allow="pedestrian" speed="11.11" length="111.16" width="2.00" shape="452.63,-52.77 451.27,-53.88 449.63,-54.75 447.85,-55.30 445.78,-55.50 344.22,-55.50 344.10,-55.49"/>
-        <lane id="q3_q2_1" index="1" disallow="pedestrian" speed="11.11" length="111.16" width="3.50" shape="454.37,-54.89 452.80,-56.18 450.69,-57.31 448.39,-58.01 445.91,-58.25 344.09,-58.25 342.15,-58.06"/>
+    <edge id="q1_se" from="q1.se" to="se" priority="2">
+        <lane id="q1_se_0" index="0" allow="pedestrian" speed="13.89" length="89.16" width="2.00" shape="437.16,78.00 348.00,78.00"/>
+        <lane id="q1_se_1" index="1" disallow="pedestrian" speed="13.89" length="89.16" width="3.50" shape="437.16,75.25 348.00,75.25"/>
+        <lane id="q1_se_2" index="2" disallow="pedestrian" speed="13.89" length="89.16" width="3.50" shape="437.16,71.75 348.00,71.75"/>
+    </edge>
+    <edge id="q2.q3.se" from="q2.q3" to="q2.se" priority="1" shape="344.00,-60.00 341.27,-59.73 338.64,-58.93 336.22,-57.64 334.10,-55.90 332.36,-53.78 331.07,-51.36 330.27,-48.73 330.00,-46.00">
+        <lane id="q2.q3.se_0" index="0" allow="pedestrian" speed="7.59" length="1.37" width="2.00" shape="337.33,-52.74 337.20,-52.59"/>
+        <lane id="q2.q3.se_1" index="1" disallow="pedestrian" speed="7.59" length="1.37" width="3.50" shape="336.33,-55.46 335.34,-54.66 334.54,-53.67"/>
+    </edge>
+    <edge id="q2.se.q3" from="q2.se" to="q2.q3" priority="2" shape="330.00,-46.00 330.27,-48.73 331.07,-51.36 332.36,-53.78 334.10,-55.90 336.22,-57.64 338.64,-58.93 341.27,-59.73 344.00,-60.00">
+        <lane id="q2.se.q3_0" index="0" allow="pedestrian" speed="6.20" length="11.60" width="2.00" shape="324.05,-55.20 325.67,-58.24 328.42,-61.58 331.76,-64.33 334.80,-65.95"/>
+        <lane id="q2.se.q3_1" index="1" disallow="pedestrian" speed="6.20" length="11.60" width="3.50" shape="326.94,-54.78 327.97,-56.71 330.37,-59.63 333.29,-62.03 335.22,-63.06"/>
+        <lane id="q2.se.q3_2" index="2" disallow="pedestrian" speed="6.20" length="11.60" width="3.50" shape="330.62,-54.24 330.90,-54.76 332.86,-57.14 335.24,-59.10 335.76,-59.38"/>
+    </edge>
+    <edge id="q2_q3" from="q2.q3" to="q3.q2" priority="1">
+        <lane id="q2_q3_0" index="0" allow="pedestrian" speed="11.11" length="93.06" width="2.00" shape="352.67,-64.50 445.73,-64.50"/>
+        <lane id="q2_q3_1" index="1" disallow="pedestrian" speed="11.11" length="93.06" width="3.50" shape="352.67,-61.75 445.73,-61.75"/>
+    </edge>
+    <edge id="q2_se" from="q2.se" to="se" priority="2">
+        <lane id="q2_se_0" index="0" allow="pedestrian" speed="13.89" length="89.33" width="2.00" shape="338.00,-37.33 338.00,52.00"/>
+        <lane id="q2_se_1" index="1" disallow="pedestrian" speed="13.89" length="89.33" width="3.50" shape="335.25,-37.33 335.25,52.00"/>
+        <lane id="q2_se_2" index="2" disallow="pedestrian" speed="13.89" length="89.33" width="3.50" shape="331.75,-37.33 331.75,52.00"/>
+    </edge>
+    <edge id="q3.q1.q2" from="q3.q1" to="q3.q2" priority="1" shape="460.00,-46.00 459.73,-48.73 458.93,-51.36 457.64,-53.78 455.90,-55.90 453.78,-57.64 451.36,-58.93 448.73,-59.73 446.00,-60.00">
+        <lane id="q3.q1.q2_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="455.50,-45.83 455.30,-47.85 454.75,-49.63 453.88,-51.27 452.70,-52.70 451.27,-53.88 449.63,-54.75 447.85,-55.30 445.83,-55.50"/>
+        <lane id="q3.q1.q2_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="458.23,-46.10 458.01,-48.39 457.31,-50.69 456.18,-52.80 454.66,-54.66 452.80,-56.18 450.69,-57.31 448.39,-58.01 446.10,-58.23"/>
+    </edge>
+    <edge id="q3.q2.q1" from="q3.q2" to="q3.q1" priority="1" shape="446.00,-60.00 448.73,-59.73 451.36,-58.93 453.78,-57.64 455.90,-55.90 457.64,-53.78 458.93,-51.36 459.73,-48.73 460.00,-46.00">
+        <lane id="q3.q2.q1_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="446.71,-64.45 449.61,-64.16 453.09,-63.11 456.29,-61.40 459.10,-59.10 461.40,-56.29 463.11,-53.09 464.16,-49.61 464.45,-46.71"/>
+        <lane id="q3.q2.q1_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="446.44,-61.71 449.07,-61.45 452.03,-60.55 454.76,-59.10 457.14,-57.14 459.10,-54.76 460.55,-52.03 461.45,-49.07 461.71,-46.44"/>
+    </edge>
+    <edge id="q3_q1" from="q3.q1" to="q1.q3" priority="1">
+        <lane id="q3_q1_0" index="0" allow="pedestrian" speed="11.11" length="92.89" width="2.00" shape="464.50,-45.73 464.50,47.16"/>
+        <lane id="q3_q1_1" index="1" disallow="pedestrian" speed="11.11" length="92.89" width="3.50" shape="461.75,-45.73 461.75,47.16"/>
+    </edge>
+    <edge id="q3_q2" from="q3.q2" to="q2.q3" priority="1">
+        <lane id="q3_q2_0" index="0" allow="pedestrian" speed="11.11" length="93.06" width="2.00" shape="445.73,-55.50 352.67,-55.50"/>
+        <lane id="q3_q2_1" index="1" disallow="pedestrian" speed="11.11" length="93.06" width="3.50" shape="445.73,-58.25 352.67,-58.25"/>
     </edge>
     <edge id="rE_e1" from="rE" to="e1" priority="3">
         <lane id="rE_e1_0" index="0" allow="pedestrian" speed="13.89" length="65.16" width="2.00" shape="246.84,192.00 312.00,192.00"/>
@@ -945,15 +1075,15 @@
         <lane id="se_e1_1" index="1" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="335.25,88.00 335.25,182.00"/>
         <lane id="se_e1_2" index="2" disallow="pedestrian" speed="13.89" length="94.00" width="3.50" shape="331.75,88.00 331.75,182.00"/>
     </edge>
-    <edge id="se_q1" from="se" to="q1" priority="2" shape="330.00,70.00 446.00,70.00 448.73,69.73 451.36,68.93 453.78,67.64 455.90,65.90">
-        <lane id="se_q1_0" index="0" allow="pedestrian" speed="13.89" length="97.69" width="2.00" shape="348.00,62.00 443.48,62.00"/>
-        <lane id="se_q1_1" index="1" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="348.00,64.75 445.55,64.75"/>
-        <lane id="se_q1_2" index="2" disallow="pedestrian" speed="13.89" length="97.69" width="3.50" shape="348.00,68.25 445.91,68.25 448.02,68.04"/>
+    <edge id="se_q1" from="se" to="q1.se" priority="2">
+        <lane id="se_q1_0" index="0" allow="pedestrian" speed="13.89" length="89.16" width="2.00" shape="348.00,62.00 437.16,62.00"/>
+        <lane id="se_q1_1" index="1" disallow="pedestrian" speed="13.89" length="89.16" width="3.50" shape="348.00,64.75 437.16,64.75"/>
+        <lane id="se_q1_2" index="2" disallow="pedestrian" speed="13.89" length="89.16" width="3.50" shape="348.00,68.25 437.16,68.25"/>
     </edge>
-    <edge id="se_q2" from="se" to="q2" priority="2" shape="330.00,70.00 330.00,-46.00 330.27,-48.73 331.07,-51.36 332.36,-53.78 334.10,-55.90">
-        <lane id="se_q2_0" index="0" allow="pedestrian" speed="13.89" length="104.51" width="2.00" shape="322.00,52.00 322.00,-46.39 322.39,-50.30 323.60,-54.29"/>
-        <lane id="se_q2_1" index="1" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="324.75,52.00 324.75,-46.26 325.10,-49.76 325.94,-52.53"/>
-        <lane id="se_q2_2" index="2" disallow="pedestrian" speed="13.89" length="104.51" width="3.50" shape="328.25,52.00 328.25,-46.09 328.55,-49.07 328.92,-50.30"/>
+    <edge id="se_q2" from="se" to="q2.se" priority="2">
+        <lane id="se_q2_0" index="0" allow="pedestrian" speed="13.89" length="89.33" width="2.00" shape="322.00,52.00 322.00,-37.33"/>
+        <lane id="se_q2_1" index="1" disallow="pedestrian" speed="13.89" length="89.33" width="3.50" shape="324.75,52.00 324.75,-37.33"/>
+        <lane id="se_q2_2" index="2" disallow="pedestrian" speed="13.89" length="89.33" width="3.50" shape="328.25,52.00 328.25,-37.33"/>
     </edge>
     <edge id="se_s1" from="se" to="s1" priority="2">
         <lane id="se_s1_0" index="0" allow="pedestrian" speed="13.89" length="94.00" width="2.00" shape="312.00,78.00 218.00,78.00"/>
@@ -987,31 +1117,47 @@
         <lane id="w1_m1_1" index="1" disallow="pedestrian" speed="13.89" length="26.33" width="3.50" shape="88.00,194.75 114.33,194.75"/>
         <lane id="w1_m1_2" index="2" disallow="pedestrian" speed="13.89" length="26.33" width="3.50" shape="88.00,198.25 114.33,198.25"/>
     </edge>
-    <edge id="w1_nw" from="w1" to="nw" priority="2" shape="70.00,200.00 70.00,316.00 70.27,318.73 71.07,321.36 72.36,323.78 74.10,325.90">
-        <lane id="w1_nw_0" index="0" allow="pedestrian" speed="13.89" length="104.65" width="2.00" shape="78.00,218.00 78.00,315.61 78.15,317.16 78.50,318.29 79.05,319.32 79.72,320.14"/>
-        <lane id="w1_nw_1" index="1" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="75.25,218.00 75.25,315.74 75.44,317.70 75.94,319.34 76.75,320.85 77.60,321.88"/>
-        <lane id="w1_nw_2" index="2" disallow="pedestrian" speed="13.89" length="104.65" width="3.50" shape="71.75,218.00 71.75,315.91 71.99,318.39 72.69,320.69 73.82,322.80 74.89,324.10"/>
+    <edge id="w1_nw" from="w1" to="nw.w1" priority="2">
+        <lane id="w1_nw_0" index="0" allow="pedestrian" speed="13.89" length="97.56" width="2.00" shape="78.00,218.00 78.00,315.56"/>
+        <lane id="w1_nw_1" index="1" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="75.25,218.00 75.25,315.56"/>
+        <lane id="w1_nw_2" index="2" disallow="pedestrian" speed="13.89" length="97.56" width="3.50" shape="71.75,218.00 71.75,315.56"/>
     </edge>
     <edge id="w1_sw" from="w1" to="sw" priority="2">
         <lane id="w1_sw_0" index="0" allow="pedestrian" speed="13.89" length="91.83" width="2.00" shape="62.00,182.00 62.00,90.17"/>
         <lane id="w1_sw_1" index="1" disallow="pedestrian" speed="13.89" length="91.83" width="3.50" shape="64.75,182.00 64.75,90.17"/>
         <lane id="w1_sw_2" index="2" disallow="pedestrian" speed="13.89" length="91.83" width="3.50" shape="68.25,182.00 68.25,90.17"/>
     </edge>
-    <edge id="x1_d1" from="x1" to="d1" priority="1" shape="455.09,334.52 456.81,336.84 458.03,339.46 458.68,342.27 458.74,345.16 450.00,450.00">
-        <lane id="x1_d1_0" index="0" allow="pedestrian" speed="11.11" length="97.58" width="2.00" shape="459.05,332.31 460.70,334.53 462.31,337.99 463.17,341.71 463.24,345.30 456.22,429.59"/>
-        <lane id="x1_d1_1" index="1" disallow="pedestrian" speed="11.11" length="97.58" width="3.50" shape="456.84,333.95 458.32,335.94 459.69,338.89 460.43,342.05 460.49,345.21 453.48,429.36"/>
+    <edge id="x1.d1.five" from="x1.d1" to="x1.five" priority="1" shape="458.74,345.16 458.68,342.27 458.03,339.46 456.81,336.84 455.09,334.52 452.92,332.61 450.41,331.18 447.66,330.30 444.78,330.00">
+        <lane id="x1.d1.five_0" index="0" allow="pedestrian" speed="7.59" length="18.01" width="2.00" shape="454.24,344.97 454.19,342.83 453.75,340.93 452.92,339.15 451.76,337.58 450.29,336.29 448.59,335.32 446.73,334.73 444.60,334.51"/>
+        <lane id="x1.d1.five_1" index="1" disallow="pedestrian" speed="7.59" length="18.01" width="3.50" shape="456.98,344.91 456.93,342.49 456.37,340.03 455.30,337.74 453.79,335.71 451.90,334.04 449.70,332.79 447.30,332.02 444.88,331.77"/>
     </edge>
-    <edge id="x1_five" from="x1" to="five" priority="1" shape="455.09,334.52 452.92,332.61 450.41,331.18 447.66,330.30 444.78,330.00 330.00,330.00">
-        <lane id="x1_five_0" index="0" allow="pedestrian" speed="11.11" length="101.22" width="2.00" shape="451.68,337.51 450.29,336.29 448.59,335.32 446.73,334.73 444.55,334.50 352.28,334.50"/>
-        <lane id="x1_five_1" index="1" disallow="pedestrian" speed="11.11" length="101.22" width="3.50" shape="453.50,335.45 451.90,334.04 449.70,332.79 447.30,332.02 444.69,331.75 352.28,331.75"/>
+    <edge id="x1.five.d1" from="x1.five" to="x1.d1" priority="1" shape="444.78,330.00 447.66,330.30 450.41,331.18 452.92,332.61 455.09,334.52 456.81,336.84 458.03,339.46 458.68,342.27 458.74,345.16">
+        <lane id="x1.five.d1_0" index="0" allow="pedestrian" speed="7.59" length="27.08" width="2.00" shape="445.53,325.55 448.59,325.87 452.23,327.04 455.55,328.93 458.42,331.46 460.70,334.53 462.31,337.99 463.17,341.71 463.23,344.78"/>
+        <lane id="x1.five.d1_1" index="1" disallow="pedestrian" speed="7.59" length="27.08" width="3.50" shape="445.25,328.29 448.02,328.58 451.12,329.57 453.94,331.18 456.39,333.33 458.32,335.94 459.69,338.89 460.43,342.05 460.48,344.84"/>
     </edge>
-    <edge id="y1_d1" from="y1" to="d1" priority="1" shape="334.52,455.09 336.84,456.81 339.46,458.03 342.27,458.68 345.16,458.74 450.00,450.00">
-        <lane id="y1_d1_0" index="0" allow="pedestrian" speed="11.11" length="93.06" width="2.00" shape="337.67,451.82 339.15,452.92 340.93,453.75 342.83,454.19 345.02,454.24 428.84,447.25"/>
-        <lane id="y1_d1_1" index="1" disallow="pedestrian" speed="11.11" length="93.06" width="3.50" shape="336.03,454.03 337.74,455.30 340.03,456.37 342.49,456.93 345.11,456.99 429.07,449.99"/>
+    <edge id="x1_d1" from="x1.d1" to="d1" priority="1">
+        <lane id="x1_d1_0" index="0" allow="pedestrian" speed="11.11" length="84.06" width="2.00" shape="463.20,345.82 456.22,429.59"/>
+        <lane id="x1_d1_1" index="1" disallow="pedestrian" speed="11.11" length="84.06" width="3.50" shape="460.46,345.59 453.48,429.36"/>
     </edge>
-    <edge id="y1_five" from="y1" to="five" priority="1" shape="334.52,455.09 332.61,452.92 331.18,450.41 330.30,447.66 330.00,444.78 330.00,330.00">
-        <lane id="y1_five_0" index="0" allow="pedestrian" speed="11.11" length="105.74" width="2.00" shape="330.76,457.63 328.93,455.55 327.04,452.23 325.87,448.59 325.50,445.01 325.50,352.28"/>
-        <lane id="y1_five_1" index="1" disallow="pedestrian" speed="11.11" length="105.74" width="3.50" shape="332.82,455.81 331.18,453.94 329.57,451.12 328.58,448.02 328.25,444.87 328.25,352.28"/>
+    <edge id="x1_five" from="x1.five" to="five" priority="1">
+        <lane id="x1_five_0" index="0" allow="pedestrian" speed="11.11" length="92.22" width="2.00" shape="444.49,334.50 352.28,334.50"/>
+        <lane id="x1_five_1" index="1" disallow="pedestrian" speed="11.11" length="92.22" width="3.50" shape="444.49,331.75 352.28,331.75"/>
+    </edge>
+    <edge id="y1.d1.five" from="y1.d1" to="y1.five" priority="1" shape="345.16,458.74 342.27,458.68 339.46,458.03 336.84,456.81 334.52,455.09 332.61,452.92 331.18,450.41 330.30,447.66 330.00,444.78">
+        <lane id="y1.d1.five_0" index="0" allow="pedestrian" speed="7.59" length="27.08" width="2.00" shape="344.78,463.23 341.71,463.17 337.99,462.31 334.53,460.70 331.46,458.42 328.93,455.55 327.04,452.23 325.87,448.59 325.55,445.53"/>
+        <lane id="y1.d1.five_1" index="1" disallow="pedestrian" speed="7.59" length="27.08" width="3.50" shape="344.84,460.48 342.05,460.43 338.89,459.69 335.94,458.32 333.33,456.39 331.18,453.94 329.57,451.12 328.58,448.02 328.29,445.25"/>
+    </edge>
+    <edge id="y1.five.d1" from="y1.five" to="y1.d1" priority="1" shape="330.00,444.78 330.30,447.66 331.18,450.41 332.61,452.92 334.52,455.09 336.84,456.81 339.46,458.03 342.27,458.68 345.16,458.74">
+        <lane id="y1.five.d1_0" index="0" allow="pedestrian" speed="7.59" length="18.01" width="2.00" shape="334.51,444.60 334.73,446.73 335.32,448.59 336.29,450.29 337.58,451.76 339.15,452.92 340.93,453.75 342.83,454.19 344.97,454.24"/>
+        <lane id="y1.five.d1_1" index="1" disallow="pedestrian" speed="7.59" length="18.01" width="3.50" shape="331.77,444.88 332.02,447.30 332.79,449.70 334.04,451.90 335.71,453.79 337.74,455.30 340.03,456.37 342.49,456.93 344.91,456.98"/>
+    </edge>
+    <edge id="y1_d1" from="y1.d1" to="d1" priority="1">
+        <lane id="y1_d1_0" index="0" allow="pedestrian" speed="11.11" length="84.06" width="2.00" shape="345.07,454.23 428.84,447.25"/>
+        <lane id="y1_d1_1" index="1" disallow="pedestrian" speed="11.11" length="84.06" width="3.50" shape="345.30,456.97 429.07,449.99"/>
+    </edge>
+    <edge id="y1_five" from="y1.five" to="five" priority="1">
+        <lane id="y1_five_0" index="0" allow="pedestrian" speed="11.11" length="92.22" width="2.00" shape="325.50,444.49 325.50,352.28"/>
+        <lane id="y1_five_1" index="1" disallow="pedestrian" speed="11.11" length="92.22" width="3.50" shape="328.25,444.49 328.25,352.28"/>
     </edge>
 
     <tlLogic id="e1" type="static" programID="0" offset="0">
@@ -1141,26 +1287,50 @@
         <request index="11" response="0000000111000" foes="0000011111100" cont="0"/>
         <request index="12" response="0001111000011" foes="0001111100011" cont="0"/>
     </junction>
-    <junction id="nw" type="priority" x="74.10" y="325.90" incLanes="n1_nw_0 n1_nw_1 n1_nw_2 w1_nw_0 w1_nw_1 w1_nw_2 :nw_w1_0" intLanes=":nw_0_0 :nw_0_1 :nw_2_0 :nw_2_1 :nw_c0_0" shape="69.08,333.42 80.49,319.51 66.58,330.92 67.42,331.93 67.74,332.26 68.07,332.58 68.49,332.94" radius="9.00">
+    <junction id="nw.n1" type="priority" x="84.00" y="330.00" incLanes="n1_nw_0 n1_nw_1 n1_nw_2 nw.w1.n1_0 nw.w1.n1_1 nw.w1.n1_2 :nw.n1_w1_0" intLanes=":nw.n1_0_0 :nw.n1_0_1 :nw.n1_2_0 :nw.n1_2_1 :nw.n1_c0_0" shape="84.44,339.00 84.44,321.00 82.67,338.91 83.33,338.97 83.56,338.99 83.79,339.00 84.07,339.00" radius="9.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="00000" foes="10000" cont="0"/>
         <request index="3" response="00000" foes="10000" cont="0"/>
         <request index="4" response="01111" foes="01111" cont="0"/>
     </junction>
-    <junction id="q1" type="priority" x="455.90" y="65.90" incLanes="q3_q1_0 q3_q1_1 se_q1_0 se_q1_1 se_q1_2 :q1_w1_0" intLanes=":q1_0_0 :q1_0_1 :q1_2_0 :q1_c0_0" shape="464.31,62.59 454.50,55.15 453.19,58.40 451.56,59.54 449.27,60.35 446.33,60.84 442.73,61.00 454.91,77.24 456.81,75.96 458.58,74.21 460.21,72.00 461.71,69.33 463.07,66.19" radius="9.00">
-        <request index="0" response="0000" foes="1000" cont="0"/>
-        <request index="1" response="0000" foes="1000" cont="0"/>
-        <request index="2" response="0000" foes="1000" cont="0"/>
-        <request index="3" response="0111" foes="0111" cont="0"/>
+    <junction id="nw.w1" type="priority" x="70.00" y="316.00" incLanes="nw.n1.w1_0 nw.n1.w1_1 nw.n1.w1_2 w1_nw_0 w1_nw_1 w1_nw_2 :nw.w1_w1_0" intLanes=":nw.w1_0_0 :nw.w1_0_1 :nw.w1_2_0 :nw.w1_2_1 :nw.w1_c0_0" shape="61.09,317.33 79.00,315.56 61.00,315.56 61.00,316.21 61.01,316.44 61.03,316.67 61.05,316.95" radius="9.00">
+        <request index="0" response="00000" foes="10000" cont="0"/>
+        <request index="1" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00000" foes="10000" cont="0"/>
+        <request index="4" response="01111" foes="01111" cont="0"/>
     </junction>
-    <junction id="q2" type="priority" x="334.10" y="-55.90" incLanes="q3_q2_0 q3_q2_1 se_q2_0 se_q2_1 se_q2_2 :q2_w1_0" intLanes=":q2_0_0 :q2_0_1 :q2_2_0 :q2_c0_0" shape="344.85,-54.50 337.41,-64.31 333.81,-63.07 330.67,-61.71 328.00,-60.21 325.79,-58.58 324.04,-56.81 322.76,-54.91 339.00,-42.73 339.16,-46.33 339.65,-49.27 340.46,-51.56 341.60,-53.19 343.07,-54.17" radius="9.00">
-        <request index="0" response="0000" foes="1000" cont="0"/>
-        <request index="1" response="0000" foes="1000" cont="0"/>
-        <request index="2" response="0000" foes="1000" cont="0"/>
-        <request index="3" response="0111" foes="0111" cont="0"/>
+    <junction id="q1.q3" type="priority" x="460.00" y="56.00" incLanes="q3_q1_0 q3_q1_1 q1.se.q3_0 q1.se.q3_1 q1.se.q3_2 :q1.q3_w1_0" intLanes=":q1.q3_0_0 :q1.q3_1_0 :q1.q3_c0_0" shape="465.50,47.16 454.50,47.16 454.26,51.14 453.55,54.45 452.35,57.09 450.68,59.05 448.53,60.35 445.91,60.97 463.26,64.92 464.89,61.49 465.71,58.80 465.96,56.43 465.86,53.99 465.63,51.03" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="q3" type="priority" x="455.90" y="-55.90" incLanes="q1_q3_0 q1_q3_1 q2_q3_0 q2_q3_1 :q3_w1_0" intLanes=":q3_0_0 :q3_1_0 :q3_c0_0" shape="451.99,-51.99 460.49,-58.97 459.98,-59.58 459.79,-59.79 459.58,-59.98 459.33,-60.20 458.97,-60.49" radius="9.00">
+    <junction id="q1.se" type="priority" x="446.00" y="70.00" incLanes="q1.q3.se_0 q1.q3.se_1 se_q1_0 se_q1_1 se_q1_2 :q1.se_w1_0" intLanes=":q1.se_0_0 :q1.se_0_1 :q1.se_2_0 :q1.se_2_1 :q1.se_c0_0" shape="454.92,73.26 450.97,55.91 449.21,58.74 447.26,59.73 444.60,60.43 441.24,60.86 437.16,61.00 437.16,79.00 441.14,78.88 444.08,78.49 446.45,77.78 448.73,76.70 451.40,75.21" radius="9.00">
+        <request index="0" response="00000" foes="10000" cont="0"/>
+        <request index="1" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00000" foes="10000" cont="0"/>
+        <request index="4" response="01111" foes="01111" cont="0"/>
+    </junction>
+    <junction id="q2.q3" type="priority" x="344.00" y="-60.00" incLanes="q3_q2_0 q3_q2_1 q2.se.q3_0 q2.se.q3_1 q2.se.q3_2 :q2.q3_w1_0" intLanes=":q2.q3_0_0 :q2.q3_1_0 :q2.q3_c0_0" shape="352.67,-54.50 352.67,-65.50 348.75,-65.91 345.75,-66.83 343.26,-67.84 340.85,-68.50 338.12,-68.36 334.64,-67.00 337.01,-50.78 339.60,-52.82 341.90,-53.55 344.84,-54.08 348.43,-54.39" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="q2.se" type="priority" x="330.00" y="-46.00" incLanes="se_q2_0 se_q2_1 se_q2_2 q2.q3.se_0 q2.q3.se_1 :q2.se_w1_0" intLanes=":q2.se_0_0 :q2.se_0_1 :q2.se_2_0 :q2.se_2_1 :q2.se_c0_0" shape="321.00,-37.33 339.00,-37.33 338.88,-41.74 338.81,-45.38 338.82,-48.98 338.96,-51.78 339.22,-52.99 323.00,-55.36 321.37,-51.87 320.59,-49.14 320.40,-46.74 320.57,-44.26 320.85,-41.26" radius="9.00">
+        <request index="0" response="00000" foes="10000" cont="0"/>
+        <request index="1" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00000" foes="10000" cont="0"/>
+        <request index="4" response="01111" foes="01111" cont="0"/>
+    </junction>
+    <junction id="q3.q1" type="priority" x="460.00" y="-46.00" incLanes="q1_q3_0 q1_q3_1 q3.q2.q1_0 q3.q2.q1_1 :q3.q1_w1_0" intLanes=":q3.q1_0_0 :q3.q1_1_0 :q3.q1_c0_0" shape="454.50,-45.73 465.50,-45.73 465.50,-46.13 465.49,-46.27 465.48,-46.41 465.45,-46.81" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="q3.q2" type="priority" x="446.00" y="-60.00" incLanes="q3.q1.q2_0 q3.q1.q2_1 q2_q3_0 q2_q3_1 :q3.q2_w1_0" intLanes=":q3.q2_0_0 :q3.q2_1_0 :q3.q2_c0_0" shape="445.73,-54.50 446.81,-65.45 446.41,-65.48 446.27,-65.49 446.13,-65.50 445.73,-65.50" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
@@ -1271,12 +1441,22 @@
         <request index="10" response="000000000000" foes="000001111100" cont="0"/>
         <request index="11" response="000000000000" foes="000111100011" cont="0"/>
     </junction>
-    <junction id="x1" type="priority" x="455.09" y="334.52" incLanes="d1_x1_0 d1_x1_1 five_x1_0 five_x1_1 :x1_w1_0" intLanes=":x1_0_0 :x1_1_0 :x1_c0_0" shape="451.02,338.26 459.86,331.71 459.34,331.03 459.14,330.80 458.93,330.58 458.66,330.33 458.29,330.01" radius="9.00">
+    <junction id="x1.d1" type="priority" x="458.74" y="345.16" incLanes="x1.five.d1_0 x1.five.d1_1 d1_x1_0 d1_x1_1 :x1.d1_w1_0" intLanes=":x1.d1_0_0 :x1.d1_1_0 :x1.d1_c0_0" shape="464.23,344.76 453.24,344.99 464.20,345.90 464.23,345.48 464.24,345.33 464.24,345.18" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="y1" type="priority" x="334.52" y="455.09" incLanes="d1_y1_0 d1_y1_1 five_y1_0 five_y1_1 :y1_w1_0" intLanes=":y1_0_0 :y1_1_0 :y1_c0_0" shape="331.71,459.86 338.26,451.02 330.01,458.29 330.58,458.93 330.80,459.14 331.03,459.34 331.32,459.56" radius="9.00">
+    <junction id="x1.five" type="priority" x="444.78" y="330.00" incLanes="x1.d1.five_0 x1.d1.five_1 five_x1_0 five_x1_1 :x1.five_w1_0" intLanes=":x1.five_0_0 :x1.five_1_0 :x1.five_c0_0" shape="444.49,335.50 445.63,324.56 445.21,324.52 445.07,324.51 444.92,324.50 444.49,324.50" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="y1.d1" type="priority" x="345.16" y="458.74" incLanes="d1_y1_0 d1_y1_1 y1.five.d1_0 y1.five.d1_1 :y1.d1_w1_0" intLanes=":y1.d1_0_0 :y1.d1_1_0 :y1.d1_c0_0" shape="345.90,464.20 344.99,453.24 344.76,464.23 345.18,464.24 345.33,464.24 345.48,464.23" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="y1.five" type="priority" x="330.00" y="444.78" incLanes="y1.d1.five_0 y1.d1.five_1 five_y1_0 five_y1_1 :y1.five_w1_0" intLanes=":y1.five_0_0 :y1.five_1_0 :y1.five_c0_0" shape="324.56,445.63 335.50,444.49 324.50,444.49 324.50,444.92 324.51,445.07 324.52,445.21" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
@@ -1342,8 +1522,8 @@
     <connection from="d1_five" to="five_n1" fromLane="1" toLane="1" via=":five_6_0" tl="five" linkIndex="6" dir="R" state="o"/>
     <connection from="d1_five" to="five_e1" fromLane="1" toLane="2" via=":five_7_0" tl="five" linkIndex="7" dir="L" state="o"/>
     <connection from="d1_five" to="five_x1" fromLane="1" toLane="1" via=":five_8_0" tl="five" linkIndex="8" dir="l" state="o"/>
-    <connection from="d1_x1" to="x1_five" fromLane="1" toLane="1" via=":x1_0_0" dir="s" state="M"/>
-    <connection from="d1_y1" to="y1_five" fromLane="1" toLane="1" via=":y1_0_0" dir="s" state="M"/>
+    <connection from="d1_x1" to="x1.d1.five" fromLane="1" toLane="1" via=":x1.d1_1_0" dir="s" state="M"/>
+    <connection from="d1_y1" to="y1.d1.five" fromLane="1" toLane="1" via=":y1.d1_0_0" dir="s" state="M"/>
     <connection from="e1_five" to="five_x1" fromLane="1" toLane="1" via=":five_14_0" tl="five" linkIndex="14" dir="r" state="o"/>
     <connection from="e1_five" to="five_d1" fromLane="1" toLane="1" via=":five_15_0" tl="five" linkIndex="15" dir="R" state="o"/>
     <connection from="e1_five" to="five_y1" fromLane="1" toLane="1" via=":five_16_0" tl="five" linkIndex="16" dir="s" state="o"/>
@@ -1362,8 +1542,8 @@
     <connection from="five_n1" to="n1_nw" fromLane="1" toLane="1" via=":n1_0_0" dir="s" state="m"/>
     <connection from="five_n1" to="n1_nw" fromLane="2" toLane="2" via=":n1_0_1" dir="s" state="m"/>
     <connection from="five_n1" to="n1_rN" fromLane="2" toLane="2" via=":n1_2_0" dir="l" state="m"/>
-    <connection from="five_x1" to="x1_d1" fromLane="1" toLane="1" via=":x1_1_0" dir="s" state="M"/>
-    <connection from="five_y1" to="y1_d1" fromLane="1" toLane="1" via=":y1_1_0" dir="s" state="M"/>
+    <connection from="five_x1" to="x1.five.d1" fromLane="1" toLane="1" via=":x1.five_1_0" dir="s" state="M"/>
+    <connection from="five_y1" to="y1.five.d1" fromLane="1" toLane="1" via=":y1.five_1_0" dir="s" state="M"/>
     <connection from="m1_rW" to="rW_rS" fromLane="1" toLane="1" via=":rW_4_0" dir="r" state="m" visibility="9.00"/>
     <connection from="m1_rW" to="rW_rS" fromLane="2" toLane="2" via=":rW_4_1" dir="r" state="m" visibility="9.00"/>
     <connection from="m1_t0" to="t0_sw" fromLane="1" toLane="1" via=":t0_0_0" dir="l" state="M"/>
@@ -1374,10 +1554,14 @@
     <connection from="n1_five" to="five_x1" fromLane="1" toLane="1" via=":five_19_0" tl="five" linkIndex="19" dir="s" state="o"/>
     <connection from="n1_five" to="five_d1" fromLane="2" toLane="1" via=":five_20_0" tl="five" linkIndex="20" dir="L" state="o"/>
     <connection from="n1_five" to="five_y1" fromLane="2" toLane="1" via=":five_21_0" tl="five" linkIndex="21" dir="l" state="o"/>
-    <connection from="n1_nw" to="nw_w1" fromLane="1" toLane="1" via=":nw_0_0" dir="s" state="M"/>
-    <connection from="n1_nw" to="nw_w1" fromLane="2" toLane="2" via=":nw_0_1" dir="s" state="M"/>
+    <connection from="n1_nw" to="nw.n1.w1" fromLane="1" toLane="1" via=":nw.n1_0_0" dir="s" state="M"/>
+    <connection from="n1_nw" to="nw.n1.w1" fromLane="2" toLane="2" via=":nw.n1_0_1" dir="s" state="M"/>
     <connection from="n1_rN" to="rN_rW" fromLane="1" toLane="1" via=":rN_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="n1_rN" to="rN_rW" fromLane="2" toLane="2" via=":rN_0_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="nw.n1.w1" to="nw_w1" fromLane="1" toLane="1" via=":nw.w1_0_0" dir="s" state="M"/>
+    <connection from="nw.n1.w1" to="nw_w1" fromLane="2" toLane="2" via=":nw.w1_0_1" dir="s" state="M"/>
+    <connection from="nw.w1.n1" to="nw_n1" fromLane="1" toLane="1" via=":nw.n1_2_0" dir="s" state="M"/>
+    <connection from="nw.w1.n1" to="nw_n1" fromLane="2" toLane="2" via=":nw.n1_2_1" dir="s" state="M"/>
     <connection from="nw_n1" to="n1_rN" fromLane="1" toLane="1" via=":n1_6_0" dir="r" state="m"/>
     <connection from="nw_n1" to="n1_rN" fromLane="2" toLane="2" via=":n1_6_1" dir="r" state="m"/>
     <connection from="nw_n1" to="n1_five" fromLane="2" toLane="1" via=":n1_8_0" dir="s" state="m"/>
@@ -1385,20 +1569,26 @@
     <connection from="nw_w1" to="w1_sw" fromLane="1" toLane="1" via=":w1_0_0" tl="w1" linkIndex="0" dir="s" state="o"/>
     <connection from="nw_w1" to="w1_sw" fromLane="2" toLane="2" via=":w1_0_1" tl="w1" linkIndex="1" dir="s" state="o"/>
     <connection from="nw_w1" to="w1_m1" fromLane="2" toLane="2" via=":w1_2_0" tl="w1" linkIndex="2" dir="l" state="o"/>
-    <connection from="q1_q3" to="q3_q2" fromLane="1" toLane="1" via=":q3_0_0" dir="s" state="M"/>
+    <connection from="q1.q3.se" to="q1_se" fromLane="1" toLane="1" via=":q1.se_0_0" dir="s" state="M"/>
+    <connection from="q1.q3.se" to="q1_se" fromLane="1" toLane="2" via=":q1.se_0_1" dir="s" state="M"/>
+    <connection from="q1.se.q3" to="q1_q3" fromLane="1" toLane="1" via=":q1.q3_1_0" dir="s" state="M"/>
+    <connection from="q1_q3" to="q3.q1.q2" fromLane="1" toLane="1" via=":q3.q1_0_0" dir="s" state="M"/>
     <connection from="q1_se" to="se_e1" fromLane="1" toLane="1" via=":se_4_0" tl="se" linkIndex="4" dir="r" state="o"/>
     <connection from="q1_se" to="se_s1" fromLane="1" toLane="1" via=":se_5_0" tl="se" linkIndex="5" dir="s" state="o"/>
     <connection from="q1_se" to="se_s1" fromLane="2" toLane="2" via=":se_5_1" tl="se" linkIndex="6" dir="s" state="o"/>
     <connection from="q1_se" to="se_q2" fromLane="2" toLane="2" via=":se_7_0" tl="se" linkIndex="7" dir="l" state="o"/>
-    <connection from="q2_q3" to="q3_q1" fromLane="1" toLane="1" via=":q3_1_0" dir="s" state="M"/>
+    <connection from="q2.q3.se" to="q2_se" fromLane="1" toLane="1" via=":q2.se_2_0" dir="s" state="M"/>
+    <connection from="q2.q3.se" to="q2_se" fromLane="1" toLane="2" via=":q2.se_2_1" dir="s" state="M"/>
+    <connection from="q2.se.q3" to="q2_q3" fromLane="1" toLane="1" via=":q2.q3_1_0" dir="s" state="M"/>
+    <connection from="q2_q3" to="q3.q2.q1" fromLane="1" toLane="1" via=":q3.q2_1_0" dir="s" state="M"/>
     <connection from="q2_se" to="se_q1" fromLane="1" toLane="1" via=":se_8_0" tl="se" linkIndex="8" dir="r" state="o"/>
     <connection from="q2_se" to="se_e1" fromLane="1" toLane="1" via=":se_9_0" tl="se" linkIndex="9" dir="s" state="o"/>
     <connection from="q2_se" to="se_e1" fromLane="2" toLane="2" via=":se_9_1" tl="se" linkIndex="10" dir="s" state="o"/>
     <connection from="q2_se" to="se_s1" fromLane="2" toLane="2" via=":se_11_0" tl="se" linkIndex="11" dir="l" state="o"/>
-    <connection from="q3_q1" to="q1_se" fromLane="1" toLane="1" via=":q1_0_0" dir="s" state="M"/>
-    <connection from="q3_q1" to="q1_se" fromLane="1" toLane="2" via=":q1_0_1" dir="s" state="M"/>
-    <connection from="q3_q2" to="q2_se" fromLane="1" toLane="1" via=":q2_0_0" dir="s" state="M"/>
-    <connection from="q3_q2" to="q2_se" fromLane="1" toLane="2" via=":q2_0_1" dir="s" state="M"/>
+    <connection from="q3.q1.q2" to="q3_q2" fromLane="1" toLane="1" via=":q3.q2_0_0" dir="s" state="M"/>
+    <connection from="q3.q2.q1" to="q3_q1" fromLane="1" toLane="1" via=":q3.q1_1_0" dir="s" state="M"/>
+    <connection from="q3_q1" to="q1.q3.se" fromLane="1" toLane="1" via=":q1.q3_0_0" dir="s" state="M"/>
+    <connection from="q3_q2" to="q2.q3.se" fromLane="1" toLane="1" via=":q2.q3_0_0" dir="s" state="M"/>
     <connection from="rE_e1" to="e1_se" fromLane="1" toLane="1" via=":e1_6_0" tl="e1" linkIndex="6" dir="r" state="o"/>
     <connection from="rE_e1" to="e1_se" fromLane="2" toLane="2" via=":e1_6_1" tl="e1" linkIndex="7" dir="r" state="o"/>
     <connection from="rE_e1" to="e1_five" fromLane="2" toLane="2" via=":e1_8_0" tl="e1" linkIndex="8" dir="l" state="o"/>
@@ -1439,8 +1629,10 @@
     <connection from="se_e1" to="e1_five" fromLane="1" toLane="1" via=":e1_3_0" tl="e1" linkIndex="3" dir="s" state="o"/>
     <connection from="se_e1" to="e1_five" fromLane="2" toLane="2" via=":e1_3_1" tl="e1" linkIndex="4" dir="s" state="o"/>
     <connection from="se_e1" to="e1_rE" fromLane="2" toLane="2" via=":e1_5_0" tl="e1" linkIndex="5" dir="l" state="o"/>
-    <connection from="se_q1" to="q1_q3" fromLane="1" toLane="1" via=":q1_2_0" dir="s" state="M"/>
-    <connection from="se_q2" to="q2_q3" fromLane="1" toLane="1" via=":q2_2_0" dir="s" state="M"/>
+    <connection from="se_q1" to="q1.se.q3" fromLane="1" toLane="1" via=":q1.se_2_0" dir="s" state="M"/>
+    <connection from="se_q1" to="q1.se.q3" fromLane="2" toLane="2" via=":q1.se_2_1" dir="s" state="M"/>
+    <connection from="se_q2" to="q2.se.q3" fromLane="1" toLane="1" via=":q2.se_0_0" dir="s" state="M"/>
+    <connection from="se_q2" to="q2.se.q3" fromLane="2" toLane="2" via=":q2.se_0_1" dir="s" state="M"/>
     <connection from="se_s1" to="s1_rS" fromLane="1" toLane="1" via=":s1_3_0" dir="r" state="m"/>
     <connection from="se_s1" to="s1_rS" fromLane="2" toLane="2" via=":s1_3_1" dir="r" state="m"/>
     <connection from="se_s1" to="s1_sw" fromLane="2" toLane="1" via=":s1_5_0" dir="s" state="m"/>
@@ -1460,11 +1652,13 @@
     <connection from="w1_m1" to="m1_t0" fromLane="1" toLane="1" via=":m1_5_0" dir="r" state="m"/>
     <connection from="w1_m1" to="m1_rW" fromLane="1" toLane="1" via=":m1_6_0" dir="s" state="M"/>
     <connection from="w1_m1" to="m1_rW" fromLane="2" toLane="2" via=":m1_6_1" dir="s" state="M"/>
-    <connection from="w1_nw" to="nw_n1" fromLane="1" toLane="1" via=":nw_2_0" dir="s" state="M"/>
-    <connection from="w1_nw" to="nw_n1" fromLane="2" toLane="2" via=":nw_2_1" dir="s" state="M"/>
+    <connection from="w1_nw" to="nw.w1.n1" fromLane="1" toLane="1" via=":nw.w1_2_0" dir="s" state="M"/>
+    <connection from="w1_nw" to="nw.w1.n1" fromLane="2" toLane="2" via=":nw.w1_2_1" dir="s" state="M"/>
     <connection from="w1_sw" to="sw_t0" fromLane="1" toLane="1" via=":sw_0_0" dir="r" state="m"/>
     <connection from="w1_sw" to="sw_s1" fromLane="1" toLane="1" via=":sw_1_0" dir="l" state="m"/>
     <connection from="w1_sw" to="sw_s1" fromLane="2" toLane="2" via=":sw_1_1" dir="l" state="m"/>
+    <connection from="x1.d1.five" to="x1_five" fromLane="1" toLane="1" via=":x1.five_0_0" dir="s" state="M"/>
+    <connection from="x1.five.d1" to="x1_d1" fromLane="1" toLane="1" via=":x1.d1_0_0" dir="s" state="M"/>
     <connection from="x1_d1" to="d1_y1" fromLane="1" toLane="1" via=":d1_0_0" dir="L" state="M"/>
     <connection from="x1_d1" to="d1_five" fromLane="1" toLane="1" via=":d1_1_0" dir="l" state="m"/>
     <connection from="x1_five" to="five_d1" fromLane="1" toLane="1" via=":five_9_0" tl="five" linkIndex="9" dir="r" state="o"/>
@@ -1472,6 +1666,8 @@
     <connection from="x1_five" to="five_n1" fromLane="1" toLane="1" via=":five_11_0" tl="five" linkIndex="11" dir="s" state="o"/>
     <connection from="x1_five" to="five_n1" fromLane="1" toLane="2" via=":five_11_1" tl="five" linkIndex="12" dir="s" state="o"/>
     <connection from="x1_five" to="five_e1" fromLane="1" toLane="2" via=":five_13_0" tl="five" linkIndex="13" dir="l" state="o"/>
+    <connection from="y1.d1.five" to="y1_five" fromLane="1" toLane="1" via=":y1.five_0_0" dir="s" state="M"/>
+    <connection from="y1.five.d1" to="y1_d1" fromLane="1" toLane="1" via=":y1.d1_1_0" dir="s" state="M"/>
     <connection from="y1_d1" to="d1_five" fromLane="1" toLane="1" via=":d1_4_0" dir="r" state="m"/>
     <connection from="y1_d1" to="d1_x1" fromLane="1" toLane="1" via=":d1_5_0" dir="R" state="M"/>
     <connection from="y1_five" to="five_n1" fromLane="1" toLane="1" via=":five_0_0" tl="five" linkIndex="0" dir="r" state="o"/>
@@ -1563,18 +1759,30 @@
     <connection from=":n1_6" to="n1_rN" fromLane="1" toLane="2" dir="r" state="M"/>
     <connection from=":n1_8" to="n1_five" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n1_8" to="n1_five" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":nw_0" to="nw_w1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":nw_0" to="nw_w1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":nw_2" to="nw_n1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":nw_2" to="nw_n1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":q1_0" to="q1_se" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":q1_0" to="q1_se" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":q1_2" to="q1_q3" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":q2_0" to="q2_se" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":q2_0" to="q2_se" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":q2_2" to="q2_q3" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":q3_0" to="q3_q2" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":q3_1" to="q3_q1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.n1_0" to="nw.n1.w1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.n1_0" to="nw.n1.w1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":nw.n1_2" to="nw_n1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.n1_2" to="nw_n1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":nw.w1_0" to="nw_w1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.w1_0" to="nw_w1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":nw.w1_2" to="nw.w1.n1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw.w1_2" to="nw.w1.n1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q1.q3_0" to="q1.q3.se" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q1.q3_1" to="q1_q3" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q1.se_0" to="q1_se" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q1.se_0" to="q1_se" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q1.se_2" to="q1.se.q3" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q1.se_2" to="q1.se.q3" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q2.q3_0" to="q2.q3.se" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q2.q3_1" to="q2_q3" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q2.se_0" to="q2.se.q3" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q2.se_0" to="q2.se.q3" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q2.se_2" to="q2_se" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q2.se_2" to="q2_se" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":q3.q1_0" to="q3.q1.q2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q3.q1_1" to="q3_q1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q3.q2_0" to="q3_q2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":q3.q2_1" to="q3.q2.q1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":rE_0" to="rE_rN" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":rE_0" to="rE_rN" fromLane="1" toLane="2" dir="r" state="M"/>
     <connection from=":rE_2" to="rE_e1" fromLane="0" toLane="1" via=":rE_6_0" dir="r" state="m"/>
@@ -1672,10 +1880,14 @@
     <connection from=":w1_12" to="w1_m1" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":w1_7" to="w1_nw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":w1_7" to="w1_nw" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":x1_0" to="x1_five" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":x1_1" to="x1_d1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":y1_0" to="y1_five" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":y1_1" to="y1_d1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":x1.d1_0" to="x1_d1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":x1.d1_1" to="x1.d1.five" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":x1.five_0" to="x1_five" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":x1.five_1" to="x1.five.d1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":y1.d1_0" to="y1.d1.five" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":y1.d1_1" to="y1_d1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":y1.five_0" to="y1_five" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":y1.five_1" to="y1.five.d1" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <connection from=":d1_c0" to=":d1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":d1_c1" to=":d1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1745,30 +1957,54 @@
     <connection from=":n1_w2" to=":n1_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":n1_w2" to="n1_rN" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="nw_n1" to=":n1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":nw_c0" to=":nw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":nw_w0" to="nw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n1_nw" to=":nw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":nw_w1" to=":nw_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":nw_w1" to="nw_n1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="w1_nw" to=":nw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q1_c0" to=":q1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q1_w0" to="q1_se" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="q3_q1" to=":q1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q1_w1" to=":q1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":q1_w1" to="q1_q3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="se_q1" to=":q1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q2_c0" to=":q2_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q2_w0" to="q2_se" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="q3_q2" to=":q2_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q2_w1" to=":q2_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":q2_w1" to="q2_q3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="se_q2" to=":q2_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q3_c0" to=":q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q3_w0" to="q3_q2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="q1_q3" to=":q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":q3_w1" to=":q3_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":q3_w1" to="q3_q1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="q2_q3" to=":q3_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.n1_c0" to=":nw.n1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.n1_w0" to="nw.n1.w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n1_nw" to=":nw.n1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.n1_w1" to=":nw.n1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":nw.n1_w1" to="nw_n1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="nw.w1.n1" to=":nw.n1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.w1_c0" to=":nw.w1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.w1_w0" to="nw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="nw.n1.w1" to=":nw.w1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nw.w1_w1" to=":nw.w1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":nw.w1_w1" to="nw.w1.n1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="w1_nw" to=":nw.w1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1.q3_c0" to=":q1.q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1.q3_w0" to="q1.q3.se" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q3_q1" to=":q1.q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1.q3_w1" to=":q1.q3_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q1.q3_w1" to="q1_q3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q1.se.q3" to=":q1.q3_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1.se_c0" to=":q1.se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1.se_w0" to="q1_se" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q1.q3.se" to=":q1.se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q1.se_w1" to=":q1.se_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q1.se_w1" to="q1.se.q3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="se_q1" to=":q1.se_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2.q3_c0" to=":q2.q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2.q3_w0" to="q2.q3.se" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q3_q2" to=":q2.q3_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2.q3_w1" to=":q2.q3_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q2.q3_w1" to="q2_q3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q2.se.q3" to=":q2.q3_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2.se_c0" to=":q2.se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2.se_w0" to="q2.se.q3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="se_q2" to=":q2.se_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q2.se_w1" to=":q2.se_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q2.se_w1" to="q2_se" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q2.q3.se" to=":q2.se_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3.q1_c0" to=":q3.q1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3.q1_w0" to="q3.q1.q2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q1_q3" to=":q3.q1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3.q1_w1" to=":q3.q1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q3.q1_w1" to="q3_q1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q3.q2.q1" to=":q3.q1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3.q2_c0" to=":q3.q2_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3.q2_w0" to="q3_q2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q3.q1.q2" to=":q3.q2_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":q3.q2_w1" to=":q3.q2_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":q3.q2_w1" to="q3.q2.q1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="q2_q3" to=":q3.q2_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":rE_c0" to=":rE_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":rE_w0" to="rE_rN" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="e1_rE" to=":rE_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1851,18 +2087,30 @@
     <connection from=":w1_w2" to=":w1_c1" fromLane="0" toLane="0" tl="w1" linkIndex="10" dir="s" state="M"/>
     <connection from=":w1_w2" to="w1_m1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="sw_w1" to=":w1_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_c0" to=":x1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_w0" to="x1_five" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="d1_x1" to=":x1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":x1_w1" to=":x1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":x1_w1" to="x1_d1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="five_x1" to=":x1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":y1_c0" to=":y1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":y1_w0" to="y1_five" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="d1_y1" to=":y1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":y1_w1" to=":y1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":y1_w1" to="y1_d1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="five_y1" to=":y1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1.d1_c0" to=":x1.d1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1.d1_w0" to="x1_d1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="x1.five.d1" to=":x1.d1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1.d1_w1" to=":x1.d1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":x1.d1_w1" to="x1.d1.five" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="d1_x1" to=":x1.d1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1.five_c0" to=":x1.five_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1.five_w0" to="x1_five" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="x1.d1.five" to=":x1.five_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":x1.five_w1" to=":x1.five_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":x1.five_w1" to="x1.five.d1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="five_x1" to=":x1.five_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":y1.d1_c0" to=":y1.d1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":y1.d1_w0" to="y1.d1.five" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="d1_y1" to=":y1.d1_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":y1.d1_w1" to=":y1.d1_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":y1.d1_w1" to="y1_d1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="y1.five.d1" to=":y1.d1_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":y1.five_c0" to=":y1.five_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":y1.five_w0" to="y1_five" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="y1.d1.five" to=":y1.five_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":y1.five_w1" to=":y1.five_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":y1.five_w1" to="y1.five.d1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="five_y1" to=":y1.five_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="rE rN rS rW" edges="rE_rN rN_rW rS_rE rW_rS"/>
 
 </net>

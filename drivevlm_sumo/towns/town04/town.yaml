@@ -395,3 +395,4 @@ roads:
 - {from: g12, to: g22}
 - {from: g20, to: g21}
 - {from: g21, to: g22}
+bend_speeds: true

@@ -85,20 +85,35 @@
         <lane id=":bw2_0_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="307.18,174.51 306.98,174.32"/>
         <lane id=":bw2_0_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="0.27" width="3.50" shape="309.66,172.03 309.33,171.72"/>
     </edge>
-    <edge id=":g00_0" function="internal">
-        <lane id=":g00_0_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="655.63,235.11 655.46,235.25 655.35,235.35 655.25,235.46 655.11,235.63"/>
+    <edge id=":g00.g01_0" function="internal">
+        <lane id=":g00.g01_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="648.25,244.27 648.25,244.06 648.25,243.91 648.26,243.77 648.29,243.56"/>
     </edge>
-    <edge id=":g00_1" function="internal">
-        <lane id=":g00_1_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="652.40,233.41 652.67,233.08 652.87,232.87 653.08,232.67 653.41,232.40"/>
+    <edge id=":g00.g01_1" function="internal">
+        <lane id=":g00.g01_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="651.77,243.90 651.76,244.01 651.75,244.09 651.75,244.16 651.75,244.27"/>
     </edge>
-    <edge id=":g00_c0" function="crossing" crossingEdges="g00_g10 g10_g00">
-        <lane id=":g00_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="650.75,232.32 655.19,237.73" outlineShape="652.30,231.05 656.74,236.46 657.40,237.51 658.01,238.01 656.80,236.54 653.65,239.00 649.21,233.59 649.51,231.03 651.05,232.30 651.29,232.01 651.47,231.80 651.63,231.63 651.80,231.47 652.01,231.29"/>
+    <edge id=":g00.g01_c0" function="crossing" crossingEdges="g00_g01 g01_g00">
+        <lane id=":g00.g01_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="653.50,242.27 646.50,242.27" outlineShape="653.50,244.27 646.50,244.27 644.55,243.19 644.53,243.42 644.52,243.59 644.51,243.73 644.50,243.87 644.50,244.04 644.50,244.27 646.45,244.27 646.50,240.27 653.50,240.27 655.11,244.23 653.51,244.07"/>
     </edge>
-    <edge id=":g00_w0" function="walkingarea">
-        <lane id=":g00_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="656.46,236.74 658.01,238.01 656.74,236.46 656.67,236.52 656.63,236.56 656.59,236.59 656.56,236.63 656.52,236.67"/>
+    <edge id=":g00.g01_w0" function="walkingarea">
+        <lane id=":g00.g01_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="646.54,243.39 644.55,243.19 644.53,243.42 644.52,243.59 644.51,243.73 644.50,243.87 644.50,244.04 644.50,244.27 646.50,244.27 646.50,244.08 646.50,243.94 646.51,243.83 646.51,243.71 646.53,243.57"/>
     </edge>
-    <edge id=":g00_w1" function="walkingarea">
-        <lane id=":g00_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="652.30,231.05 651.03,229.51 650.67,229.80 650.42,230.02 650.21,230.21 650.02,230.42 649.80,230.67 649.51,231.03 651.05,232.30 651.29,232.01 651.47,231.80 651.63,231.63 651.80,231.47 652.01,231.29"/>
+    <edge id=":g00.g01_w1" function="walkingarea">
+        <lane id=":g00.g01_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="653.50,244.27 655.50,244.27 653.51,244.07 653.51,244.12 653.50,244.15 653.50,244.17 653.50,244.20 653.50,244.23"/>
+    </edge>
+    <edge id=":g00.g10_0" function="internal">
+        <lane id=":g00.g10_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="664.27,231.75 664.16,231.75 664.09,231.75 664.01,231.76 663.90,231.77"/>
+    </edge>
+    <edge id=":g00.g10_1" function="internal">
+        <lane id=":g00.g10_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="663.56,228.29 663.77,228.26 663.91,228.25 664.06,228.25 664.27,228.25"/>
+    </edge>
+    <edge id=":g00.g10_c0" function="crossing" crossingEdges="g00_g10 g10_g00">
+        <lane id=":g00.g10_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="662.27,226.50 662.27,233.50" outlineShape="664.27,226.40 664.27,233.60 664.23,235.11 664.27,235.50 664.27,233.50 660.27,233.50 660.27,226.50 663.19,224.55 663.39,226.54 663.57,226.53 663.71,226.51 663.83,226.51 663.94,226.50 664.08,226.50"/>
+    </edge>
+    <edge id=":g00.g10_w0" function="walkingarea">
+        <lane id=":g00.g10_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="664.07,233.51 664.27,235.50 664.27,233.50 664.23,233.50 664.20,233.50 664.17,233.50 664.15,233.50 664.12,233.51"/>
+    </edge>
+    <edge id=":g00.g10_w1" function="walkingarea">
+        <lane id=":g00.g10_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="664.27,226.50 664.27,224.50 664.04,224.50 663.87,224.50 663.73,224.51 663.59,224.52 663.42,224.53 663.19,224.55 663.39,226.54 663.57,226.53 663.71,226.51 663.83,226.51 663.94,226.50 664.08,226.50"/>
     </edge>
     <edge id=":g01_0" function="internal">
         <lane id=":g01_0_0" index="0" disallow="pedestrian" speed="8.33" length="29.00" width="3.50" shape="648.25,314.50 648.25,285.50"/>
@@ -142,20 +157,35 @@
     <edge id=":g01_w2" function="walkingarea">
         <lane id=":g01_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="664.50,296.50 664.50,294.50 655.50,285.50 653.50,285.50 653.81,288.86 654.72,291.61 656.25,293.75 658.39,295.28 661.14,296.19"/>
     </edge>
-    <edge id=":g02_0" function="internal">
-        <lane id=":g02_0_0" index="0" disallow="pedestrian" speed="8.33" length="1.42" width="3.50" shape="653.41,367.60 653.08,367.33 652.87,367.13 652.67,366.92 652.40,366.59"/>
+    <edge id=":g02.g01_0" function="internal">
+        <lane id=":g02.g01_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="648.29,356.44 648.26,356.23 648.25,356.09 648.25,355.94 648.25,355.73"/>
     </edge>
-    <edge id=":g02_1" function="internal">
-        <lane id=":g02_1_0" index="0" disallow="pedestrian" speed="8.33" length="0.74" width="3.50" shape="655.11,364.37 655.25,364.54 655.35,364.65 655.46,364.75 655.63,364.89"/>
+    <edge id=":g02.g01_1" function="internal">
+        <lane id=":g02.g01_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="651.75,355.73 651.75,355.84 651.75,355.91 651.76,355.99 651.77,356.10"/>
     </edge>
-    <edge id=":g02_c0" function="crossing" crossingEdges="g02_g12 g12_g02">
-        <lane id=":g02_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="655.19,362.27 650.75,367.68" outlineShape="656.74,363.54 652.30,368.95 649.51,368.97 649.80,369.33 650.02,369.58 650.21,369.79 650.42,369.98 650.67,370.20 651.03,370.49 652.23,369.03 649.21,366.41 653.65,361.00 657.40,362.49 656.46,363.26 656.56,363.37 656.63,363.44"/>
+    <edge id=":g02.g01_c0" function="crossing" crossingEdges="g02.g01.g12 g02.g12.g01">
+        <lane id=":g02.g01_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="653.31,353.94 646.35,354.62" outlineShape="653.51,355.93 646.54,356.61 644.50,355.73 644.50,355.96 644.50,356.13 644.51,356.27 644.52,356.41 644.53,356.58 644.55,356.81 646.44,356.62 646.15,352.63 653.12,351.94 655.11,355.73 653.50,355.73"/>
     </edge>
-    <edge id=":g02_w0" function="walkingarea">
-        <lane id=":g02_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.67" width="4.00" shape="651.05,367.70 649.51,368.97 649.80,369.33 650.02,369.58 650.21,369.79 650.42,369.98 650.67,370.20 651.03,370.49 652.30,368.95 652.01,368.71 651.80,368.53 651.63,368.37 651.47,368.20 651.29,367.99"/>
+    <edge id=":g02.g01_w0" function="walkingarea">
+        <lane id=":g02.g01_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="646.50,355.73 644.50,355.73 644.50,355.96 644.50,356.13 644.51,356.27 644.52,356.41 644.53,356.58 644.55,356.81 646.54,356.61 646.53,356.43 646.51,356.29 646.51,356.17 646.50,356.06 646.50,355.92"/>
     </edge>
-    <edge id=":g02_w1" function="walkingarea">
-        <lane id=":g02_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="656.74,363.54 658.01,361.99 656.46,363.26 656.52,363.33 656.56,363.37 656.59,363.41 656.63,363.44 656.67,363.48"/>
+    <edge id=":g02.g01_w1" function="walkingarea">
+        <lane id=":g02.g01_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="653.51,355.93 655.50,355.73 653.50,355.73 653.50,355.77 653.50,355.80 653.50,355.83 653.50,355.85 653.51,355.88"/>
+    </edge>
+    <edge id=":g02.g12_0" function="internal">
+        <lane id=":g02.g12_0_0" index="0" disallow="pedestrian" speed="7.96" length="0.71" width="3.50" shape="664.27,371.75 664.06,371.75 663.91,371.75 663.77,371.74 663.56,371.71"/>
+    </edge>
+    <edge id=":g02.g12_1" function="internal">
+        <lane id=":g02.g12_1_0" index="0" disallow="pedestrian" speed="7.96" length="0.37" width="3.50" shape="663.90,368.23 664.01,368.24 664.09,368.25 664.16,368.25 664.27,368.25"/>
+    </edge>
+    <edge id=":g02.g12_c0" function="crossing" crossingEdges="g02_g12 g12_g02">
+        <lane id=":g02.g12_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="662.27,366.50 662.27,373.50" outlineShape="664.27,366.50 664.27,373.50 663.19,375.45 663.42,375.47 663.59,375.48 663.73,375.49 663.87,375.50 664.04,375.50 664.27,375.50 664.27,373.55 660.27,373.50 660.27,366.50 664.23,364.89 664.07,366.49"/>
+    </edge>
+    <edge id=":g02.g12_w0" function="walkingarea">
+        <lane id=":g02.g12_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.54" width="4.00" shape="663.39,373.46 663.19,375.45 663.42,375.47 663.59,375.48 663.73,375.49 663.87,375.50 664.04,375.50 664.27,375.50 664.27,373.50 664.08,373.50 663.94,373.50 663.83,373.49 663.71,373.49 663.57,373.47"/>
+    </edge>
+    <edge id=":g02.g12_w1" function="walkingarea">
+        <lane id=":g02.g12_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="664.27,366.50 664.27,364.50 664.07,366.49 664.12,366.49 664.15,366.50 664.17,366.50 664.20,366.50 664.23,366.50"/>
     </edge>
     <edge id=":g10_0" function="internal">
         <lane id=":g10_0_0" index="0" disallow="pedestrian" speed="8.33" length="20.56" width="3.50" shape="718.25,244.50 717.45,238.92 715.06,234.94 711.08,232.55 705.50,231.75"/>
@@ -545,37 +575,53 @@
         <lane id="bw2_bw1_1" index="1" disallow="pedestrian bicycle" speed="22.22" length="837.22" width="3.50" shape="306.98,174.32 293.16,161.87 278.11,150.93 261.99,141.63 245.00,134.06 227.30,128.32 209.11,124.44 190.61,122.50 171.99,122.50 153.49,124.44 135.30,128.32 117.60,134.06 100.61,141.63 84.49,150.93 69.44,161.87 55.62,174.32 43.17,188.14 32.23,203.19 22.93,219.31 15.36,236.30 9.62,254.00 5.74,272.19 3.80,290.69 3.80,309.31 5.74,327.81 9.62,346.00 15.36,363.70 22.93,380.69 32.23,396.81 43.17,411.86 55.62,425.68 69.44,438.13 84.49,449.07 100.61,458.37 117.60,465.94 135.30,471.68 153.49,475.56 171.99,477.50 190.61,477.50 209.11,475.56 227.30,471.68 245.00,465.94 261.99,458.37 278.11,449.07 293.16,438.13 306.98,425.68"/>
         <lane id="bw2_bw1_2" index="2" disallow="pedestrian bicycle" speed="22.22" length="837.22" width="3.50" shape="309.33,171.72 295.37,159.14 280.02,147.99 263.58,138.51 246.25,130.79 228.21,124.93 209.66,120.98 190.79,119.00 171.81,119.00 152.94,120.98 134.39,124.93 116.35,130.79 99.02,138.51 82.58,147.99 67.23,159.14 53.14,171.84 40.44,185.93 29.29,201.28 19.81,217.72 12.09,235.05 6.23,253.09 2.28,271.64 0.30,290.51 0.30,309.49 2.28,328.36 6.23,346.91 12.09,364.95 19.81,382.28 29.29,398.72 40.44,414.07 53.14,428.16 67.23,440.86 82.58,452.01 99.02,461.49 116.35,469.21 134.39,475.07 152.94,479.02 171.81,481.00 190.79,481.00 209.66,479.02 228.21,475.07 246.25,469.21 263.58,461.49 280.02,452.01 295.37,440.86 309.33,428.28"/>
     </edge>
-    <edge id="g00_g01" from="g00" to="g01" priority="1" shape="654.10,234.10 652.36,236.22 651.07,238.64 650.27,241.27 650.00,244.00 650.00,300.00">
-        <lane id="g00_g01_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="657.23,237.37 656.12,238.73 655.25,240.37 654.70,242.15 654.50,244.22 654.50,285.50"/>
-        <lane id="g00_g01_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="655.11,235.63 653.82,237.20 652.69,239.31 651.99,241.61 651.75,244.09 651.75,285.50"/>
+    <edge id="g00.g01.g10" from="g00.g01" to="g00.g10" priority="1" shape="650.00,244.00 650.27,241.27 651.07,238.64 652.36,236.22 654.10,234.10 656.22,232.36 658.64,231.07 661.27,230.27 664.00,230.00">
+        <lane id="g00.g01.g10_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="645.55,243.29 645.84,240.39 646.89,236.91 648.60,233.71 650.90,230.90 653.71,228.60 656.91,226.89 660.39,225.84 663.29,225.55"/>
+        <lane id="g00.g01.g10_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="648.29,243.56 648.55,240.93 649.45,237.97 650.90,235.24 652.86,232.86 655.24,230.90 657.97,229.45 660.93,228.55 663.56,228.29"/>
     </edge>
-    <edge id="g00_g10" from="g00" to="g10" priority="1" shape="654.10,234.10 656.22,232.36 658.64,231.07 661.27,230.27 664.00,230.00 720.00,230.00">
-        <lane id="g00_g10_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="651.66,230.28 653.71,228.60 656.91,226.89 660.39,225.84 663.78,225.50 705.50,225.50"/>
-        <lane id="g00_g10_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="653.41,232.40 655.24,230.90 657.97,229.45 660.93,228.55 663.91,228.25 705.50,228.25"/>
+    <edge id="g00.g10.g01" from="g00.g10" to="g00.g01" priority="1" shape="664.00,230.00 661.27,230.27 658.64,231.07 656.22,232.36 654.10,234.10 652.36,236.22 651.07,238.64 650.27,241.27 650.00,244.00">
+        <lane id="g00.g10.g01_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="664.17,234.50 662.15,234.70 660.37,235.25 658.73,236.12 657.30,237.30 656.12,238.73 655.25,240.37 654.70,242.15 654.50,244.17"/>
+        <lane id="g00.g10.g01_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="663.90,231.77 661.61,231.99 659.31,232.69 657.20,233.82 655.34,235.34 653.82,237.20 652.69,239.31 651.99,241.61 651.77,243.90"/>
     </edge>
-    <edge id="g01_g00" from="g01" to="g00" priority="1" shape="650.00,300.00 650.00,244.00 650.27,241.27 651.07,238.64 652.36,236.22 654.10,234.10">
-        <lane id="g01_g00_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="645.50,285.50 645.50,243.78 645.84,240.39 646.89,236.91 648.60,233.71 650.28,231.66"/>
-        <lane id="g01_g00_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="648.25,285.50 648.25,243.91 648.55,240.93 649.45,237.97 650.90,235.24 652.40,233.41"/>
+    <edge id="g00_g01" from="g00.g01" to="g01" priority="1">
+        <lane id="g00_g01_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="654.50,244.27 654.50,285.50"/>
+        <lane id="g00_g01_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="651.75,244.27 651.75,285.50"/>
     </edge>
-    <edge id="g01_g02" from="g01" to="g02" priority="1" shape="650.00,300.00 650.00,356.00 650.27,358.73 651.07,361.36 652.36,363.78 654.10,365.90">
-        <lane id="g01_g02_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="654.50,314.50 654.50,355.78 654.70,357.85 655.25,359.63 656.12,361.27 657.23,362.63"/>
-        <lane id="g01_g02_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="651.75,314.50 651.75,355.91 651.99,358.39 652.69,360.69 653.82,362.80 655.11,364.37"/>
+    <edge id="g00_g10" from="g00.g10" to="g10" priority="1">
+        <lane id="g00_g10_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="664.27,225.50 705.50,225.50"/>
+        <lane id="g00_g10_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="664.27,228.25 705.50,228.25"/>
+    </edge>
+    <edge id="g01_g00" from="g01" to="g00.g01" priority="1">
+        <lane id="g01_g00_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="645.50,285.50 645.50,244.27"/>
+        <lane id="g01_g00_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="648.25,285.50 648.25,244.27"/>
+    </edge>
+    <edge id="g01_g02" from="g01" to="g02.g01" priority="1">
+        <lane id="g01_g02_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="654.50,314.50 654.50,355.73"/>
+        <lane id="g01_g02_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="651.75,314.50 651.75,355.73"/>
     </edge>
     <edge id="g01_g11" from="g01" to="g11" priority="1">
         <lane id="g01_g11_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="664.50,295.50 705.50,295.50"/>
         <lane id="g01_g11_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="664.50,298.25 705.50,298.25"/>
     </edge>
-    <edge id="g02_g01" from="g02" to="g01" priority="1" shape="654.10,365.90 652.36,363.78 651.07,361.36 650.27,358.73 650.00,356.00 650.00,300.00">
-        <lane id="g02_g01_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="650.28,368.34 648.60,366.29 646.89,363.09 645.84,359.61 645.50,356.22 645.50,314.50"/>
-        <lane id="g02_g01_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="652.40,366.59 650.90,364.76 649.45,362.03 648.55,359.07 648.25,356.09 648.25,314.50"/>
+    <edge id="g02.g01.g12" from="g02.g01" to="g02.g12" priority="1" shape="650.00,356.00 650.27,358.73 651.07,361.36 652.36,363.78 654.10,365.90 656.22,367.64 658.64,368.93 661.27,369.73 664.00,370.00">
+        <lane id="g02.g01.g12_0" index="0" allow="pedestrian" speed="7.59" length="17.11" width="2.00" shape="654.50,355.83 654.70,357.85 655.25,359.63 656.12,361.27 657.30,362.70 658.73,363.88 660.37,364.75 662.15,365.30 664.17,365.50"/>
+        <lane id="g02.g01.g12_1" index="1" disallow="pedestrian" speed="7.59" length="17.11" width="3.50" shape="651.77,356.10 651.99,358.39 652.69,360.69 653.82,362.80 655.34,364.66 657.20,366.18 659.31,367.31 661.61,368.01 663.90,368.23"/>
     </edge>
-    <edge id="g02_g12" from="g02" to="g12" priority="1" shape="654.10,365.90 656.22,367.64 658.64,368.93 661.27,369.73 664.00,370.00 720.00,370.00">
-        <lane id="g02_g12_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="657.37,362.77 658.73,363.88 660.37,364.75 662.15,365.30 664.22,365.50 705.50,365.50"/>
-        <lane id="g02_g12_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="655.63,364.89 657.20,366.18 659.31,367.31 661.61,368.01 664.09,368.25 705.50,368.25"/>
+    <edge id="g02.g12.g01" from="g02.g12" to="g02.g01" priority="1" shape="664.00,370.00 661.27,369.73 658.64,368.93 656.22,367.64 654.10,365.90 652.36,363.78 651.07,361.36 650.27,358.73 650.00,356.00">
+        <lane id="g02.g12.g01_0" index="0" allow="pedestrian" speed="7.59" length="25.72" width="2.00" shape="663.29,374.45 660.39,374.16 656.91,373.11 653.71,371.40 650.90,369.10 648.60,366.29 646.89,363.09 645.84,359.61 645.55,356.71"/>
+        <lane id="g02.g12.g01_1" index="1" disallow="pedestrian" speed="7.59" length="25.72" width="3.50" shape="663.56,371.71 660.93,371.45 657.97,370.55 655.24,369.10 652.86,367.14 650.90,364.76 649.45,362.03 648.55,359.07 648.29,356.44"/>
     </edge>
-    <edge id="g10_g00" from="g10" to="g00" priority="1" shape="720.00,230.00 664.00,230.00 661.27,230.27 658.64,231.07 656.22,232.36 654.10,234.10">
-        <lane id="g10_g00_0" index="0" allow="pedestrian" speed="8.33" length="49.78" width="2.00" shape="705.50,234.50 664.22,234.50 662.15,234.70 660.37,235.25 658.73,236.12 657.37,237.23"/>
-        <lane id="g10_g00_1" index="1" disallow="pedestrian" speed="8.33" length="49.78" width="3.50" shape="705.50,231.75 664.09,231.75 661.61,231.99 659.31,232.69 657.20,233.82 655.63,235.11"/>
+    <edge id="g02_g01" from="g02.g01" to="g01" priority="1">
+        <lane id="g02_g01_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="645.50,355.73 645.50,314.50"/>
+        <lane id="g02_g01_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="648.25,355.73 648.25,314.50"/>
+    </edge>
+    <edge id="g02_g12" from="g02.g12" to="g12" priority="1">
+        <lane id="g02_g12_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="664.27,365.50 705.50,365.50"/>
+        <lane id="g02_g12_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="664.27,368.25 705.50,368.25"/>
+    </edge>
+    <edge id="g10_g00" from="g10" to="g00.g10" priority="1">
+        <lane id="g10_g00_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="705.50,234.50 664.27,234.50"/>
+        <lane id="g10_g00_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="705.50,231.75 664.27,231.75"/>
     </edge>
     <edge id="g10_g11" from="g10" to="g11" priority="1">
         <lane id="g10_g11_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="724.50,244.50 724.50,285.50"/>
@@ -601,9 +647,9 @@
         <lane id="g11_g21_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="734.50,295.50 775.50,295.50"/>
         <lane id="g11_g21_1" index="1" disallow="pedestrian" speed="8.33" length="41.00" width="3.50" shape="734.50,298.25 775.50,298.25"/>
     </edge>
-    <edge id="g12_g02" from="g12" to="g02" priority="1" shape="720.00,370.00 664.00,370.00 661.27,369.73 658.64,368.93 656.22,367.64 654.10,365.90">
-        <lane id="g12_g02_0" index="0" allow="pedestrian" speed="8.33" length="54.09" width="2.00" shape="705.50,374.50 663.78,374.50 660.39,374.16 656.91,373.11 653.71,371.40 651.66,369.72"/>
-        <lane id="g12_g02_1" index="1" disallow="pedestrian" speed="8.33" length="54.09" width="3.50" shape="705.50,371.75 663.91,371.75 660.93,371.45 657.97,370.55 655.24,369.10 653.41,367.60"/>
+    <edge id="g12_g02" from="g12" to="g02.g12" priority="1">
+        <lane id="g12_g02_0" index="0" allow="pedestrian" speed="8.33" length="41.23" width="2.00" shape="705.50,374.50 664.27,374.50"/>
+        <lane id="g12_g02_1" index="1" disallow="pedestrian" speed="8.33" length="41.23" width="3.50" shape="705.50,371.75 664.27,371.75"/>
     </edge>
     <edge id="g12_g11" from="g12" to="g11" priority="1">
         <lane id="g12_g11_0" index="0" allow="pedestrian" speed="8.33" length="41.00" width="2.00" shape="715.50,355.50 715.50,314.50"/>
@@ -739,7 +785,12 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="g00" type="priority" x="654.10" y="234.10" incLanes="g10_g00_0 g10_g00_1 g01_g00_0 g01_g00_1 :g00_w1_0" intLanes=":g00_0_0 :g00_1_0 :g00_c0_0" shape="658.01,238.01 651.03,229.51 650.42,230.02 650.21,230.21 650.02,230.42 649.80,230.67 649.51,231.03" radius="9.00">
+    <junction id="g00.g01" type="priority" x="650.00" y="244.00" incLanes="g01_g00_0 g01_g00_1 g00.g10.g01_0 g00.g10.g01_1 :g00.g01_w1_0" intLanes=":g00.g01_0_0 :g00.g01_1_0 :g00.g01_c0_0" shape="644.50,244.27 655.50,244.27 644.55,243.19 644.52,243.59 644.51,243.73 644.50,243.87" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="g00.g10" type="priority" x="664.00" y="230.00" incLanes="g10_g00_0 g10_g00_1 g00.g01.g10_0 g00.g01.g10_1 :g00.g10_w1_0" intLanes=":g00.g10_0_0 :g00.g10_1_0 :g00.g10_c0_0" shape="664.27,235.50 664.27,224.50 663.87,224.50 663.73,224.51 663.59,224.52 663.19,224.55" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
@@ -755,7 +806,12 @@
         <request index="7" response="000001100" foes="000011110" cont="0"/>
         <request index="8" response="000110001" foes="000111001" cont="0"/>
     </junction>
-    <junction id="g02" type="priority" x="654.10" y="365.90" incLanes="g12_g02_0 g12_g02_1 g01_g02_0 g01_g02_1 :g02_w1_0" intLanes=":g02_0_0 :g02_1_0 :g02_c0_0" shape="651.03,370.49 658.01,361.99 649.51,368.97 650.02,369.58 650.21,369.79 650.42,369.98 650.67,370.20" radius="9.00">
+    <junction id="g02.g01" type="priority" x="650.00" y="356.00" incLanes="g02.g12.g01_0 g02.g12.g01_1 g01_g02_0 g01_g02_1 :g02.g01_w1_0" intLanes=":g02.g01_0_0 :g02.g01_1_0 :g02.g01_c0_0" shape="644.55,356.81 655.50,355.73 644.50,355.73 644.50,356.13 644.51,356.27 644.52,356.41" radius="9.00">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
+    </junction>
+    <junction id="g02.g12" type="priority" x="664.00" y="370.00" incLanes="g12_g02_0 g12_g02_1 g02.g01.g12_0 g02.g01.g12_1 :g02.g12_w1_0" intLanes=":g02.g12_0_0 :g02.g12_1_0 :g02.g12_c0_0" shape="664.27,375.50 664.27,364.50 663.19,375.45 663.59,375.48 663.73,375.49 663.87,375.50" radius="9.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
@@ -910,20 +966,24 @@
     <connection from="bw2_bw1" to="bw1_be2" fromLane="0" toLane="0" via=":bw1_0_0" dir="s" state="M"/>
     <connection from="bw2_bw1" to="bw1_be2" fromLane="1" toLane="1" via=":bw1_0_1" dir="s" state="M"/>
     <connection from="bw2_bw1" to="bw1_be2" fromLane="2" toLane="2" via=":bw1_0_2" dir="s" state="M"/>
+    <connection from="g00.g01.g10" to="g00_g10" fromLane="1" toLane="1" via=":g00.g10_1_0" dir="s" state="M"/>
+    <connection from="g00.g10.g01" to="g00_g01" fromLane="1" toLane="1" via=":g00.g01_1_0" dir="s" state="M"/>
     <connection from="g00_g01" to="g01_g11" fromLane="1" toLane="1" via=":g01_4_0" dir="r" state="m"/>
     <connection from="g00_g01" to="g01_g02" fromLane="1" toLane="1" via=":g01_5_0" dir="s" state="M"/>
     <connection from="g00_g10" to="g10_g20" fromLane="1" toLane="1" via=":g10_4_0" dir="s" state="M"/>
     <connection from="g00_g10" to="g10_g11" fromLane="1" toLane="1" via=":g10_5_0" dir="l" state="m"/>
-    <connection from="g01_g00" to="g00_g10" fromLane="1" toLane="1" via=":g00_1_0" dir="s" state="M"/>
-    <connection from="g01_g02" to="g02_g12" fromLane="1" toLane="1" via=":g02_1_0" dir="s" state="M"/>
+    <connection from="g01_g00" to="g00.g01.g10" fromLane="1" toLane="1" via=":g00.g01_0_0" dir="s" state="M"/>
+    <connection from="g01_g02" to="g02.g01.g12" fromLane="1" toLane="1" via=":g02.g01_1_0" dir="s" state="M"/>
     <connection from="g01_g11" to="g11_g10" fromLane="1" toLane="1" via=":g11_9_0" tl="g11" linkIndex="9" dir="r" state="o"/>
     <connection from="g01_g11" to="g11_g21" fromLane="1" toLane="1" via=":g11_10_0" tl="g11" linkIndex="10" dir="s" state="o"/>
     <connection from="g01_g11" to="g11_g12" fromLane="1" toLane="1" via=":g11_11_0" tl="g11" linkIndex="11" dir="l" state="o"/>
+    <connection from="g02.g01.g12" to="g02_g12" fromLane="1" toLane="1" via=":g02.g12_1_0" dir="s" state="M"/>
+    <connection from="g02.g12.g01" to="g02_g01" fromLane="1" toLane="1" via=":g02.g01_0_0" dir="s" state="M"/>
     <connection from="g02_g01" to="g01_g00" fromLane="1" toLane="1" via=":g01_0_0" dir="s" state="M"/>
     <connection from="g02_g01" to="g01_g11" fromLane="1" toLane="1" via=":g01_1_0" dir="l" state="m"/>
     <connection from="g02_g12" to="g12_g11" fromLane="1" toLane="1" via=":g12_4_0" dir="r" state="m"/>
     <connection from="g02_g12" to="g12_g22" fromLane="1" toLane="1" via=":g12_5_0" dir="s" state="M"/>
-    <connection from="g10_g00" to="g00_g01" fromLane="1" toLane="1" via=":g00_0_0" dir="s" state="M"/>
+    <connection from="g10_g00" to="g00.g10.g01" fromLane="1" toLane="1" via=":g00.g10_0_0" dir="s" state="M"/>
     <connection from="g10_g11" to="g11_g21" fromLane="1" toLane="1" via=":g11_6_0" tl="g11" linkIndex="6" dir="r" state="o"/>
     <connection from="g10_g11" to="g11_g12" fromLane="1" toLane="1" via=":g11_7_0" tl="g11" linkIndex="7" dir="s" state="o"/>
     <connection from="g10_g11" to="g11_g01" fromLane="1" toLane="1" via=":g11_8_0" tl="g11" linkIndex="8" dir="l" state="o"/>
@@ -937,7 +997,7 @@
     <connection from="g11_g12" to="g12_g02" fromLane="1" toLane="1" via=":g12_3_0" dir="l" state="m"/>
     <connection from="g11_g21" to="g21_g20" fromLane="1" toLane="1" via=":g21_4_0" dir="r" state="m"/>
     <connection from="g11_g21" to="g21_g22" fromLane="1" toLane="1" via=":g21_5_0" dir="l" state="m"/>
-    <connection from="g12_g02" to="g02_g01" fromLane="1" toLane="1" via=":g02_0_0" dir="s" state="M"/>
+    <connection from="g12_g02" to="g02.g12.g01" fromLane="1" toLane="1" via=":g02.g12_0_0" dir="s" state="M"/>
     <connection from="g12_g11" to="g11_g01" fromLane="1" toLane="1" via=":g11_0_0" tl="g11" linkIndex="0" dir="r" state="o"/>
     <connection from="g12_g11" to="g11_g10" fromLane="1" toLane="1" via=":g11_1_0" tl="g11" linkIndex="1" dir="s" state="o"/>
     <connection from="g12_g11" to="g11_g21" fromLane="1" toLane="1" via=":g11_2_0" tl="g11" linkIndex="2" dir="l" state="o"/>
@@ -1010,8 +1070,10 @@
     <connection from=":bw2_0" to="bw2_bw1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":bw2_0" to="bw2_bw1" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":bw2_0" to="bw2_bw1" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":g00_0" to="g00_g01" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g00_1" to="g00_g10" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g00.g01_0" to="g00.g01.g10" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g00.g01_1" to="g00_g01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g00.g10_0" to="g00.g10.g01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g00.g10_1" to="g00_g10" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":g01_0" to="g01_g00" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":g01_1" to="g01_g11" fromLane="0" toLane="1" via=":g01_6_0" dir="l" state="m"/>
     <connection from=":g01_6" to="g01_g11" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -1020,8 +1082,10 @@
     <connection from=":g01_4" to="g01_g11" fromLane="0" toLane="1" via=":g01_7_0" dir="r" state="m"/>
     <connection from=":g01_7" to="g01_g11" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":g01_5" to="g01_g02" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g02_0" to="g02_g01" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":g02_1" to="g02_g12" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g02.g01_0" to="g02_g01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g02.g01_1" to="g02.g01.g12" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g02.g12_0" to="g02.g12.g01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":g02.g12_1" to="g02_g12" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":g10_0" to="g10_g00" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":g10_1" to="g10_g20" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":g10_2" to="g10_g11" fromLane="0" toLane="1" via=":g10_6_0" dir="r" state="m"/>
@@ -1086,12 +1150,18 @@
     <connection from=":o1_1" to="o1_g22" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":o1_2" to="o1_b_on" fromLane="0" toLane="0" dir="l" state="M"/>
 
-    <connection from=":g00_c0" to=":g00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g00_w0" to="g00_g01" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="g10_g00" to=":g00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g00_w1" to=":g00_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":g00_w1" to="g00_g10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="g01_g00" to=":g00_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00.g01_c0" to=":g00.g01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00.g01_w0" to="g00.g01.g10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g01_g00" to=":g00.g01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00.g01_w1" to=":g00.g01_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":g00.g01_w1" to="g00_g01" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g00.g10.g01" to=":g00.g01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00.g10_c0" to=":g00.g10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00.g10_w0" to="g00.g10.g01" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g10_g00" to=":g00.g10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g00.g10_w1" to=":g00.g10_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":g00.g10_w1" to="g00_g10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g00.g01.g10" to=":g00.g10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g01_c0" to=":g01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g01_c1" to=":g01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g01_c2" to=":g01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1104,12 +1174,18 @@
     <connection from=":g01_w2" to=":g01_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":g01_w2" to="g01_g11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="g00_g01" to=":g01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g02_c0" to=":g02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g02_w0" to="g02_g01" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="g12_g02" to=":g02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":g02_w1" to=":g02_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":g02_w1" to="g02_g12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="g01_g02" to=":g02_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g02.g01_c0" to=":g02.g01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g02.g01_w0" to="g02_g01" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g02.g12.g01" to=":g02.g01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g02.g01_w1" to=":g02.g01_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":g02.g01_w1" to="g02.g01.g12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g01_g02" to=":g02.g01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g02.g12_c0" to=":g02.g12_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g02.g12_w0" to="g02.g12.g01" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g12_g02" to=":g02.g12_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":g02.g12_w1" to=":g02.g12_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":g02.g12_w1" to="g02_g12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="g02.g01.g12" to=":g02.g12_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g10_c0" to=":g10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g10_c1" to=":g10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":g10_c2" to=":g10_w2" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -56,3 +56,4 @@ roads:
   - {from: n31, to: n32, priority: 2}
   - {from: n32, to: n33, priority: 2}
   - {from: bs, to: bn, lanes: 1, speed_kmh: 30, sidewalk: false, disallow: pedestrian, shape: [[165, 40, 4], [165, 80, 7], [165, 140, 7], [165, 180, 4]]}
+bend_speeds: true

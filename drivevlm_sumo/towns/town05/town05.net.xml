@@ -94,22 +94,39 @@
     <edge id=":bs_w2" function="walkingarea">
         <lane id=":bs_w2_0" index="0" allow="pedestrian" speed="2.78" length="8.57" width="4.00" shape="152.50,7.00 152.50,9.00 161.50,18.02,-0.27 161.25,14.64 160.50,11.89 159.25,9.75 157.50,8.22 155.25,7.31"/>
     </edge>
-    <edge id=":n00_0" function="internal">
-        <lane id=":n00_0_0" index="0" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="8.12,7.60 7.95,7.74 7.84,7.84 7.74,7.95 7.60,8.12"/>
-        <lane id=":n00_0_1" index="1" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="5.90,4.89 5.57,5.16 5.36,5.36 5.16,5.57 4.89,5.90"/>
+    <edge id=":n00.n01_0" function="internal">
+        <lane id=":n00.n01_0_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="-5.25,14.44 -5.25,14.03 -5.24,13.74 -5.22,13.46 -5.18,13.04"/>
+        <lane id=":n00.n01_0_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="-1.75,14.44 -1.75,14.13 -1.74,13.91 -1.73,13.70 -1.70,13.39"/>
     </edge>
-    <edge id=":n00_2" function="internal">
-        <lane id=":n00_2_0" index="0" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="-0.52,1.45 0.01,0.81 0.39,0.39 0.81,0.01 1.45,-0.52"/>
-        <lane id=":n00_2_1" index="1" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="2.19,3.67 2.59,3.19 2.88,2.88 3.19,2.59 3.67,2.19"/>
+    <edge id=":n00.n01_2" function="internal">
+        <lane id=":n00.n01_2_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="5.27,14.07 5.26,14.18 5.25,14.26 5.25,14.33 5.25,14.44"/>
+        <lane id=":n00.n01_2_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="1.79,13.73 1.76,13.94 1.75,14.09 1.75,14.23 1.75,14.44"/>
     </edge>
-    <edge id=":n00_c0" function="crossing" crossingEdges="n00_n10 n10_n00">
-        <lane id=":n00_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="-1.20,-0.60 7.68,10.22" outlineShape="0.28,-1.95 9.23,8.95 9.89,10.00 10.49,10.49 9.23,8.95 6.13,11.49 -2.75,0.66 -3.42,-0.92 -1.87,0.34 -1.45,-0.17 -1.13,-0.55 -0.85,-0.85 -0.55,-1.13 -0.17,-1.45"/>
+    <edge id=":n00.n01_c0" function="crossing" crossingEdges="n00_n01 n01_n00">
+        <lane id=":n00.n01_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="7.00,12.44 -7.00,12.44" outlineShape="7.10,14.44 -7.00,14.44 -8.91,12.67 -8.95,13.05 -8.97,13.33 -8.99,13.56 -9.00,13.79 -9.00,14.07 -9.00,14.44 -7.05,14.44 -7.00,10.44 7.00,10.44 8.61,14.41 7.01,14.25 7.00,14.37"/>
     </edge>
-    <edge id=":n00_w0" function="walkingarea">
-        <lane id=":n00_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="8.95,9.23 10.49,10.49 9.23,8.95 9.16,9.00 9.11,9.04 9.08,9.08 9.04,9.11 9.00,9.16"/>
+    <edge id=":n00.n01_w0" function="walkingarea">
+        <lane id=":n00.n01_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="-6.92,12.87 -8.91,12.67 -8.95,13.05 -8.97,13.33 -8.99,13.56 -9.00,13.79 -9.00,14.07 -9.00,14.44 -7.00,14.44 -7.00,14.11 -7.00,13.86 -6.99,13.66 -6.98,13.45 -6.96,13.20"/>
     </edge>
-    <edge id=":n00_w1" function="walkingarea">
-        <lane id=":n00_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.35" width="4.00" shape="0.34,-1.87 -0.92,-3.42 -1.51,-2.94 -1.93,-2.58 -2.26,-2.26 -2.58,-1.93 -2.94,-1.51 -3.42,-0.92 -1.87,0.34 -1.45,-0.17 -1.13,-0.55 -0.85,-0.85 -0.55,-1.13 -0.17,-1.45"/>
+    <edge id=":n00.n01_w1" function="walkingarea">
+        <lane id=":n00.n01_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="7.00,14.44 9.00,14.44 7.01,14.25 7.01,14.29 7.00,14.32 7.00,14.35 7.00,14.37 7.00,14.40"/>
+    </edge>
+    <edge id=":n00.n10_0" function="internal">
+        <lane id=":n00.n10_0_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="14.44,5.25 14.33,5.25 14.26,5.25 14.18,5.26 14.07,5.27"/>
+        <lane id=":n00.n10_0_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="14.44,1.75 14.23,1.75 14.09,1.75 13.94,1.76 13.73,1.79"/>
+    </edge>
+    <edge id=":n00.n10_2" function="internal">
+        <lane id=":n00.n10_2_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="13.04,-5.18 13.46,-5.22 13.74,-5.24 14.03,-5.25 14.44,-5.25"/>
+        <lane id=":n00.n10_2_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="13.39,-1.70 13.70,-1.73 13.91,-1.74 14.13,-1.75 14.44,-1.75"/>
+    </edge>
+    <edge id=":n00.n10_c0" function="crossing" crossingEdges="n00_n10 n10_n00">
+        <lane id=":n00.n10_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="12.44,-7.00 12.44,7.00" outlineShape="14.44,-7.10 14.44,7.10 14.41,8.61 14.44,9.00 14.44,7.00 10.44,7.00 10.44,-7.00 12.67,-8.91 12.87,-6.92 13.20,-6.96 13.45,-6.98 13.66,-6.99 13.86,-7.00 14.11,-7.00"/>
+    </edge>
+    <edge id=":n00.n10_w0" function="walkingarea">
+        <lane id=":n00.n10_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="14.25,7.01 14.44,9.00 14.44,7.00 14.40,7.00 14.37,7.00 14.35,7.00 14.32,7.00 14.29,7.01"/>
+    </edge>
+    <edge id=":n00.n10_w1" function="walkingarea">
+        <lane id=":n00.n10_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="14.44,-7.00 14.44,-9.00 14.07,-9.00 13.79,-9.00 13.56,-8.99 13.33,-8.97 13.05,-8.95 12.67,-8.91 12.87,-6.92 13.20,-6.96 13.45,-6.98 13.66,-6.99 13.86,-7.00 14.11,-7.00"/>
     </edge>
     <edge id=":n01_0" function="internal">
         <lane id=":n01_0_0" index="0" disallow="pedestrian" speed="11.11" length="43.00" width="3.50" shape="-5.25,131.50 -5.25,88.50"/>
@@ -201,22 +218,39 @@
     <edge id=":n02_w2" function="walkingarea">
         <lane id=":n02_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="18.00,209.50 18.00,207.50 9.00,198.50 7.00,198.50 7.31,201.86 8.22,204.61 9.75,206.75 11.89,208.28 14.64,209.19"/>
     </edge>
-    <edge id=":n03_0" function="internal">
-        <lane id=":n03_0_0" index="0" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="1.45,330.52 0.81,329.99 0.39,329.61 0.01,329.19 -0.52,328.55"/>
-        <lane id=":n03_0_1" index="1" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="3.67,327.81 3.19,327.41 2.88,327.12 2.59,326.81 2.19,326.33"/>
+    <edge id=":n03.n02_0" function="internal">
+        <lane id=":n03.n02_0_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="-5.18,316.96 -5.22,316.54 -5.24,316.26 -5.25,315.97 -5.25,315.56"/>
+        <lane id=":n03.n02_0_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="-1.70,316.61 -1.73,316.30 -1.74,316.09 -1.75,315.87 -1.75,315.56"/>
     </edge>
-    <edge id=":n03_2" function="internal">
-        <lane id=":n03_2_0" index="0" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="7.60,321.88 7.74,322.05 7.84,322.16 7.95,322.26 8.12,322.40"/>
-        <lane id=":n03_2_1" index="1" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="4.89,324.10 5.16,324.43 5.36,324.64 5.57,324.84 5.90,325.11"/>
+    <edge id=":n03.n02_2" function="internal">
+        <lane id=":n03.n02_2_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="5.25,315.56 5.25,315.67 5.25,315.74 5.26,315.82 5.27,315.93"/>
+        <lane id=":n03.n02_2_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="1.75,315.56 1.75,315.77 1.75,315.91 1.76,316.06 1.79,316.27"/>
     </edge>
-    <edge id=":n03_c0" function="crossing" crossingEdges="n03_n13 n13_n03">
-        <lane id=":n03_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="7.68,319.78 -1.20,330.60" outlineShape="9.23,321.05 0.34,331.87 -3.42,330.92 -2.94,331.51 -2.58,331.93 -2.26,332.26 -1.93,332.58 -1.51,332.94 -0.92,333.42 0.28,331.95 -2.75,329.34 6.13,318.51 9.89,320.00 8.95,320.77 9.04,320.89 9.11,320.96"/>
+    <edge id=":n03.n02_c0" function="crossing" crossingEdges="n03.n02.n13 n03.n13.n02">
+        <lane id=":n03.n02_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="6.81,313.76 -7.12,315.14" outlineShape="7.11,315.74 -6.92,317.13 -9.00,315.56 -9.00,315.93 -9.00,316.21 -8.99,316.44 -8.97,316.67 -8.95,316.95 -8.91,317.33 -6.92,317.13 -7.32,313.15 6.62,311.77 8.61,315.56 7.00,315.56 7.00,315.68"/>
     </edge>
-    <edge id=":n03_w0" function="walkingarea">
-        <lane id=":n03_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.35" width="4.00" shape="-1.87,329.66 -3.42,330.92 -2.94,331.51 -2.58,331.93 -2.26,332.26 -1.93,332.58 -1.51,332.94 -0.92,333.42 0.34,331.87 -0.17,331.45 -0.55,331.13 -0.85,330.85 -1.13,330.55 -1.45,330.17"/>
+    <edge id=":n03.n02_w0" function="walkingarea">
+        <lane id=":n03.n02_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="-7.00,315.56 -9.00,315.56 -9.00,315.93 -9.00,316.21 -8.99,316.44 -8.97,316.67 -8.95,316.95 -8.91,317.33 -6.92,317.13 -6.96,316.80 -6.98,316.55 -6.99,316.34 -7.00,316.14 -7.00,315.89"/>
     </edge>
-    <edge id=":n03_w1" function="walkingarea">
-        <lane id=":n03_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="9.23,321.05 10.49,319.51 8.95,320.77 9.00,320.84 9.04,320.89 9.08,320.92 9.11,320.96 9.16,321.00"/>
+    <edge id=":n03.n02_w1" function="walkingarea">
+        <lane id=":n03.n02_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="7.01,315.75 9.00,315.56 7.00,315.56 7.00,315.60 7.00,315.63 7.00,315.65 7.00,315.68 7.01,315.71"/>
+    </edge>
+    <edge id=":n03.n13_0" function="internal">
+        <lane id=":n03.n13_0_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="14.44,335.25 14.03,335.25 13.74,335.24 13.46,335.22 13.04,335.18"/>
+        <lane id=":n03.n13_0_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="14.44,331.75 14.13,331.75 13.91,331.74 13.70,331.73 13.39,331.70"/>
+    </edge>
+    <edge id=":n03.n13_2" function="internal">
+        <lane id=":n03.n13_2_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="14.07,324.73 14.18,324.74 14.26,324.75 14.33,324.75 14.44,324.75"/>
+        <lane id=":n03.n13_2_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="13.73,328.21 13.94,328.24 14.09,328.25 14.23,328.25 14.44,328.25"/>
+    </edge>
+    <edge id=":n03.n13_c0" function="crossing" crossingEdges="n03_n13 n13_n03">
+        <lane id=":n03.n13_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="12.44,323.00 12.44,337.00" outlineShape="14.44,323.00 14.44,337.00 12.67,338.91 13.05,338.95 13.33,338.97 13.56,338.99 13.79,339.00 14.07,339.00 14.44,339.00 14.44,337.05 10.44,337.00 10.44,323.00 14.41,321.39 14.25,322.99"/>
+    </edge>
+    <edge id=":n03.n13_w0" function="walkingarea">
+        <lane id=":n03.n13_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="12.87,336.92 12.67,338.91 13.05,338.95 13.33,338.97 13.56,338.99 13.79,339.00 14.07,339.00 14.44,339.00 14.44,337.00 14.11,337.00 13.86,337.00 13.66,336.99 13.45,336.98 13.20,336.96"/>
+    </edge>
+    <edge id=":n03.n13_w1" function="walkingarea">
+        <lane id=":n03.n13_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="14.44,323.00 14.44,321.00 14.25,322.99 14.29,322.99 14.32,323.00 14.35,323.00 14.37,323.00 14.40,323.00"/>
     </edge>
     <edge id=":n10_0" function="internal">
         <lane id=":n10_0_0" index="0" disallow="pedestrian" speed="9.55" length="20.56" width="3.50" shape="104.75,18.00 103.95,12.42 101.56,8.44 97.58,6.05 92.00,5.25"/>
@@ -754,22 +788,39 @@
     <edge id=":n23_w2" function="walkingarea">
         <lane id=":n23_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="213.00,312.00 211.00,312.00 202.00,321.00 202.00,323.00 205.36,322.69 208.11,321.78 210.25,320.25 211.78,318.11 212.69,315.36"/>
     </edge>
-    <edge id=":n30_0" function="internal">
-        <lane id=":n30_0_0" index="0" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="322.40,8.12 322.26,7.95 322.16,7.84 322.05,7.74 321.88,7.60"/>
-        <lane id=":n30_0_1" index="1" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="325.11,5.90 324.84,5.57 324.64,5.36 324.43,5.16 324.10,4.89"/>
+    <edge id=":n30.n20_0" function="internal">
+        <lane id=":n30.n20_0_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="315.93,5.27 315.82,5.26 315.74,5.25 315.67,5.25 315.56,5.25"/>
+        <lane id=":n30.n20_0_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="316.27,1.79 316.06,1.76 315.91,1.75 315.77,1.75 315.56,1.75"/>
     </edge>
-    <edge id=":n30_2" function="internal">
-        <lane id=":n30_2_0" index="0" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="328.55,-0.52 329.19,0.01 329.61,0.39 329.99,0.81 330.52,1.45"/>
-        <lane id=":n30_2_1" index="1" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="326.33,2.19 326.81,2.59 327.12,2.88 327.41,3.19 327.81,3.67"/>
+    <edge id=":n30.n20_2" function="internal">
+        <lane id=":n30.n20_2_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="315.56,-5.25 315.97,-5.25 316.26,-5.24 316.54,-5.22 316.96,-5.18"/>
+        <lane id=":n30.n20_2_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="315.56,-1.75 315.87,-1.75 316.09,-1.74 316.30,-1.73 316.61,-1.70"/>
     </edge>
-    <edge id=":n30_c0" function="crossing" crossingEdges="n30_n31 n31_n30">
-        <lane id=":n30_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="330.60,-1.20 319.78,7.68" outlineShape="331.87,0.34 321.05,9.23 320.00,9.89 319.51,10.49 320.97,9.29 318.51,6.13 329.34,-2.75 330.92,-3.42 329.66,-1.87 330.17,-1.45 330.55,-1.13 330.85,-0.85 331.13,-0.55 331.45,-0.17"/>
+    <edge id=":n30.n20_c0" function="crossing" crossingEdges="n30.n20.n31 n30.n31.n20">
+        <lane id=":n30.n20_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="315.14,-7.12 313.76,6.81" outlineShape="317.13,-6.92 315.75,7.01 315.56,8.61 315.56,9.00 315.74,7.11 311.77,6.62 313.15,-7.32 315.56,-9.00 315.56,-7.00 315.89,-7.00 316.14,-7.00 316.34,-6.99 316.55,-6.98 316.80,-6.96"/>
     </edge>
-    <edge id=":n30_w0" function="walkingarea">
-        <lane id=":n30_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="320.77,8.95 319.51,10.49 321.05,9.23 321.00,9.16 320.96,9.11 320.92,9.08 320.89,9.04 320.84,9.00"/>
+    <edge id=":n30.n20_w0" function="walkingarea">
+        <lane id=":n30.n20_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="315.56,7.00 315.56,9.00 315.75,7.01 315.71,7.01 315.68,7.00 315.65,7.00 315.63,7.00 315.60,7.00"/>
     </edge>
-    <edge id=":n30_w1" function="walkingarea">
-        <lane id=":n30_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.35" width="4.00" shape="331.87,0.34 333.42,-0.92 332.94,-1.51 332.58,-1.93 332.26,-2.26 331.93,-2.58 331.51,-2.94 330.92,-3.42 329.66,-1.87 330.17,-1.45 330.55,-1.13 330.85,-0.85 331.13,-0.55 331.45,-0.17"/>
+    <edge id=":n30.n20_w1" function="walkingarea">
+        <lane id=":n30.n20_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="317.13,-6.92 317.33,-8.91 316.95,-8.95 316.67,-8.97 316.44,-8.99 316.21,-9.00 315.93,-9.00 315.56,-9.00 315.56,-7.00 315.89,-7.00 316.14,-7.00 316.34,-6.99 316.55,-6.98 316.80,-6.96"/>
+    </edge>
+    <edge id=":n30.n31_0" function="internal">
+        <lane id=":n30.n31_0_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="324.75,14.44 324.75,14.33 324.75,14.26 324.74,14.18 324.73,14.07"/>
+        <lane id=":n30.n31_0_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="328.25,14.44 328.25,14.23 328.25,14.09 328.24,13.94 328.21,13.73"/>
+    </edge>
+    <edge id=":n30.n31_2" function="internal">
+        <lane id=":n30.n31_2_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="335.18,13.04 335.22,13.46 335.24,13.74 335.25,14.03 335.25,14.44"/>
+        <lane id=":n30.n31_2_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="331.70,13.39 331.73,13.70 331.74,13.91 331.75,14.13 331.75,14.44"/>
+    </edge>
+    <edge id=":n30.n31_c0" function="crossing" crossingEdges="n30_n31 n31_n30">
+        <lane id=":n30.n31_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="337.00,12.44 323.00,12.44" outlineShape="337.00,14.44 323.00,14.44 321.39,14.41 321.00,14.44 323.00,14.44 323.00,10.44 337.00,10.44 338.91,12.67 336.92,12.87 336.96,13.20 336.98,13.45 336.99,13.66 337.00,13.86 337.00,14.11"/>
+    </edge>
+    <edge id=":n30.n31_w0" function="walkingarea">
+        <lane id=":n30.n31_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="322.99,14.25 321.00,14.44 323.00,14.44 323.00,14.40 323.00,14.37 323.00,14.35 323.00,14.32 322.99,14.29"/>
+    </edge>
+    <edge id=":n30.n31_w1" function="walkingarea">
+        <lane id=":n30.n31_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="337.00,14.44 339.00,14.44 339.00,14.07 339.00,13.79 338.99,13.56 338.97,13.33 338.95,13.05 338.91,12.67 336.92,12.87 336.96,13.20 336.98,13.45 336.99,13.66 337.00,13.86 337.00,14.11"/>
     </edge>
     <edge id=":n31_0" function="internal">
         <lane id=":n31_0_0" index="0" disallow="pedestrian" speed="9.55" length="20.56" width="3.50" shape="324.75,131.50 323.95,125.92 321.56,121.94 317.58,119.55 312.00,118.75"/>
@@ -861,22 +912,39 @@
     <edge id=":n32_w2" function="walkingarea">
         <lane id=":n32_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.76" width="4.00" shape="323.00,198.50 321.00,198.50 312.00,207.50 312.00,209.50 315.36,209.19 318.11,208.28 320.25,206.75 321.78,204.61 322.69,201.86"/>
     </edge>
-    <edge id=":n33_0" function="internal">
-        <lane id=":n33_0_0" index="0" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="330.52,328.55 329.99,329.19 329.61,329.61 329.19,329.99 328.55,330.52"/>
-        <lane id=":n33_0_1" index="1" disallow="pedestrian" speed="11.11" length="2.46" width="3.50" shape="327.81,326.33 327.41,326.81 327.12,327.12 326.81,327.41 326.33,327.81"/>
+    <edge id=":n33.n23_0" function="internal">
+        <lane id=":n33.n23_0_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="316.96,335.18 316.54,335.22 316.26,335.24 315.97,335.25 315.56,335.25"/>
+        <lane id=":n33.n23_0_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="316.61,331.70 316.30,331.73 316.09,331.74 315.87,331.75 315.56,331.75"/>
     </edge>
-    <edge id=":n33_2" function="internal">
-        <lane id=":n33_2_0" index="0" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="321.88,322.40 322.05,322.26 322.16,322.16 322.26,322.05 322.40,321.88"/>
-        <lane id=":n33_2_1" index="1" disallow="pedestrian" speed="11.11" length="1.08" width="3.50" shape="324.10,325.11 324.43,324.84 324.64,324.64 324.84,324.43 325.11,324.10"/>
+    <edge id=":n33.n23_2" function="internal">
+        <lane id=":n33.n23_2_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="315.56,324.75 315.67,324.75 315.74,324.75 315.82,324.74 315.93,324.73"/>
+        <lane id=":n33.n23_2_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="315.56,328.25 315.77,328.25 315.91,328.25 316.06,328.24 316.27,328.21"/>
     </edge>
-    <edge id=":n33_c0" function="crossing" crossingEdges="n33_n32 n32_n33">
-        <lane id=":n33_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="319.78,322.32 330.60,331.20" outlineShape="321.05,320.77 331.87,329.66 330.92,333.42 331.51,332.94 331.93,332.58 332.26,332.26 332.58,331.93 332.94,331.51 333.42,330.92 331.87,329.66 329.34,332.75 318.51,323.87 320.00,320.11 320.77,321.05 320.89,320.96 320.96,320.89"/>
+    <edge id=":n33.n23_c0" function="crossing" crossingEdges="n33.n23.n32 n33.n32.n23">
+        <lane id=":n33.n23_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="313.76,323.19 315.14,337.12" outlineShape="315.75,322.99 317.13,336.92 315.56,339.00 315.93,339.00 316.21,339.00 316.44,338.99 316.67,338.97 316.95,338.95 317.33,338.91 317.14,337.02 313.15,337.32 311.77,323.38 315.56,321.39 315.56,323.00"/>
     </edge>
-    <edge id=":n33_w0" function="walkingarea">
-        <lane id=":n33_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.35" width="4.00" shape="329.66,331.87 330.92,333.42 331.51,332.94 331.93,332.58 332.26,332.26 332.58,331.93 332.94,331.51 333.42,330.92 331.87,329.66 331.45,330.17 331.13,330.55 330.85,330.85 330.55,331.13 330.17,331.45"/>
+    <edge id=":n33.n23_w0" function="walkingarea">
+        <lane id=":n33.n23_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="315.56,337.00 315.56,339.00 315.93,339.00 316.21,339.00 316.44,338.99 316.67,338.97 316.95,338.95 317.33,338.91 317.13,336.92 316.80,336.96 316.55,336.98 316.34,336.99 316.14,337.00 315.89,337.00"/>
     </edge>
-    <edge id=":n33_w1" function="walkingarea">
-        <lane id=":n33_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="321.05,320.77 319.51,319.51 320.77,321.05 320.84,321.00 320.89,320.96 320.92,320.92 320.96,320.89 321.00,320.84"/>
+    <edge id=":n33.n23_w1" function="walkingarea">
+        <lane id=":n33.n23_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="315.75,322.99 315.56,321.00 315.56,323.00 315.60,323.00 315.63,323.00 315.65,323.00 315.68,323.00 315.71,322.99"/>
+    </edge>
+    <edge id=":n33.n32_0" function="internal">
+        <lane id=":n33.n32_0_0" index="0" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="335.25,315.56 335.25,315.97 335.24,316.26 335.22,316.54 335.18,316.96"/>
+        <lane id=":n33.n32_0_1" index="1" disallow="pedestrian" speed="8.65" length="1.23" width="3.50" shape="331.75,315.56 331.75,315.87 331.74,316.09 331.73,316.30 331.70,316.61"/>
+    </edge>
+    <edge id=":n33.n32_2" function="internal">
+        <lane id=":n33.n32_2_0" index="0" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="324.73,315.93 324.74,315.82 324.75,315.74 324.75,315.67 324.75,315.56"/>
+        <lane id=":n33.n32_2_1" index="1" disallow="pedestrian" speed="8.65" length="0.54" width="3.50" shape="328.21,316.27 328.24,316.06 328.25,315.91 328.25,315.77 328.25,315.56"/>
+    </edge>
+    <edge id=":n33.n32_c0" function="crossing" crossingEdges="n33_n32 n32_n33">
+        <lane id=":n33.n32_c0_0" index="0" allow="pedestrian" speed="2.78" length="14.00" width="4.00" shape="323.00,317.56 337.00,317.56" outlineShape="323.00,315.56 337.00,315.56 338.91,317.33 338.95,316.95 338.97,316.67 338.99,316.44 339.00,316.21 339.00,315.93 339.00,315.56 337.05,315.56 337.00,319.56 323.00,319.56 321.39,315.59 322.99,315.75"/>
+    </edge>
+    <edge id=":n33.n32_w0" function="walkingarea">
+        <lane id=":n33.n32_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.63" width="4.00" shape="336.92,317.13 338.91,317.33 338.95,316.95 338.97,316.67 338.99,316.44 339.00,316.21 339.00,315.93 339.00,315.56 337.00,315.56 337.00,315.89 337.00,316.14 336.99,316.34 336.98,316.55 336.96,316.80"/>
+    </edge>
+    <edge id=":n33.n32_w1" function="walkingarea">
+        <lane id=":n33.n32_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="323.00,315.56 321.00,315.56 322.99,315.75 322.99,315.71 323.00,315.68 323.00,315.65 323.00,315.63 323.00,315.60"/>
     </edge>
 
     <edge id="bn_bs" from="bn" to="bs" priority="1" shape="165.00,220.00 165.00,180.00,2.60 165.00,158.50,5.61 165.00,140.00,7.00 165.00,80.00,7.00 165.00,58.00,5.35 165.00,40.00,2.94 165.00,0.00">
@@ -907,20 +975,30 @@
         <lane id="bs_n20_1" index="1" disallow="pedestrian" speed="11.11" length="24.50" width="3.50" shape="177.50,-5.25 202.00,-5.25"/>
         <lane id="bs_n20_2" index="2" disallow="pedestrian" speed="11.11" length="24.50" width="3.50" shape="177.50,-1.75 202.00,-1.75"/>
     </edge>
-    <edge id="n00_n01" from="n00" to="n01" priority="2" shape="4.10,4.10 2.36,6.22 1.07,8.64 0.27,11.27 0.00,14.00 0.00,110.00">
-        <lane id="n00_n01_0" index="0" allow="pedestrian" speed="11.11" length="81.15" width="2.00" shape="9.72,9.86 9.05,10.68 8.50,11.71 8.15,12.84 8.00,14.39 8.00,88.50"/>
-        <lane id="n00_n01_1" index="1" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="7.60,8.12 6.75,9.15 5.94,10.66 5.44,12.30 5.25,14.26 5.25,88.50"/>
-        <lane id="n00_n01_2" index="2" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="4.89,5.90 3.82,7.20 2.69,9.31 1.99,11.61 1.75,14.09 1.75,88.50"/>
+    <edge id="n00.n01.n10" from="n00.n01" to="n00.n10" priority="2" shape="0.00,14.00 0.27,11.27 1.07,8.64 2.36,6.22 4.10,4.10 6.22,2.36 8.64,1.07 11.27,0.27 14.00,0.00">
+        <lane id="n00.n01.n10_0" index="0" allow="pedestrian" speed="6.20" length="27.96" width="2.00" shape="-7.92,12.77 -7.61,9.70 -6.36,5.57 -4.33,1.76 -1.58,-1.58 1.76,-4.33 5.57,-6.36 9.70,-7.61 12.77,-7.92"/>
+        <lane id="n00.n01.n10_1" index="1" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="-5.18,13.04 -4.90,10.24 -3.80,6.62 -2.03,3.29 0.37,0.37 3.29,-2.03 6.62,-3.80 10.24,-4.90 13.04,-5.18"/>
+        <lane id="n00.n01.n10_2" index="2" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="-1.70,13.39 -1.45,10.93 -0.55,7.97 0.90,5.24 2.86,2.86 5.24,0.90 7.97,-0.55 10.93,-1.45 13.39,-1.70"/>
     </edge>
-    <edge id="n00_n10" from="n00" to="n10" priority="3" shape="4.10,4.10 6.22,2.36 8.64,1.07 11.27,0.27 14.00,0.00 110.00,0.00">
-        <lane id="n00_n10_0" index="0" allow="pedestrian" speed="11.11" length="91.54" width="2.00" shape="-0.29,-2.65 1.76,-4.33 5.57,-6.36 9.70,-7.61 13.61,-8.00 92.00,-8.00"/>
-        <lane id="n00_n10_1" index="1" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="1.45,-0.52 3.29,-2.03 6.62,-3.80 10.24,-4.90 13.74,-5.25 92.00,-5.25"/>
-        <lane id="n00_n10_2" index="2" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="3.67,2.19 5.24,0.90 7.97,-0.55 10.93,-1.45 13.91,-1.75 92.00,-1.75"/>
+    <edge id="n00.n10.n01" from="n00.n10" to="n00.n01" priority="3" shape="14.00,0.00 11.27,0.27 8.64,1.07 6.22,2.36 4.10,4.10 2.36,6.22 1.07,8.64 0.27,11.27 0.00,14.00">
+        <lane id="n00.n10.n01_0" index="0" allow="pedestrian" speed="6.20" length="14.18" width="2.00" shape="14.35,8.00 12.84,8.15 11.71,8.50 10.68,9.05 9.78,9.78 9.05,10.68 8.50,11.71 8.15,12.84 8.00,14.35"/>
+        <lane id="n00.n10.n01_1" index="1" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="14.07,5.27 12.30,5.44 10.66,5.94 9.15,6.75 7.83,7.83 6.75,9.15 5.94,10.66 5.44,12.30 5.27,14.07"/>
+        <lane id="n00.n10.n01_2" index="2" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="13.73,1.79 11.61,1.99 9.31,2.69 7.20,3.82 5.34,5.34 3.82,7.20 2.69,9.31 1.99,11.61 1.79,13.73"/>
     </edge>
-    <edge id="n01_n00" from="n01" to="n00" priority="2" shape="0.00,110.00 0.00,14.00 0.27,11.27 1.07,8.64 2.36,6.22 4.10,4.10">
-        <lane id="n01_n00_0" index="0" allow="pedestrian" speed="11.11" length="88.04" width="2.00" shape="-8.00,88.50 -8.00,13.61 -7.61,9.70 -6.36,5.57 -4.33,1.76 -2.65,-0.29"/>
-        <lane id="n01_n00_1" index="1" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="-5.25,88.50 -5.25,13.74 -4.90,10.24 -3.80,6.62 -2.03,3.29 -0.52,1.45"/>
-        <lane id="n01_n00_2" index="2" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="-1.75,88.50 -1.75,13.91 -1.45,10.93 -0.55,7.97 0.90,5.24 2.19,3.67"/>
+    <edge id="n00_n01" from="n00.n01" to="n01" priority="2">
+        <lane id="n00_n01_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="8.00,14.44 8.00,88.50"/>
+        <lane id="n00_n01_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="5.25,14.44 5.25,88.50"/>
+        <lane id="n00_n01_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="1.75,14.44 1.75,88.50"/>
+    </edge>
+    <edge id="n00_n10" from="n00.n10" to="n10" priority="3">
+        <lane id="n00_n10_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="14.44,-8.00 92.00,-8.00"/>
+        <lane id="n00_n10_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="14.44,-5.25 92.00,-5.25"/>
+        <lane id="n00_n10_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="14.44,-1.75 92.00,-1.75"/>
+    </edge>
+    <edge id="n01_n00" from="n01" to="n00.n01" priority="2">
+        <lane id="n01_n00_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="-8.00,88.50 -8.00,14.44"/>
+        <lane id="n01_n00_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="-5.25,88.50 -5.25,14.44"/>
+        <lane id="n01_n00_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="-1.75,88.50 -1.75,14.44"/>
     </edge>
     <edge id="n01_n02" from="n01" to="n02" priority="2">
         <lane id="n01_n02_0" index="0" allow="pedestrian" speed="11.11" length="67.00" width="2.00" shape="8.00,131.50 8.00,198.50"/>
@@ -938,10 +1016,10 @@
         <lane id="n02_n01_1" index="1" disallow="pedestrian" speed="11.11" length="67.00" width="3.50" shape="-5.25,198.50 -5.25,131.50"/>
         <lane id="n02_n01_2" index="2" disallow="pedestrian" speed="11.11" length="67.00" width="3.50" shape="-1.75,198.50 -1.75,131.50"/>
     </edge>
-    <edge id="n02_n03" from="n02" to="n03" priority="2" shape="0.00,220.00 0.00,316.00 0.27,318.73 1.07,321.36 2.36,323.78 4.10,325.90">
-        <lane id="n02_n03_0" index="0" allow="pedestrian" speed="11.11" length="81.15" width="2.00" shape="8.00,241.50 8.00,315.61 8.15,317.16 8.50,318.29 9.05,319.32 9.72,320.14"/>
-        <lane id="n02_n03_1" index="1" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="5.25,241.50 5.25,315.74 5.44,317.70 5.94,319.34 6.75,320.85 7.60,321.88"/>
-        <lane id="n02_n03_2" index="2" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="1.75,241.50 1.75,315.91 1.99,318.39 2.69,320.69 3.82,322.80 4.89,324.10"/>
+    <edge id="n02_n03" from="n02" to="n03.n02" priority="2">
+        <lane id="n02_n03_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="8.00,241.50 8.00,315.56"/>
+        <lane id="n02_n03_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="5.25,241.50 5.25,315.56"/>
+        <lane id="n02_n03_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="1.75,241.50 1.75,315.56"/>
     </edge>
     <edge id="n02_n12" from="n02" to="n12" priority="3">
         <lane id="n02_n12_0" index="0" allow="pedestrian" speed="11.11" length="74.00" width="2.00" shape="18.00,208.50 92.00,208.50"/>
@@ -949,25 +1027,35 @@
         <lane id="n02_n12_2" index="2" disallow="pedestrian" speed="11.11" length="74.00" width="3.50" shape="18.00,214.75 92.00,214.75"/>
         <lane id="n02_n12_3" index="3" disallow="pedestrian" speed="11.11" length="74.00" width="3.50" shape="18.00,218.25 92.00,218.25"/>
     </edge>
-    <edge id="n03_n02" from="n03" to="n02" priority="2" shape="4.10,325.90 2.36,323.78 1.07,321.36 0.27,318.73 0.00,316.00 0.00,220.00">
-        <lane id="n03_n02_0" index="0" allow="pedestrian" speed="11.11" length="88.04" width="2.00" shape="-2.65,330.29 -4.33,328.24 -6.36,324.43 -7.61,320.30 -8.00,316.39 -8.00,241.50"/>
-        <lane id="n03_n02_1" index="1" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="-0.52,328.55 -2.03,326.71 -3.80,323.38 -4.90,319.76 -5.25,316.26 -5.25,241.50"/>
-        <lane id="n03_n02_2" index="2" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="2.19,326.33 0.90,324.76 -0.55,322.03 -1.45,319.07 -1.75,316.09 -1.75,241.50"/>
+    <edge id="n03.n02.n13" from="n03.n02" to="n03.n13" priority="2" shape="0.00,316.00 0.27,318.73 1.07,321.36 2.36,323.78 4.10,325.90 6.22,327.64 8.64,328.93 11.27,329.73 14.00,330.00">
+        <lane id="n03.n02.n13_0" index="0" allow="pedestrian" speed="6.20" length="14.18" width="2.00" shape="8.00,315.65 8.15,317.16 8.50,318.29 9.05,319.32 9.78,320.22 10.68,320.95 11.71,321.50 12.84,321.85 14.35,322.00"/>
+        <lane id="n03.n02.n13_1" index="1" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="5.27,315.93 5.44,317.70 5.94,319.34 6.75,320.85 7.83,322.17 9.15,323.25 10.66,324.06 12.30,324.56 14.07,324.73"/>
+        <lane id="n03.n02.n13_2" index="2" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="1.79,316.27 1.99,318.39 2.69,320.69 3.82,322.80 5.34,324.66 7.20,326.18 9.31,327.31 11.61,328.01 13.73,328.21"/>
     </edge>
-    <edge id="n03_n13" from="n03" to="n13" priority="3" shape="4.10,325.90 6.22,327.64 8.64,328.93 11.27,329.73 14.00,330.00 110.00,330.00">
-        <lane id="n03_n13_0" index="0" allow="pedestrian" speed="11.11" length="84.65" width="2.00" shape="9.86,320.28 10.68,320.95 11.71,321.50 12.84,321.85 14.39,322.00 92.00,322.00"/>
-        <lane id="n03_n13_1" index="1" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="8.12,322.40 9.15,323.25 10.66,324.06 12.30,324.56 14.26,324.75 92.00,324.75"/>
-        <lane id="n03_n13_2" index="2" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="5.90,325.11 7.20,326.18 9.31,327.31 11.61,328.01 14.09,328.25 92.00,328.25"/>
+    <edge id="n03.n13.n02" from="n03.n13" to="n03.n02" priority="3" shape="14.00,330.00 11.27,329.73 8.64,328.93 6.22,327.64 4.10,325.90 2.36,323.78 1.07,321.36 0.27,318.73 0.00,316.00">
+        <lane id="n03.n13.n02_0" index="0" allow="pedestrian" speed="6.20" length="27.96" width="2.00" shape="12.77,337.92 9.70,337.61 5.57,336.36 1.76,334.33 -1.58,331.58 -4.33,328.24 -6.36,324.43 -7.61,320.30 -7.92,317.23"/>
+        <lane id="n03.n13.n02_1" index="1" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="13.04,335.18 10.24,334.90 6.62,333.80 3.29,332.03 0.37,329.63 -2.03,326.71 -3.80,323.38 -4.90,319.76 -5.18,316.96"/>
+        <lane id="n03.n13.n02_2" index="2" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="13.39,331.70 10.93,331.45 7.97,330.55 5.24,329.10 2.86,327.14 0.90,324.76 -0.55,322.03 -1.45,319.07 -1.70,316.61"/>
+    </edge>
+    <edge id="n03_n02" from="n03.n02" to="n02" priority="2">
+        <lane id="n03_n02_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="-8.00,315.56 -8.00,241.50"/>
+        <lane id="n03_n02_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="-5.25,315.56 -5.25,241.50"/>
+        <lane id="n03_n02_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="-1.75,315.56 -1.75,241.50"/>
+    </edge>
+    <edge id="n03_n13" from="n03.n13" to="n13" priority="3">
+        <lane id="n03_n13_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="14.44,322.00 92.00,322.00"/>
+        <lane id="n03_n13_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="14.44,324.75 92.00,324.75"/>
+        <lane id="n03_n13_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="14.44,328.25 92.00,328.25"/>
     </edge>
     <edge id="n10_bs" from="n10" to="bs" priority="3">
         <lane id="n10_bs_0" index="0" allow="pedestrian" speed="11.11" length="24.50" width="2.00" shape="128.00,-8.00 152.50,-8.00"/>
         <lane id="n10_bs_1" index="1" disallow="pedestrian" speed="11.11" length="24.50" width="3.50" shape="128.00,-5.25 152.50,-5.25"/>
         <lane id="n10_bs_2" index="2" disallow="pedestrian" speed="11.11" length="24.50" width="3.50" shape="128.00,-1.75 152.50,-1.75"/>
     </edge>
-    <edge id="n10_n00" from="n10" to="n00" priority="3" shape="110.00,0.00 14.00,0.00 11.27,0.27 8.64,1.07 6.22,2.36 4.10,4.10">
-        <lane id="n10_n00_0" index="0" allow="pedestrian" speed="11.11" length="84.65" width="2.00" shape="92.00,8.00 14.39,8.00 12.84,8.15 11.71,8.50 10.68,9.05 9.86,9.72"/>
-        <lane id="n10_n00_1" index="1" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="92.00,5.25 14.26,5.25 12.30,5.44 10.66,5.94 9.15,6.75 8.12,7.60"/>
-        <lane id="n10_n00_2" index="2" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="92.00,1.75 14.09,1.75 11.61,1.99 9.31,2.69 7.20,3.82 5.90,4.89"/>
+    <edge id="n10_n00" from="n10" to="n00.n10" priority="3">
+        <lane id="n10_n00_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="92.00,8.00 14.44,8.00"/>
+        <lane id="n10_n00_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="92.00,5.25 14.44,5.25"/>
+        <lane id="n10_n00_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="92.00,1.75 14.44,1.75"/>
     </edge>
     <edge id="n10_n11" from="n10" to="n11" priority="2">
         <lane id="n10_n11_0" index="0" allow="pedestrian" speed="11.11" length="70.50" width="2.00" shape="118.00,18.00 118.00,88.50"/>
@@ -1018,10 +1106,10 @@
         <lane id="n12_n13_1" index="1" disallow="pedestrian" speed="11.11" length="70.50" width="3.50" shape="115.25,241.50 115.25,312.00"/>
         <lane id="n12_n13_2" index="2" disallow="pedestrian" speed="11.11" length="70.50" width="3.50" shape="111.75,241.50 111.75,312.00"/>
     </edge>
-    <edge id="n13_n03" from="n13" to="n03" priority="3" shape="110.00,330.00 14.00,330.00 11.27,329.73 8.64,328.93 6.22,327.64 4.10,325.90">
-        <lane id="n13_n03_0" index="0" allow="pedestrian" speed="11.11" length="91.54" width="2.00" shape="92.00,338.00 13.61,338.00 9.70,337.61 5.57,336.36 1.76,334.33 -0.29,332.65"/>
-        <lane id="n13_n03_1" index="1" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="92.00,335.25 13.74,335.25 10.24,334.90 6.62,333.80 3.29,332.03 1.45,330.52"/>
-        <lane id="n13_n03_2" index="2" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="92.00,331.75 13.91,331.75 10.93,331.45 7.97,330.55 5.24,329.10 3.67,327.81"/>
+    <edge id="n13_n03" from="n13" to="n03.n13" priority="3">
+        <lane id="n13_n03_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="92.00,338.00 14.44,338.00"/>
+        <lane id="n13_n03_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="92.00,335.25 14.44,335.25"/>
+        <lane id="n13_n03_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="92.00,331.75 14.44,331.75"/>
     </edge>
     <edge id="n13_n12" from="n13" to="n12" priority="2">
         <lane id="n13_n12_0" index="0" allow="pedestrian" speed="11.11" length="70.50" width="2.00" shape="102.00,312.00 102.00,241.50"/>
@@ -1043,10 +1131,10 @@
         <lane id="n20_n21_1" index="1" disallow="pedestrian" speed="11.11" length="70.50" width="3.50" shape="225.25,18.00 225.25,88.50"/>
         <lane id="n20_n21_2" index="2" disallow="pedestrian" speed="11.11" length="70.50" width="3.50" shape="221.75,18.00 221.75,88.50"/>
     </edge>
-    <edge id="n20_n30" from="n20" to="n30" priority="3" shape="220.00,0.00 316.00,0.00 318.73,0.27 321.36,1.07 323.78,2.36 325.90,4.10">
-        <lane id="n20_n30_0" index="0" allow="pedestrian" speed="11.11" length="91.54" width="2.00" shape="238.00,-8.00 316.39,-8.00 320.30,-7.61 324.43,-6.36 328.24,-4.33 330.29,-2.65"/>
-        <lane id="n20_n30_1" index="1" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="238.00,-5.25 316.26,-5.25 319.76,-4.90 323.38,-3.80 326.71,-2.03 328.55,-0.52"/>
-        <lane id="n20_n30_2" index="2" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="238.00,-1.75 316.09,-1.75 319.07,-1.45 322.03,-0.55 324.76,0.90 326.33,2.19"/>
+    <edge id="n20_n30" from="n20" to="n30.n20" priority="3">
+        <lane id="n20_n30_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="238.00,-8.00 315.56,-8.00"/>
+        <lane id="n20_n30_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="238.00,-5.25 315.56,-5.25"/>
+        <lane id="n20_n30_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="238.00,-1.75 315.56,-1.75"/>
     </edge>
     <edge id="n21_n11" from="n21" to="n11" priority="3">
         <lane id="n21_n11_0" index="0" allow="pedestrian" speed="11.11" length="74.00" width="2.00" shape="202.00,121.50 128.00,121.50"/>
@@ -1102,20 +1190,30 @@
         <lane id="n23_n22_1" index="1" disallow="pedestrian" speed="11.11" length="70.50" width="3.50" shape="214.75,312.00 214.75,241.50"/>
         <lane id="n23_n22_2" index="2" disallow="pedestrian" speed="11.11" length="70.50" width="3.50" shape="218.25,312.00 218.25,241.50"/>
     </edge>
-    <edge id="n23_n33" from="n23" to="n33" priority="3" shape="220.00,330.00 316.00,330.00 318.73,329.73 321.36,328.93 323.78,327.64 325.90,325.90">
-        <lane id="n23_n33_0" index="0" allow="pedestrian" speed="11.11" length="84.65" width="2.00" shape="238.00,322.00 315.61,322.00 317.16,321.85 318.29,321.50 319.32,320.95 320.14,320.28"/>
-        <lane id="n23_n33_1" index="1" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="238.00,324.75 315.74,324.75 317.70,324.56 319.34,324.06 320.85,323.25 321.88,322.40"/>
-        <lane id="n23_n33_2" index="2" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="238.00,328.25 315.91,328.25 318.39,328.01 320.69,327.31 322.80,326.18 324.10,325.11"/>
+    <edge id="n23_n33" from="n23" to="n33.n23" priority="3">
+        <lane id="n23_n33_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="238.00,322.00 315.56,322.00"/>
+        <lane id="n23_n33_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="238.00,324.75 315.56,324.75"/>
+        <lane id="n23_n33_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="238.00,328.25 315.56,328.25"/>
     </edge>
-    <edge id="n30_n20" from="n30" to="n20" priority="3" shape="325.90,4.10 323.78,2.36 321.36,1.07 318.73,0.27 316.00,0.00 220.00,0.00">
-        <lane id="n30_n20_0" index="0" allow="pedestrian" speed="11.11" length="84.65" width="2.00" shape="320.14,9.72 319.32,9.05 318.29,8.50 317.16,8.15 315.61,8.00 238.00,8.00"/>
-        <lane id="n30_n20_1" index="1" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="321.88,7.60 320.85,6.75 319.34,5.94 317.70,5.44 315.74,5.25 238.00,5.25"/>
-        <lane id="n30_n20_2" index="2" disallow="pedestrian" speed="11.11" length="84.65" width="3.50" shape="324.10,4.89 322.80,3.82 320.69,2.69 318.39,1.99 315.91,1.75 238.00,1.75"/>
+    <edge id="n30.n20.n31" from="n30.n20" to="n30.n31" priority="3" shape="316.00,0.00 318.73,0.27 321.36,1.07 323.78,2.36 325.90,4.10 327.64,6.22 328.93,8.64 329.73,11.27 330.00,14.00">
+        <lane id="n30.n20.n31_0" index="0" allow="pedestrian" speed="6.20" length="27.96" width="2.00" shape="317.23,-7.92 320.30,-7.61 324.43,-6.36 328.24,-4.33 331.58,-1.58 334.33,1.76 336.36,5.57 337.61,9.70 337.92,12.77"/>
+        <lane id="n30.n20.n31_1" index="1" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="316.96,-5.18 319.76,-4.90 323.38,-3.80 326.71,-2.03 329.63,0.37 332.03,3.29 333.80,6.62 334.90,10.24 335.18,13.04"/>
+        <lane id="n30.n20.n31_2" index="2" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="316.61,-1.70 319.07,-1.45 322.03,-0.55 324.76,0.90 327.14,2.86 329.10,5.24 330.55,7.97 331.45,10.93 331.70,13.39"/>
     </edge>
-    <edge id="n30_n31" from="n30" to="n31" priority="2" shape="325.90,4.10 327.64,6.22 328.93,8.64 329.73,11.27 330.00,14.00 330.00,110.00">
-        <lane id="n30_n31_0" index="0" allow="pedestrian" speed="11.11" length="88.04" width="2.00" shape="332.65,-0.29 334.33,1.76 336.36,5.57 337.61,9.70 338.00,13.61 338.00,88.50"/>
-        <lane id="n30_n31_1" index="1" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="330.52,1.45 332.03,3.29 333.80,6.62 334.90,10.24 335.25,13.74 335.25,88.50"/>
-        <lane id="n30_n31_2" index="2" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="327.81,3.67 329.10,5.24 330.55,7.97 331.45,10.93 331.75,13.91 331.75,88.50"/>
+    <edge id="n30.n31.n20" from="n30.n31" to="n30.n20" priority="2" shape="330.00,14.00 329.73,11.27 328.93,8.64 327.64,6.22 325.90,4.10 323.78,2.36 321.36,1.07 318.73,0.27 316.00,0.00">
+        <lane id="n30.n31.n20_0" index="0" allow="pedestrian" speed="6.20" length="14.18" width="2.00" shape="322.00,14.35 321.85,12.84 321.50,11.71 320.95,10.68 320.22,9.78 319.32,9.05 318.29,8.50 317.16,8.15 315.65,8.00"/>
+        <lane id="n30.n31.n20_1" index="1" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="324.73,14.07 324.56,12.30 324.06,10.66 323.25,9.15 322.17,7.83 320.85,6.75 319.34,5.94 317.70,5.44 315.93,5.27"/>
+        <lane id="n30.n31.n20_2" index="2" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="328.21,13.73 328.01,11.61 327.31,9.31 326.18,7.20 324.66,5.34 322.80,3.82 320.69,2.69 318.39,1.99 316.27,1.79"/>
+    </edge>
+    <edge id="n30_n20" from="n30.n20" to="n20" priority="3">
+        <lane id="n30_n20_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="315.56,8.00 238.00,8.00"/>
+        <lane id="n30_n20_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="315.56,5.25 238.00,5.25"/>
+        <lane id="n30_n20_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="315.56,1.75 238.00,1.75"/>
+    </edge>
+    <edge id="n30_n31" from="n30.n31" to="n31" priority="2">
+        <lane id="n30_n31_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="338.00,14.44 338.00,88.50"/>
+        <lane id="n30_n31_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="335.25,14.44 335.25,88.50"/>
+        <lane id="n30_n31_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="331.75,14.44 331.75,88.50"/>
     </edge>
     <edge id="n31_n21" from="n31" to="n21" priority="3">
         <lane id="n31_n21_0" index="0" allow="pedestrian" speed="11.11" length="74.00" width="2.00" shape="312.00,121.50 238.00,121.50"/>
@@ -1123,10 +1221,10 @@
         <lane id="n31_n21_2" index="2" disallow="pedestrian" speed="11.11" length="74.00" width="3.50" shape="312.00,115.25 238.00,115.25"/>
         <lane id="n31_n21_3" index="3" disallow="pedestrian" speed="11.11" length="74.00" width="3.50" shape="312.00,111.75 238.00,111.75"/>
     </edge>
-    <edge id="n31_n30" from="n31" to="n30" priority="2" shape="330.00,110.00 330.00,14.00 329.73,11.27 328.93,8.64 327.64,6.22 325.90,4.10">
-        <lane id="n31_n30_0" index="0" allow="pedestrian" speed="11.11" length="81.15" width="2.00" shape="322.00,88.50 322.00,14.39 321.85,12.84 321.50,11.71 320.95,10.68 320.28,9.86"/>
-        <lane id="n31_n30_1" index="1" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="324.75,88.50 324.75,14.26 324.56,12.30 324.06,10.66 323.25,9.15 322.40,8.12"/>
-        <lane id="n31_n30_2" index="2" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="328.25,88.50 328.25,14.09 328.01,11.61 327.31,9.31 326.18,7.20 325.11,5.90"/>
+    <edge id="n31_n30" from="n31" to="n30.n31" priority="2">
+        <lane id="n31_n30_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="322.00,88.50 322.00,14.44"/>
+        <lane id="n31_n30_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="324.75,88.50 324.75,14.44"/>
+        <lane id="n31_n30_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="328.25,88.50 328.25,14.44"/>
     </edge>
     <edge id="n31_n32" from="n31" to="n32" priority="2">
         <lane id="n31_n32_0" index="0" allow="pedestrian" speed="11.11" length="67.00" width="2.00" shape="338.00,131.50 338.00,198.50"/>
@@ -1144,20 +1242,30 @@
         <lane id="n32_n31_1" index="1" disallow="pedestrian" speed="11.11" length="67.00" width="3.50" shape="324.75,198.50 324.75,131.50"/>
         <lane id="n32_n31_2" index="2" disallow="pedestrian" speed="11.11" length="67.00" width="3.50" shape="328.25,198.50 328.25,131.50"/>
     </edge>
-    <edge id="n32_n33" from="n32" to="n33" priority="2" shape="330.00,220.00 330.00,316.00 329.73,318.73 328.93,321.36 327.64,323.78 325.90,325.90">
-        <lane id="n32_n33_0" index="0" allow="pedestrian" speed="11.11" length="88.04" width="2.00" shape="338.00,241.50 338.00,316.39 337.61,320.30 336.36,324.43 334.33,328.24 332.65,330.29"/>
-        <lane id="n32_n33_1" index="1" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="335.25,241.50 335.25,316.26 334.90,319.76 333.80,323.38 332.03,326.71 330.52,328.55"/>
-        <lane id="n32_n33_2" index="2" disallow="pedestrian" speed="11.11" length="88.04" width="3.50" shape="331.75,241.50 331.75,316.09 331.45,319.07 330.55,322.03 329.10,324.76 327.81,326.33"/>
+    <edge id="n32_n33" from="n32" to="n33.n32" priority="2">
+        <lane id="n32_n33_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="338.00,241.50 338.00,315.56"/>
+        <lane id="n32_n33_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="335.25,241.50 335.25,315.56"/>
+        <lane id="n32_n33_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="331.75,241.50 331.75,315.56"/>
     </edge>
-    <edge id="n33_n23" from="n33" to="n23" priority="3" shape="325.90,325.90 323.78,327.64 321.36,328.93 318.73,329.73 316.00,330.00 220.00,330.00">
-        <lane id="n33_n23_0" index="0" allow="pedestrian" speed="11.11" length="91.54" width="2.00" shape="330.29,332.65 328.24,334.33 324.43,336.36 320.30,337.61 316.39,338.00 238.00,338.00"/>
-        <lane id="n33_n23_1" index="1" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="328.55,330.52 326.71,332.03 323.38,333.80 319.76,334.90 316.26,335.25 238.00,335.25"/>
-        <lane id="n33_n23_2" index="2" disallow="pedestrian" speed="11.11" length="91.54" width="3.50" shape="326.33,327.81 324.76,329.10 322.03,330.55 319.07,331.45 316.09,331.75 238.00,331.75"/>
+    <edge id="n33.n23.n32" from="n33.n23" to="n33.n32" priority="3" shape="316.00,330.00 318.73,329.73 321.36,328.93 323.78,327.64 325.90,325.90 327.64,323.78 328.93,321.36 329.73,318.73 330.00,316.00">
+        <lane id="n33.n23.n32_0" index="0" allow="pedestrian" speed="6.20" length="14.18" width="2.00" shape="315.65,322.00 317.16,321.85 318.29,321.50 319.32,320.95 320.22,320.22 320.95,319.32 321.50,318.29 321.85,317.16 322.00,315.65"/>
+        <lane id="n33.n23.n32_1" index="1" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="315.93,324.73 317.70,324.56 319.34,324.06 320.85,323.25 322.17,322.17 323.25,320.85 324.06,319.34 324.56,317.70 324.73,315.93"/>
+        <lane id="n33.n23.n32_2" index="2" disallow="pedestrian" speed="6.20" length="14.18" width="3.50" shape="316.27,328.21 318.39,328.01 320.69,327.31 322.80,326.18 324.66,324.66 326.18,322.80 327.31,320.69 328.01,318.39 328.21,316.27"/>
     </edge>
-    <edge id="n33_n32" from="n33" to="n32" priority="2" shape="325.90,325.90 327.64,323.78 328.93,321.36 329.73,318.73 330.00,316.00 330.00,220.00">
-        <lane id="n33_n32_0" index="0" allow="pedestrian" speed="11.11" length="81.15" width="2.00" shape="320.28,320.14 320.95,319.32 321.50,318.29 321.85,317.16 322.00,315.61 322.00,241.50"/>
-        <lane id="n33_n32_1" index="1" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="322.40,321.88 323.25,320.85 324.06,319.34 324.56,317.70 324.75,315.74 324.75,241.50"/>
-        <lane id="n33_n32_2" index="2" disallow="pedestrian" speed="11.11" length="81.15" width="3.50" shape="325.11,324.10 326.18,322.80 327.31,320.69 328.01,318.39 328.25,315.91 328.25,241.50"/>
+    <edge id="n33.n32.n23" from="n33.n32" to="n33.n23" priority="2" shape="330.00,316.00 329.73,318.73 328.93,321.36 327.64,323.78 325.90,325.90 323.78,327.64 321.36,328.93 318.73,329.73 316.00,330.00">
+        <lane id="n33.n32.n23_0" index="0" allow="pedestrian" speed="6.20" length="27.96" width="2.00" shape="337.92,317.23 337.61,320.30 336.36,324.43 334.33,328.24 331.58,331.58 328.24,334.33 324.43,336.36 320.30,337.61 317.23,337.92"/>
+        <lane id="n33.n32.n23_1" index="1" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="335.18,316.96 334.90,319.76 333.80,323.38 332.03,326.71 329.63,329.63 326.71,332.03 323.38,333.80 319.76,334.90 316.96,335.18"/>
+        <lane id="n33.n32.n23_2" index="2" disallow="pedestrian" speed="6.20" length="27.96" width="3.50" shape="331.70,316.61 331.45,319.07 330.55,322.03 329.10,324.76 327.14,327.14 324.76,329.10 322.03,330.55 319.07,331.45 316.61,331.70"/>
+    </edge>
+    <edge id="n33_n23" from="n33.n23" to="n23" priority="3">
+        <lane id="n33_n23_0" index="0" allow="pedestrian" speed="11.11" length="77.56" width="2.00" shape="315.56,338.00 238.00,338.00"/>
+        <lane id="n33_n23_1" index="1" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="315.56,335.25 238.00,335.25"/>
+        <lane id="n33_n23_2" index="2" disallow="pedestrian" speed="11.11" length="77.56" width="3.50" shape="315.56,331.75 238.00,331.75"/>
+    </edge>
+    <edge id="n33_n32" from="n33.n32" to="n32" priority="2">
+        <lane id="n33_n32_0" index="0" allow="pedestrian" speed="11.11" length="74.06" width="2.00" shape="322.00,315.56 322.00,241.50"/>
+        <lane id="n33_n32_1" index="1" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="324.75,315.56 324.75,241.50"/>
+        <lane id="n33_n32_2" index="2" disallow="pedestrian" speed="11.11" length="74.06" width="3.50" shape="328.25,315.56 328.25,241.50"/>
     </edge>
 
     <tlLogic id="n11" type="static" programID="0" offset="0">
@@ -1230,7 +1338,14 @@
         <request index="9"  response="00001111100" foes="00001111110" cont="0"/>
         <request index="10" response="00011111000" foes="00011111001" cont="0"/>
     </junction>
-    <junction id="n00" type="priority" x="4.10" y="4.10" incLanes="n10_n00_0 n10_n00_1 n10_n00_2 n01_n00_0 n01_n00_1 n01_n00_2 :n00_w1_0" intLanes=":n00_0_0 :n00_0_1 :n00_2_0 :n00_2_1 :n00_c0_0" shape="10.49,10.49 -0.92,-3.42 -1.93,-2.58 -2.26,-2.26 -2.58,-1.93 -2.94,-1.51 -3.42,-0.92" radius="9.00">
+    <junction id="n00.n01" type="priority" x="0.00" y="14.00" incLanes="n01_n00_0 n01_n00_1 n01_n00_2 n00.n10.n01_0 n00.n10.n01_1 n00.n10.n01_2 :n00.n01_w1_0" intLanes=":n00.n01_0_0 :n00.n01_0_1 :n00.n01_2_0 :n00.n01_2_1 :n00.n01_c0_0" shape="-9.00,14.44 9.00,14.44 -8.91,12.67 -8.97,13.33 -8.99,13.56 -9.00,13.79 -9.00,14.07" radius="9.00">
+        <request index="0" response="00000" foes="10000" cont="0"/>
+        <request index="1" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00000" foes="10000" cont="0"/>
+        <request index="4" response="01111" foes="01111" cont="0"/>
+    </junction>
+    <junction id="n00.n10" type="priority" x="14.00" y="0.00" incLanes="n10_n00_0 n10_n00_1 n10_n00_2 n00.n01.n10_0 n00.n01.n10_1 n00.n01.n10_2 :n00.n10_w1_0" intLanes=":n00.n10_0_0 :n00.n10_0_1 :n00.n10_2_0 :n00.n10_2_1 :n00.n10_c0_0" shape="14.44,9.00 14.44,-9.00 13.79,-9.00 13.56,-8.99 13.33,-8.97 13.05,-8.95 12.67,-8.91" radius="9.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="00000" foes="10000" cont="0"/>
@@ -1269,7 +1384,14 @@
         <request index="12" response="00000001110000" foes="00000111111100" cont="0"/>
         <request index="13" response="00011110000011" foes="00011111000011" cont="0"/>
     </junction>
-    <junction id="n03" type="priority" x="4.10" y="325.90" incLanes="n13_n03_0 n13_n03_1 n13_n03_2 n02_n03_0 n02_n03_1 n02_n03_2 :n03_w1_0" intLanes=":n03_0_0 :n03_0_1 :n03_2_0 :n03_2_1 :n03_c0_0" shape="-0.92,333.42 10.49,319.51 -3.42,330.92 -2.58,331.93 -2.26,332.26 -1.93,332.58 -1.51,332.94" radius="9.00">
+    <junction id="n03.n02" type="priority" x="0.00" y="316.00" incLanes="n03.n13.n02_0 n03.n13.n02_1 n03.n13.n02_2 n02_n03_0 n02_n03_1 n02_n03_2 :n03.n02_w1_0" intLanes=":n03.n02_0_0 :n03.n02_0_1 :n03.n02_2_0 :n03.n02_2_1 :n03.n02_c0_0" shape="-8.91,317.33 9.00,315.56 -9.00,315.56 -9.00,316.21 -8.99,316.44 -8.97,316.67 -8.95,316.95" radius="9.00">
+        <request index="0" response="00000" foes="10000" cont="0"/>
+        <request index="1" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00000" foes="10000" cont="0"/>
+        <request index="4" response="01111" foes="01111" cont="0"/>
+    </junction>
+    <junction id="n03.n13" type="priority" x="14.00" y="330.00" incLanes="n13_n03_0 n13_n03_1 n13_n03_2 n03.n02.n13_0 n03.n02.n13_1 n03.n02.n13_2 :n03.n13_w1_0" intLanes=":n03.n13_0_0 :n03.n13_0_1 :n03.n13_2_0 :n03.n13_2_1 :n03.n13_c0_0" shape="14.44,339.00 14.44,321.00 12.67,338.91 13.33,338.97 13.56,338.99 13.79,339.00 14.07,339.00" radius="9.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="00000" foes="10000" cont="0"/>
@@ -1424,7 +1546,14 @@
         <request index="9"  response="00000011000" foes="00000111100" cont="0"/>
         <request index="10" response="00011100011" foes="00011110011" cont="0"/>
     </junction>
-    <junction id="n30" type="priority" x="325.90" y="4.10" incLanes="n31_n30_0 n31_n30_1 n31_n30_2 n20_n30_0 n20_n30_1 n20_n30_2 :n30_w1_0" intLanes=":n30_0_0 :n30_0_1 :n30_2_0 :n30_2_1 :n30_c0_0" shape="319.51,10.49 333.42,-0.92 332.58,-1.93 332.26,-2.26 331.93,-2.58 331.51,-2.94 330.92,-3.42" radius="9.00">
+    <junction id="n30.n20" type="priority" x="316.00" y="0.00" incLanes="n30.n31.n20_0 n30.n31.n20_1 n30.n31.n20_2 n20_n30_0 n20_n30_1 n20_n30_2 :n30.n20_w1_0" intLanes=":n30.n20_0_0 :n30.n20_0_1 :n30.n20_2_0 :n30.n20_2_1 :n30.n20_c0_0" shape="315.56,9.00 317.33,-8.91 316.67,-8.97 316.44,-8.99 316.21,-9.00 315.93,-9.00 315.56,-9.00" radius="9.00">
+        <request index="0" response="00000" foes="10000" cont="0"/>
+        <request index="1" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00000" foes="10000" cont="0"/>
+        <request index="4" response="01111" foes="01111" cont="0"/>
+    </junction>
+    <junction id="n30.n31" type="priority" x="330.00" y="14.00" incLanes="n31_n30_0 n31_n30_1 n31_n30_2 n30.n20.n31_0 n30.n20.n31_1 n30.n20.n31_2 :n30.n31_w1_0" intLanes=":n30.n31_0_0 :n30.n31_0_1 :n30.n31_2_0 :n30.n31_2_1 :n30.n31_c0_0" shape="321.00,14.44 339.00,14.44 339.00,13.79 338.99,13.56 338.97,13.33 338.95,13.05 338.91,12.67" radius="9.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="00000" foes="10000" cont="0"/>
@@ -1463,7 +1592,14 @@
         <request index="12" response="00000011111100" foes="00001111111100" cont="0"/>
         <request index="13" response="00011100000000" foes="00011111000011" cont="0"/>
     </junction>
-    <junction id="n33" type="priority" x="325.90" y="325.90" incLanes="n32_n33_0 n32_n33_1 n32_n33_2 n23_n33_0 n23_n33_1 n23_n33_2 :n33_w1_0" intLanes=":n33_0_0 :n33_0_1 :n33_2_0 :n33_2_1 :n33_c0_0" shape="333.42,330.92 319.51,319.51 330.92,333.42 331.93,332.58 332.26,332.26 332.58,331.93 332.94,331.51" radius="9.00">
+    <junction id="n33.n23" type="priority" x="316.00" y="330.00" incLanes="n33.n32.n23_0 n33.n32.n23_1 n33.n32.n23_2 n23_n33_0 n23_n33_1 n23_n33_2 :n33.n23_w1_0" intLanes=":n33.n23_0_0 :n33.n23_0_1 :n33.n23_2_0 :n33.n23_2_1 :n33.n23_c0_0" shape="317.33,338.91 315.56,321.00 315.56,339.00 316.21,339.00 316.44,338.99 316.67,338.97 316.95,338.95" radius="9.00">
+        <request index="0" response="00000" foes="10000" cont="0"/>
+        <request index="1" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00000" foes="10000" cont="0"/>
+        <request index="4" response="01111" foes="01111" cont="0"/>
+    </junction>
+    <junction id="n33.n32" type="priority" x="330.00" y="316.00" incLanes="n32_n33_0 n32_n33_1 n32_n33_2 n33.n23.n32_0 n33.n23.n32_1 n33.n23.n32_2 :n33.n32_w1_0" intLanes=":n33.n32_0_0 :n33.n32_0_1 :n33.n32_2_0 :n33.n32_2_1 :n33.n32_c0_0" shape="339.00,315.56 321.00,315.56 338.91,317.33 338.97,316.67 338.99,316.44 339.00,316.21 339.00,315.93" radius="9.00">
         <request index="0" response="00000" foes="10000" cont="0"/>
         <request index="1" response="00000" foes="10000" cont="0"/>
         <request index="2" response="00000" foes="10000" cont="0"/>
@@ -1545,6 +1681,10 @@
     <connection from="bs_n20" to="n20_n30" fromLane="1" toLane="1" via=":n20_5_0" dir="s" state="M"/>
     <connection from="bs_n20" to="n20_n30" fromLane="2" toLane="2" via=":n20_5_1" dir="s" state="M"/>
     <connection from="bs_n20" to="n20_n21" fromLane="2" toLane="2" via=":n20_7_0" dir="l" state="m"/>
+    <connection from="n00.n01.n10" to="n00_n10" fromLane="1" toLane="1" via=":n00.n10_2_0" dir="s" state="M"/>
+    <connection from="n00.n01.n10" to="n00_n10" fromLane="2" toLane="2" via=":n00.n10_2_1" dir="s" state="M"/>
+    <connection from="n00.n10.n01" to="n00_n01" fromLane="1" toLane="1" via=":n00.n01_2_0" dir="s" state="M"/>
+    <connection from="n00.n10.n01" to="n00_n01" fromLane="2" toLane="2" via=":n00.n01_2_1" dir="s" state="M"/>
     <connection from="n00_n01" to="n01_n11" fromLane="1" toLane="1" via=":n01_7_0" dir="r" state="m"/>
     <connection from="n00_n01" to="n01_n11" fromLane="2" toLane="2" via=":n01_7_1" dir="r" state="m"/>
     <connection from="n00_n01" to="n01_n02" fromLane="2" toLane="1" via=":n01_9_0" dir="s" state="m"/>
@@ -1552,8 +1692,8 @@
     <connection from="n00_n10" to="n10_bs" fromLane="1" toLane="1" via=":n10_5_0" dir="s" state="M"/>
     <connection from="n00_n10" to="n10_bs" fromLane="2" toLane="2" via=":n10_5_1" dir="s" state="M"/>
     <connection from="n00_n10" to="n10_n11" fromLane="2" toLane="2" via=":n10_7_0" dir="l" state="m"/>
-    <connection from="n01_n00" to="n00_n10" fromLane="1" toLane="1" via=":n00_2_0" dir="s" state="M"/>
-    <connection from="n01_n00" to="n00_n10" fromLane="2" toLane="2" via=":n00_2_1" dir="s" state="M"/>
+    <connection from="n01_n00" to="n00.n01.n10" fromLane="1" toLane="1" via=":n00.n01_0_0" dir="s" state="M"/>
+    <connection from="n01_n00" to="n00.n01.n10" fromLane="2" toLane="2" via=":n00.n01_0_1" dir="s" state="M"/>
     <connection from="n01_n02" to="n02_n12" fromLane="1" toLane="1" via=":n02_7_0" dir="r" state="m"/>
     <connection from="n01_n02" to="n02_n12" fromLane="2" toLane="2" via=":n02_7_1" dir="r" state="m"/>
     <connection from="n01_n02" to="n02_n03" fromLane="2" toLane="1" via=":n02_9_0" dir="s" state="m"/>
@@ -1567,13 +1707,17 @@
     <connection from="n02_n01" to="n01_n00" fromLane="2" toLane="2" via=":n01_0_1" dir="s" state="m"/>
     <connection from="n02_n01" to="n01_n11" fromLane="2" toLane="2" via=":n01_2_0" dir="l" state="m"/>
     <connection from="n02_n01" to="n01_n11" fromLane="2" toLane="3" via=":n01_2_1" dir="l" state="m"/>
-    <connection from="n02_n03" to="n03_n13" fromLane="1" toLane="1" via=":n03_2_0" dir="s" state="M"/>
-    <connection from="n02_n03" to="n03_n13" fromLane="2" toLane="2" via=":n03_2_1" dir="s" state="M"/>
+    <connection from="n02_n03" to="n03.n02.n13" fromLane="1" toLane="1" via=":n03.n02_2_0" dir="s" state="M"/>
+    <connection from="n02_n03" to="n03.n02.n13" fromLane="2" toLane="2" via=":n03.n02_2_1" dir="s" state="M"/>
     <connection from="n02_n12" to="n12_n11" fromLane="1" toLane="1" via=":n12_13_0" tl="n12" linkIndex="13" dir="r" state="o"/>
     <connection from="n02_n12" to="n12_bn" fromLane="1" toLane="1" via=":n12_14_0" tl="n12" linkIndex="14" dir="s" state="o"/>
     <connection from="n02_n12" to="n12_bn" fromLane="2" toLane="2" via=":n12_14_1" tl="n12" linkIndex="15" dir="s" state="o"/>
     <connection from="n02_n12" to="n12_bn" fromLane="3" toLane="3" via=":n12_14_2" tl="n12" linkIndex="16" dir="s" state="o"/>
     <connection from="n02_n12" to="n12_n13" fromLane="3" toLane="2" via=":n12_17_0" tl="n12" linkIndex="17" dir="l" state="o"/>
+    <connection from="n03.n02.n13" to="n03_n13" fromLane="1" toLane="1" via=":n03.n13_2_0" dir="s" state="M"/>
+    <connection from="n03.n02.n13" to="n03_n13" fromLane="2" toLane="2" via=":n03.n13_2_1" dir="s" state="M"/>
+    <connection from="n03.n13.n02" to="n03_n02" fromLane="1" toLane="1" via=":n03.n02_0_0" dir="s" state="M"/>
+    <connection from="n03.n13.n02" to="n03_n02" fromLane="2" toLane="2" via=":n03.n02_0_1" dir="s" state="M"/>
     <connection from="n03_n02" to="n02_n01" fromLane="1" toLane="1" via=":n02_0_0" dir="s" state="m"/>
     <connection from="n03_n02" to="n02_n01" fromLane="2" toLane="2" via=":n02_0_1" dir="s" state="m"/>
     <connection from="n03_n02" to="n02_n12" fromLane="2" toLane="2" via=":n02_2_0" dir="l" state="m"/>
@@ -1584,8 +1728,8 @@
     <connection from="n10_bs" to="bs_n20" fromLane="1" toLane="1" via=":bs_5_0" dir="s" state="M"/>
     <connection from="n10_bs" to="bs_n20" fromLane="2" toLane="2" via=":bs_5_1" dir="s" state="M"/>
     <connection from="n10_bs" to="bs_bn" fromLane="2" toLane="0" via=":bs_7_0" dir="l" state="m"/>
-    <connection from="n10_n00" to="n00_n01" fromLane="1" toLane="1" via=":n00_0_0" dir="s" state="M"/>
-    <connection from="n10_n00" to="n00_n01" fromLane="2" toLane="2" via=":n00_0_1" dir="s" state="M"/>
+    <connection from="n10_n00" to="n00.n10.n01" fromLane="1" toLane="1" via=":n00.n10_0_0" dir="s" state="M"/>
+    <connection from="n10_n00" to="n00.n10.n01" fromLane="2" toLane="2" via=":n00.n10_0_1" dir="s" state="M"/>
     <connection from="n10_n11" to="n11_n21" fromLane="1" toLane="1" via=":n11_9_0" tl="n11" linkIndex="9" dir="r" state="o"/>
     <connection from="n10_n11" to="n11_n12" fromLane="1" toLane="1" via=":n11_10_0" tl="n11" linkIndex="10" dir="s" state="o"/>
     <connection from="n10_n11" to="n11_n12" fromLane="2" toLane="2" via=":n11_10_1" tl="n11" linkIndex="11" dir="s" state="o"/>
@@ -1617,8 +1761,8 @@
     <connection from="n12_n11" to="n11_n21" fromLane="2" toLane="3" via=":n11_3_0" tl="n11" linkIndex="3" dir="l" state="o"/>
     <connection from="n12_n13" to="n13_n23" fromLane="1" toLane="1" via=":n13_3_0" dir="r" state="m"/>
     <connection from="n12_n13" to="n13_n03" fromLane="2" toLane="2" via=":n13_4_0" dir="l" state="m"/>
-    <connection from="n13_n03" to="n03_n02" fromLane="1" toLane="1" via=":n03_0_0" dir="s" state="M"/>
-    <connection from="n13_n03" to="n03_n02" fromLane="2" toLane="2" via=":n03_0_1" dir="s" state="M"/>
+    <connection from="n13_n03" to="n03.n13.n02" fromLane="1" toLane="1" via=":n03.n13_0_0" dir="s" state="M"/>
+    <connection from="n13_n03" to="n03.n13.n02" fromLane="2" toLane="2" via=":n03.n13_0_1" dir="s" state="M"/>
     <connection from="n13_n12" to="n12_n02" fromLane="1" toLane="1" via=":n12_0_0" tl="n12" linkIndex="0" dir="r" state="o"/>
     <connection from="n13_n12" to="n12_n11" fromLane="1" toLane="1" via=":n12_1_0" tl="n12" linkIndex="1" dir="s" state="o"/>
     <connection from="n13_n12" to="n12_n11" fromLane="2" toLane="2" via=":n12_1_1" tl="n12" linkIndex="2" dir="s" state="o"/>
@@ -1633,8 +1777,8 @@
     <connection from="n20_n21" to="n21_n22" fromLane="1" toLane="1" via=":n21_10_0" tl="n21" linkIndex="10" dir="s" state="o"/>
     <connection from="n20_n21" to="n21_n22" fromLane="2" toLane="2" via=":n21_10_1" tl="n21" linkIndex="11" dir="s" state="o"/>
     <connection from="n20_n21" to="n21_n11" fromLane="2" toLane="3" via=":n21_12_0" tl="n21" linkIndex="12" dir="l" state="o"/>
-    <connection from="n20_n30" to="n30_n31" fromLane="1" toLane="1" via=":n30_2_0" dir="s" state="M"/>
-    <connection from="n20_n30" to="n30_n31" fromLane="2" toLane="2" via=":n30_2_1" dir="s" state="M"/>
+    <connection from="n20_n30" to="n30.n20.n31" fromLane="1" toLane="1" via=":n30.n20_2_0" dir="s" state="M"/>
+    <connection from="n20_n30" to="n30.n20.n31" fromLane="2" toLane="2" via=":n30.n20_2_1" dir="s" state="M"/>
     <connection from="n21_n11" to="n11_n12" fromLane="1" toLane="1" via=":n11_4_0" tl="n11" linkIndex="4" dir="r" state="o"/>
     <connection from="n21_n11" to="n11_n01" fromLane="1" toLane="1" via=":n11_5_0" tl="n11" linkIndex="5" dir="s" state="o"/>
     <connection from="n21_n11" to="n11_n01" fromLane="2" toLane="2" via=":n11_5_1" tl="n11" linkIndex="6" dir="s" state="o"/>
@@ -1669,8 +1813,12 @@
     <connection from="n23_n22" to="n22_n21" fromLane="1" toLane="1" via=":n22_1_0" tl="n22" linkIndex="1" dir="s" state="o"/>
     <connection from="n23_n22" to="n22_n21" fromLane="2" toLane="2" via=":n22_1_1" tl="n22" linkIndex="2" dir="s" state="o"/>
     <connection from="n23_n22" to="n22_n32" fromLane="2" toLane="3" via=":n22_3_0" tl="n22" linkIndex="3" dir="l" state="o"/>
-    <connection from="n23_n33" to="n33_n32" fromLane="1" toLane="1" via=":n33_2_0" dir="s" state="M"/>
-    <connection from="n23_n33" to="n33_n32" fromLane="2" toLane="2" via=":n33_2_1" dir="s" state="M"/>
+    <connection from="n23_n33" to="n33.n23.n32" fromLane="1" toLane="1" via=":n33.n23_2_0" dir="s" state="M"/>
+    <connection from="n23_n33" to="n33.n23.n32" fromLane="2" toLane="2" via=":n33.n23_2_1" dir="s" state="M"/>
+    <connection from="n30.n20.n31" to="n30_n31" fromLane="1" toLane="1" via=":n30.n31_2_0" dir="s" state="M"/>
+    <connection from="n30.n20.n31" to="n30_n31" fromLane="2" toLane="2" via=":n30.n31_2_1" dir="s" state="M"/>
+    <connection from="n30.n31.n20" to="n30_n20" fromLane="1" toLane="1" via=":n30.n20_0_0" dir="s" state="M"/>
+    <connection from="n30.n31.n20" to="n30_n20" fromLane="2" toLane="2" via=":n30.n20_0_1" dir="s" state="M"/>
     <connection from="n30_n20" to="n20_n21" fromLane="1" toLane="1" via=":n20_2_0" dir="r" state="m"/>
     <connection from="n30_n20" to="n20_bs" fromLane="1" toLane="1" via=":n20_3_0" dir="s" state="M"/>
     <connection from="n30_n20" to="n20_bs" fromLane="2" toLane="2" via=":n20_3_1" dir="s" state="M"/>
@@ -1683,8 +1831,8 @@
     <connection from="n31_n21" to="n21_n11" fromLane="2" toLane="2" via=":n21_5_1" tl="n21" linkIndex="6" dir="s" state="o"/>
     <connection from="n31_n21" to="n21_n11" fromLane="3" toLane="3" via=":n21_5_2" tl="n21" linkIndex="7" dir="s" state="o"/>
     <connection from="n31_n21" to="n21_n20" fromLane="3" toLane="2" via=":n21_8_0" tl="n21" linkIndex="8" dir="l" state="o"/>
-    <connection from="n31_n30" to="n30_n20" fromLane="1" toLane="1" via=":n30_0_0" dir="s" state="M"/>
-    <connection from="n31_n30" to="n30_n20" fromLane="2" toLane="2" via=":n30_0_1" dir="s" state="M"/>
+    <connection from="n31_n30" to="n30.n31.n20" fromLane="1" toLane="1" via=":n30.n31_0_0" dir="s" state="M"/>
+    <connection from="n31_n30" to="n30.n31.n20" fromLane="2" toLane="2" via=":n30.n31_0_1" dir="s" state="M"/>
     <connection from="n31_n32" to="n32_n33" fromLane="1" toLane="1" via=":n32_4_0" dir="s" state="m"/>
     <connection from="n31_n32" to="n32_n33" fromLane="2" toLane="2" via=":n32_4_1" dir="s" state="m"/>
     <connection from="n31_n32" to="n32_n22" fromLane="2" toLane="2" via=":n32_6_0" dir="l" state="m"/>
@@ -1698,8 +1846,12 @@
     <connection from="n32_n31" to="n31_n21" fromLane="2" toLane="2" via=":n31_0_1" dir="r" state="m"/>
     <connection from="n32_n31" to="n31_n30" fromLane="2" toLane="1" via=":n31_2_0" dir="s" state="m"/>
     <connection from="n32_n31" to="n31_n30" fromLane="2" toLane="2" via=":n31_2_1" dir="s" state="m"/>
-    <connection from="n32_n33" to="n33_n23" fromLane="1" toLane="1" via=":n33_0_0" dir="s" state="M"/>
-    <connection from="n32_n33" to="n33_n23" fromLane="2" toLane="2" via=":n33_0_1" dir="s" state="M"/>
+    <connection from="n32_n33" to="n33.n32.n23" fromLane="1" toLane="1" via=":n33.n32_0_0" dir="s" state="M"/>
+    <connection from="n32_n33" to="n33.n32.n23" fromLane="2" toLane="2" via=":n33.n32_0_1" dir="s" state="M"/>
+    <connection from="n33.n23.n32" to="n33_n32" fromLane="1" toLane="1" via=":n33.n32_2_0" dir="s" state="M"/>
+    <connection from="n33.n23.n32" to="n33_n32" fromLane="2" toLane="2" via=":n33.n32_2_1" dir="s" state="M"/>
+    <connection from="n33.n32.n23" to="n33_n23" fromLane="1" toLane="1" via=":n33.n23_0_0" dir="s" state="M"/>
+    <connection from="n33.n32.n23" to="n33_n23" fromLane="2" toLane="2" via=":n33.n23_0_1" dir="s" state="M"/>
     <connection from="n33_n23" to="n23_n13" fromLane="1" toLane="1" via=":n23_0_0" dir="s" state="M"/>
     <connection from="n33_n23" to="n23_n13" fromLane="2" toLane="2" via=":n23_0_1" dir="s" state="M"/>
     <connection from="n33_n23" to="n23_n22" fromLane="2" toLane="2" via=":n23_2_0" dir="l" state="m"/>
@@ -1731,10 +1883,14 @@
     <connection from=":bs_5" to="bs_n20" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":bs_7" to="bs_bn" fromLane="0" toLane="0" via=":bs_9_0" dir="l" state="m"/>
     <connection from=":bs_9" to="bs_bn" fromLane="0" toLane="0" dir="l" state="m"/>
-    <connection from=":n00_0" to="n00_n01" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n00_0" to="n00_n01" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":n00_2" to="n00_n10" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n00_2" to="n00_n10" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n00.n01_0" to="n00.n01.n10" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n00.n01_0" to="n00.n01.n10" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n00.n01_2" to="n00_n01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n00.n01_2" to="n00_n01" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n00.n10_0" to="n00.n10.n01" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n00.n10_0" to="n00.n10.n01" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n00.n10_2" to="n00_n10" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n00.n10_2" to="n00_n10" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":n01_0" to="n01_n00" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n01_0" to="n01_n00" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":n01_2" to="n01_n11" fromLane="0" toLane="2" dir="l" state="M"/>
@@ -1761,10 +1917,14 @@
     <connection from=":n02_7" to="n02_n12" fromLane="1" toLane="2" dir="r" state="M"/>
     <connection from=":n02_9" to="n02_n03" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n02_9" to="n02_n03" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":n03_0" to="n03_n02" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n03_0" to="n03_n02" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":n03_2" to="n03_n13" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n03_2" to="n03_n13" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n03.n02_0" to="n03_n02" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n03.n02_0" to="n03_n02" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n03.n02_2" to="n03.n02.n13" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n03.n02_2" to="n03.n02.n13" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n03.n13_0" to="n03.n13.n02" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n03.n13_0" to="n03.n13.n02" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n03.n13_2" to="n03_n13" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n03.n13_2" to="n03_n13" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":n10_0" to="n10_n00" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":n10_1" to="n10_bs" fromLane="0" toLane="2" dir="l" state="M"/>
     <connection from=":n10_2" to="n10_n11" fromLane="0" toLane="1" via=":n10_8_0" dir="r" state="m"/>
@@ -1909,10 +2069,14 @@
     <connection from=":n23_9" to="n23_n22" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":n23_6" to="n23_n33" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":n23_6" to="n23_n33" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":n30_0" to="n30_n20" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n30_0" to="n30_n20" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":n30_2" to="n30_n31" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n30_2" to="n30_n31" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n30.n20_0" to="n30_n20" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n30.n20_0" to="n30_n20" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n30.n20_2" to="n30.n20.n31" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n30.n20_2" to="n30.n20.n31" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n30.n31_0" to="n30.n31.n20" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n30.n31_0" to="n30.n31.n20" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n30.n31_2" to="n30_n31" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n30.n31_2" to="n30_n31" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":n31_0" to="n31_n21" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":n31_0" to="n31_n21" fromLane="1" toLane="2" dir="r" state="M"/>
     <connection from=":n31_2" to="n31_n30" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1939,10 +2103,14 @@
     <connection from=":n32_8" to="n32_n31" fromLane="1" toLane="2" via=":n32_11_1" dir="r" state="m"/>
     <connection from=":n32_11" to="n32_n31" fromLane="1" toLane="2" dir="r" state="m"/>
     <connection from=":n32_10" to="n32_n33" fromLane="0" toLane="2" dir="l" state="M"/>
-    <connection from=":n33_0" to="n33_n23" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n33_0" to="n33_n23" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":n33_2" to="n33_n32" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":n33_2" to="n33_n32" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n33.n23_0" to="n33_n23" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n33.n23_0" to="n33_n23" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n33.n23_2" to="n33.n23.n32" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n33.n23_2" to="n33.n23.n32" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n33.n32_0" to="n33.n32.n23" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n33.n32_0" to="n33.n32.n23" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":n33.n32_2" to="n33_n32" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":n33.n32_2" to="n33_n32" fromLane="1" toLane="2" dir="s" state="M"/>
 
     <connection from=":bn_c0" to=":bn_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":bn_c1" to=":bn_w1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1964,12 +2132,18 @@
     <connection from="n10_bs" to=":bs_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":bs_w2" to=":bs_c2" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":bs_w2" to="bs_n10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n00_c0" to=":n00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n00_w0" to="n00_n01" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n10_n00" to=":n00_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n00_w1" to=":n00_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":n00_w1" to="n00_n10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n01_n00" to=":n00_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n00.n01_c0" to=":n00.n01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n00.n01_w0" to="n00.n01.n10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n01_n00" to=":n00.n01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n00.n01_w1" to=":n00.n01_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n00.n01_w1" to="n00_n01" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n00.n10.n01" to=":n00.n01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n00.n10_c0" to=":n00.n10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n00.n10_w0" to="n00.n10.n01" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n10_n00" to=":n00.n10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n00.n10_w1" to=":n00.n10_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n00.n10_w1" to="n00_n10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n00.n01.n10" to=":n00.n10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_c0" to=":n01_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_c1" to=":n01_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n01_c2" to=":n01_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1994,12 +2168,18 @@
     <connection from=":n02_w2" to=":n02_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":n02_w2" to="n02_n12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n01_n02" to=":n02_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n03_c0" to=":n03_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n03_w0" to="n03_n02" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n13_n03" to=":n03_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n03_w1" to=":n03_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":n03_w1" to="n03_n13" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n02_n03" to=":n03_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n03.n02_c0" to=":n03.n02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n03.n02_w0" to="n03_n02" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n03.n13.n02" to=":n03.n02_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n03.n02_w1" to=":n03.n02_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n03.n02_w1" to="n03.n02.n13" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n02_n03" to=":n03.n02_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n03.n13_c0" to=":n03.n13_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n03.n13_w0" to="n03.n13.n02" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n13_n03" to=":n03.n13_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n03.n13_w1" to=":n03.n13_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n03.n13_w1" to="n03_n13" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n03.n02.n13" to=":n03.n13_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_c0" to=":n10_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_c1" to=":n10_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n10_c2" to=":n10_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -2112,12 +2292,18 @@
     <connection from=":n23_w2" to=":n23_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":n23_w2" to="n23_n22" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n13_n23" to=":n23_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n30_c0" to=":n30_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n30_w0" to="n30_n20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n31_n30" to=":n30_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n30_w1" to=":n30_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":n30_w1" to="n30_n31" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n20_n30" to=":n30_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n30.n20_c0" to=":n30.n20_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n30.n20_w0" to="n30_n20" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n30.n31.n20" to=":n30.n20_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n30.n20_w1" to=":n30.n20_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n30.n20_w1" to="n30.n20.n31" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n20_n30" to=":n30.n20_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n30.n31_c0" to=":n30.n31_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n30.n31_w0" to="n30.n31.n20" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n31_n30" to=":n30.n31_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n30.n31_w1" to=":n30.n31_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n30.n31_w1" to="n30_n31" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n30.n20.n31" to=":n30.n31_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n31_c0" to=":n31_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n31_c1" to=":n31_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n31_c2" to=":n31_w2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -2142,10 +2328,16 @@
     <connection from=":n32_w2" to=":n32_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":n32_w2" to="n32_n31" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="n22_n32" to=":n32_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n33_c0" to=":n33_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n33_w0" to="n33_n23" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n32_n33" to=":n33_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n33_w1" to=":n33_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":n33_w1" to="n33_n32" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="n23_n33" to=":n33_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n33.n23_c0" to=":n33.n23_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n33.n23_w0" to="n33_n23" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n33.n32.n23" to=":n33.n23_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n33.n23_w1" to=":n33.n23_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n33.n23_w1" to="n33.n23.n32" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n23_n33" to=":n33.n23_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n33.n32_c0" to=":n33.n32_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n33.n32_w0" to="n33.n32.n23" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n32_n33" to=":n33.n32_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n33.n32_w1" to=":n33.n32_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":n33.n32_w1" to="n33_n32" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="n33.n23.n32" to=":n33.n32_w1" fromLane="0" toLane="0" dir="s" state="M"/>
 </net>
