@@ -9,11 +9,19 @@ to play it, then lapses. Actors are taken over, never inserted in view:
 - **step-out**: a walker on the kerb ``ahead_m`` ahead of the ego, at least ``MIDBLOCK_M``
   from either end of its sidewalk (the ego not in a junction), steps off mid-block and
   crosses to the far sidewalk at ``STEP_OUT_SPEED`` m/s, paying no attention to the ego
-  (it is moved with ``person.moveToXY``); there it walks on.
+  (it is moved with ``person.moveToXY``); there it walks on. When no walker is on the
+  kerb ahead (most of the time: measured, none of 8 step-outs fired in 2.25 km of town02
+  at regular density found one), a walker far out of view is taken off the map and put
+  on the kerb of the route ahead, mid-block and out of view (as a dog is), where it waits
+  up to ``WAIT_S`` for the ego to come within ``ahead_m``; the class counts are held.
 - **cut-in**: a motorcycle riding the ego's way beside or behind it (up to 20 m back, up to
   4.5 m to the side; one in the ego's lane passes it ``OVERTAKE_SIDE_M`` to its left) cuts
   into the gap ``cut_in_gap_m`` ahead of the ego's front over ``CUT_IN_S`` (its path is
-  scripted in the ego's frame), then rides on in the ego's lane.
+  scripted in the ego's frame), then rides on in the ego's lane. When no rider is there
+  (most of the time at regular density: 2 of 32 fired cut-ins found one), a motorcycle far
+  out of view is taken off the map and brought in on the ego's route behind it, out of
+  view too, riding ``CHASE_MPS`` faster than the ego for up to ``CHASE_S``; it cuts in
+  once it is in the box; the class counts are held.
 - **animal**: a dog (actor class ``animal``, labelled ``dog`` by the camera) is put on the
   kerb of the ego's route ahead, mid-block and beyond ``SimConfig.spawn_distance_m``
   (80-160 m away), where it waits; when the ego is ``ahead_m`` from it, it runs across the
@@ -33,6 +41,7 @@ import numpy as np
 
 from drivevlm_sumo.config import LongTailConfig
 from drivevlm_sumo.sim.snapshot import ANIMAL, MOTORCYCLE, PEDESTRIAN, Snapshot
+from drivevlm_sumo.sim.traffic import PED_SPEED_RANGE, PEDESTRIAN_TYPE, VEHICLE_KINDS
 
 KINDS = ("step_out", "cut_in", "animal")
 PENDING_S = 5.0
@@ -44,8 +53,14 @@ CUT_IN_S = 2.0
 CUT_IN_FROM = ((-20.0, 3.0), (0.0, 4.5))  # ego-frame box (ahead, side) a rider cuts in from
 OVERTAKE_SIDE_M = 2.5  # a rider behind the ego in its lane passes this far to its left
 SAME_WAY_RAD = math.radians(30.0)
-DOG_SPAWN_M = (80.0, 160.0)  # along the route ahead
+DOG_SPAWN_M = (80.0, 160.0)  # along the route ahead, for dogs and walkers put on the kerb
+PARALLEL_SIN = math.sin(math.radians(20.0))  # a kerb this close to the ego's heading
 MIDBLOCK_M = 15.0  # a walker steps out at least this far from either end of its sidewalk
+CHASE_S = 60.0  # a motorcycle brought in behind the ego chases it this long to cut in
+CHASE_MPS = 6.0  # how much faster than the ego it rides
+CHASE_BEHIND_M = 30.0  # it enters this far beyond the out-of-view distance, along the route
+MOTORCYCLE_TYPE = VEHICLE_KINDS["motorcycle"][0]
+WAIT_S = 120.0  # a walker put on the kerb ahead waits this long for the ego, then walks on
 
 
 @dataclass
@@ -105,6 +120,12 @@ class LongTailEvents:
         self.darts: dict[str, Dart] = {}
         self.cut_ins: dict[str, CutIn] = {}
         self.dogs: set[str] = set()  # dogs walking towards the ego, yet to run
+        self.waiting: dict[str, int] = {}  # walkers put on the kerb ahead -> steps left
+        self.recruited = 0  # walkers put on the kerb ahead for a step-out
+        self.chasers: dict[str, int] = {}  # motorcycles brought in behind -> steps left
+        self.riders = 0  # motorcycles brought in behind the ego for a cut-in
+        self.rider_cut_ins = 0  # cut-ins played by one of them
+        self._chased: set[str] = set()  # chasers seen in the simulation
         self.dog_runs = 0  # dogs that ran across the road ahead
         self._serial = 0
 
@@ -118,9 +139,19 @@ class LongTailEvents:
         if self.pending["step_out"] and not in_junction and self._step_out(snap, ego):
             self.pending["step_out"] = 0
             self.started["step_out"] += 1
+        elif self.pending["step_out"] and self._recruit_walker(ego, route_edges, dt):
+            self.pending["step_out"] = 0  # it steps out when the ego comes
+            self.recruited += 1
+        if self.waiting:
+            self._waiting_step_out(snap, ego, in_junction)
         if self.pending["cut_in"] and not in_junction and self._cut_in(snap, ego, dt):
             self.pending["cut_in"] = 0
             self.started["cut_in"] += 1
+        elif self.pending["cut_in"] and self._recruit_rider(ego, route_edges, dt):
+            self.pending["cut_in"] = 0  # it cuts in when it has caught up
+            self.riders += 1
+        if self.chasers:
+            self._chase(snap, ego, in_junction, dt)
         if self.pending["animal"] and self._spawn_dog(ego, route_edges):
             self.pending["animal"] = 0
             self.started["animal"] += 1
@@ -143,7 +174,11 @@ class LongTailEvents:
                 if edge.startswith(":"):
                     continue  # on a crossing or a walking area: not mid-block
                 pos = libsumo.person.getLanePosition(aid)
-                if MIDBLOCK_M <= pos <= libsumo.lane.getLength(f"{edge}_0") - MIDBLOCK_M:
+                if not MIDBLOCK_M <= pos <= libsumo.lane.getLength(f"{edge}_0") - MIDBLOCK_M:
+                    continue
+                # its kerb runs along the ego's way (not a street beyond a corner's curve)
+                along = math.radians(90.0 - libsumo.person.getAngle(aid)) - ego.yaw
+                if abs(math.sin(along)) < PARALLEL_SIN:
                     out.append((xe, aid))
         return sorted(out)
 
@@ -158,12 +193,15 @@ class LongTailEvents:
             gx, gy = _world(ego, xe, -math.copysign(max(abs(ye), far), ye))
             edge, pos, lane = libsumo.simulation.convertRoad(gx, gy, False, "pedestrian")
             if edge != here and not edge.startswith(":"):
-                end = libsumo.simulation.convert2D(edge, pos, lane)
-                break
+                spot = libsumo.simulation.convert2D(edge, pos, lane)
+                if _ego_frame(ego, *spot)[1] * math.copysign(1.0, ye) <= -0.5 * CROSS_TO_M:
+                    end = spot
+                    break
         if end is None:
             return
         walk = libsumo.person.getSpeed(aid)
         self.darts[aid] = Dart(np.array([x, y]), np.array(end), speed, max(walk, 1.2))
+        self.waiting.pop(aid, None)
 
     def _step_out(self, snap: Snapshot, ego) -> bool:
         for _, aid in self._kerb_walkers(snap, ego, PEDESTRIAN):
@@ -172,28 +210,96 @@ class LongTailEvents:
                 return True
         return False
 
+    def _kerb_ahead(self, ego, route_edges: list[str]) -> tuple[str, float] | None:
+        """A mid-block spot on the kerb of a route edge ahead, ``DOG_SPAWN_M`` along the
+        route from the ego and out of view (farther than ``SimConfig.spawn_distance_m`` in
+        a straight line), or None."""
+        here = libsumo.vehicle.getRoadID("ego")
+        if here in route_edges:
+            i = route_edges.index(here)
+            along = libsumo.lane.getLength(libsumo.vehicle.getLaneID("ego")) - (
+                libsumo.vehicle.getLanePosition("ego")
+            )
+        else:  # inside a junction: measured from the start of the next route edge
+            route = libsumo.vehicle.getRoute("ego")
+            nxt = libsumo.vehicle.getRouteIndex("ego") + 1
+            if nxt >= len(route) or route[nxt] not in route_edges:
+                return None
+            i, along = route_edges.index(route[nxt]) - 1, 0.0
+        walkable = set(self.traffic.geo.walk.ids)
+        lo, hi = DOG_SPAWN_M
+        spots = []
+        for edge in route_edges[i + 1 :]:
+            length = libsumo.lane.getLength(f"{edge}_0")
+            if along > hi:
+                break
+            if edge in walkable:
+                for pos in np.arange(MIDBLOCK_M, length - MIDBLOCK_M, 5.0):
+                    if not lo <= along + pos <= hi:
+                        continue
+                    x, y = libsumo.simulation.convert2D(edge, float(pos), 0)
+                    if math.hypot(x - ego.x, y - ego.y) > self.spawn_distance:
+                        spots.append((edge, float(pos)))
+            along += length
+        return spots[int(self.rng.integers(len(spots)))] if spots else None
+
     def _spawn_dog(self, ego, route_edges: list[str]) -> bool:
         """A dog standing mid-block on the kerb of a route edge ahead, out of view (it runs
         once the ego comes within ``ahead_m``)."""
-        here = libsumo.vehicle.getRoadID("ego")
-        ahead = route_edges[route_edges.index(here) + 1 :] if here in route_edges else route_edges
-        walkable = set(self.traffic.geo.walk.ids)
-        lo, hi = max(DOG_SPAWN_M[0], self.spawn_distance), DOG_SPAWN_M[1]
-        for edge in ahead:
-            if edge not in walkable:
-                continue
-            length = libsumo.lane.getLength(f"{edge}_0")
-            for pos in np.arange(MIDBLOCK_M, length - MIDBLOCK_M, 5.0):
-                x, y = libsumo.simulation.convert2D(edge, float(pos), 0)
-                if lo <= math.hypot(x - ego.x, y - ego.y) <= hi:
-                    self._serial += 1
-                    dog = f"a{self._serial}"
-                    libsumo.person.add(dog, edge, float(pos), typeID="dog")
-                    libsumo.person.appendWalkingStage(dog, [edge], float(pos) + 1.0)
-                    libsumo.person.setSpeed(dog, 0.0)  # it waits on the kerb
-                    self.dogs.add(dog)
-                    return True
-        return False
+        spot = self._kerb_ahead(ego, route_edges)
+        if spot is None:
+            return False
+        edge, pos = spot
+        self._serial += 1
+        dog = f"a{self._serial}"
+        libsumo.person.add(dog, edge, pos, typeID="dog")
+        libsumo.person.appendWalkingStage(dog, [edge], pos + 1.0)
+        libsumo.person.setSpeed(dog, 0.0)  # it waits on the kerb
+        self.dogs.add(dog)
+        return True
+
+    def _recruit_walker(self, ego, route_edges: list[str], dt: float) -> bool:
+        """Move a walker from out of view onto the kerb ahead, out of view too, to wait
+        there for the ego (module docstring); False when there is no spot or no walker."""
+        busy = self.darts.keys() | self.waiting.keys()
+        far = []
+        for pid in libsumo.person.getIDList():
+            if pid[0] == "p" and pid not in busy:
+                x, y = libsumo.person.getPosition(pid)
+                if math.hypot(x - ego.x, y - ego.y) > self.spawn_distance:
+                    far.append(pid)
+        spot = self._kerb_ahead(ego, route_edges) if far else None
+        if spot is None:
+            return False
+        edge, pos = spot
+        stages = self.traffic.walk_to(edge, None, pos, self.rng)
+        if not stages:
+            return False
+        libsumo.person.remove(far[int(self.rng.integers(len(far)))])
+        pid = self.traffic.next_id("p")
+        libsumo.person.add(pid, edge, pos, typeID=PEDESTRIAN_TYPE)
+        for stage in stages:
+            libsumo.person.appendStage(pid, stage)
+        libsumo.person.setSpeed(pid, 0.0)  # it waits on the kerb
+        self.waiting[pid] = round(WAIT_S / dt)
+        return True
+
+    def _waiting_step_out(self, snap: Snapshot, ego, in_junction: bool) -> None:
+        """The walkers waiting on the kerb: one the ego has come within ``ahead_m`` of
+        steps out; one that waited ``WAIT_S`` walks on."""
+        if not in_junction:
+            for _, aid in self._kerb_walkers(snap, ego, PEDESTRIAN, self.waiting)[:1]:
+                self._start_dart(aid, ego, STEP_OUT_SPEED)
+                if aid in self.darts:
+                    self.started["step_out"] += 1
+        for aid in list(self.waiting):
+            self.waiting[aid] -= 1
+            if self.waiting[aid] <= 0:
+                del self.waiting[aid]
+                try:
+                    libsumo.person.setSpeed(aid, float(self.rng.uniform(*PED_SPEED_RANGE)))
+                except libsumo.TraCIException:
+                    pass  # it has left the simulation
 
     def _dogs_run(self, snap: Snapshot, ego) -> None:
         for _, dog in self._kerb_walkers(snap, ego, ANIMAL, self.dogs)[:1]:
@@ -210,7 +316,7 @@ class LongTailEvents:
         if edge.startswith(":"):
             x, y = libsumo.person.getPosition(aid)
             edge, pos, _ = libsumo.simulation.convertRoad(x, y, False, "pedestrian")
-        stages = self.traffic._walk_to(edge, None, pos)
+        stages = self.traffic.walk_to(edge, None, pos, self.rng)
         if not stages:
             return  # nowhere to go: it walks its old plan back to where it came from
         libsumo.person.removeStages(aid)
@@ -219,11 +325,11 @@ class LongTailEvents:
         libsumo.person.setSpeed(aid, speed)
 
     # ------------------------------------------------------------------ cut-in
-    def _cut_in(self, snap: Snapshot, ego, dt: float) -> bool:
+    def _cut_in(self, snap: Snapshot, ego, dt: float, only=None) -> bool:
         (back, front), (side_lo, side_hi) = CUT_IN_FROM
         best = None
         for aid, (x, y, _z, yaw, _speed, cls) in zip(snap.ids, snap.rows, strict=True):
-            if cls != MOTORCYCLE or aid in self.cut_ins:
+            if cls != MOTORCYCLE or aid in self.cut_ins or (only is not None and aid not in only):
                 continue
             rel = (yaw - ego.yaw + math.pi) % (2 * math.pi) - math.pi
             xe, ye = _ego_frame(ego, x, y)
@@ -243,7 +349,91 @@ class LongTailEvents:
         bulge = OVERTAKE_SIDE_M if abs(ye) < 1.0 else 0.0
         self.cut_ins[aid] = CutIn((xe, ye), (ahead, 0.0), max(1, round(CUT_IN_S / dt)), bulge)
         self.traffic.forget_route(aid)
+        if self.chasers.pop(aid, None) is not None:
+            self._chased.discard(aid)
+            libsumo.vehicle.setSpeed(aid, -1.0)
         return True
+
+    def _road_behind(self, ego, route_edges: list[str]) -> tuple[int, float] | None:
+        """A place on the ego's route behind it, ``CHASE_BEHIND_M`` beyond the out-of-view
+        distance along the route and out of view in a straight line: (route index, position
+        on that edge), or None (the ego inside a junction, or not that much route behind)."""
+        here = libsumo.vehicle.getRoadID("ego")
+        if here not in route_edges:
+            return None
+        i = route_edges.index(here)
+        behind = libsumo.vehicle.getLanePosition("ego")
+        want = self.spawn_distance + CHASE_BEHIND_M
+        for j in range(i - 1, -1, -1):
+            edge = route_edges[j]
+            length = libsumo.lane.getLength(f"{edge}_0")
+            for pos in np.arange(length - 5.0, 5.0, -5.0):
+                if behind + length - pos < want:
+                    continue
+                x, y = libsumo.simulation.convert2D(edge, float(pos), 0)
+                if math.hypot(x - ego.x, y - ego.y) > self.spawn_distance:
+                    return j, float(pos)
+            behind += length
+            if behind > want + 100.0:
+                break
+        return None
+
+    def _recruit_rider(self, ego, route_edges: list[str], dt: float) -> bool:
+        """Move a motorcycle from out of view onto the ego's route behind it, out of view
+        too, to chase the ego (module docstring); False when there is no place or rider."""
+        busy = self.cut_ins.keys() | self.chasers.keys()
+        far = []
+        for vid in libsumo.vehicle.getIDList():
+            if vid[0] == "m" and vid not in busy:
+                x, y = libsumo.vehicle.getPosition(vid)
+                if math.hypot(x - ego.x, y - ego.y) > self.spawn_distance:
+                    far.append(vid)
+        place = self._road_behind(ego, route_edges) if far else None
+        if place is None:
+            return False
+        j, pos = place
+        libsumo.vehicle.remove(far[int(self.rng.integers(len(far)))])
+        vid = self.traffic.next_id("m")
+        edges = [e for k, e in enumerate(route_edges[j:], j) if k == j or e != route_edges[k - 1]]
+        libsumo.route.add(f"r{vid}", edges)  # (a chained route repeats its first edge)
+        libsumo.vehicle.add(
+            vid,
+            f"r{vid}",
+            typeID=MOTORCYCLE_TYPE,
+            depart="now",
+            departLane="best",
+            departPos=str(pos),
+            departSpeed="max",
+        )
+        self.chasers[vid] = round(CHASE_S / dt)
+        return True
+
+    def _chase(self, snap: Snapshot, ego, in_junction: bool, dt: float) -> None:
+        """The motorcycles brought in behind: one in the box cuts in; the others ride
+        ``CHASE_MPS`` faster than the ego (SUMO keeps them from running into it) until
+        ``CHASE_S`` is up."""
+        if not in_junction and self._cut_in(snap, ego, dt, only=self.chasers):
+            self.started["cut_in"] += 1
+            self.rider_cut_ins += 1
+        present = set(libsumo.vehicle.getIDList())
+        for vid in list(self.chasers):
+            self.chasers[vid] -= 1
+            if vid not in present:
+                if vid in self._chased:  # it has left the simulation
+                    del self.chasers[vid]
+                    self._chased.discard(vid)
+                elif self.chasers[vid] <= 0:  # it never got in (a queue at its place)
+                    del self.chasers[vid]
+                    if vid in libsumo.simulation.getPendingVehicles():
+                        libsumo.vehicle.remove(vid)  # a top-up replaces it out of view
+                continue
+            self._chased.add(vid)
+            if self.chasers[vid] <= 0:
+                del self.chasers[vid]
+                self._chased.discard(vid)
+                libsumo.vehicle.setSpeed(vid, -1.0)  # back to its own driving
+            else:
+                libsumo.vehicle.setSpeed(vid, ego.speed + CHASE_MPS)
 
     # ------------------------------------------------------------------ motion
     def _advance(self, ego, dt: float) -> None:

@@ -138,7 +138,7 @@ class TrafficManager:
         self._route_len: dict[str, int] = {}
         self.replaced = 0  # actors inserted after the initial population
 
-    def _next_id(self, prefix: str) -> str:
+    def next_id(self, prefix: str) -> str:
         self._serial += 1
         return f"{prefix}{self._serial}"
 
@@ -163,7 +163,7 @@ class TrafficManager:
                 break
         else:
             return False
-        vid = self._next_id(prefix)
+        vid = self.next_id(prefix)
         libsumo.route.add(f"r{vid}", route)
         libsumo.vehicle.add(
             vid,
@@ -177,8 +177,10 @@ class TrafficManager:
         self._route_len[vid] = len(route)
         return True
 
-    def _walk_to(self, from_edge: str, focus, depart_pos: float = 0.0) -> list:
-        """The stages of a walk from ``from_edge`` to a random destination, or []."""
+    def walk_to(self, from_edge: str, focus, depart_pos: float = 0.0, rng=None) -> list:
+        """The stages of a walk from ``from_edge`` to a random destination, or [] (drawn
+        from ``rng``, by default the traffic's own generator)."""
+        rng = self.rng if rng is None else rng
         geo = self.geo
         dest = geo.destinations
         if focus is not None and self.ped_radius is not None:
@@ -187,7 +189,7 @@ class TrafficManager:
             if len(close) >= 2:
                 dest = close
         for _ in range(10):
-            b = geo.walk.ids[int(dest[self.rng.integers(len(dest))])]
+            b = geo.walk.ids[int(dest[rng.integers(len(dest))])]
             if b == from_edge:
                 continue
             stages = libsumo.simulation.findIntermodalRoute(from_edge, b, departPos=depart_pos)
@@ -203,12 +205,12 @@ class TrafficManager:
         for _ in range(20):
             a = int(starts[self.rng.integers(len(starts))])
             pos = float(self.rng.uniform(0.0, geo.walk_len[a]))
-            stages = self._walk_to(geo.walk.ids[a], focus, pos)
+            stages = self.walk_to(geo.walk.ids[a], focus, pos)
             if stages:
                 break
         else:
             return False
-        pid = self._next_id("p")
+        pid = self.next_id("p")
         libsumo.person.add(
             pid, geo.walk.ids[a], pos, depart=libsumo.simulation.getTime(), typeID=PEDESTRIAN_TYPE
         )
@@ -224,7 +226,7 @@ class TrafficManager:
         last = libsumo.person.getStage(pid, n - 1)
         if not last.edges:
             return
-        for stage in self._walk_to(last.edges[-1], focus, last.arrivalPos):
+        for stage in self.walk_to(last.edges[-1], focus, last.arrivalPos):
             libsumo.person.appendStage(pid, stage)
 
     def roam(self, focus=None) -> None:

@@ -23,6 +23,7 @@ RATES = {"step_out_per_km": 40.0, "cut_in_per_km": 40.0, "animal_per_km": 20.0}
 
 
 LONGTAIL_SEED = 3  # a reset whose 2 500 steps play every kind of event
+PRESET_SEED = 5  # a reset whose 3 000 steps at the preset rates fire step-outs and cut-ins
 
 
 @pytest.fixture(scope="module")
@@ -107,6 +108,40 @@ def test_dogs_come_from_out_of_view_run_across_and_open_the_gate(longtail_run):
     assert lt.started["animal"] >= 1 and lt.dog_runs >= 1
     assert dog_labels >= 10 and gate_on_dog == dog_labels  # "dog" is an animal gate class
     # nothing was inserted in view, dogs included
+    assert counter.counts["appeared_in_view"] == 0 and counter.counts["vanished_in_view"] == 0
+
+
+def test_events_at_the_preset_rate_take_over_actors_from_out_of_view():
+    """At the longtail preset (5 per km each) few walkers are on the kerb ahead and few
+    motorcycles beside the ego when an event fires: a walker and a motorcycle from out of
+    view are put on the kerb ahead and on the route behind, out of view, and play some of
+    the fired events; the class counts stay at their targets and nothing appears in view."""
+    env = gym.make(
+        "DriveVLMSumo-v0",
+        town="town02",
+        density="longtail",
+        max_steps=3000,
+        termination={"terminate_on_collision": False, "stuck_time_s": 1000.0},
+    )
+    inner = env.unwrapped
+    env.reset(seed=PRESET_SEED)
+    counter = InteractionCounter()
+    counter.start(inner)
+    pilot, lt, counts = Autopilot(), inner.longtail, inner.traffic.counts
+    most = {"p": 0, "m": 0}
+    for _ in range(3000):
+        _, _, term, trunc, info = env.step(pilot(env))
+        counter.observe(inner, info)
+        ids = [*libsumo.person.getIDList(), *libsumo.vehicle.getIDList()]
+        for prefix in most:
+            most[prefix] = max(most[prefix], sum(1 for i in ids if i[0] == prefix))
+        if term or trunc:
+            break
+    env.close()
+    # without the walkers put on the kerb none of the step-outs found a walker (README)
+    assert lt.fired["step_out"] >= 2 and lt.started["step_out"] >= 0.5 * lt.fired["step_out"]
+    assert lt.recruited >= 1 and lt.rider_cut_ins >= 1
+    assert most["p"] <= counts.pedestrian and most["m"] <= counts.motorcycle
     assert counter.counts["appeared_in_view"] == 0 and counter.counts["vanished_in_view"] == 0
 
 
