@@ -2,13 +2,13 @@
 then drive the town02 test routes with the trained policy alone and compare it with the
 stationary policy.
 
-    python benchmarks/learning.py [--steps 40000] [--seed 0] [--margin-m 30] [--out DIR]
+    python benchmarks/learning.py [--steps N] [--seed 0] [--margin-m 30] [--out DIR]
 
 Passes (exit 0) when the trained policy's mean test-route distance beats the stationary
 policy's (0 m: it never moves) by ``--margin-m`` metres and its mean speed is at least
 ``--min-speed-kmh``; exits 1 otherwise. The training run is the quick start's
-(scenarios/quickstart.yaml) with ``--steps`` and ``--seed``. About 7 minutes of training
-and 1 of evaluation at the defaults on a 2-core machine.
+(scenarios/quickstart.yaml: 30 000 steps unless ``--steps``) with ``--seed``. About 8
+minutes of training and 1 of evaluation at the defaults on a 2-core machine.
 """
 
 from __future__ import annotations
@@ -29,14 +29,15 @@ SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
-    ap.add_argument("--steps", type=int, default=40_000)
+    ap.add_argument("--steps", type=int, default=None, help="default: the quick start's")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--margin-m", type=float, default=30.0)
     ap.add_argument("--min-speed-kmh", type=float, default=5.0)
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     out = args.out or Path(tempfile.mkdtemp(prefix="learning_check_"))
-    cfg = load_scenario(SCENARIO, total_steps=args.steps, seed=args.seed)
+    sized = {} if args.steps is None else {"total_steps": args.steps}
+    cfg = load_scenario(SCENARIO, seed=args.seed, **sized)
     t0 = time.perf_counter()
     train(cfg, out / "train", progress=True)
     t_train = time.perf_counter() - t0
@@ -47,9 +48,10 @@ def main() -> int:
     (td, speed, sr), (td0, _, _) = rows[str(out / "train")], rows["stationary"]
     ok = td >= td0 + args.margin_m and speed >= args.min_speed_kmh
     print(
-        f"trained {args.steps} steps (seed {args.seed}) in {t_train / 60:.1f} min; test routes: "
-        f"TD {td:.1f} m (stationary {td0:.1f} m, margin {args.margin_m} m), AS {speed:.1f} "
-        f"km/h (at least {args.min_speed_kmh}), SR {sr:.2f}: {'PASS' if ok else 'FAIL'}"
+        f"trained {cfg.total_steps} steps (seed {args.seed}) in {t_train / 60:.1f} min; "
+        f"test routes: TD {td:.1f} m (stationary {td0:.1f} m, margin {args.margin_m} m), "
+        f"AS {speed:.1f} km/h (at least {args.min_speed_kmh}), SR {sr:.2f}: "
+        f"{'PASS' if ok else 'FAIL'}"
     )
     return 0 if ok else 1
 
