@@ -258,16 +258,21 @@ class LongTailEvents:
         self.dogs.add(dog)
         return True
 
+    def _out_of_view(self, domain, prefix: str, ego, busy) -> list[str]:
+        """The actors of ``domain`` (libsumo.person or .vehicle) whose id starts with
+        ``prefix``, not in ``busy``, farther from the ego than the out-of-view distance."""
+        far = []
+        for aid in domain.getIDList():
+            if aid[0] == prefix and aid not in busy:
+                x, y = domain.getPosition(aid)
+                if math.hypot(x - ego.x, y - ego.y) > self.spawn_distance:
+                    far.append(aid)
+        return far
+
     def _recruit_walker(self, ego, route_edges: list[str], dt: float) -> bool:
         """Move a walker from out of view onto the kerb ahead, out of view too, to wait
         there for the ego (module docstring); False when there is no spot or no walker."""
-        busy = self.darts.keys() | self.waiting.keys()
-        far = []
-        for pid in libsumo.person.getIDList():
-            if pid[0] == "p" and pid not in busy:
-                x, y = libsumo.person.getPosition(pid)
-                if math.hypot(x - ego.x, y - ego.y) > self.spawn_distance:
-                    far.append(pid)
+        far = self._out_of_view(libsumo.person, "p", ego, self.darts.keys() | self.waiting.keys())
         spot = self._kerb_ahead(ego, route_edges) if far else None
         if spot is None:
             return False
@@ -381,13 +386,9 @@ class LongTailEvents:
     def _recruit_rider(self, ego, route_edges: list[str], dt: float) -> bool:
         """Move a motorcycle from out of view onto the ego's route behind it, out of view
         too, to chase the ego (module docstring); False when there is no place or rider."""
-        busy = self.cut_ins.keys() | self.chasers.keys()
-        far = []
-        for vid in libsumo.vehicle.getIDList():
-            if vid[0] == "m" and vid not in busy:
-                x, y = libsumo.vehicle.getPosition(vid)
-                if math.hypot(x - ego.x, y - ego.y) > self.spawn_distance:
-                    far.append(vid)
+        far = self._out_of_view(
+            libsumo.vehicle, "m", ego, self.cut_ins.keys() | self.chasers.keys()
+        )
         place = self._road_behind(ego, route_edges) if far else None
         if place is None:
             return False
