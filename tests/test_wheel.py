@@ -11,6 +11,7 @@ import tarfile
 import zipfile
 from pathlib import Path
 
+import yaml
 from setuptools import build_meta
 
 ROOT = Path(__file__).parents[1]
@@ -82,7 +83,9 @@ def test_sdist_and_wheel_install_and_run_outside_the_source_tree(tmp_path, monke
     out = json.loads(res.stdout.strip().splitlines()[-1])
     assert out["module"].startswith(str(venv)), out["module"]
     assert out["speed_kmh"] > 1.0  # the ego moved under throttle
-    assert out["steps"] == 40000 and out["reference"]
+    # the packaged quick-start scenario is the source tree's
+    packaged = yaml.safe_load((ROOT / "drivevlm_sumo/scenarios/quickstart.yaml").read_text())
+    assert out["steps"] == packaged["train"]["total_steps"] and out["reference"]
     cli = subprocess.run(
         [venv / "bin" / "drivevlm-sumo", "--help"], cwd=away, capture_output=True, text=True
     )
