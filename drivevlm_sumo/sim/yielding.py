@@ -254,6 +254,8 @@ class EgoYielding:
         if not paths:
             return {}
         foes = frozenset().union(*(self._foes(p) for p in paths))
+        if not foes:
+            return {}  # no path crosses the ego's (a corner's joint, a plain merge-free link)
         if junction not in self._junction_xy:
             self._junction_xy[junction] = libsumo.junction.getPosition(junction)
         jx, jy = self._junction_xy[junction]
