@@ -125,7 +125,6 @@ class LongTailEvents:
         self.chasers: dict[str, int] = {}  # motorcycles brought in behind -> steps left
         self.riders = 0  # motorcycles brought in behind the ego for a cut-in
         self.rider_cut_ins = 0  # cut-ins played by one of them
-        self._chased: set[str] = set()  # chasers seen in the simulation
         self.dog_runs = 0  # dogs that ran across the road ahead
         self._serial = 0
 
@@ -144,14 +143,14 @@ class LongTailEvents:
             self.recruited += 1
         if self.waiting:
             self._waiting_step_out(snap, ego, in_junction)
+        if self.chasers:  # before any new one: SUMO lists a rider only after a step
+            self._chase(snap, ego, in_junction, dt)
         if self.pending["cut_in"] and not in_junction and self._cut_in(snap, ego, dt):
             self.pending["cut_in"] = 0
             self.started["cut_in"] += 1
         elif self.pending["cut_in"] and self._recruit_rider(ego, route_edges, dt):
             self.pending["cut_in"] = 0  # it cuts in when it has caught up
             self.riders += 1
-        if self.chasers:
-            self._chase(snap, ego, in_junction, dt)
         if self.pending["animal"] and self._spawn_dog(ego, route_edges):
             self.pending["animal"] = 0
             self.started["animal"] += 1
@@ -355,7 +354,6 @@ class LongTailEvents:
         self.cut_ins[aid] = CutIn((xe, ye), (ahead, 0.0), max(1, round(CUT_IN_S / dt)), bulge)
         self.traffic.forget_route(aid)
         if self.chasers.pop(aid, None) is not None:
-            self._chased.discard(aid)
             libsumo.vehicle.setSpeed(aid, -1.0)
         return True
 
@@ -417,24 +415,19 @@ class LongTailEvents:
             self.started["cut_in"] += 1
             self.rider_cut_ins += 1
         present = set(libsumo.vehicle.getIDList())
+        pending = set(libsumo.simulation.getPendingVehicles())
         for vid in list(self.chasers):
             self.chasers[vid] -= 1
-            if vid not in present:
-                if vid in self._chased:  # it has left the simulation
-                    del self.chasers[vid]
-                    self._chased.discard(vid)
-                elif self.chasers[vid] <= 0:  # it never got in (a queue at its place)
-                    del self.chasers[vid]
-                    if vid in libsumo.simulation.getPendingVehicles():
-                        libsumo.vehicle.remove(vid)  # a top-up replaces it out of view
-                continue
-            self._chased.add(vid)
-            if self.chasers[vid] <= 0:
-                del self.chasers[vid]
-                self._chased.discard(vid)
-                libsumo.vehicle.setSpeed(vid, -1.0)  # back to its own driving
+            over = self.chasers[vid] <= 0
+            if vid in present:
+                libsumo.vehicle.setSpeed(vid, -1.0 if over else ego.speed + CHASE_MPS)
+            elif vid in pending:  # a queue at its place
+                if over:
+                    libsumo.vehicle.remove(vid)  # a top-up replaces it out of view
             else:
-                libsumo.vehicle.setSpeed(vid, ego.speed + CHASE_MPS)
+                over = True  # it has left the simulation
+            if over:
+                del self.chasers[vid]
 
     # ------------------------------------------------------------------ motion
     def _advance(self, ego, dt: float) -> None:
