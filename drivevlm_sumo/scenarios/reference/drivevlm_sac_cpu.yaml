@@ -26,6 +26,11 @@ train:
   env_kwargs:
     termination:
       stuck_time_s: 60.0
+  # Eq. 11's penalty on every failed terminal step (collision, off lane, stuck), as the
+  # reference code places it: the fifth run stood for good at junctions where the traffic
+  # waited for it, at no cost (docs/learning.md, 12)
+  reward_config:
+    penalty_on: terminal
   # one update per 4 env steps (the CPU profile: 8): twice the updates of the last run
   algo_kwargs:
     train_freq: 4
