@@ -135,6 +135,8 @@ class EgoYielding:
         self.capped: dict[str, float] = {}  # actor -> speed to restore (pedestrians) or -1
         self.events = 0  # actors newly capped this episode
         self._foe_cache: dict[str, frozenset[str]] = {}
+        self._via_cache: dict[str, frozenset[str]] = {}  # edge -> junction paths it leads onto
+        self._length_cache: dict[str, float] = {}
         self._junction_xy: dict[str, tuple[float, float]] = {}
         self._held: dict[str, int] = {}  # vehicle -> steps held standing by a standing ego
         self.passing: set[str] = set()  # vehicles whose own lane path clears the ego
@@ -147,6 +149,8 @@ class EgoYielding:
         self.passing.clear()
         self.let_pass = 0
         self._foe_cache.clear()  # another town may be loaded
+        self._via_cache.clear()
+        self._length_cache.clear()
         self._junction_xy.clear()
 
     def update(
@@ -223,6 +227,25 @@ class EgoYielding:
         corridor = LineString(path).buffer(0.5 * width + self.cfg.yield_margin_m)
         return corridor.intersects(Polygon(ego_corners))
 
+    def _lane_length(self, lane: str) -> float:
+        length = self._length_cache.get(lane)
+        if length is None:
+            length = self._length_cache[lane] = libsumo.lane.getLength(lane)
+        return length
+
+    def _edge_vias(self, lane: str) -> frozenset[str]:
+        """The junction paths (internal lanes) that any lane of ``lane``'s edge leads
+        onto: a vehicle's next junction path is one of them, whichever lane it ends on."""
+        edge = lane.rsplit("_", 1)[0]
+        vias = self._via_cache.get(edge)
+        if vias is None:
+            lanes = [f"{edge}_{i}" for i in range(libsumo.edge.getLaneNumber(edge))]
+            vias = frozenset(
+                link[4] for ln in lanes for link in libsumo.lane.getLinks(ln) if link[4]
+            )
+            self._via_cache[edge] = vias
+        return vias
+
     def _foes(self, lane: str) -> frozenset[str]:
         foes = self._foe_cache.get(lane)
         if foes is None:
@@ -237,13 +260,13 @@ class EgoYielding:
             lane = veh.getLaneID(EGO_ID)
             if lane.startswith(":"):
                 return frozenset([lane]), True, lane[1:].rsplit("_", 2)[0]
-            links = veh.getNextLinks(EGO_ID)
-            if not links or not links[0][4]:
+            ahead = self._lane_length(lane) - veh.getLanePosition(EGO_ID)
+            if ahead > ego_speed * JUNCTION_GAP_S + JUNCTION_MARGIN_M:
                 return frozenset(), False, ""
-            ahead = libsumo.lane.getLength(lane) - veh.getLanePosition(EGO_ID)
+            links = veh.getNextLinks(EGO_ID)
         except libsumo.TraCIException:
             return frozenset(), False, ""
-        if ahead > ego_speed * JUNCTION_GAP_S + JUNCTION_MARGIN_M:
+        if not links or not links[0][4]:
             return frozenset(), False, ""
         via = links[0][4]
         return frozenset([via]), False, via[1:].rsplit("_", 2)[0]
@@ -276,10 +299,12 @@ class EgoYielding:
                 lane = veh.getLaneID(aid)
                 if lane.startswith(":"):
                     continue  # already in the junction: the corridor stage watches it
+                if foes.isdisjoint(self._edge_vias(lane)):
+                    continue  # no path from its edge crosses the ego's
                 links = veh.getNextLinks(aid)
                 if not links or links[0][4] not in foes or (links[0][1] and not inside):
                     continue
-                d = libsumo.lane.getLength(lane) - veh.getLanePosition(aid)
+                d = self._lane_length(lane) - veh.getLanePosition(aid)
                 if d < speed * speed / (2.0 * EMERGENCY_DECEL_MPS2):
                     continue  # too close to stop
                 caps[aid] = math.sqrt(2.0 * DECEL_MPS2[cls] * max(0.0, d - STOP_LINE_GAP_M))
