@@ -9,15 +9,18 @@ import math
 import types
 import typing
 from dataclasses import fields, is_dataclass
-from functools import cache
 from typing import Any, get_args, get_origin, get_type_hints
 
 from drivevlm_sumo.errors import ConfigError
 
+_HINTS: dict[type, dict[str, Any]] = {}
 
-@cache
+
 def _hints(cls: type) -> dict[str, Any]:
-    return get_type_hints(cls)
+    """A class's resolved annotations, once per class."""
+    if cls not in _HINTS:
+        _HINTS[cls] = get_type_hints(cls)
+    return _HINTS[cls]
 
 
 def _fits(value: Any, hint: Any) -> bool:
@@ -49,7 +52,7 @@ def _fits(value: Any, hint: Any) -> bool:
         )
     if origin in (dict, list) or hint in (dict, list):
         return isinstance(value, origin or hint)
-    if is_dataclass(hint):
+    if isinstance(hint, type) and is_dataclass(hint):
         return isinstance(value, hint)
     return True  # other annotations are the class's own to check
 

@@ -303,10 +303,10 @@ class EnvConfig(Checked):
 
 def _dataclass_in(hint: Any) -> type | None:
     """The dataclass a field's type names (itself, or inside ``X | None``)."""
-    if is_dataclass(hint):
+    if isinstance(hint, type) and is_dataclass(hint):
         return hint
     for arg in get_args(hint):
-        if is_dataclass(arg):
+        if isinstance(arg, type) and is_dataclass(arg):
             return arg
     return None
 

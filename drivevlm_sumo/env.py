@@ -270,7 +270,7 @@ class DriveVLMSumoEnv(gym.Env):
         if self.snapshot is None:
             raise RuntimeError("call reset() before step()")
         try:
-            return self._step(steer, throttle)
+            return self._step(self.snapshot, steer, throttle)
         except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
             self.snapshot = None  # no step until reset() has started a new simulation
             raise SimulationError(
@@ -278,7 +278,7 @@ class DriveVLMSumoEnv(gym.Env):
                 f"({type(exc).__name__}: {exc}); env.reset() starts a new simulation"
             ) from exc
 
-    def _step(self, steer: float, throttle: float):
+    def _step(self, before: Snapshot, steer: float, throttle: float):
         self._last_action = (steer, throttle)
         dt = self.cfg.sim.step_length_s
         tm = self.timings
@@ -289,12 +289,12 @@ class DriveVLMSumoEnv(gym.Env):
         ego_xy = (self.ego.state.x, self.ego.state.y)
         self.traffic.maintain(ego_xy, others=1)
         self.traffic.roam(ego_xy)
-        self.yielding.update(self.snapshot, self.ego.footprint(), ego_xy, self.ego.state.speed)
+        self.yielding.update(before, self.ego.footprint(), ego_xy, self.ego.state.speed)
         if self.longtail is not None:
             travelled = math.hypot(ego_xy[0] - prev_x, ego_xy[1] - prev_y)
             nxt = self.tracker.next
             edges = [*self.tracker.route.edges, *(nxt.edges if nxt is not None else ())]
-            self.longtail.step(self.snapshot, self.ego.state, travelled, edges, dt)
+            self.longtail.step(before, self.ego.state, travelled, edges, dt)
         self.session.step()
         t2 = time.perf_counter()
         background = self._background_collisions()

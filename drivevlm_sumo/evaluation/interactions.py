@@ -177,9 +177,8 @@ class InteractionCounter:
         c = self.counts
         s_front, in_corridor, xe, side, ttc = now
         before = self._state.get(sid)
-        was_in = before is not None and before[1] and 0 < before[0]
         if cls == PEDESTRIAN and in_corridor and 0 < s_front <= PEDESTRIAN_AHEAD_M:
-            if not (was_in and before[0] <= PEDESTRIAN_AHEAD_M):
+            if not (before is not None and before[1] and 0 < before[0] <= PEDESTRIAN_AHEAD_M):
                 c["pedestrians_entering_path"] += 1
         if (
             cls == MOTORCYCLE

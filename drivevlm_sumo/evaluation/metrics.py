@@ -6,6 +6,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -81,7 +82,7 @@ def step_row(episode: int, info: dict, reward: float | None) -> dict:
     return row
 
 
-def episode_metrics(steps: pd.DataFrame) -> dict[str, object]:
+def episode_metrics(steps: pd.DataFrame) -> dict[str, Any]:
     """The §4.2 metrics of one episode from its steps.
 
     - AS: mean speed (km/h); TD: metres driven; RC: routes completed (fractional)

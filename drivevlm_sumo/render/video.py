@@ -34,7 +34,7 @@ def write_video(frames: Iterable[np.ndarray], path: Path, fps: float = 10.0) -> 
     return count
 
 
-def _write_frames(frames, path: Path, tmp: Path, fps: int) -> int:
+def _write_frames(frames, path: Path, tmp: Path, fps: float) -> int:
     count = 0
     if path.suffix.lower() == ".mp4":
         writer = None

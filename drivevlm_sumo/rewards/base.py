@@ -164,6 +164,12 @@ class RewardConfig(Checked):
             raise ConfigError(f"RewardConfig.window={self.window} must be >= 1")
 
     @property
+    def theta_bounds(self) -> tuple[float, float]:
+        """Eq. 9's (theta_min, theta_max): the back end's when not given."""
+        assert self.theta_min is not None and self.theta_max is not None  # __post_init__
+        return self.theta_min, self.theta_max
+
+    @property
     def collision_penalty(self) -> float:
         return 0.0 if self.no_reward_after_collision else self.penalty
 

@@ -31,6 +31,13 @@ class RewardContext:
     camera_window: list[np.ndarray] = field(default_factory=list)
 
     @property
+    def world(self) -> Scene:
+        """The scene, for rewards and back ends that read it."""
+        if self.scene is None:
+            raise ValueError("this reward reads the scene, and the context has none")
+        return self.scene
+
+    @property
     def collision(self) -> dict[str, Any] | None:
         return self.info.get("collision")
 
@@ -123,7 +130,7 @@ class Scene:
         return (self.snapshot, self.ego, self.ego_length_m, self.ego_width_m, self.bev, self._dets)
 
     def __setstate__(self, state) -> None:
-        self.__init__(*state)
+        Scene.__init__(self, *state)
 
 
 def detach(ctx: RewardContext, detections: bool, images: bool) -> RewardContext:

@@ -49,7 +49,7 @@ def dynamic_pathway(
 def reward_synthesis(r_static: float, r_dynamic: float, cfg: RewardConfig) -> tuple[float, float]:
     """Eqs. 8-9: R_combined = R_static + R_dynamic, normalised into [0, 1]."""
     r_combined = r_static + r_dynamic
-    return r_combined, normalise(r_combined, cfg.theta_min, cfg.theta_max)
+    return r_combined, normalise(r_combined, *cfg.theta_bounds)
 
 
 def final_reward(r_shaping: float, ctx: RewardContext, cfg: RewardConfig) -> float:
@@ -140,7 +140,7 @@ class DriveVLMReward(Reward):
         gates = [self._gate(ctx) for ctx in ctxs]
         asked = [(c, d) for c, (d, g, _) in zip(ctxs, gates, strict=True) if g]
         answers = iter(
-            describer.describe_many([(c.camera_window or [c.scene.camera()], d) for c, d in asked])
+            describer.describe_many([(c.camera_window or [c.world.camera()], d) for c, d in asked])
         )
         return [
             self.annotate(p, (d, g, next(answers) if g else None))

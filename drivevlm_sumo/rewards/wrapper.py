@@ -31,7 +31,7 @@ class RewardWrapper(gym.Wrapper):
         self.reward_fn = reward
         self.deferred = deferred
         self._first = True
-        inner = env.unwrapped
+        inner: Any = env.unwrapped
         self.window: deque = deque(maxlen=reward.cfg.window)
         if reward.needs_camera and not inner.camera_every_step:
             raise ValueError(

@@ -49,7 +49,8 @@ class EdgeSamples:
 
     @classmethod
     def of(cls, network: RoadNetwork, ids: list[str]) -> EdgeSamples:
-        pts, starts = [], []
+        pts: list[np.ndarray] = []
+        starts: list[int] = []
         for eid in ids:
             shape = np.asarray(network.net.getEdge(eid).getLanes()[0].getShape(), dtype=float)
             starts.append(sum(len(p) for p in pts))

@@ -100,7 +100,8 @@ def blocked_actors(
 
 def _from_position(shape: list[tuple], pos: float) -> list[tuple]:
     """The part of a lane shape from arc length ``pos`` on."""
-    out, s = [], 0.0
+    out: list[tuple] = []
+    s = 0.0
     for (x0, y0), (x1, y1) in zip(shape, shape[1:], strict=False):
         seg = math.hypot(x1 - x0, y1 - y0)
         if s + seg >= pos:

@@ -170,7 +170,9 @@ def check_env_kwargs(env_kwargs: dict[str, Any]) -> None:
     sections = {f.name: f for f in fields(EnvConfig)}
     for key, value in env_kwargs.items():
         if key in sections and value is not None:
-            typed(sections[key].default_factory, value, key)  # type: ignore[misc]
+            section = sections[key].default_factory  # each section's class
+            assert isinstance(section, type)
+            typed(section, value, key)
 
 
 @dataclass(frozen=True)

@@ -78,20 +78,25 @@ class DriveFeatures(BaseFeaturesExtractor):
         check_cnn(h, conv_channels, conv_kernels, conv_strides)
         layers: list[nn.Module] = []
         in_ch = c
-        for out_ch, k, s in zip(conv_channels, conv_kernels, conv_strides, strict=True):
-            layers += [nn.Conv2d(in_ch, int(out_ch), int(k), int(s)), nn.ReLU()]
+        for out_ch, kernel, stride in zip(conv_channels, conv_kernels, conv_strides, strict=True):
+            layers += [nn.Conv2d(in_ch, int(out_ch), int(kernel), int(stride)), nn.ReLU()]
             in_ch = int(out_ch)
         cnn = nn.Sequential(*layers, nn.Flatten())
         with torch.no_grad():
             n_flat = cnn(torch.zeros(1, c, h, w)).shape[1]
         vectors = [k for k in ("ego_state", "waypoints") if k in observation_space.spaces]
-        sizes = [int(np.prod(observation_space[k].shape)) for k in vectors]
+        boxes: dict[str, gym.spaces.Box] = {}
+        for key in vectors:
+            box = observation_space.spaces[key]
+            if not isinstance(box, gym.spaces.Box):
+                raise ValueError(f"DriveFeatures needs {key!r} as a Box, got {box}")
+            boxes[key] = box
+        sizes = [int(np.prod(box.shape)) for box in boxes.values()]
         width = sum(sizes) if vector_dim == 0 else vector_dim * len(vectors)
         super().__init__(observation_space, bev_dim + width)
         self.cnn = nn.Sequential(cnn, nn.Linear(n_flat, bev_dim), nn.ReLU())
         self.vector_keys = vectors
-        for k in vectors:
-            space = observation_space[k]
+        for k, space in boxes.items():
             bound = np.maximum(np.abs(space.low), np.abs(space.high)).astype(np.float32)
             scale = np.where(np.isfinite(bound) & (bound > 0), 1.0 / bound, 1.0)
             if k == "ego_state" and speed_scale_kmh is not None:

@@ -111,7 +111,7 @@ class GroundTruthNoise(Checked):
 
 def actor_risk(ctx: RewardContext, index: int) -> float:
     """Ground-truth risk of snapshot actor ``index`` for the ego (see module docstring)."""
-    scene = ctx.scene
+    scene = ctx.world
     snap, st = scene.snapshot, scene.ego
     x, y, _, yaw, speed, cls = snap.rows[index]
     dx, dy = x - st.x, y - st.y
@@ -155,7 +155,7 @@ class GroundTruthSemantics:
         self._cache: list[Any] = [None, None, None, None]
 
     def _step_cache(self, ctx: RewardContext) -> list[Any]:
-        snap = ctx.scene.snapshot
+        snap = ctx.world.snapshot
         if self._cache[0] is not snap:
             self._cache = [snap, [actor_risk(ctx, i) for i in range(len(snap.ids))], None, None]
         return self._cache
@@ -173,9 +173,9 @@ class GroundTruthSemantics:
         return cache[2]
 
     def _detect(self, ctx: RewardContext) -> list[dict[str, Any]]:
-        dets = ctx.scene.detect()
+        dets = ctx.world.detect()
         if not self.oracle:
-            t = ctx.scene.snapshot.time_s
+            t = ctx.world.snapshot.time_s
             dets = [
                 d
                 for d in dets
@@ -206,7 +206,7 @@ class GroundTruthSemantics:
         if cache[3] is None:
             dets = self.detect(ctx)
             ids = {d["actor_id"] for d in dets if d["distance_m"] <= DESCRIPTION_RANGE_M}
-            snap, risks = ctx.scene.snapshot, cache[1]
+            snap, risks = ctx.world.snapshot, cache[1]
             best, best_r = None, -1.0
             for i, key in enumerate(snap.ids):
                 if key in ids and snap.rows[i][5] in SUBJECT and risks[i] > best_r:
