@@ -25,6 +25,10 @@ train:
   env_kwargs:
     termination:
       stuck_time_s: 60.0
+  # Eq. 11's penalty on every failed terminal step, stuck included, as the reference code
+  # places it (docs/learning.md, 12)
+  reward_config:
+    penalty_on: terminal
   # one update per 4 env steps (the CPU profile: 8)
   algo_kwargs:
     train_freq: 4
