@@ -188,3 +188,13 @@ def test_a_shut_gate_gives_zero_and_the_detector_misses_small_and_hidden_boxes()
     real = make_reward("drivevlm")
     gates = {real(_person_ahead(5.0, 0.0))[1]["gate"] for _ in range(5)}
     assert len(gates) == 1
+
+
+def test_a_context_without_a_scene_is_refused_by_name():
+    from dataclasses import replace
+
+    from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthSemantics
+
+    ctx = replace(_person_ahead(5.0, 5.0), scene=None)
+    with pytest.raises(ValueError, match="reads the scene, and the context has none"):
+        GroundTruthSemantics().detect(ctx)

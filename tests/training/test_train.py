@@ -497,3 +497,11 @@ def test_a_run_killed_before_its_first_checkpoint_starts_over_with_clean_logs(tm
     assert model.num_timesteps == 112  # from step 0: nothing was kept
     log = pd.read_csv(out / "training_episodes.csv")
     assert log["total_steps"].is_monotonic_increasing and log["total_steps"].max() <= 112
+
+
+def test_features_refuse_a_vector_observation_that_is_not_a_box():
+    space = gym.spaces.Dict(
+        {"bev": gym.spaces.Box(0, 255, (3, 64, 64), np.uint8), "ego_state": gym.spaces.Discrete(3)}
+    )
+    with pytest.raises(ValueError, match="'ego_state' as a Box"):
+        DriveFeatures(space, conv_channels=[8, 16], conv_kernels=[4, 3], conv_strides=[2, 2])
