@@ -143,7 +143,9 @@ class Autopilot:
 
 class TrainedPolicy:
     """A trained run's policy network alone (deployment form, §3.5.3): no reward
-    machinery, no semantic back end, just ``model.predict`` on the observation."""
+    machinery, no semantic back end, just ``model.predict`` on the observation. A run
+    trained with ``action_repeat`` k decides on the episode's steps 0, k, 2k, ... and holds
+    its action in between, as in training."""
 
     def __init__(self, run_dir: Path):
         import json
@@ -155,9 +157,12 @@ class TrainedPolicy:
             raise ConfigError(
                 f"{str(run_dir)!r} has no model.zip (a run folder written by `drivevlm-sumo train`)"
             )
-        algo = "sac"
+        run: dict[str, Any] = {}
         if (run_dir / "run.json").is_file():
-            algo = json.loads((run_dir / "run.json").read_text()).get("algo", "sac")
+            run = json.loads((run_dir / "run.json").read_text())
+        algo = run.get("algo", "sac")
+        self.action_repeat = int(run.get("action_repeat", 1))
+        self._held: np.ndarray | None = None
         algos: dict[str, Any] = {"sac": SAC, "ppo": PPO}
         try:
             self.model = algos[algo].load(model_file, device="cpu")
@@ -168,9 +173,12 @@ class TrainedPolicy:
             ) from None
 
     def __call__(self, env) -> np.ndarray:
-        obs = env.unwrapped._last_obs
-        action, _ = self.model.predict(obs, deterministic=True)
-        return np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0)
+        base = env.unwrapped
+        if self._held is not None and base.step_count % self.action_repeat != 0:
+            return self._held
+        action, _ = self.model.predict(base._last_obs, deterministic=True)
+        self._held = np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0)
+        return self._held
 
 
 def make_policy(name: str, env, seed: int = 0) -> Policy:

@@ -30,6 +30,7 @@ from stable_baselines3.common.vec_env import VecEnvWrapper
 
 from drivevlm_sumo.rewards import make_reward
 from drivevlm_sumo.rewards.base import Pending
+from drivevlm_sumo.training.repeat import RepeatedPending, pending_steps
 
 
 class PendingRewards(VecEnvWrapper):
@@ -39,7 +40,7 @@ class PendingRewards(VecEnvWrapper):
 
     def __init__(self, venv):
         super().__init__(venv)
-        self.pending: list[Pending] | None = None
+        self.pending: list[Pending | RepeatedPending] | None = None
         self.time_in_env = 0.0
 
     def reset(self):
@@ -57,7 +58,7 @@ class PendingRewards(VecEnvWrapper):
             ) from None
         return obs, np.zeros_like(rewards), dones, infos
 
-    def take(self) -> list[Pending]:
+    def take(self) -> list[Pending | RepeatedPending]:
         if self.pending is None:
             raise RuntimeError("no pending rewards: a buffer add without an env step")
         pending, self.pending = self.pending, None
@@ -69,7 +70,7 @@ class _Job:
     target: Any  # a buffer with write(slot, reward)
     slot: tuple
     env: int
-    pending: Pending
+    pending: Pending | RepeatedPending
     step: int  # env-loop step at capture
 
 
@@ -113,7 +114,9 @@ class RewardAnnotator:
             self._thread.start()
 
     # ----------------------------------------------------------------- env-loop side
-    def submit(self, target: Any, slot: tuple, env: int, pending: Pending) -> None:
+    def submit(
+        self, target: Any, slot: tuple, env: int, pending: Pending | RepeatedPending
+    ) -> None:
         with self._cond:
             self._queue.append(_Job(target, slot, env, pending, self.steps))
 
@@ -205,24 +208,33 @@ class RewardAnnotator:
 
     def _annotate(self, jobs: list[_Job]) -> None:
         t0 = time.perf_counter()
+        # a job holds one env step, or the steps of one held action (training/repeat.py),
+        # whose rewards are summed
+        steps = [pending_steps(job.pending) for job in jobs]
         if self.rewards[0].stateless_annotation:
-            results = self.rewards[0].annotate_batch([job.pending for job in jobs])
+            flat = iter(self.rewards[0].annotate_batch([p for group in steps for p in group]))
+            results = [[next(flat) for _ in group] for group in steps]
         else:  # in order, per env, resetting at each episode's first step
             results = []
-            for job in jobs:
+            for job, group in zip(jobs, steps, strict=True):
                 reward = self.rewards[job.env]
-                if job.pending.first:
-                    reward.reset()
-                results.append(reward.annotate(job.pending))
-        for job, (value, terms) in zip(jobs, results, strict=True):
+                out = []
+                for pending in group:
+                    if pending.first:
+                        reward.reset()
+                    out.append(reward.annotate(pending))
+                results.append(out)
+        for job, group_results in zip(jobs, results, strict=True):
             reward = self.rewards[job.env]
+            value = sum(v for v, _ in group_results)
             if not math.isfinite(value):
                 raise FloatingPointError(f"reward {reward.name} gave {value}")
             job.target.write(job.slot, float(value))
             self._lags.append(self.steps - job.step)
-            for k, v in terms.items():
-                if isinstance(v, int | float):
-                    self._terms.setdefault(k, []).append(float(v))
+            for _, terms in group_results:
+                for k, v in terms.items():
+                    if isinstance(v, int | float):
+                        self._terms.setdefault(k, []).append(float(v))
         self.annotated += len(jobs)
         self.time_annotating += time.perf_counter() - t0
         self._in_progress = 0

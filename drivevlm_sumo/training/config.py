@@ -197,6 +197,10 @@ class TrainConfig(Checked):
     annotation: str = "async"
     annotation_delta: int = 10  # the worker annotates every Delta env-loop steps
     n_warmup: int | None = None  # SAC learns once this many are annotated (None: learning_starts)
+    # each action held for this many 0.1 s env steps (training/repeat.py; 1: none). SB3's
+    # steps (total_steps, checkpoint_every, learning_starts, train_freq, buffer_size) are
+    # then the agent's decisions, action_repeat env steps each
+    action_repeat: int = 1
     # "paper": §4.4's settings (for GPU machines); "cpu": the CPU profile's defaults
     # (CPU_PROFILE) under this config's own env_kwargs, features and algo_kwargs
     profile: str = "paper"
@@ -219,7 +223,14 @@ class TrainConfig(Checked):
             raise unknown_choice("annotation mode", self.annotation, ANNOTATION_MODES)
         if self.n_warmup is not None and (not isinstance(self.n_warmup, int) or self.n_warmup < 0):
             raise ConfigError(f"TrainConfig.n_warmup={self.n_warmup!r} must be an integer >= 0")
-        for name in ("total_steps", "n_envs", "checkpoint_every", "log_every", "annotation_delta"):
+        for name in (
+            "total_steps",
+            "n_envs",
+            "checkpoint_every",
+            "log_every",
+            "annotation_delta",
+            "action_repeat",
+        ):
             v = getattr(self, name)
             if not isinstance(v, int) or v < 1:
                 raise ConfigError(f"TrainConfig.{name}={v!r} must be a positive integer")

@@ -44,6 +44,7 @@ from drivevlm_sumo.training.annotation import (
 )
 from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
 from drivevlm_sumo.training.policy import DriveFeatures, DriveSACPolicy
+from drivevlm_sumo.training.repeat import ActionRepeat
 
 ALGO_CLASSES: dict[str, Any] = {"sac": SAC, "ppo": PPO}
 CHECKPOINT_RE = re.compile(r"model_(\d+)_steps\.zip$")
@@ -69,6 +70,8 @@ def _make_env(cfg: dict[str, Any], rank: int) -> gym.Env:
         reward_config=cfg["reward_config"] or None,
         **kwargs,
     )
+    if cfg.get("action_repeat", 1) > 1:
+        env = ActionRepeat(env, cfg["action_repeat"])
     env.reset(seed=cfg["seed"] * 1000 + rank)
     # Monitor sums rewards: NaN until annotated, so only the synchronous mode has it
     return env if deferred else Monitor(env)
@@ -268,10 +271,11 @@ class TrainingMetrics(BaseCallback):
         for i, (info, done) in enumerate(
             zip(self.locals["infos"], self.locals["dones"], strict=True)
         ):
-            self._open[i].append(step_row(0, info, None))
-            for k, v in (info.get("reward_terms") or {}).items():
-                if isinstance(v, int | float):
-                    self._terms.setdefault(k, []).append(float(v))
+            for step in info.get("repeat_infos", (info,)):  # every env step of the action
+                self._open[i].append(step_row(0, step, None))
+                for k, v in (step.get("reward_terms") or {}).items():
+                    if isinstance(v, int | float):
+                        self._terms.setdefault(k, []).append(float(v))
             if done:
                 self._finish(self._open[i])
                 self._open[i] = []
@@ -368,11 +372,12 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     saved = run_dir / "run.json"
     if saved.exists():
         before = json.loads(saved.read_text())
+        defaults = TrainConfig().to_dict()  # a key added since the run: its default
         changed = sorted(
             k
             for k, v in cfg.to_dict().items()
             if k not in ("total_steps",)
-            and json.dumps(before.get(k), default=str) != json.dumps(v, default=str)
+            and json.dumps(before.get(k, defaults[k]), default=str) != json.dumps(v, default=str)
         )
         if changed:
             raise ConfigError(
