@@ -1,9 +1,10 @@
 # The quick start's training run (drivevlm-sumo quickstart): DriveVLM-RL (SAC, ground
 # truth, asynchronous annotation) at the CPU profile on town02 regular, sized to train in
 # about 8 minutes on 2 cores. It uses the reference run's recipe (scenarios/reference/,
-# docs/learning.md 8-10) for 30 000 steps: with the CPU profile's plain settings (one
-# update per 8 env steps, 90 s standing, unscaled vectors) 40 000 steps ended standing on
-# session 6's env (test-route TD 2 m).
+# docs/learning.md 8-13) for 10 000 decisions of 3 env steps (30 000 env steps), with one
+# update per 2 decisions instead of 1; its rewards are annotated inline at the worker's
+# steps, so that one seed gives one run (a worker thread's timing changes what the learner
+# samples: session 8's three runs of one seed moved once).
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile, quick start"
 train:
   profile: cpu
@@ -12,10 +13,11 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  total_steps: 30000
+  total_steps: 10000  # decisions (action_repeat 3: 30 000 env steps)
   n_envs: 1
   seed: 0
-  checkpoint_every: 10000
+  checkpoint_every: 5000
+  annotation_thread: false
   name: drivevlm-sac (quick start)
   # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]
   features:
@@ -29,9 +31,10 @@ train:
   # places it (docs/learning.md, 12)
   reward_config:
     penalty_on: terminal
-  # one update per 4 env steps (the CPU profile: 8)
+  # each action held for 3 env steps (0.3 s), one update per 2 decisions (6 env steps)
+  action_repeat: 3
   algo_kwargs:
-    train_freq: 4
+    train_freq: 2
 # then the trained policy, the committed reference policy and the autopilot on the test
 # routes (one seed: a quick look; evaluate --seeds 0,1,2 gives the paper's protocol)
 evaluate:

@@ -76,7 +76,9 @@ class _Job:
 
 class RewardAnnotator:
     """The reward worker thread: annotates queued steps in batches every ``delta``
-    env-loop steps (``threaded=False``: at once, in the caller; the synchronous mode).
+    env-loop steps. ``threaded=False`` annotates each batch in the caller, at the step the
+    worker would be woken: Algorithm 1's ready set with a worker that is never late, the
+    same in every run (a thread's timing varies, and with it what the learner samples).
 
     Rewards whose annotation keeps no state annotate a batch at once (DriveVLM-RL asks the
     LVLM about every gated step of the batch concurrently). Otherwise one reward object per
@@ -125,9 +127,11 @@ class RewardAnnotator:
         self.steps += 1
         self.raise_error()
         self._backlog_max = max(self._backlog_max, self.backlog)
+        if self.steps % self.delta != 0:
+            return
         if not self.threaded:
             self._annotate(self._take())
-        elif self.steps % self.delta == 0:
+        else:
             with self._cond:
                 self._wake = True
                 self._cond.notify_all()

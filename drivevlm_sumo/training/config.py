@@ -196,6 +196,9 @@ class TrainConfig(Checked):
     # §3.5.2: "async" = reward worker beside the env loop, "sync" = rewards in the env loop
     annotation: str = "async"
     annotation_delta: int = 10  # the worker annotates every Delta env-loop steps
+    # False: each batch is annotated in the env loop at the step the worker would be woken
+    # (the same ready set every run: one seed, one result; the quick start)
+    annotation_thread: bool = True
     n_warmup: int | None = None  # SAC learns once this many are annotated (None: learning_starts)
     # each action held for this many 0.1 s env steps (training/repeat.py; 1: none). SB3's
     # steps (total_steps, checkpoint_every, learning_starts, train_freq, buffer_size) are
@@ -221,6 +224,10 @@ class TrainConfig(Checked):
             raise unknown_choice("reward", self.reward, names())
         if self.annotation not in ANNOTATION_MODES:
             raise unknown_choice("annotation mode", self.annotation, ANNOTATION_MODES)
+        if not isinstance(self.annotation_thread, bool):
+            raise ConfigError(
+                f"TrainConfig.annotation_thread={self.annotation_thread!r} must be true or false"
+            )
         if self.n_warmup is not None and (not isinstance(self.n_warmup, int) or self.n_warmup < 0):
             raise ConfigError(f"TrainConfig.n_warmup={self.n_warmup!r} must be an integer >= 0")
         for name in (

@@ -354,7 +354,11 @@ def attach_annotator(model: Any, cfg: TrainConfig, env: VecEnv) -> RewardAnnotat
         return None
     assert isinstance(env, PendingRewards)
     annotator = RewardAnnotator(
-        cfg.reward, cfg.reward_config or None, cfg.n_envs, delta=cfg.annotation_delta
+        cfg.reward,
+        cfg.reward_config or None,
+        cfg.n_envs,
+        delta=cfg.annotation_delta,
+        threaded=cfg.annotation_thread,
     )
     buffer = model.replay_buffer if cfg.algo == "sac" else model.rollout_buffer
     buffer.attach(env, annotator)

@@ -8,6 +8,7 @@ from functools import partial
 import gymnasium as gym
 import numpy as np
 import pytest
+import torch
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 from drivevlm_sumo.training.annotation import (
@@ -361,3 +362,31 @@ def test_openclip_rewards_annotated_later_equal_the_synchronous_ones():
     got = [r for r, _ in worker.rewards[0].annotate_batch(pendings)]
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
     assert len(set(np.round(got, 6))) > 1  # the images matter: not a constant
+
+
+def test_inline_annotation_makes_a_run_repeat_itself(tmp_path):
+    """annotation_thread=False: the same seed and config train the same weights."""
+    cfg = TrainConfig(
+        profile="cpu",
+        density="regular",
+        total_steps=160,
+        checkpoint_every=160,
+        max_episode_steps=60,
+        annotation_thread=False,
+        algo_kwargs={
+            "learning_starts": 40,
+            "batch_size": 8,
+            "buffer_size": 500,
+            "train_freq": 4,
+            "net_arch": [16, 16],
+        },
+    )
+    weights, logs = [], []
+    for name in ("a", "b"):
+        model = train(cfg, tmp_path / name, progress=False)
+        weights.append([p.detach().clone() for p in model.policy.parameters()])
+        logs.append((tmp_path / name / "training_episodes.csv").read_text())
+    assert logs[0] == logs[1] and len(logs[0].splitlines()) >= 3
+    for a, b in zip(*weights, strict=True):
+        assert torch.equal(a, b)
+    assert model.replay_buffer.n_ready == 160  # every batch of Delta = 10 annotated in step
