@@ -174,4 +174,3 @@ def test_vec_env_of_one_repeated_env_is_made_by_the_training_config():
         assert len(infos[0]["repeat_infos"]) == 4
     finally:
         venv.close()
-
