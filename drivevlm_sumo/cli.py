@@ -280,7 +280,9 @@ def train(
     reward: str = typer.Option(None, help="a reward name (default: the scenario's, else drivevlm)"),
     town: str = typer.Option(None, help="training town (default town02)"),
     density: str = typer.Option(None, help="empty | regular | dense, or a JSON dict"),
-    total_steps: int = typer.Option(None, help="environment steps in all"),
+    total_steps: int = typer.Option(
+        None, help="SB3 steps in all (decisions: env steps / action repeat)"
+    ),
     n_envs: int = typer.Option(None, help="parallel environments (subprocesses)"),
     out: Path = typer.Option(Path("runs/train"), help="run folder (resumed if it exists)"),
     seed: int = typer.Option(None, help="seed"),
@@ -293,6 +295,12 @@ def train(
     ),
     annotation_delta: int = typer.Option(None, help="the worker annotates every Delta steps"),
     n_warmup: int = typer.Option(None, help="annotated transitions before SAC learns"),
+    annotation_thread: bool = typer.Option(
+        None,
+        "--annotation-thread/--annotation-inline",
+        help="annotate in a worker thread (default) or inline at its steps (repeatable runs)",
+    ),
+    action_repeat: int = typer.Option(None, help="hold each action this many env steps"),
     profile: str = typer.Option(
         None, help="paper (§4.4, for GPUs; default) | cpu (the CPU training profile)"
     ),
@@ -325,6 +333,8 @@ def train(
         "annotation": annotation,
         "annotation_delta": annotation_delta,
         "n_warmup": n_warmup,
+        "annotation_thread": annotation_thread,
+        "action_repeat": action_repeat,
         "profile": profile,
         "device": device,
     }

@@ -112,6 +112,13 @@ def test_unknown_policy_and_density_are_named(tmp_path):
     assert "unknown density 'rush'" in res.output
 
 
+def test_train_names_a_bad_action_repeat(tmp_path):
+    out = tmp_path / "run"
+    res = CliRunner().invoke(app, ["train", "--action-repeat", "0", "--out", str(out)])
+    assert res.exit_code == 2 and "action_repeat=0 must be a positive integer" in res.output
+    assert not out.exists()
+
+
 def test_drive_with_a_reward_logs_it_and_its_terms(tmp_path):
     res = CliRunner().invoke(
         app,
