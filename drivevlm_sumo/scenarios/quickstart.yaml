@@ -1,7 +1,7 @@
 # The quick start's training run (drivevlm-sumo quickstart): DriveVLM-RL (SAC, ground
 # truth, asynchronous annotation) at the CPU profile on town02 regular, sized to train in
 # about 8 minutes on 2 cores. It uses the reference run's recipe (scenarios/reference/,
-# docs/learning.md 8-13) for 10 000 decisions of 3 env steps (30 000 env steps), with one
+# docs/learning.md 8-13) for 15 000 decisions of 3 env steps (45 000 env steps), with one
 # update per 2 decisions instead of 1; its rewards are annotated inline at the worker's
 # steps, so that one seed gives one run (a worker thread's timing changes what the learner
 # samples: session 8's three runs of one seed moved once).
@@ -13,7 +13,7 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  total_steps: 10000  # decisions (action_repeat 3: 30 000 env steps)
+  total_steps: 15000  # decisions (action_repeat 3: 45 000 env steps)
   n_envs: 1
   seed: 0
   checkpoint_every: 5000
