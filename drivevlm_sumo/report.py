@@ -61,9 +61,12 @@ def training_runs(root: Path) -> list[Path]:
 
 
 def load_training_log(run: Path) -> tuple[dict, pd.DataFrame]:
-    """A run's configuration and its per-episode training log."""
+    """A run's configuration and its per-episode training log, ``total_steps`` in env
+    steps (the log counts SB3's steps: decisions of ``action_repeat`` env steps each)."""
     cfg = json.loads((run / "run.json").read_text())
     log = pd.read_csv(run / "training_episodes.csv", on_bad_lines="skip")
+    if "total_steps" in log:
+        log["total_steps"] = log["total_steps"] * int(cfg.get("action_repeat", 1))
     return cfg, log
 
 

@@ -219,6 +219,20 @@ def test_curves_of_a_model_average_its_runs(tmp_path):
     assert curves["drivevlm-sac-nrac"]["runs"].iloc[0] == 1
 
 
+def test_curves_of_a_run_with_action_repeat_count_env_steps(tmp_path):
+    from drivevlm_sumo.report import model_curves, training_runs, training_table
+
+    _hand_made_results(tmp_path)
+    run = tmp_path / "train" / "drivevlm_sac_s0"
+    cfg = json.loads((run / "run.json").read_text())
+    (run / "run.json").write_text(json.dumps({**cfg, "action_repeat": 3}))
+    curves = model_curves(training_runs(tmp_path), points=4)
+    # the log's SB3 steps 100..400 are decisions of 3 env steps
+    assert list(curves["drivevlm-sac"]["total_steps"]) == [300.0, 600.0, 900.0, 1200.0]
+    table = training_table(tmp_path)
+    assert table.loc[table["model"] == "drivevlm-sac", "CR"].iloc[0] == pytest.approx(0.25)
+
+
 def test_report_reproduces_the_expected_table_rows(tmp_path):
     _hand_made_results(tmp_path)
     res = CliRunner().invoke(app, ["report", str(tmp_path)])
