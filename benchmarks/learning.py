@@ -7,7 +7,7 @@ stationary policy.
 Passes (exit 0) when the trained policy's mean test-route distance beats the stationary
 policy's (0 m: it never moves) by ``--margin-m`` metres and its mean speed is at least
 ``--min-speed-kmh``; exits 1 otherwise. The training run is the quick start's
-(scenarios/quickstart.yaml: 30 000 steps unless ``--steps``) with ``--seed``. About 8
+(scenarios/quickstart.yaml: 36 000 steps unless ``--steps``) with ``--seed``. About 9
 minutes of training and 1 of evaluation at the defaults on a 2-core machine.
 """
 

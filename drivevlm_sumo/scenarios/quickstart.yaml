@@ -1,10 +1,10 @@
 # The quick start's training run (drivevlm-sumo quickstart): DriveVLM-RL (SAC, ground
 # truth, asynchronous annotation) at the CPU profile on town02 regular, sized to train in
-# about 8 minutes on 2 cores. It uses the reference run's recipe (scenarios/reference/,
-# docs/learning.md 8-13) for 15 000 decisions of 3 env steps (45 000 env steps), with one
-# update per 2 decisions instead of 1; its rewards are annotated inline at the worker's
-# steps, so that one seed gives one run (a worker thread's timing changes what the learner
-# samples: session 8's three runs of one seed moved once).
+# about 9 minutes on 2 cores: the reference run's recipe of session 8 (scenarios/reference/,
+# docs/learning.md 8-12; without the seventh run's action repeat, which crept at 10 000
+# decisions: docs/learning.md 13) for 36 000 env steps, with its rewards annotated inline
+# at the worker's steps, so that one seed gives one run (a worker thread's timing changes
+# what the learner samples: session 8's three runs of one seed moved once).
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile, quick start"
 train:
   profile: cpu
@@ -13,10 +13,10 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  total_steps: 15000  # decisions (action_repeat 3: 45 000 env steps)
+  total_steps: 36000
   n_envs: 1
   seed: 0
-  checkpoint_every: 5000
+  checkpoint_every: 12000
   annotation_thread: false
   name: drivevlm-sac (quick start)
   # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]
@@ -31,10 +31,9 @@ train:
   # places it (docs/learning.md, 12)
   reward_config:
     penalty_on: terminal
-  # each action held for 3 env steps (0.3 s), one update per 2 decisions (6 env steps)
-  action_repeat: 3
+  # one update per 4 env steps (the CPU profile: 8)
   algo_kwargs:
-    train_freq: 2
+    train_freq: 4
 # then the trained policy, the committed reference policy and the autopilot on the test
 # routes (one seed: a quick look; evaluate --seeds 0,1,2 gives the paper's protocol)
 evaluate:
