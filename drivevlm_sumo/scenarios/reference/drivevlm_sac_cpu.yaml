@@ -8,11 +8,10 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  # SB3's steps are decisions of 3 env steps each (action_repeat): 270 000 env steps
-  total_steps: 90000
+  total_steps: 600000
   n_envs: 1
   seed: 0
-  checkpoint_every: 10000
+  checkpoint_every: 20000
   name: drivevlm-sac (reference)
   # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]
   # (docs/learning.md, 8)
@@ -32,10 +31,6 @@ train:
   # waited for it, at no cost (docs/learning.md, 12)
   reward_config:
     penalty_on: terminal
-  # each action held for 3 env steps (0.3 s): the sixth run's critic was flat over one
-  # 0.1 s action at a standstill, and with gamma 0.98 per decision a stuck ending's -10
-  # reaches back 3x as far in time (docs/learning.md, 13)
-  action_repeat: 3
-  # one update per decision (3 env steps; the sixth run: one per 4 env steps)
+  # one update per 4 env steps (the CPU profile: 8): twice the updates of the last run
   algo_kwargs:
-    train_freq: 1
+    train_freq: 4
