@@ -25,10 +25,6 @@ class RepeatedPending:
 
     steps: tuple[Pending, ...]
 
-    @property
-    def first(self) -> bool:
-        return self.steps[0].first
-
 
 def pending_steps(pending: Pending | RepeatedPending) -> tuple[Pending, ...]:
     """The env steps behind one stored transition."""
