@@ -278,6 +278,12 @@ class AnnotatedReplayBuffer(_Attached, DictReplayBuffer):
     of slot i + 1, except at an episode's end, whose terminal observation is kept aside.
     (SB3's dict buffer stores both, twice the memory: 30 GB for the paper's 100 000
     transitions of 224 x 224 BEVs.)
+
+    ``n_steps`` > 1 gives n-step returns (SB3's ``NStepReplayBuffer``, which takes no dict
+    observations): a sample from slot i carries the discounted sum of the rewards of slots
+    i .. i + m, m = n - 1 or the slot where the episode ends before, the next observation
+    after slot i + m, and the discount ``gamma ** (m + 1)`` for SAC's bootstrap; it is
+    sampled once every reward of its window is annotated.
     """
 
     def __init__(
@@ -289,8 +295,13 @@ class AnnotatedReplayBuffer(_Attached, DictReplayBuffer):
         n_envs: int = 1,
         optimize_memory_usage: bool = False,
         handle_timeout_termination: bool = True,
+        n_steps: int = 1,
+        gamma: float = 0.99,
     ):
+        if not isinstance(n_steps, int) or isinstance(n_steps, bool) or n_steps < 1:
+            raise ValueError(f"n_steps={n_steps!r} must be an integer >= 1 (1: one-step returns)")
         BaseBuffer.__init__(self, buffer_size, observation_space, action_space, device, n_envs)
+        self.n_steps, self.gamma = n_steps, gamma
         self.buffer_size = max(buffer_size // n_envs, 2)
         self.optimize_memory_usage = False
         shape = (self.buffer_size, self.n_envs)
@@ -386,9 +397,35 @@ class AnnotatedReplayBuffer(_Attached, DictReplayBuffer):
         upper = self.buffer_size if self.full else self.pos
         with self._lock:
             ready = self.ready[:upper].copy()
+            if self.n_steps > 1:
+                ready = self._windows_ready(ready)
         if self.full:
             ready[self.pos] = False  # holds the newest next observation, not a transition
         return np.flatnonzero(ready)
+
+    def _windows(self, slots: np.ndarray, envs: np.ndarray):
+        """Each sample's n-step window: slot indices (B, n), whether each slot is in it
+        (up to the first episode end), and the index of its last slot."""
+        n = self.n_steps
+        idx = (slots[:, None] + np.arange(n)[None, :]) % self.buffer_size
+        ends = self.dones[idx, envs[:, None]] > 0
+        last = np.where(ends.any(axis=1), ends.argmax(axis=1), n - 1)
+        return idx, np.arange(n)[None, :] <= last[:, None], last
+
+    def _windows_ready(self, ready: np.ndarray) -> np.ndarray:
+        """``ready`` (rows up to the filled ones) narrowed to slots whose whole n-step
+        window is annotated; a window that reaches the write position before its episode
+        ends is not complete yet."""
+        slots, envs = np.nonzero(ready)
+        idx, inside, _ = self._windows(slots, envs)
+        ok = self.ready[idx, envs[:, None]].copy()
+        ok[idx == self.pos] = False  # the next write: not a stored transition yet
+        if not self.full:
+            ok[idx >= self.pos] = False
+        complete = (ok | ~inside).all(axis=1)
+        out = np.zeros_like(ready)
+        out[slots[complete], envs[complete]] = True
+        return out
 
     def sample(self, batch_size: int, env=None) -> DictReplayBufferSamples:  # type: ignore[override]
         flat = self.ready_indices()
@@ -399,13 +436,26 @@ class AnnotatedReplayBuffer(_Attached, DictReplayBuffer):
         return self._get_samples(slots, envs, env)
 
     def _get_samples(self, slots, envs, env=None) -> DictReplayBufferSamples:  # type: ignore[override]
-        rewards = self.rewards[slots, envs]
-        if not (self.ready[slots, envs].all() and np.isfinite(rewards).all()):
-            raise FloatingPointError("a sampled transition has no annotated reward")
-        nxt = (slots + 1) % self.buffer_size
+        discounts = None
+        if self.n_steps > 1:
+            idx, inside, last = self._windows(slots, envs)
+            window = self.rewards[idx, envs[:, None]]
+            annotated = self.ready[idx, envs[:, None]] & np.isfinite(window)
+            if not (annotated | ~inside).all():
+                raise FloatingPointError("a sampled n-step window has no annotated reward")
+            powers = self.gamma ** np.arange(self.n_steps, dtype=np.float32)
+            rewards = (np.where(inside, window, 0.0) * powers[None, :]).sum(axis=1)
+            discounts = (self.gamma ** (last + 1)).astype(np.float32)
+            ends = idx[np.arange(len(slots)), last]  # the window's last slot
+        else:
+            rewards = self.rewards[slots, envs]
+            if not (self.ready[slots, envs].all() and np.isfinite(rewards).all()):
+                raise FloatingPointError("a sampled transition has no annotated reward")
+            ends = slots
+        nxt = (ends + 1) % self.buffer_size
         obs = {k: v[slots, envs] for k, v in self.observations.items()}
         next_obs = {k: v[nxt, envs] for k, v in self.observations.items()}
-        for j, (s, e) in enumerate(zip(slots.tolist(), envs.tolist(), strict=True)):
+        for j, (s, e) in enumerate(zip(ends.tolist(), envs.tolist(), strict=True)):
             terminal = self.terminal.get((s, e))
             if terminal is not None:
                 for k in next_obs:
@@ -413,13 +463,14 @@ class AnnotatedReplayBuffer(_Attached, DictReplayBuffer):
         obs_ = self._normalize_obs(obs, env)
         next_ = self._normalize_obs(next_obs, env)
         assert isinstance(obs_, dict) and isinstance(next_, dict)
-        dones = self.dones[slots, envs] * (1 - self.timeouts[slots, envs])
+        dones = self.dones[ends, envs] * (1 - self.timeouts[ends, envs])
         return DictReplayBufferSamples(
             observations={k: self.to_torch(v) for k, v in obs_.items()},
             actions=self.to_torch(self.actions[slots, envs]),
             next_observations={k: self.to_torch(v) for k, v in next_.items()},
             dones=self.to_torch(dones).reshape(-1, 1),
             rewards=self.to_torch(self._normalize_reward(rewards.reshape(-1, 1), env)),
+            discounts=None if discounts is None else self.to_torch(discounts).reshape(-1, 1),
         )
 
 

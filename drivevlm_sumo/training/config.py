@@ -42,6 +42,8 @@ SAC_DEFAULTS: dict[str, Any] = {
     "target_entropy": "auto",
     "lr_schedule": "linear",  # linear decay to 0 over the run | constant
     "net_arch": [500, 300],
+    # n-step returns (1: SAC's one-step target); through the annotated replay buffer
+    "n_steps": 1,
 }
 PPO_DEFAULTS: dict[str, Any] = {
     "learning_rate": 1e-4,
@@ -258,6 +260,14 @@ class TrainConfig(Checked):
         from drivevlm_sumo.rewards.base import reward_config
 
         reward_config(self.reward_config)  # a bad constant fails here, not in a worker
+        n_steps = self.algo_settings().get("n_steps", 1)
+        if self.algo == "sac" and (not isinstance(n_steps, int) or n_steps < 1):
+            raise ConfigError(f"sac option n_steps={n_steps!r} must be an integer >= 1")
+        if self.algo == "sac" and n_steps > 1 and not self.asynchronous:
+            raise ConfigError(
+                f"sac option n_steps={n_steps} needs the annotated replay buffer: "
+                "annotation async and a reward other than none"
+            )
         schedule = self.algo_settings()["lr_schedule"]
         if schedule not in ("linear", "constant"):
             raise unknown_choice("lr_schedule", schedule, ("linear", "constant"))

@@ -335,6 +335,10 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path, policy: Any = None
     if cfg.asynchronous:
         key = "replay_buffer_class" if cfg.algo == "sac" else "rollout_buffer_class"
         settings[key] = AnnotatedReplayBuffer if cfg.algo == "sac" else AnnotatedRolloutBuffer
+    if cfg.algo == "sac":
+        n_steps = settings.pop("n_steps", 1)
+        if n_steps > 1:  # the annotated buffer's (SB3's own takes no dict observations)
+            settings["replay_buffer_kwargs"] = {"n_steps": n_steps, "gamma": settings["gamma"]}
     model = algo_class(cfg)(
         policy or (DriveSACPolicy if cfg.algo == "sac" else "MultiInputPolicy"),
         env,

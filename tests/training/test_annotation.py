@@ -11,6 +11,7 @@ import pytest
 import torch
 from stable_baselines3.common.vec_env import DummyVecEnv
 
+from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.training.annotation import (
     AnnotatedReplayBuffer,
     AnnotatedRolloutBuffer,
@@ -390,3 +391,74 @@ def test_inline_annotation_makes_a_run_repeat_itself(tmp_path):
     for a, b in zip(*weights, strict=True):
         assert torch.equal(a, b)
     assert model.replay_buffer.n_ready == 160  # every batch of Delta = 10 annotated in step
+
+
+def test_n_step_samples_sum_their_window_up_to_the_episode_end():
+    n, gamma = 3, 0.9
+    venv = PendingRewards(_venv(deferred=True))
+    buffer = AnnotatedReplayBuffer(
+        1000, venv.observation_space, venv.action_space, "cpu", n_steps=n, gamma=gamma
+    )
+    annotator = RewardAnnotator("drivevlm", None, n_envs=1, delta=10, threaded=False)
+    buffer.attach(venv, annotator)
+    try:
+        _fill(buffer, venv, annotator, _actions(150))
+    finally:
+        venv.close()
+    ends = [i for i in range(150) if buffer.dones[i, 0]]
+    assert ends, "the drive crosses an episode's end"
+    r, done = buffer.rewards[:, 0], buffer.dones[:, 0]
+    for i in (0, 17, *[e - k for e in ends for k in (0, 1, 2)]):
+        total, m = 0.0, 0
+        for k in range(n):  # a plain loop: the window up to the first episode end
+            total += gamma**k * float(r[i + k])
+            m = k
+            if done[i + k]:
+                break
+        got = buffer._get_samples(np.array([i]), np.array([0]))
+        assert float(got.rewards[0, 0]) == pytest.approx(total, rel=1e-5)
+        assert float(got.discounts[0, 0]) == pytest.approx(gamma ** (m + 1))
+        # a time limit is no terminal state: SAC bootstraps from the terminal observation
+        cut = buffer.timeouts[i + m, 0]
+        assert float(got.dones[0, 0]) == float(done[i + m]) * (1.0 - cut)
+        nxt = buffer.terminal.get((i + m, 0))
+        want = nxt["bev"] if nxt is not None else buffer.observations["bev"][i + m + 1, 0]
+        np.testing.assert_array_equal(got.next_observations["bev"].numpy()[0], want)
+    # a window with an unannotated reward is not sampled, nor one that reaches the write head
+    ready = set(buffer.ready_indices().tolist())
+    assert {0, 17} <= ready and 149 not in ready and 148 not in ready
+    with buffer._lock:
+        buffer.ready[40, 0] = False
+    ready = set(buffer.ready_indices().tolist())
+    assert not ({38, 39, 40} & ready) and 41 in ready
+
+
+def test_n_step_returns_need_the_annotated_buffer():
+    with pytest.raises(ConfigError, match="n_steps=3 needs the annotated replay buffer"):
+        TrainConfig(annotation="sync", algo_kwargs={"n_steps": 3})
+    with pytest.raises(ConfigError, match="n_steps=0"):
+        TrainConfig(algo_kwargs={"n_steps": 0})
+
+
+def test_a_sac_run_learns_from_n_step_samples(tmp_path):
+    cfg = TrainConfig(
+        profile="cpu",
+        density="regular",
+        total_steps=120,
+        checkpoint_every=120,
+        max_episode_steps=50,
+        algo_kwargs={
+            "n_steps": 3,
+            "learning_starts": 40,
+            "batch_size": 8,
+            "buffer_size": 500,
+            "train_freq": 4,
+            "net_arch": [16, 16],
+        },
+    )
+    model = train(cfg, tmp_path / "run", progress=False)
+    buffer = model.replay_buffer
+    assert buffer.n_steps == 3 and buffer.gamma == pytest.approx(0.98)
+    assert model._n_updates > 0
+    sample = buffer.sample(8)
+    assert sample.discounts is not None and (sample.discounts <= 0.98**1 + 1e-6).all()
