@@ -232,8 +232,8 @@ def test_every_scenario_file_loads():
 def test_bad_training_settings_are_named(tmp_path):
     with pytest.raises(ConfigError, match="unknown algorithm 'dqn'.*sac, ppo"):
         TrainConfig(algo="dqn")
-    with pytest.raises(ConfigError, match="unknown sac option.*'n_steps'"):
-        TrainConfig(algo="sac", algo_kwargs={"n_steps": 5})
+    with pytest.raises(ConfigError, match="unknown sac option.*'n_epochs'"):
+        TrainConfig(algo="sac", algo_kwargs={"n_epochs": 5})  # a PPO option
     with pytest.raises(ConfigError, match="unknown reward 'fun'"):
         TrainConfig(reward="fun")
     bad = tmp_path / "x.yaml"
