@@ -2,6 +2,7 @@
 paper profile side by side, in one run.
 
     python benchmarks/training.py [--steps 3000] [--paper-gradient-steps 8] [--sb3-critic]
+                                  [--threads 1,2]
 
 Both with reward="drivevlm" (ground-truth back end, asynchronous annotation: the reward
 worker thread, Delta = 10) on town02 at regular density, one env. Each profile first
@@ -16,6 +17,9 @@ The paper profile (batch 256, 224 px BEV, the 6-layer CNN, [500, 300], 64 gradie
 per 64 env steps) is too slow on a CPU to run its ratio for long: it is timed over
 ``--paper-gradient-steps`` gradient steps and its rate at the paper's ratio is worked out
 from the measured env-step and gradient-step times.
+
+``--threads 1,2,1,2`` times the CPU profile at each torch thread count given, in turn, in one run
+(``TrainConfig.torch_threads``; the quick start trains on 1).
 """
 
 from __future__ import annotations
@@ -98,8 +102,15 @@ def main() -> None:
         action="store_true",
         help="also time the CPU profile with SB3's own critic (before ours), side by side",
     )
+    ap.add_argument(
+        "--threads",
+        default="",
+        help="comma-separated torch thread counts to time the CPU profile at, in turn "
+        "(default: torch's own, one per core)",
+    )
     args = ap.parse_args()
     profiles = args.profiles.split(",")
+    threads = [int(t) for t in args.threads.split(",") if t.strip()]
     print(
         f"machine: {platform.processor() or platform.machine()}, python "
         f"{platform.python_version()}, torch {torch.__version__} on "
@@ -109,7 +120,17 @@ def main() -> None:
     if "cpu" in profiles:
         if args.sb3_critic:
             sb3 = cpu_profile(args.steps, policy="MultiInputPolicy")
-        r = cpu_profile(args.steps)
+        rates = []
+        for n in threads:  # in turn, as given (1,2,1,2 alternates)
+            torch.set_num_threads(n)
+            print(f"torch on {n} thread(s):")
+            rates.append((n, cpu_profile(args.steps)))
+        if len(rates) > 1:
+            print(
+                "env steps/s with learning by torch threads, in turn: "
+                + ", ".join(f"{n}: {v['steps_per_s']:.1f}" for n, v in rates)
+            )
+        r = rates[-1][1] if rates else cpu_profile(args.steps)
         if args.sb3_critic:
             print(
                 f"DriveSACPolicy / SB3's MultiInputPolicy: "

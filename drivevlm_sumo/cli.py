@@ -305,6 +305,7 @@ def train(
         None, help="paper (§4.4, for GPUs; default) | cpu (the CPU training profile)"
     ),
     device: str = typer.Option(None, help="where torch runs: auto (default) | cpu | cuda"),
+    torch_threads: int = typer.Option(None, help="torch threads (default: one per core)"),
     progress: bool = typer.Option(True, help="show a progress bar"),
 ) -> None:
     """Train SAC or PPO; kill it and start it again to resume from the last checkpoint."""
@@ -337,6 +338,7 @@ def train(
         "action_repeat": action_repeat,
         "profile": profile,
         "device": device,
+        "torch_threads": torch_threads,
     }
     if scenario is not None:
         cfg = load_scenario(scenario, **overrides)

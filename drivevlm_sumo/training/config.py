@@ -210,6 +210,11 @@ class TrainConfig(Checked):
     # (CPU_PROFILE) under this config's own env_kwargs, features and algo_kwargs
     profile: str = "paper"
     device: str = "auto"  # where torch runs: auto | cpu | cuda
+    # torch's intra-op threads for this run (None: torch's default, one per core). The CPU
+    # profile's small CNN updates no faster on 2 threads than on 1 (README, Training
+    # throughput); the thread count also changes the floating-point sums, so one seed
+    # gives one run per thread count
+    torch_threads: int | None = None
     name: str | None = None  # its row in the tables (None: <reward>-<algo>[-nrac])
 
     def __post_init__(self) -> None:
@@ -229,6 +234,15 @@ class TrainConfig(Checked):
         if not isinstance(self.annotation_thread, bool):
             raise ConfigError(
                 f"TrainConfig.annotation_thread={self.annotation_thread!r} must be true or false"
+            )
+        if self.torch_threads is not None and (
+            isinstance(self.torch_threads, bool)
+            or not isinstance(self.torch_threads, int)
+            or self.torch_threads < 1
+        ):
+            raise ConfigError(
+                f"TrainConfig.torch_threads={self.torch_threads!r} must be a positive integer "
+                "or null (torch's default)"
             )
         if self.n_warmup is not None and (not isinstance(self.n_warmup, int) or self.n_warmup < 0):
             raise ConfigError(f"TrainConfig.n_warmup={self.n_warmup!r} must be an integer >= 0")

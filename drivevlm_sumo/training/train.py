@@ -20,6 +20,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import pandas as pd
+import torch
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.logger import KVWriter, configure, filter_excluded_keys
@@ -376,6 +377,8 @@ def attach_annotator(model: Any, cfg: TrainConfig, env: VecEnv) -> RewardAnnotat
 def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     """Train, or resume the run in ``run_dir``; returns the model. ``run.json`` is written
     once the env and the model are built: a run that fails before leaves nothing behind."""
+    if cfg.torch_threads is not None:
+        torch.set_num_threads(cfg.torch_threads)
     created = not run_dir.exists()
     saved = run_dir / "run.json"
     if saved.exists():
@@ -384,7 +387,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
         changed = sorted(
             k
             for k, v in cfg.to_dict().items()
-            if k not in ("total_steps",)
+            if k not in ("total_steps", "torch_threads")
             and json.dumps(before.get(k, defaults[k]), default=str) != json.dumps(v, default=str)
         )
         if changed:

@@ -311,6 +311,36 @@ def test_a_bev_too_small_for_the_cnn_and_bad_devices_are_refused_at_construction
         TrainConfig(features={"bev_size": 3})
 
 
+def test_torch_threads_are_set_for_the_run_refused_when_bad_and_free_on_resume(tmp_path):
+    for bad in (0, -2, True, "two", 1.5):
+        with pytest.raises(ConfigError, match="torch_threads"):
+            TrainConfig(torch_threads=bad)
+    before = torch.get_num_threads()
+    cfg = TrainConfig(
+        profile="cpu",
+        density="empty",
+        total_steps=40,
+        checkpoint_every=20,
+        max_episode_steps=30,
+        annotation="sync",
+        torch_threads=1,
+        algo_kwargs={"learning_starts": 10, "batch_size": 4, "buffer_size": 100},
+    )
+    try:
+        torch.set_num_threads(2)
+        train(cfg, tmp_path / "run", progress=False)
+        assert torch.get_num_threads() == 1
+        # where it runs, not what it learns: resuming on other threads is allowed
+        model = train(
+            TrainConfig(**{**cfg.to_dict(), "total_steps": 60, "torch_threads": 2}),
+            tmp_path / "run",
+            progress=False,
+        )
+        assert torch.get_num_threads() == 2 and model.num_timesteps >= 60  # resumed at 40
+    finally:
+        torch.set_num_threads(before)
+
+
 def test_the_features_extractor_scales_vector_inputs_to_their_bounds(make_env):
     env = make_env(town="town02", density="empty", bev={"size": 64, "pixels_per_m": 1.6})
     ext = DriveFeatures(
