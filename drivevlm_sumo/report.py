@@ -29,6 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.ticker import EngFormatter  # noqa: E402
 
 from drivevlm_sumo.atomic import replacing, write_text  # noqa: E402
 from drivevlm_sumo.evaluation.evaluate import run_model_name  # noqa: E402
@@ -177,6 +178,7 @@ def training_curves(root: Path, path: Path) -> Path | None:
     for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):
         ax.set_title(f"{col} ({units[col]})" if col in units else col)
         ax.set_xlabel("environment steps")
+        ax.xaxis.set_major_formatter(EngFormatter(sep=""))  # 100k, not 100000 (they overlap)
         ax.grid(alpha=0.3)
     axes.flat[0].legend(fontsize=8)
     fig.suptitle("Training curves (rolling over the last 100 episodes; mean ± std over runs)")
