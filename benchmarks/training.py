@@ -2,7 +2,7 @@
 paper profile side by side, in one run.
 
     python benchmarks/training.py [--steps 3000] [--paper-gradient-steps 8] [--sb3-critic]
-                                  [--threads 1,2]
+                                  [--threads 1,2,1,2]
 
 Both with reward="drivevlm" (ground-truth back end, asynchronous annotation: the reward
 worker thread, Delta = 10) on town02 at regular density, one env. Each profile first
@@ -18,8 +18,8 @@ per 64 env steps) is too slow on a CPU to run its ratio for long: it is timed ov
 ``--paper-gradient-steps`` gradient steps and its rate at the paper's ratio is worked out
 from the measured env-step and gradient-step times.
 
-``--threads 1,2,1,2`` times the CPU profile at each torch thread count given, in turn, in one run
-(``TrainConfig.torch_threads``; the quick start trains on 1).
+``--threads 1,2,1,2`` times the CPU profile at each torch thread count given, in turn, in
+one run (``TrainConfig.torch_threads``, ``train --torch-threads``).
 """
 
 from __future__ import annotations

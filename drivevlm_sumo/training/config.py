@@ -210,10 +210,10 @@ class TrainConfig(Checked):
     # (CPU_PROFILE) under this config's own env_kwargs, features and algo_kwargs
     profile: str = "paper"
     device: str = "auto"  # where torch runs: auto | cpu | cuda
-    # torch's intra-op threads for this run (None: torch's default, one per core). The CPU
-    # profile's small CNN updates no faster on 2 threads than on 1 (README, Training
-    # throughput); the thread count also changes the floating-point sums, so one seed
-    # gives one run per thread count
+    # torch's intra-op threads for this run (None: torch's default, one per core). Alone on
+    # 2 cores the CPU profile updates about 1.2x faster on 2 than on 1; two runs side by
+    # side train best on 1 each (README, Training throughput). The count also changes the
+    # floating-point sums: one seed gives one run per thread count
     torch_threads: int | None = None
     name: str | None = None  # its row in the tables (None: <reward>-<algo>[-nrac])
 
