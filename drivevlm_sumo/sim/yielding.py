@@ -34,9 +34,21 @@ while the ego moves (faster than ``WALKERS_WAIT_ABOVE_MPS``); an ego standing st
 it cross, as a driver who stops for a pedestrian does (holding it would leave both
 waiting for each other).
 
-Letting pass. The corridor is straight but a vehicle's lane path may curve away from the
-ego (a turning motorcycle facing the ego's side in a junction): when a held vehicle and
-the ego have both stood still for ``HOLD_LIMIT_S``, the vehicle's path along its lanes
+Curves. A vehicle follows its lanes, not its heading: on a corner's short internal lanes
+or a turn through a junction, the straight corridor points past an ego that stands on the
+curve, and the vehicle sees it late (measured: 5 of 9 collisions with an ego stopped at
+40 degrees in a junction, town02 dense, 67 seeds, were motorcycles following a corner).
+So a vehicle near the ego that the straight corridor misses is also checked along its lane
+path (its lane from its front, then the junction path and lane its route takes next), as
+long as its stopping distance, moved sideways by its offset from the lane's centre
+(SUMO's sublane model), as wide as the vehicle plus ``yield_margin_m`` and
+``LATERAL_SLACK_M`` each side (the drift towards the ego of one passing close by):
+when that path comes that close to the ego's footprint, its speed is capped the same way,
+with d the distance along the path to the ego's nearest corner.
+
+Letting pass. The straight corridor may hold a vehicle whose lane path curves away from
+the ego (a turning motorcycle facing the ego's side in a junction): when a held vehicle
+and the ego have both stood still for ``HOLD_LIMIT_S``, the vehicle's path along its lanes
 (``LANE_LOOK_M``) is tested against the ego's footprint, and a vehicle whose path is clear
 drives on (SUMO's own rules still apply) instead of waiting for an ego that waits for it.
 """
@@ -46,6 +58,7 @@ from __future__ import annotations
 import math
 
 import libsumo
+import shapely
 from shapely.geometry import LineString, Polygon
 
 from drivevlm_sumo.actors import CLASSES
@@ -66,6 +79,11 @@ WALKERS_WAIT_ABOVE_MPS = 1.0  # walkers wait only for an ego moving faster than 
 EMERGENCY_DECEL_MPS2 = 9.0  # vtypes.add.xml: a vehicle that cannot stop before the line goes
 HOLD_LIMIT_S = 3.0  # a vehicle and the ego both standing this long: check its own lane path
 LANE_LOOK_M = 8.0  # how far along its lanes a held vehicle's path is checked
+# a vehicle passing close beside the ego drifts this far towards it within its lane (SUMO's
+# sublane model; measured 0.3-0.5 m for cars passing an ego turned 40 degrees)
+LATERAL_SLACK_M = 0.5
+OFFSET_MIN_M = 0.05  # a vehicle this close to its lane's centre rides on it
+MAX_HALF_CORRIDOR_M = 2.5  # a lane-path corridor's half width is never more than this
 
 
 def _stopping_reach(speed: float, cls: int, cfg: SimConfig) -> float:
@@ -73,17 +91,25 @@ def _stopping_reach(speed: float, cls: int, cfg: SimConfig) -> float:
 
 
 def blocked_actors(
-    snap: Snapshot, ego_corners: list[tuple], ego_xy: tuple[float, float], cfg: SimConfig
+    snap: Snapshot,
+    ego_corners: list[tuple],
+    ego_xy: tuple[float, float],
+    cfg: SimConfig,
+    curving: list[tuple[str, int, float]] | None = None,
 ) -> dict[str, float]:
-    """The actors whose path the ego blocks, each with its speed cap in m/s (module
-    docstring). Plain Python over the few dozen actors of the snapshot."""
+    """The actors whose straight corridor holds the ego, each with its speed cap in m/s
+    (module docstring). Plain Python over the few dozen actors of the snapshot. When
+    ``curving`` is given, the vehicles it misses whose lane path might still reach the ego
+    (near enough, the ego not behind their front) are appended to it as (id, class,
+    stopping reach)."""
     ex, ey = ego_xy
     ego_reach = max(math.hypot(px - ex, py - ey) for px, py in ego_corners)
     blocked: dict[str, float] = {}
     for aid, (x, y, _z, yaw, speed, cls) in zip(snap.ids, snap.rows, strict=True):
         reach = _stopping_reach(speed, cls, cfg)
         half = 0.5 * CLASS_LENGTH[cls]
-        if math.hypot(x - ex, y - ey) > half + reach + ego_reach:
+        dist = math.hypot(x - ex, y - ey)
+        if dist > half + reach + ego_reach + MAX_HALF_CORRIDOR_M:
             continue
         c, s = math.cos(yaw), math.sin(yaw)
         # the ego's corners in the actor's frame (x along its heading, from its centre)
@@ -92,9 +118,11 @@ def blocked_actors(
         ]
         w = 0.5 * CLASS_WIDTH[cls] + cfg.yield_margin_m
         corridor = [(half + reach, w), (half + reach, -w), (half, -w), (half, w)]
-        if overlapping(corridor, local):
+        if dist <= half + reach + ego_reach and overlapping(corridor, local):
             d = max(0.0, min(px for px, _ in local) - half)
             blocked[aid] = math.sqrt(max(0.0, 2.0 * DECEL_MPS2[cls] * (d - cfg.yield_gap_m)))
+        elif curving is not None and not IS_PERSON[cls] and max(px for px, _ in local) > half:
+            curving.append((aid, cls, reach))
     return blocked
 
 
@@ -138,6 +166,8 @@ class EgoYielding:
         self._foe_cache: dict[str, frozenset[str]] = {}
         self._via_cache: dict[str, frozenset[str]] = {}  # edge -> junction paths it leads onto
         self._length_cache: dict[str, float] = {}
+        self._shape_cache: dict[str, list[tuple]] = {}
+        self._next_cache: dict[str, list[str]] = {}
         self._junction_xy: dict[str, tuple[float, float]] = {}
         self._held: dict[str, int] = {}  # vehicle -> steps held standing by a standing ego
         self.passing: set[str] = set()  # vehicles whose own lane path clears the ego
@@ -152,6 +182,8 @@ class EgoYielding:
         self._foe_cache.clear()  # another town may be loaded
         self._via_cache.clear()
         self._length_cache.clear()
+        self._shape_cache.clear()
+        self._next_cache.clear()
         self._junction_xy.clear()
 
     def update(
@@ -164,7 +196,9 @@ class EgoYielding:
         """Cap or release every actor of ``snap`` for the coming SUMO step."""
         if not self.cfg.yield_to_ego:
             return
-        blocked = blocked_actors(snap, ego_corners, ego_xy, self.cfg)
+        curving: list[tuple[str, int, float]] = []
+        blocked = blocked_actors(snap, ego_corners, ego_xy, self.cfg, curving)
+        blocked.update(self.lane_path_blocked(curving, ego_corners))
         self._let_pass(blocked, snap, ego_corners, ego_speed)
         for aid, v_cap in self.junction_conflicts(snap, ego_speed).items():
             blocked[aid] = min(blocked.get(aid, math.inf), v_cap)
@@ -199,34 +233,103 @@ class EgoYielding:
         for aid in self.passing:
             del blocked[aid]
 
-    def _lane_path_hits(self, aid: str, ego_corners: list[tuple]) -> bool:
-        """Whether the vehicle's next ``LANE_LOOK_M`` along its lanes (its width plus the
-        corridor margin) overlap the ego."""
-        veh, lane_api = libsumo.vehicle, libsumo.lane
+    def _lane_path(self, aid: str, length: float) -> tuple[LineString, str, float, float] | None:
+        """The vehicle's next ``length`` metres along its lanes' centre lines, from its front:
+        its lane, then (in a junction) the lane it leads onto, or (before one) the junction
+        path on its route and the lane after it; with its lane, its position on it and its
+        offset from the lane's centre (SUMO's sublane model: two-wheelers ride at their
+        lane's edge). None when SUMO cannot say."""
+        veh = libsumo.vehicle
         try:
             lane = veh.getLaneID(aid)
             pos = veh.getLanePosition(aid)
-            width = veh.getWidth(aid)
+            offset = veh.getLateralLanePosition(aid)
             lanes = [lane]
-            if lane.startswith(":"):  # in a junction: the lane it leads onto
-                lanes += [link[0] for link in lane_api.getLinks(lane)[:1]]
-            else:  # before one: the junction's lane on its route and the one after
+            if self._lane_length(lane) - pos >= length:
+                pass  # the path ends on its lane
+            elif lane.startswith(":"):
+                lanes += self._next_lane(lane)
+            else:
                 links = veh.getNextLinks(aid)
                 if links:
                     lanes += [ln for ln in (links[0][4], links[0][0]) if ln]
-            pts: list[tuple[float, float]] = []
-            for k, ln in enumerate(lanes):
-                shape = [p[:2] for p in lane_api.getShape(ln)]
-                if k == 0:
-                    shape = _from_position(shape, pos)
-                pts += shape
+            pts = _from_position(self._lane_shape(lanes[0]), pos)
+            for ln in lanes[1:]:
+                pts += self._lane_shape(ln)
         except libsumo.TraCIException:
+            return None
+        path = _cut(pts, length)
+        return (LineString(path), lane, pos, offset) if len(path) >= 2 else None
+
+    @staticmethod
+    def _path_near(path: LineString, offset: float, ego: Polygon, half_width: float):
+        """The path moved sideways to where the vehicle rides, when it comes within
+        ``half_width`` of the ego's footprint; else None."""
+        if path.distance(ego) >= half_width + abs(offset):
+            return None  # too far whichever side it rides on
+        if abs(offset) > OFFSET_MIN_M:
+            path = shapely.offset_curve(path, offset)
+            if path.distance(ego) >= half_width:
+                return None
+        return path
+
+    def _next_lane(self, internal_lane: str) -> list[str]:
+        """The lane a junction's internal lane leads onto (a list of one, or empty)."""
+        nxt = self._next_cache.get(internal_lane)
+        if nxt is None:
+            nxt = self._next_cache[internal_lane] = [
+                link[0] for link in libsumo.lane.getLinks(internal_lane)[:1]
+            ]
+        return nxt
+
+    def _lane_shape(self, lane: str) -> list[tuple]:
+        shape = self._shape_cache.get(lane)
+        if shape is None:
+            shape = self._shape_cache[lane] = [p[:2] for p in libsumo.lane.getShape(lane)]
+        return shape
+
+    def _lane_path_hits(self, aid: str, ego_corners: list[tuple]) -> bool:
+        """Whether the vehicle's next ``LANE_LOOK_M`` along its lanes (its width plus the
+        corridor margin) overlap the ego."""
+        found = self._lane_path(aid, LANE_LOOK_M)
+        if found is None:
             return True  # keep it held
-        path = _cut(pts, LANE_LOOK_M)
-        if len(path) < 2:
-            return True
-        corridor = LineString(path).buffer(0.5 * width + self.cfg.yield_margin_m)
-        return corridor.intersects(Polygon(ego_corners))
+        path, _lane, _pos, offset = found
+        half_width = 0.5 * CLASS_WIDTH[PREFIX_CLASS[aid[0]]] + self.cfg.yield_margin_m
+        return self._path_near(path, offset, Polygon(ego_corners), half_width) is not None
+
+    def lane_path_blocked(
+        self, curving: list[tuple[str, int, float]], ego_corners: list[tuple]
+    ) -> dict[str, float]:
+        """Of the vehicles near the ego that their straight corridor misses (``curving``,
+        from ``blocked_actors``), those whose lane path over their stopping distance comes
+        within their half width plus ``yield_margin_m`` and ``LATERAL_SLACK_M`` of the ego:
+        actor -> speed cap (module docstring, Curves)."""
+        if not curving:
+            return {}
+        ego_poly, ego_points = Polygon(ego_corners), shapely.points(ego_corners)
+        try:
+            ego_lane = libsumo.vehicle.getLaneID(EGO_ID)
+            ego_pos = libsumo.vehicle.getLanePosition(EGO_ID)
+        except libsumo.TraCIException:
+            ego_lane, ego_pos = "", 0.0
+        caps: dict[str, float] = {}
+        for aid, cls, reach in curving:
+            found = self._lane_path(aid, reach)
+            if found is None:
+                continue
+            path, lane, pos, offset = found
+            if lane == ego_lane and pos < ego_pos:
+                continue  # a follower: SUMO's car following has the ego as its leader
+            half_width = 0.5 * CLASS_WIDTH[cls] + self.cfg.yield_margin_m + LATERAL_SLACK_M
+            path = self._path_near(path, offset, ego_poly, half_width)
+            if path is None:
+                continue
+            d = float(shapely.line_locate_point(path, ego_points).min())
+            if d >= path.length - 1e-6:
+                continue  # the ego lies beyond the path's end, not beside it
+            caps[aid] = math.sqrt(max(0.0, 2.0 * DECEL_MPS2[cls] * (d - self.cfg.yield_gap_m)))
+        return caps
 
     def _lane_length(self, lane: str) -> float:
         length = self._length_cache.get(lane)

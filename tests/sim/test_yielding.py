@@ -15,7 +15,7 @@ from drivevlm_sumo.policies import Autopilot
 from drivevlm_sumo.sim.ego import EgoState
 from drivevlm_sumo.sim.geometry2d import corners
 from drivevlm_sumo.sim.snapshot import PEDESTRIAN, VEHICLE
-from drivevlm_sumo.sim.yielding import blocked_actors
+from drivevlm_sumo.sim.yielding import EgoYielding, blocked_actors
 from tests.helpers import snapshot
 
 CFG = SimConfig()  # headway 1 s, gap 1 m, margin 0.3 m
@@ -101,6 +101,23 @@ def test_road_users_do_not_run_into_an_ego_standing_in_a_junction(
     hits, capped, _ = stop_in_a_junction(make_env, seed, turn_deg, yield_to_ego=True)
     assert hits == []
     assert capped >= 1
+
+
+@pytest.mark.parametrize("seed", [15, 48])
+def test_a_motorcycle_following_a_corner_stops_for_an_ego_standing_on_it(
+    make_env, monkeypatch, seed
+):
+    """Dense traffic, the ego standing at 40 degrees on a corner's internal lane: a
+    motorcycle following the corner in the next lane, off its lane's centre (sublane
+    model), heads into the ego's corner while its straight corridor points past it. With the
+    straight corridor alone it runs into the standing ego; checked along its lane path, it
+    stops and nobody hits the ego."""
+    with monkeypatch.context() as m:
+        m.setattr(EgoYielding, "lane_path_blocked", lambda self, *args: {})
+        hits, _, _ = stop_in_a_junction(make_env, seed, 40.0, yield_to_ego=True)
+    assert ("motorcycle", 0.0) in hits
+    hits, _, _ = stop_in_a_junction(make_env, seed, 40.0, yield_to_ego=True)
+    assert hits == []
 
 
 @pytest.mark.parametrize("seed", [27, 34])
