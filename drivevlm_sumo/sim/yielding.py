@@ -36,15 +36,18 @@ waiting for each other).
 
 Curves. A vehicle follows its lanes, not its heading: on a corner's short internal lanes
 or a turn through a junction, the straight corridor points past an ego that stands on the
-curve, and the vehicle sees it late (measured: 5 of 9 collisions with an ego stopped at
-40 degrees in a junction, town02 dense, 67 seeds, were motorcycles following a corner).
-So a vehicle near the ego that the straight corridor misses is also checked along its lane
+curve, and the vehicle sees it late (measured with an ego stopped at 40 degrees in a
+junction, town02 dense, 67 seeds: 9 collisions with the straight corridor alone, 8 of them
+motorcycles, in seed 15 one following a corner's bend 1.35 m off its lane's centre; 2 with
+the lane paths, both in the step the ego is turned). So a vehicle near the ego that the
+straight corridor misses, the ego not behind its front, is also checked along its lane
 path (its lane from its front, then the junction path and lane its route takes next), as
 long as its stopping distance, moved sideways by its offset from the lane's centre
 (SUMO's sublane model), as wide as the vehicle plus ``yield_margin_m`` and
 ``LATERAL_SLACK_M`` each side (the drift towards the ego of one passing close by):
-when that path comes that close to the ego's footprint, its speed is capped the same way,
-with d the distance along the path to the ego's nearest corner.
+when that path comes that close to the ego's footprint beside it (not only beyond its
+end), its speed is capped the same way, with d the distance along the path to the ego's
+nearest corner. Followers on the ego's own lane are left to SUMO's car following.
 
 Letting pass. The straight corridor may hold a vehicle whose lane path curves away from
 the ego (a turning motorcycle facing the ego's side in a junction): when a held vehicle
