@@ -549,6 +549,7 @@ class DriveVLMSumoEnv(gym.Env):
             bev=self._last_bev,
             detect=self.detect,
             camera=lambda: self.camera_frame()[0],
+            route_ahead=self.waypoints,
         )
 
     def detect(self) -> list[dict[str, Any]]:

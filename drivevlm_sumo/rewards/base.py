@@ -22,7 +22,11 @@ from drivevlm_sumo.rewards.baseline_config import (
     VLMSRConfig,
 )
 from drivevlm_sumo.rewards.context import RewardContext, detach
-from drivevlm_sumo.rewards.semantics.groundtruth import GROUNDED_TEXTS, GroundTruthNoise
+from drivevlm_sumo.rewards.semantics.groundtruth import (
+    GROUNDED_TEXTS,
+    RISK_PATHS,
+    GroundTruthNoise,
+)
 from drivevlm_sumo.rewards.shaping import ShapingConfig
 from drivevlm_sumo.rewards.vocabulary import CRITICAL_CLASSES, L_NEG, L_POS
 
@@ -44,6 +48,9 @@ class SemanticConfig(Checked):
     detector: str = "groundtruth"
     describer: str = "groundtruth"  # dynamic language goal: groundtruth | openai-lvlm
     noise: GroundTruthNoise = field(default_factory=GroundTruthNoise)
+    # the ground-truth risk's path: heading (a straight line along the ego's heading) |
+    # route (the ego's planned route ahead: it sees the road users on the turn it makes)
+    risk_path: str = "heading"
     seed: int = 0
     openclip_model: str = "ViT-bigG-14"
     openclip_pretrained: str | None = "laion2b_s39b_b160k"  # a tag or a local checkpoint
@@ -61,6 +68,7 @@ class SemanticConfig(Checked):
             ("similarity", SIMILARITY_BACKENDS),
             ("detector", DETECTOR_BACKENDS),
             ("describer", DESCRIBER_BACKENDS),
+            ("risk_path", RISK_PATHS),
         ):
             if getattr(self, name) not in allowed:
                 raise unknown_choice(f"{name} back end", getattr(self, name), allowed)

@@ -77,6 +77,7 @@ class Scene:
         "ego_length_m",
         "ego_width_m",
         "bev",
+        "route_ahead",
         "_dets",
         "_detect",
         "_camera",
@@ -92,12 +93,16 @@ class Scene:
         detections: list[dict[str, Any]] | None = None,
         detect: Callable[[], list[dict[str, Any]]] | None = None,
         camera: Callable[[], np.ndarray] | None = None,
+        route_ahead: np.ndarray | None = None,
     ):
         self.snapshot = snapshot  # sim.snapshot.Snapshot: every actor near the ego
         self.ego = ego  # sim.ego.EgoState
         self.ego_length_m = ego_length_m
         self.ego_width_m = ego_width_m
         self.bev = bev  # the step's BEV (None when not drawn)
+        # the planned route ahead, (N, 2) points (x forward, y left) in the ego frame: the
+        # observation's waypoints (None in hand-made scenes)
+        self.route_ahead = route_ahead
         self._dets = detections
         self._detect = detect
         self._camera = camera
@@ -122,15 +127,32 @@ class Scene:
         copied (``images``)."""
         bev = np.array(self.bev) if images and self.bev is not None else None
         dets = self.detect() if detections else None
-        return Scene(self.snapshot, self.ego, self.ego_length_m, self.ego_width_m, bev, dets)
+        return Scene(
+            self.snapshot,
+            self.ego,
+            self.ego_length_m,
+            self.ego_width_m,
+            bev,
+            dets,
+            route_ahead=self.route_ahead,
+        )
 
     def __getstate__(self):
         if self._detect is not None or self._camera is not None:
             raise TypeError("a live Scene refers to the env: pickle scene.detached(...)")
-        return (self.snapshot, self.ego, self.ego_length_m, self.ego_width_m, self.bev, self._dets)
+        return (
+            self.snapshot,
+            self.ego,
+            self.ego_length_m,
+            self.ego_width_m,
+            self.bev,
+            self._dets,
+            self.route_ahead,
+        )
 
     def __setstate__(self, state) -> None:
-        Scene.__init__(self, *state)
+        *head, route_ahead = state
+        Scene.__init__(self, *head, route_ahead=route_ahead)
 
 
 def detach(ctx: RewardContext, detections: bool, images: bool) -> RewardContext:

@@ -198,3 +198,100 @@ def test_a_context_without_a_scene_is_refused_by_name():
     ctx = replace(_person_ahead(5.0, 5.0), scene=None)
     with pytest.raises(ValueError, match="reads the scene, and the context has none"):
         GroundTruthSemantics().detect(ctx)
+
+
+def _scene_with(rows, ego_speed: float, route_ahead):
+    """A recorded scene: the ego at the origin heading east at ``ego_speed`` m/s, the
+    actors ``rows`` of the snapshot, and the route ahead in the ego frame."""
+    from drivevlm_sumo.config import EgoConfig
+    from drivevlm_sumo.rewards.context import RewardContext, Scene
+    from drivevlm_sumo.sim.ego import EgoState
+
+    snap = snapshot(rows, [f"a{i}" for i in range(len(rows))], time_s=3.0)
+    info = {"lateral_deviation_m": 0.0, "heading_error_rad": 0.0, "collision": None}
+    scene = Scene(
+        snap,
+        EgoState(0.0, 0.0, 0.0, ego_speed),
+        EgoConfig().length_m,
+        EgoConfig().width_m,
+        detections=[],
+        route_ahead=route_ahead,
+    )
+    return RewardContext(1, 0.1, info, (0.0, 0.0), (0.0, 0.0), 0.0, 0.0, 0.0, scene)
+
+
+def _right_turn(radius: float = 10.0) -> np.ndarray:
+    """15 waypoints 2 m apart along a right turn of ``radius`` from the ego's centre."""
+    phi = np.arange(1, 16) * 2.0 / radius
+    return np.column_stack([radius * np.sin(phi), -radius + radius * np.cos(phi)])
+
+
+def test_the_route_risk_sees_the_road_user_on_the_turn_the_heading_risk_misses():
+    """A pedestrian standing on the ego's right turn, 45 degrees round a 10 m arc: 2.93 m
+    right of the ego's axis, so outside the straight 2.5 m corridor (risk 0), but on the
+    route. Along the route's chords it is 7.83 m ahead, the gap 7.83 - 2.3 - 0.15 = 5.38 m
+    and the risk (10 - 5.38) / 10 = 0.46 (standing ego: no urgency)."""
+    from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthSemantics
+    from drivevlm_sumo.sim.snapshot import PEDESTRIAN
+
+    phi = np.pi / 4
+    person = (10 * np.sin(phi), -10 + 10 * np.cos(phi), 0.0, 0.0, 0.0, PEDESTRIAN)
+    ctx = _scene_with([person], 0.0, _right_turn())
+    assert GroundTruthSemantics(risk_path="heading").view_risk(ctx, "bev") == 0.0
+    # arc length along the chords: 3 full chords of 2 m arcs, then part of the 4th
+    chord = 2 * 10 * np.sin(0.1)
+    arc_to_person = 10 * phi  # 7.854 m of arc: 3 chords and 0.927 of the 4th
+    s = 3 * chord + (arc_to_person - 6.0) / 2.0 * chord
+    gap = s - 2.3 - 0.15
+    risk = GroundTruthSemantics(risk_path="route").view_risk(ctx, "bev")
+    assert risk == pytest.approx((10 - gap) / 10, abs=0.01)
+    assert 0.4 < risk < 0.5
+
+
+def test_on_a_straight_route_the_route_risk_is_the_heading_risk():
+    """Actors ahead, beside, closing in from the side and behind, the ego at 8 m/s: with
+    the route straight along the heading both paths give every actor the same risk."""
+    from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthSemantics
+    from drivevlm_sumo.sim.snapshot import BICYCLE, PEDESTRIAN, VEHICLE
+
+    rows = [
+        (12.0, 0.5, 0.0, 0.0, 2.0, VEHICLE),  # ahead, slower: urgency
+        (6.0, -2.0, 0.0, 0.0, 0.0, PEDESTRIAN),  # in the corridor, standing
+        (9.0, 4.5, 0.0, -np.pi / 2, 1.5, PEDESTRIAN),  # 4.5 m left, walking towards it
+        (9.0, -4.5, 0.0, -np.pi / 2, 1.5, BICYCLE),  # 4.5 m right, riding away
+        (-8.0, 0.0, 0.0, 0.0, 9.0, VEHICLE),  # behind
+    ]
+    straight = np.column_stack([np.arange(1, 16) * 2.0, np.zeros(15)])
+    ctx = _scene_with(rows, 8.0, straight)
+    heading = GroundTruthSemantics(risk_path="heading")._risks(ctx)
+    route = GroundTruthSemantics(risk_path="route")._risks(ctx)
+    assert route == pytest.approx(heading, abs=1e-9)
+    assert heading[0] > 0 and heading[1] > 0 and heading[2] > 0
+    assert heading[3] == 0.0 and heading[4] == 0.0
+
+
+def test_an_unknown_risk_path_is_named():
+    from drivevlm_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="risk_path.*'sideways'.*heading.*route"):
+        make_reward("drivevlm", {"semantics": {"risk_path": "sideways"}})
+
+
+def test_the_live_env_hands_its_route_to_the_route_risk(make_env):
+    """On the real env the scene carries the observation's waypoints, and a drive with the
+    route risk gives rewards and terms like the heading risk's."""
+    env = make_env(
+        town="town02",
+        density="regular",
+        reward="drivevlm",
+        reward_config={"semantics": {"risk_path": "route"}},
+        route=1,
+    )
+    env.reset(seed=1)
+    inner = env.unwrapped
+    for _ in range(5):
+        _, r, _, _, info = env.step(np.array([0.0, 0.5]))
+    scene = inner.scene()
+    assert scene.route_ahead is not None and scene.route_ahead.shape == (15, 2)
+    assert np.array_equal(scene.route_ahead, inner.waypoints)
+    assert 0.0 <= info["reward_terms"]["r_norm"] <= 1.0

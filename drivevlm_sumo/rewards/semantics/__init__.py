@@ -68,7 +68,9 @@ class Semantics:
 
 
 def make_semantics(cfg) -> Semantics:
-    truth = GroundTruthSemantics(cfg.noise, cfg.seed, oracle=cfg.detector == "oracle")
+    truth = GroundTruthSemantics(
+        cfg.noise, cfg.seed, oracle=cfg.detector == "oracle", risk_path=cfg.risk_path
+    )
     parts: dict[str, Any] = {}
     if cfg.similarity == "openclip":
         from drivevlm_sumo.rewards.semantics.openclip import OpenCLIPSimilarity

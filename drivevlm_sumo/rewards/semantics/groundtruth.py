@@ -11,11 +11,16 @@
 - Similarity: a stand-in for CLIP cosine similarity derived from ground-truth risk.
 
 Ground-truth risk of an actor, r in [0, 1] (0: no conflict, 1: contact), for actors in or
-heading into the ego's path (within 2.5 m of its axis, or within 6 m and closing on it):
+heading into the ego's path (within 2.5 m of it, or within 6 m and closing on it):
 
     r = max( clip((D0 - gap) / D0, 0, 1),  clip((T0 - ttc) / T0, 0, 1) ),   D0 = 10 m, T0 = 3 s
 
-with gap the bumper-to-bumper distance ahead and ttc = gap / closing speed. The BEV's risk
+with gap the bumper-to-bumper distance ahead along the path and ttc = gap / closing speed
+(the ego's speed less the actor's along the path). The path is, with ``risk_path``
+(``SemanticConfig``), a straight line along the ego's heading ("heading", the default) or
+its planned route ahead, the observation's 15 waypoints over 30 m and straight on past
+them ("route"): on a turn the straight line points past the road users the ego is about
+to meet (measured on the reference policy's 10 test collisions: docs/learning.md 16). The BEV's risk
 is the largest risk of any actor around the ego; the camera's is the risk of the actor the
 describer describes (0 for a clear-road description); both are 1 on a collision step.
 With r the view's risk:
@@ -60,6 +65,7 @@ from typing import Any
 import numpy as np
 
 from drivevlm_sumo.checked import Checked
+from drivevlm_sumo.errors import unknown_choice
 from drivevlm_sumo.rewards.context import RewardContext, wrap_angle
 from drivevlm_sumo.rewards.vocabulary import (
     CLEAR_ROAD,
@@ -77,6 +83,7 @@ S_HI, S_LO = 0.45, 0.0
 S_MID = 0.5 * (S_HI + S_LO)
 D0_M, T0_S = 10.0, 3.0
 CORRIDOR_M, APPROACH_M = 2.5, 6.0
+RISK_PATHS = ("heading", "route")  # the ego's path: straight ahead, or its planned route
 DESCRIPTION_RANGE_M = 50.0
 RISK_RANGE_M = 50.0  # no actor farther away reaches a risk above 0 (3 s at 60 km/h closing)
 TEXT_SIMILARITY = 0.5  # sim(T(a), T(b)) between two different goal texts (VLM-RM)
@@ -109,8 +116,26 @@ class GroundTruthNoise(Checked):
     similarity_std: float = 0.0  # Gaussian noise on every similarity
 
 
+def _risk(s_along: float, offset: float, rel: float, speed: float, cls: int, scene) -> float:
+    """The risk of an actor at arc length ``s_along`` along the ego's path and signed
+    ``offset`` from it (left positive), heading ``rel`` from the path's direction there."""
+    v_along, v_lat = speed * math.cos(rel), speed * math.sin(rel)
+    closing_lat = -v_lat if offset > 0 else v_lat  # > 0: moving towards the path
+    d = abs(offset)
+    in_path = d < CORRIDOR_M or (d < APPROACH_M and closing_lat > 0.3)
+    if not in_path or s_along < -0.5 * scene.ego_length_m:
+        return 0.0
+    gap = max(s_along - 0.5 * scene.ego_length_m - 0.5 * float(CLASS_SIZE[cls][0]), 0.0)
+    closing = scene.ego.speed - v_along
+    ttc = gap / closing if closing > 0.1 else math.inf
+    proximity = min(max((D0_M - gap) / D0_M, 0.0), 1.0)
+    urgency = min(max((T0_S - ttc) / T0_S, 0.0), 1.0) if math.isfinite(ttc) else 0.0
+    return max(proximity, urgency)
+
+
 def actor_risk(ctx: RewardContext, index: int) -> float:
-    """Ground-truth risk of snapshot actor ``index`` for the ego (see module docstring)."""
+    """Ground-truth risk of snapshot actor ``index`` for the ego, its path a straight line
+    along the ego's heading (``risk_path="heading"``; module docstring)."""
     scene = ctx.world
     snap, st = scene.snapshot, scene.ego
     x, y, _, yaw, speed, cls = snap.rows[index]
@@ -119,20 +144,66 @@ def actor_risk(ctx: RewardContext, index: int) -> float:
         return 0.0
     c, s = math.cos(st.yaw), math.sin(st.yaw)
     xe, ye = c * dx + s * dy, -s * dx + c * dy
-    rel = wrap_angle(yaw - st.yaw)
-    v_along, v_lat = speed * math.cos(rel), speed * math.sin(rel)
-    closing_lat = -v_lat if ye > 0 else v_lat  # > 0: moving towards the ego's axis
-    in_path = abs(ye) < CORRIDOR_M or (abs(ye) < APPROACH_M and closing_lat > 0.3)
-    length = float(CLASS_SIZE[cls][0])
-    gap = xe - 0.5 * scene.ego_length_m - 0.5 * length
-    if not in_path or xe < -0.5 * scene.ego_length_m:
-        return 0.0
-    gap = max(gap, 0.0)
-    closing = st.speed - v_along
-    ttc = gap / closing if closing > 0.1 else math.inf
-    proximity = min(max((D0_M - gap) / D0_M, 0.0), 1.0)
-    urgency = min(max((T0_S - ttc) / T0_S, 0.0), 1.0) if math.isfinite(ttc) else 0.0
-    return max(proximity, urgency)
+    return _risk(xe, ye, wrap_angle(yaw - st.yaw), speed, cls, scene)
+
+
+def route_risks(ctx: RewardContext) -> list[float]:
+    """Every snapshot actor's ground-truth risk, its path the ego's planned route ahead
+    (``risk_path="route"``; module docstring): arc length, offset and heading are taken
+    along the route's polyline from the ego's centre, straight on past its last point."""
+    scene = ctx.world
+    snap, st = scene.snapshot, scene.ego
+    n = len(snap.ids)
+    if n == 0:
+        return []
+    route = scene.route_ahead
+    if route is None or len(route) < 1:
+        return [actor_risk(ctx, i) for i in range(n)]
+    rel_xy = snap.xy - np.array([st.x, st.y])
+    near = np.flatnonzero(np.einsum("ij,ij->i", rel_xy, rel_xy) <= RISK_RANGE_M**2)
+    risks = [0.0] * n
+    if len(near) == 0:
+        return risks
+    c, s = math.cos(st.yaw), math.sin(st.yaw)
+    pts = np.column_stack(
+        [c * rel_xy[near, 0] + s * rel_xy[near, 1], -s * rel_xy[near, 0] + c * rel_xy[near, 1]]
+    )
+    path = np.vstack([[0.0, 0.0], np.asarray(route, dtype=float)])
+    along, offset, heading = _along_path(path, pts)
+    for j, i in enumerate(near.tolist()):
+        _, _, _, yaw, speed, cls = snap.rows[i]
+        rel = wrap_angle(yaw - st.yaw - heading[j])
+        risks[i] = _risk(along[j], offset[j], rel, speed, cls, scene)
+    return risks
+
+
+def _along_path(path: np.ndarray, points: np.ndarray):
+    """Arc length of each point's foot on the polyline ``path`` (M, 2), its signed offset
+    (left of the path positive) and the path's heading there; beyond the ends, the end
+    segments' lines."""
+    a, b = path[:-1], path[1:]
+    seg = b - a
+    seg_len = np.hypot(seg[:, 0], seg[:, 1])
+    keep = seg_len > 1e-6  # waypoints may repeat (a standing ego at the route's end)
+    if not keep.any():
+        return points[:, 0], points[:, 1], np.zeros(len(points))
+    a, seg, seg_len = a[keep], seg[keep], seg_len[keep]
+    start_s = np.concatenate([[0.0], np.cumsum(seg_len)[:-1]])
+    rel = points[:, None, :] - a[None, :, :]  # (N, K, 2)
+    t = (rel * seg[None]).sum(axis=2) / seg_len**2
+    last = len(seg) - 1
+    lo = np.where(np.arange(len(seg)) == 0, -np.inf, 0.0)
+    hi = np.where(np.arange(len(seg)) == last, np.inf, 1.0)
+    t = np.clip(t, lo, hi)
+    foot = a[None] + t[..., None] * seg[None]
+    diff = points[:, None, :] - foot
+    dist = np.hypot(diff[..., 0], diff[..., 1])
+    k = np.argmin(dist, axis=1)
+    rows = np.arange(len(points))
+    ux, uy = seg[k, 0] / seg_len[k], seg[k, 1] / seg_len[k]
+    side = ux * diff[rows, k, 1] - uy * diff[rows, k, 0]
+    along = start_s[k] + t[rows, k] * seg_len[k]
+    return along.tolist(), side.tolist(), np.arctan2(uy, ux).tolist()
 
 
 class GroundTruthSemantics:
@@ -146,10 +217,19 @@ class GroundTruthSemantics:
     name = "groundtruth"
     needs_images = False
 
-    def __init__(self, noise: GroundTruthNoise | None = None, seed: int = 0, oracle: bool = False):
+    def __init__(
+        self,
+        noise: GroundTruthNoise | None = None,
+        seed: int = 0,
+        oracle: bool = False,
+        risk_path: str = "heading",
+    ):
+        if risk_path not in RISK_PATHS:
+            raise unknown_choice("risk_path", risk_path, RISK_PATHS)
         self.noise = noise or GroundTruthNoise()
         self.seed = seed
         self.oracle = oracle
+        self.risk_path = risk_path
         self.rng = np.random.default_rng(seed)
         # per snapshot: (snapshot, actor risks, detections, (description, its risk))
         self._cache: list[Any] = [None, None, None, None]
@@ -157,7 +237,11 @@ class GroundTruthSemantics:
     def _step_cache(self, ctx: RewardContext) -> list[Any]:
         snap = ctx.world.snapshot
         if self._cache[0] is not snap:
-            self._cache = [snap, [actor_risk(ctx, i) for i in range(len(snap.ids))], None, None]
+            if self.risk_path == "route":
+                risks = route_risks(ctx)
+            else:
+                risks = [actor_risk(ctx, i) for i in range(len(snap.ids))]
+            self._cache = [snap, risks, None, None]
         return self._cache
 
     def _risks(self, ctx: RewardContext) -> list[float]:
