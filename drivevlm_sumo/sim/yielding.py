@@ -236,16 +236,20 @@ class EgoYielding:
         for aid in self.passing:
             del blocked[aid]
 
-    def _lane_path(self, aid: str, length: float) -> tuple[LineString, str, float, float] | None:
+    def _lane_path(
+        self, aid: str, length: float, follows: tuple[str, float] = ("", 0.0)
+    ) -> tuple[LineString, float] | None:
         """The vehicle's next ``length`` metres along its lanes' centre lines, from its front:
         its lane, then (in a junction) the lane it leads onto, or (before one) the junction
-        path on its route and the lane after it; with its lane, its position on it and its
-        offset from the lane's centre (SUMO's sublane model: two-wheelers ride at their
-        lane's edge). None when SUMO cannot say."""
+        path on its route and the lane after it; with its offset from the lane's centre
+        (SUMO's sublane model: two-wheelers ride at their lane's edge). None when SUMO
+        cannot say, or when it is on lane ``follows[0]`` before position ``follows[1]``."""
         veh = libsumo.vehicle
         try:
             lane = veh.getLaneID(aid)
             pos = veh.getLanePosition(aid)
+            if lane == follows[0] and pos < follows[1]:
+                return None
             offset = veh.getLateralLanePosition(aid)
             lanes = [lane]
             if self._lane_length(lane) - pos >= length:
@@ -262,7 +266,7 @@ class EgoYielding:
         except libsumo.TraCIException:
             return None
         path = _cut(pts, length)
-        return (LineString(path), lane, pos, offset) if len(path) >= 2 else None
+        return (LineString(path), offset) if len(path) >= 2 else None
 
     @staticmethod
     def _path_near(path: LineString, offset: float, ego: Polygon, half_width: float):
@@ -297,7 +301,7 @@ class EgoYielding:
         found = self._lane_path(aid, LANE_LOOK_M)
         if found is None:
             return True  # keep it held
-        path, _lane, _pos, offset = found
+        path, offset = found
         half_width = 0.5 * CLASS_WIDTH[PREFIX_CLASS[aid[0]]] + self.cfg.yield_margin_m
         return self._path_near(path, offset, Polygon(ego_corners), half_width) is not None
 
@@ -310,20 +314,20 @@ class EgoYielding:
         actor -> speed cap (module docstring, Curves)."""
         if not curving:
             return {}
-        ego_poly, ego_points = Polygon(ego_corners), shapely.points(ego_corners)
         try:
-            ego_lane = libsumo.vehicle.getLaneID(EGO_ID)
-            ego_pos = libsumo.vehicle.getLanePosition(EGO_ID)
+            ego_at = (libsumo.vehicle.getLaneID(EGO_ID), libsumo.vehicle.getLanePosition(EGO_ID))
         except libsumo.TraCIException:
-            ego_lane, ego_pos = "", 0.0
+            ego_at = ("", 0.0)
+        ego_poly: Polygon | None = None
         caps: dict[str, float] = {}
         for aid, cls, reach in curving:
-            found = self._lane_path(aid, reach)
+            # followers on the ego's lane are skipped: SUMO's car following has it as leader
+            found = self._lane_path(aid, reach, follows=ego_at)
             if found is None:
                 continue
-            path, lane, pos, offset = found
-            if lane == ego_lane and pos < ego_pos:
-                continue  # a follower: SUMO's car following has the ego as its leader
+            path, offset = found
+            if ego_poly is None:
+                ego_poly, ego_points = Polygon(ego_corners), shapely.points(ego_corners)
             half_width = 0.5 * CLASS_WIDTH[cls] + self.cfg.yield_margin_m + LATERAL_SLACK_M
             path = self._path_near(path, offset, ego_poly, half_width)
             if path is None:
