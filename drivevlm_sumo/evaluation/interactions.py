@@ -43,6 +43,7 @@ from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.policies import Autopilot
 from drivevlm_sumo.progress import progress_bar
+from drivevlm_sumo.sim.geometry2d import path_frame
 from drivevlm_sumo.sim.snapshot import BICYCLE, MOTORCYCLE, PEDESTRIAN
 
 VIEW_RADIUS_M = 60.0  # the camera draws nothing farther away (CameraConfig.range_m)
@@ -69,20 +70,8 @@ EVENTS = (
 def along_path(path: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Arc length of each point's projection onto the polyline ``path`` (M, 2) and its
     distance from it; points beyond the ends project onto the end segments' lines."""
-    a, b = path[:-1], path[1:]
-    seg = b - a
-    seg_len = np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-9)
-    start_s = np.concatenate([[0.0], np.cumsum(seg_len)[:-1]])
-    rel = points[:, None, :] - a[None, :, :]  # (N, M-1, 2)
-    t = (rel * seg[None]).sum(axis=2) / seg_len**2
-    lo = np.where(np.arange(len(seg)) == 0, -np.inf, 0.0)
-    hi = np.where(np.arange(len(seg)) == len(seg) - 1, np.inf, 1.0)
-    t = np.clip(t, lo, hi)
-    foot = a[None] + t[..., None] * seg[None]
-    dist = np.hypot(*(points[:, None, :] - foot).transpose(2, 0, 1))
-    k = np.argmin(dist, axis=1)
-    rows = np.arange(len(points))
-    return start_s[k] + t[rows, k] * seg_len[k], dist[rows, k]
+    along, offset, _ = path_frame(path, points)
+    return along, np.abs(offset)
 
 
 @dataclass

@@ -77,6 +77,7 @@ from drivevlm_sumo.rewards.vocabulary import (
     VLM_RM_TARGET,
     describe_actor,
 )
+from drivevlm_sumo.sim.geometry2d import path_frame
 from drivevlm_sumo.sim.snapshot import CLASS_SIZE
 
 S_HI, S_LO = 0.45, 0.0
@@ -169,41 +170,12 @@ def route_risks(ctx: RewardContext) -> list[float]:
         [c * rel_xy[near, 0] + s * rel_xy[near, 1], -s * rel_xy[near, 0] + c * rel_xy[near, 1]]
     )
     path = np.vstack([[0.0, 0.0], np.asarray(route, dtype=float)])
-    along, offset, heading = _along_path(path, pts)
+    along, offset, heading = (a.tolist() for a in path_frame(path, pts))
     for j, i in enumerate(near.tolist()):
         _, _, _, yaw, speed, cls = snap.rows[i]
         rel = wrap_angle(yaw - st.yaw - heading[j])
         risks[i] = _risk(along[j], offset[j], rel, speed, cls, scene)
     return risks
-
-
-def _along_path(path: np.ndarray, points: np.ndarray):
-    """Arc length of each point's foot on the polyline ``path`` (M, 2), its signed offset
-    (left of the path positive) and the path's heading there; beyond the ends, the end
-    segments' lines."""
-    a, b = path[:-1], path[1:]
-    seg = b - a
-    seg_len = np.hypot(seg[:, 0], seg[:, 1])
-    keep = seg_len > 1e-6  # waypoints may repeat (a standing ego at the route's end)
-    if not keep.any():
-        return points[:, 0], points[:, 1], np.zeros(len(points))
-    a, seg, seg_len = a[keep], seg[keep], seg_len[keep]
-    start_s = np.concatenate([[0.0], np.cumsum(seg_len)[:-1]])
-    rel = points[:, None, :] - a[None, :, :]  # (N, K, 2)
-    t = (rel * seg[None]).sum(axis=2) / seg_len**2
-    last = len(seg) - 1
-    lo = np.where(np.arange(len(seg)) == 0, -np.inf, 0.0)
-    hi = np.where(np.arange(len(seg)) == last, np.inf, 1.0)
-    t = np.clip(t, lo, hi)
-    foot = a[None] + t[..., None] * seg[None]
-    diff = points[:, None, :] - foot
-    dist = np.hypot(diff[..., 0], diff[..., 1])
-    k = np.argmin(dist, axis=1)
-    rows = np.arange(len(points))
-    ux, uy = seg[k, 0] / seg_len[k], seg[k, 1] / seg_len[k]
-    side = ux * diff[rows, k, 1] - uy * diff[rows, k, 0]
-    along = start_s[k] + t[rows, k] * seg_len[k]
-    return along.tolist(), side.tolist(), np.arctan2(uy, ux).tolist()
 
 
 class GroundTruthSemantics:
