@@ -57,10 +57,14 @@ from drivevlm_sumo.sim.snapshot import (
 from drivevlm_sumo.sim.traffic import TrafficManager
 from drivevlm_sumo.sim.yielding import EgoYielding
 
-OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera")
+OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera", "standing")
 DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
 COLLISION_GRID_PPM = 5.0  # resolution of the static-collision surface raster
 WAYPOINT_LIMIT_M = 60.0
+# the "standing" observation: seconds the ego has been below the stuck speed, up to the
+# paper's stuck limit (§4.1.4, 90 s); the same bound in training and testing, whatever a
+# run's own stuck_time_s (docs/learning.md, 18)
+STANDING_LIMIT_S = 90.0
 RED_LIGHT_SLACK_M = 1.0  # a stop line passed this far beyond the step's travel still counts
 STAGES = ("ego_update", "sumo_step", "state_read", "collision_check", "bev", "camera")
 
@@ -72,7 +76,9 @@ class DriveVLMSumoEnv(gym.Env):
     :param density: ``empty`` | ``regular`` | ``dense`` or a dict of per-class counts
     :param reward: ``"none"`` only: the env's reward is 0; ``gym.make`` / ``make_env`` wrap
         it with a named reward (a name here is refused rather than silently giving 0)
-    :param observations: subset of ``("bev", "ego_state", "waypoints", "camera")``
+    :param observations: subset of ``("bev", "ego_state", "waypoints", "camera",
+        "standing")``; ``standing`` is the time the ego has spent below the stuck speed,
+        the clock that ends an episode as stuck (not in the default set)
     :param route: ``"random"`` (random spawn points, routes chained on arrival) or the index
         of one of the town's fixed evaluation routes (the episode ends on arrival)
     :param max_steps: truncate after this many steps (None: only the 3000 m limit)
@@ -196,6 +202,7 @@ class DriveVLMSumoEnv(gym.Env):
             "camera": spaces.Box(
                 0, 255, shape=(self.cfg.camera.height, self.cfg.camera.width, 3), dtype=np.uint8
             ),
+            "standing": spaces.Box(0.0, STANDING_LIMIT_S, shape=(1,), dtype=np.float32),
         }
         return {k: all_spaces[k] for k in self.observation_keys}
 
@@ -498,6 +505,9 @@ class DriveVLMSumoEnv(gym.Env):
         self.waypoints = self.tracker.waypoints(self.s_now, (st.x, st.y), st.yaw)
         if "waypoints" in self.observation_keys:
             obs["waypoints"] = np.clip(self.waypoints, -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M)
+        if "standing" in self.observation_keys:
+            standing = self.stuck_steps * self.cfg.sim.step_length_s
+            obs["standing"] = np.array([min(standing, STANDING_LIMIT_S)], np.float32)
         self._last_obs = obs
         return obs
 

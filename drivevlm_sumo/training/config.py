@@ -24,6 +24,7 @@ FEATURE_KEYS = (
     "conv_strides",
     "speed_scale_kmh",
     "waypoint_scale_m",
+    "standing_scale_s",
 )
 
 # §4.4 and the public VLM-RL reference code
@@ -143,7 +144,7 @@ def _check_features(features: dict[str, Any]) -> None:
             or not all(isinstance(x, int) and not isinstance(x, bool) and x > 0 for x in v)
         ):
             raise ConfigError(f"features option {key}={v!r} must be a list of positive integers")
-    for key in ("speed_scale_kmh", "waypoint_scale_m"):
+    for key in ("speed_scale_kmh", "waypoint_scale_m", "standing_scale_s"):
         v = features.get(key)
         if v is not None and (
             not isinstance(v, int | float) or isinstance(v, bool) or not math.isfinite(v) or v <= 0

@@ -18,6 +18,7 @@ from drivevlm_sumo.errors import ConfigError
 CONV_CHANNELS = (8, 16, 32, 64, 128, 256)
 CONV_KERNELS = (5, 5, 5, 3, 3, 3)
 CONV_STRIDES = (2, 2, 2, 2, 2, 1)
+VECTOR_KEYS = ("ego_state", "waypoints", "standing")  # observations fed to the MLPs
 
 
 def cnn_output_side(size: int, kernels: Sequence[int], strides: Sequence[int]) -> int:
@@ -48,8 +49,8 @@ class DriveFeatures(BaseFeaturesExtractor):
     speeds and the 30 m of route ahead then span about [0, 1] rather than [0, 0.25] and
     [0, 0.5]); SB3 scales the BEV's bytes to [0, 1].
 
-    :param observation_space: the env's Dict space (``bev`` required; ``ego_state`` and
-        ``waypoints`` used when present; any extra image key such as ``camera`` is ignored)
+    :param observation_space: the env's Dict space (``bev`` required; ``ego_state``,
+        ``waypoints`` and ``standing`` used when present; any extra image key such as ``camera`` is ignored)
     :param bev_dim: width of the linear layer after the CNN
     :param vector_dim: width of each vector MLP; 0 passes the scaled vectors straight to
         the policy and value networks (as the public VLM-RL reference code's extractor
@@ -57,6 +58,8 @@ class DriveFeatures(BaseFeaturesExtractor):
     :param conv_channels, conv_kernels, conv_strides: the CNN's layers
     :param speed_scale_kmh: the speed that reaches the networks as 1 (None: the Box bound)
     :param waypoint_scale_m: the waypoint offset that reaches them as 1 (None: the bound)
+    :param standing_scale_s: the standing time that reaches them as 1 (None: the bound,
+        90 s); used when the env observes ``standing``
     """
 
     def __init__(
@@ -69,6 +72,7 @@ class DriveFeatures(BaseFeaturesExtractor):
         conv_strides: Sequence[int] = CONV_STRIDES,
         speed_scale_kmh: float | None = None,
         waypoint_scale_m: float | None = None,
+        standing_scale_s: float | None = None,
     ):
         if "bev" not in observation_space.spaces:
             raise ValueError("DriveFeatures needs the 'bev' observation")
@@ -84,7 +88,7 @@ class DriveFeatures(BaseFeaturesExtractor):
         cnn = nn.Sequential(*layers, nn.Flatten())
         with torch.no_grad():
             n_flat = cnn(torch.zeros(1, c, h, w)).shape[1]
-        vectors = [k for k in ("ego_state", "waypoints") if k in observation_space.spaces]
+        vectors = [k for k in VECTOR_KEYS if k in observation_space.spaces]
         boxes: dict[str, gym.spaces.Box] = {}
         for key in vectors:
             box = observation_space.spaces[key]
@@ -103,6 +107,8 @@ class DriveFeatures(BaseFeaturesExtractor):
                 scale[-1] = 1.0 / _positive("speed_scale_kmh", speed_scale_kmh)
             if k == "waypoints" and waypoint_scale_m is not None:
                 scale[:] = 1.0 / _positive("waypoint_scale_m", waypoint_scale_m)
+            if k == "standing" and standing_scale_s is not None:
+                scale[:] = 1.0 / _positive("standing_scale_s", standing_scale_s)
             self.register_buffer(f"scale_{k}", torch.as_tensor(scale.reshape(1, -1)))
         self.mlps = nn.ModuleDict(
             {

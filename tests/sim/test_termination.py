@@ -100,6 +100,37 @@ def test_a_stopped_ego_is_stuck_terminated_after_90_simulated_seconds(make_env):
     assert info["time_s"] == pytest.approx(90.1)
 
 
+def test_the_standing_observation_is_the_stuck_clock_and_restarts_when_the_ego_moves(make_env):
+    env = make_env(
+        town="town02",
+        density="empty",
+        route=0,
+        observations=("bev", "ego_state", "waypoints", "standing"),
+        termination={"stuck_time_s": 30.0},
+    )
+    obs, _ = env.reset(seed=0)
+    assert obs["standing"].tolist() == [0.0] and env.observation_space["standing"].high == 90.0
+    seen = []
+    for _ in range(301):
+        obs, _, terminated, _, info = env.step(np.array([0.0, -1.0]))
+        seen.append(float(obs["standing"][0]))
+    # 0.1 s per step below 1 km/h: the clock that ends the episode after 30 s
+    assert seen[:3] == pytest.approx([0.1, 0.2, 0.3])
+    assert seen[299] == pytest.approx(30.0) and seen[300] == pytest.approx(30.1)
+    assert terminated and info["termination_reason"] == "stuck"
+    env.reset(seed=0)
+    speeds = []
+    for _ in range(40):  # full throttle: the clock runs until the ego passes 1 km/h
+        obs, *_ = env.step(np.array([0.0, 1.0]))
+        speeds.append((float(obs["ego_state"][2]), float(obs["standing"][0])))
+    moving = [t for v, t in speeds if v >= 1.0]
+    assert moving and all(t == 0.0 for t in moving)
+    assert all(t > 0.0 for v, t in speeds if v < 1.0)
+    # the default observation set does not carry it
+    plain = make_env(town="town02", density="empty")
+    assert "standing" not in plain.observation_space.spaces
+
+
 def test_step_limit_and_distance_limit_truncate(make_env):
     env = make_env(town="town02", density="empty", max_steps=25)
     env.reset(seed=0)

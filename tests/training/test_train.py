@@ -365,6 +365,24 @@ def test_the_features_extractor_scales_vector_inputs_to_their_bounds(make_env):
     }
     vectors = scaled(obs)[0, -33:].tolist()
     assert vectors == pytest.approx([0.5, -0.25, 0.5] + [0.5] * 30)
+    # the standing clock (an opt-in observation): 90 s as 1 by its bound, or its own scale
+    standing_env = make_env(
+        town="town02",
+        density="empty",
+        bev={"size": 64, "pixels_per_m": 1.6},
+        observations=("bev", "ego_state", "waypoints", "standing"),
+    )
+    for scale, expect in ((None, 15.0 / 90.0), (30.0, 0.5)):
+        ext = DriveFeatures(
+            standing_env.observation_space,
+            conv_kernels=(4, 3, 3, 3, 3, 3),
+            conv_strides=(2, 2, 2, 1, 1, 1),
+            vector_dim=0,
+            standing_scale_s=scale,
+        )
+        assert ext.vector_keys == ["ego_state", "waypoints", "standing"]
+        out = ext({**obs, "standing": torch.tensor([[15.0]])})
+        assert out.shape[1] == 256 + 34 and out[0, -1].item() == pytest.approx(expect)
     with pytest.raises(ConfigError, match="speed_scale_kmh=0"):
         DriveFeatures(
             env.observation_space,
