@@ -352,6 +352,31 @@ def train(
     console.print(f"trained {cfg.algo} for {model.num_timesteps} steps: {out / 'model.zip'}")
 
 
+@app.command("select")
+def select(
+    run: Path = typer.Option(..., help="a training run's folder (with checkpoints/)"),
+    episodes: int = typer.Option(5, help="validation routes per checkpoint"),
+    max_steps: int = typer.Option(600, help="step limit per validation route"),
+    seed: int = typer.Option(
+        None, help="reset seed of the first validation route (default: training.select's)"
+    ),
+    criterion: str = typer.Option(
+        "driving_score", help="driving_score (route completion x infraction factors) | return"
+    ),
+    progress: bool = PROGRESS,
+) -> None:
+    """Choose a run's checkpoint on random validation routes (never the test routes):
+    each drives the same routes, the best by the criterion is copied to RUN/best
+    (evaluate --model RUN/best)."""
+    from drivevlm_sumo.training.select import VALIDATION_SEED, select_checkpoint
+
+    seed = VALIDATION_SEED if seed is None else seed
+    table = select_checkpoint(run, episodes, max_steps, seed, criterion, progress=progress)
+    console.print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"), markup=False)
+    chosen = table[table["best"]].iloc[0]
+    console.print(f"best: {int(chosen['steps'])} steps -> {run / 'best'}")
+
+
 @app.command("plot-rewards")
 def plot_rewards(
     steps: Path = typer.Argument(..., help="a steps.parquet written with --reward drivevlm"),
@@ -520,6 +545,7 @@ def report(
 
 QUICKSTART_SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
 QUICKSTART_EVALUATION = {"town", "density", "seeds", "routes", "max_steps"}
+QUICKSTART_SELECTION = {"episodes", "max_steps", "criterion"}
 
 
 @app.command()
@@ -529,6 +555,12 @@ def quickstart(
     routes: int = typer.Option(None, help="test routes to evaluate on (default: the scenario's)"),
     max_steps: int = typer.Option(None, help="step limit per test route (default: the scenario's)"),
     max_episode_steps: int = typer.Option(None, help="truncate training episodes at this"),
+    select_episodes: int = typer.Option(
+        None, help="validation routes per checkpoint (default: the scenario's)"
+    ),
+    select_max_steps: int = typer.Option(
+        None, help="step limit per validation route (default: the scenario's)"
+    ),
     progress: bool = PROGRESS,
 ) -> None:
     """The main job (~8 minutes on 2 cores): train, evaluate, report.
@@ -547,14 +579,35 @@ def quickstart(
     cfg = load_scenario(
         QUICKSTART_SCENARIO, total_steps=total_steps, max_episode_steps=max_episode_steps
     )
-    ev = dict(read_yaml(QUICKSTART_SCENARIO, "scenario").get("evaluate") or {})
+    scenario = read_yaml(QUICKSTART_SCENARIO, "scenario")
+    ev = dict(scenario.get("evaluate") or {})
     check_keys(ev, QUICKSTART_EVALUATION, "key", f"{QUICKSTART_SCENARIO} evaluate")
     ev.update({k: v for k, v in {"routes": routes, "max_steps": max_steps}.items() if v})
+    sel = scenario.get("select")
+    check_keys(sel or {}, QUICKSTART_SELECTION, "key", f"{QUICKSTART_SCENARIO} select")
+    if sel is not None:
+        overrides = {"episodes": select_episodes, "max_steps": select_max_steps}
+        sel = {**sel, **{k: v for k, v in overrides.items() if v}}
+    run = out / "train" / "drivevlm_sac"
     console.rule(f"1/3 training SAC with the DriveVLM-RL reward for {cfg.total_steps} steps")
-    run_training(cfg, out / "train" / "drivevlm_sac", progress=progress)
+    run_training(cfg, run, progress=progress)
+    trained = run
+    if sel is not None:  # its best checkpoint on validation routes (training/select.py)
+        from drivevlm_sumo.training.select import select_checkpoint
+
+        console.rule("choosing its checkpoint on random validation routes (not the test routes)")
+        table = select_checkpoint(
+            run,
+            int(sel.get("episodes", 5)),
+            int(sel.get("max_steps", 600)),
+            criterion=str(sel.get("criterion", "driving_score")),
+            progress=progress,
+        )
+        console.print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+        trained = run / "best"
     console.rule("2/3 evaluating it, the reference policy and the autopilot (test routes)")
     parts = []
-    models = [(str(out / "train" / "drivevlm_sac"), "trained")]
+    models = [(str(trained), "trained")]
     if (REFERENCE_RUN / "model.zip").is_file():  # the committed 2-hour policy
         models.append((str(REFERENCE_RUN), "reference"))
     models.append(("autopilot", "autopilot"))

@@ -72,11 +72,12 @@ def load_training_log(run: Path) -> tuple[dict, pd.DataFrame]:
 
 
 def load_episodes(root: Path) -> pd.DataFrame:
-    """Every ``episodes.parquet`` under ``root`` except per-cell copies, concatenated."""
+    """Every ``episodes.parquet`` under ``root`` except per-cell copies and a run's
+    checkpoint selection on validation routes (training/select.py), concatenated."""
     parts = [
         pd.read_parquet(p)
         for p in sorted(root.rglob("episodes.parquet"))
-        if "cells" not in p.relative_to(root).parts
+        if not {"cells", "selection"} & set(p.relative_to(root).parts)
     ]
     if not parts:
         return pd.DataFrame()

@@ -171,10 +171,21 @@ def test_quickstart_trains_evaluates_and_reports(tmp_path):
     out = tmp_path / "qs"
     args = ["quickstart", "--out", str(out), "--total-steps", "200", "--routes", "1"]
     args += ["--max-episode-steps", "50"]  # training episodes end, so the log has rows
+    args += ["--select-episodes", "1", "--select-max-steps", "30"]
     res = CliRunner().invoke(app, [*args, "--max-steps", "40", "--no-progress"])
     assert res.exit_code == 0, res.output
     assert "| autopilot |" in res.output and "| drivevlm-sac (quick start) |" in res.output
     assert (out / "train" / "drivevlm_sac" / "model.zip").exists()
+    # the checkpoint chosen on a validation route is the one evaluated
+    best = json.loads((out / "train" / "drivevlm_sac" / "best" / "run.json").read_text())
+    assert best["selected"]["validation"] == {
+        "routes": "random",
+        "episodes": 1,
+        "max_steps": 30,
+        "seed": 900_000,
+    }
+    trained = pd.read_parquet(out / "eval" / "trained" / "episodes.parquet")
+    assert (trained["run"] == "best").all()
     run = json.loads((out / "train" / "drivevlm_sac" / "run.json").read_text())
     assert run["profile"] == "cpu" and run["total_steps"] == 200  # scenarios/quickstart.yaml
     for name in ("trained", "autopilot"):

@@ -50,7 +50,8 @@ class DriveFeatures(BaseFeaturesExtractor):
     [0, 0.5]); SB3 scales the BEV's bytes to [0, 1].
 
     :param observation_space: the env's Dict space (``bev`` required; ``ego_state``,
-        ``waypoints`` and ``standing`` used when present; any extra image key such as ``camera`` is ignored)
+        ``waypoints`` and ``standing`` used when present; any extra image key such as
+        ``camera`` is ignored)
     :param bev_dim: width of the linear layer after the CNN
     :param vector_dim: width of each vector MLP; 0 passes the scaled vectors straight to
         the policy and value networks (as the public VLM-RL reference code's extractor

@@ -1,0 +1,115 @@
+"""Choosing a run's checkpoint on validation routes (training/select.py)."""
+
+from __future__ import annotations
+
+import json
+
+import pandas as pd
+import pytest
+
+from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.report import load_episodes
+from drivevlm_sumo.training.config import TrainConfig
+from drivevlm_sumo.training.select import (
+    VALIDATION_SEED,
+    candidates,
+    driving_scores,
+    select_checkpoint,
+)
+from drivevlm_sumo.training.train import train
+
+SMALL_SAC = {
+    "learning_starts": 32,
+    "batch_size": 16,
+    "buffer_size": 2000,
+    "train_freq": 16,
+    "gradient_steps": 1,
+    "net_arch": [16, 16],
+}
+
+
+def test_the_driving_score_is_route_completion_times_the_leaderboards_infraction_factors():
+    episodes = pd.DataFrame(
+        {"episode": [0, 1, 2, 3], "RC": [0.5, 0.8, 0.3, 1.2], "red_lights": [0, 2, 0, 1]}
+    )
+    steps = pd.DataFrame(
+        {
+            "episode": [0, 0, 1, 2, 3, 3],
+            "collision": [False, True, False, False, True, False],
+            "collision_class": [None, "pedestrian", None, None, "bicycle", None],
+        }
+    )
+    scores = driving_scores(steps, episodes)
+    # 0.5 x 0.50 (a pedestrian); 0.8 x 0.70^2 (two red lights); 0.3 (clean);
+    # 1.2 x 0.60 (a bicycle) x 0.70 (a red light)
+    assert scores.tolist() == pytest.approx([0.25, 0.392, 0.3, 0.504])
+
+
+@pytest.fixture(scope="module")
+def short_run(tmp_path_factory):
+    run = tmp_path_factory.mktemp("select") / "run"
+    cfg = TrainConfig(
+        algo="sac",
+        reward="drivevlm",
+        density="empty",
+        total_steps=100,
+        checkpoint_every=48,
+        max_episode_steps=40,
+        profile="cpu",
+        algo_kwargs=SMALL_SAC,
+        annotation_thread=False,
+    )
+    train(cfg, run, progress=False)
+    return run
+
+
+def test_every_checkpoint_drives_the_same_validation_routes_and_the_best_is_kept(short_run):
+    found = candidates(short_run)
+    # the checkpoints at 48 and 96 env steps and the last at 112 (16-step rounds)
+    assert [s for s, _ in found] == [48, 96, 112]
+    table = select_checkpoint(short_run, episodes=2, max_steps=30, progress=False)
+    assert table["steps"].tolist() == [48, 96, 112]
+    seeds = []
+    for steps in (48, 96, 112):
+        eps = pd.read_parquet(short_run / "selection" / str(steps) / "episodes.parquet")
+        assert (eps["protocol"] == "validation").all() and (eps["route"].isna()).all()
+        assert (eps["steps"] <= 30).all()
+        seeds.append(eps["episode_seed"].tolist())
+        row = table[table["steps"] == steps].iloc[0]
+        kept = pd.read_parquet(short_run / "selection" / str(steps) / "steps.parquet")
+        assert row["return"] == pytest.approx(kept.groupby("episode")["reward"].sum().mean())
+        assert row["driving_score"] == pytest.approx(driving_scores(kept, eps).mean())
+    # the same random routes for every candidate, far from the training seeds
+    assert seeds == [[VALIDATION_SEED, VALIDATION_SEED + 1]] * 3
+    best = table[table["best"]].iloc[0]
+    assert best["driving_score"] == table["driving_score"].max()
+    chosen = dict(found)[int(best["steps"])]
+    assert (short_run / "best" / "model.zip").read_bytes() == chosen.read_bytes()
+    meta = json.loads((short_run / "best" / "run.json").read_text())
+    assert meta["selected"]["steps"] == int(best["steps"])
+    assert meta["selected"]["criterion"] == "driving_score"
+    assert pd.read_csv(short_run / "selection" / "selection.csv")["best"].sum() == 1
+    # the return criterion on the same (kept) episodes
+    by_return = select_checkpoint(
+        short_run, episodes=2, max_steps=30, criterion="return", progress=False
+    )
+    assert by_return[by_return["best"]].iloc[0]["return"] == by_return["return"].max()
+    # validation episodes stay out of a results folder's test tables
+    assert load_episodes(short_run).empty
+
+
+def test_the_final_model_is_a_candidate_when_no_checkpoint_has_its_steps(short_run, tmp_path):
+    import shutil
+
+    copy = tmp_path / "run"
+    shutil.copytree(short_run, copy, ignore=shutil.ignore_patterns("model_112_steps.zip"))
+    assert candidates(copy)[-1] == (112, copy / "model.zip")
+
+
+def test_bad_selection_settings_are_named(short_run, tmp_path):
+    with pytest.raises(ConfigError, match="criterion.*'speed'"):
+        select_checkpoint(short_run, criterion="speed", progress=False)
+    with pytest.raises(ConfigError, match="episodes=0"):
+        select_checkpoint(short_run, episodes=0, progress=False)
+    with pytest.raises(ConfigError, match="no run.json"):
+        select_checkpoint(tmp_path, progress=False)
