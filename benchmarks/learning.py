@@ -7,8 +7,10 @@ stationary policy.
 Passes (exit 0) when the trained policy's mean test-route distance beats the stationary
 policy's (0 m: it never moves) by ``--margin-m`` metres and its mean speed is at least
 ``--min-speed-kmh``; exits 1 otherwise. The training run is the quick start's
-(scenarios/quickstart.yaml: 36 000 steps unless ``--steps``) with ``--seed``. About 9
-minutes of training and 1 of evaluation at the defaults on a 2-core machine.
+(scenarios/quickstart.yaml: 36 000 steps unless ``--steps``) with ``--seed``, and the
+checkpoint it evaluates is the one the quick start chooses on validation routes (its
+``select:``). About 9 minutes of training, 1 of the choice and 1 of evaluation at the
+defaults on a 2-core machine.
 """
 
 from __future__ import annotations
@@ -19,9 +21,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from drivevlm_sumo.errors import read_yaml
 from drivevlm_sumo.evaluation.evaluate import evaluate
 from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.training.config import load_scenario
+from drivevlm_sumo.training.select import select_as
 from drivevlm_sumo.training.train import train
 
 SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
@@ -41,11 +45,15 @@ def main() -> int:
     t0 = time.perf_counter()
     train(cfg, out / "train", progress=True)
     t_train = time.perf_counter() - t0
+    sel = read_yaml(SCENARIO, "scenario").get("select")
+    trained, table = select_as(out / "train", sel, str(SCENARIO), progress=False)
+    if table is not None:
+        print(table.to_string(index=False))
     rows = {}
-    for model in (str(out / "train"), "stationary"):
+    for model in (str(trained), "stationary"):
         _, eps = evaluate(model, "town02", "regular", (0,), None, 10, 1500, progress=False)
         rows[model] = (float(eps["TD"].mean()), float(eps["AS"].mean()), float(eps["SR"].mean()))
-    (td, speed, sr), (td0, _, _) = rows[str(out / "train")], rows["stationary"]
+    (td, speed, sr), (td0, _, _) = rows[str(trained)], rows["stationary"]
     ok = td >= td0 + args.margin_m and speed >= args.min_speed_kmh
     print(
         f"trained {cfg.total_steps} steps (seed {args.seed}) in {t_train / 60:.1f} min; "

@@ -545,7 +545,6 @@ def report(
 
 QUICKSTART_SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
 QUICKSTART_EVALUATION = {"town", "density", "seeds", "routes", "max_steps"}
-QUICKSTART_SELECTION = {"episodes", "max_steps", "criterion"}
 
 
 @app.command()
@@ -574,6 +573,7 @@ def quickstart(
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
     from drivevlm_sumo.report import report as make_report
     from drivevlm_sumo.training.config import load_scenario
+    from drivevlm_sumo.training.select import select_as
     from drivevlm_sumo.training.train import train as run_training
 
     cfg = load_scenario(
@@ -584,27 +584,17 @@ def quickstart(
     check_keys(ev, QUICKSTART_EVALUATION, "key", f"{QUICKSTART_SCENARIO} evaluate")
     ev.update({k: v for k, v in {"routes": routes, "max_steps": max_steps}.items() if v})
     sel = scenario.get("select")
-    check_keys(sel or {}, QUICKSTART_SELECTION, "key", f"{QUICKSTART_SCENARIO} select")
     if sel is not None:
         overrides = {"episodes": select_episodes, "max_steps": select_max_steps}
         sel = {**sel, **{k: v for k, v in overrides.items() if v}}
     run = out / "train" / "drivevlm_sac"
     console.rule(f"1/3 training SAC with the DriveVLM-RL reward for {cfg.total_steps} steps")
     run_training(cfg, run, progress=progress)
-    trained = run
     if sel is not None:  # its best checkpoint on validation routes (training/select.py)
-        from drivevlm_sumo.training.select import select_checkpoint
-
         console.rule("choosing its checkpoint on random validation routes (not the test routes)")
-        table = select_checkpoint(
-            run,
-            int(sel.get("episodes", 5)),
-            int(sel.get("max_steps", 600)),
-            criterion=str(sel.get("criterion", "driving_score")),
-            progress=progress,
-        )
+    trained, table = select_as(run, sel, str(QUICKSTART_SCENARIO), progress=progress)
+    if table is not None:
         console.print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
-        trained = run / "best"
     console.rule("2/3 evaluating it, the reference policy and the autopilot (test routes)")
     parts = []
     models = [(str(trained), "trained")]

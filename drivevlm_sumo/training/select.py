@@ -167,3 +167,26 @@ def select_checkpoint(
     }
     write_json(out / "run.json", cfg)
     return table
+
+
+SELECT_KEYS = ("episodes", "max_steps", "criterion")
+
+
+def select_as(
+    run: Path, settings: dict | None, where: str, progress: bool = True
+) -> tuple[Path, pd.DataFrame | None]:
+    """A scenario file's ``select:`` section applied to ``run``: the folder to evaluate
+    (``run/best``, or ``run`` itself when the section is absent) and the table."""
+    from drivevlm_sumo.errors import check_keys
+
+    if settings is None:
+        return run, None
+    check_keys(settings, SELECT_KEYS, "key", f"{where} select")
+    table = select_checkpoint(
+        run,
+        int(settings.get("episodes", 5)),
+        int(settings.get("max_steps", 600)),
+        criterion=str(settings.get("criterion", "driving_score")),
+        progress=progress,
+    )
+    return run / "best", table

@@ -14,6 +14,7 @@ from drivevlm_sumo.training.select import (
     VALIDATION_SEED,
     candidates,
     driving_scores,
+    select_as,
     select_checkpoint,
 )
 from drivevlm_sumo.training.train import train
@@ -113,3 +114,6 @@ def test_bad_selection_settings_are_named(short_run, tmp_path):
         select_checkpoint(short_run, episodes=0, progress=False)
     with pytest.raises(ConfigError, match="no run.json"):
         select_checkpoint(tmp_path, progress=False)
+    with pytest.raises(ConfigError, match="'episode'"):
+        select_as(short_run, {"episode": 3}, "quickstart.yaml", progress=False)
+    assert select_as(short_run, None, "quickstart.yaml") == (short_run, None)
