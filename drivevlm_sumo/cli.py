@@ -352,6 +352,11 @@ def train(
     console.print(f"trained {cfg.algo} for {model.num_timesteps} steps: {out / 'model.zip'}")
 
 
+def _print_selection(table: pd.DataFrame) -> None:
+    text = table.to_string(index=False, float_format=lambda v: f"{v:.2f}")
+    console.print(text, markup=False, soft_wrap=True)  # one row per line, however narrow
+
+
 @app.command("select")
 def select(
     run: Path = typer.Option(..., help="a training run's folder (with checkpoints/)"),
@@ -372,7 +377,7 @@ def select(
 
     seed = VALIDATION_SEED if seed is None else seed
     table = select_checkpoint(run, episodes, max_steps, seed, criterion, progress=progress)
-    console.print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"), markup=False)
+    _print_selection(table)
     chosen = table[table["best"]].iloc[0]
     console.print(f"best: {int(chosen['steps'])} steps -> {run / 'best'}")
 
@@ -594,7 +599,7 @@ def quickstart(
         console.rule("choosing its checkpoint on random validation routes (not the test routes)")
     trained, table = select_as(run, sel, str(QUICKSTART_SCENARIO), progress=progress)
     if table is not None:
-        console.print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+        _print_selection(table)
     console.rule("2/3 evaluating it, the reference policy and the autopilot (test routes)")
     parts = []
     models = [(str(trained), "trained")]

@@ -117,3 +117,17 @@ def test_bad_selection_settings_are_named(short_run, tmp_path):
     with pytest.raises(ConfigError, match="'episode'"):
         select_as(short_run, {"episode": 3}, "quickstart.yaml", progress=False)
     assert select_as(short_run, None, "quickstart.yaml") == (short_run, None)
+
+
+def test_the_select_command_prints_the_table_and_names_a_bad_criterion(short_run):
+    from typer.testing import CliRunner
+
+    from drivevlm_sumo.cli import app
+
+    args = ["select", "--run", str(short_run), "--episodes", "2", "--max-steps", "30"]
+    res = CliRunner().invoke(app, [*args, "--no-progress"])
+    assert res.exit_code == 0, res.output
+    chosen = json.loads((short_run / "best" / "run.json").read_text())["selected"]["steps"]
+    assert f"best: {chosen} steps" in res.output and "driving_score" in res.output
+    res = CliRunner().invoke(app, [*args, "--criterion", "speed", "--no-progress"])
+    assert res.exit_code == 2 and "speed" in res.output
