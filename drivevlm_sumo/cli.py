@@ -567,12 +567,12 @@ def quickstart(
     ),
     progress: bool = PROGRESS,
 ) -> None:
-    """The main job (~8 minutes on 2 cores): train, evaluate, report.
+    """The main job (~11 minutes on 2 cores): train, choose a checkpoint, evaluate, report.
 
     A short SAC run with the DriveVLM-RL reward (ground truth) at the CPU profile on
-    town02, then it, the committed reference policy and the autopilot on the test routes
-    (both parts configured in scenarios/quickstart.yaml); writes the tables and the
-    training curves.
+    town02, its checkpoint chosen on random validation routes, then it, the committed
+    reference policy and the autopilot on the test routes (all configured in
+    scenarios/quickstart.yaml); writes the tables and the training curves.
     """
     from drivevlm_sumo.errors import check_keys, read_yaml
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
