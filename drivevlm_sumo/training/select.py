@@ -7,7 +7,9 @@ far from any training run's seeds; the test protocol drives the town's fixed rou
 instead), with deterministic actions and the run's own reward and reward settings logged.
 The checkpoint with the best mean score over those episodes is the run's ``best/`` (as
 Stable-Baselines3's ``EvalCallback`` keeps a best model, here after training: one SUMO
-per process). Two criteria:
+per process). A short run's policy passes through phases (docs/learning.md, 15 and 18:
+it drives off, collides, learns to stop and stands for a while before it drives again),
+and its last checkpoint may fall in any of them. Two criteria:
 
 - ``driving_score`` (default): the CARLA leaderboard's driving score, route completion
   times a factor per infraction: 0.50 for a pedestrian (and an animal) hit, 0.60 for a
@@ -16,9 +18,7 @@ per process). Two criteria:
 - ``return``: the mean return of the run's training reward. With the DriveVLM-RL reward
   a policy that stands among traffic earns nearly full reward per step (R_norm near 0
   sets v_desired near 0, Eq. 10), so a standing checkpoint can win it (docs/learning.md,
-  18). A short run's policy passes through phases (docs/learning.md, 15 and
-18: it drives off, collides, learns to stop and stands for a while before it drives
-again), and its last checkpoint may fall in any of them.
+  18 and 19).
 
 Writes, inside the run folder: ``selection/<N>/`` (each candidate's episodes, resumed like
 any drive), ``selection/selection.csv`` (one row per checkpoint) and ``best/``
