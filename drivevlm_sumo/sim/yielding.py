@@ -61,6 +61,7 @@ from __future__ import annotations
 import math
 
 import libsumo
+import numpy as np
 import shapely
 from shapely.geometry import LineString, Polygon
 
@@ -172,6 +173,7 @@ class EgoYielding:
         self._shape_cache: dict[str, list[tuple]] = {}
         self._next_cache: dict[str, list[str]] = {}
         self._junction_xy: dict[str, tuple[float, float]] = {}
+        self._link_cache: dict[tuple[str, str], tuple[str, bool]] = {}  # (vehicle, lane)
         self._held: dict[str, int] = {}  # vehicle -> steps held standing by a standing ego
         self.passing: set[str] = set()  # vehicles whose own lane path clears the ego
         self.let_pass = 0  # vehicles let go this episode
@@ -188,6 +190,7 @@ class EgoYielding:
         self._shape_cache.clear()
         self._next_cache.clear()
         self._junction_xy.clear()
+        self._link_cache.clear()
 
     def update(
         self,
@@ -395,9 +398,10 @@ class EgoYielding:
         jx, jy = self._junction_xy[junction]
         caps: dict[str, float] = {}
         veh = libsumo.vehicle
-        for aid, (x, y, _z, _yaw, speed, cls) in zip(snap.ids, snap.rows, strict=True):
-            if math.hypot(x - jx, y - jy) > JUNCTION_RANGE_M:
-                continue
+        rel = snap.xy - (jx, jy)
+        near = np.flatnonzero(np.einsum("ij,ij->i", rel, rel) <= JUNCTION_RANGE_M**2)
+        for i in near.tolist():
+            aid, (_x, _y, _z, _yaw, speed, cls) = snap.ids[i], snap.rows[i]
             try:
                 if IS_PERSON[cls]:
                     if ego_speed < WALKERS_WAIT_ABOVE_MPS:
@@ -412,8 +416,8 @@ class EgoYielding:
                     continue  # already in the junction: the corridor stage watches it
                 if foes.isdisjoint(self._edge_vias(lane)):
                     continue  # no path from its edge crosses the ego's
-                links = veh.getNextLinks(aid)
-                if not links or links[0][4] not in foes or (links[0][1] and not inside):
+                link = self._next_link(aid, lane)
+                if link is None or link[0] not in foes or (link[1] and not inside):
                     continue
                 d = self._lane_length(lane) - veh.getLanePosition(aid)
                 if d < speed * speed / (2.0 * EMERGENCY_DECEL_MPS2):
@@ -422,6 +426,20 @@ class EgoYielding:
             except libsumo.TraCIException:
                 continue  # it left the simulation
         return caps
+
+    def _next_link(self, aid: str, lane: str) -> tuple[str, bool] | None:
+        """(junction path, has priority) of the vehicle's next link from ``lane``. Kept per
+        (vehicle, lane): routes are only ever extended past their last edge (traffic.py),
+        so the next link from a lane stays the same while the vehicle is on it; a vehicle
+        on its route's last edge has none, and is asked again next step."""
+        key = (aid, lane)
+        link = self._link_cache.get(key)
+        if link is None:
+            links = libsumo.vehicle.getNextLinks(aid)
+            if not links:
+                return None
+            link = self._link_cache[key] = (links[0][4], bool(links[0][1]))
+        return link
 
     def _cap(self, aid: str, v_cap: float) -> None:
         pedestrian = IS_PERSON[PREFIX_CLASS[aid[0]]]

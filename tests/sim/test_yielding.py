@@ -267,3 +267,22 @@ def test_a_follower_never_rear_ends_an_ego_braking_hard(make_env, gap_m):
     assert libsumo.vehicle.getLaneID("c_follow") == lane
     assert libsumo.vehicle.getSpeed("c_follow") < 0.1
     assert libsumo.vehicle.getLanePosition("c_follow") < libsumo.vehicle.getLanePosition("ego")
+
+
+def test_the_kept_next_links_are_what_sumo_says(make_env):
+    """The junction stage keeps each vehicle's next link per (vehicle, lane): over 600
+    autopilot steps of town02 dense (routes extended by roaming, vehicles inserted and
+    leaving), every kept link is still SUMO's first next link from that lane."""
+    env = make_env(town="town02", density="dense", observations=("ego_state",))
+    env.reset(seed=5)
+    inner, policy = env.unwrapped, Autopilot()
+    checked = 0
+    for _ in range(600):
+        env.step(policy(env))
+        for (vid, lane), (via, priority) in inner.yielding._link_cache.items():
+            if vid not in libsumo.vehicle.getIDList() or libsumo.vehicle.getLaneID(vid) != lane:
+                continue
+            links = libsumo.vehicle.getNextLinks(vid)
+            assert links and (links[0][4], bool(links[0][1])) == (via, priority), vid
+            checked += 1
+    assert checked > 100
