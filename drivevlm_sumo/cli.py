@@ -368,6 +368,9 @@ def select(
     criterion: str = typer.Option(
         "driving_score", help="driving_score (route completion x infraction factors) | return"
     ),
+    min_steps: int = typer.Option(
+        0, help="only checkpoints of at least this many env steps (a long run's later ones)"
+    ),
     progress: bool = PROGRESS,
 ) -> None:
     """Choose a run's checkpoint on random validation routes (never the test routes):
@@ -376,7 +379,9 @@ def select(
     from drivevlm_sumo.training.select import VALIDATION_SEED, select_checkpoint
 
     seed = VALIDATION_SEED if seed is None else seed
-    table = select_checkpoint(run, episodes, max_steps, seed, criterion, progress=progress)
+    table = select_checkpoint(
+        run, episodes, max_steps, seed, criterion, progress=progress, min_steps=min_steps
+    )
     _print_selection(table)
     chosen = table[table["best"]].iloc[0]
     console.print(f"best: {int(chosen['steps'])} steps -> {run / 'best'}")

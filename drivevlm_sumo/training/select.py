@@ -81,11 +81,12 @@ def select_checkpoint(
     seed: int = VALIDATION_SEED,
     criterion: str = "driving_score",
     progress: bool = True,
+    min_steps: int = 0,
 ) -> pd.DataFrame:
-    """Drive every checkpoint of ``run_dir`` on ``episodes`` validation routes of at most
-    ``max_steps`` steps; write the table and ``best/`` (module docstring) and return the
-    table (steps, driving_score, return, AS, TD, RC, collisions, endings; ``best`` marks
-    the choice)."""
+    """Drive every checkpoint of ``run_dir`` (of at least ``min_steps`` env steps) on
+    ``episodes`` validation routes of at most ``max_steps`` steps; write the table and
+    ``best/`` (module docstring) and return the table (steps, driving_score, return, AS,
+    TD, RC, collisions, endings; ``best`` marks the choice)."""
     from drivevlm_sumo.evaluation.evaluate import model_info
     from drivevlm_sumo.evaluation.runner import DriveJob, failures, run_job
 
@@ -98,10 +99,19 @@ def select_checkpoint(
         raise ConfigError(f"select: episodes={episodes!r} must be an integer >= 1")
     if not isinstance(max_steps, int) or max_steps < 1:
         raise ConfigError(f"select: max_steps={max_steps!r} must be an integer >= 1")
+    if not isinstance(min_steps, int) or min_steps < 0:
+        raise ConfigError(f"select: min_steps={min_steps!r} must be an integer >= 0")
     cfg = json.loads((run / "run.json").read_text())
     found = candidates(run)
     if not found:
         raise ConfigError(f"{str(run)!r} has no model.zip and no checkpoints to choose from")
+    later = [(steps, path) for steps, path in found if steps >= min_steps]
+    if not later:
+        raise ConfigError(
+            f"select: min_steps={min_steps} leaves no candidate; {str(run)!r} has "
+            f"{', '.join(str(s) for s, _ in found)} steps"
+        )
+    found = later
     if cfg.get("reward", "none") == "none":
         raise ConfigError(f"{str(run)!r} was trained without a reward: nothing to select on")
     rows = []
@@ -163,13 +173,14 @@ def select_checkpoint(
             "episodes": episodes,
             "max_steps": max_steps,
             "seed": seed,
+            "min_steps": min_steps,
         },
     }
     write_json(out / "run.json", cfg)
     return table
 
 
-SELECT_KEYS = ("episodes", "max_steps", "criterion")
+SELECT_KEYS = ("episodes", "max_steps", "criterion", "min_steps")
 
 
 def select_as(
@@ -188,5 +199,6 @@ def select_as(
         int(settings.get("max_steps", 600)),
         criterion=str(settings.get("criterion", "driving_score")),
         progress=progress,
+        min_steps=int(settings.get("min_steps", 0)),
     )
     return run / "best", table

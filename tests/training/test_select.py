@@ -97,6 +97,14 @@ def test_every_checkpoint_drives_the_same_validation_routes_and_the_best_is_kept
     assert by_return[by_return["best"]].iloc[0]["return"] == by_return["return"].max()
     # validation episodes stay out of a results folder's test tables
     assert load_episodes(short_run).empty
+    # a long run's later checkpoints only: the earlier ones are not driven or chosen
+    later = select_checkpoint(short_run, episodes=2, max_steps=30, min_steps=96, progress=False)
+    assert later["steps"].tolist() == [96, 112]
+    assert later[["driving_score", "return"]].values.tolist() == (
+        table[table["steps"] >= 96][["driving_score", "return"]].values.tolist()
+    )
+    meta = json.loads((short_run / "best" / "run.json").read_text())
+    assert meta["selected"]["steps"] >= 96 and meta["selected"]["validation"]["min_steps"] == 96
 
 
 def test_the_final_model_is_a_candidate_when_no_checkpoint_has_its_steps(short_run, tmp_path):
@@ -112,6 +120,10 @@ def test_bad_selection_settings_are_named(short_run, tmp_path):
         select_checkpoint(short_run, criterion="speed", progress=False)
     with pytest.raises(ConfigError, match="episodes=0"):
         select_checkpoint(short_run, episodes=0, progress=False)
+    with pytest.raises(ConfigError, match="min_steps=200 leaves no candidate.*48, 96, 112"):
+        select_checkpoint(short_run, min_steps=200, progress=False)
+    with pytest.raises(ConfigError, match="min_steps=-1"):
+        select_checkpoint(short_run, min_steps=-1, progress=False)
     with pytest.raises(ConfigError, match="no run.json"):
         select_checkpoint(tmp_path, progress=False)
     with pytest.raises(ConfigError, match="'episode'"):
