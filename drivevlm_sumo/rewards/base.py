@@ -25,6 +25,7 @@ from drivevlm_sumo.rewards.context import RewardContext, detach
 from drivevlm_sumo.rewards.semantics.groundtruth import (
     GROUNDED_TEXTS,
     RISK_PATHS,
+    RISK_PROXIMITY,
     GroundTruthNoise,
 )
 from drivevlm_sumo.rewards.shaping import ShapingConfig
@@ -51,6 +52,9 @@ class SemanticConfig(Checked):
     # the ground-truth risk's path: heading (a straight line along the ego's heading) |
     # route (the ego's planned route ahead: it sees the road users on the turn it makes)
     risk_path: str = "heading"
+    # when the ground-truth risk's distance term counts: always | closing (only while the
+    # gap to the road user closes: a queue standing still is no conflict; docs/learning.md 20)
+    risk_proximity: str = "always"
     seed: int = 0
     openclip_model: str = "ViT-bigG-14"
     openclip_pretrained: str | None = "laion2b_s39b_b160k"  # a tag or a local checkpoint
@@ -69,6 +73,7 @@ class SemanticConfig(Checked):
             ("detector", DETECTOR_BACKENDS),
             ("describer", DESCRIBER_BACKENDS),
             ("risk_path", RISK_PATHS),
+            ("risk_proximity", RISK_PROXIMITY),
         ):
             if getattr(self, name) not in allowed:
                 raise unknown_choice(f"{name} back end", getattr(self, name), allowed)

@@ -270,11 +270,35 @@ def test_on_a_straight_route_the_route_risk_is_the_heading_risk():
     assert heading[3] == 0.0 and heading[4] == 0.0
 
 
+@pytest.mark.parametrize("risk_path", ["heading", "route"])
+def test_the_closing_proximity_drops_the_distance_term_of_a_gap_that_does_not_close(risk_path):
+    """A car standing ahead of the ego, its centre 9.55 m from the ego's (gap 9.55 - 2.3 -
+    2.25 = 5.0 m): the distance term gives (10 - 5) / 10 = 0.5 whether or not
+    the ego moves; with ``risk_proximity="closing"`` a standing ego gets 0 (the gap does
+    not close), and one at 2 m/s gets max(0.5, (3 - 5 / 2) / 3) = 0.5 again."""
+    from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthSemantics
+    from drivevlm_sumo.sim.snapshot import VEHICLE
+
+    car = [(9.55, 0.0, 0.0, 0.0, 0.0, VEHICLE)]
+    straight = np.column_stack([np.arange(1, 16) * 2.0, np.zeros(15)])
+    for speed, always, closing in ((0.0, 0.5, 0.0), (2.0, 0.5, 0.5)):
+        ctx = _scene_with(car, speed, straight)
+        kept = GroundTruthSemantics(risk_path=risk_path)._risks(ctx)
+        dropped = GroundTruthSemantics(risk_path=risk_path, risk_proximity="closing")._risks(ctx)
+        assert kept == pytest.approx([always]) and dropped == pytest.approx([closing])
+    # a car backing towards a standing ego closes the gap: its distance term counts
+    ctx = _scene_with([(9.55, 0.0, 0.0, np.pi, 0.5, VEHICLE)], 0.0, straight)
+    closing_car = GroundTruthSemantics(risk_path=risk_path, risk_proximity="closing")
+    assert closing_car._risks(ctx) == pytest.approx([0.5])
+
+
 def test_an_unknown_risk_path_is_named():
     from drivevlm_sumo.errors import ConfigError
 
     with pytest.raises(ConfigError, match="risk_path.*'sideways'.*heading.*route"):
         make_reward("drivevlm", {"semantics": {"risk_path": "sideways"}})
+    with pytest.raises(ConfigError, match="risk_proximity.*'never'.*always.*closing"):
+        make_reward("drivevlm", {"semantics": {"risk_proximity": "never"}})
 
 
 def test_the_live_env_hands_its_route_to_the_route_risk(make_env):

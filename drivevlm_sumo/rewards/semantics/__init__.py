@@ -69,7 +69,11 @@ class Semantics:
 
 def make_semantics(cfg) -> Semantics:
     truth = GroundTruthSemantics(
-        cfg.noise, cfg.seed, oracle=cfg.detector == "oracle", risk_path=cfg.risk_path
+        cfg.noise,
+        cfg.seed,
+        oracle=cfg.detector == "oracle",
+        risk_path=cfg.risk_path,
+        risk_proximity=cfg.risk_proximity,
     )
     parts: dict[str, Any] = {}
     if cfg.similarity == "openclip":

@@ -85,6 +85,8 @@ S_MID = 0.5 * (S_HI + S_LO)
 D0_M, T0_S = 10.0, 3.0
 CORRIDOR_M, APPROACH_M = 2.5, 6.0
 RISK_PATHS = ("heading", "route")  # the ego's path: straight ahead, or its planned route
+# when the distance term counts: always (the default), or only while the gap is closing
+RISK_PROXIMITY = ("always", "closing")
 DESCRIPTION_RANGE_M = 50.0
 RISK_RANGE_M = 50.0  # no actor farther away reaches a risk above 0 (3 s at 60 km/h closing)
 TEXT_SIMILARITY = 0.5  # sim(T(a), T(b)) between two different goal texts (VLM-RM)
@@ -117,9 +119,18 @@ class GroundTruthNoise(Checked):
     similarity_std: float = 0.0  # Gaussian noise on every similarity
 
 
-def _risk(s_along: float, offset: float, rel: float, speed: float, cls: int, scene) -> float:
+def _risk(
+    s_along: float,
+    offset: float,
+    rel: float,
+    speed: float,
+    cls: int,
+    scene,
+    closing_only: bool = False,
+) -> float:
     """The risk of an actor at arc length ``s_along`` along the ego's path and signed
-    ``offset`` from it (left positive), heading ``rel`` from the path's direction there."""
+    ``offset`` from it (left positive), heading ``rel`` from the path's direction there;
+    with ``closing_only`` the distance term counts only while the gap closes."""
     v_along, v_lat = speed * math.cos(rel), speed * math.sin(rel)
     closing_lat = -v_lat if offset > 0 else v_lat  # > 0: moving towards the path
     d = abs(offset)
@@ -130,11 +141,13 @@ def _risk(s_along: float, offset: float, rel: float, speed: float, cls: int, sce
     closing = scene.ego.speed - v_along
     ttc = gap / closing if closing > 0.1 else math.inf
     proximity = min(max((D0_M - gap) / D0_M, 0.0), 1.0)
+    if closing_only and not closing > 0.1:
+        proximity = 0.0
     urgency = min(max((T0_S - ttc) / T0_S, 0.0), 1.0) if math.isfinite(ttc) else 0.0
     return max(proximity, urgency)
 
 
-def actor_risk(ctx: RewardContext, index: int) -> float:
+def actor_risk(ctx: RewardContext, index: int, closing_only: bool = False) -> float:
     """Ground-truth risk of snapshot actor ``index`` for the ego, its path a straight line
     along the ego's heading (``risk_path="heading"``; module docstring)."""
     scene = ctx.world
@@ -145,10 +158,10 @@ def actor_risk(ctx: RewardContext, index: int) -> float:
         return 0.0
     c, s = math.cos(st.yaw), math.sin(st.yaw)
     xe, ye = c * dx + s * dy, -s * dx + c * dy
-    return _risk(xe, ye, wrap_angle(yaw - st.yaw), speed, cls, scene)
+    return _risk(xe, ye, wrap_angle(yaw - st.yaw), speed, cls, scene, closing_only)
 
 
-def route_risks(ctx: RewardContext) -> list[float]:
+def route_risks(ctx: RewardContext, closing_only: bool = False) -> list[float]:
     """Every snapshot actor's ground-truth risk, its path the ego's planned route ahead
     (``risk_path="route"``; module docstring): arc length, offset and heading are taken
     along the route's polyline from the ego's centre, straight on past its last point."""
@@ -159,7 +172,7 @@ def route_risks(ctx: RewardContext) -> list[float]:
         return []
     route = scene.route_ahead
     if route is None or len(route) < 1:
-        return [actor_risk(ctx, i) for i in range(n)]
+        return [actor_risk(ctx, i, closing_only) for i in range(n)]
     rel_xy = snap.xy - np.array([st.x, st.y])
     near = np.flatnonzero(np.einsum("ij,ij->i", rel_xy, rel_xy) <= RISK_RANGE_M**2)
     risks = [0.0] * n
@@ -174,7 +187,7 @@ def route_risks(ctx: RewardContext) -> list[float]:
     for j, i in enumerate(near.tolist()):
         _, _, _, yaw, speed, cls = snap.rows[i]
         rel = wrap_angle(yaw - st.yaw - heading[j])
-        risks[i] = _risk(along[j], offset[j], rel, speed, cls, scene)
+        risks[i] = _risk(along[j], offset[j], rel, speed, cls, scene, closing_only)
     return risks
 
 
@@ -195,9 +208,13 @@ class GroundTruthSemantics:
         seed: int = 0,
         oracle: bool = False,
         risk_path: str = "heading",
+        risk_proximity: str = "always",
     ):
         if risk_path not in RISK_PATHS:
             raise unknown_choice("risk_path", risk_path, RISK_PATHS)
+        if risk_proximity not in RISK_PROXIMITY:
+            raise unknown_choice("risk_proximity", risk_proximity, RISK_PROXIMITY)
+        self.closing_only = risk_proximity == "closing"
         self.noise = noise or GroundTruthNoise()
         self.seed = seed
         self.oracle = oracle
@@ -209,10 +226,11 @@ class GroundTruthSemantics:
     def _step_cache(self, ctx: RewardContext) -> list[Any]:
         snap = ctx.world.snapshot
         if self._cache[0] is not snap:
+            closing = self.closing_only
             if self.risk_path == "route":
-                risks = route_risks(ctx)
+                risks = route_risks(ctx, closing)
             else:
-                risks = [actor_risk(ctx, i) for i in range(len(snap.ids))]
+                risks = [actor_risk(ctx, i, closing) for i in range(len(snap.ids))]
             self._cache = [snap, risks, None, None]
         return self._cache
 
