@@ -20,7 +20,10 @@ with gap the bumper-to-bumper distance ahead along the path and ttc = gap / clos
 (``SemanticConfig``), a straight line along the ego's heading ("heading", the default) or
 its planned route ahead, the observation's 15 waypoints over 30 m and straight on past
 them ("route"): on a turn the straight line points past the road users the ego is about
-to meet (measured on the reference policy's 10 test collisions: docs/learning.md 16). The BEV's risk
+to meet (measured on the reference policy's 10 test collisions: docs/learning.md 16). With
+``risk_proximity="closing"`` the distance term counts only while the closing speed is above
+0.1 m/s (a road user waiting ahead of a waiting ego is no conflict; docs/learning.md 20);
+the default, ``"always"``, counts it whatever the closing speed. The BEV's risk
 is the largest risk of any actor around the ego; the camera's is the risk of the actor the
 describer describes (0 for a clear-road description); both are 1 on a collision step.
 With r the view's risk:
