@@ -1,9 +1,9 @@
 """Ego-centred, heading-up semantic bird's-eye view (the paper's §4.1.1).
 
 The static layers (road, sidewalks, crosswalks, lane markings) come from the cached town
-raster, rotated into the ego frame with one ``warpAffine``; per step only the dynamic
-layers are drawn: traffic-light states at the stop lines, the planned route, the actors
-(one colour per class) and the ego.
+raster, rotated into the ego frame with one ``warpAffine`` (kept while the ego stands on
+the same pose); per step only the dynamic layers are drawn: traffic-light states at the
+stop lines, the planned route, the actors (one colour per class) and the ego.
 """
 
 from __future__ import annotations
@@ -49,6 +49,8 @@ class BEVRenderer:
             np.array([[h - W, r - L], [h + W, r - L], [h + W, r + L], [h - W, r + L]])
             * (1 << SHIFT)
         ).astype(np.int32)
+        # the last pose's rotated static layer: a standing ego's next frame reuses it
+        self._static: tuple[tuple[float, float, float], np.ndarray] | None = None
 
     def render(
         self,
@@ -63,22 +65,12 @@ class BEVRenderer:
         ex, ey = float(xy[0]), float(xy[1])
         c, s = math.cos(yaw), math.sin(yaw)
         ppm = cfg.pixels_per_m
-        # crop the window around the ego, then rotate it into the heading-up frame
-        u, v = int((ex - t.x0) * ppm) - self.half_win, int((t.y1 - ey) * ppm) - self.half_win
-        u0, v0 = max(u, 0), max(v, 0)
-        window = t.image[v0 : v + 2 * self.half_win, u0 : u + 2 * self.half_win]
-        if window.size == 0:  # far outside the town
-            window = t.image[:1, :1]
-        ax, ay = ppm * (t.x0 - ex) + u0, ppm * (t.y1 - ey) - v0
-        m = np.array([[s, c, self.centre + s * ax - c * ay], [-c, s, self.row - c * ax - s * ay]])
-        img = cv2.warpAffine(
-            window,
-            m,
-            (cfg.size, cfg.size),
-            flags=cv2.INTER_NEAREST,
-            borderMode=cv2.BORDER_CONSTANT,
-            borderValue=PALETTE["offroad"],
-        )
+        pose = (ex, ey, float(yaw))
+        if self._static is not None and self._static[0] == pose:
+            img = self._static[1].copy()  # the ego has not moved: the same static layer
+        else:
+            img = self._static_layer(ex, ey, c, s)
+            self._static = (pose, img.copy())
         # world -> fixed-point pixels: col = cx - k * y_ego, row = cy - k * x_ego
         k = ppm * (1 << SHIFT)
         cx = self.centre * (1 << SHIFT)
@@ -127,3 +119,23 @@ class BEVRenderer:
                 cv2.fillPoly(img, quad_array, CLASS_COLOURS[kls], cv2.LINE_8, SHIFT)
         cv2.fillPoly(img, [self.ego_poly], PALETTE["ego"], cv2.LINE_8, SHIFT)
         return img
+
+    def _static_layer(self, ex: float, ey: float, c: float, s: float) -> np.ndarray:
+        """The town raster around the ego, rotated into the heading-up frame."""
+        cfg, t, ppm = self.cfg, self.town, self.cfg.pixels_per_m
+        # crop the window around the ego, then rotate it
+        u, v = int((ex - t.x0) * ppm) - self.half_win, int((t.y1 - ey) * ppm) - self.half_win
+        u0, v0 = max(u, 0), max(v, 0)
+        window = t.image[v0 : v + 2 * self.half_win, u0 : u + 2 * self.half_win]
+        if window.size == 0:  # far outside the town
+            window = t.image[:1, :1]
+        ax, ay = ppm * (t.x0 - ex) + u0, ppm * (t.y1 - ey) - v0
+        m = np.array([[s, c, self.centre + s * ax - c * ay], [-c, s, self.row - c * ax - s * ay]])
+        return cv2.warpAffine(
+            window,
+            m,
+            (cfg.size, cfg.size),
+            flags=cv2.INTER_NEAREST,
+            borderMode=cv2.BORDER_CONSTANT,
+            borderValue=PALETTE["offroad"],
+        )

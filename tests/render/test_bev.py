@@ -58,6 +58,37 @@ def test_static_layers_are_drawn_once_per_town_and_reused(make_env):
     assert town_map(a.unwrapped.files.net, 4.0) is a.unwrapped.bev_renderer.town
 
 
+def test_a_standing_egos_frames_reuse_the_static_layer_and_still_show_the_traffic(make_env):
+    """The ego brakes to a stop in regular traffic: while it stands, each BEV is the one a
+    fresh renderer draws (the rotated static layer kept from the last pose, the actors
+    moved on it), and the layer is rotated again once the ego moves."""
+    from drivevlm_sumo.render.bev import BEVRenderer
+
+    env = make_env(town="town02", density="regular", route=0)
+    env.reset(seed=3)
+    inner = env.unwrapped
+    renderer = inner.bev_renderer
+    fresh = BEVRenderer(
+        renderer.town, renderer.cfg, (inner.cfg.ego.length_m, inner.cfg.ego.width_m)
+    )
+    reused, last, frames = 0, None, []
+    for k in range(60):
+        action = np.array([0.0, -1.0 if k < 40 else 1.0])  # stand, then drive off
+        obs, *_ = env.step(action)
+        st = inner.ego.state
+        fresh._static = None
+        ahead = inner.tracker.line[inner.tracker.index :][: inner.cfg.bev.route_points]
+        again = fresh.render((st.x, st.y), st.yaw, inner.snapshot, ahead)
+        assert np.array_equal(obs["bev"], again), k
+        pose = (st.x, st.y, st.yaw)
+        assert renderer._static is not None and renderer._static[0] == pose
+        reused += pose == last
+        last = pose
+        frames.append(obs["bev"])
+    assert reused >= 20  # standing frames drawn on the kept layer
+    assert st.speed > 0.5 and not np.array_equal(frames[-1], frames[39])
+
+
 def test_every_layer_has_its_own_colour():
     colours = list(PALETTE.values())
     assert len(set(colours)) == len(colours)
