@@ -61,7 +61,7 @@ class BEVRenderer:
     ) -> np.ndarray:
         """The BEV at ego pose (xy, yaw). Per-actor work is plain Python: a few dozen
         actors cost less that way than numpy's per-call overhead."""
-        cfg, t = self.cfg, self.town
+        cfg = self.cfg
         ex, ey = float(xy[0]), float(xy[1])
         c, s = math.cos(yaw), math.sin(yaw)
         ppm = cfg.pixels_per_m
