@@ -183,6 +183,7 @@ def test_quickstart_trains_evaluates_and_reports(tmp_path):
         "episodes": 1,
         "max_steps": 30,
         "seed": 900_000,
+        "min_steps": 0,
     }
     trained = pd.read_parquet(out / "eval" / "trained" / "episodes.parquet")
     assert (trained["run"] == "best").all()
