@@ -140,6 +140,7 @@ def _drive(
     max_steps: int | None,
     strip: bool,
     reward: str = "none",
+    progress: bool = True,
 ) -> pd.DataFrame:
     from drivevlm_sumo.evaluation.runner import DriveJob, run_job
     from drivevlm_sumo.policies import POLICIES
@@ -168,7 +169,7 @@ def _drive(
     )
     frames: list = []
     # episodes land in OUT as they finish; the same command again drives only the rest
-    steps, eps = run_job(job, frames=frames if strip else None, out=out)
+    steps, eps = run_job(job, frames=frames if strip else None, out=out, progress=progress)
     _summary(eps)
     if strip and frames:
         from drivevlm_sumo.render.frame import write_strip
@@ -207,6 +208,7 @@ def drive(
     max_steps: int = typer.Option(3000, help="step limit per episode"),
     reward: str = typer.Option("none", help="a reward name: its value and terms are logged"),
     strip: bool = typer.Option(False, help="also write bev_strip.png (BEV frames of the run)"),
+    progress: bool = PROGRESS,
 ) -> None:
     """Run a reference policy; writes steps.parquet and episodes.parquet."""
     _drive(
@@ -220,6 +222,7 @@ def drive(
         max_steps,
         strip=strip,
         reward=reward,
+        progress=progress,
     )
 
 

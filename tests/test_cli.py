@@ -65,6 +65,7 @@ def test_drive_writes_steps_and_episodes(tmp_path):
             "40",
             "--out",
             str(tmp_path),
+            "--no-progress",
         ],
     )
     assert res.exit_code == 0, res.output
