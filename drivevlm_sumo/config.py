@@ -184,10 +184,20 @@ class TerminationConfig(Checked):
     # static infrastructure is whatever lies beyond the road, junction and sidewalk surfaces;
     # True also counts mounting the sidewalk as a static collision
     sidewalk_collision: bool = False
+    # end a (training) episode as "too_fast" once the ego is above this speed: not one of
+    # the paper's three conditions (§4.1.4), the reference code's training-only "Too fast"
+    # (VLM-RL carla_env/rewards.py, max_speed 35 km/h); None: never. Evaluation drops a
+    # run's termination settings, so test episodes keep the paper's three
+    too_fast_kmh: float | None = None
 
     def __post_init__(self) -> None:
         super().__post_init__()
         _check_positive(self, "stuck_time_s", "max_lateral_m", "max_distance_m")
+        if self.too_fast_kmh is not None and not self.too_fast_kmh > 0:
+            raise ConfigError(
+                f"TerminationConfig.too_fast_kmh={self.too_fast_kmh!r} must be a positive "
+                "speed in km/h or None"
+            )
         bad = [c for c in self.collision_ends_episode if c not in (*NAMES, "static")]
         if bad:
             raise ConfigError(

@@ -323,7 +323,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.ego.lane_heading = heading  # SUMO keeps the ego's extent across it clear
         arrived = self._check_arrival()
         reason = self._termination(collision, lateral, arrived)
-        terminated = reason in ("collision", "off_lane", "stuck", "arrived")
+        terminated = reason in ("collision", "off_lane", "stuck", "too_fast", "arrived")
         truncated = reason in ("route_distance", "time_limit")
         obs = self._observation()
         info = self._info(lateral, heading, collision, reason)
@@ -469,6 +469,8 @@ class DriveVLMSumoEnv(gym.Env):
             return "off_lane"
         if self.stuck_steps > round(tc.stuck_time_s / dt):
             return "stuck"
+        if tc.too_fast_kmh is not None and speed_kmh > tc.too_fast_kmh:
+            return "too_fast"
         if arrived:
             return "arrived"
         if self.distance_m >= tc.max_distance_m:

@@ -35,9 +35,9 @@ SIMILARITY_BACKENDS = ("groundtruth", "openclip")
 DETECTOR_BACKENDS = ("groundtruth", "oracle", "yolo")
 DESCRIBER_BACKENDS = ("groundtruth", "openai-lvlm")
 PENALTY_PLACEMENTS = ("collision", "terminal")
-# the reference's terminal states besides collisions: off-track, stopped (and too fast,
-# which this env does not terminate on)
-TERMINAL_FAILURES = ("collision", "off_lane", "stuck")
+# the reference's terminal states besides collisions: off-track, stopped, and too fast
+# (only where termination.too_fast_kmh is set)
+TERMINAL_FAILURES = ("collision", "off_lane", "stuck", "too_fast")
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,7 @@ import pytest
 from helpers import standing_person, straight_start
 
 from drivevlm_sumo.config import EgoConfig
+from drivevlm_sumo.errors import ConfigError
 
 CFG = EgoConfig()
 
@@ -219,3 +220,34 @@ def test_non_ending_collisions_are_counted_once_per_contact(make_env):
         contact_steps += "p_standing" in env.unwrapped._touching
     assert events == ["pedestrian"]  # one contact, however many steps it lasts
     assert contact_steps > 3
+
+
+def test_too_fast_ends_a_training_episode_at_the_first_step_above_the_limit(make_env):
+    # the reference code's training-only "Too fast" (termination.too_fast_kmh), with Eq.
+    # 11's penalty where every failed terminal step is penalised
+    env = make_env(
+        town="town02",
+        density="empty",
+        route=straight_start(),
+        reward="drivevlm",
+        reward_config={"penalty_on": "terminal"},
+        termination={"too_fast_kmh": 20.0},
+    )
+    env.reset(seed=0)
+    speeds = []
+    for _ in range(300):
+        _, r, terminated, truncated, info = env.step(np.array([0.0, 1.0]))
+        speeds.append(info["speed_kmh"])
+        if terminated or truncated:
+            break
+    assert terminated and info["termination_reason"] == "too_fast"
+    assert speeds[-1] > 20.0 >= speeds[-2]  # the first step above 20 km/h, not later
+    assert r == -10.0
+    # without the setting the same drive goes on past 20 km/h
+    env = make_env(town="town02", density="empty", route=straight_start())
+    env.reset(seed=0)
+    for _ in range(len(speeds)):
+        _, _, terminated, truncated, info = env.step(np.array([0.0, 1.0]))
+    assert not (terminated or truncated) and info["speed_kmh"] == pytest.approx(speeds[-1])
+    with pytest.raises(ConfigError, match=r"too_fast_kmh=0 must be a positive speed"):
+        make_env(town="town02", termination={"too_fast_kmh": 0})
