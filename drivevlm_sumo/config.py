@@ -168,6 +168,11 @@ class CameraConfig(Checked):
         _check_positive(self, "height_m", "range_m", "near_m")
 
 
+# the endings that are failures: the paper's three (§4.1.4) and the reference code's
+# training-only "too fast" (where TerminationConfig.too_fast_kmh is set)
+FAILURE_REASONS = ("collision", "off_lane", "stuck", "too_fast")
+
+
 @dataclass(frozen=True)
 class TerminationConfig(Checked):
     """When an episode ends (§4.1.4)."""

@@ -20,6 +20,7 @@ from gymnasium import spaces
 from drivevlm_sumo.actors import NAMES
 from drivevlm_sumo.config import (
     ACTOR_CLASSES,
+    FAILURE_REASONS,
     LONGTAIL_PRESET,
     BEVConfig,
     CameraConfig,
@@ -323,7 +324,7 @@ class DriveVLMSumoEnv(gym.Env):
         self.ego.lane_heading = heading  # SUMO keeps the ego's extent across it clear
         arrived = self._check_arrival()
         reason = self._termination(collision, lateral, arrived)
-        terminated = reason in ("collision", "off_lane", "stuck", "too_fast", "arrived")
+        terminated = reason in FAILURE_REASONS or reason == "arrived"
         truncated = reason in ("route_distance", "time_limit")
         obs = self._observation()
         info = self._info(lateral, heading, collision, reason)

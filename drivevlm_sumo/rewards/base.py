@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from drivevlm_sumo.checked import Checked
-from drivevlm_sumo.config import typed
+from drivevlm_sumo.config import FAILURE_REASONS, typed
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.rewards.baseline_config import (
     ASAPConfig,
@@ -37,7 +37,7 @@ DESCRIBER_BACKENDS = ("groundtruth", "openai-lvlm")
 PENALTY_PLACEMENTS = ("collision", "terminal")
 # the reference's terminal states besides collisions: off-track, stopped, and too fast
 # (only where termination.too_fast_kmh is set)
-TERMINAL_FAILURES = ("collision", "off_lane", "stuck", "too_fast")
+TERMINAL_FAILURES = FAILURE_REASONS
 
 
 @dataclass(frozen=True)
