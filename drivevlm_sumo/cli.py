@@ -298,6 +298,9 @@ def train(
     ),
     annotation_delta: int = typer.Option(None, help="the worker annotates every Delta steps"),
     n_warmup: int = typer.Option(None, help="annotated transitions before SAC learns"),
+    warmup_policy: str = typer.Option(
+        None, help="who drives SAC's learning_starts steps: random (default) | autopilot"
+    ),
     annotation_thread: bool = typer.Option(
         None,
         "--annotation-thread/--annotation-inline",
@@ -337,6 +340,7 @@ def train(
         "annotation": annotation,
         "annotation_delta": annotation_delta,
         "n_warmup": n_warmup,
+        "warmup_policy": warmup_policy,
         "annotation_thread": annotation_thread,
         "action_repeat": action_repeat,
         "profile": profile,

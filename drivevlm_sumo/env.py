@@ -174,6 +174,7 @@ class DriveVLMSumoEnv(gym.Env):
         # it); otherwise only on demand, so BEV-only runs pay nothing for it
         self.camera_every_step = bool(camera_every_step) or "camera" in self.observation_keys
         self._last_bev: np.ndarray | None = None
+        self._autopilot: Any = None  # made on the first autopilot_action()
         self._camera: tuple[int, np.ndarray, list] | None = None
         self._detect_cache: tuple[int, list] | None = None
         self._last_action = (0.0, 0.0)
@@ -537,6 +538,15 @@ class DriveVLMSumoEnv(gym.Env):
             info["detections"] = self._camera[2]
         self._last_info = info
         return info
+
+    def autopilot_action(self) -> np.ndarray:
+        """What the autopilot (policies.Autopilot) would do now: SAC's warmup actions under
+        ``warmup_policy: autopilot`` (training/warmup.py)."""
+        if self._autopilot is None:
+            from drivevlm_sumo.policies import Autopilot
+
+            self._autopilot = Autopilot()
+        return self._autopilot(self)
 
     def camera_frame(self) -> tuple[np.ndarray, list[dict[str, Any]]]:
         """The camera image and detections of the current step (drawn once, on demand)."""

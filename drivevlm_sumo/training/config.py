@@ -203,6 +203,9 @@ class TrainConfig(Checked):
     # (the same ready set every run: one seed, one result; the quick start)
     annotation_thread: bool = True
     n_warmup: int | None = None  # SAC learns once this many are annotated (None: learning_starts)
+    # who drives SAC's first learning_starts steps: "random" (SB3's uniform actions, the
+    # paper's) or "autopilot" (training/warmup.py; docs/learning.md 22)
+    warmup_policy: str = "random"
     # each action held for this many 0.1 s env steps (training/repeat.py; 1: none). SB3's
     # steps (total_steps, checkpoint_every, learning_starts, train_freq, buffer_size) are
     # then the agent's decisions, action_repeat env steps each
@@ -244,6 +247,15 @@ class TrainConfig(Checked):
             raise ConfigError(
                 f"TrainConfig.torch_threads={self.torch_threads!r} must be a positive integer "
                 "or null (torch's default)"
+            )
+        from drivevlm_sumo.training.warmup import WARMUP_POLICIES
+
+        if self.warmup_policy not in WARMUP_POLICIES:
+            raise unknown_choice("warmup policy", self.warmup_policy, WARMUP_POLICIES)
+        if self.warmup_policy != "random" and self.algo != "sac":
+            raise ConfigError(
+                f"TrainConfig.warmup_policy={self.warmup_policy!r} is SAC's (its learning_starts "
+                f"steps); {self.algo} has no warmup: use warmup_policy random"
             )
         if self.n_warmup is not None and (not isinstance(self.n_warmup, int) or self.n_warmup < 0):
             raise ConfigError(f"TrainConfig.n_warmup={self.n_warmup!r} must be an integer >= 0")

@@ -21,7 +21,7 @@ import gymnasium as gym
 import numpy as np
 import pandas as pd
 import torch
-from stable_baselines3 import PPO, SAC
+from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.logger import KVWriter, configure, filter_excluded_keys
 from stable_baselines3.common.monitor import Monitor
@@ -46,8 +46,9 @@ from drivevlm_sumo.training.annotation import (
 from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
 from drivevlm_sumo.training.policy import DriveFeatures, DriveSACPolicy
 from drivevlm_sumo.training.repeat import ActionRepeat
+from drivevlm_sumo.training.warmup import WarmupSAC
 
-ALGO_CLASSES: dict[str, Any] = {"sac": SAC, "ppo": PPO}
+ALGO_CLASSES: dict[str, Any] = {"sac": WarmupSAC, "ppo": PPO}
 CHECKPOINT_RE = re.compile(r"model_(\d+)_steps\.zip$")
 BUFFER_RE = re.compile(r"model_replay_buffer_(\d+)_steps\.pkl$")
 ROLLING = 100  # episodes in the rolling training metrics (CR, ExtCR, ...)
@@ -415,6 +416,8 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
             run_dir.rmdir()
         raise
     write_text(saved, json.dumps(cfg.to_dict(), indent=1, default=str))
+    if cfg.algo == "sac":
+        model.warmup_policy = cfg.warmup_policy
     logger = configure(str(run_dir), ["tensorboard"])
     logger.output_formats.append(ResumableCSV(run_dir / "progress.csv"))
     model.set_logger(logger)

@@ -553,3 +553,53 @@ def test_features_refuse_a_vector_observation_that_is_not_a_box():
     )
     with pytest.raises(ValueError, match="'ego_state' as a Box"):
         DriveFeatures(space, conv_channels=[8, 16], conv_kernels=[4, 3], conv_strides=[2, 2])
+
+
+def test_the_autopilot_drives_sacs_warmup_when_asked_and_random_actions_otherwise(tmp_path):
+    from drivevlm_sumo.training.train import build_model, make_vec_env
+
+    small = {**SMALL_SAC, "learning_starts": 400}
+    cfg = TrainConfig(
+        density="empty", total_steps=400, warmup_policy="autopilot", algo_kwargs=small
+    )
+    venv = make_vec_env(cfg)
+    try:
+        model = build_model(cfg, venv, tmp_path)
+        model.warmup_policy = "autopilot"
+        model._setup_learn(400)
+        for _ in range(60):  # each warmup action is what the autopilot says at that state
+            expected = np.asarray(venv.env_method("autopilot_action"), dtype=np.float32)
+            action, buffer_action = model._sample_action(400, None, 1)
+            np.testing.assert_array_equal(action, expected)
+            np.testing.assert_allclose(buffer_action, expected, atol=1e-6)  # scaled to [-1, 1]
+            venv.step(action)
+        model.num_timesteps = 400  # past the warmup: the actor acts
+        assert not np.array_equal(
+            model._sample_action(400, None, 1)[0], venv.env_method("autopilot_action")
+        )
+    finally:
+        venv.close()
+    # in training, the warmup's first episode drives along its route under the autopilot
+    # and barely moves under SB3's uniform random actions (throttle and brake cancel out)
+    driven = {}
+    for policy in ("autopilot", "random"):
+        run = TrainConfig(
+            density="empty",
+            total_steps=400,
+            checkpoint_every=400,
+            max_episode_steps=300,
+            warmup_policy=policy,
+            algo_kwargs=small,
+        )
+        train(run, tmp_path / policy, progress=False)
+        first = pd.read_csv(tmp_path / policy / "training_episodes.csv").iloc[0]
+        driven[policy] = (first["TD"], first["termination_reason"])
+    assert driven["autopilot"][0] > 40.0 and driven["autopilot"][1] not in ("off_lane", "collision")
+    assert driven["random"][0] < 10.0
+
+
+def test_a_bad_warmup_policy_is_named():
+    with pytest.raises(ConfigError, match="'expert'.*random, autopilot"):
+        TrainConfig(warmup_policy="expert")
+    with pytest.raises(ConfigError, match="warmup_policy='autopilot' is SAC's"):
+        TrainConfig(algo="ppo", warmup_policy="autopilot")
