@@ -190,6 +190,7 @@ def test_quickstart_trains_evaluates_and_reports(tmp_path):
     assert (trained["run"] == "best").all()
     run = json.loads((out / "train" / "drivevlm_sac" / "run.json").read_text())
     assert run["profile"] == "cpu" and run["total_steps"] == 200  # scenarios/quickstart.yaml
+    assert run["warmup_policy"] == "autopilot" and run["algo_kwargs"]["learning_starts"] == 6000
     for name in ("trained", "autopilot"):
         eps = pd.read_parquet(out / "eval" / name / "episodes.parquet")
         assert list(eps["route"]) == [0] and eps["steps"].iloc[0] <= 40
