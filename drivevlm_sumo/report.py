@@ -21,6 +21,7 @@ an evaluation seed), as the paper's "over 3 seeds".
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 
 import matplotlib
@@ -155,8 +156,10 @@ def model_curves(runs: list[Path], points: int = 200) -> dict[str, pd.DataFrame]
         table: dict[str, np.ndarray] = {"total_steps": grid}
         for col in CURVE_COLUMNS:
             ys = np.stack([np.interp(grid, c["total_steps"], c[col].astype(float)) for c in curves])
-            table[col] = np.nanmean(ys, axis=0) if np.isfinite(ys).any() else ys[0]
-            table[f"{col}_std"] = np.nanstd(ys, axis=0) if len(curves) > 1 else 0 * grid
+            with warnings.catch_warnings():  # NaN where no run has a value yet (ICT, DCF
+                warnings.simplefilter("ignore", RuntimeWarning)  # before the first collision)
+                table[col] = np.nanmean(ys, axis=0) if np.isfinite(ys).any() else ys[0]
+                table[f"{col}_std"] = np.nanstd(ys, axis=0) if len(curves) > 1 else 0 * grid
         out[model] = pd.DataFrame(table).assign(runs=len(curves))
     return out
 

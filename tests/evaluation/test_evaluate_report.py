@@ -8,6 +8,7 @@ import os
 from pathlib import Path
 
 import nbformat
+import numpy as np
 import pandas as pd
 import pytest
 from nbclient import NotebookClient
@@ -297,3 +298,25 @@ def test_a_runs_termination_settings_stay_with_its_training(tmp_path):
     env_kwargs = {"bev": {"size": 64}, "termination": {"stuck_time_s": 15.0}}
     (run / "run.json").write_text(json.dumps({"algo": "sac", "env_kwargs": env_kwargs}))
     assert model_info(str(run))["env_kwargs"] == {"bev": {"size": 64}}
+
+
+def test_curves_are_nan_without_a_warning_where_no_run_has_collided_yet(tmp_path):
+    import warnings
+
+    from drivevlm_sumo.report import model_curves, training_runs
+
+    _hand_made_results(tmp_path)
+    src = tmp_path / "train" / "drivevlm_sac_s0" / "training_episodes.csv"
+    late = pd.read_csv(src)  # the first collision in the third episode of both seeds
+    late = late.assign(AC=[0, 0, 2, 0], collided=[False, False, True, False])
+    late = late.assign(CS=[math.nan, math.nan, 10.0, math.nan])
+    late.to_csv(src, index=False)
+    seed1 = tmp_path / "train" / "drivevlm_sac_s1"
+    seed1.mkdir()
+    (seed1 / "run.json").write_text(json.dumps({"reward": "drivevlm", "algo": "sac", "seed": 1}))
+    late.to_csv(seed1 / "training_episodes.csv", index=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        both = model_curves(training_runs(tmp_path), points=4)["drivevlm-sac"]
+    assert np.isnan(both["ICT"].iloc[0]) and np.isfinite(both["ICT"].iloc[-1])
+    assert list(both["CR"]) == pytest.approx([0.0, 0.0, 1 / 3, 0.25])
