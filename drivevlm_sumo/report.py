@@ -62,13 +62,32 @@ def training_runs(root: Path) -> list[Path]:
     )
 
 
+def warmup_env_steps(cfg: dict) -> int:
+    """Env steps a run's autopilot drove before the learner (``warmup_policy: autopilot``:
+    SAC's ``learning_starts`` decisions of ``action_repeat`` env steps each); 0 otherwise."""
+    if cfg.get("warmup_policy", "random") != "autopilot":
+        return 0
+    from drivevlm_sumo.training.config import CPU_PROFILE, SAC_DEFAULTS
+
+    defaults = CPU_PROFILE["sac"] if cfg.get("profile") == "cpu" else SAC_DEFAULTS
+    starts = (cfg.get("algo_kwargs") or {}).get("learning_starts", defaults["learning_starts"])
+    return int(starts) * int(cfg.get("action_repeat", 1))
+
+
 def load_training_log(run: Path) -> tuple[dict, pd.DataFrame]:
     """A run's configuration and its per-episode training log, ``total_steps`` in env
-    steps (the log counts SB3's steps: decisions of ``action_repeat`` env steps each)."""
+    steps (the log counts SB3's steps: decisions of ``action_repeat`` env steps each).
+    Episodes begun in an autopilot warmup are the autopilot's, not the learner's: they are
+    left out (``warmup_env_steps``)."""
     cfg = json.loads((run / "run.json").read_text())
     log = pd.read_csv(run / "training_episodes.csv", on_bad_lines="skip")
     if "total_steps" in log:
-        log["total_steps"] = log["total_steps"] * int(cfg.get("action_repeat", 1))
+        repeat = int(cfg.get("action_repeat", 1))
+        log["total_steps"] = log["total_steps"] * repeat
+        warmup = warmup_env_steps(cfg)
+        if warmup and "steps" in log:  # "steps": the episode's env steps, in each env
+            began = log["total_steps"] - log["steps"] * int(cfg.get("n_envs", 1))
+            log = log[began >= warmup].reset_index(drop=True)
     return cfg, log
 
 
@@ -171,6 +190,10 @@ def training_curves(root: Path, path: Path) -> Path | None:
     if not runs:
         return None
     fig, axes = plt.subplots(2, 3, figsize=(13, 6.5))
+    warmup = max(warmup_env_steps(json.loads((r / "run.json").read_text())) for r in runs)
+    if warmup:  # where the autopilot drove (its episodes are not the learner's: not drawn)
+        for ax in axes.flat:
+            ax.axvspan(0, warmup, color="0.85", lw=0, label="autopilot warmup")
     for model, curve in sorted(model_curves(runs).items()):
         n = int(curve["runs"].iloc[0])
         for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):

@@ -320,3 +320,38 @@ def test_curves_are_nan_without_a_warning_where_no_run_has_collided_yet(tmp_path
         both = model_curves(training_runs(tmp_path), points=4)["drivevlm-sac"]
     assert np.isnan(both["ICT"].iloc[0]) and np.isfinite(both["ICT"].iloc[-1])
     assert list(both["CR"]) == pytest.approx([0.0, 0.0, 1 / 3, 0.25])
+
+
+def test_the_autopilots_warmup_episodes_are_left_out_of_the_training_figures(tmp_path):
+    from drivevlm_sumo.report import load_training_log, training_table, warmup_env_steps
+
+    run = tmp_path / "train" / "qs"
+    run.mkdir(parents=True)
+    cfg = {"reward": "drivevlm", "algo": "sac", "profile": "cpu", "warmup_policy": "autopilot"}
+    cfg["algo_kwargs"] = {"learning_starts": 300}
+    (run / "run.json").write_text(json.dumps(cfg))
+    # the autopilot's two episodes (steps 0-300), one begun at 250 under it, two of the learner's
+    log = pd.DataFrame(
+        {
+            "total_steps": [150, 250, 400, 500, 650],
+            "AS": [20.0, 20.0, 30.0, 4.0, 6.0],
+            "TD": [80.0, 80.0, 100.0, 10.0, 30.0],
+            "RC": [0.2, 0.2, 0.25, 0.05, 0.1],
+            "CS": [math.nan] * 5,
+            "AC": [0] * 5,
+            "collided": [False] * 5,
+            "ExtCol": [0] * 5,
+            "steps": [150, 100, 150, 100, 150],
+            "termination_reason": ["stuck", "stuck", "stuck", "off_lane", "off_lane"],
+        }
+    )
+    log.to_csv(run / "training_episodes.csv", index=False)
+    assert warmup_env_steps(cfg) == 300
+    assert warmup_env_steps({**cfg, "action_repeat": 3}) == 900
+    assert warmup_env_steps({**cfg, "algo_kwargs": {}}) == 2000  # the CPU profile's default
+    assert warmup_env_steps({**cfg, "warmup_policy": "random"}) == 0
+    assert list(load_training_log(run)[1]["total_steps"]) == [500, 650]
+    row = training_table(tmp_path).iloc[0]
+    assert row["TD"] == pytest.approx(20.0) and row["AS"] == pytest.approx(5.0)
+    (run / "run.json").write_text(json.dumps({**cfg, "warmup_policy": "random"}))
+    assert len(load_training_log(run)[1]) == 5
