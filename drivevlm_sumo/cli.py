@@ -571,6 +571,9 @@ def quickstart(
     routes: int = typer.Option(None, help="test routes to evaluate on (default: the scenario's)"),
     max_steps: int = typer.Option(None, help="step limit per test route (default: the scenario's)"),
     max_episode_steps: int = typer.Option(None, help="truncate training episodes at this"),
+    warmup_steps: int = typer.Option(
+        None, help="steps the autopilot drives before SAC learns (default: the scenario's)"
+    ),
     select_episodes: int = typer.Option(
         None, help="validation routes per checkpoint (default: the scenario's)"
     ),
@@ -579,7 +582,7 @@ def quickstart(
     ),
     progress: bool = PROGRESS,
 ) -> None:
-    """The main job (~11 minutes on 2 cores): train, choose a checkpoint, evaluate, report.
+    """The main job (~13 minutes on 2 cores): train, choose a checkpoint, evaluate, report.
 
     A short SAC run with the DriveVLM-RL reward (ground truth) at the CPU profile on
     town02, its checkpoint chosen on random validation routes, then it, the committed
@@ -596,6 +599,10 @@ def quickstart(
     cfg = load_scenario(
         QUICKSTART_SCENARIO, total_steps=total_steps, max_episode_steps=max_episode_steps
     )
+    if warmup_steps is not None:  # SAC's learning_starts, driven by the autopilot
+        from dataclasses import replace
+
+        cfg = replace(cfg, algo_kwargs={**cfg.algo_kwargs, "learning_starts": warmup_steps})
     scenario = read_yaml(QUICKSTART_SCENARIO, "scenario")
     ev = dict(scenario.get("evaluate") or {})
     check_keys(ev, QUICKSTART_EVALUATION, "key", f"{QUICKSTART_SCENARIO} evaluate")

@@ -7,7 +7,8 @@ import json
 import pandas as pd
 from typer.testing import CliRunner
 
-from drivevlm_sumo.cli import app
+from drivevlm_sumo.cli import QUICKSTART_SCENARIO, app
+from drivevlm_sumo.training.config import load_scenario
 
 STEP_COLUMNS = {
     "episode",
@@ -172,6 +173,7 @@ def test_quickstart_trains_evaluates_and_reports(tmp_path):
     out = tmp_path / "qs"
     args = ["quickstart", "--out", str(out), "--total-steps", "200", "--routes", "1"]
     args += ["--max-episode-steps", "50"]  # training episodes end, so the log has rows
+    args += ["--warmup-steps", "60"]  # the autopilot's first 60, then the learner's
     args += ["--select-episodes", "1", "--select-max-steps", "30"]
     res = CliRunner().invoke(app, [*args, "--max-steps", "40", "--no-progress"])
     assert res.exit_code == 0, res.output
@@ -190,7 +192,12 @@ def test_quickstart_trains_evaluates_and_reports(tmp_path):
     assert (trained["run"] == "best").all()
     run = json.loads((out / "train" / "drivevlm_sac" / "run.json").read_text())
     assert run["profile"] == "cpu" and run["total_steps"] == 200  # scenarios/quickstart.yaml
-    assert run["warmup_policy"] == "autopilot" and run["algo_kwargs"]["learning_starts"] == 6000
+    assert run["warmup_policy"] == "autopilot" and run["algo_kwargs"]["learning_starts"] == 60
+    packaged = load_scenario(QUICKSTART_SCENARIO)
+    assert (
+        packaged.warmup_policy == "autopilot"
+        and packaged.algo_settings()["learning_starts"] == 6000
+    )
     for name in ("trained", "autopilot"):
         eps = pd.read_parquet(out / "eval" / name / "episodes.parquet")
         assert list(eps["route"]) == [0] and eps["steps"].iloc[0] <= 40

@@ -244,7 +244,7 @@ def test_a_synchronous_run_trains_too(tmp_path):
         annotation="sync",
     )
     model = train(cfg, tmp_path, progress=False)
-    assert type(model).__name__ == "SAC" and model._n_updates > 0
+    assert type(model).__name__ == "WarmupSAC" and model._n_updates > 0  # not AnnotatedSAC
     assert np.isfinite(model.replay_buffer.rewards[:64]).all()
 
 
