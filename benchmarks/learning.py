@@ -9,8 +9,9 @@ policy's (0 m: it never moves) by ``--margin-m`` metres and its mean speed is at
 ``--min-speed-kmh``; exits 1 otherwise. The training run is the quick start's
 (scenarios/quickstart.yaml: 36 000 steps unless ``--steps``) with ``--seed``, and the
 checkpoint it evaluates is the one the quick start chooses on validation routes (its
-``select:``). About 9 minutes of training, 1 of the choice and 1 of evaluation at the
-defaults on a 2-core machine.
+``select:``; its first 6 000 steps driven by the autopilot, ``warmup_policy``). About 11
+minutes of training, 1 of the choice and 1 of evaluation at the defaults on a 2-core
+machine.
 """
 
 from __future__ import annotations
