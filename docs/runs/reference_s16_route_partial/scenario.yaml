@@ -1,0 +1,38 @@
+# The committed reference policy (reference/drivevlm_sac_cpu/): DriveVLM-RL with the
+# ground-truth back end and asynchronous annotation, the CPU profile, town02 regular.
+paper: "DriveVLM-RL (SAC), §4.4, CPU profile reference run"
+train:
+  profile: cpu
+  device: cpu
+  algo: sac
+  reward: drivevlm
+  town: town02
+  density: regular
+  total_steps: 600000
+  n_envs: 1
+  seed: 0
+  checkpoint_every: 20000
+  name: drivevlm-sac (reference, route risk)
+  # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]
+  # (docs/learning.md, 8)
+  features:
+    speed_scale_kmh: 30.0
+    waypoint_scale_m: 20.0
+  # training episodes end after 60 s below 1 km/h instead of the paper's 90 s: with 90 s,
+  # 37-47 % of the last run's replay buffer was the 90 s of standing that ends a stuck
+  # episode; 60 s still covers a wait at a red light (15 s did not: the agent never saw
+  # a light turn green after a long wait) (docs/learning.md, 9). The test protocol keeps
+  # 90 s (evaluation does not take a run's termination settings)
+  env_kwargs:
+    termination:
+      stuck_time_s: 60.0
+  # Eq. 11's penalty on every failed terminal step (collision, off lane, stuck), as the
+  # reference code places it: the fifth run stood for good at junctions where the traffic
+  # waited for it, at no cost (docs/learning.md, 12)
+  reward_config:
+    penalty_on: terminal
+    semantics:
+      risk_path: route
+  # one update per 4 env steps (the CPU profile: 8): twice the updates of the last run
+  algo_kwargs:
+    train_freq: 4
