@@ -8,7 +8,10 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  total_steps: 600000
+  # the committed model is this run's 140 000-step checkpoint, chosen on validation
+  # routes (drivevlm-sumo select); the run went on to 220 000 steps, two hours of wall
+  # time on a 2-vCPU AMD EPYC (docs/learning.md, 24)
+  total_steps: 220000
   n_envs: 1
   seed: 0
   checkpoint_every: 20000
@@ -29,8 +32,18 @@ train:
   # Eq. 11's penalty on every failed terminal step (collision, off lane, stuck), as the
   # reference code places it: the fifth run stood for good at junctions where the traffic
   # waited for it, at no cost (docs/learning.md, 12)
+  # the risk corridor follows the route through the next junction, not the straight
+  # line ahead: it sees a road user on a turn's path 2-3 s sooner (docs/learning.md, 16);
+  # with it the chosen checkpoint hit no pedestrian on the test routes (24)
   reward_config:
     penalty_on: terminal
+    semantics:
+      risk_path: route
+  # the autopilot drives SAC's first 6 000 steps (learning_starts) instead of random
+  # actions: the replay buffer starts with turns taken and lights obeyed (docs/learning.md,
+  # 22-23)
+  warmup_policy: autopilot
   # one update per 4 env steps (the CPU profile: 8): twice the updates of the last run
   algo_kwargs:
     train_freq: 4
+    learning_starts: 6000

@@ -1,6 +1,7 @@
-# The seventh reference run (docs/learning.md 13), not the committed policy: the committed
-# one's recipe (drivevlm_sac_cpu.yaml) with each action held for 3 env steps and one update
-# per decision. Stopped standing at 20 000 decisions in session 9.
+# The seventh reference run (docs/learning.md 13), not the committed policy: session 8's
+# reference recipe (drivevlm_sac_cpu.yaml before session 17 added the route risk corridor
+# and the autopilot's warmup) with each action held for 3 env steps and one update per
+# decision. Stopped standing at 20 000 decisions in session 9.
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile reference run"
 train:
   profile: cpu
