@@ -1,3 +1,6 @@
+# Session 16-17's route-corridor run exactly as trained (docs/learning.md 24), with
+# --total-steps 260000 and --warmup-policy autopilot --set learning_starts=6000 on the
+# command line; scenarios/reference/drivevlm_sac_cpu.yaml now holds the same recipe.
 # The committed reference policy (reference/drivevlm_sac_cpu/): DriveVLM-RL with the
 # ground-truth back end and asynchronous annotation, the CPU profile, town02 regular.
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile reference run"
