@@ -228,25 +228,40 @@ def drive(
 
 @app.command()
 def render(
-    policy: str = typer.Option("autopilot", help="autopilot | stationary | random"),
+    policy: str = typer.Option(
+        "autopilot", help="autopilot | stationary | random, or a trained run's folder"
+    ),
     town: str = TOWN,
     density: str = DENSITY,
     steps: int = typer.Option(300, help="at most this many steps (the episode may end first)"),
     out: Path = typer.Option(Path("episode.mp4"), help="video file: .mp4 or .gif"),
-    seed: int = typer.Option(0, help="episode seed"),
+    seed: int = typer.Option(
+        0, help="episode reset seed (the test protocol's: eval seed x 1000 + route)"
+    ),
     route: str = typer.Option("random", help="random, or a test-route index 0..9"),
     fps: float = typer.Option(10.0, help="frames per second (10 = real time at 0.1 s steps)"),
     reward: str = typer.Option("none", help="a reward name whose terms the strip shows"),
+    tail: int = typer.Option(
+        0, help="keep only the episode's last N frames (0: all), e.g. a collision's run-up"
+    ),
 ) -> None:
     """Write an episode video: BEV, camera with detections, speed/action/reward strip."""
+    from collections import deque
+
     import gymnasium as gym
 
-    from drivevlm_sumo.policies import make_policy
+    from drivevlm_sumo.evaluation.evaluate import model_info
+    from drivevlm_sumo.policies import POLICIES, make_policy
     from drivevlm_sumo.render.video import check_video_path, write_video
 
     check_video_path(out)
+    if policy not in POLICIES and not (Path(policy) / "model.zip").is_file():
+        raise unknown_choice("policy", policy, [*POLICIES, "a trained run's folder (model.zip)"])
     if steps < 1:
         raise ConfigError(f"--steps must be >= 1, got {steps}")
+    if tail < 0:
+        raise ConfigError(f"--tail must be >= 0 (0 keeps every frame), got {tail}")
+    # a trained run drives in the env settings it was trained with, as in evaluate
     env = gym.make(
         "DriveVLMSumo-v0",
         town=town,
@@ -254,20 +269,33 @@ def render(
         route=route if route == "random" else _route_index(route),
         render_mode="rgb_array",
         reward=reward,
+        max_steps=steps,
+        **model_info(policy)["env_kwargs"],
     )
     act = make_policy(policy, env, seed=seed)
+    ending: dict = {}
 
     def frames():
         env.reset(seed=seed)
         for _ in range(steps):
-            _, _, terminated, truncated, _ = env.step(act(env))
+            _, _, terminated, truncated, info = env.step(act(env))
+            ending.update(
+                step=info["step"], reason=info["termination_reason"], m=info["distance_m"]
+            )
+            c = info["collision"]
+            if c is not None:
+                ending["collision"] = f"{c['other_class']} at {c['ego_speed_kmh']:.1f} km/h"
             yield env.render()
             if terminated or truncated:
                 break
 
-    count = write_video(frames(), out, fps)
+    count = write_video(deque(frames(), maxlen=tail) if tail else frames(), out, fps)
     env.close()
-    console.print(f"wrote {out} ({count} frames)")
+    end = f"step {ending.get('step')}, {ending.get('m', 0.0):.2f} m driven, "
+    end += ending.get("reason") or "step limit"
+    if "collision" in ending:
+        end += f" ({ending['collision']})"
+    console.print(f"wrote {out} ({count} frames; the episode ended at {end})")
 
 
 def _route_index(text: str) -> int:

@@ -171,6 +171,32 @@ def test_render_writes_a_video_with_the_expected_frames(tmp_path, suffix):
     assert size == (224 + 64, 224 + 2 + 224)
 
 
+def test_render_drives_a_trained_run_as_evaluate_does(tmp_path):
+    """A trained run's video is its test-protocol episode: the run's env settings (its
+    observation scales), the reset seed given; --tail keeps the last frames only."""
+    from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell
+    from drivevlm_sumo.resources import REFERENCE_RUN
+
+    model = str(REFERENCE_RUN)
+    steps, _ = evaluate_cell(EvalCell(model=model, episodes=1, max_steps=120), progress=False)
+    out = tmp_path / "tail.gif"
+    args = ["render", "--policy", model, "--route", "0", "--seed", "0", "--steps", "120"]
+    res = CliRunner().invoke(app, [*args, "--tail", "7", "--out", str(out)], terminal_width=200)
+    assert res.exit_code == 0, res.output
+    from PIL import Image
+
+    assert Image.open(out).n_frames == 7
+    assert steps["distance_m"].iloc[-1] > 5.0  # it drives: the comparison below means something
+    assert f"step 120, {steps['distance_m'].iloc[-1]:.2f} m driven" in " ".join(res.output.split())
+
+
+@pytest.mark.parametrize("bad", [["--tail", "-1"], ["--policy", "no_such_run"]])
+def test_render_refuses_bad_input_by_name(tmp_path, bad):
+    res = CliRunner().invoke(app, ["render", *bad, "--out", str(tmp_path / "x.gif")])
+    assert res.exit_code != 0
+    assert bad[1] in res.output
+
+
 def test_rgb_array_frame_holds_bev_camera_and_strip(make_env):
     env = make_env(town="town02", density="regular", render_mode="rgb_array")
     env.reset(seed=0)
