@@ -40,7 +40,9 @@ from drivevlm_sumo.evaluation.evaluate import EvalCell, cell_job
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.policies import make_policy
 from drivevlm_sumo.rewards.context import RewardContext, wrap_angle
-from drivevlm_sumo.rewards.semantics.groundtruth import actor_risk, route_risks
+from drivevlm_sumo.rewards.semantics.groundtruth import CORRIDOR_M, actor_risk, route_risks
+from drivevlm_sumo.sim.geometry2d import path_frame
+from drivevlm_sumo.sim.snapshot import EGO_ID
 
 HISTORY_S = 6.0
 TRACK_S = 4.0
@@ -159,9 +161,79 @@ def analyse(history: list[dict], collision: dict, seed: int, route: int, road: s
     return row
 
 
+def _standing(env) -> dict:
+    """What holds a standing ego: the nearest road user ahead in the route's corridor
+    (2.5 m either side; "(held)" when the yielding stage holds it for the ego, sim/
+    yielding.py), the largest ground-truth risk, the next signal on its route."""
+    st, snap = env.ego.state, env.snapshot
+    ahead = None
+    if len(snap.ids) and env.waypoints is not None and len(env.waypoints):
+        c, s = math.cos(st.yaw), math.sin(st.yaw)
+        rel = snap.xy - np.array([st.x, st.y])
+        pts = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
+        path = np.vstack([[0.0, 0.0], np.asarray(env.waypoints, dtype=float)])
+        along, offset, _ = path_frame(path, pts)
+        sizes = snap.size
+        for i in np.argsort(along):
+            if along[i] > 0 and abs(offset[i]) < CORRIDOR_M:
+                gap = along[i] - 0.5 * env.cfg.ego.length_m - 0.5 * float(sizes[i][0])
+                held = snap.ids[i] in env.yielding.capped  # waiting for the ego
+                cls = snap.class_name(i) + (" (held)" if held else "")
+                ahead = (
+                    cls,
+                    round(float(gap), 1),
+                    round(float(offset[i]), 1),
+                    round(snap.rows[i][4] * 3.6, 1),
+                )
+                break
+    risks = route_risks(_context(env))
+    try:
+        tls = libsumo.vehicle.getNextTLS(EGO_ID)
+    except libsumo.TraCIException:
+        tls = ()
+    signal = (tls[0][3], round(tls[0][2], 1)) if tls else None
+    return {
+        "t": float(snap.time_s),
+        "ahead": ahead,
+        "max_risk": round(max(risks, default=0.0), 2),
+        "signal": signal,
+        "road": libsumo.vehicle.getRoadID(EGO_ID),
+    }
+
+
+def _free(rec: dict) -> bool:
+    """Nothing within 10 m ahead in the corridor, no risk, and no red or yellow signal
+    within 30 m: a driver would move off."""
+    ahead, signal = rec["ahead"], rec["signal"]
+    blocked = ahead is not None and ahead[1] < 10.0
+    held = signal is not None and signal[0] in "rRyY" and signal[1] < 30.0
+    return not blocked and not held and rec["max_risk"] == 0.0
+
+
+def analyse_stuck(standing: list[dict], seed: int, route: int, step: int) -> dict:
+    first, last = standing[0], standing[-1]
+    free = [r for r in standing if _free(r)]
+    return {
+        "seed": seed,
+        "route": route,
+        "step": step,
+        "stood_s": round(last["t"] - first["t"], 1),
+        "road": first["road"],
+        "ahead_first": first["ahead"],
+        "ahead_last": last["ahead"],
+        "signal_first": first["signal"],
+        "signal_last": last["signal"],
+        "max_risk_first": first["max_risk"],
+        "max_risk_last": last["max_risk"],
+        "free_share": round(len(free) / len(standing), 2),
+        "free_from_s": round(free[0]["t"] - first["t"], 1) if free else None,
+    }
+
+
 def drive(model: str, town: str, density: str, seed: int, route: int, max_steps: int):
-    """One test-protocol episode; returns (history, collision, the other's road) at the
-    first collision, or None when the episode ends without one."""
+    """One test-protocol episode. Returns ("collision", history, collision, the roads,
+    step) at the first collision with a road user, ("stuck", standing log, step) when it
+    ends standing, or None when it ends otherwise."""
     cell = EvalCell(model=model, town=town, density=density, seed=seed, max_steps=max_steps)
     job = cell_job(cell)
     env = gym.make(
@@ -178,18 +250,22 @@ def drive(model: str, town: str, density: str, seed: int, route: int, max_steps:
         env.reset(seed=job.seed + route)
         base = env.unwrapped
         history: deque = deque(maxlen=int(HISTORY_S / base.cfg.sim.step_length_s) + 1)
+        standing: list[dict] = []
         while True:
             action = policy(env)
             _, _, terminated, truncated, info = env.step(action)
             history.append(_record(base, action))
+            standing = [*standing, _standing(base)] if base.stuck_steps > 0 else []
             c = info["collision"]
             if c is not None and c["other_class"] != "static":
                 try:
                     road = libsumo.vehicle.getRoadID(c["other_id"])
                 except libsumo.TraCIException:
                     road = libsumo.person.getRoadID(c["other_id"])
-                ego_road = libsumo.vehicle.getRoadID("ego")
-                return list(history), c, f"{ego_road} / {road}", info["step"]
+                ego_road = libsumo.vehicle.getRoadID(EGO_ID)
+                return "collision", list(history), c, f"{ego_road} / {road}", info["step"]
+            if info["termination_reason"] == "stuck":
+                return "stuck", standing, info["step"]
             if terminated or truncated:
                 return None
     finally:
@@ -212,6 +288,28 @@ def table(rows: list[dict]) -> str:
         ("its risk at -1 s", lambda r: r["risk_route_1s_before"]),
         ("in view", lambda r: f"{r['in_view_s']} s"),
         ("throttle, 1 s", lambda r: r["throttle_last_1s"]),
+    )
+    lines = ["| " + " | ".join(c for c, _ in cols) + " |", "|" + "---|" * len(cols)]
+    for r in rows:
+        lines.append("| " + " | ".join(str(f(r)) for _, f in cols) + " |")
+    return "\n".join(lines)
+
+
+def stuck_table(rows: list[dict]) -> str:
+    """Episodes that ended standing: what was ahead (class, gap m, offset m left of the
+    route, km/h) and the signal
+    (state, m) when the last standing began and at its end, and how much of it was free."""
+    cols = (
+        ("seed, route", lambda r: f"{r['seed']}, {r['route']}"),
+        ("stood", lambda r: f"{r['stood_s']} s"),
+        ("road", lambda r: r["road"]),
+        ("ahead, first", lambda r: r["ahead_first"]),
+        ("ahead, last", lambda r: r["ahead_last"]),
+        ("signal, first", lambda r: r["signal_first"]),
+        ("signal, last", lambda r: r["signal_last"]),
+        ("max risk, first / last", lambda r: f"{r['max_risk_first']} / {r['max_risk_last']}"),
+        ("free share", lambda r: r["free_share"]),
+        ("free after", lambda r: "" if r["free_from_s"] is None else f"{r['free_from_s']} s"),
     )
     lines = ["| " + " | ".join(c for c, _ in cols) + " |", "|" + "---|" * len(cols)]
     for r in rows:
@@ -309,18 +407,22 @@ def main() -> None:
     else:
         pairs = [(int(s), r) for s in args.seeds.split(",") for r in range(10)]
     t0 = time.perf_counter()
-    rows, cases = [], []
+    rows, cases, stuck = [], [], []
     for k, (seed, route) in enumerate(pairs, 1):
         got = drive(args.model, args.town, args.density, seed, route, args.max_steps)
         if got is None:
-            print(f"[{k}/{len(pairs)}] seed {seed} route {route}: no collision")
+            print(f"[{k}/{len(pairs)}] seed {seed} route {route}: no collision, not stuck")
             continue
-        history, collision, road, step = got
-        row = analyse(history, collision, seed, route, road)
-        row["step"] = step
-        rows.append(row)
-        cases.append((row, history))
-        print(f"[{k}/{len(pairs)}] seed {seed} route {route}: {row}")
+        if got[0] == "stuck":
+            row = analyse_stuck(got[1], seed, route, got[2])
+            stuck.append(row)
+        else:
+            _, history, collision, road, step = got
+            row = analyse(history, collision, seed, route, road)
+            row["step"] = step
+            rows.append(row)
+            cases.append((row, history))
+        print(f"[{k}/{len(pairs)}] seed {seed} route {route}: {got[0]}: {row}")
     args.out.mkdir(parents=True, exist_ok=True)
     meta = {
         "model": args.model,
@@ -329,11 +431,12 @@ def main() -> None:
         "machine": _cpu(),
         "runtime_s": round(time.perf_counter() - t0, 1),
     }
-    write_json(args.out / "collisions.json", {**meta, "collisions": rows})
-    write_text(args.out / "collisions.md", table(rows) + "\n")
+    write_json(args.out / "collisions.json", {**meta, "collisions": rows, "stuck": stuck})
+    text = table(rows) + "\n\n" + stuck_table(stuck) + "\n"
+    write_text(args.out / "collisions.md", text)
     if cases:
         figure(cases, args.town, args.out / "collisions.png")
-    print(table(rows))
+    print(text)
     print(pd.Series(meta).to_string())
 
 

@@ -24,6 +24,7 @@ from drivevlm_sumo.rewards.baseline_config import (
 from drivevlm_sumo.rewards.context import RewardContext, detach
 from drivevlm_sumo.rewards.semantics.groundtruth import (
     GROUNDED_TEXTS,
+    RISK_CORRIDORS,
     RISK_PATHS,
     RISK_PROXIMITY,
     GroundTruthNoise,
@@ -55,6 +56,9 @@ class SemanticConfig(Checked):
     # when the ground-truth risk's distance term counts: always | closing (only while the
     # gap to the road user closes: a queue standing still is no conflict; docs/learning.md 20)
     risk_proximity: str = "always"
+    # how wide "in the ego's path" is: fixed (2.5 m either side) | footprint (half the ego's
+    # width, half the road user's and 0.5 m: room to pass beside is no risk; learning.md 25)
+    risk_corridor: str = "fixed"
     seed: int = 0
     openclip_model: str = "ViT-bigG-14"
     openclip_pretrained: str | None = "laion2b_s39b_b160k"  # a tag or a local checkpoint
@@ -74,6 +78,7 @@ class SemanticConfig(Checked):
             ("describer", DESCRIBER_BACKENDS),
             ("risk_path", RISK_PATHS),
             ("risk_proximity", RISK_PROXIMITY),
+            ("risk_corridor", RISK_CORRIDORS),
         ):
             if getattr(self, name) not in allowed:
                 raise unknown_choice(f"{name} back end", getattr(self, name), allowed)

@@ -292,6 +292,43 @@ def test_the_closing_proximity_drops_the_distance_term_of_a_gap_that_does_not_cl
     assert closing_car._risks(ctx) == pytest.approx([0.5])
 
 
+@pytest.mark.parametrize("risk_path", ["heading", "route"])
+def test_the_footprint_corridor_leaves_room_to_pass_beside(risk_path):
+    """A standing ego (1.9 m wide) and standing road users on a straight route. The fixed
+    corridor (2.5 m either side) takes all but the last; the footprint one is half the
+    ego's width + half the road user's + 0.5 m: 1.85 m for a motorcycle, 2.35 m for a
+    car, 1.7 m for a pedestrian, and 6 m for anyone closing in from the side."""
+    from drivevlm_sumo.rewards.semantics.groundtruth import GroundTruthSemantics
+    from drivevlm_sumo.sim.snapshot import MOTORCYCLE, PEDESTRIAN, VEHICLE
+
+    rows = [
+        (5.0, 2.2, 0.0, np.pi, 0.0, MOTORCYCLE),  # an oncoming left-turner, 2.2 m left
+        (5.0, 1.5, 0.0, np.pi, 0.0, MOTORCYCLE),  # 1.5 m left: in either corridor
+        (9.55, -2.2, 0.0, 0.0, 0.0, VEHICLE),  # a car 2.2 m right
+        (6.0, 1.8, 0.0, 0.0, 0.0, PEDESTRIAN),  # a pedestrian 1.8 m left, standing
+        (6.0, -3.0, 0.0, np.pi / 2, 1.5, PEDESTRIAN),  # 3 m right, walking towards the path
+        (6.0, 2.6, 0.0, 0.0, 0.0, PEDESTRIAN),  # 2.6 m left, standing: in neither
+    ]
+    straight = np.column_stack([np.arange(1, 16) * 2.0, np.zeros(15)])
+    ctx = _scene_with(rows, 0.0, straight)
+    # gaps: 5 - 2.3 - 1.1 = 1.6 m; 9.55 - 2.3 - 2.25 = 5.0 m; 6 - 2.3 - 0.15 = 3.55 m
+    moto, car, walker = (10 - 1.6) / 10, (10 - 5.0) / 10, (10 - 3.55) / 10
+    fixed = GroundTruthSemantics(risk_path=risk_path)._risks(ctx)
+    assert fixed == pytest.approx([moto, moto, car, walker, walker, 0.0])
+    footprint = GroundTruthSemantics(risk_path=risk_path, risk_corridor="footprint")
+    assert footprint._risks(ctx) == pytest.approx([0.0, moto, car, 0.0, walker, 0.0])
+
+
+def test_the_risk_corridor_reaches_the_reward_and_a_bad_one_is_named():
+    from drivevlm_sumo.errors import ConfigError
+
+    reward = make_reward("drivevlm", {"semantics": {"risk_corridor": "footprint"}})
+    assert reward.semantics.similarity_backend.footprint is True
+    assert make_reward("drivevlm").semantics.similarity_backend.footprint is False
+    with pytest.raises(ConfigError, match="risk_corridor.*'wide'.*fixed.*footprint"):
+        make_reward("drivevlm", {"semantics": {"risk_corridor": "wide"}})
+
+
 def test_an_unknown_risk_path_is_named():
     from drivevlm_sumo.errors import ConfigError
 

@@ -74,6 +74,7 @@ def make_semantics(cfg) -> Semantics:
         oracle=cfg.detector == "oracle",
         risk_path=cfg.risk_path,
         risk_proximity=cfg.risk_proximity,
+        risk_corridor=cfg.risk_corridor,
     )
     parts: dict[str, Any] = {}
     if cfg.similarity == "openclip":

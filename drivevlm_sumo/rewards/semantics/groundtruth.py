@@ -23,7 +23,11 @@ them ("route"): on a turn the straight line points past the road users the ego i
 to meet (measured on the reference policy's 10 test collisions: docs/learning.md 16). With
 ``risk_proximity="closing"`` the distance term counts only while the closing speed is above
 0.1 m/s (a road user waiting ahead of a waiting ego is no conflict; docs/learning.md 20);
-the default, ``"always"``, counts it whatever the closing speed. The BEV's risk
+the default, ``"always"``, counts it whatever the closing speed. With
+``risk_corridor="footprint"`` "in the path" is within half the ego's width, half the
+actor's and 0.5 m of the path (1.85 m for a motorcycle beside a 1.9 m wide ego), not 2.5
+m: the fixed corridor holds a road user standing beside the ego's way, where it can pass
+with room to spare, at risk up to 1 (docs/learning.md 25). The BEV's risk
 is the largest risk of any actor around the ego; the camera's is the risk of the actor the
 describer describes (0 for a clear-road description); both are 1 on a collision step.
 With r the view's risk:
@@ -87,6 +91,10 @@ S_HI, S_LO = 0.45, 0.0
 S_MID = 0.5 * (S_HI + S_LO)
 D0_M, T0_S = 10.0, 3.0
 CORRIDOR_M, APPROACH_M = 2.5, 6.0
+# the corridor's half width with risk_corridor="footprint": both half widths and this margin
+# (the interaction report's path corridor, evaluation/interactions.py)
+FOOTPRINT_MARGIN_M = 0.5
+RISK_CORRIDORS = ("fixed", "footprint")
 RISK_PATHS = ("heading", "route")  # the ego's path: straight ahead, or its planned route
 # when the distance term counts: always (the default), or only while the gap is closing
 RISK_PROXIMITY = ("always", "closing")
@@ -130,14 +138,20 @@ def _risk(
     cls: int,
     scene,
     closing_only: bool = False,
+    footprint: bool = False,
 ) -> float:
     """The risk of an actor at arc length ``s_along`` along the ego's path and signed
     ``offset`` from it (left positive), heading ``rel`` from the path's direction there;
-    with ``closing_only`` the distance term counts only while the gap closes."""
+    with ``closing_only`` the distance term counts only while the gap closes; with
+    ``footprint`` the corridor is as wide as the two road users plus a margin, not 2.5 m
+    either side."""
     v_along, v_lat = speed * math.cos(rel), speed * math.sin(rel)
     closing_lat = -v_lat if offset > 0 else v_lat  # > 0: moving towards the path
     d = abs(offset)
-    in_path = d < CORRIDOR_M or (d < APPROACH_M and closing_lat > 0.3)
+    half = CORRIDOR_M
+    if footprint:
+        half = 0.5 * scene.ego_width_m + 0.5 * float(CLASS_SIZE[cls][1]) + FOOTPRINT_MARGIN_M
+    in_path = d < half or (d < APPROACH_M and closing_lat > 0.3)
     if not in_path or s_along < -0.5 * scene.ego_length_m:
         return 0.0
     gap = max(s_along - 0.5 * scene.ego_length_m - 0.5 * float(CLASS_SIZE[cls][0]), 0.0)
@@ -150,7 +164,9 @@ def _risk(
     return max(proximity, urgency)
 
 
-def actor_risk(ctx: RewardContext, index: int, closing_only: bool = False) -> float:
+def actor_risk(
+    ctx: RewardContext, index: int, closing_only: bool = False, footprint: bool = False
+) -> float:
     """Ground-truth risk of snapshot actor ``index`` for the ego, its path a straight line
     along the ego's heading (``risk_path="heading"``; module docstring)."""
     scene = ctx.world
@@ -161,10 +177,12 @@ def actor_risk(ctx: RewardContext, index: int, closing_only: bool = False) -> fl
         return 0.0
     c, s = math.cos(st.yaw), math.sin(st.yaw)
     xe, ye = c * dx + s * dy, -s * dx + c * dy
-    return _risk(xe, ye, wrap_angle(yaw - st.yaw), speed, cls, scene, closing_only)
+    return _risk(xe, ye, wrap_angle(yaw - st.yaw), speed, cls, scene, closing_only, footprint)
 
 
-def route_risks(ctx: RewardContext, closing_only: bool = False) -> list[float]:
+def route_risks(
+    ctx: RewardContext, closing_only: bool = False, footprint: bool = False
+) -> list[float]:
     """Every snapshot actor's ground-truth risk, its path the ego's planned route ahead
     (``risk_path="route"``; module docstring): arc length, offset and heading are taken
     along the route's polyline from the ego's centre, straight on past its last point."""
@@ -175,7 +193,7 @@ def route_risks(ctx: RewardContext, closing_only: bool = False) -> list[float]:
         return []
     route = scene.route_ahead
     if route is None or len(route) < 1:
-        return [actor_risk(ctx, i, closing_only) for i in range(n)]
+        return [actor_risk(ctx, i, closing_only, footprint) for i in range(n)]
     rel_xy = snap.xy - np.array([st.x, st.y])
     near = np.flatnonzero(np.einsum("ij,ij->i", rel_xy, rel_xy) <= RISK_RANGE_M**2)
     risks = [0.0] * n
@@ -190,7 +208,7 @@ def route_risks(ctx: RewardContext, closing_only: bool = False) -> list[float]:
     for j, i in enumerate(near.tolist()):
         _, _, _, yaw, speed, cls = snap.rows[i]
         rel = wrap_angle(yaw - st.yaw - heading[j])
-        risks[i] = _risk(along[j], offset[j], rel, speed, cls, scene, closing_only)
+        risks[i] = _risk(along[j], offset[j], rel, speed, cls, scene, closing_only, footprint)
     return risks
 
 
@@ -212,12 +230,16 @@ class GroundTruthSemantics:
         oracle: bool = False,
         risk_path: str = "heading",
         risk_proximity: str = "always",
+        risk_corridor: str = "fixed",
     ):
         if risk_path not in RISK_PATHS:
             raise unknown_choice("risk_path", risk_path, RISK_PATHS)
         if risk_proximity not in RISK_PROXIMITY:
             raise unknown_choice("risk_proximity", risk_proximity, RISK_PROXIMITY)
+        if risk_corridor not in RISK_CORRIDORS:
+            raise unknown_choice("risk_corridor", risk_corridor, RISK_CORRIDORS)
         self.closing_only = risk_proximity == "closing"
+        self.footprint = risk_corridor == "footprint"
         self.noise = noise or GroundTruthNoise()
         self.seed = seed
         self.oracle = oracle
@@ -229,11 +251,11 @@ class GroundTruthSemantics:
     def _step_cache(self, ctx: RewardContext) -> list[Any]:
         snap = ctx.world.snapshot
         if self._cache[0] is not snap:
-            closing = self.closing_only
+            closing, footprint = self.closing_only, self.footprint
             if self.risk_path == "route":
-                risks = route_risks(ctx, closing)
+                risks = route_risks(ctx, closing, footprint)
             else:
-                risks = [actor_risk(ctx, i, closing) for i in range(len(snap.ids))]
+                risks = [actor_risk(ctx, i, closing, footprint) for i in range(len(snap.ids))]
             self._cache = [snap, risks, None, None]
         return self._cache
 
