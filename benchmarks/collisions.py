@@ -1,5 +1,6 @@
-"""Where a trained policy's test collisions come from: the collision episodes of the test
-protocol driven again, the collided road user followed back over the last 6 s.
+"""Where a trained policy's test failures come from: the collision and stuck episodes of
+the test protocol driven again, the road user hit followed back over the last 6 s, and
+what stood in the way of an ego that stood for good.
 
     python benchmarks/collisions.py --model drivevlm_sumo/reference/drivevlm_sac_cpu
         [--town town02] [--density regular] [--seeds 0,1,2] [--episodes 0:8,1:3]
@@ -9,7 +10,7 @@ Each episode is the one ``drivevlm-sumo evaluate`` drives (cell_job: the test ro
 seed ``seed * 1000 + route``, the run's env settings, deterministic actions), so the same
 collision happens again on the same machine and torch build. ``--episodes`` takes
 ``seed:route`` pairs; without it every test route of every seed is driven and the
-episodes without a collision are left out.
+episodes that end otherwise are left out.
 
 For each collision: the class hit, the ego's speed and its turn over the last 4 s, where
 the other road user was in the ego's frame 3, 2 and 1 s before contact and at contact
@@ -17,7 +18,12 @@ the other road user was in the ego's frame 3, 2 and 1 s before contact and at co
 (rewards/semantics/groundtruth.py) had been above 0 without a break along the straight
 corridor (``heading``) and the route's (``route``), how long it had been in the camera's
 view, and what the policy did in the last second (mean throttle, negative is braking).
-Writes collisions.md (the table), collisions.json and collisions.png (one panel per
+For each episode that ends stuck, when its last standing began and when it ended: the
+nearest road user ahead in the route's 2.5 m corridor (class, gap, offset, speed; "held"
+when the yielding stage holds it for the ego), the next signal, the largest risk, and the
+share of the standing time a driver would have moved off (nothing within 10 m ahead in
+the corridor, no risk, no red or yellow signal within 30 m).
+Writes collisions.md (both tables), collisions.json and collisions.png (one panel per
 collision: the lanes around, both tracks over the last 4 s, the route ahead 3 s before).
 """
 
