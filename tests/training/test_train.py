@@ -300,6 +300,25 @@ def test_the_cpu_profile_fills_defaults_under_the_runs_own_settings():
         assert c.profile == "cpu" and c.device == "cpu"
 
 
+def test_the_footprint_recipe_is_the_reference_with_the_narrow_corridor():
+    """scenarios/reference/drivevlm_sac_cpu_footprint.yaml changes the committed recipe in
+    its name and the risk corridor only, and the corridor reaches the reward it builds."""
+    from dataclasses import asdict
+
+    from drivevlm_sumo.rewards import make_reward
+
+    ref = asdict(load_scenario(SCENARIOS_DIR / "reference" / "drivevlm_sac_cpu.yaml"))
+    new = asdict(load_scenario(SCENARIOS_DIR / "reference" / "drivevlm_sac_cpu_footprint.yaml"))
+    assert new["reward_config"]["semantics"].pop("risk_corridor") == "footprint"
+    assert ref["reward_config"]["semantics"].get("risk_corridor") in (None, "fixed")
+    ref["reward_config"]["semantics"].pop("risk_corridor", None)
+    assert new.pop("name") != ref.pop("name")
+    assert new == ref
+    cfg = load_scenario(SCENARIOS_DIR / "reference" / "drivevlm_sac_cpu_footprint.yaml")
+    reward = make_reward(cfg.reward, cfg.reward_config)
+    assert reward.semantics.similarity_backend.footprint
+
+
 def test_a_bev_too_small_for_the_cnn_and_bad_devices_are_refused_at_construction():
     with pytest.raises(ConfigError, match="bev.size=96 is too small.*at least 141 px"):
         TrainConfig(env_kwargs={"bev": {"size": 96}})
