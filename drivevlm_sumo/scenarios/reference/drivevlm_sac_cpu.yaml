@@ -8,12 +8,13 @@ train:
   reward: drivevlm
   town: town02
   density: regular
-  # the committed model is this run's 140 000-step checkpoint, chosen on validation
-  # routes (drivevlm-sumo select); the run went on to 220 000 steps, two hours of wall
-  # time on a 2-vCPU AMD EPYC (docs/learning.md, 24)
+  # the committed model is the 140 000-step checkpoint of this recipe's seed-1 run, chosen
+  # on validation routes (drivevlm-sumo select; validation driving score 1.08, seed 0's
+  # best 0.78); the run went on to 220 000 steps, 1 h 53 min of wall time on a 2-vCPU AMD
+  # EPYC (docs/learning.md, 26)
   total_steps: 220000
   n_envs: 1
-  seed: 0
+  seed: 1
   checkpoint_every: 20000
   name: drivevlm-sac (reference)
   # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]

@@ -13,7 +13,7 @@ train:
   density: regular
   total_steps: 220000
   n_envs: 1
-  seed: 0
+  seed: 1
   checkpoint_every: 20000
   name: drivevlm-sac (footprint corridor)
   # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]
