@@ -262,6 +262,7 @@ def render(
     if tail < 0:
         raise ConfigError(f"--tail must be >= 0 (0 keeps every frame), got {tail}")
     # a trained run drives in the env settings it was trained with, as in evaluate
+    settings = {**model_info(policy)["env_kwargs"], "max_steps": steps}
     env = gym.make(
         "DriveVLMSumo-v0",
         town=town,
@@ -269,8 +270,7 @@ def render(
         route=route if route == "random" else _route_index(route),
         render_mode="rgb_array",
         reward=reward,
-        max_steps=steps,
-        **model_info(policy)["env_kwargs"],
+        **settings,
     )
     act = make_policy(policy, env, seed=seed)
     ending: dict = {}
