@@ -167,7 +167,7 @@ def analyse(history: list[dict], collision: dict, seed: int, route: int, road: s
     return row
 
 
-def _standing(env) -> dict:
+def _standing(env, max_risk: float) -> dict:
     """What holds a standing ego: the nearest road user ahead in the route's corridor
     (2.5 m either side; "(held)" when the yielding stage holds it for the ego, sim/
     yielding.py), the largest ground-truth risk, the next signal on its route."""
@@ -192,7 +192,6 @@ def _standing(env) -> dict:
                     round(snap.rows[i][4] * 3.6, 1),
                 )
                 break
-    risks = route_risks(_context(env))
     try:
         tls = libsumo.vehicle.getNextTLS(EGO_ID)
     except libsumo.TraCIException:
@@ -201,7 +200,7 @@ def _standing(env) -> dict:
     return {
         "t": float(snap.time_s),
         "ahead": ahead,
-        "max_risk": round(max(risks, default=0.0), 2),
+        "max_risk": round(max_risk, 2),
         "signal": signal,
         "road": libsumo.vehicle.getRoadID(EGO_ID),
     }
@@ -260,8 +259,13 @@ def drive(model: str, town: str, density: str, seed: int, route: int, max_steps:
         while True:
             action = policy(env)
             _, _, terminated, truncated, info = env.step(action)
-            history.append(_record(base, action))
-            standing = [*standing, _standing(base)] if base.stuck_steps > 0 else []
+            rec = _record(base, action)
+            history.append(rec)
+            if base.stuck_steps == 0:
+                standing.clear()
+            else:  # the route risks _record took, not computed again
+                risk = max((a[5] for a in rec["actors"].values()), default=0.0)
+                standing.append(_standing(base, risk))
             c = info["collision"]
             if c is not None and c["other_class"] != "static":
                 try:
