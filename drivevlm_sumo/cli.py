@@ -340,11 +340,14 @@ def train(
     ),
     device: str = typer.Option(None, help="where torch runs: auto (default) | cpu | cuda"),
     torch_threads: int = typer.Option(None, help="torch threads (default: one per core)"),
+    restarts: int = typer.Option(
+        3, help="restarts from the last checkpoint when SUMO crashes the run (0: no child)"
+    ),
     progress: bool = typer.Option(True, help="show a progress bar"),
 ) -> None:
     """Train SAC or PPO; kill it and start it again to resume from the last checkpoint."""
     from drivevlm_sumo.training.config import TrainConfig, load_scenario
-    from drivevlm_sumo.training.train import train as run_training
+    from drivevlm_sumo.training.restart import train_restarting
 
     algo_kwargs = {}
     for item in set_:
@@ -383,8 +386,10 @@ def train(
         from dataclasses import replace
 
         cfg = replace(cfg, algo_kwargs={**cfg.algo_kwargs, **algo_kwargs})
-    model = run_training(cfg, out, progress=progress)
-    console.print(f"trained {cfg.algo} for {model.num_timesteps} steps: {out / 'model.zip'}")
+    if restarts < 0:
+        raise ConfigError(f"--restarts {restarts} must be 0 or more")
+    steps = train_restarting(cfg, out, progress=progress, restarts=restarts)
+    console.print(f"trained {cfg.algo} for {steps} steps: {out / 'model.zip'}")
 
 
 def _print_selection(table: pd.DataFrame) -> None:
@@ -621,8 +626,8 @@ def quickstart(
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
     from drivevlm_sumo.report import report as make_report
     from drivevlm_sumo.training.config import load_scenario
+    from drivevlm_sumo.training.restart import train_restarting
     from drivevlm_sumo.training.select import select_as
-    from drivevlm_sumo.training.train import train as run_training
 
     cfg = load_scenario(
         QUICKSTART_SCENARIO, total_steps=total_steps, max_episode_steps=max_episode_steps
@@ -641,7 +646,7 @@ def quickstart(
         sel = {**sel, **{k: v for k, v in overrides.items() if v}}
     run = out / "train" / "drivevlm_sac"
     console.rule(f"1/3 training SAC with the DriveVLM-RL reward for {cfg.total_steps} steps")
-    run_training(cfg, run, progress=progress)
+    train_restarting(cfg, run, progress=progress)
     if sel is not None:  # its best checkpoint on validation routes (training/select.py)
         console.rule("choosing its checkpoint on random validation routes (not the test routes)")
     trained, table = select_as(run, sel, str(QUICKSTART_SCENARIO), progress=progress)

@@ -119,6 +119,9 @@ def test_train_names_a_bad_action_repeat(tmp_path):
     res = CliRunner().invoke(app, ["train", "--action-repeat", "0", "--out", str(out)])
     assert res.exit_code == 2 and "action_repeat=0 must be a positive integer" in res.output
     assert not out.exists()
+    res = CliRunner().invoke(app, ["train", "--restarts", "-1", "--out", str(out)])
+    assert res.exit_code == 2 and "--restarts -1 must be 0 or more" in res.output
+    assert not out.exists()
 
 
 def test_drive_with_a_reward_logs_it_and_its_terms(tmp_path):

@@ -622,3 +622,54 @@ def test_a_bad_warmup_policy_is_named():
         TrainConfig(warmup_policy="expert")
     with pytest.raises(ConfigError, match="warmup_policy='autopilot' is SAC's"):
         TrainConfig(algo="ppo", warmup_policy="autopilot")
+
+
+def test_a_run_killed_by_a_signal_restarts_from_its_checkpoint_and_records_it(tmp_path):
+    """A crash inside SUMO kills the process; train_restarting's child is killed here with
+    SIGSEGV once it has checkpointed, and the run must finish from that checkpoint."""
+    import multiprocessing
+    import threading
+    from dataclasses import replace
+
+    from drivevlm_sumo.training.restart import crashes, train_restarting
+
+    out = tmp_path / "run"
+    cfg = load_scenario(
+        SCENARIOS / "tirl_sac.yaml",
+        density="empty",
+        total_steps=240,
+        checkpoint_every=60,
+        max_episode_steps=80,
+    )
+    cfg = replace(cfg, algo_kwargs=SMALL_SAC)
+    killed: list[int] = []
+
+    def kill_after_first_checkpoint():
+        deadline = time.time() + 240
+        while time.time() < deadline:
+            found = latest_checkpoint(out) if out.exists() else None
+            children = multiprocessing.active_children()
+            if found is not None and found[1] >= 60 and children:
+                killed.append(found[1])
+                os.kill(children[0].pid, signal.SIGSEGV)
+                return
+            time.sleep(0.2)
+
+    killer = threading.Thread(target=kill_after_first_checkpoint)
+    killer.start()
+    steps = train_restarting(cfg, out, progress=False, restarts=1)
+    killer.join()
+    assert killed, "the child never checkpointed"
+    assert 240 <= steps < 240 + SMALL_SAC["train_freq"]
+    (crash,) = crashes(out)
+    assert crash["how"] == "SIGSEGV" and crash["exitcode"] == -signal.SIGSEGV
+    assert crash["resumes_from_step"] >= killed[0]
+    progress = pd.read_csv(out / "progress.csv")["time/total_timesteps"]
+    assert progress.is_monotonic_increasing and progress.is_unique
+    # an exception in the child is the caller's, as it was, and not retried
+    other = replace(cfg, reward="drivevlm")
+    with pytest.raises(ConfigError, match="other settings"):
+        train_restarting(other, out, progress=False, restarts=1)
+    assert len(crashes(out)) == 1
+    with pytest.raises(ValueError, match="restarts=-1"):
+        train_restarting(cfg, out, restarts=-1)
