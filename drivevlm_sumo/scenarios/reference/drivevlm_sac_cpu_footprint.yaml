@@ -1,6 +1,7 @@
-# The next recipe, not yet trained: the committed reference's (drivevlm_sac_cpu.yaml) with
-# the ground-truth risk's corridor as wide as the two road users (docs/learning.md 25).
-# Train it and choose its checkpoint as the reference's:
+# The committed reference's recipe (drivevlm_sac_cpu.yaml) with the ground-truth risk's
+# corridor as wide as the two road users (docs/learning.md 25). Trained in session 19
+# (docs/learning.md 27): SR 0.67, CS 16.4 km/h on the test routes, fewer stuck endings and
+# more collisions than the reference. Train it and choose its checkpoint as the reference's:
 #   drivevlm-sumo train --scenario reference/drivevlm_sac_cpu_footprint.yaml --torch-threads 1 --out runs/footprint
 #   drivevlm-sumo select --run runs/footprint --episodes 10 --max-steps 1500
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile reference run"
