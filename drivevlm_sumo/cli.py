@@ -615,7 +615,7 @@ def quickstart(
     ),
     progress: bool = PROGRESS,
 ) -> None:
-    """The main job (~13 minutes on 2 cores): train, choose a checkpoint, evaluate, report.
+    """The main job (11-18 minutes on 2 cores): train, choose a checkpoint, evaluate, report.
 
     A short SAC run with the DriveVLM-RL reward (ground truth) at the CPU profile on
     town02, its checkpoint chosen on random validation routes, then it, the committed
