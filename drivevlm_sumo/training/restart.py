@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import multiprocessing as mp
+import os
 import signal
 import time
 from pathlib import Path
@@ -28,9 +29,24 @@ class TrainingCrashed(RuntimeError):
     """The training process died by a signal more often than the restarts allowed."""
 
 
-def _child(cfg: TrainConfig, run_dir: Path, progress: bool, conn) -> None:
+def _die_with(parent: int) -> None:
+    """End this child when its parent ends, however it ends (SIGKILL included): an
+    orphaned child would go on writing the run folder beside the next command's."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG (Linux)
+    except (OSError, AttributeError):  # no prctl: another OS
+        pass
+    if os.getppid() != parent:  # the parent ended before prctl took effect
+        os._exit(1)
+
+
+def _child(cfg: TrainConfig, run_dir: Path, progress: bool, conn, parent: int) -> None:
     import faulthandler
 
+    _die_with(parent)
     faulthandler.enable()
     from drivevlm_sumo.training.train import train
 
@@ -84,7 +100,9 @@ def train_restarting(
     crashed = 0
     while True:
         receive, send = ctx.Pipe(duplex=False)
-        child = ctx.Process(target=_child, args=(cfg, run_dir, progress, send), daemon=False)
+        child = ctx.Process(
+            target=_child, args=(cfg, run_dir, progress, send, os.getpid()), daemon=False
+        )
         child.start()
         send.close()
         try:

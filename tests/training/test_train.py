@@ -673,3 +673,41 @@ def test_a_run_killed_by_a_signal_restarts_from_its_checkpoint_and_records_it(tm
     assert len(crashes(out)) == 1
     with pytest.raises(ValueError, match="restarts=-1"):
         train_restarting(cfg, out, restarts=-1)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            return "\nState:\tZ" not in f.read()  # a zombie has ended
+    except FileNotFoundError:
+        return False
+
+
+def test_the_training_child_ends_with_the_command_that_started_it(tmp_path):
+    """`train` trains in a child process; when the command is killed outright (SIGKILL, no
+    chance to clean up) its child must end too, not train on beside the next command."""
+    out = tmp_path / "run"
+    proc = subprocess.Popen(
+        _train_command(out, checkpoint_every=60, max_episode_steps=80), start_new_session=True
+    )
+    try:
+        deadline = time.time() + 240
+        while latest_checkpoint(out) is None:
+            assert time.time() < deadline, "no checkpoint within the deadline"
+            assert proc.poll() is None, "training stopped early"
+            time.sleep(0.5)
+        with open(f"/proc/{proc.pid}/task/{proc.pid}/children") as f:
+            children = [int(pid) for pid in f.read().split()]
+        assert children and all(_alive(pid) for pid in children)
+        os.kill(proc.pid, signal.SIGKILL)  # the command only, not its process group
+        proc.wait()
+        deadline = time.time() + 30
+        while any(_alive(pid) for pid in children):
+            assert time.time() < deadline, "the training child outlived its command"
+            time.sleep(0.2)
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait()
