@@ -162,17 +162,22 @@ def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):
     assert list(log[log["total_steps"] <= reached]["total_steps"]) == list(episodes["total_steps"])
 
 
-def _small_sac_run(tmp_path, total):
+def _small_sac_cfg(total, checkpoint_every=60, max_episode_steps=80) -> TrainConfig:
+    """The TIRL scenario as a small SAC run on the empty town."""
     from dataclasses import replace
 
     cfg = load_scenario(
         SCENARIOS / "tirl_sac.yaml",
         density="empty",
         total_steps=total,
-        checkpoint_every=60,
-        max_episode_steps=80,
+        checkpoint_every=checkpoint_every,
+        max_episode_steps=max_episode_steps,
     )
-    return train(replace(cfg, algo_kwargs=SMALL_SAC), tmp_path, progress=False)
+    return replace(cfg, algo_kwargs=SMALL_SAC)
+
+
+def _small_sac_run(tmp_path, total):
+    return train(_small_sac_cfg(total), tmp_path, progress=False)
 
 
 def test_a_corrupt_or_incomplete_newest_checkpoint_falls_back_to_the_one_before(tmp_path):
@@ -634,14 +639,7 @@ def test_a_run_killed_by_a_signal_restarts_from_its_checkpoint_and_records_it(tm
     from drivevlm_sumo.training.restart import crashes, train_restarting
 
     out = tmp_path / "run"
-    cfg = load_scenario(
-        SCENARIOS / "tirl_sac.yaml",
-        density="empty",
-        total_steps=240,
-        checkpoint_every=60,
-        max_episode_steps=80,
-    )
-    cfg = replace(cfg, algo_kwargs=SMALL_SAC)
+    cfg = _small_sac_cfg(240)
     killed: list[int] = []
 
     def kill_after_first_checkpoint():
