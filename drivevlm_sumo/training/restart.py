@@ -1,7 +1,7 @@
 """Training that survives a crash inside SUMO.
 
-A fault in libsumo's C++ (session 19 met a segfault in SUMO's lane-change model after
-215 879 steps of a reference run) kills the whole process; Python cannot catch it. So
+A fault in libsumo's C++ (a segfault in SUMO's lane-change model ended a reference run
+after 215 879 steps: docs/learning.md 27) kills the whole process; Python cannot catch it. So
 ``train_restarting`` runs ``train`` in a child process and, when the child dies by a
 signal, records the crash in ``RUN/crashes.json`` and starts it again: ``train`` resumes
 from the newest checkpoint that loads whole (Reliability, README), so a crash costs at
@@ -140,7 +140,9 @@ def train_restarting(
 
 
 def _wait_readable(conn, child) -> bool:
-    """Wait for the child's message or its end; True when there is a message to read."""
+    """Wait for the child's message or its end; True when there is a message to read.
+    Polled, not a blocking recv: a process the child started (an env worker) may hold the
+    pipe's sending end open after the child died, and recv would then wait for ever."""
     while not conn.poll(1.0):
         if not child.is_alive():
             return conn.poll(0)
