@@ -1,4 +1,4 @@
-"""The ``drivevlm-sumo`` command line (README: Command line)."""
+"""The ``drivevlm-sumo`` command line (docs/cli.md)."""
 
 from __future__ import annotations
 

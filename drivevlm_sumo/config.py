@@ -84,7 +84,7 @@ def _check_positive(obj: Any, *names: str) -> None:
 
 @dataclass(frozen=True)
 class EgoConfig(Checked):
-    """Kinematic bicycle model of the ego with physical limits (README Simulation: Ego)."""
+    """Kinematic bicycle model of the ego with physical limits (docs/simulation.md#ego-vehicle)."""
 
     length_m: float = 4.6
     width_m: float = 1.9
@@ -144,7 +144,7 @@ class BEVConfig(Checked):
 
 @dataclass(frozen=True)
 class CameraConfig(Checked):
-    """Pseudo front camera: a pinhole camera at the driver's position (README: Camera)."""
+    """Pseudo front camera: a pinhole camera at the driver's position (docs/simulation.md)."""
 
     width: int = 224
     height: int = 224

@@ -1,4 +1,4 @@
-"""The gymnasium environment ``DriveVLMSumo-v0`` (README: Python API, Configuration).
+"""The gymnasium environment ``DriveVLMSumo-v0`` (docs/environment.md, docs/configuration.md).
 
 One step flows one way: action -> ego dynamics -> SUMO step -> snapshot -> collisions,
 route progress and termination -> observation and info.
@@ -64,7 +64,7 @@ COLLISION_GRID_PPM = 5.0  # resolution of the static-collision surface raster
 WAYPOINT_LIMIT_M = 60.0
 # the "standing" observation: seconds the ego has been below the stuck speed, up to the
 # paper's stuck limit (§4.1.4, 90 s); the same bound in training and testing, whatever a
-# run's own stuck_time_s (docs/learning.md, 18)
+# run's own stuck_time_s (docs/training.md#the-standing-observation)
 STANDING_LIMIT_S = 90.0
 RED_LIGHT_SLACK_M = 1.0  # a stop line passed this far beyond the step's travel still counts
 STAGES = ("ego_update", "sumo_step", "state_read", "collision_check", "bev", "camera")

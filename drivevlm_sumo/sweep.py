@@ -1,4 +1,4 @@
-"""Sweeps (the paper's §4.4-§4.6; README: Evaluation, sweeps and reports): a YAML grid
+"""Sweeps (the paper's §4.4-§4.6; docs/evaluation.md#sweeps): a YAML grid
 expanded into cells, run in local processes or on Ray, each cell's results written
 atomically so that a re-run skips finished cells.
 

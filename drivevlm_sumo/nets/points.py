@@ -1,4 +1,4 @@
-"""Spawn points and fixed evaluation routes of a town (README: Towns)."""
+"""Spawn points and fixed evaluation routes of a town (docs/towns.md#files-of-a-town)."""
 
 from __future__ import annotations
 

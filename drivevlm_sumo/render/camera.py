@@ -1,4 +1,4 @@
-"""Pseudo front camera (README: Camera): a pinhole camera at the ego's driver position.
+"""Pseudo front camera (docs/simulation.md): a pinhole camera at the ego's driver position.
 
 The ground (road, lane markings, sidewalks, crosswalks: the town raster) is one
 perspective warp of the cached top-down map through the ground-plane homography; above

@@ -54,10 +54,12 @@ class SemanticConfig(Checked):
     # route (the ego's planned route ahead: it sees the road users on the turn it makes)
     risk_path: str = "heading"
     # when the ground-truth risk's distance term counts: always | closing (only while the
-    # gap to the road user closes: a queue standing still is no conflict; docs/learning.md 20)
+    # gap to the road user closes: a queue standing still is no conflict;
+    # docs/rewards.md#risk-proximity)
     risk_proximity: str = "always"
     # how wide "in the ego's path" is: fixed (2.5 m either side) | footprint (half the ego's
-    # width, half the road user's and 0.5 m: room to pass beside is no risk; learning.md 25)
+    # width, half the road user's and 0.5 m: room to pass beside is no risk;
+    # docs/rewards.md#risk-corridor-width)
     risk_corridor: str = "fixed"
     seed: int = 0
     openclip_model: str = "ViT-bigG-14"

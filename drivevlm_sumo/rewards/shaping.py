@@ -1,5 +1,5 @@
 """The shaping factors of Eq. 10 and the final reward of Eq. 11, shared by DriveVLM-RL and
-VLM-RL. Constants are the public VLM-RL reference code's (README: Rewards)."""
+VLM-RL. Constants are the public VLM-RL reference code's (docs/fidelity.md#drivevlm-rl)."""
 
 from __future__ import annotations
 

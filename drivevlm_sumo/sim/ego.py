@@ -1,4 +1,4 @@
-"""The ego vehicle (README: Simulation): a kinematic bicycle model integrated here, its pose written
+"""The ego vehicle (docs/simulation.md): a kinematic bicycle model integrated here, its pose written
 into SUMO every step so that the traffic reacts to it."""
 
 from __future__ import annotations

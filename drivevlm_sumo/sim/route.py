@@ -1,5 +1,5 @@
 """The ego's route: A* between spawn points (SUMO's router), its centre line, progress along
-it, the 15 waypoints of the observation, and routes chained on arrival (README: Simulation)."""
+it, the 15 waypoints of the observation, and routes chained on arrival (docs/simulation.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Background traffic (README: Simulation): cars, motorcycles, bicycles and pedestrians at a
+"""Background traffic (docs/simulation.md): cars, motorcycles, bicycles and pedestrians at a
 constant population that never pops in or out of the ego's view.
 
 - At reset the town is populated anywhere (before the episode's first observation).

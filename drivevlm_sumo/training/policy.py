@@ -55,7 +55,8 @@ class DriveFeatures(BaseFeaturesExtractor):
     :param bev_dim: width of the linear layer after the CNN
     :param vector_dim: width of each vector MLP; 0 passes the scaled vectors straight to
         the policy and value networks (as the public VLM-RL reference code's extractor
-        does: small per-key ReLU MLPs on 3 inputs tend to die, see docs/learning.md)
+        does: small per-key ReLU MLPs on 3 inputs tend to die, see
+        docs/reports/2026-12-cpu-training-profile.md#the-per-key-vector-mlps-died)
     :param conv_channels, conv_kernels, conv_strides: the CNN's layers
     :param speed_scale_kmh: the speed that reaches the networks as 1 (None: the Box bound)
     :param waypoint_scale_m: the waypoint offset that reaches them as 1 (None: the bound)

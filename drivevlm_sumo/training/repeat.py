@@ -1,5 +1,5 @@
 """Action repeat: the agent decides every ``k`` env steps and each action is held for the
-``k`` steps between (docs/learning.md, 13).
+``k`` steps between (docs/training.md#action-repeat).
 
 The env keeps its 0.1 s step, its rewards and its metrics: the wrapper's reward is the
 sum of the ``k`` step rewards (in asynchronous mode the ``k`` captured steps travel

@@ -1,10 +1,12 @@
 """Training that survives a crash inside SUMO.
 
 A fault in libsumo's C++ (a segfault in SUMO's lane-change model ended a reference run
-after 215 879 steps: docs/learning.md 27) kills the whole process; Python cannot catch it. So
+after 215 879 steps: docs/reliability.md#sumo-crashes-during-training) kills the whole
+process; Python cannot catch it. So
 ``train_restarting`` runs ``train`` in a child process and, when the child dies by a
 signal, records the crash in ``RUN/crashes.json`` and starts it again: ``train`` resumes
-from the newest checkpoint that loads whole (Reliability, README), so a crash costs at
+from the newest checkpoint that loads whole (docs/reliability.md#nothing-lost-on-a-kill), so
+a crash costs at
 most the steps since that checkpoint. The child enables ``faulthandler``, so the Python
 stack of the crash is printed to stderr. An exception in the child (a bad setting, a back
 end error) is raised in the caller as it was, never retried.

@@ -7,7 +7,8 @@ far from any training run's seeds; the test protocol drives the town's fixed rou
 instead), with deterministic actions and the run's own reward and reward settings logged.
 The checkpoint with the best mean score over those episodes is the run's ``best/`` (as
 Stable-Baselines3's ``EvalCallback`` keeps a best model, here after training: one SUMO
-per process). A short run's policy passes through phases (docs/learning.md, 15 and 18:
+per process). A short run's policy passes through phases
+(docs/reports/2026-12-quickstart-recipe.md#recipes-on-validation-routes:
 it drives off, collides, learns to stop and stands for a while before it drives again),
 and its last checkpoint may fall in any of them. Two criteria:
 
@@ -17,8 +18,8 @@ and its last checkpoint may fall in any of them. Two criteria:
   passed. It asks what a test asks, how far a policy gets and what it hits on the way.
 - ``return``: the mean return of the run's training reward. With the DriveVLM-RL reward
   a policy that stands among traffic earns nearly full reward per step (R_norm near 0
-  sets v_desired near 0, Eq. 10), so a standing checkpoint can win it (docs/learning.md,
-  18 and 19).
+  sets v_desired near 0, Eq. 10), so a standing checkpoint can win it
+  (docs/reports/2026-12-standing-reward.md#the-reward-pays-for-standing-among-traffic).
 
 Writes, inside the run folder: ``selection/<N>/`` (each candidate's episodes, resumed like
 any drive), ``selection/selection.csv`` (one row per checkpoint) and ``best/``

@@ -2,7 +2,8 @@
 ``learning_starts`` steps; ``warmup_policy: autopilot`` lets the autopilot drive them
 instead (policies.Autopilot through the env's ``autopilot_action``), so that the replay
 buffer opens with lane keeping, turns and stops, rewarded by the run's own reward
-(docs/learning.md 22). Gradient steps, the actor and its exploration are SAC's as before."""
+(docs/training.md#autopilot-warmup). Gradient steps, the actor and its exploration are
+SAC's as before."""
 
 from __future__ import annotations
 

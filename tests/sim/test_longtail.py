@@ -138,7 +138,8 @@ def test_events_at_the_preset_rate_take_over_actors_from_out_of_view():
         if term or trunc:
             break
     env.close()
-    # without the walkers put on the kerb none of the step-outs found a walker (README)
+    # without the walkers put on the kerb none of the step-outs found a walker
+    # (docs/simulation.md#long-tail-events)
     assert lt.fired["step_out"] >= 2 and lt.started["step_out"] >= 0.5 * lt.fired["step_out"]
     assert lt.recruited >= 1 and lt.rider_cut_ins >= 1
     assert most["p"] <= counts.pedestrian and most["m"] <= counts.motorcycle

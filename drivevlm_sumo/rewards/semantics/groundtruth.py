@@ -20,14 +20,17 @@ with gap the bumper-to-bumper distance ahead along the path and ttc = gap / clos
 (``SemanticConfig``), a straight line along the ego's heading ("heading", the default) or
 its planned route ahead, the observation's 15 waypoints over 30 m and straight on past
 them ("route"): on a turn the straight line points past the road users the ego is about
-to meet (measured on the reference policy's 10 test collisions: docs/learning.md 16). With
+to meet (measured on the reference policy's 10 test collisions:
+docs/reports/2026-12-collisions.md#straight-and-route-corridors-on-the-test-collisions).
+With
 ``risk_proximity="closing"`` the distance term counts only while the closing speed is above
-0.1 m/s (a road user waiting ahead of a waiting ego is no conflict; docs/learning.md 20);
+0.1 m/s (a road user waiting ahead of a waiting ego is no conflict:
+docs/rewards.md#risk-proximity);
 the default, ``"always"``, counts it whatever the closing speed. With
 ``risk_corridor="footprint"`` "in the path" is within half the ego's width, half the
 actor's and 0.5 m of the path (1.85 m for a motorcycle beside a 1.9 m wide ego), not 2.5
 m: the fixed corridor holds a road user standing beside the ego's way, where it can pass
-with room to spare, at risk up to 1 (docs/learning.md 25). The BEV's risk
+with room to spare, at risk up to 1 (docs/rewards.md#risk-corridor-width). The BEV's risk
 is the largest risk of any actor around the ego; the camera's is the risk of the actor the
 describer describes (0 for a clear-road description); both are 1 on a collision step.
 With r the view's risk:
