@@ -1,4 +1,5 @@
-# Session 16-17's route-corridor run exactly as trained (docs/learning.md 24), with
+# The route-corridor run of 2026-12-21 (seed 0) exactly as trained
+# (docs/reports/2026-12-reference-policy.md#route-corridor-seed-0), with
 # --total-steps 260000 and --warmup-policy autopilot --set learning_starts=6000 on the
 # command line; scenarios/reference/drivevlm_sac_cpu.yaml now holds the same recipe.
 # The committed reference policy (reference/drivevlm_sac_cpu/): DriveVLM-RL with the
@@ -17,21 +18,21 @@ train:
   checkpoint_every: 20000
   name: drivevlm-sac (reference, route risk)
   # the vectors scaled so that urban speeds and the 30 m of waypoints span about [0, 1]
-  # (docs/learning.md, 8)
+  # (docs/reports/2026-12-early-reference-runs.md#why-the-first-policy-stopped-for-good)
   features:
     speed_scale_kmh: 30.0
     waypoint_scale_m: 20.0
   # training episodes end after 60 s below 1 km/h instead of the paper's 90 s: with 90 s,
   # 37-47 % of the last run's replay buffer was the 90 s of standing that ends a stuck
   # episode; 60 s still covers a wait at a red light (15 s did not: the agent never saw
-  # a light turn green after a long wait) (docs/learning.md, 9). The test protocol keeps
+  # a light turn green after a long wait) (docs/reports/2026-12-early-reference-runs.md#standing-fills-the-replay-buffer). The test protocol keeps
   # 90 s (evaluation does not take a run's termination settings)
   env_kwargs:
     termination:
       stuck_time_s: 60.0
   # Eq. 11's penalty on every failed terminal step (collision, off lane, stuck), as the
   # reference code places it: the fifth run stood for good at junctions where the traffic
-  # waited for it, at no cost (docs/learning.md, 12)
+  # waited for it, at no cost (docs/reports/2026-12-early-reference-runs.md#penalty-on-every-failed-terminal-step)
   reward_config:
     penalty_on: terminal
     semantics:
