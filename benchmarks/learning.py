@@ -22,8 +22,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from drivevlm_sumo.errors import read_yaml
 from drivevlm_sumo.evaluation.evaluate import evaluate
+from drivevlm_sumo.quickstart import load_quickstart
 from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.training.config import load_scenario
 from drivevlm_sumo.training.select import select_as
@@ -46,8 +46,7 @@ def main() -> int:
     t0 = time.perf_counter()
     train(cfg, out / "train", progress=True)
     t_train = time.perf_counter() - t0
-    sel = read_yaml(SCENARIO, "scenario").get("select")
-    trained, table = select_as(out / "train", sel, str(SCENARIO), progress=False)
+    trained, table = select_as(out / "train", load_quickstart(SCENARIO).select, progress=False)
     if table is not None:
         print(table.to_string(index=False))
     rows = {}

@@ -43,7 +43,7 @@ from drivevlm_sumo.training.train import attach_annotator, build_model, make_vec
 
 def env_rate(cfg: TrainConfig, steps: int = 2000) -> float:
     """The env's own steps per second with this profile's observations, random actions."""
-    env = gym.make("DriveVLMSumo-v0", town=cfg.town, density=cfg.density, **cfg.env_kwargs)
+    env = gym.make("DriveVLMSumo-v0", town=cfg.town, density=cfg.density, **cfg.env_kwargs.kwargs())
     env.reset(seed=0)
     rng = np.random.default_rng(0)
     t0 = time.perf_counter()
@@ -154,7 +154,7 @@ def cpu_profile(steps: int, policy: str | None = None) -> dict[str, float]:
     print(
         f"cpu profile{' with SB3s critic' if policy else ''} (batch {s['batch_size']}, "
         f"{s['gradient_steps']} gradient step per "
-        f"{s['train_freq']} env steps, BEV {cpu.env_kwargs['bev']['size']} px): "
+        f"{s['train_freq']} env steps, BEV {cpu.env_kwargs.bev.size} px): "
         f"{r['steps_per_s']:6.1f} env steps/s with learning; env {r['env_share']:.0%}, "
         f"gradient steps {r['train_share']:.0%}, annotation {r['annotation_share']:.0%} "
         f"(worker thread); {1000 * r['s_per_gradient_step']:.1f} ms per gradient step; "

@@ -9,11 +9,11 @@ from pathlib import Path
 import pandas as pd
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 from typer.core import TyperGroup
 
 from drivevlm_sumo.errors import ConfigError, unknown_choice
-from drivevlm_sumo.resources import REFERENCE_RUN, SCENARIOS_DIR
 
 console = Console()
 
@@ -41,11 +41,17 @@ TOWN = typer.Option("town02", help="town01 … town05 or a .net.xml path")
 DENSITY = typer.Option("regular", help="empty | regular | dense | longtail, or a JSON dict")
 PROGRESS = typer.Option(True, help="show progress")
 SEED = typer.Option(0, help="seed of the first episode (then +1 per episode)")
+TRUST = typer.Option(
+    False,
+    help="also read a policy folder that holds only an SB3 model.zip (a pickle: loading it "
+    "can run any code; `drivevlm-sumo convert` makes the safe form)",
+)
 SUMMARY = ("episode", "route", "termination_reason", "steps", "TD", "AS", "RC", "AC", "CS", "SR")
 
 
 def _fail(exc: Exception) -> None:
-    console.print(f"[red]error:[/red] {exc}")
+    # one line however narrow the terminal, the message's brackets kept as written
+    console.print(f"[red]error:[/red] {escape(str(exc))}", soft_wrap=True)
     raise typer.Exit(2)
 
 
@@ -141,6 +147,7 @@ def _drive(
     strip: bool,
     reward: str = "none",
     progress: bool = True,
+    trust: bool = False,
 ) -> pd.DataFrame:
     from drivevlm_sumo.evaluation.runner import DriveJob, run_job
     from drivevlm_sumo.policies import POLICIES
@@ -166,6 +173,7 @@ def _drive(
         max_steps=max_steps,
         reward=reward,
         env_kwargs=env_kwargs,
+        trust=trust,
     )
     frames: list = []
     # episodes land in OUT as they finish; the same command again drives only the rest
@@ -209,6 +217,7 @@ def drive(
     reward: str = typer.Option("none", help="a reward name: its value and terms are logged"),
     strip: bool = typer.Option(False, help="also write bev_strip.png (BEV frames of the run)"),
     progress: bool = PROGRESS,
+    trust: bool = TRUST,
 ) -> None:
     """Run a reference policy; writes steps.parquet and episodes.parquet."""
     _drive(
@@ -223,6 +232,7 @@ def drive(
         strip=strip,
         reward=reward,
         progress=progress,
+        trust=trust,
     )
 
 
@@ -244,6 +254,7 @@ def render(
     tail: int = typer.Option(
         0, help="keep only the episode's last N frames (0: all), e.g. a collision's run-up"
     ),
+    trust: bool = TRUST,
 ) -> None:
     """Write an episode video: BEV, camera with detections, speed/action/reward strip."""
     from collections import deque
@@ -253,10 +264,11 @@ def render(
     from drivevlm_sumo.evaluation.evaluate import model_info
     from drivevlm_sumo.policies import POLICIES, make_policy
     from drivevlm_sumo.render.video import check_video_path, write_video
+    from drivevlm_sumo.training.deploy import is_policy_folder
 
     check_video_path(out)
-    if policy not in POLICIES and not (Path(policy) / "model.zip").is_file():
-        raise unknown_choice("policy", policy, [*POLICIES, "a trained run's folder (model.zip)"])
+    if policy not in POLICIES and not is_policy_folder(Path(policy)):
+        raise unknown_choice("policy", policy, [*POLICIES, "a policy folder (policy.json)"])
     if steps < 1:
         raise ConfigError(f"--steps must be >= 1, got {steps}")
     if tail < 0:
@@ -272,7 +284,7 @@ def render(
         reward=reward,
         **settings,
     )
-    act = make_policy(policy, env, seed=seed)
+    act = make_policy(policy, env, seed=seed, trust=trust)
     ending: dict = {}
 
     def frames():
@@ -336,14 +348,17 @@ def train(
     ),
     action_repeat: int = typer.Option(None, help="hold each action this many env steps"),
     profile: str = typer.Option(
-        None, help="paper (§4.4, for GPUs; default) | cpu (the CPU training profile)"
+        None, help="cpu (the CPU training profile) | paper (§4.4's settings, for GPUs)"
     ),
-    device: str = typer.Option(None, help="where torch runs: auto (default) | cpu | cuda"),
+    device: str = typer.Option(None, help="where torch runs: auto | cpu | cuda (the profile's)"),
     torch_threads: int = typer.Option(None, help="torch threads (default: one per core)"),
     restarts: int = typer.Option(
         3, help="restarts from the last checkpoint when SUMO crashes the run (0: no child)"
     ),
     progress: bool = typer.Option(True, help="show a progress bar"),
+    trust: bool = typer.Option(
+        False, help="resume from an older run's pickled replay buffer (.pkl: it can run code)"
+    ),
 ) -> None:
     """Train SAC or PPO; kill it and start it again to resume from the last checkpoint."""
     from drivevlm_sumo.training.config import TrainConfig, load_scenario
@@ -378,18 +393,16 @@ def train(
         "device": device,
         "torch_threads": torch_threads,
     }
+    if algo_kwargs:  # merged into the scenario's, key by key
+        overrides["algo_kwargs"] = algo_kwargs
     if scenario is not None:
         cfg = load_scenario(scenario, **overrides)
     else:
         cfg = TrainConfig(**{k: v for k, v in overrides.items() if v is not None})
-    if algo_kwargs:
-        from dataclasses import replace
-
-        cfg = replace(cfg, algo_kwargs={**cfg.algo_kwargs, **algo_kwargs})
     if restarts < 0:
         raise ConfigError(f"--restarts {restarts} must be 0 or more")
-    steps = train_restarting(cfg, out, progress=progress, restarts=restarts)
-    console.print(f"trained {cfg.algo} for {steps} steps: {out / 'model.zip'}")
+    steps = train_restarting(cfg, out, progress=progress, restarts=restarts, trust=trust)
+    console.print(f"trained {cfg.algo} for {steps} steps: {out} (policy.safetensors, model.zip)")
 
 
 def _print_selection(table: pd.DataFrame) -> None:
@@ -425,6 +438,28 @@ def select(
     _print_selection(table)
     chosen = table[table["best"]].iloc[0]
     console.print(f"best: {int(chosen['steps'])} steps -> {run / 'best'}")
+
+
+@app.command()
+def convert(
+    folder: Path = typer.Argument(..., help="a run folder with an SB3 model.zip and run.json"),
+    out: Path = typer.Option(None, help="where to write the policy (default: FOLDER itself)"),
+) -> None:
+    """Turn a run folder's SB3 model.zip into the deployment form (policy.safetensors and
+    policy.json), reading only its tensors and run.json: nothing in it is executed."""
+    from drivevlm_sumo.training.deploy import convert as convert_policy
+    from drivevlm_sumo.training.deploy import read_run
+
+    if not (folder / "model.zip").is_file():
+        raise ConfigError(f"{str(folder)!r} has no model.zip to convert")
+    run = read_run(folder)
+    target = convert_policy(folder / "model.zip", run, out or folder)
+    if out is not None:
+        from drivevlm_sumo.atomic import write_json
+
+        write_json(target / "run.json", run)
+    size = (target / "policy.safetensors").stat().st_size
+    console.print(f"wrote {target / 'policy.safetensors'} ({size / 1e6:.2f} MB) and policy.json")
 
 
 @app.command("plot-rewards")
@@ -474,6 +509,7 @@ def evaluate(
     max_steps: int = typer.Option(3000, help="step limit per route"),
     out: Path = typer.Option(Path("runs/eval"), help="output folder"),
     progress: bool = PROGRESS,
+    trust: bool = TRUST,
 ) -> None:
     """A policy on the test routes over several seeds, with the paper's test table.
 
@@ -487,7 +523,7 @@ def evaluate(
     if episodes < 1:
         raise ConfigError(f"--episodes must be >= 1, got {episodes}")
     _, eps = run_evaluation(
-        model, town, _density(density), _seeds(seeds), out, episodes, max_steps, progress
+        model, town, _density(density), _seeds(seeds), out, episodes, max_steps, progress, trust
     )
     _test_table(eps)
     console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")
@@ -593,10 +629,6 @@ def report(
     console.print(f"wrote {out or results / 'report'}")
 
 
-QUICKSTART_SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
-QUICKSTART_EVALUATION = {"town", "density", "seeds", "routes", "max_steps"}
-
-
 @app.command()
 def quickstart(
     out: Path = typer.Option(Path("quickstart_out"), help="output folder"),
@@ -615,64 +647,27 @@ def quickstart(
     ),
     progress: bool = PROGRESS,
 ) -> None:
-    """The main job (11-18 minutes on 2 cores): train, choose a checkpoint, evaluate, report.
+    """The main job (about 11 minutes on 2 cores): train, choose a checkpoint, evaluate,
+    report.
 
     A short SAC run with the DriveVLM-RL reward (ground truth) at the CPU profile on
     town02, its checkpoint chosen on random validation routes, then it, the committed
     reference policy and the autopilot on the test routes (all configured in
     scenarios/quickstart.yaml); writes the tables and the training curves.
     """
-    from drivevlm_sumo.errors import check_keys, read_yaml
-    from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
-    from drivevlm_sumo.report import report as make_report
-    from drivevlm_sumo.training.config import load_scenario
-    from drivevlm_sumo.training.restart import train_restarting
-    from drivevlm_sumo.training.select import select_as
+    from drivevlm_sumo.quickstart import load_quickstart, run_quickstart
 
-    cfg = load_scenario(
-        QUICKSTART_SCENARIO, total_steps=total_steps, max_episode_steps=max_episode_steps
+    plan = load_quickstart(
+        train={
+            "total_steps": total_steps,
+            "max_episode_steps": max_episode_steps,
+            "algo_kwargs": None if warmup_steps is None else {"learning_starts": warmup_steps},
+        },
+        select={"episodes": select_episodes, "max_steps": select_max_steps},
+        evaluate={"routes": routes, "max_steps": max_steps},
     )
-    if warmup_steps is not None:  # SAC's learning_starts, driven by the autopilot
-        from dataclasses import replace
-
-        cfg = replace(cfg, algo_kwargs={**cfg.algo_kwargs, "learning_starts": warmup_steps})
-    scenario = read_yaml(QUICKSTART_SCENARIO, "scenario")
-    ev = dict(scenario.get("evaluate") or {})
-    check_keys(ev, QUICKSTART_EVALUATION, "key", f"{QUICKSTART_SCENARIO} evaluate")
-    ev.update({k: v for k, v in {"routes": routes, "max_steps": max_steps}.items() if v})
-    sel = scenario.get("select")
-    if sel is not None:
-        overrides = {"episodes": select_episodes, "max_steps": select_max_steps}
-        sel = {**sel, **{k: v for k, v in overrides.items() if v}}
-    run = out / "train" / "drivevlm_sac"
-    console.rule(f"1/3 training SAC with the DriveVLM-RL reward for {cfg.total_steps} steps")
-    train_restarting(cfg, run, progress=progress)
-    if sel is not None:  # its best checkpoint on validation routes (training/select.py)
-        console.rule("choosing its checkpoint on random validation routes (not the test routes)")
-    trained, table = select_as(run, sel, str(QUICKSTART_SCENARIO), progress=progress)
-    if table is not None:
-        _print_selection(table)
-    console.rule("2/3 evaluating it, the reference policy and the autopilot (test routes)")
-    parts = []
-    models = [(str(trained), "trained")]
-    if (REFERENCE_RUN / "model.zip").is_file():  # the committed 2-hour policy
-        models.append((str(REFERENCE_RUN), "reference"))
-    models.append(("autopilot", "autopilot"))
-    for model, name in models:
-        _, eps = run_evaluation(
-            model,
-            ev.get("town", cfg.town),
-            ev.get("density", cfg.density),
-            tuple(ev.get("seeds", (0,))),
-            out / "eval" / name,
-            int(ev.get("routes", 10)),
-            int(ev.get("max_steps", 1500)),
-            progress,
-        )
-        parts.append(eps)
-    console.rule("3/3 report")
-    make_report(out)
-    _test_table(pd.concat(parts, ignore_index=True))
+    episodes = run_quickstart(plan, out, progress, say=console.rule, on_selection=_print_selection)
+    _test_table(episodes)
     console.print(
         f"tables: {out / 'report'} (report.md), curves: {out / 'report' / 'training_curves.png'}"
     )

@@ -329,8 +329,9 @@ def _dataclass_in(hint: Any) -> type | None:
 def typed(cls: type, values: Any, where: str) -> Any:
     """The one loader from mappings to the typed configs: ``values`` (a mapping, an
     instance of ``cls`` or None for the defaults) into ``cls``, nested dataclass fields
-    from nested mappings, lists into tuple fields; unknown keys are named with what is
-    allowed (``unknown ego option(s) [...]``), nested ones by their field's name."""
+    from nested mappings (but for a field declared ``X | dict``, whose class types it),
+    lists into tuple fields; unknown keys are named with what is allowed (``unknown ego
+    option(s) [...]``), nested ones by their field's name."""
     if isinstance(values, cls):
         return values
     if values is None:
@@ -343,9 +344,27 @@ def typed(cls: type, values: Any, where: str) -> Any:
     for name, value in values.items():
         hint = hints[name]
         inner = _dataclass_in(hint)
+        if dict in get_args(hint):  # ``X | dict``: the class types the mapping itself
+            inner = None
         if inner is not None and not (value is None and inner is not hint):
             value = typed(inner, value, name)  # a mapping, or refused with the field's name
         elif get_origin(hint) is tuple and isinstance(value, list):
             value = tuple(value)
         out[name] = value
     return cls(**out)
+
+
+def load_file(path: Any, cls: type, what: str, values: Any = None) -> Any:
+    """The one loader of the project's YAML files (scenario, sweep, quick start): the
+    file's mapping (or ``values`` already read from it) into the dataclass ``cls`` through
+    ``typed``, every error prefixed with the file's name, e.g. ``sweep file 'x.yaml':
+    unknown evaluate option(s) ['town']; allowed: ...``."""
+    from drivevlm_sumo.errors import read_yaml
+
+    data = read_yaml(path, what) if values is None else values
+    if not isinstance(data, Mapping):
+        raise ConfigError(f"{what} file {str(path)!r} must hold a mapping, got {data!r}")
+    try:
+        return typed(cls, data, what)
+    except ConfigError as exc:
+        raise ConfigError(f"{what} file {str(path)!r}: {exc}") from None

@@ -38,6 +38,14 @@ from drivevlm_sumo.nets.geometry import road_network
 from drivevlm_sumo.nets.points import check_points
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.nets.surfaces import surface_map
+from drivevlm_sumo.observations import (
+    DEFAULT_OBSERVATIONS,
+    check_observation_keys,
+    ego_state_vector,
+    observation_spaces,
+    standing_vector,
+    waypoints_vector,
+)
 from drivevlm_sumo.render.bev import BEVRenderer
 from drivevlm_sumo.render.camera import CameraRenderer
 from drivevlm_sumo.render.frame import compose_frame
@@ -46,7 +54,7 @@ from drivevlm_sumo.rewards.context import Scene
 from drivevlm_sumo.sim.collision import actor_collisions, static_collision
 from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_action
 from drivevlm_sumo.sim.longtail import LongTailEvents
-from drivevlm_sumo.sim.route import N_WAYPOINTS, RoutePlanner, RouteTracker, lane_index
+from drivevlm_sumo.sim.route import RoutePlanner, RouteTracker, lane_index
 from drivevlm_sumo.sim.session import SumoSession
 from drivevlm_sumo.sim.snapshot import (
     EGO_ID,
@@ -58,14 +66,7 @@ from drivevlm_sumo.sim.snapshot import (
 from drivevlm_sumo.sim.traffic import TrafficManager
 from drivevlm_sumo.sim.yielding import EgoYielding
 
-OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera", "standing")
-DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
 COLLISION_GRID_PPM = 5.0  # resolution of the static-collision surface raster
-WAYPOINT_LIMIT_M = 60.0
-# the "standing" observation: seconds the ego has been below the stuck speed, up to the
-# paper's stuck limit (§4.1.4, 90 s); the same bound in training and testing, whatever a
-# run's own stuck_time_s (docs/training.md#the-standing-observation)
-STANDING_LIMIT_S = 90.0
 RED_LIGHT_SLACK_M = 1.0  # a stop line passed this far beyond the step's travel still counts
 STAGES = ("ego_update", "sumo_step", "state_read", "collision_check", "bev", "camera")
 
@@ -124,11 +125,7 @@ class DriveVLMSumoEnv(gym.Env):
                 f"gym.make('DriveVLMSumo-v0', reward={reward!r}) or drivevlm_sumo.env.make_env, "
                 "which wrap the env with the reward"
             )
-        observations = tuple(observations)
-        bad = [o for o in observations if o not in OBSERVATION_KEYS]
-        if bad or not observations:
-            raise unknown_choice("observation", bad[0] if bad else observations, OBSERVATION_KEYS)
-        self.observation_keys = observations
+        self.observation_keys = check_observation_keys(observations)
         if render_mode not in (None, "rgb_array"):
             raise unknown_choice("render_mode", render_mode, [None, "rgb_array"])
         self.render_mode = render_mode
@@ -184,29 +181,10 @@ class DriveVLMSumoEnv(gym.Env):
         self.ego = EgoVehicle(self.cfg.ego)
         self.yielding = EgoYielding(self.cfg.sim)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-        self.observation_space = spaces.Dict(self._obs_spaces())
+        self.observation_space = observation_spaces(self.cfg, self.observation_keys)
         self.timings = dict.fromkeys(STAGES, 0.0)
         self.snapshot: Snapshot | None = None
         self._last_obs: dict[str, np.ndarray] | None = None
-
-    def _obs_spaces(self) -> dict[str, spaces.Space]:
-        size = self.cfg.bev.size
-        all_spaces: dict[str, spaces.Space] = {
-            "bev": spaces.Box(0, 255, shape=(size, size, 3), dtype=np.uint8),
-            "ego_state": spaces.Box(
-                np.array([-1.0, -1.0, 0.0], np.float32),
-                np.array([1.0, 1.0, self.cfg.ego.max_speed_kmh], np.float32),
-                dtype=np.float32,
-            ),
-            "waypoints": spaces.Box(
-                -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M, shape=(N_WAYPOINTS, 2), dtype=np.float32
-            ),
-            "camera": spaces.Box(
-                0, 255, shape=(self.cfg.camera.height, self.cfg.camera.width, 3), dtype=np.uint8
-            ),
-            "standing": spaces.Box(0.0, STANDING_LIMIT_S, shape=(1,), dtype=np.float32),
-        }
-        return {k: all_spaces[k] for k in self.observation_keys}
 
     # ------------------------------------------------------------------ episode control
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -499,19 +477,16 @@ class DriveVLMSumoEnv(gym.Env):
                 obs["bev"] = bev
             self._last_bev = bev
         if "ego_state" in self.observation_keys:
-            obs["ego_state"] = np.array(
-                [st.steer, st.throttle, min(st.speed * 3.6, self.cfg.ego.max_speed_kmh)], np.float32
-            )
+            obs["ego_state"] = ego_state_vector(st.steer, st.throttle, st.speed, self.cfg.ego)
         if self.camera_every_step:
             obs_camera, _ = self.camera_frame()
             if "camera" in self.observation_keys:
                 obs["camera"] = obs_camera
         self.waypoints = self.tracker.waypoints(self.s_now, (st.x, st.y), st.yaw)
         if "waypoints" in self.observation_keys:
-            obs["waypoints"] = np.clip(self.waypoints, -WAYPOINT_LIMIT_M, WAYPOINT_LIMIT_M)
+            obs["waypoints"] = waypoints_vector(self.waypoints)
         if "standing" in self.observation_keys:
-            standing = self.stuck_steps * self.cfg.sim.step_length_s
-            obs["standing"] = np.array([min(standing, STANDING_LIMIT_S)], np.float32)
+            obs["standing"] = standing_vector(self.stuck_steps * self.cfg.sim.step_length_s)
         self._last_obs = obs
         return obs
 

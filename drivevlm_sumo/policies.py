@@ -142,48 +142,82 @@ class Autopilot:
 
 
 class TrainedPolicy:
-    """A trained run's policy network alone (deployment form, §3.5.3): no reward
-    machinery, no semantic back end, just ``model.predict`` on the observation. A run
-    trained with ``action_repeat`` k decides on the episode's steps 0, k, 2k, ... and holds
-    its action in between, as in training."""
+    """A trained policy in its deployment form (§3.5.3, training/deploy.py): the policy
+    network alone, no reward machinery, no semantic back end. A run trained with
+    ``action_repeat`` k decides on the episode's steps 0, k, 2k, ... and holds its action
+    in between, as in training.
 
-    def __init__(self, run_dir: Path):
-        import json
+    :param folder: a folder with ``policy.safetensors`` and ``policy.json`` (a run, its
+        ``best/``, a converted policy); one with only an SB3 ``model.zip`` is refused
+        unless ``trust`` is set, since loading that pickle can run any code
+    """
 
-        from stable_baselines3 import PPO, SAC
+    def __init__(self, folder: Path, trust: bool = False):
+        from drivevlm_sumo.training.deploy import has_policy, load_policy
 
-        model_file = run_dir / "model.zip"
-        if not model_file.is_file():
+        if has_policy(folder):
+            self.network, description = load_policy(folder)
+            run = description.get("run") or {}
+            self.action_repeat = int(description["network"].get("action_repeat", 1))
+        elif (folder / "model.zip").is_file():
+            if not trust:
+                raise untrusted(folder)
+            self.network, run = _load_trusted(folder)
+            self.action_repeat = int(run.get("action_repeat", 1))
+        else:
             raise ConfigError(
-                f"{str(run_dir)!r} has no model.zip (a run folder written by `drivevlm-sumo train`)"
+                f"{str(folder)!r} holds no policy (policy.safetensors and policy.json, written "
+                "by `drivevlm-sumo train`, `select` or `convert`)"
             )
-        run: dict[str, Any] = {}
-        if (run_dir / "run.json").is_file():
-            run = json.loads((run_dir / "run.json").read_text())
-        algo = run.get("algo", "sac")
-        self.action_repeat = int(run.get("action_repeat", 1))
+        self.run = run
         self._held: np.ndarray | None = None
-        algos: dict[str, Any] = {"sac": SAC, "ppo": PPO}
-        try:
-            self.model = algos[algo].load(model_file, device="cpu")
-        except Exception as exc:  # a truncated or foreign file
-            raise ConfigError(
-                f"{str(model_file)!r} cannot be loaded as a {algo} model "
-                f"({type(exc).__name__}: {exc}); retrain or restore it"
-            ) from None
 
     def __call__(self, env) -> np.ndarray:
         base = env.unwrapped
         if self._held is not None and base.step_count % self.action_repeat != 0:
             return self._held
-        action, _ = self.model.predict(base._last_obs, deterministic=True)
+        action, _ = self.network.predict(base._last_obs, deterministic=True)
         self._held = np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0)
         return self._held
 
 
-def make_policy(name: str, env, seed: int = 0) -> Policy:
+def untrusted(folder: Path) -> ConfigError:
+    return ConfigError(
+        f"{str(folder)!r} holds only an SB3 model.zip, whose loading can run any code: "
+        f"`drivevlm-sumo convert {folder}` turns it into the safe form, or pass --trust "
+        "if you trust where it came from"
+    )
+
+
+def _load_trusted(folder: Path) -> tuple[Any, dict[str, Any]]:
+    """An SB3 ``model.zip``'s policy, unpickled whole (the caller trusts the folder)."""
+    import json
+
+    from stable_baselines3 import PPO, SAC
+
+    run: dict[str, Any] = {}
+    if (folder / "run.json").is_file():
+        try:
+            run = json.loads((folder / "run.json").read_text())
+        except json.JSONDecodeError as exc:
+            raise ConfigError(f"{str(folder / 'run.json')!r} is not valid JSON ({exc})") from None
+    algo = run.get("algo", "sac")
+    algos: dict[str, Any] = {"sac": SAC, "ppo": PPO}
+    if algo not in algos:
+        raise unknown_choice("algorithm in run.json", algo, tuple(algos))
+    try:
+        model = algos[algo].load(folder / "model.zip", device="cpu")
+    except Exception as exc:  # a truncated or foreign file
+        raise ConfigError(
+            f"{str(folder / 'model.zip')!r} cannot be loaded as a {algo} model "
+            f"({type(exc).__name__}: {exc}); retrain or restore it"
+        ) from None
+    return model.policy, run
+
+
+def make_policy(name: str, env, seed: int = 0, trust: bool = False) -> Policy:
     """A callable ``policy(env) -> action``: a reference policy by name, or the path of a
-    trained run's folder."""
+    policy folder (``TrainedPolicy``; ``trust``: read a bare SB3 ``model.zip`` too)."""
     if name == "autopilot":
         return Autopilot()
     if name == "stationary":
@@ -192,5 +226,5 @@ def make_policy(name: str, env, seed: int = 0) -> Policy:
         rng = np.random.default_rng(seed)
         return lambda _env: rng.uniform(-1.0, 1.0, size=2).astype(np.float32)
     if Path(name).is_dir():
-        return TrainedPolicy(Path(name))
+        return TrainedPolicy(Path(name), trust=trust)
     raise unknown_choice("policy", name, [*POLICIES, "a trained run's folder"])

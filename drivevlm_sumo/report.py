@@ -138,7 +138,7 @@ def training_table(root: Path, nrac: bool = False) -> pd.DataFrame:
     per_run = pd.DataFrame(rows)
     out = []
     for model, group in per_run.groupby("model", sort=True):
-        row: dict[str, object] = {"model": model, "runs": len(group)}
+        row: dict[str, object] = {"model": model, "runs": len(group), "seeds": len(group)}
         for c in NRAC_TRAIN_COLUMNS if nrac else TRAIN_COLUMNS:
             values = group[c].astype(float)
             row[c] = float(values.mean())

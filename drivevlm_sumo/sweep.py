@@ -33,7 +33,7 @@ import multiprocessing
 import time
 import traceback
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 from itertools import product
 from pathlib import Path
 from typing import Any
@@ -41,16 +41,15 @@ from typing import Any
 import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
-from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml, unknown_choice
+from drivevlm_sumo.checked import Checked
+from drivevlm_sumo.config import load_file
+from drivevlm_sumo.errors import ConfigError, check_keys, unknown_choice
 from drivevlm_sumo.evaluation.evaluate import EvalCell, cell_job, evaluate_cell
 from drivevlm_sumo.evaluation.runner import failures, job_inputs, write_parquet
 from drivevlm_sumo.progress import progress_bar
 from drivevlm_sumo.resources import scenario_path
 
 BACKENDS = ("local", "ray")
-SWEEP_KEYS = {"name", "protocol", "description", "train", "evaluate"}
-TRAIN_KEYS = {"scenarios", "seeds", "overrides"}
-EVAL_KEYS = {"models", "towns", "densities", "seeds", "episodes", "max_steps"}
 
 
 @dataclass(frozen=True)
@@ -69,86 +68,97 @@ class Sweep:
     cells: tuple[Cell, ...]
 
 
-def _as_list(value: Any, where: str) -> list:
-    if value is None:
-        raise ConfigError(f"sweep: {where} is missing")
-    items = value if isinstance(value, list) else [value]
-    if not items:
-        raise ConfigError(f"sweep: {where} is empty")
-    return items
+@dataclass(frozen=True)
+class SweepTrain(Checked):
+    """A sweep file's ``train:`` section: each scenario at each seed."""
+
+    scenarios: tuple[str, ...] = ()
+    seeds: tuple[int, ...] = (0,)
+    overrides: dict = field(default_factory=dict)  # any TrainConfig field
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not self.scenarios or not self.seeds:
+            raise ConfigError("train: scenarios and seeds must each name at least one")
+        from drivevlm_sumo.training.config import TrainConfig
+
+        check_keys(self.overrides, [f.name for f in fields(TrainConfig)], "train.overrides key")
+
+
+@dataclass(frozen=True)
+class SweepEvaluate(Checked):
+    """A sweep file's ``evaluate:`` section: every model on every town, density and seed."""
+
+    models: tuple[str, ...] = ()  # run folders, reference policies, "trained"
+    towns: tuple[str, ...] = ("town02",)
+    densities: tuple[Any, ...] = ("regular",)
+    seeds: tuple[int, ...] = (0, 1, 2)
+    episodes: int = 10
+    max_steps: int | None = 3000
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        from drivevlm_sumo.config import resolve_density
+        from drivevlm_sumo.nets.registry import TOWNS
+
+        for name in ("models", "towns", "densities", "seeds"):
+            if not getattr(self, name):
+                raise ConfigError(f"evaluate: {name} must name at least one")
+        for t in self.towns:
+            if t not in TOWNS:
+                raise unknown_choice("town", t, TOWNS)
+        for d in self.densities:
+            resolve_density(d)
+
+
+@dataclass(frozen=True)
+class SweepFile(Checked):
+    """A sweep file (module docstring)."""
+
+    name: str | None = None
+    protocol: str | None = None
+    description: str | None = None
+    train: SweepTrain | None = None
+    evaluate: SweepEvaluate | None = None
 
 
 def load_sweep(path: str | Path) -> Sweep:
     """Read and expand a sweep file, naming what is wrong in it."""
-    from drivevlm_sumo.nets.registry import TOWNS
-
     path = scenario_path(path)  # a file, or a packaged one (scenarios/sweeps/density.yaml)
-    data = read_yaml(path, "sweep")
-    if not isinstance(data, dict):
-        raise ConfigError(f"sweep file {str(path)!r} must hold a mapping")
-    check_keys(data, SWEEP_KEYS, "key", f"sweep {path}")
-    if "train" not in data and "evaluate" not in data:
+    data = load_file(path, SweepFile, "sweep")
+    if data.train is None and data.evaluate is None:
         raise ConfigError(f"sweep file {str(path)!r} has neither 'train' nor 'evaluate'")
-    name = str(data.get("name", path.stem))
-    protocol = str(data.get("protocol", name))
+    name = data.name or path.stem
+    protocol = data.protocol or name
     cells: list[Cell] = []
-    if "train" in data:
-        tr = data["train"] or {}
-        check_keys(tr, TRAIN_KEYS, "key", "sweep train")
-        overrides = dict(tr.get("overrides") or {})
-        from drivevlm_sumo.training.config import TrainConfig, load_scenario
+    if data.train is not None:
+        from drivevlm_sumo.training.config import load_scenario
 
-        check_keys(overrides, [f.name for f in fields(TrainConfig)], "key", "sweep train.overrides")
-        for scenario, seed in product(
-            _as_list(tr.get("scenarios"), "train.scenarios"),
-            _as_list(tr.get("seeds", [0]), "train.seeds"),
-        ):
+        for scenario, seed in product(data.train.scenarios, data.train.seeds):
             beside = path.parent / str(scenario)  # relative to the sweep file, else the cwd
             scenario = str(beside) if beside.is_file() else str(scenario)
-            load_scenario(scenario)  # a bad scenario fails now, not in a worker
+            load_scenario(scenario, **data.train.overrides)  # a bad one fails now
             run = f"{Path(scenario).stem}_s{seed}"
             cells.append(
                 Cell(
                     f"train__{run}",
                     "train",
-                    {"scenario": str(scenario), "seed": int(seed), "run": run, **overrides},
+                    {"scenario": scenario, "seed": int(seed), "run": run, **data.train.overrides},
                 )
             )
-    if "evaluate" in data:
-        ev = data["evaluate"] or {}
-        check_keys(ev, EVAL_KEYS, "key", "sweep evaluate")
-        towns = _as_list(ev.get("towns", ["town02"]), "evaluate.towns")
-        for t in towns:
-            if t not in TOWNS:
-                raise unknown_choice("town", t, TOWNS)
-        densities = _as_list(ev.get("densities", ["regular"]), "evaluate.densities")
-        for d in densities:
-            from drivevlm_sumo.config import DENSITIES
-
-            if isinstance(d, str) and d not in DENSITIES:
-                raise unknown_choice("density", d, tuple(DENSITIES))
+    if data.evaluate is not None:
+        ev = data.evaluate
         models: list[str] = []
-        for m in _as_list(ev.get("models"), "evaluate.models"):
+        for m in ev.models:
             if m == "trained":  # every run this sweep trains
                 models += [f"train/{c.spec['run']}" for c in cells if c.kind == "train"]
             else:
                 models.append(str(m))
         if not models:
             raise ConfigError(f"sweep {str(path)!r}: 'trained' names no run (no train section)")
-        for model, town, density, seed in product(
-            models,
-            towns,
-            densities,
-            _as_list(ev.get("seeds", [0, 1, 2]), "evaluate.seeds"),
-        ):
+        for model, town, density, seed in product(models, ev.towns, ev.densities, ev.seeds):
             cell = EvalCell(
-                str(model),
-                town,
-                density,
-                int(seed),
-                int(ev.get("episodes", 10)),
-                ev.get("max_steps", 3000),
-                protocol,
+                str(model), town, density, int(seed), ev.episodes, ev.max_steps, protocol
             )
             cells.append(Cell(f"eval__{cell.key()}", "evaluate", cell.to_dict()))
     ids = [c.id for c in cells]
@@ -195,8 +205,7 @@ def _train_cell(cell: Cell, out: Path) -> None:
 
     spec = dict(cell.spec)
     scenario, run = spec.pop("scenario"), spec.pop("run")
-    cfg = load_scenario(scenario)
-    cfg = replace(cfg, **spec)
+    cfg = load_scenario(scenario, **spec)  # seed and overrides before the profile's defaults
     train(cfg, out / "train" / run, progress=False)  # resumes a run that was cut off
 
 

@@ -7,7 +7,8 @@ import json
 import pandas as pd
 from typer.testing import CliRunner
 
-from drivevlm_sumo.cli import QUICKSTART_SCENARIO, app
+from drivevlm_sumo.cli import app
+from drivevlm_sumo.quickstart import QUICKSTART_SCENARIO
 from drivevlm_sumo.training.config import load_scenario
 
 STEP_COLUMNS = {

@@ -58,7 +58,7 @@ def test_bad_sweep_files_are_named(tmp_path):
     with pytest.raises(ConfigError, match="unknown town 'town9'"):
         load_sweep(bad)
     bad.write_text("evaluate: {models: [autopilot], speed: 3}\n")
-    with pytest.raises(ConfigError, match="unknown key.*'speed'"):
+    with pytest.raises(ConfigError, match=r"bad.yaml': unknown evaluate option.*'speed'.*allowed"):
         load_sweep(bad)
     with pytest.raises(ConfigError, match="does not exist"):
         load_sweep(tmp_path / "missing.yaml")

@@ -33,7 +33,7 @@ print(json.dumps({
     "module": drivevlm_sumo.__file__,
     "speed_kmh": float(obs["ego_state"][2]),
     "steps": load_scenario("scenarios/quickstart.yaml").total_steps,
-    "reference": (REFERENCE_RUN / "model.zip").is_file(),
+    "reference": (REFERENCE_RUN / "policy.safetensors").is_file(),
 }))
 """
 
@@ -48,14 +48,26 @@ def test_sdist_and_wheel_install_and_run_outside_the_source_tree(tmp_path, monke
     monkeypatch.chdir(tmp_path / "unpacked" / sdist.removesuffix(".tar.gz"))
     wheel = tmp_path / "dist" / build_meta.build_wheel(str(tmp_path / "dist"))
     names = zipfile.ZipFile(wheel).namelist()
+    # sumo_nets/ and scenarios/ at the repository root ship inside the package
     for data in (
-        "drivevlm_sumo/towns/town02/town02.net.xml",
-        "drivevlm_sumo/towns/town05/routes.json",
+        "drivevlm_sumo/sumo_nets/town02/town02.net.xml",
+        "drivevlm_sumo/sumo_nets/town05/routes.json",
+        "drivevlm_sumo/sumo_nets/town03/town.yaml",
         "drivevlm_sumo/sim/vtypes.add.xml",
-        "drivevlm_sumo/scenarios/train_cpu/drivevlm_sac.yaml",
-        "drivevlm_sumo/reference/drivevlm_sac_cpu/model.zip",
+        "drivevlm_sumo/scenarios/quickstart.yaml",
+        "drivevlm_sumo/scenarios/train/drivevlm_sac.yaml",
+        "drivevlm_sumo/scenarios/sweeps/density.yaml",
+        "drivevlm_sumo/reference/drivevlm_sac_cpu/policy.safetensors",
+        "drivevlm_sumo/reference/drivevlm_sac_cpu/policy.json",
     ):
         assert data in names, f"{data} missing from the wheel"
+    for folder in ("sumo_nets", "scenarios"):
+        for data in (ROOT / folder).rglob("*.*"):
+            path = f"drivevlm_sumo/{data.relative_to(ROOT).as_posix()}"
+            assert path in names, f"{path} missing from the wheel"
+    # every module of the package is in it (pyproject lists the packages by hand)
+    for module in (ROOT / "drivevlm_sumo").rglob("*.py"):
+        assert module.relative_to(ROOT).as_posix() in names, f"{module} missing from the wheel"
 
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
@@ -84,7 +96,7 @@ def test_sdist_and_wheel_install_and_run_outside_the_source_tree(tmp_path, monke
     assert out["module"].startswith(str(venv)), out["module"]
     assert out["speed_kmh"] > 1.0  # the ego moved under throttle
     # the packaged quick-start scenario is the source tree's
-    packaged = yaml.safe_load((ROOT / "drivevlm_sumo/scenarios/quickstart.yaml").read_text())
+    packaged = yaml.safe_load((ROOT / "scenarios/quickstart.yaml").read_text())
     assert out["steps"] == packaged["train"]["total_steps"] and out["reference"]
     cli = subprocess.run(
         [venv / "bin" / "drivevlm-sumo", "--help"], cwd=away, capture_output=True, text=True

@@ -9,7 +9,8 @@ seed and protocol columns.
 
 from __future__ import annotations
 
-import json
+import hashlib
+import re
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -38,12 +39,24 @@ class EvalCell:
     protocol: str = "test"
 
     def key(self) -> str:
-        """A file-name-safe id for the cell."""
+        """A file-name-safe id for the cell: slugs of its inputs, never a raw path."""
         density = density_label(self.density)
-        return f"{model_label(self.model)}__{self.town}__{density}__s{self.seed}"
+        return "__".join(
+            (slug(model_label(self.model)), slug(self.town), slug(density), f"s{self.seed}")
+        )
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
+
+
+def slug(text: str) -> str:
+    """``text`` as one safe file-name part: letters, digits, ``-``, ``_`` and inner dots;
+    a path or anything changed in the making gets a short hash of the whole text, so two
+    inputs never share a slug."""
+    part = re.sub(r"[^A-Za-z0-9_.-]+", "-", str(text)).strip(".-") or "x"
+    if part != str(text):
+        part = f"{part[:60]}-{hashlib.sha1(str(text).encode()).hexdigest()[:8]}"
+    return part
 
 
 def model_label(model: str) -> str:
@@ -75,10 +88,17 @@ def model_info(model: str) -> dict[str, Any]:
             "algo": None,
             "env_kwargs": {},
         }
+    from drivevlm_sumo.training.deploy import has_policy, read_description, read_run
+
     run = Path(model)
-    if not (run / "model.zip").is_file():
-        raise unknown_choice("model", model, [*POLICIES, "a trained run's folder (model.zip)"])
-    cfg = json.loads((run / "run.json").read_text()) if (run / "run.json").is_file() else {}
+    if has_policy(run):
+        cfg = read_description(run).get("run") or {}
+    elif (run / "model.zip").is_file():
+        cfg = read_run(run) if (run / "run.json").is_file() else {}
+    else:
+        raise unknown_choice("model", model, [*POLICIES, "a policy folder (policy.json)"])
+    if not isinstance(cfg, dict):
+        raise ConfigError(f"{model!r}: its run description must be a JSON object")
     return {
         "run": run.name,
         "model": run_model_name(cfg),
@@ -91,7 +111,7 @@ def model_info(model: str) -> dict[str, Any]:
     }
 
 
-def cell_job(cell: EvalCell) -> DriveJob:
+def cell_job(cell: EvalCell, trust: bool = False) -> DriveJob:
     """What one cell drives: the test routes in turn, env reset seeds ``seed * 1000 +
     route``, a trained run in the env settings it was trained with."""
     info = model_info(cell.model)
@@ -114,15 +134,16 @@ def cell_job(cell: EvalCell) -> DriveJob:
         max_steps=cell.max_steps,
         env_kwargs=info["env_kwargs"],
         labels=labels,
+        trust=trust,
     )
 
 
 def evaluate_cell(
-    cell: EvalCell, progress: bool = True, out: Path | None = None
+    cell: EvalCell, progress: bool = True, out: Path | None = None, trust: bool = False
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The steps and episodes of one cell. ``out``: the cell's folder, written episode by
     episode and resumed (runner.run_job)."""
-    job = cell_job(cell)
+    job = cell_job(cell, trust)
     steps, episodes = run_job(job, progress=progress, out=out)
     for key in ("run", "seed", "town", "density", "protocol"):
         steps[key] = episodes[key].iloc[0] if len(episodes) else job.labels.get(key)
@@ -138,8 +159,10 @@ def evaluate(
     episodes: int = TEST_ROUTES,
     max_steps: int | None = 3000,
     progress: bool = True,
+    trust: bool = False,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Every seed's cell in turn; returns (steps, episodes).
+    """Every seed's cell in turn; returns (steps, episodes). ``trust``: a policy folder
+    with only an SB3 ``model.zip`` is read too (unpickled: it can run code).
 
     With ``out``, each seed's episodes are kept under ``out/cells/<cell>/`` as each one
     finishes (atomically), so a re-run after an interruption drives only the episodes not
@@ -152,7 +175,7 @@ def evaluate(
     parts = []
     for s in seeds:
         cell = EvalCell(model, town, density, s, episodes, max_steps)
-        parts.append(_cached_cell(cell, out, progress))
+        parts.append(_cached_cell(cell, out, progress, trust))
     steps = pd.concat([p[0] for p in parts], ignore_index=True)
     eps = pd.concat([p[1] for p in parts], ignore_index=True)
     if out is not None:
@@ -162,12 +185,12 @@ def evaluate(
 
 
 def _cached_cell(
-    cell: EvalCell, out: Path | None, progress: bool
+    cell: EvalCell, out: Path | None, progress: bool, trust: bool = False
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """A cell run in its own folder: episodes kept from an earlier run with the same
     inputs (settings, town files, model file, package version) are reused, failed ones
     redone."""
-    return evaluate_cell(cell, progress, None if out is None else out / "cells" / cell.key())
+    return evaluate_cell(cell, progress, None if out is None else out / "cells" / cell.key(), trust)
 
 
 def summary_markdown(episodes: pd.DataFrame, by: tuple[str, ...] = ("model",)) -> str:

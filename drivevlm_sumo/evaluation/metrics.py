@@ -348,12 +348,16 @@ def summarize(
 
 
 def format_table(summary: pd.DataFrame, by: tuple[str, ...], columns: tuple[str, ...]) -> str:
-    """A Markdown table in the paper's layout: ``mean ± std`` per column."""
+    """A Markdown table in the paper's layout: ``mean ± std`` per column (the mean alone
+    for a row over one seed, which has no spread)."""
     head = [*by, *columns]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for _, row in summary.iterrows():
         cells = [str(row[b]) for b in by]
-        cells += [_pm(row[c], row.get(f"{c}_std", math.nan)) for c in columns]
+        single = row.get("seeds", 2) == 1
+        cells += [
+            _pm(row[c], math.nan if single else row.get(f"{c}_std", math.nan)) for c in columns
+        ]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

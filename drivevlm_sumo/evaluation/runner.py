@@ -43,6 +43,8 @@ class DriveJob:
     reward: str = "none"
     env_kwargs: dict = field(default_factory=dict)
     labels: dict = field(default_factory=dict)  # episode columns to set (run, algo, seed, ...)
+    # read a policy folder that holds only an SB3 model.zip (unpickled: it can run code)
+    trust: bool = False
 
 
 def job_inputs(job: DriveJob) -> dict[str, Any]:
@@ -55,15 +57,18 @@ def job_inputs(job: DriveJob) -> dict[str, Any]:
     digest = hashlib.sha1()
     for path in (files.net, files.spawn_points, files.routes):
         digest.update(path.read_bytes() if path.is_file() else b"-")
-    model = Path(job.policy) / "model.zip"
     model_stamp = None
-    if model.is_file():
-        st = model.stat()
-        model_stamp = [st.st_size, st.st_mtime_ns]
+    for name in ("policy.safetensors", "model.zip"):  # the file the policy is read from
+        model = Path(job.policy) / name
+        if model.is_file():
+            st = model.stat()
+            model_stamp = [name, st.st_size, st.st_mtime_ns]
+            break
+    settings = {k: v for k, v in asdict(job).items() if k != "trust"}
     return {
-        "job": json.loads(json.dumps(asdict(job), sort_keys=True, default=str)),
+        "job": json.loads(json.dumps(settings, sort_keys=True, default=str)),
         "town_files": digest.hexdigest(),
-        "model_zip": model_stamp,
+        "model": model_stamp,
         "version": __version__,
     }
 
@@ -159,7 +164,7 @@ def run_job(
                     **job.env_kwargs,
                 )
                 if not isinstance(policy, TrainedPolicy):  # a trained net loads once
-                    policy = make_policy(job.policy, env, seed=job.seed + ep)
+                    policy = make_policy(job.policy, env, seed=job.seed + ep, trust=job.trust)
                 obs, info = env.reset(seed=job.seed + ep)
                 while True:
                     obs, reward, terminated, truncated, info = env.step(policy(env))

@@ -2,30 +2,29 @@
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, field, fields, replace
+import json
+from dataclasses import asdict, dataclass, fields, is_dataclass
 from pathlib import Path
 from typing import Any
 
 from drivevlm_sumo.checked import Checked
-from drivevlm_sumo.config import typed
-from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml, unknown_choice
+from drivevlm_sumo.config import (
+    BEVConfig,
+    CameraConfig,
+    EgoConfig,
+    LongTailConfig,
+    SimConfig,
+    TerminationConfig,
+    typed,
+)
+from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 from drivevlm_sumo.resources import scenario_path
+from drivevlm_sumo.rewards.base import RewardConfig
 
 ALGOS = ("sac", "ppo")
 ANNOTATION_MODES = ("async", "sync")
 DEVICES = ("auto", "cpu", "cuda")
 PROFILES = ("paper", "cpu")
-FEATURE_KEYS = (
-    "bev_dim",
-    "vector_dim",
-    "conv_channels",
-    "conv_kernels",
-    "conv_strides",
-    "speed_scale_kmh",
-    "waypoint_scale_m",
-    "standing_scale_s",
-)
 
 # §4.4 and the public VLM-RL reference code
 SAC_DEFAULTS: dict[str, Any] = {
@@ -60,8 +59,15 @@ PPO_DEFAULTS: dict[str, Any] = {
 }
 POLICY_KEYS = ("net_arch", "log_std_init")  # policy_kwargs, not algorithm arguments
 
-# The CPU profile (scenarios/train_cpu/): the same architecture family at a size that
-# trains on 2 cores. docs/learning.md gives the reasons for each value.
+# What a profile sets where a config leaves it unset (None): "paper" is §4.4's run, "cpu"
+# the CPU training profile (docs/training.md#training-profiles)
+PROFILE_RUN: dict[str, dict[str, Any]] = {
+    "paper": {"total_steps": 1_000_000, "checkpoint_every": 10_000, "device": "auto"},
+    "cpu": {"total_steps": 500_000, "checkpoint_every": 20_000, "device": "cpu"},
+}
+
+# The CPU profile: the same architecture family at a size that trains on 2 cores
+# (docs/training.md#training-profiles gives the reasons for each value).
 CPU_PROFILE: dict[str, dict[str, Any]] = {
     # 64 px at 1.6 px/m: 40 m x 40 m, 30 m of it ahead of the ego
     "env_kwargs": {"bev": {"size": 64, "pixels_per_m": 1.6, "forward_view": 0.75}},
@@ -85,7 +91,8 @@ CPU_PROFILE: dict[str, dict[str, Any]] = {
         "use_sde": False,
         # auto-tuned from 0.1, not 1: at one update per 8 env steps an entropy bonus
         # starting at 1 outweighs a reward of at most 1 per step for tens of thousands of
-        # steps, and the agent creeps (docs/learning.md)
+        # steps, and the agent creeps
+        # (docs/reports/2026-12-cpu-training-profile.md#the-entropy-bonus-outweighed-the-reward)
         "ent_coef": "auto_0.1",
         "net_arch": [256, 256],
     },
@@ -109,93 +116,179 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _check_like(name: str, value: Any, default: Any) -> None:
-    """An algorithm option against the type of its default (a string default, such as
-    SAC's ``ent_coef="auto"``, also takes numbers)."""
-    number = isinstance(value, int | float) and not isinstance(value, bool)
-    if isinstance(default, bool):
-        ok = isinstance(value, bool)
-    elif isinstance(default, int):
-        ok = number and float(value).is_integer() and value >= 0
-    elif isinstance(default, float):
-        ok = number and math.isfinite(value)
-    elif isinstance(default, list):
-        ok = isinstance(value, list)
-    else:
-        ok = isinstance(value, str) or (number and math.isfinite(value))
-    if not ok:
-        kinds = {bool: "true or false", int: "an integer >= 0", float: "a finite number"}
-        kind = kinds.get(
-            type(default), "a list" if isinstance(default, list) else "a string or a number"
+def _non_negative(obj: Any, *names: str) -> None:
+    for name in names:
+        if getattr(obj, name) < 0:
+            raise ConfigError(f"{type(obj).__name__}.{name}={getattr(obj, name)!r} must be >= 0")
+
+
+def _check_schedule(obj: Any) -> None:
+    if obj.lr_schedule not in ("linear", "constant"):
+        raise unknown_choice("lr_schedule", obj.lr_schedule, ("linear", "constant"))
+    if not obj.net_arch or any(n < 1 for n in obj.net_arch):
+        raise ConfigError(
+            f"{type(obj).__name__}.net_arch={obj.net_arch!r} must be layer sizes >= 1"
         )
-        raise ConfigError(f"{name}={value!r} must be {kind}, like its default {default!r}")
 
 
-def _check_features(features: dict[str, Any]) -> None:
-    for key in ("bev_dim", "vector_dim"):
-        v = features.get(key)
-        if v is not None and (not isinstance(v, int) or isinstance(v, bool) or v < 0):
-            raise ConfigError(f"features option {key}={v!r} must be an integer >= 0")
-    for key in ("conv_channels", "conv_kernels", "conv_strides"):
-        v = features.get(key)
-        if v is not None and (
-            not isinstance(v, list | tuple)
-            or not v
-            or not all(isinstance(x, int) and not isinstance(x, bool) and x > 0 for x in v)
-        ):
-            raise ConfigError(f"features option {key}={v!r} must be a list of positive integers")
-    for key in ("speed_scale_kmh", "waypoint_scale_m", "standing_scale_s"):
-        v = features.get(key)
-        if v is not None and (
-            not isinstance(v, int | float) or isinstance(v, bool) or not math.isfinite(v) or v <= 0
-        ):
-            raise ConfigError(f"features option {key}={v!r} must be a positive number or None")
+@dataclass(frozen=True)
+class SACSettings(Checked):
+    """SB3 SAC's settings (SAC_DEFAULTS: §4.4 and the VLM-RL reference code)."""
+
+    learning_rate: float = SAC_DEFAULTS["learning_rate"]
+    buffer_size: int = SAC_DEFAULTS["buffer_size"]
+    learning_starts: int = SAC_DEFAULTS["learning_starts"]
+    batch_size: int = SAC_DEFAULTS["batch_size"]
+    tau: float = SAC_DEFAULTS["tau"]
+    gamma: float = SAC_DEFAULTS["gamma"]
+    train_freq: int = SAC_DEFAULTS["train_freq"]
+    gradient_steps: int = SAC_DEFAULTS["gradient_steps"]
+    use_sde: bool = SAC_DEFAULTS["use_sde"]
+    log_std_init: float = SAC_DEFAULTS["log_std_init"]
+    ent_coef: str | float = SAC_DEFAULTS["ent_coef"]
+    target_entropy: str | float = SAC_DEFAULTS["target_entropy"]
+    lr_schedule: str = SAC_DEFAULTS["lr_schedule"]
+    net_arch: tuple[int, ...] = tuple(SAC_DEFAULTS["net_arch"])
+    n_steps: int = SAC_DEFAULTS["n_steps"]
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        _non_negative(self, "buffer_size", "learning_starts", "batch_size", "train_freq")
+        _non_negative(self, "gradient_steps")
+        if self.n_steps < 1:
+            raise ConfigError(f"sac option n_steps={self.n_steps!r} must be an integer >= 1")
+        _check_schedule(self)
 
 
-# what TrainConfig itself sets on the env, refused in env_kwargs
-ENV_SET_BY_TRAINING = ("town", "density", "reward", "reward_config", "deferred_reward")
+@dataclass(frozen=True)
+class PPOSettings(Checked):
+    """SB3 PPO's settings (PPO_DEFAULTS)."""
+
+    learning_rate: float = PPO_DEFAULTS["learning_rate"]
+    n_steps: int = PPO_DEFAULTS["n_steps"]
+    batch_size: int = PPO_DEFAULTS["batch_size"]
+    n_epochs: int = PPO_DEFAULTS["n_epochs"]
+    gamma: float = PPO_DEFAULTS["gamma"]
+    gae_lambda: float = PPO_DEFAULTS["gae_lambda"]
+    clip_range: float = PPO_DEFAULTS["clip_range"]
+    ent_coef: float = PPO_DEFAULTS["ent_coef"]
+    lr_schedule: str = PPO_DEFAULTS["lr_schedule"]
+    net_arch: tuple[int, ...] = tuple(PPO_DEFAULTS["net_arch"])
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        _non_negative(self, "n_steps", "batch_size", "n_epochs")
+        _check_schedule(self)
 
 
-def check_env_kwargs(env_kwargs: dict[str, Any]) -> None:
-    """A run's ``env_kwargs`` checked when the configuration is built: keys of the env,
-    each config section loaded (config.typed), so a typo fails here and not in an env
-    subprocess."""
-    import inspect
+ALGO_SETTINGS: dict[str, type] = {"sac": SACSettings, "ppo": PPOSettings}
 
-    from drivevlm_sumo.config import EnvConfig
-    from drivevlm_sumo.env import DriveVLMSumoEnv
 
-    if not isinstance(env_kwargs, dict):
-        raise ConfigError(f"TrainConfig.env_kwargs must be a mapping, got {env_kwargs!r}")
-    allowed = set(inspect.signature(DriveVLMSumoEnv.__init__).parameters) - {"self"}
-    allowed -= set(ENV_SET_BY_TRAINING)
-    check_keys(env_kwargs, allowed, "env_kwargs key")
-    sections = {f.name: f for f in fields(EnvConfig)}
-    for key, value in env_kwargs.items():
-        if key in sections and value is not None:
-            section = sections[key].default_factory  # each section's class
-            assert isinstance(section, type)
-            typed(section, value, key)
+@dataclass(frozen=True)
+class FeaturesConfig(Checked):
+    """The policy's features extractor (training/policy.py DriveFeatures, §4.4)."""
+
+    bev_dim: int = 256
+    vector_dim: int = 64
+    conv_channels: tuple[int, ...] = (8, 16, 32, 64, 128, 256)
+    conv_kernels: tuple[int, ...] = (5, 5, 5, 3, 3, 3)
+    conv_strides: tuple[int, ...] = (2, 2, 2, 2, 2, 1)
+    speed_scale_kmh: float | None = None
+    waypoint_scale_m: float | None = None
+    standing_scale_s: float | None = None
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        for key in ("bev_dim", "vector_dim"):
+            if getattr(self, key) < 0:
+                raise ConfigError(
+                    f"features option {key}={getattr(self, key)!r} must be an integer >= 0"
+                )
+        for key in ("conv_channels", "conv_kernels", "conv_strides"):
+            v = getattr(self, key)
+            if not v or any(x < 1 for x in v):
+                raise ConfigError(
+                    f"features option {key}={v!r} must be a list of positive integers"
+                )
+        for key in ("speed_scale_kmh", "waypoint_scale_m", "standing_scale_s"):
+            v = getattr(self, key)
+            if v is not None and not v > 0:
+                raise ConfigError(f"features option {key}={v!r} must be a positive number or None")
+
+    def kwargs(self) -> dict[str, Any]:
+        """DriveFeatures' keyword arguments."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+@dataclass(frozen=True)
+class TrainEnv(Checked):
+    """The env settings of a run (``env_kwargs``): the env's config sections
+    (config.EnvConfig's) and observation options; None leaves the env's default."""
+
+    observations: tuple[str, ...] | None = None
+    max_steps: int | None = None
+    camera_every_step: bool = False
+    ego: EgoConfig | None = None
+    bev: BEVConfig | None = None
+    camera: CameraConfig | None = None
+    termination: TerminationConfig | None = None
+    sim: SimConfig | None = None
+    longtail: LongTailConfig | None = None
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.observations is not None:
+            from drivevlm_sumo.observations import check_observation_keys
+
+            check_observation_keys(self.observations)
+        if self.max_steps is not None and self.max_steps < 1:
+            raise ConfigError(f"env_kwargs max_steps={self.max_steps!r} must be >= 1 or None")
+
+    def kwargs(self) -> dict[str, Any]:
+        """The env's keyword arguments: the settings given, sections as their dataclasses."""
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        return {k: v for k, v in out.items() if v is not None and v is not False}
+
+    def as_dict(self) -> dict[str, Any]:
+        """``kwargs`` as plain JSON-able mappings (run.json)."""
+        return {k: asdict(v) if is_dataclass(v) else v for k, v in self.kwargs().items()}
+
+
+def _section(value: Any, cls: type, defaults: dict[str, Any] | None, where: str) -> Any:
+    """A section given as a mapping (or None), the profile's ``defaults`` under it, typed
+    into ``cls``; a value already of ``cls`` is kept (it was merged when it was made)."""
+    if isinstance(value, cls):
+        return value
+    if value is None:
+        value = {}
+    if not isinstance(value, dict):
+        raise ConfigError(f"TrainConfig.{where} must be a mapping, got {value!r}")
+    return typed(cls, _merge(defaults or {}, value), where)
 
 
 @dataclass(frozen=True)
 class TrainConfig(Checked):
-    """Everything one training run needs; ``algo_kwargs`` override the algorithm defaults."""
+    """Everything one training run needs, in typed sections: ``env_kwargs`` (TrainEnv),
+    ``features`` (FeaturesConfig), ``algo_kwargs`` (SACSettings or PPOSettings, by
+    ``algo``) and ``reward_config`` (rewards.RewardConfig). Each is given as a mapping
+    (a scenario file's) or as its dataclass; a mapping is merged over the profile's
+    defaults and typed when the config is made, so a bad key or value fails here, naming
+    it, and never in an env subprocess."""
 
     algo: str = "sac"
     reward: str = "drivevlm"
-    reward_config: dict[str, Any] = field(default_factory=dict)
+    reward_config: RewardConfig | dict | None = None
     town: str = "town02"
-    density: Any = "regular"
-    total_steps: int = 1_000_000
+    density: str | dict = "regular"  # a preset name or per-class counts
+    total_steps: int | None = None  # None: the profile's (PROFILE_RUN)
     n_envs: int = 1
     seed: int = 0
-    checkpoint_every: int = 10_000
+    checkpoint_every: int | None = None  # None: the profile's
     log_every: int = 1_000
     max_episode_steps: int | None = None
-    algo_kwargs: dict[str, Any] = field(default_factory=dict)
-    features: dict[str, Any] = field(default_factory=dict)  # bev_dim, vector_dim
-    env_kwargs: dict[str, Any] = field(default_factory=dict)
+    algo_kwargs: SACSettings | PPOSettings | dict | None = None  # typed by ``algo``
+    features: FeaturesConfig | dict | None = None
+    env_kwargs: TrainEnv | dict | None = None
     # §3.5.2: "async" = reward worker beside the env loop, "sync" = rewards in the env loop
     annotation: str = "async"
     annotation_delta: int = 10  # the worker annotates every Delta env-loop steps
@@ -204,7 +297,7 @@ class TrainConfig(Checked):
     annotation_thread: bool = True
     n_warmup: int | None = None  # SAC learns once this many are annotated (None: learning_starts)
     # who drives SAC's first learning_starts steps: "random" (SB3's uniform actions, the
-    # paper's) or "autopilot" (training/warmup.py; docs/learning.md 22)
+    # paper's) or "autopilot" (docs/training.md#autopilot-warmup)
     warmup_policy: str = "random"
     # each action held for this many 0.1 s env steps (training/repeat.py; 1: none). SB3's
     # steps (total_steps, checkpoint_every, learning_starts, train_freq, buffer_size) are
@@ -213,11 +306,10 @@ class TrainConfig(Checked):
     # "paper": §4.4's settings (for GPU machines); "cpu": the CPU profile's defaults
     # (CPU_PROFILE) under this config's own env_kwargs, features and algo_kwargs
     profile: str = "paper"
-    device: str = "auto"  # where torch runs: auto | cpu | cuda
-    # torch's intra-op threads for this run (None: torch's default, one per core). Alone on
-    # 2 cores the CPU profile updates about 1.2x faster on 2 than on 1; two runs side by
-    # side train best on 1 each (README, Training throughput). The count also changes the
-    # floating-point sums: one seed gives one run per thread count
+    device: str | None = None  # where torch runs: auto | cpu | cuda (None: the profile's)
+    # torch's intra-op threads for this run (None: torch's default, one per core); the
+    # count also changes the floating-point sums: one seed gives one run per thread count
+    # (docs/training.md#torch-threads)
     torch_threads: int | None = None
     name: str | None = None  # its row in the tables (None: <reward>-<algo>[-nrac])
 
@@ -225,25 +317,22 @@ class TrainConfig(Checked):
         super().__post_init__()
         if self.profile not in PROFILES:
             raise unknown_choice("training profile", self.profile, PROFILES)
+        for name, value in PROFILE_RUN[self.profile].items():
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, value)
         if self.device not in DEVICES:
             raise unknown_choice("device", self.device, DEVICES)
         if self.algo not in ALGOS:
             raise unknown_choice("algorithm", self.algo, ALGOS)
+        from drivevlm_sumo.config import resolve_density
         from drivevlm_sumo.rewards import names
 
+        resolve_density(self.density)  # a bad preset or count fails here
         if self.reward not in names():
             raise unknown_choice("reward", self.reward, names())
         if self.annotation not in ANNOTATION_MODES:
             raise unknown_choice("annotation mode", self.annotation, ANNOTATION_MODES)
-        if not isinstance(self.annotation_thread, bool):
-            raise ConfigError(
-                f"TrainConfig.annotation_thread={self.annotation_thread!r} must be true or false"
-            )
-        if self.torch_threads is not None and (
-            isinstance(self.torch_threads, bool)
-            or not isinstance(self.torch_threads, int)
-            or self.torch_threads < 1
-        ):
+        if self.torch_threads is not None and self.torch_threads < 1:
             raise ConfigError(
                 f"TrainConfig.torch_threads={self.torch_threads!r} must be a positive integer "
                 "or null (torch's default)"
@@ -257,7 +346,7 @@ class TrainConfig(Checked):
                 f"TrainConfig.warmup_policy={self.warmup_policy!r} is SAC's (its learning_starts "
                 f"steps); {self.algo} has no warmup: use warmup_policy random"
             )
-        if self.n_warmup is not None and (not isinstance(self.n_warmup, int) or self.n_warmup < 0):
+        if self.n_warmup is not None and self.n_warmup < 0:
             raise ConfigError(f"TrainConfig.n_warmup={self.n_warmup!r} must be an integer >= 0")
         for name in (
             "total_steps",
@@ -268,60 +357,46 @@ class TrainConfig(Checked):
             "action_repeat",
         ):
             v = getattr(self, name)
-            if not isinstance(v, int) or v < 1:
+            if not isinstance(v, int) or isinstance(v, bool) or v < 1:
                 raise ConfigError(f"TrainConfig.{name}={v!r} must be a positive integer")
-        allowed = SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS
-        check_keys(self.algo_kwargs, allowed, f"{self.algo} option")
-        for key, value in self.algo_kwargs.items():
-            _check_like(f"{self.algo} option {key}", value, allowed[key])
-        if self.profile == "cpu":
-            for name, defaults in (
-                ("env_kwargs", CPU_PROFILE["env_kwargs"]),
-                ("features", CPU_PROFILE["features"]),
-                ("algo_kwargs", CPU_PROFILE[self.algo]),
-            ):
-                object.__setattr__(self, name, _merge(defaults, getattr(self, name)))
-        check_keys(self.features, FEATURE_KEYS, "features option")
-        _check_features(self.features)
-        check_env_kwargs(self.env_kwargs)
+        cpu = self.profile == "cpu"
+        settings = ALGO_SETTINGS[self.algo]
+        if self.algo_kwargs is not None and not isinstance(self.algo_kwargs, dict | settings):
+            raise ConfigError(
+                f"TrainConfig.algo_kwargs must be {self.algo} options, got {self.algo_kwargs!r}"
+            )
+        sections = (
+            ("algo_kwargs", settings, CPU_PROFILE[self.algo], self.algo),
+            ("features", FeaturesConfig, CPU_PROFILE["features"], "features"),
+            ("env_kwargs", TrainEnv, CPU_PROFILE["env_kwargs"], "env_kwargs"),
+        )
+        for name, cls, defaults, where in sections:
+            value = _section(getattr(self, name), cls, defaults if cpu else None, where)
+            object.__setattr__(self, name, value)
         from drivevlm_sumo.rewards.base import reward_config
 
-        reward_config(self.reward_config)  # a bad constant fails here, not in a worker
-        n_steps = self.algo_settings().get("n_steps", 1)
-        if self.algo == "sac" and (not isinstance(n_steps, int) or n_steps < 1):
-            raise ConfigError(f"sac option n_steps={n_steps!r} must be an integer >= 1")
-        if self.algo == "sac" and n_steps > 1 and not self.asynchronous:
+        # a bad constant fails here, not in a worker
+        object.__setattr__(self, "reward_config", reward_config(self.reward_config))
+        if self.algo == "sac" and self.algo_kwargs.n_steps > 1 and not self.asynchronous:
             raise ConfigError(
-                f"sac option n_steps={n_steps} needs the annotated replay buffer: "
-                "annotation async and a reward other than none"
+                f"sac option n_steps={self.algo_kwargs.n_steps} needs the annotated replay "
+                "buffer: annotation async and a reward other than none"
             )
-        schedule = self.algo_settings()["lr_schedule"]
-        if schedule not in ("linear", "constant"):
-            raise unknown_choice("lr_schedule", schedule, ("linear", "constant"))
         self._check_cnn()
 
     def _check_cnn(self) -> None:
         """The BEV must be large enough for the policy's CNN (refused here, not in torch)."""
-        from drivevlm_sumo.training.policy import (
-            CONV_CHANNELS,
-            CONV_KERNELS,
-            CONV_STRIDES,
-            check_cnn,
-        )
+        from drivevlm_sumo.training.policy import check_cnn
 
-        bev = self.env_kwargs.get("bev") or {}
-        size = bev.get("size", 224) if isinstance(bev, dict) else getattr(bev, "size", 224)
+        bev = self.env_kwargs.bev or BEVConfig()
         f = self.features
-        check_cnn(
-            size,
-            f.get("conv_channels", CONV_CHANNELS),
-            f.get("conv_kernels", CONV_KERNELS),
-            f.get("conv_strides", CONV_STRIDES),
-        )
+        check_cnn(bev.size, f.conv_channels, f.conv_kernels, f.conv_strides)
 
     def algo_settings(self) -> dict[str, Any]:
-        base = SAC_DEFAULTS if self.algo == "sac" else PPO_DEFAULTS
-        return {**base, **self.algo_kwargs}
+        """The algorithm's settings as SB3 keyword arguments (lists, not tuples)."""
+        out = asdict(self.algo_kwargs)
+        out["net_arch"] = list(out["net_arch"])
+        return out
 
     @property
     def asynchronous(self) -> bool:
@@ -329,7 +404,18 @@ class TrainConfig(Checked):
         return self.annotation == "async" and self.reward != "none"
 
     def to_dict(self) -> dict[str, Any]:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        """The resolved configuration as plain JSON-able values (a run's run.json)."""
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        out["env_kwargs"] = self.env_kwargs.as_dict()
+        for name in ("algo_kwargs", "features", "reward_config"):
+            out[name] = json.loads(json.dumps(asdict(out[name])))
+        return json.loads(json.dumps(out, default=str))
+
+    @classmethod
+    def from_record(cls, record: dict[str, Any]) -> TrainConfig:
+        """The config a run's ``run.json`` records (its provenance and selection set aside)."""
+        known = {f.name for f in fields(cls)}
+        return typed(cls, {k: v for k, v in record.items() if k in known}, "run.json")
 
 
 def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:
@@ -346,7 +432,10 @@ def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:
         raise ConfigError(f"scenario file {str(path)!r}: 'train' must be a mapping")
     values = {k: v for k, v in values.items() if k not in ("description", "paper")}
     try:
-        cfg = typed(TrainConfig, values, "train")
+        typed(TrainConfig, values, "train")  # the file alone: its errors name the file
     except ConfigError as exc:
         raise ConfigError(f"scenario file {str(path)!r}: {exc}") from None
-    return replace(cfg, **{k: v for k, v in overrides.items() if v is not None})
+    # overrides before the profile fills its defaults, so --profile paper gives §4.4's
+    # mapping overrides (algo_kwargs, env_kwargs, ...) merged into the file's, key by key
+    given = {k: v for k, v in overrides.items() if v is not None}
+    return typed(TrainConfig, _merge(values, given), "train")

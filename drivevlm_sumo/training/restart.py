@@ -45,7 +45,9 @@ def _die_with(parent: int) -> None:
         os._exit(1)
 
 
-def _child(cfg: TrainConfig, run_dir: Path, progress: bool, conn, parent: int) -> None:
+def _child(
+    cfg: TrainConfig, run_dir: Path, progress: bool, conn, parent: int, trust: bool = False
+) -> None:
     import faulthandler
 
     _die_with(parent)
@@ -53,7 +55,7 @@ def _child(cfg: TrainConfig, run_dir: Path, progress: bool, conn, parent: int) -
     from drivevlm_sumo.training.train import train
 
     try:
-        model = train(cfg, run_dir, progress=progress)
+        model = train(cfg, run_dir, progress=progress, trust=trust)
     except BaseException as exc:  # noqa: BLE001 (handed to the parent, raised there)
         try:
             conn.send(("error", exc))
@@ -86,7 +88,7 @@ def crashes(run_dir: Path) -> list[dict]:
 
 
 def train_restarting(
-    cfg: TrainConfig, run_dir: Path, progress: bool = True, restarts: int = 3
+    cfg: TrainConfig, run_dir: Path, progress: bool = True, restarts: int = 3, trust: bool = False
 ) -> int:
     """``train(cfg, run_dir)`` in a child process, started again from its newest checkpoint
     up to ``restarts`` times when it dies by a signal; returns the steps trained.
@@ -97,13 +99,13 @@ def train_restarting(
     if restarts == 0:
         from drivevlm_sumo.training.train import train
 
-        return int(train(cfg, run_dir, progress=progress).num_timesteps)
+        return int(train(cfg, run_dir, progress=progress, trust=trust).num_timesteps)
     ctx = mp.get_context("spawn")  # a fresh interpreter: no libsumo or torch state copied
     crashed = 0
     while True:
         receive, send = ctx.Pipe(duplex=False)
         child = ctx.Process(
-            target=_child, args=(cfg, run_dir, progress, send, os.getpid()), daemon=False
+            target=_child, args=(cfg, run_dir, progress, send, os.getpid(), trust), daemon=False
         )
         child.start()
         send.close()

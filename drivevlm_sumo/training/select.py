@@ -21,22 +21,27 @@ and its last checkpoint may fall in any of them. Two criteria:
   sets v_desired near 0, Eq. 10), so a standing checkpoint can win it
   (docs/reports/2026-12-standing-reward.md#the-reward-pays-for-standing-among-traffic).
 
-Writes, inside the run folder: ``selection/<N>/`` (each candidate's episodes, resumed like
-any drive), ``selection/selection.csv`` (one row per checkpoint) and ``best/``
-(``model.zip`` and ``run.json`` with the choice recorded under ``selected``).
+Writes, inside the run folder: ``selection/<N>/`` (each candidate in the deployment form
+and its episodes, resumed like any drive), ``selection/selection.csv`` (one row per
+checkpoint) and ``best/`` (the chosen policy in the deployment form, training/deploy.py,
+and ``run.json`` with the choice recorded under ``selected``).
 """
 
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import zipfile
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
+from drivevlm_sumo.checked import Checked
 from drivevlm_sumo.errors import ConfigError, unknown_choice
+from drivevlm_sumo.training.deploy import DESCRIPTION, WEIGHTS, convert, has_policy, read_run
 
 VALIDATION_SEED = 900_000
 CRITERIA = ("driving_score", "return")
@@ -63,6 +68,21 @@ def candidates(run: Path) -> list[tuple[int, Path]]:
             steps = int(json.loads(z.read("data"))["num_timesteps"])
         found.setdefault(steps, final)
     return sorted(found.items())
+
+
+def deployment_form(checkpoint: Path, run: dict, folder: Path) -> None:
+    """A checkpoint's policy in the deployment form in ``folder`` (training/deploy.py),
+    read from its tensors alone, with the checkpoint's time stamp: the same checkpoint gives
+    the same stamp, so a candidate's kept validation episodes are reused."""
+    folder.mkdir(parents=True, exist_ok=True)
+    write_json(folder / "run.json", run)
+    weights = folder / WEIGHTS
+    stamp = checkpoint.stat().st_mtime_ns
+    if has_policy(folder) and weights.stat().st_mtime_ns == stamp:
+        return
+    convert(checkpoint, run, folder)
+    os.utime(weights, ns=(stamp, stamp))
+    (folder / "model.zip").unlink(missing_ok=True)  # an older selection's SB3 copy
 
 
 def driving_scores(steps: pd.DataFrame, episodes: pd.DataFrame) -> pd.Series:
@@ -102,7 +122,7 @@ def select_checkpoint(
         raise ConfigError(f"select: max_steps={max_steps!r} must be an integer >= 1")
     if not isinstance(min_steps, int) or min_steps < 0:
         raise ConfigError(f"select: min_steps={min_steps!r} must be an integer >= 0")
-    cfg = json.loads((run / "run.json").read_text())
+    cfg = read_run(run)
     found = candidates(run)
     if not found:
         raise ConfigError(f"{str(run)!r} has no model.zip and no checkpoints to choose from")
@@ -118,9 +138,7 @@ def select_checkpoint(
     rows = []
     for steps, path in found:
         candidate = run / "selection" / str(steps)
-        candidate.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(run / "run.json", candidate / "run.json")
-        shutil.copy2(path, candidate / "model.zip")  # the same stamp: kept episodes reused
+        deployment_form(path, cfg, candidate)
         env_kwargs = dict(model_info(str(candidate))["env_kwargs"])
         env_kwargs["reward_config"] = cfg.get("reward_config") or None
         job = DriveJob(
@@ -162,8 +180,11 @@ def select_checkpoint(
     chosen = table.loc[best]
     out = run / "best"
     out.mkdir(exist_ok=True)
-    with replacing(out / "model.zip") as tmp:
-        shutil.copyfile(found[best][1], tmp)
+    chosen_dir = run / "selection" / str(int(chosen["steps"]))
+    for name in (WEIGHTS, DESCRIPTION):
+        with replacing(out / name) as tmp:
+            shutil.copyfile(chosen_dir / name, tmp)
+    (out / "model.zip").unlink(missing_ok=True)  # an older selection's SB3 copy
     cfg["selected"] = {
         "steps": int(chosen["steps"]),
         "criterion": criterion,
@@ -181,25 +202,39 @@ def select_checkpoint(
     return table
 
 
-SELECT_KEYS = ("episodes", "max_steps", "criterion", "min_steps")
+@dataclass(frozen=True)
+class SelectSettings(Checked):
+    """A scenario file's ``select:`` section: how its run's checkpoint is chosen."""
+
+    episodes: int = 5
+    max_steps: int = 600
+    criterion: str = "driving_score"
+    min_steps: int = 0
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.criterion not in CRITERIA:
+            raise unknown_choice("selection criterion", self.criterion, CRITERIA)
+        for name in ("episodes", "max_steps"):
+            if getattr(self, name) < 1:
+                raise ConfigError(f"select: {name}={getattr(self, name)!r} must be >= 1")
+        if self.min_steps < 0:
+            raise ConfigError(f"select: min_steps={self.min_steps!r} must be >= 0")
 
 
 def select_as(
-    run: Path, settings: dict | None, where: str, progress: bool = True
+    run: Path, settings: SelectSettings | None, progress: bool = True
 ) -> tuple[Path, pd.DataFrame | None]:
     """A scenario file's ``select:`` section applied to ``run``: the folder to evaluate
     (``run/best``, or ``run`` itself when the section is absent) and the table."""
-    from drivevlm_sumo.errors import check_keys
-
     if settings is None:
         return run, None
-    check_keys(settings, SELECT_KEYS, "key", f"{where} select")
     table = select_checkpoint(
         run,
-        int(settings.get("episodes", 5)),
-        int(settings.get("max_steps", 600)),
-        criterion=str(settings.get("criterion", "driving_score")),
+        settings.episodes,
+        settings.max_steps,
+        criterion=settings.criterion,
         progress=progress,
-        min_steps=int(settings.get("min_steps", 0)),
+        min_steps=settings.min_steps,
     )
     return run / "best", table

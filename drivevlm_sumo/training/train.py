@@ -3,15 +3,22 @@
 A run lives in one folder: ``run.json`` (its configuration), ``checkpoints/`` (model and,
 for SAC, replay buffer every ``checkpoint_every`` steps), ``progress.csv`` and TensorBoard
 event files (the training metrics of the paper's Table 2 and the mean reward terms),
-``model.zip`` at the end. Starting the same command again resumes from the newest
-checkpoint.
+``model.zip`` and the deployment policy (``policy.safetensors``, ``policy.json``:
+training/deploy.py) at the end. Starting the same command again resumes from the newest
+checkpoint, read so that nothing in the folder is executed: the model's pickled fields
+are all replaced by the ones this configuration builds, its tensors are read with
+``weights_only``, the replay buffer is an ``.npz`` archive (training/buffer_io.py). An
+older run's pickled buffer (``.pkl``) is read only with ``trust``.
 """
 
 from __future__ import annotations
 
 import json
 import re
+import sys
+import time
 import warnings
+import zipfile
 from collections import deque
 from functools import partial
 from pathlib import Path
@@ -35,6 +42,7 @@ from drivevlm_sumo.evaluation.metrics import (
     step_row,
     training_metrics,
 )
+from drivevlm_sumo.progress import PlainProgress
 from drivevlm_sumo.training.annotation import (
     AnnotatedPPO,
     AnnotatedReplayBuffer,
@@ -43,46 +51,48 @@ from drivevlm_sumo.training.annotation import (
     PendingRewards,
     RewardAnnotator,
 )
+from drivevlm_sumo.training.buffer_io import load_buffer, save_buffer
 from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
+from drivevlm_sumo.training.deploy import save_policy
 from drivevlm_sumo.training.policy import DriveFeatures, DriveSACPolicy
+from drivevlm_sumo.training.provenance import provenance
 from drivevlm_sumo.training.repeat import ActionRepeat
 from drivevlm_sumo.training.warmup import WarmupSAC
 
 ALGO_CLASSES: dict[str, Any] = {"sac": WarmupSAC, "ppo": PPO}
 CHECKPOINT_RE = re.compile(r"model_(\d+)_steps\.zip$")
-BUFFER_RE = re.compile(r"model_replay_buffer_(\d+)_steps\.pkl$")
+BUFFER_RE = re.compile(r"model_replay_buffer_(\d+)_steps\.(npz|pkl)$")
 ROLLING = 100  # episodes in the rolling training metrics (CR, ExtCR, ...)
 
 
-def _make_env(cfg: dict[str, Any], rank: int) -> gym.Env:
+def _make_env(cfg: TrainConfig, rank: int) -> gym.Env:
     import drivevlm_sumo  # noqa: F401  (registers the id inside a subprocess)
 
-    kwargs = dict(cfg["env_kwargs"])
-    if cfg["max_episode_steps"]:
-        kwargs["max_steps"] = cfg["max_episode_steps"]
-    deferred = cfg["annotation"] == "async" and cfg["reward"] != "none"
-    if deferred:
+    kwargs = cfg.env_kwargs.kwargs()  # the env's config sections, as dataclasses
+    if cfg.max_episode_steps:
+        kwargs["max_steps"] = cfg.max_episode_steps
+    if cfg.asynchronous:
         kwargs["deferred_reward"] = True
         kwargs["disable_env_checker"] = True  # it warns on the NaN rewards
     env = gym.make(
         "DriveVLMSumo-v0",
-        town=cfg["town"],
-        density=cfg["density"],
-        reward=cfg["reward"],
-        reward_config=cfg["reward_config"] or None,
+        town=cfg.town,
+        density=cfg.density,
+        reward=cfg.reward,
+        reward_config=cfg.reward_config if cfg.reward != "none" else None,
         **kwargs,
     )
-    if cfg.get("action_repeat", 1) > 1:
-        env = ActionRepeat(env, cfg["action_repeat"])
-    env.reset(seed=cfg["seed"] * 1000 + rank)
+    if cfg.action_repeat > 1:
+        env = ActionRepeat(env, cfg.action_repeat)
+    env.reset(seed=cfg.seed * 1000 + rank)
     # Monitor sums rewards: NaN until annotated, so only the synchronous mode has it
-    return env if deferred else Monitor(env)
+    return env if cfg.asynchronous else Monitor(env)
 
 
 def make_vec_env(cfg: TrainConfig) -> VecEnv:
     """``n_envs`` envs; more than one run in subprocesses (libsumo: one SUMO per process).
     In asynchronous mode the envs defer their rewards and ``PendingRewards`` wraps them."""
-    fns: list[Any] = [partial(_make_env, cfg.to_dict(), rank) for rank in range(cfg.n_envs)]
+    fns: list[Any] = [partial(_make_env, cfg, rank) for rank in range(cfg.n_envs)]
     venv: VecEnv = (
         DummyVecEnv(fns) if cfg.n_envs == 1 else SubprocVecEnv(fns, start_method="forkserver")
     )
@@ -110,24 +120,67 @@ def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
     return found[0] if found else None
 
 
-def resume(algo, cfg: TrainConfig, env, run_dir: Path):
+def serialized_fields(path: Path) -> list[str]:
+    """The entries of an SB3 ``model.zip`` that SB3 would unpickle on loading."""
+    with zipfile.ZipFile(path) as archive:
+        data = json.loads(archive.read("data"))
+    return [k for k, v in data.items() if isinstance(v, dict) and ":serialized:" in v]
+
+
+def load_checkpoint(algo, cfg: TrainConfig, env, path: Path):
+    """An SB3 checkpoint loaded with every pickled field (schedules, spaces, classes)
+    replaced by the one a fresh model of this configuration has (``custom_objects``):
+    only its JSON counters and its tensors (``weights_only``) are read."""
+    fresh = build_model(cfg, env, path.parent)
+    own = {k: getattr(fresh, k) for k in serialized_fields(path) if hasattr(fresh, k)}
+    unknown = [k for k in serialized_fields(path) if k not in own]
+    own.update(dict.fromkeys(unknown))  # nothing of the file is unpickled
+    del fresh
+    return algo.load(path, env=env, device=cfg.device, custom_objects=own)
+
+
+def buffer_file(run_dir: Path, steps: int, trust: bool = False) -> Path | None:
+    """A checkpoint's replay buffer: the ``.npz`` archive, else (``trust`` only) an older
+    run's pickle."""
+    folder = run_dir / "checkpoints"
+    safe = folder / f"model_replay_buffer_{steps}_steps.npz"
+    if safe.is_file():
+        return safe
+    pickled = folder / f"model_replay_buffer_{steps}_steps.pkl"
+    if pickled.is_file():
+        if not trust:
+            raise ConfigError(
+                f"{pickled} is a pickled replay buffer, whose loading can run any code: "
+                "resume with --trust if you trust where the run folder came from"
+            )
+        return pickled
+    return None
+
+
+def resume(algo, cfg: TrainConfig, env, run_dir: Path, trust: bool = False):
     """The model of the newest checkpoint that loads whole (SAC: with its replay buffer),
     and its step; a corrupt or incomplete newer one is passed over with a warning naming
     the file. None when the run has no checkpoint yet."""
     found = checkpoint_files(run_dir)
     for path, steps in found:
-        buffer = run_dir / "checkpoints" / f"model_replay_buffer_{steps}_steps.pkl"
-        if cfg.algo == "sac" and not buffer.is_file():
-            warnings.warn(f"{buffer} is missing: trying the checkpoint before", stacklevel=2)
+        buffer = buffer_file(run_dir, steps, trust) if cfg.algo == "sac" else None
+        if cfg.algo == "sac" and buffer is None:
+            warnings.warn(
+                f"the replay buffer of {path} is missing: trying the checkpoint before",
+                stacklevel=2,
+            )
             continue
         try:
-            model = algo.load(path, env=env, device=cfg.device)
+            model = load_checkpoint(algo, cfg, env, path)
         except Exception as exc:
             warnings.warn(f"{path} cannot be loaded ({exc!r}): trying the one before", stacklevel=2)
             continue
-        if cfg.algo == "sac":
+        if buffer is not None:
             try:
-                model.load_replay_buffer(buffer)
+                if buffer.suffix == ".npz":
+                    load_buffer(model.replay_buffer, buffer)
+                else:
+                    model.load_replay_buffer(buffer)  # trusted: a pickle
             except Exception as exc:
                 warnings.warn(
                     f"{buffer} cannot be loaded ({exc!r}): trying the checkpoint before",
@@ -213,8 +266,8 @@ class AtomicCheckpoint(BaseCallback):
         if self.annotator is not None:
             self.annotator.flush()
         if self.with_buffer:
-            with replacing(self.folder / f"model_replay_buffer_{steps}_steps.pkl") as tmp:
-                model.save_replay_buffer(tmp)
+            with replacing(self.folder / f"model_replay_buffer_{steps}_steps.npz") as tmp:
+                save_buffer(model.replay_buffer, tmp)
         with replacing(self.folder / f"model_{steps}_steps.zip") as tmp:
             model.save(tmp)
         self._last = steps
@@ -225,7 +278,7 @@ class AtomicCheckpoint(BaseCallback):
         up to the whole buffer (1.2 GB at the CPU profile), models are a few MB and stay."""
         found = sorted(
             (int(m.group(1)), p)
-            for p in self.folder.glob("model_replay_buffer_*_steps.pkl")
+            for p in self.folder.glob("model_replay_buffer_*_steps.*")
             if (m := BUFFER_RE.search(p.name))
         )
         for _, path in found[: -self.KEEP_BUFFERS]:
@@ -330,7 +383,7 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path, policy: Any = None
     policy_kwargs = {
         **{k: settings.pop(k) for k in POLICY_KEYS if k in settings},
         "features_extractor_class": DriveFeatures,
-        "features_extractor_kwargs": dict(cfg.features),
+        "features_extractor_kwargs": cfg.features.kwargs(),
     }
     if cfg.algo == "sac" and not settings.get("use_sde"):
         policy_kwargs.pop("log_std_init", None)  # gSDE's only
@@ -361,7 +414,7 @@ def attach_annotator(model: Any, cfg: TrainConfig, env: VecEnv) -> RewardAnnotat
     assert isinstance(env, PendingRewards)
     annotator = RewardAnnotator(
         cfg.reward,
-        cfg.reward_config or None,
+        cfg.reward_config,
         cfg.n_envs,
         delta=cfg.annotation_delta,
         threaded=cfg.annotation_thread,
@@ -375,21 +428,26 @@ def attach_annotator(model: Any, cfg: TrainConfig, env: VecEnv) -> RewardAnnotat
     return annotator
 
 
-def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
+def train(cfg: TrainConfig, run_dir: Path, progress: bool = True, trust: bool = False):
     """Train, or resume the run in ``run_dir``; returns the model. ``run.json`` is written
-    once the env and the model are built: a run that fails before leaves nothing behind."""
+    once the env and the model are built: a run that fails before leaves nothing behind.
+    ``trust``: an older run's pickled replay buffer may be read on resuming."""
     if cfg.torch_threads is not None:
         torch.set_num_threads(cfg.torch_threads)
     created = not run_dir.exists()
     saved = run_dir / "run.json"
     if saved.exists():
-        before = json.loads(saved.read_text())
-        defaults = TrainConfig().to_dict()  # a key added since the run: its default
+        try:
+            before = TrainConfig.from_record(json.loads(saved.read_text())).to_dict()
+        except (json.JSONDecodeError, ConfigError) as exc:
+            raise ConfigError(
+                f"{saved} is not a run configuration this version reads ({exc}); use another --out"
+            ) from None
+        now = cfg.to_dict()
         changed = sorted(
             k
-            for k, v in cfg.to_dict().items()
-            if k not in ("total_steps", "torch_threads")
-            and json.dumps(before.get(k, defaults[k]), default=str) != json.dumps(v, default=str)
+            for k, v in now.items()
+            if k not in ("total_steps", "torch_threads", "device") and before.get(k) != v
         )
         if changed:
             raise ConfigError(
@@ -400,7 +458,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     try:
         env = make_vec_env(cfg)
         algo = algo_class(cfg)
-        found = resume(algo, cfg, env, run_dir) if run_dir.exists() else None
+        found = resume(algo, cfg, env, run_dir, trust) if run_dir.exists() else None
         run_dir.mkdir(parents=True, exist_ok=True)
         if found is not None:
             model, steps = found
@@ -415,7 +473,8 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
         if created and run_dir.exists() and not any(run_dir.iterdir()):
             run_dir.rmdir()
         raise
-    write_text(saved, json.dumps(cfg.to_dict(), indent=1, default=str))
+    record = {**cfg.to_dict(), "provenance": provenance(cfg.to_dict())}
+    write_text(saved, json.dumps(record, indent=1, default=str))
     if cfg.algo == "sac":
         model.warmup_policy = cfg.warmup_policy
     logger = configure(str(run_dir), ["tensorboard"])
@@ -432,19 +491,56 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True):
     finally:
         if annotator is not None:
             annotator.close()
-    with replacing(run_dir / "model.zip") as tmp:
-        model.save(tmp)
-    env.close()
+    try:
+        with replacing(run_dir / "model.zip") as tmp:
+            model.save(tmp)
+        save_policy(run_dir, model.policy, record, env.observation_space, env.action_space)
+    finally:
+        env.close()
     return model
+
+
+class ProgressLines(BaseCallback):
+    """Plain progress lines (env steps done of the run's total, env steps/s, ETA) every
+    few seconds into the run's ``train.log``, and to standard output when it is not a
+    terminal (a terminal gets SB3's bar)."""
+
+    def __init__(self, total: int, log: Path, to_stdout: bool):
+        super().__init__()
+        self.total, self.log_path, self.to_stdout = total, log, to_stdout
+        self.outputs: list[PlainProgress] = []
+        self._log: Any = None
+
+    def _on_training_start(self) -> None:
+        self._log = open(self.log_path, "a", buffering=1)  # noqa: SIM115 (closed at the end)
+        self.outputs = [PlainProgress("{task.fields[rate]:.0f} env steps/s", stream=self._log)]
+        if self.to_stdout:
+            self.outputs.append(PlainProgress("{task.fields[rate]:.0f} env steps/s"))
+        self._t0, self._n0 = time.monotonic(), self.num_timesteps
+        for out in self.outputs:
+            out.add_task("training", total=self.total, rate=0.0)
+            out.update(0, completed=self.num_timesteps)
+
+    def _on_step(self) -> bool:
+        rate = (self.num_timesteps - self._n0) / max(time.monotonic() - self._t0, 1e-9)
+        for out in self.outputs:
+            out.update(0, completed=self.num_timesteps, rate=rate)
+        return True
+
+    def _on_training_end(self) -> None:
+        if self._log is not None:
+            self._log.close()
 
 
 def _learn(model, cfg, run_dir, remaining, resumed, checkpoints, metrics, progress) -> None:
     if remaining > 0:
+        terminal = progress and sys.stdout.isatty()
+        lines = ProgressLines(cfg.total_steps, run_dir / "train.log", progress and not terminal)
         model.learn(
             remaining,
-            callback=CallbackList([checkpoints, metrics]),
+            callback=CallbackList([checkpoints, metrics, lines]),
             reset_num_timesteps=not resumed,
-            progress_bar=progress,
+            progress_bar=terminal,
             log_interval=1 if cfg.algo == "ppo" else max(cfg.log_every // 1000, 1),
         )
         metrics.record()

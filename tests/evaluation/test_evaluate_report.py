@@ -104,11 +104,9 @@ def test_a_trained_run_is_evaluated_and_reported_with_the_autopilot(tmp_path):
     assert eps["reward"].iloc[0] == "drivevlm" and eps["algo"].iloc[0] == "ppo"
     kept = next((tmp_path / "eval_trained" / "cells").glob("*/episodes.parquet"))
     before = kept.stat().st_mtime_ns
-    model_zip = tmp_path / "train" / "drivevlm_ppo_s0" / "model.zip"
-    os.utime(model_zip, ns=(model_zip.stat().st_atime_ns, model_zip.stat().st_mtime_ns + 10**9))
-    evaluate(
-        str(model_zip.parent), "town02", "empty", (0,), tmp_path / "eval_trained", 1, 40, False
-    )
+    weights = tmp_path / "train" / "drivevlm_ppo_s0" / "policy.safetensors"
+    os.utime(weights, ns=(weights.stat().st_atime_ns, weights.stat().st_mtime_ns + 10**9))
+    evaluate(str(weights.parent), "town02", "empty", (0,), tmp_path / "eval_trained", 1, 40, False)
     assert kept.stat().st_mtime_ns != before  # a changed model is evaluated again
     evaluate("autopilot", "town02", "empty", (0,), tmp_path / "eval_auto", 1, 40, False)
     text = report(tmp_path)
@@ -248,24 +246,22 @@ def test_report_reproduces_the_expected_table_rows(tmp_path):
     assert test_md[3].startswith("| b | 30.00 ± 0.00 | 1.00 ± 0.00 | 150.00 ± 70.71 | 0.00")
     cross = (tmp_path / "report" / "cross_town.md").read_text().splitlines()
     assert cross[0].startswith("| town | model |") and len(cross) == 4
-    assert cross[2].startswith("| town01 | a |") and "| 0.00 ± 0.00 | 0.00 ± 0.00 |" in cross[2]
+    # one seed: the mean alone, no "± 0.00" spread
+    assert cross[2].startswith("| town01 | a |") and "| 0.00 | 0.00 |" in cross[2]
+    assert "±" not in cross[2]
     train_md = (tmp_path / "report" / "training.md").read_text().splitlines()
     # 4 episodes, 400 steps, 2 collisions at 10 km/h in the first (100 steps, 100 m):
     # CR 0.25, CS 20/400 = 0.05; the paper's ICT 100 (steps to the first collision
     # episode's end), DCF 1000/100 m = 10 per km, TCF 1000/100 steps = 10
     assert train_md[2] == (
-        "| drivevlm-sac | 20.00 ± 0.00 | 1.00 ± 0.00 | 250.00 ± 0.00 | 0.05 ± 0.00 "
-        "| 0.25 ± 0.00 | 100.00 ± 0.00 | 10.00 ± 0.00 | 10.00 ± 0.00 |"
+        "| drivevlm-sac | 20.00 | 1.00 | 250.00 | 0.05 | 0.25 | 100.00 | 10.00 | 10.00 |"
     )
     assert len(train_md) == 3  # the no-reward-after-collision run has Table 4 to itself
     nrac_md = (tmp_path / "report" / "training_nrac.md").read_text().splitlines()
     assert nrac_md[0] == "| model | AS | RC | TD | CR | ICT | ExtCR | ExtCol |"
     # its log keeps the first episode's road-user collision (ExtCol 1) with AC 0: CR over
     # vehicle collisions 0, ExtCR 1/4, ExtCol 1; ICT n/a without a collision episode
-    assert nrac_md[2] == (
-        "| drivevlm-sac-nrac | 20.00 ± 0.00 | 1.00 ± 0.00 | 250.00 ± 0.00 | 0.00 ± 0.00 "
-        "| n/a | 0.25 ± 0.00 | 1.00 ± 0.00 |"
-    )
+    assert nrac_md[2] == "| drivevlm-sac-nrac | 20.00 | 1.00 | 250.00 | 0.00 | n/a | 0.25 | 1.00 |"
     assert (tmp_path / "report" / "training_curves.png").exists()
     empty = tmp_path / "nothing"
     empty.mkdir()

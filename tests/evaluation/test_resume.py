@@ -39,15 +39,29 @@ def test_a_truncated_model_is_named_and_nothing_is_evaluated(tmp_path):
     (run / "model.zip").write_bytes(b"PK\x03\x04 not a whole zip")
     res = cli.invoke(app, ["evaluate", "--model", str(run), "--out", str(tmp_path / "e")])
     assert res.exit_code == 2
-    assert "model.zip" in res.output and "cannot be loaded" in res.output
+    assert "model.zip" in res.output and "convert" in res.output  # not read untrusted
+    res = cli.invoke(app, ["convert", str(run)])
+    assert res.exit_code == 2 and "no run.json" in res.output
+    (run / "run.json").write_text('{"algo": "sac"}')
+    res = cli.invoke(app, ["convert", str(run)])
+    assert res.exit_code == 2 and "cannot be loaded as an SB3 model" in res.output
+    res = cli.invoke(
+        app, ["evaluate", "--model", str(run), "--trust", "--out", str(tmp_path / "e")]
+    )
+    assert res.exit_code == 2 and "cannot be loaded" in res.output
+    # a deployment policy whose weights file is torn
+    (run / "policy.json").write_text('{"format": "drivevlm-sumo-policy", "version": 1}')
+    (run / "policy.safetensors").write_bytes(b"\x10torn")
+    res = cli.invoke(app, ["evaluate", "--model", str(run), "--out", str(tmp_path / "e")])
+    assert res.exit_code == 2 and "policy" in res.output
 
 
 def test_failed_episodes_exit_1_are_kept_marked_and_redone_on_the_next_run(tmp_path, monkeypatch):
     job = DriveJob(policy="autopilot", town="town02", episodes=3, max_steps=40)
     out = tmp_path / "drive"
 
-    def failing(name, env, seed=0):  # a policy that breaks down in the second episode
-        act = make_policy(name, env, seed)
+    def failing(name, env, seed=0, **kw):  # a policy that breaks down in the second episode
+        act = make_policy(name, env, seed, **kw)
         if seed == 1:
 
             def broken(e):

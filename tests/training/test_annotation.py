@@ -18,6 +18,7 @@ from drivevlm_sumo.training.annotation import (
     PendingRewards,
     RewardAnnotator,
 )
+from drivevlm_sumo.training.buffer_io import load_buffer
 from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.train import train
 
@@ -225,8 +226,8 @@ def test_sac_waits_for_n_warmup_annotated_transitions(tmp_path):
     for key in ("annotation/backlog", "annotation/lag_steps_mean", "annotation/ready"):
         assert key in header
     # the checkpointed buffer holds no pending reward: the annotator is flushed first
-    with open(tmp_path / "b" / "checkpoints" / "model_replay_buffer_96_steps.pkl", "rb") as f:
-        saved = pickle.load(f)
+    saved = soon.replay_buffer
+    load_buffer(saved, tmp_path / "b" / "checkpoints" / "model_replay_buffer_96_steps.npz")
     # (saved in the step callback, before SB3 stores that step's transition)
     assert saved.pos >= 95 and saved.n_ready == saved.pos
     assert np.isfinite(saved.rewards[: saved.pos]).all()

@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.quickstart import QuickstartFile
 from drivevlm_sumo.report import load_episodes
 from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.select import (
@@ -84,8 +85,17 @@ def test_every_checkpoint_drives_the_same_validation_routes_and_the_best_is_kept
     assert seeds == [[VALIDATION_SEED, VALIDATION_SEED + 1]] * 3
     best = table[table["best"]].iloc[0]
     assert best["driving_score"] == table["driving_score"].max()
+    # best/ holds the chosen checkpoint's policy network in the deployment form
+    from safetensors.torch import load_file
+
+    from drivevlm_sumo.training.deploy import zip_actor_state
+
     chosen = dict(found)[int(best["steps"])]
-    assert (short_run / "best" / "model.zip").read_bytes() == chosen.read_bytes()
+    weights = load_file(str(short_run / "best" / "policy.safetensors"))
+    expected = zip_actor_state(chosen, "sac")
+    assert sorted(weights) == sorted(expected) and all(k.startswith("actor.") for k in weights)
+    assert all((weights[k] == expected[k]).all() for k in weights)
+    assert not (short_run / "best" / "model.zip").exists()
     meta = json.loads((short_run / "best" / "run.json").read_text())
     assert meta["selected"]["steps"] == int(best["steps"])
     assert meta["selected"]["criterion"] == "driving_score"
@@ -126,9 +136,14 @@ def test_bad_selection_settings_are_named(short_run, tmp_path):
         select_checkpoint(short_run, min_steps=-1, progress=False)
     with pytest.raises(ConfigError, match="no run.json"):
         select_checkpoint(tmp_path, progress=False)
-    with pytest.raises(ConfigError, match="'episode'"):
-        select_as(short_run, {"episode": 3}, "quickstart.yaml", progress=False)
-    assert select_as(short_run, None, "quickstart.yaml") == (short_run, None)
+    from drivevlm_sumo.config import load_file
+
+    named = r"quick-start file 'q.yaml': unknown select option.*'episode'"
+    with pytest.raises(ConfigError, match=named):
+        load_file("q.yaml", QuickstartFile, "quick-start", {"select": {"episode": 3}})
+    with pytest.raises(ConfigError, match="criterion"):
+        load_file("q.yaml", QuickstartFile, "quick-start", {"select": {"criterion": "speed"}})
+    assert select_as(short_run, None) == (short_run, None)
 
 
 def test_the_select_command_prints_the_table_and_names_a_bad_criterion(short_run):

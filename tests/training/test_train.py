@@ -70,9 +70,9 @@ def test_a_short_sac_run_checkpoints_and_its_model_acts(tmp_path, make_env):
         "model_240_steps.zip",
         "model_80_steps.zip",
     ]
-    assert sorted(p.name for p in ckpt.glob("*.pkl")) == [
-        "model_replay_buffer_160_steps.pkl",
-        "model_replay_buffer_240_steps.pkl",
+    assert sorted(p.name for p in ckpt.glob("model_replay_buffer_*")) == [
+        "model_replay_buffer_160_steps.npz",
+        "model_replay_buffer_240_steps.npz",
     ]
     assert (tmp_path / "progress.csv").exists()
     assert list(tmp_path.glob("events.out.tfevents.*"))
@@ -134,6 +134,7 @@ def test_a_killed_run_resumes_from_its_checkpoint(tmp_path):
     # start it again, asking for 60 steps more than the checkpoint holds
     cfg = load_scenario(
         SCENARIOS / "tirl_sac.yaml",
+        profile="paper",  # the command's (no scenario file: TrainConfig's default)
         density="empty",
         total_steps=reached + 60,
         checkpoint_every=60,
@@ -189,8 +190,8 @@ def test_a_corrupt_or_incomplete_newest_checkpoint_falls_back_to_the_one_before(
         model = _small_sac_run(tmp_path, 240)
     assert 240 <= model.num_timesteps < 240 + 16  # from the 128-step checkpoint on
     newest = latest_checkpoint(tmp_path)[1]
-    (ckpt / f"model_replay_buffer_{newest}_steps.pkl").unlink()
-    with pytest.warns(UserWarning, match=f"model_replay_buffer_{newest}_steps.pkl is missing"):
+    (ckpt / f"model_replay_buffer_{newest}_steps.npz").unlink()
+    with pytest.warns(UserWarning, match=f"buffer of .*model_{newest}_steps.zip is missing"):
         model = _small_sac_run(tmp_path, 300)
     assert model.num_timesteps >= 300
 
@@ -231,7 +232,7 @@ def test_every_scenario_file_loads():
     }
     assert algos["drivevlm"] == "sac" and algos["asap"] == "ppo" and algos["tirl"] == "sac"
     nrac = load_scenario(SCENARIOS / "drivevlm_sac_nrac.yaml")
-    assert nrac.reward_config == {"no_reward_after_collision": True}
+    assert nrac.reward_config.no_reward_after_collision is True
 
 
 def test_bad_training_settings_are_named(tmp_path):
@@ -291,18 +292,34 @@ def test_the_cpu_profile_fills_defaults_under_the_runs_own_settings():
     cfg = TrainConfig(profile="cpu", algo_kwargs={"batch_size": 32}, env_kwargs={"max_steps": 9})
     assert cfg.algo_settings()["batch_size"] == 32  # the run's own value wins
     assert cfg.algo_settings()["train_freq"] == CPU_PROFILE["sac"]["train_freq"]
-    assert cfg.env_kwargs == {"max_steps": 9, **CPU_PROFILE["env_kwargs"]}
-    assert cfg.features["conv_strides"] == CPU_PROFILE["features"]["conv_strides"]
+    assert cfg.env_kwargs.max_steps == 9
+    assert cfg.env_kwargs.as_dict()["bev"].items() >= CPU_PROFILE["env_kwargs"]["bev"].items()
+    assert list(cfg.features.conv_strides) == CPU_PROFILE["features"]["conv_strides"]
     assert TrainConfig(profile="paper").algo_settings()["batch_size"] == 256
     ppo = TrainConfig(algo="ppo", profile="cpu")
     assert ppo.algo_settings()["n_epochs"] == CPU_PROFILE["ppo"]["n_epochs"]
-    # every paper experiment has a CPU-profile scenario beside it
-    paper = {p.name for p in (SCENARIOS_DIR / "train").glob("*.yaml")}
-    cpu = {p.name for p in (SCENARIOS_DIR / "train_cpu").glob("*.yaml")}
-    assert paper == cpu
-    for name in cpu:
-        c = load_scenario(SCENARIOS_DIR / "train_cpu" / name)
-        assert c.profile == "cpu" and c.device == "cpu"
+    assert (cfg.total_steps, cfg.checkpoint_every, cfg.device) == (500_000, 20_000, "cpu")
+    paper = TrainConfig(profile="paper")
+    assert (paper.total_steps, paper.checkpoint_every, paper.device) == (1_000_000, 10_000, "auto")
+    assert TrainConfig(profile="cpu", total_steps=7).total_steps == 7  # set: kept
+
+
+def test_each_training_scenario_runs_at_either_profile():
+    """One file per experiment (scenarios/train/): the CPU profile by default, §4.4's
+    settings with profile="paper", the file's own keys kept at both."""
+    names = sorted(p.name for p in (SCENARIOS_DIR / "train").glob("*.yaml"))
+    assert len(names) == 16
+    for name in names:
+        cpu = load_scenario(SCENARIOS_DIR / "train" / name)
+        paper = load_scenario(SCENARIOS_DIR / "train" / name, profile="paper")
+        assert cpu.profile == "cpu" and cpu.device == "cpu" and cpu.total_steps == 500_000
+        assert paper.profile == "paper" and paper.total_steps == 1_000_000
+        assert paper.algo_settings()["batch_size"] == 256
+        assert (cpu.reward, cpu.algo, cpu.reward_config) == (
+            paper.reward,
+            paper.algo,
+            paper.reward_config,
+        )
 
 
 def test_the_footprint_recipe_is_the_reference_with_the_narrow_corridor():
@@ -512,16 +529,16 @@ def test_training_episode_rows_are_the_evaluation_metrics_of_their_steps(tmp_pat
 
 
 def test_env_kwargs_and_reward_constants_are_checked_when_the_run_is_configured():
-    with pytest.raises(ConfigError, match=r"unknown env_kwargs key\(s\) \['bevv'\]"):
+    with pytest.raises(ConfigError, match=r"unknown env_kwargs option\(s\) \['bevv'\]"):
         TrainConfig(env_kwargs={"bevv": {}})
-    with pytest.raises(ConfigError, match=r"unknown env_kwargs key\(s\) \['town'\]"):
+    with pytest.raises(ConfigError, match=r"unknown env_kwargs option\(s\) \['town'\]"):
         TrainConfig(env_kwargs={"town": "town01"})  # TrainConfig.town sets it
     with pytest.raises(ConfigError, match=r"unknown termination option\(s\) \['stuck_s'\]"):
         TrainConfig(profile="cpu", env_kwargs={"termination": {"stuck_s": 60}})
     with pytest.raises(ConfigError, match=r"unknown reward option\(s\) \['alpa'\]"):
         TrainConfig(reward_config={"alpa": 1.0})
     ok = TrainConfig(profile="cpu", env_kwargs={"termination": {"stuck_time_s": 60.0}})
-    assert ok.env_kwargs["termination"] == {"stuck_time_s": 60.0} and "bev" in ok.env_kwargs
+    assert ok.env_kwargs.termination.stuck_time_s == 60.0 and ok.env_kwargs.bev is not None
 
 
 def test_a_run_that_fails_before_training_leaves_nothing_behind(tmp_path):
@@ -559,6 +576,7 @@ def test_a_run_killed_before_its_first_checkpoint_starts_over_with_clean_logs(tm
 
     cfg = load_scenario(
         SCENARIOS / "tirl_sac.yaml",
+        profile="paper",  # the command's (no scenario file: TrainConfig's default)
         density="empty",
         total_steps=100,
         checkpoint_every=100000,

@@ -1,0 +1,79 @@
+"""Where a run's results came from: the project's commit and version, the versions of
+SUMO, torch and Stable-Baselines3, and a hash of the run's resolved configuration, so
+two runs in one table can be checked to share their code and settings."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import platform
+import subprocess
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from drivevlm_sumo.resources import PACKAGE_DIR
+
+
+def _version(dist: str) -> str | None:
+    try:
+        return metadata.version(dist)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+def commit() -> str | None:
+    """The git commit of the source checkout the package runs from (``+dirty`` when its
+    tracked files differ), or None for an installed wheel or without git."""
+    root = PACKAGE_DIR.parent
+    if not (root / ".git").exists():
+        return None
+    try:
+        head = subprocess.run(
+            ["git", "-C", str(root), "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return head + ("+dirty" if dirty else "")
+
+
+def config_hash(config: dict[str, Any]) -> str:
+    """SHA-256 of the resolved configuration as canonical JSON."""
+    text = json.dumps(config, sort_keys=True, default=str, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def provenance(config: dict[str, Any]) -> dict[str, Any]:
+    """The ``provenance`` record of a run's ``run.json``."""
+    from drivevlm_sumo import __version__
+
+    return {
+        "commit": commit(),
+        "version": __version__,
+        "sumo": _version("eclipse-sumo") or _version("libsumo"),
+        "torch": _version("torch"),
+        "stable_baselines3": _version("stable-baselines3"),
+        "python": platform.python_version(),
+        "machine": f"{platform.machine()}, {platform.processor() or platform.system()}",
+        "config_sha256": config_hash(config),
+    }
+
+
+def read_provenance(run_dir: Path) -> dict[str, Any] | None:
+    """A run folder's provenance record, or None for a run written before it existed."""
+    try:
+        run = json.loads((run_dir / "run.json").read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+    return run.get("provenance") if isinstance(run, dict) else None

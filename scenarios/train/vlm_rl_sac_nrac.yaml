@@ -1,0 +1,15 @@
+# No-reward-after-collision (§4.5, Eq. extreme): penalty 0; collisions with pedestrians,
+# bicycles and motorcycles do not end the episode, vehicle collisions still do
+paper: "vlm_rl (sac), no-reward-after-collision, §4.5"
+train:
+  # the training profile sets the budget, the network and the algorithm settings
+  # (docs/training.md#training-profiles): cpu (500 000 steps) here, paper (§4.4,
+  # 1 000 000 steps) with --profile paper
+  profile: cpu
+  algo: sac
+  reward: vlm_rl
+  reward_config: {no_reward_after_collision: true}
+  town: town02
+  density: regular
+  n_envs: 1
+  seed: 0
