@@ -359,6 +359,11 @@ def train(
     trust: bool = typer.Option(
         False, help="resume from an older run's pickled replay buffer (.pkl: it can run code)"
     ),
+    lvlm_api_key: str = typer.Option(
+        None,
+        help="the LVLM server's API key (default: $OPENAI_API_KEY); never written to the run",
+        show_default=False,
+    ),
 ) -> None:
     """Train SAC or PPO; kill it and start it again to resume from the last checkpoint."""
     from drivevlm_sumo.training.config import TrainConfig, load_scenario
@@ -401,6 +406,10 @@ def train(
         cfg = TrainConfig(**{k: v for k, v in overrides.items() if v is not None})
     if restarts < 0:
         raise ConfigError(f"--restarts {restarts} must be 0 or more")
+    if lvlm_api_key:  # the environment, not the config: the key stays out of run.json
+        import os
+
+        os.environ[cfg.reward_config.semantics.lvlm_api_key_env] = lvlm_api_key
     steps = train_restarting(cfg, out, progress=progress, restarts=restarts, trust=trust)
     console.print(f"trained {cfg.algo} for {steps} steps: {out} (policy.safetensors, model.zip)")
 

@@ -11,6 +11,11 @@ class ConfigError(ValueError):
     """A bad configuration value, scenario file, town or network."""
 
 
+class SemanticBackendError(ConfigError):
+    """A semantic back end (an LVLM or CLIP server) that cannot give honest answers: the
+    run stops with one line naming the server, as for a bad setting."""
+
+
 class SimulationError(RuntimeError):
     """SUMO failed inside an env step; ``reset()`` starts a new simulation."""
 

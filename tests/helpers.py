@@ -59,9 +59,20 @@ def standing_person(env, pid: str, ahead_m: float) -> tuple[np.ndarray, float]:
 class ChatServer:
     """A minimal OpenAI-compatible /v1/chat/completions endpoint on localhost."""
 
-    def __init__(self, answer: str, delay_s: float = 0.0, fail_first: int = 0):
+    def __init__(
+        self,
+        answer: str,
+        delay_s: float = 0.0,
+        fail_first: int = 0,
+        status: int = 200,
+        api_key: str | None = None,
+    ):
+        """``status``: what every request is answered with (500: a broken server);
+        ``api_key``: requests without ``Authorization: Bearer <api_key>`` get a 401."""
         self.answer, self.delay_s, self.fail_first = answer, delay_s, fail_first
+        self.status, self.api_key = status, api_key
         self.requests: list[dict] = []
+        self.keys: list[str | None] = []
         outer = self
 
         class Handler(BaseHTTPRequestHandler):
@@ -71,9 +82,21 @@ class ChatServer:
             def do_POST(self):
                 body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
                 outer.requests.append(body)
+                outer.keys.append(self.headers.get("Authorization"))
+                refused = outer.api_key is not None and (
+                    self.headers.get("Authorization") != f"Bearer {outer.api_key}"
+                )
                 if len(outer.requests) <= outer.fail_first:
                     self.send_response(500)
                     self.end_headers()
+                    return
+                if refused or outer.status != 200:
+                    error = json.dumps({"error": {"message": "no", "type": "x"}}).encode()
+                    self.send_response(401 if refused else outer.status)
+                    self.send_header("Content-Type", "application/json")
+                    self.send_header("Content-Length", str(len(error)))
+                    self.end_headers()
+                    self.wfile.write(error)
                     return
                 time.sleep(outer.delay_s)
                 payload = {

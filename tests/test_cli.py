@@ -1,4 +1,4 @@
-"""The command line: drive writes the SPEC §10 tables; bad names are refused clearly."""
+"""The command line: drive writes the tables of schema.py; bad names are refused clearly."""
 
 from __future__ import annotations
 
@@ -7,47 +7,13 @@ import json
 import pandas as pd
 from typer.testing import CliRunner
 
+from drivevlm_sumo import schema
 from drivevlm_sumo.cli import app
 from drivevlm_sumo.quickstart import QUICKSTART_SCENARIO
 from drivevlm_sumo.training.config import load_scenario
 
-STEP_COLUMNS = {
-    "episode",
-    "step",
-    "time_s",
-    "speed_kmh",
-    "distance_m",
-    "routes_completed",
-    "lateral_deviation_m",
-    "heading_error_rad",
-    "collision",
-    "collision_class",
-    "collision_speed_kmh",
-    "termination_reason",
-}
-EPISODE_COLUMNS = {
-    "episode",
-    "town",
-    "density",
-    "policy",
-    "reward",
-    "algo",
-    "seed",
-    "route",
-    "AS",
-    "TD",
-    "RC",
-    "CS",
-    "AC",
-    "TCF",
-    "DCF",
-    "ICT",
-    "SR",
-    "collided",
-    "ExtCol",
-    "steps",
-    "termination_reason",
-}
+STEP_COLUMNS = set(schema.STEP_COLUMNS)
+EPISODE_COLUMNS = set(schema.EPISODE_COLUMNS)
 
 
 def test_drive_writes_steps_and_episodes(tmp_path):

@@ -13,18 +13,7 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 from drivevlm_sumo.errors import ConfigError
-
-INFO_KEYS = {
-    "step",
-    "time_s",
-    "speed_kmh",
-    "distance_m",
-    "routes_completed",
-    "lateral_deviation_m",
-    "heading_error_rad",
-    "collision",
-    "termination_reason",
-}
+from drivevlm_sumo.schema import INFO_KEYS, check_info
 
 
 def test_passes_gymnasiums_env_checker(make_env):
@@ -45,7 +34,7 @@ def test_observation_keys_shapes_and_info(make_env):
     assert obs["ego_state"].shape == (3,) and obs["waypoints"].shape == (15, 2)
     assert env.observation_space.contains(obs)
     obs, reward, terminated, truncated, info = env.step(np.array([0.0, 1.0], np.float32))
-    assert INFO_KEYS <= set(info)
+    assert set(INFO_KEYS) <= set(info) and check_info(info) == []
     assert env.observation_space.contains(obs)
     wp = obs["waypoints"]
     # 15 points 2 m apart along the route, starting ahead of the ego

@@ -11,48 +11,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from drivevlm_sumo.schema import METRIC_COLUMNS, STEP_COLUMNS
+
 EXTERNAL_CLASSES = ("pedestrian", "bicycle", "motorcycle", "animal")  # ExtCol counts these
-METRIC_COLUMNS = (
-    "AS",
-    "TD",
-    "RC",
-    "CS",
-    "AC",
-    "TCF",
-    "DCF",
-    "TCF_pooled",
-    "DCF_pooled",
-    "ICT",
-    "SR",
-    "collided",
-    "ExtCol",
-    "VehCol",
-    "red_lights",
-    "RLV",
-    "BgCol",
-    "OnRoute",
-    "steps",
-    "termination_reason",
-)
-
-
-STEP_COLUMNS = (
-    "episode",
-    "step",
-    "time_s",
-    "speed_kmh",
-    "distance_m",
-    "routes_completed",
-    "lateral_deviation_m",
-    "heading_error_rad",
-    "collision",
-    "collision_class",
-    "collision_speed_kmh",
-    "termination_reason",
-    "red_light",
-    "background_collisions",
-    "sumo_on_route",
-)
+__all__ = ["METRIC_COLUMNS", "STEP_COLUMNS"]  # declared in drivevlm_sumo/schema.py
 
 
 def step_row(episode: int, info: dict, reward: float | None) -> dict:

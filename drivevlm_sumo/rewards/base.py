@@ -70,6 +70,13 @@ class SemanticConfig(Checked):
     lvlm_timeout_s: float = 30.0
     lvlm_retries: int = 2
     lvlm_concurrency: int = 4
+    # the environment variable holding the server's API key (the key itself is never in a
+    # config or a run folder; --lvlm-api-key sets the variable for one command)
+    lvlm_api_key_env: str = "OPENAI_API_KEY"
+    # the run stops once more than this share of the last lvlm_failure_window requests
+    # failed: a server that fails quietly would give wrong rewards for a whole run
+    lvlm_failure_window: int = 20
+    lvlm_max_failure_share: float = 0.5
     yolo_weights: str | None = None  # a local ultralytics .pt file
 
     def __post_init__(self) -> None:
@@ -84,6 +91,11 @@ class SemanticConfig(Checked):
         ):
             if getattr(self, name) not in allowed:
                 raise unknown_choice(f"{name} back end", getattr(self, name), allowed)
+        if self.lvlm_failure_window < 1 or not 0.0 <= self.lvlm_max_failure_share <= 1.0:
+            raise ConfigError(
+                f"semantics: lvlm_failure_window={self.lvlm_failure_window!r} must be >= 1 and "
+                f"lvlm_max_failure_share={self.lvlm_max_failure_share!r} in [0, 1]"
+            )
         # the ground-truth describer names actors of the simulator's detections: detections
         # from a model carry no actor ids, so every description would be the clear road
         if self.describer == "groundtruth" and self.detector == "yolo":

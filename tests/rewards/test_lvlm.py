@@ -73,6 +73,42 @@ def test_retries_after_a_server_error_and_falls_back_after_a_timeout():
         slow.close()
 
 
+def test_the_api_key_comes_from_the_environment_and_a_refused_one_stops_at_once(monkeypatch):
+    from drivevlm_sumo.errors import SemanticBackendError
+
+    server = ChatServer(f"SELECTION: {PED}", api_key="s3cret")
+    try:
+        monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+        d = LVLMDescriber(server.url, "m", timeout_s=5, retries=0)
+        with pytest.raises(SemanticBackendError, match=rf"{server.url} refused.*401.*API key"):
+            d.ask(FRAMES, DETS)
+        monkeypatch.setenv("OPENAI_API_KEY", "s3cret")
+        assert LVLMDescriber(server.url, "m", timeout_s=5, retries=0).ask(FRAMES, DETS) == PED
+        monkeypatch.setenv("MY_KEY", "s3cret")
+        monkeypatch.delenv("OPENAI_API_KEY")
+        other = LVLMDescriber(server.url, "m", timeout_s=5, retries=0, api_key_env="MY_KEY")
+        assert other.ask(FRAMES, DETS) == PED
+        assert server.keys[-2:] == ["Bearer s3cret"] * 2
+    finally:
+        server.close()
+
+
+def test_a_failing_server_is_counted_and_stops_the_run_past_the_stated_share():
+    from drivevlm_sumo.errors import SemanticBackendError
+
+    server = ChatServer(f"SELECTION: {PED}", status=500)
+    try:
+        d = LVLMDescriber(
+            server.url, "m", timeout_s=5, retries=0, failure_window=4, max_failure_share=0.5
+        )
+        for n in (1, 2, 3):  # counted, clear road, while the window is not yet full
+            assert d.ask(FRAMES, DETS) == CLEAR_ROAD and d.failures == n
+        with pytest.raises(SemanticBackendError, match=rf"4 of the last 4 .*{server.url}"):
+            d.ask(FRAMES, DETS)
+    finally:
+        server.close()
+
+
 def test_batches_run_with_bounded_concurrency():
     server = ChatServer(f"SELECTION: {PED}", delay_s=0.3)
     try:

@@ -96,6 +96,9 @@ def make_semantics(cfg) -> Semantics:
             cfg.lvlm_timeout_s,
             cfg.lvlm_retries,
             cfg.lvlm_concurrency,
+            api_key_env=cfg.lvlm_api_key_env,
+            failure_window=cfg.lvlm_failure_window,
+            max_failure_share=cfg.lvlm_max_failure_share,
         )
     return Semantics(
         parts.get("similarity", truth), parts.get("detector", truth), parts.get("describer", truth)

@@ -6,12 +6,23 @@ the ten reference descriptions and asks for ``REASONING:`` then ``SELECTION:``. 
 is matched exactly (the SELECTION field against the vocabulary), then by a scan of the
 whole text, else it falls back to the clear-road description. Requests have a timeout and
 retries; a batch of requests runs with bounded concurrency.
+
+A server that fails says so (docs/rewards.md#semantic-back-ends): the API key comes from
+the environment variable ``api_key_env`` (``OPENAI_API_KEY``; ``--lvlm-api-key`` sets it
+for the command), never from a config or run folder; a refused key (401, 403) stops the
+run at once, naming the server; any other failed request (after the client's retries)
+falls back to the clear road and is counted (the ``describer_failures`` reward term), and
+once more than ``max_failure_share`` of the last ``failure_window`` requests failed the
+run stops, naming the server.
 """
 
 from __future__ import annotations
 
 import base64
+import os
 import re
+import threading
+from collections import deque
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
@@ -19,7 +30,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.errors import ConfigError, SemanticBackendError
 from drivevlm_sumo.rewards.vocabulary import CLEAR_ROAD, REFERENCE_DESCRIPTIONS
 
 PROMPT = """You are the safety monitor of an autonomous car. The images are the last {n} \
@@ -101,6 +112,9 @@ class LVLMDescriber:
         retries: int = 2,
         concurrency: int = 4,
         max_tokens: int = 256,
+        api_key_env: str = "OPENAI_API_KEY",
+        failure_window: int = 20,
+        max_failure_share: float = 0.5,
     ):
         try:
             import openai
@@ -108,17 +122,22 @@ class LVLMDescriber:
             raise ConfigError(
                 f"the openai-lvlm back end needs `pip install openai` ({exc})"
             ) from None
+        key = os.environ.get(api_key_env) or "EMPTY"  # vLLM without --api-key takes any
         self.client = openai.OpenAI(
-            base_url=base_url, api_key="EMPTY", timeout=timeout_s, max_retries=retries
+            base_url=base_url, api_key=key, timeout=timeout_s, max_retries=retries
         )
+        self.base_url, self.api_key_env = base_url, api_key_env
         self.model = model
         self.concurrency = concurrency
         self.max_tokens = max_tokens
         self.failures = 0  # requests that failed after all retries (fell back to clear road)
+        self.recent: deque[bool] = deque(maxlen=failure_window)  # True: that request failed
+        self.max_failure_share = max_failure_share
+        self._lock = threading.Lock()
         self.last_answer: str | None = None
 
     def ask(self, frames: Sequence[np.ndarray], detections) -> str:
-        """One request; the selected description (clear road if the server fails)."""
+        """One request; the selected description (clear road if the request failed)."""
         import openai
 
         messages: Any = build_messages(frames, detections)
@@ -130,11 +149,31 @@ class LVLMDescriber:
                 temperature=0.0,
             )
             answer = resp.choices[0].message.content
-        except openai.OpenAIError:
-            self.failures += 1
-            answer = None
+            failed = None
+        except (openai.AuthenticationError, openai.PermissionDeniedError) as exc:
+            raise SemanticBackendError(
+                f"the LVLM server {self.base_url} refused the request ({exc.status_code}): "
+                f"set its API key in ${self.api_key_env} or with --lvlm-api-key"
+            ) from None
+        except openai.OpenAIError as exc:
+            answer, failed = None, f"{type(exc).__name__}: {exc}"
+        self._count(failed)
         self.last_answer = answer
         return parse_selection(answer)
+
+    def _count(self, failed: str | None) -> None:
+        """Record one request; stop the run when too many of the last ones failed."""
+        with self._lock:
+            self.recent.append(failed is not None)
+            if failed is None:
+                return
+            self.failures += 1
+            n, bad = len(self.recent), sum(self.recent)
+            if n == self.recent.maxlen and bad > self.max_failure_share * n:
+                raise SemanticBackendError(
+                    f"{bad} of the last {n} requests to the LVLM server {self.base_url} "
+                    f"failed (more than {self.max_failure_share:.0%}; last: {failed})"
+                )
 
     def describe(self, ctx, detections) -> str:
         frames = ctx.camera_window or [ctx.scene.camera()]
