@@ -488,15 +488,15 @@ def plot_rewards(
 
 
 def _seeds(text: str) -> tuple[int, ...]:
+    from drivevlm_sumo.evaluation.evaluate import check_seeds
+
     try:
         seeds = tuple(int(v) for v in text.split(",") if v.strip())
     except ValueError:
         raise ConfigError(
             f"--seeds {text!r} must be comma-separated integers, e.g. 0,1,2"
         ) from None
-    if not seeds:
-        raise ConfigError("--seeds needs at least one seed")
-    return seeds
+    return check_seeds(seeds)
 
 
 def _test_table(episodes: pd.DataFrame, by: tuple[str, ...] = ("model",)) -> None:

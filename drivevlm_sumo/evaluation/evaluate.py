@@ -20,7 +20,13 @@ import pandas as pd
 from drivevlm_sumo.config import density_label
 from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.evaluation.metrics import TEST_COLUMNS, format_table, summarize
-from drivevlm_sumo.evaluation.runner import DriveJob, run_job, write_parquet
+from drivevlm_sumo.evaluation.runner import (
+    DriveJob,
+    check_out,
+    run_job,
+    validate_job,
+    write_parquet,
+)
 from drivevlm_sumo.policies import POLICIES
 
 TEST_ROUTES = 10
@@ -150,6 +156,28 @@ def evaluate_cell(
     return steps, episodes
 
 
+# evaluation seeds: test-route episodes reset with seed * 1000 + route (runner's range)
+MAX_SEED = 1_000_000
+
+
+def check_seeds(seeds: Any) -> tuple[int, ...]:
+    """Evaluation seeds: at least one, each an integer in 0..MAX_SEED, none twice (a seed
+    counted twice would shrink the spread over seeds)."""
+    seeds = tuple(seeds)
+    if not seeds:
+        raise ConfigError("evaluation needs at least one seed")
+    for s in seeds:
+        if isinstance(s, bool) or not isinstance(s, int) or not 0 <= s <= MAX_SEED:
+            raise ConfigError(
+                f"seed {s!r} must be an integer in 0..{MAX_SEED} (reset seeds are "
+                "seed x 1000 + route)"
+            )
+    twice = sorted({s for s in seeds if seeds.count(s) > 1})
+    if twice:
+        raise ConfigError(f"seed(s) {twice} given twice: each evaluation seed counts once")
+    return seeds
+
+
 def evaluate(
     model: str,
     town: str = "town02",
@@ -169,12 +197,17 @@ def evaluate(
     yet done (or failed) with the same inputs; the combined ``steps.parquet`` and
     ``episodes.parquet`` are written at the end.
     """
-    if not seeds:
-        raise ConfigError("evaluate needs at least one seed")
+    check_seeds(seeds)
     model_info(model)  # a bad model name fails before anything runs
+    # every cell's inputs checked before any file is written: a refused command changes
+    # nothing in ``out``
+    cells = [EvalCell(model, town, density, s, episodes, max_steps) for s in seeds]
+    for cell in cells:
+        validate_job(cell_job(cell, trust))
+    if out is not None:
+        check_out(out)
     parts = []
-    for s in seeds:
-        cell = EvalCell(model, town, density, s, episodes, max_steps)
+    for cell in cells:
         parts.append(_cached_cell(cell, out, progress, trust))
     steps = pd.concat([p[0] for p in parts], ignore_index=True)
     eps = pd.concat([p[1] for p in parts], ignore_index=True)

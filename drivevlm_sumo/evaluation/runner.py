@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import traceback
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -17,7 +18,7 @@ import gymnasium as gym
 import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
-from drivevlm_sumo.config import density_label
+from drivevlm_sumo.config import density_label, typed
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.evaluation.metrics import (
     STEP_COLUMNS,
@@ -109,6 +110,81 @@ def _frames(rows: list[dict], episodes: list[dict]) -> tuple[pd.DataFrame, pd.Da
     return steps_df, eps
 
 
+# reset seeds are C longs in the parquet tables and in SUMO's seeding: the first seed of a
+# job and every seed it derives stay within 0 .. MAX_RESET_SEED
+MAX_RESET_SEED = 2**31 - 1
+
+
+def check_reset_seeds(first: Any, count: int, what: str = "seed") -> None:
+    """``first`` .. ``first + count - 1`` are reset seeds (0 .. MAX_RESET_SEED)."""
+    if isinstance(first, bool) or not isinstance(first, int) or first < 0:
+        raise ConfigError(f"{what} {first!r} must be an integer >= 0")
+    if first + count - 1 > MAX_RESET_SEED:
+        raise ConfigError(
+            f"{what} {first} is too large: its {count} episodes' reset seeds must stay "
+            f"within 0..{MAX_RESET_SEED}"
+        )
+
+
+def check_out(out: Path) -> None:
+    """An output folder that can be made: not a file, names within the file system's
+    limits, below a folder that exists (checked before anything is written)."""
+    out = Path(out)
+    if len(os.fsencode(str(out.absolute()))) > 4000 or any(
+        len(os.fsencode(part)) > 255 for part in out.parts
+    ):
+        raise ConfigError(
+            f"--out {str(out)[:80]!r}... is too long: names of at most 255 bytes, a path "
+            "of at most 4000"
+        )
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"--out {str(out)!r} is a file, not a folder")
+    parent = out
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise ConfigError(f"--out {str(out)!r} lies below {str(parent)!r}, which is a file")
+
+
+def validate_job(job: DriveJob) -> TrainedPolicy | None:
+    """Every input of a job checked before anything is written (a refused job changes
+    nothing on disk); returns the trained policy it drives, loaded once, if any."""
+    from drivevlm_sumo.config import resolve_density
+    from drivevlm_sumo.nets.registry import town_files
+    from drivevlm_sumo.policies import POLICIES
+    from drivevlm_sumo.rewards import names, reward_config
+    from drivevlm_sumo.training.config import TrainEnv
+
+    files = town_files(job.town)
+    resolve_density(job.density)
+    if job.routes not in ("random", "test"):
+        raise ConfigError(f"routes {job.routes!r} must be random or test")
+    if isinstance(job.episodes, bool) or not isinstance(job.episodes, int) or job.episodes < 1:
+        raise ConfigError(f"episodes {job.episodes!r} must be an integer >= 1")
+    if job.routes == "test":
+        n = len(files.load_routes())
+        if job.episodes > n:
+            raise ConfigError(
+                f"episodes {job.episodes} is more than {files.name}'s {n} test routes "
+                f"(one episode per route: at most {n})"
+            )
+    if job.max_steps is not None and (
+        isinstance(job.max_steps, bool) or not isinstance(job.max_steps, int) or job.max_steps < 1
+    ):
+        raise ConfigError(f"max steps {job.max_steps!r} must be an integer >= 1")
+    check_reset_seeds(job.seed, job.episodes)
+    if job.reward not in names():
+        raise ConfigError(f"unknown reward {job.reward!r}; allowed: {', '.join(names())}")
+    settings = dict(job.env_kwargs)
+    if settings.get("reward_config") is not None:
+        reward_config(settings.pop("reward_config"))
+    settings.pop("reward_config", None)
+    typed(TrainEnv, settings, "env_kwargs")
+    if job.policy in POLICIES:
+        return None
+    return TrainedPolicy(Path(job.policy), trust=job.trust)
+
+
 def run_job(
     job: DriveJob,
     frames: list | None = None,
@@ -122,6 +198,9 @@ def run_job(
     (``job.json`` holds the inputs they belong to); episodes already there with the same
     inputs are not driven again.
     """
+    trained = validate_job(job)  # before anything in ``out`` is touched
+    if out is not None:
+        check_out(out)
     rows: list[dict] = []
     episodes: list[dict] = []
     if out is not None:
@@ -134,7 +213,7 @@ def run_job(
         task = bar.add_task(f"{name} on {job.town}", total=job.episodes, rate=0.0)
         bar.update(task, advance=len(done))
         steps_done, t_start = 0, _now()
-        policy = None
+        policy: Any = trained
         for ep in range(job.episodes):
             if ep in done:
                 continue
