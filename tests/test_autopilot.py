@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import pytest
+
 from drivevlm_sumo.evaluation.runner import DriveJob, run_job
 
 
+@pytest.mark.slow
 def test_autopilot_completes_most_town02_test_routes_at_regular_density():
     _, eps = run_job(
         DriveJob(

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import pandas as pd
+import pytest
 from typer.testing import CliRunner
 
 from drivevlm_sumo import schema
@@ -139,6 +140,7 @@ def test_drive_with_a_reward_logs_it_and_its_terms(tmp_path):
     assert res.exit_code == 2 and "episode 5 is not in the table" in res.output
 
 
+@pytest.mark.slow
 def test_quickstart_trains_evaluates_and_reports(tmp_path):
     out = tmp_path / "qs"
     args = ["quickstart", "--out", str(out), "--total-steps", "200", "--routes", "1"]
@@ -174,3 +176,15 @@ def test_quickstart_trains_evaluates_and_reports(tmp_path):
     report = (out / "report" / "report.md").read_text()
     assert "## Training" in report and "## test" in report
     assert (out / "report" / "training_curves.png").exists()
+
+
+def test_progress_reaches_a_log_as_plain_lines(tmp_path):
+    """Output that is not a terminal (CliRunner's, a file, a pipe) gets plain progress
+    lines with done, rate and ETA instead of a live bar."""
+    res = CliRunner().invoke(
+        app,
+        ["drive", "--episodes", "2", "--max-steps", "10", "--out", str(tmp_path / "d")],
+    )
+    assert res.exit_code == 0, res.output
+    line = next(x for x in res.output.splitlines() if x.startswith("autopilot on town02: 2/2"))
+    assert "steps/s" in line and "elapsed" in line and "ETA" in line

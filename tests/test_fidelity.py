@@ -64,6 +64,7 @@ def _red_lights(env, seed: int, ignore_lights: bool) -> tuple[int, list[bool]]:
     return sum(flags), flags
 
 
+@pytest.mark.slow
 def test_running_a_red_light_is_recorded_once_per_crossing(make_env):
     env = make_env(town="town05", density="empty")
     runs = [_red_lights(env, seed, ignore_lights=True) for seed in range(6)]

@@ -7,6 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pandas as pd
+import pytest
 from safetensors.torch import load_file
 
 from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell
@@ -28,6 +29,7 @@ def test_the_reference_is_the_actor_alone_and_small():
     assert description["observation_space"]["spaces"]["bev"]["shape"] == [64, 64, 3]
 
 
+@pytest.mark.slow
 def test_the_reference_drives_its_committed_test_episode_to_the_digit():
     committed = pd.read_parquet(TEST_EPISODES)
     first = committed[(committed["seed"] == 0) & (committed["route"] == 0)].iloc[0]

@@ -13,6 +13,8 @@ from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.sweep import load_sweep, run_sweep
 
+pytestmark = pytest.mark.slow  # training runs (pytest -m 'not slow' skips them)
+
 SWEEP = """
 name: tiny
 protocol: test

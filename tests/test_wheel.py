@@ -11,8 +11,11 @@ import tarfile
 import zipfile
 from pathlib import Path
 
+import pytest
 import yaml
 from setuptools import build_meta
+
+pytestmark = pytest.mark.slow  # builds and installs the package (pytest -m 'not slow' skips it)
 
 ROOT = Path(__file__).parents[1]
 KEEP_OUT = (".git", ".venv", "runs", "dist", "build", "__pycache__", "*.egg-info", "*_out")

@@ -10,6 +10,7 @@ import sys
 import time
 
 import pandas as pd
+import pytest
 from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
@@ -103,6 +104,7 @@ def test_failed_episodes_exit_1_are_kept_marked_and_redone_on_the_next_run(tmp_p
     assert pd.read_parquet(out / "episodes.parquet")["steps"].max() <= 30
 
 
+@pytest.mark.slow
 def test_drive_killed_mid_run_keeps_its_finished_episodes_and_resumes(tmp_path):
     out = tmp_path / "drive"
     cmd = [

@@ -111,6 +111,7 @@ def test_dogs_come_from_out_of_view_run_across_and_open_the_gate(longtail_run):
     assert counter.counts["appeared_in_view"] == 0 and counter.counts["vanished_in_view"] == 0
 
 
+@pytest.mark.slow
 def test_events_at_the_preset_rate_take_over_actors_from_out_of_view():
     """At the longtail preset (5 per km each) few walkers are on the kerb ahead and few
     motorcycles beside the ego when an event fires: a walker and a motorcycle from out of

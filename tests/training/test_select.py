@@ -20,6 +20,8 @@ from drivevlm_sumo.training.select import (
 )
 from drivevlm_sumo.training.train import train
 
+pytestmark = pytest.mark.slow  # training runs (pytest -m 'not slow' skips them)
+
 SMALL_SAC = {
     "learning_starts": 32,
     "batch_size": 16,

@@ -21,6 +21,8 @@ from drivevlm_sumo.training.config import TrainConfig, load_scenario
 from drivevlm_sumo.training.policy import DriveFeatures
 from drivevlm_sumo.training.train import latest_checkpoint, train
 
+pytestmark = pytest.mark.slow  # training runs (pytest -m 'not slow' skips them)
+
 SCENARIOS = SCENARIOS_DIR / "train"
 SMALL_SAC = {
     "learning_starts": 64,
@@ -76,6 +78,9 @@ def test_a_short_sac_run_checkpoints_and_its_model_acts(tmp_path, make_env):
     ]
     assert (tmp_path / "progress.csv").exists()
     assert list(tmp_path.glob("events.out.tfevents.*"))
+    # plain progress lines in the run's train.log: done of total, rate, elapsed, ETA
+    last = (tmp_path / "train.log").read_text().splitlines()[-1]
+    assert last.startswith("training: 240/240, ") and "env steps/s" in last and "ETA" in last
     loaded = SAC.load(tmp_path / "model.zip", device="cpu")
     env = make_env(town="town02", density="regular")
     obs, _ = env.reset(seed=0)

@@ -19,6 +19,8 @@ from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.train import train
 
+pytestmark = pytest.mark.slow  # training runs (pytest -m 'not slow' skips them)
+
 SMALL_SAC = {
     "learning_starts": 32,
     "batch_size": 16,
