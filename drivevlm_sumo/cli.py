@@ -261,10 +261,10 @@ def render(
 
     import gymnasium as gym
 
+    from drivevlm_sumo.deployment import is_policy_folder
     from drivevlm_sumo.evaluation.evaluate import model_info
     from drivevlm_sumo.policies import POLICIES, make_policy
     from drivevlm_sumo.render.video import check_video_path, write_video
-    from drivevlm_sumo.training.deploy import is_policy_folder
 
     check_video_path(out)
     if policy not in POLICIES and not is_policy_folder(Path(policy)):
@@ -456,8 +456,8 @@ def convert(
 ) -> None:
     """Turn a run folder's SB3 model.zip into the deployment form (policy.safetensors and
     policy.json), reading only its tensors and run.json: nothing in it is executed."""
+    from drivevlm_sumo.deployment import read_run
     from drivevlm_sumo.training.deploy import convert as convert_policy
-    from drivevlm_sumo.training.deploy import read_run
 
     if not (folder / "model.zip").is_file():
         raise ConfigError(f"{str(folder)!r} has no model.zip to convert")

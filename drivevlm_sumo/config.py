@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields, is_dataclass
+from dataclasses import asdict, dataclass, field, fields, is_dataclass
 from typing import Any, get_args, get_origin, get_type_hints
 
 from drivevlm_sumo.actors import NAMES, TRAFFIC_CLASSES
@@ -73,6 +73,19 @@ def density_label(density: str | dict[str, int] | TrafficCounts) -> str:
         return density
     counts = resolve_density(density).as_dict()
     return "custom-" + "-".join(f"{k}{v}" for k, v in counts.items())
+
+
+# the env's observations (observations.py builds them): every key, and the default set
+OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera", "standing")
+DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
+
+
+def check_observation_keys(keys: Any) -> tuple[str, ...]:
+    keys = tuple(keys)
+    bad = [o for o in keys if o not in OBSERVATION_KEYS]
+    if bad or not keys:
+        raise unknown_choice("observation", bad[0] if bad else keys, OBSERVATION_KEYS)
+    return keys
 
 
 def _check_positive(obj: Any, *names: str) -> None:
@@ -314,6 +327,38 @@ class EnvConfig(Checked):
     termination: TerminationConfig = field(default_factory=TerminationConfig)
     sim: SimConfig = field(default_factory=SimConfig)
     longtail: LongTailConfig = field(default_factory=LongTailConfig)
+
+
+@dataclass(frozen=True)
+class TrainEnv(Checked):
+    """The env settings a run trains and is evaluated in (a training run's ``env_kwargs``):
+    EnvConfig's sections and the observation options; None leaves the env's default."""
+
+    observations: tuple[str, ...] | None = None
+    max_steps: int | None = None
+    camera_every_step: bool = False
+    ego: EgoConfig | None = None
+    bev: BEVConfig | None = None
+    camera: CameraConfig | None = None
+    termination: TerminationConfig | None = None
+    sim: SimConfig | None = None
+    longtail: LongTailConfig | None = None
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.observations is not None:
+            check_observation_keys(self.observations)
+        if self.max_steps is not None and self.max_steps < 1:
+            raise ConfigError(f"env_kwargs max_steps={self.max_steps!r} must be >= 1 or None")
+
+    def kwargs(self) -> dict[str, Any]:
+        """The env's keyword arguments: the settings given, sections as their dataclasses."""
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        return {k: v for k, v in out.items() if v is not None and v is not False}
+
+    def as_dict(self) -> dict[str, Any]:
+        """``kwargs`` as plain JSON-able mappings (run.json)."""
+        return {k: asdict(v) if is_dataclass(v) else v for k, v in self.kwargs().items()}
 
 
 def _dataclass_in(hint: Any) -> type | None:

@@ -11,25 +11,24 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
-from drivevlm_sumo.config import BEVConfig, CameraConfig, EgoConfig, EnvConfig, typed
-from drivevlm_sumo.errors import unknown_choice
+from drivevlm_sumo.config import (
+    DEFAULT_OBSERVATIONS,
+    OBSERVATION_KEYS,
+    BEVConfig,
+    CameraConfig,
+    EgoConfig,
+    EnvConfig,
+    check_observation_keys,
+    typed,
+)
 from drivevlm_sumo.sim.route import N_WAYPOINTS
 
-OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera", "standing")
-DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
+__all__ = ["DEFAULT_OBSERVATIONS", "OBSERVATION_KEYS", "check_observation_keys"]
 WAYPOINT_LIMIT_M = 60.0
 # the "standing" observation: seconds the ego has been below the stuck speed, up to the
 # paper's stuck limit (§4.1.4, 90 s); the same bound in training and testing, whatever a
 # run's own stuck_time_s (docs/training.md#the-standing-observation)
 STANDING_LIMIT_S = 90.0
-
-
-def check_observation_keys(keys: Sequence[str]) -> tuple[str, ...]:
-    keys = tuple(keys)
-    bad = [o for o in keys if o not in OBSERVATION_KEYS]
-    if bad or not keys:
-        raise unknown_choice("observation", bad[0] if bad else keys, OBSERVATION_KEYS)
-    return keys
 
 
 def observation_spaces(cfg: EnvConfig, keys: Sequence[str]) -> spaces.Dict:

@@ -153,7 +153,7 @@ class TrainedPolicy:
     """
 
     def __init__(self, folder: Path, trust: bool = False):
-        from drivevlm_sumo.training.deploy import has_policy, load_policy
+        from drivevlm_sumo.deployment import has_policy, load_policy
 
         if has_policy(folder):
             self.network, description = load_policy(folder)

@@ -89,9 +89,9 @@ def run_quickstart(
 ) -> pd.DataFrame:
     """Train, choose, evaluate and report into ``out``; returns the test episodes of the
     three policies (``say`` announces each stage)."""
+    from drivevlm_sumo.deployment import has_policy
     from drivevlm_sumo.evaluation.evaluate import evaluate
     from drivevlm_sumo.report import report
-    from drivevlm_sumo.training.deploy import has_policy
     from drivevlm_sumo.training.restart import train_restarting
     from drivevlm_sumo.training.select import select_as
 

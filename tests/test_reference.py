@@ -10,9 +10,10 @@ import pandas as pd
 import pytest
 from safetensors.torch import load_file
 
+from drivevlm_sumo.deployment import read_description
 from drivevlm_sumo.evaluation.evaluate import EvalCell, evaluate_cell
 from drivevlm_sumo.resources import REFERENCE_RUN
-from drivevlm_sumo.training.deploy import MAX_COMMITTED_BYTES, read_description
+from drivevlm_sumo.training.deploy import MAX_COMMITTED_BYTES
 
 ROOT = Path(__file__).parents[1]
 TEST_EPISODES = ROOT / "docs" / "runs" / "route_corridor_seed1" / "test_episodes.parquet"

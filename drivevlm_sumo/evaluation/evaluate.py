@@ -94,7 +94,7 @@ def model_info(model: str) -> dict[str, Any]:
             "algo": None,
             "env_kwargs": {},
         }
-    from drivevlm_sumo.training.deploy import has_policy, read_description, read_run
+    from drivevlm_sumo.deployment import has_policy, read_description, read_run
 
     run = Path(model)
     if has_policy(run):

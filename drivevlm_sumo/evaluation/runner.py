@@ -18,7 +18,7 @@ import gymnasium as gym
 import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
-from drivevlm_sumo.config import density_label, typed
+from drivevlm_sumo.config import TrainEnv, density_label, typed
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.evaluation.metrics import (
     STEP_COLUMNS,
@@ -153,7 +153,6 @@ def validate_job(job: DriveJob) -> TrainedPolicy | None:
     from drivevlm_sumo.nets.registry import town_files
     from drivevlm_sumo.policies import POLICIES
     from drivevlm_sumo.rewards import names, reward_config
-    from drivevlm_sumo.training.config import TrainEnv
 
     files = town_files(job.town)
     resolve_density(job.density)

@@ -3,20 +3,12 @@
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, fields, is_dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
 from drivevlm_sumo.checked import Checked
-from drivevlm_sumo.config import (
-    BEVConfig,
-    CameraConfig,
-    EgoConfig,
-    LongTailConfig,
-    SimConfig,
-    TerminationConfig,
-    typed,
-)
+from drivevlm_sumo.config import BEVConfig, TrainEnv, typed
 from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 from drivevlm_sumo.resources import scenario_path
 from drivevlm_sumo.rewards.base import RewardConfig
@@ -186,7 +178,7 @@ ALGO_SETTINGS: dict[str, type] = {"sac": SACSettings, "ppo": PPOSettings}
 
 @dataclass(frozen=True)
 class FeaturesConfig(Checked):
-    """The policy's features extractor (training/policy.py DriveFeatures, §4.4)."""
+    """The policy's features extractor (networks.py DriveFeatures, §4.4)."""
 
     bev_dim: int = 256
     vector_dim: int = 64
@@ -218,40 +210,6 @@ class FeaturesConfig(Checked):
     def kwargs(self) -> dict[str, Any]:
         """DriveFeatures' keyword arguments."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
-
-
-@dataclass(frozen=True)
-class TrainEnv(Checked):
-    """The env settings of a run (``env_kwargs``): the env's config sections
-    (config.EnvConfig's) and observation options; None leaves the env's default."""
-
-    observations: tuple[str, ...] | None = None
-    max_steps: int | None = None
-    camera_every_step: bool = False
-    ego: EgoConfig | None = None
-    bev: BEVConfig | None = None
-    camera: CameraConfig | None = None
-    termination: TerminationConfig | None = None
-    sim: SimConfig | None = None
-    longtail: LongTailConfig | None = None
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        if self.observations is not None:
-            from drivevlm_sumo.observations import check_observation_keys
-
-            check_observation_keys(self.observations)
-        if self.max_steps is not None and self.max_steps < 1:
-            raise ConfigError(f"env_kwargs max_steps={self.max_steps!r} must be >= 1 or None")
-
-    def kwargs(self) -> dict[str, Any]:
-        """The env's keyword arguments: the settings given, sections as their dataclasses."""
-        out = {f.name: getattr(self, f.name) for f in fields(self)}
-        return {k: v for k, v in out.items() if v is not None and v is not False}
-
-    def as_dict(self) -> dict[str, Any]:
-        """``kwargs`` as plain JSON-able mappings (run.json)."""
-        return {k: asdict(v) if is_dataclass(v) else v for k, v in self.kwargs().items()}
 
 
 def _section(value: Any, cls: type, defaults: dict[str, Any] | None, where: str) -> Any:
@@ -386,7 +344,7 @@ class TrainConfig(Checked):
 
     def _check_cnn(self) -> None:
         """The BEV must be large enough for the policy's CNN (refused here, not in torch)."""
-        from drivevlm_sumo.training.policy import check_cnn
+        from drivevlm_sumo.networks import check_cnn
 
         bev = self.env_kwargs.bev or BEVConfig()
         f = self.features

@@ -40,8 +40,9 @@ import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
 from drivevlm_sumo.checked import Checked
+from drivevlm_sumo.deployment import DESCRIPTION, WEIGHTS, has_policy, read_run
 from drivevlm_sumo.errors import ConfigError, unknown_choice
-from drivevlm_sumo.training.deploy import DESCRIPTION, WEIGHTS, convert, has_policy, read_run
+from drivevlm_sumo.training.deploy import convert
 
 VALIDATION_SEED = 900_000
 CRITERIA = ("driving_score", "return")

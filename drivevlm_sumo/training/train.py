@@ -42,6 +42,7 @@ from drivevlm_sumo.evaluation.metrics import (
     step_row,
     training_metrics,
 )
+from drivevlm_sumo.networks import DriveFeatures, DriveSACPolicy
 from drivevlm_sumo.progress import PlainProgress
 from drivevlm_sumo.training.annotation import (
     AnnotatedPPO,
@@ -54,7 +55,6 @@ from drivevlm_sumo.training.annotation import (
 from drivevlm_sumo.training.buffer_io import load_buffer, save_buffer
 from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
 from drivevlm_sumo.training.deploy import save_policy
-from drivevlm_sumo.training.policy import DriveFeatures, DriveSACPolicy
 from drivevlm_sumo.training.provenance import provenance
 from drivevlm_sumo.training.repeat import ActionRepeat
 from drivevlm_sumo.training.warmup import WarmupSAC

@@ -16,9 +16,9 @@ import torch
 from stable_baselines3 import PPO, SAC
 
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.networks import DriveFeatures
 from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.training.config import TrainConfig, load_scenario
-from drivevlm_sumo.training.policy import DriveFeatures
 from drivevlm_sumo.training.train import latest_checkpoint, train
 
 pytestmark = pytest.mark.slow  # training runs (pytest -m 'not slow' skips them)
@@ -442,8 +442,8 @@ def test_the_drive_critic_gives_sb3s_sac_updates_with_one_cnn_backward_less(make
     """Same init, same batches: SAC with DriveSACPolicy and with SB3's MultiInputPolicy
     end ten gradient steps with the same weights, and the actor loss no longer leaves
     gradients on the critic's CNN."""
+    from drivevlm_sumo.networks import DriveSACPolicy
     from drivevlm_sumo.training.config import CPU_PROFILE
-    from drivevlm_sumo.training.policy import DriveSACPolicy
 
     env = make_env(town="town02", density="empty", bev=CPU_PROFILE["env_kwargs"]["bev"])
     kwargs = {
