@@ -2,7 +2,8 @@
 paper profile side by side, in one run.
 
     python benchmarks/training.py [--steps 3000] [--paper-gradient-steps 8] [--sb3-critic]
-                                  [--threads 1,2,1,2]
+                                  [--threads 1,2,1,2] [--encoders separate,shared]
+                                  [--train-freq 8]
 
 Both with reward="drivevlm" (ground-truth back end, asynchronous annotation: the reward
 worker thread, Delta = 10) on town02 at regular density, one env. Each profile first
@@ -19,7 +20,10 @@ per 64 env steps) is too slow on a CPU to run its ratio for long: it is timed ov
 from the measured env-step and gradient-step times.
 
 ``--threads 1,2,1,2`` times the CPU profile at each torch thread count given, in turn, in
-one run (``TrainConfig.torch_threads``, ``train --torch-threads``).
+one run (``TrainConfig.torch_threads``, ``train --torch-threads``). ``--encoders
+separate,shared`` times the CPU profile with SB3's two encoders and with one shared
+(``sac.encoder``, training/shared_encoder.py), side by side; ``--train-freq 4`` times it at
+the quick start's one update per 4 env steps.
 """
 
 from __future__ import annotations
@@ -108,8 +112,22 @@ def main() -> None:
         help="comma-separated torch thread counts to time the CPU profile at, in turn "
         "(default: torch's own, one per core)",
     )
+    ap.add_argument("--encoders", default="", help="separate,shared: both encoders, in turn")
+    ap.add_argument("--train-freq", type=int, default=None, help="env steps per update")
     args = ap.parse_args()
     profiles = args.profiles.split(",")
+    if args.encoders:
+        ab = [(e, cpu_profile(args.steps, encoder=e, train_freq=args.train_freq))
+              for e in args.encoders.split(",")]  # fmt: skip
+        print(
+            "env steps/s with learning by encoder, in turn: "
+            + ", ".join(
+                f"{e}: {v['steps_per_s']:.1f} ({1000 * v['s_per_gradient_step']:.1f} ms per "
+                "gradient step)"
+                for e, v in ab
+            )
+        )
+        return
     threads = [int(t) for t in args.threads.split(",") if t.strip()]
     print(
         f"machine: {platform.processor() or platform.machine()}, python "
@@ -146,13 +164,19 @@ def main() -> None:
         )
 
 
-def cpu_profile(steps: int, policy: str | None = None) -> dict[str, float]:
-    cpu = TrainConfig(profile="cpu", device="cpu", total_steps=10**7)
+def cpu_profile(
+    steps: int, policy: str | None = None, encoder: str = "separate", train_freq: int | None = None
+) -> dict[str, float]:
+    options: dict = {"encoder": encoder}
+    if train_freq:
+        options["train_freq"] = train_freq
+    cpu = TrainConfig(profile="cpu", device="cpu", total_steps=10**7, algo_kwargs=options)
     s = cpu.algo_settings()
     r = train_rate(cpu, steps, policy)
     own = env_rate(cpu)
     print(
-        f"cpu profile{' with SB3s critic' if policy else ''} (batch {s['batch_size']}, "
+        f"cpu profile{' with SB3s critic' if policy else ''}, {encoder} encoder "
+        f"(batch {s['batch_size']}, "
         f"{s['gradient_steps']} gradient step per "
         f"{s['train_freq']} env steps, BEV {cpu.env_kwargs.bev.size} px): "
         f"{r['steps_per_s']:6.1f} env steps/s with learning; env {r['env_share']:.0%}, "

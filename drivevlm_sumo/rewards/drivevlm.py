@@ -111,7 +111,7 @@ class DriveVLMReward(Reward):
             detections, gate, asked = seen if seen is not None else self._gate(ctx)
             r_dynamic, goal_dyn = dynamic_pathway(self.semantics, ctx, cfg, detections, gate, asked)
             terms.update(r_dynamic=r_dynamic, gate=float(gate), goal_dyn=goal_dyn)
-            failures = getattr(self.semantics.describer, "failures", None)
+            failures = getattr(getattr(self.semantics, "describer", None), "failures", None)
             if failures is not None:  # a server's failed requests so far (semantics/lvlm.py)
                 terms["describer_failures"] = float(failures)
         r_combined, r_norm = reward_synthesis(r_static, r_dynamic, cfg)

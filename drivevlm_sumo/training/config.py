@@ -142,6 +142,9 @@ class SACSettings(Checked):
     lr_schedule: str = SAC_DEFAULTS["lr_schedule"]
     net_arch: tuple[int, ...] = tuple(SAC_DEFAULTS["net_arch"])
     n_steps: int = SAC_DEFAULTS["n_steps"]
+    # separate: SB3's (actor and critic each with a BEV encoder); shared: one encoder that
+    # the critic trains and the actor reads detached (training/shared_encoder.py)
+    encoder: str = "separate"
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -149,6 +152,8 @@ class SACSettings(Checked):
         _non_negative(self, "gradient_steps")
         if self.n_steps < 1:
             raise ConfigError(f"sac option n_steps={self.n_steps!r} must be an integer >= 1")
+        if self.encoder not in ("separate", "shared"):
+            raise unknown_choice("sac encoder", self.encoder, ("separate", "shared"))
         _check_schedule(self)
 
 

@@ -57,6 +57,7 @@ from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
 from drivevlm_sumo.training.deploy import save_policy
 from drivevlm_sumo.training.provenance import provenance
 from drivevlm_sumo.training.repeat import ActionRepeat
+from drivevlm_sumo.training.shared_encoder import SharedEncoderPolicy
 from drivevlm_sumo.training.warmup import WarmupSAC
 
 ALGO_CLASSES: dict[str, Any] = {"sac": WarmupSAC, "ppo": PPO}
@@ -391,6 +392,8 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path, policy: Any = None
         key = "replay_buffer_class" if cfg.algo == "sac" else "rollout_buffer_class"
         settings[key] = AnnotatedReplayBuffer if cfg.algo == "sac" else AnnotatedRolloutBuffer
     if cfg.algo == "sac":
+        if settings.pop("encoder", "separate") == "shared" and policy is None:
+            policy = SharedEncoderPolicy
         n_steps = settings.pop("n_steps", 1)
         if n_steps > 1:  # the annotated buffer's (SB3's own takes no dict observations)
             settings["replay_buffer_kwargs"] = {"n_steps": n_steps, "gamma": settings["gamma"]}

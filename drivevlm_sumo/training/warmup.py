@@ -12,6 +12,8 @@ from typing import Any
 import numpy as np
 from stable_baselines3 import SAC
 
+from drivevlm_sumo.training.shared_encoder import SharedEncoderUpdates
+
 WARMUP_POLICIES = ("random", "autopilot")
 
 
@@ -30,5 +32,5 @@ class GuidedWarmup:
         return super()._sample_action(learning_starts, action_noise, n_envs)  # type: ignore[misc]
 
 
-class WarmupSAC(GuidedWarmup, SAC):
-    """SB3's SAC with the warmup policy chosen."""
+class WarmupSAC(GuidedWarmup, SharedEncoderUpdates, SAC):
+    """SB3's SAC with the warmup policy chosen (and the shared encoder's updates)."""
