@@ -112,10 +112,19 @@ def main() -> None:
         help="comma-separated torch thread counts to time the CPU profile at, in turn "
         "(default: torch's own, one per core)",
     )
-    ap.add_argument("--encoders", default="", help="separate,shared: both encoders, in turn")
+    ap.add_argument(
+        "--encoders", default="", help="e.g. separate,shared,separate,shared: each in turn"
+    )
     ap.add_argument("--train-freq", type=int, default=None, help="env steps per update")
     args = ap.parse_args()
     profiles = args.profiles.split(",")
+    threads = [int(t) for t in args.threads.split(",") if t.strip()]
+    print(
+        f"machine: {platform.processor() or platform.machine()}, python "
+        f"{platform.python_version()}, torch {torch.__version__} on "
+        f"{torch.get_num_threads()} threads; SAC, reward=drivevlm (ground truth, async), "
+        "town02 regular, 1 env"
+    )
     if args.encoders:
         ab = [(e, cpu_profile(args.steps, encoder=e, train_freq=args.train_freq))
               for e in args.encoders.split(",")]  # fmt: skip
@@ -128,13 +137,6 @@ def main() -> None:
             )
         )
         return
-    threads = [int(t) for t in args.threads.split(",") if t.strip()]
-    print(
-        f"machine: {platform.processor() or platform.machine()}, python "
-        f"{platform.python_version()}, torch {torch.__version__} on "
-        f"{torch.get_num_threads()} threads; SAC, reward=drivevlm (ground truth, async), "
-        "town02 regular, 1 env"
-    )
     if "cpu" in profiles:
         if args.sb3_critic:
             sb3 = cpu_profile(args.steps, policy="MultiInputPolicy")
