@@ -16,6 +16,16 @@ from drivevlm_sumo.nets.geometry import RoadNetwork
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.sim.snapshot import Snapshot
 
+# a SAC small enough to train and select in seconds (test_select, test_trust)
+SMALL_SAC = {
+    "learning_starts": 32,
+    "batch_size": 16,
+    "buffer_size": 2000,
+    "train_freq": 16,
+    "gradient_steps": 1,
+    "net_arch": [16, 16],
+}
+
 
 def snapshot(rows: list[tuple], ids: list[str] | None = None, time_s: float = 0.0) -> Snapshot:
     """A hand-made snapshot: rows of (x, y, z, yaw, speed, class), ids a0, a1, ..."""

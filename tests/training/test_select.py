@@ -6,6 +6,7 @@ import json
 
 import pandas as pd
 import pytest
+from helpers import SMALL_SAC
 
 from drivevlm_sumo.errors import ConfigError
 from drivevlm_sumo.quickstart import QuickstartFile
@@ -21,15 +22,6 @@ from drivevlm_sumo.training.select import (
 from drivevlm_sumo.training.train import train
 
 pytestmark = pytest.mark.slow  # training runs (pytest -m 'not slow' skips them)
-
-SMALL_SAC = {
-    "learning_starts": 32,
-    "batch_size": 16,
-    "buffer_size": 2000,
-    "train_freq": 16,
-    "gradient_steps": 1,
-    "net_arch": [16, 16],
-}
 
 
 def test_the_driving_score_is_route_completion_times_the_leaderboards_infraction_factors():

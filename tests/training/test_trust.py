@@ -12,6 +12,7 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from helpers import SMALL_SAC
 from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
@@ -20,15 +21,6 @@ from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.train import train
 
 pytestmark = pytest.mark.slow  # training runs (pytest -m 'not slow' skips them)
-
-SMALL_SAC = {
-    "learning_starts": 32,
-    "batch_size": 16,
-    "buffer_size": 2000,
-    "train_freq": 16,
-    "gradient_steps": 1,
-    "net_arch": [16, 16],
-}
 
 
 class _Trap:
@@ -52,6 +44,12 @@ def _trap_zip(model_zip: Path, marker: Path) -> None:
     with zipfile.ZipFile(model_zip, "w") as z:
         for name, content in files.items():
             z.writestr(name, content)
+
+
+def _evaluate(model: Path, out: Path) -> list[str]:
+    """A one-route, five-step evaluation of ``model`` into ``out``."""
+    return ["evaluate", "--model", str(model), "--seeds", "0", "--episodes", "1",
+            "--max-steps", "5", "--out", str(out), "--no-progress"]  # fmt: skip
 
 
 def _cfg(total: int) -> TrainConfig:
@@ -83,23 +81,7 @@ def test_a_trapped_model_zip_is_refused_converted_and_never_run(run, tmp_path):
     marker = tmp_path / "ran"
     _trap_zip(old / "model.zip", marker)
     cli = CliRunner()
-    res = cli.invoke(
-        app,
-        [
-            "evaluate",
-            "--model",
-            str(old),
-            "--seeds",
-            "0",
-            "--episodes",
-            "1",
-            "--max-steps",
-            "5",
-            "--out",
-            str(tmp_path / "eval"),
-            "--no-progress",
-        ],
-    )
+    res = cli.invoke(app, _evaluate(old, tmp_path / "eval"))
     assert res.exit_code == 2 and "holds only an SB3 model.zip" in res.output, res.output
     assert "--trust" in res.output and "convert" in res.output
     for command in (["drive", "--policy", str(old)], ["render", "--policy", str(old)]):
@@ -126,23 +108,7 @@ def test_a_trapped_model_zip_is_refused_converted_and_never_run(run, tmp_path):
         (load_file(str(old / "policy.safetensors"))[k] == v).all()
         for k, v in load_file(str(run / "policy.safetensors")).items()
     )
-    res = cli.invoke(
-        app,
-        [
-            "evaluate",
-            "--model",
-            str(old),
-            "--seeds",
-            "0",
-            "--episodes",
-            "1",
-            "--max-steps",
-            "5",
-            "--out",
-            str(tmp_path / "eval"),
-            "--no-progress",
-        ],
-    )
+    res = cli.invoke(app, _evaluate(old, tmp_path / "eval"))
     assert res.exit_code == 0, res.output
     assert not marker.exists()
 
