@@ -73,11 +73,18 @@ def _describe(hint: Any) -> str:
     return names.get(hint, getattr(hint, "__name__", str(hint)))
 
 
+# a field's metadata marking a section its class types itself in __post_init__ (from a
+# mapping, over its defaults): neither ``check_fields`` nor ``config.typed`` types it first
+TYPED_BY_CLASS = {"typed_by_class": True}
+
+
 def check_fields(obj: Any) -> None:
     """Every field of the dataclass ``obj`` against its annotation."""
     cls = type(obj)
     hints = _hints(cls)
     for f in fields(obj):
+        if f.metadata.get("typed_by_class"):
+            continue
         value = getattr(obj, f.name)
         if not _fits(value, hints[f.name]):
             raise ConfigError(

@@ -358,7 +358,10 @@ class TrainEnv(Checked):
 
     def as_dict(self) -> dict[str, Any]:
         """``kwargs`` as plain JSON-able mappings (run.json)."""
-        return {k: asdict(v) if is_dataclass(v) else v for k, v in self.kwargs().items()}
+        return {
+            k: asdict(v) if is_dataclass(v) and not isinstance(v, type) else v
+            for k, v in self.kwargs().items()
+        }
 
 
 def _dataclass_in(hint: Any) -> type | None:
@@ -374,7 +377,8 @@ def _dataclass_in(hint: Any) -> type | None:
 def typed(cls: type, values: Any, where: str) -> Any:
     """The one loader from mappings to the typed configs: ``values`` (a mapping, an
     instance of ``cls`` or None for the defaults) into ``cls``, nested dataclass fields
-    from nested mappings (but for a field declared ``X | dict``, whose class types it),
+    from nested mappings (but for a field marked ``checked.TYPED_BY_CLASS``, whose class
+    types it),
     lists into tuple fields; unknown keys are named with what is allowed (``unknown ego
     option(s) [...]``), nested ones by their field's name."""
     if isinstance(values, cls):
@@ -384,12 +388,13 @@ def typed(cls: type, values: Any, where: str) -> Any:
     if not isinstance(values, Mapping):
         raise ConfigError(f"{where} must be a mapping of {cls.__name__} fields, got {values!r}")
     hints = get_type_hints(cls)
-    check_keys(values, hints.keys() & {f.name for f in fields(cls)}, f"{where} option")
+    own = {f.name: f for f in fields(cls)}
+    check_keys(values, hints.keys() & own.keys(), f"{where} option")
     out = {}
     for name, value in values.items():
         hint = hints[name]
         inner = _dataclass_in(hint)
-        if dict in get_args(hint):  # ``X | dict``: the class types the mapping itself
+        if own[name].metadata.get("typed_by_class"):  # its class types the mapping itself
             inner = None
         if inner is not None and not (value is None and inner is not hint):
             value = typed(inner, value, name)  # a mapping, or refused with the field's name

@@ -85,7 +85,7 @@ def space_from_json(data: Any, where: str) -> spaces.Space:
 
 
 # ------------------------------------------------------------------ build and fill
-def sb3_view(space: spaces.Dict) -> spaces.Dict:
+def sb3_view(space: Any) -> spaces.Dict:
     """The env's Dict space as SB3's policies see it: image keys channel-first."""
     from stable_baselines3.common.preprocessing import is_image_space, is_image_space_channels_first
     from stable_baselines3.common.vec_env import VecTransposeImage
@@ -95,7 +95,7 @@ def sb3_view(space: spaces.Dict) -> spaces.Dict:
             k: VecTransposeImage.transpose_space(s)
             if is_image_space(s) and not is_image_space_channels_first(s)
             else s
-            for k, s in space.spaces.items()
+            for k, s in dict(space.spaces).items()
         }
     )
 

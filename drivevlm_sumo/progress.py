@@ -13,6 +13,7 @@ from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
     Progress,
+    TaskID,
     TextColumn,
     TimeElapsedColumn,
     TimeRemainingColumn,
@@ -44,7 +45,7 @@ class PlainProgress:
     def __init__(self, figures: str, every_s: float = PLAIN_EVERY_S, stream: TextIO | None = None):
         self.figures, self.every_s = figures, every_s
         self.stream = stream
-        self.tasks: dict[int, _Task] = {}
+        self.tasks: dict[TaskID, _Task] = {}
         self._last = 0.0
 
     def __enter__(self) -> PlainProgress:
@@ -53,14 +54,14 @@ class PlainProgress:
     def __exit__(self, *exc: object) -> None:
         return None
 
-    def add_task(self, description: str, total: float | None = None, **fields: Any) -> int:
-        task_id = len(self.tasks)
+    def add_task(self, description: str, total: float | None = None, **fields: Any) -> TaskID:
+        task_id = TaskID(len(self.tasks))
         self.tasks[task_id] = _Task(description, total, fields)
         return task_id
 
     def update(
         self,
-        task_id: int,
+        task_id: TaskID,
         advance: float | None = None,
         completed: float | None = None,
         total: float | None = None,

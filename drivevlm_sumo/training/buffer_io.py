@@ -48,7 +48,7 @@ def save_buffer(buffer: Any, path: Path) -> None:
             meta[key] = value.item()
     arrays["meta"] = np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8)
     with open(path, "wb") as f:
-        np.savez(f, **arrays)
+        np.savez(f, **arrays)  # type: ignore[arg-type]
 
 
 def load_buffer(buffer: Any, path: Path) -> None:

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from drivevlm_sumo.checked import Checked
+from drivevlm_sumo.checked import TYPED_BY_CLASS, Checked
 from drivevlm_sumo.config import BEVConfig, TrainEnv, typed
 from drivevlm_sumo.errors import ConfigError, read_yaml, unknown_choice
 from drivevlm_sumo.resources import scenario_path
@@ -240,18 +240,23 @@ class TrainConfig(Checked):
 
     algo: str = "sac"
     reward: str = "drivevlm"
-    reward_config: RewardConfig | dict | None = None
+    # the sections: a mapping (or None) when given, their dataclass once made
+    reward_config: RewardConfig = field(default=None, metadata=TYPED_BY_CLASS)  # type: ignore[assignment]
     town: str = "town02"
     density: str | dict = "regular"  # a preset name or per-class counts
-    total_steps: int | None = None  # None: the profile's (PROFILE_RUN)
+    # None: the profile's (PROFILE_RUN), as for checkpoint_every and device
+    total_steps: int = field(default=None, metadata=TYPED_BY_CLASS)  # type: ignore[assignment]
     n_envs: int = 1
     seed: int = 0
-    checkpoint_every: int | None = None  # None: the profile's
+    checkpoint_every: int = field(default=None, metadata=TYPED_BY_CLASS)  # type: ignore[assignment]
     log_every: int = 1_000
     max_episode_steps: int | None = None
-    algo_kwargs: SACSettings | PPOSettings | dict | None = None  # typed by ``algo``
-    features: FeaturesConfig | dict | None = None
-    env_kwargs: TrainEnv | dict | None = None
+    algo_kwargs: SACSettings | PPOSettings = field(  # SACSettings or PPOSettings by ``algo``
+        default=None,  # type: ignore[assignment]
+        metadata=TYPED_BY_CLASS,
+    )
+    features: FeaturesConfig = field(default=None, metadata=TYPED_BY_CLASS)  # type: ignore[assignment]
+    env_kwargs: TrainEnv = field(default=None, metadata=TYPED_BY_CLASS)  # type: ignore[assignment]
     # §3.5.2: "async" = reward worker beside the env loop, "sync" = rewards in the env loop
     annotation: str = "async"
     annotation_delta: int = 10  # the worker annotates every Delta env-loop steps
@@ -269,7 +274,8 @@ class TrainConfig(Checked):
     # "paper": §4.4's settings (for GPU machines); "cpu": the CPU profile's defaults
     # (CPU_PROFILE) under this config's own env_kwargs, features and algo_kwargs
     profile: str = "paper"
-    device: str | None = None  # where torch runs: auto | cpu | cuda (None: the profile's)
+    # where torch runs: auto | cpu | cuda (None: the profile's)
+    device: str = field(default=None, metadata=TYPED_BY_CLASS)  # type: ignore[assignment]
     # torch's intra-op threads for this run (None: torch's default, one per core); the
     # count also changes the floating-point sums: one seed gives one run per thread count
     # (docs/training.md#torch-threads)

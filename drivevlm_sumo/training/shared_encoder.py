@@ -36,10 +36,11 @@ class SharedEncoderPolicy(DriveSACPolicy):
         own = [
             p for n, p in self.actor.named_parameters() if not n.startswith("features_extractor.")
         ]
-        self.actor.optimizer = self.optimizer_class(own, lr=lr_schedule(1), **self.optimizer_kwargs)
-        self.critic.optimizer = self.optimizer_class(
+        make = self.optimizer_class
+        self.actor.optimizer = make(own, lr=lr_schedule(1), **self.optimizer_kwargs)  # type: ignore[call-arg]
+        self.critic.optimizer = make(
             self.critic.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs
-        )
+        )  # type: ignore[call-arg]
         self.critic_target = self.make_critic(features_extractor=None)
         self.critic_target.load_state_dict(self.critic.state_dict())
         self.critic_target.set_training_mode(False)
@@ -66,7 +67,7 @@ class SharedEncoderUpdates:
     """Mix-in for SB3's SAC: with a ``SharedEncoderPolicy``, gradient steps that compute
     each encoder pass once and reuse it (module docstring); otherwise SB3's own."""
 
-    def train(self, gradient_steps: int, batch_size: int = 64) -> None:
+    def train(self: Any, gradient_steps: int, batch_size: int = 64) -> None:
         if not isinstance(self.policy, SharedEncoderPolicy):
             return super().train(gradient_steps, batch_size)  # type: ignore[misc]
         self.policy.set_training_mode(True)
@@ -107,8 +108,12 @@ class SharedEncoderUpdates:
                 next_q = next_q - ent_coef * next_log_prob.reshape(-1, 1)
                 target_q = data.rewards + (1 - data.dones) * discounts * next_q
             current = _q(critic, features, data.actions)
-            critic_loss = 0.5 * sum(
-                F.mse_loss(current[:, i : i + 1], target_q) for i in range(current.shape[1])
+            # SB3's 0.5 * sum of the heads' mean squared errors
+            critic_loss = (
+                0.5
+                * F.mse_loss(current, target_q.expand_as(current), reduction="none")
+                .mean(dim=0)
+                .sum()
             )
             critic_losses.append(critic_loss.item())
             critic.optimizer.zero_grad()

@@ -521,13 +521,13 @@ class ProgressLines(BaseCallback):
             self.outputs.append(PlainProgress("{task.fields[rate]:.0f} env steps/s"))
         self._t0, self._n0 = time.monotonic(), self.num_timesteps
         for out in self.outputs:
-            out.add_task("training", total=self.total, rate=0.0)
-            out.update(0, completed=self.num_timesteps)
+            self.task = out.add_task("training", total=self.total, rate=0.0)
+            out.update(self.task, completed=self.num_timesteps)
 
     def _on_step(self) -> bool:
         rate = (self.num_timesteps - self._n0) / max(time.monotonic() - self._t0, 1e-9)
         for out in self.outputs:
-            out.update(0, completed=self.num_timesteps, rate=rate)
+            out.update(self.task, completed=self.num_timesteps, rate=rate)
         return True
 
     def _on_training_end(self) -> None:
