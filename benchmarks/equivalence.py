@@ -1,0 +1,141 @@
+"""Does a faster training configuration learn as well per env step? The quick start's
+recipe (scenarios/quickstart.yaml) trained per SAC encoder and seed, each run's checkpoint
+chosen as the quick start chooses it, then driven on held-out validation routes: random
+town02 routes whose reset seeds (from ``HELD_OUT_SEED``) are used neither by the checkpoint
+choice (training/select.py) nor by the test protocol (seed x 1000 + route).
+
+    python benchmarks/equivalence.py --out runs/equivalence [--encoders separate,shared]
+                                     [--seeds 0,1,2] [--jobs 2] [--total-steps N]
+
+Each run trains on one torch thread (two side by side on the two cores) and is resumable:
+the same command again skips finished runs and resumes cut-off ones. Writes per run
+``<encoder>_s<seed>/result.json`` (driving score and the other figures on the held-out
+routes, wall time, env steps/s of its training) and ``results.json`` with the mean and
+standard deviation per encoder, and whether each faster encoder's mean lies within one
+standard deviation of the first's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import platform
+import statistics
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+HELD_OUT_SEED = 700_000  # reset seeds of the held-out routes: 700 000 ..
+EPISODES = 10
+MAX_STEPS = 1500
+
+
+def one_run(encoder: str, seed: int, out: Path, total_steps: int | None) -> dict:
+    """Train, choose and drive one run (in its own process: one SUMO each)."""
+    from drivevlm_sumo.atomic import write_json
+    from drivevlm_sumo.evaluation.evaluate import model_info
+    from drivevlm_sumo.evaluation.runner import DriveJob, run_job
+    from drivevlm_sumo.quickstart import load_quickstart
+    from drivevlm_sumo.training.select import driving_scores, select_as
+    from drivevlm_sumo.training.train import train
+
+    folder = out / f"{encoder}_s{seed}"
+    if (folder / "result.json").is_file():
+        return json.loads((folder / "result.json").read_text())
+    plan = load_quickstart(
+        train={
+            "seed": seed,
+            "total_steps": total_steps,
+            "torch_threads": 1,
+            "algo_kwargs": {"encoder": encoder},
+        }
+    )
+    cfg = plan.train
+    t0 = time.time()
+    train(cfg, folder / "train", progress=False)
+    train_s = time.time() - t0
+    best, _ = select_as(folder / "train", plan.select, progress=False)
+    job = DriveJob(
+        policy=str(best),
+        town=cfg.town,
+        density=cfg.density,
+        episodes=EPISODES,
+        seed=HELD_OUT_SEED,
+        routes="random",
+        max_steps=MAX_STEPS,
+        env_kwargs=model_info(str(best))["env_kwargs"],
+        labels={"run": folder.name, "protocol": "held-out validation"},
+    )
+    steps, eps = run_job(job, progress=False, out=folder / "held_out")
+    result = {
+        "encoder": encoder,
+        "seed": seed,
+        "total_steps": cfg.total_steps,
+        "driving_score": float(driving_scores(steps, eps).mean()),
+        "AS": float(eps["AS"].mean()),
+        "TD": float(eps["TD"].mean()),
+        "RC": float(eps["RC"].mean()),
+        "collisions": int(eps["collided"].sum()),
+        "arrived": int((eps["termination_reason"] == "arrived").sum()),
+        "train_wall_s": round(train_s, 1),
+        "train_env_steps_per_s": round(cfg.total_steps / train_s, 1),
+        "machine": f"{platform.machine()}, {platform.processor() or platform.system()}",
+    }
+    write_json(folder / "result.json", result)
+    return result
+
+
+def summary(results: list[dict], encoders: list[str]) -> dict:
+    """Mean and standard deviation of the driving score per encoder; a later encoder is
+    equivalent when its mean lies within one standard deviation of the first's."""
+    out: dict = {"held_out_seed": HELD_OUT_SEED, "episodes": EPISODES, "encoders": {}}
+    for e in encoders:
+        scores = [r["driving_score"] for r in results if r["encoder"] == e]
+        rates = [r["train_env_steps_per_s"] for r in results if r["encoder"] == e]
+        out["encoders"][e] = {
+            "driving_score_mean": statistics.mean(scores),
+            "driving_score_std": statistics.stdev(scores) if len(scores) > 1 else 0.0,
+            "per_seed": scores,
+            "train_env_steps_per_s_mean": statistics.mean(rates),
+        }
+    base = out["encoders"][encoders[0]]
+    for e in encoders[1:]:
+        other = out["encoders"][e]
+        other["within_one_std_of_" + encoders[0]] = (
+            abs(other["driving_score_mean"] - base["driving_score_mean"])
+            <= base["driving_score_std"]
+        )
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--encoders", default="separate,shared")
+    ap.add_argument("--seeds", default="0,1,2")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--total-steps", type=int, default=None, help="default: the quick start's")
+    args = ap.parse_args()
+    encoders = args.encoders.split(",")
+    seeds = [int(s) for s in args.seeds.split(",")]
+    args.out.mkdir(parents=True, exist_ok=True)
+    todo = [(e, s) for s in seeds for e in encoders]
+    with ProcessPoolExecutor(args.jobs, mp_context=mp.get_context("spawn")) as pool:
+        futures = [pool.submit(one_run, e, s, args.out, args.total_steps) for e, s in todo]
+        results = []
+        for (e, s), f in zip(todo, futures, strict=True):
+            r = f.result()
+            results.append(r)
+            print(
+                f"{e} seed {s}: driving score {r['driving_score']:.3f}, TD {r['TD']:.0f} m, "
+                f"trained at {r['train_env_steps_per_s']:.0f} env steps/s",
+                flush=True,
+            )
+    table = summary(results, encoders)
+    (args.out / "results.json").write_text(json.dumps(table, indent=1) + "\n")
+    print(json.dumps(table, indent=1))
+
+
+if __name__ == "__main__":
+    main()
