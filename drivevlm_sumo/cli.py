@@ -656,7 +656,7 @@ def quickstart(
     ),
     progress: bool = PROGRESS,
 ) -> None:
-    """The main job (about 11 minutes on 2 cores): train, choose a checkpoint, evaluate,
+    """The main job (about 12 minutes on 2 cores): train, choose a checkpoint, evaluate,
     report.
 
     A short SAC run with the DriveVLM-RL reward (ground truth) at the CPU profile on
