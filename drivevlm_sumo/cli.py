@@ -154,11 +154,7 @@ def _drive(
 
     if policy not in POLICIES and not Path(policy).is_dir():
         raise unknown_choice("policy", policy, [*POLICIES, "a trained run's folder"])
-    if routes not in ("random", "test"):
-        raise unknown_choice("routes", routes, ["random", "test"])
-    if episodes < 1:
-        raise ConfigError(f"--episodes must be >= 1, got {episodes}")
-    env_kwargs: dict = {}
+    env_kwargs: dict = {}  # the job's other inputs are checked by runner.validate_job
     if Path(policy).is_dir():  # a trained run drives in the env it was trained in
         from drivevlm_sumo.evaluation.evaluate import model_info
 
@@ -529,8 +525,6 @@ def evaluate(
 
     if routes != "test":
         raise unknown_choice("routes", routes, ["test"])
-    if episodes < 1:
-        raise ConfigError(f"--episodes must be >= 1, got {episodes}")
     _, eps = run_evaluation(
         model, town, _density(density), _seeds(seeds), out, episodes, max_steps, progress, trust
     )

@@ -19,7 +19,7 @@ import pandas as pd
 
 from drivevlm_sumo.atomic import replacing, write_json
 from drivevlm_sumo.config import TrainEnv, density_label, typed
-from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.errors import ConfigError, unknown_choice
 from drivevlm_sumo.evaluation.metrics import (
     STEP_COLUMNS,
     episode_metrics,
@@ -157,7 +157,7 @@ def validate_job(job: DriveJob) -> TrainedPolicy | None:
     files = town_files(job.town)
     resolve_density(job.density)
     if job.routes not in ("random", "test"):
-        raise ConfigError(f"routes {job.routes!r} must be random or test")
+        raise unknown_choice("routes", job.routes, ("random", "test"))
     if isinstance(job.episodes, bool) or not isinstance(job.episodes, int) or job.episodes < 1:
         raise ConfigError(f"episodes {job.episodes!r} must be an integer >= 1")
     if job.routes == "test":
@@ -173,11 +173,11 @@ def validate_job(job: DriveJob) -> TrainedPolicy | None:
         raise ConfigError(f"max steps {job.max_steps!r} must be an integer >= 1")
     check_reset_seeds(job.seed, job.episodes)
     if job.reward not in names():
-        raise ConfigError(f"unknown reward {job.reward!r}; allowed: {', '.join(names())}")
+        raise unknown_choice("reward", job.reward, names())
     settings = dict(job.env_kwargs)
-    if settings.get("reward_config") is not None:
-        reward_config(settings.pop("reward_config"))
-    settings.pop("reward_config", None)
+    constants = settings.pop("reward_config", None)  # select passes the run's reward's
+    if constants is not None:
+        reward_config(constants)
     typed(TrainEnv, settings, "env_kwargs")
     if job.policy in POLICIES:
         return None
