@@ -1,18 +1,21 @@
 """Does a faster training configuration learn as well per env step? The quick start's
-recipe (scenarios/quickstart.yaml) trained per SAC encoder and seed, each run's checkpoint
+recipe (scenarios/quickstart.yaml) trained per variant and seed, each run's checkpoint
 chosen as the quick start chooses it, then driven on held-out validation routes: random
 town02 routes whose reset seeds (from ``HELD_OUT_SEED``) are used neither by the checkpoint
 choice (training/select.py) nor by the test protocol (seed x 1000 + route).
 
-    python benchmarks/equivalence.py --out runs/equivalence [--encoders separate,shared]
+    python benchmarks/equivalence.py --out runs/equivalence [--variants separate,shared]
                                      [--seeds 0,1,2] [--jobs 2] [--total-steps N]
 
-Each run trains on one torch thread (two side by side on the two cores) and is resumable:
-the same command again skips finished runs and resumes cut-off ones. Writes per run
-``<encoder>_s<seed>/result.json`` (driving score and the other figures on the held-out
-routes, wall time, env steps/s of its training) and ``results.json`` with the mean and
-standard deviation per encoder, and whether each faster encoder's mean lies within one
-standard deviation of the first's.
+Variants (``VARIANTS``): ``separate``, SB3's SAC loop with an encoder each for actor and
+critic (the recipe as it was until 2026-12-22); ``shared``, one encoder
+(``sac.encoder: shared``); ``process``, the actor process (``actor: process``,
+training/actor_process.py). Each run trains on one torch thread (two side by side on the
+two cores) and is resumable: the same command again skips finished runs and resumes
+cut-off ones. Writes per run ``<variant>_s<seed>/result.json`` (driving score and the other
+figures on the held-out routes, wall time, env steps/s of its training) and
+``results.json`` with the mean and standard deviation per variant, and whether each later
+variant's mean lies within one standard deviation of the first's.
 """
 
 from __future__ import annotations
@@ -29,9 +32,14 @@ from pathlib import Path
 HELD_OUT_SEED = 700_000  # reset seeds of the held-out routes: 700 000 ..
 EPISODES = 10
 MAX_STEPS = 1500
+VARIANTS = {  # the training settings each variant sets over the quick start's
+    "separate": {"actor": "inline", "algo_kwargs": {"encoder": "separate"}},
+    "shared": {"actor": "inline", "algo_kwargs": {"encoder": "shared"}},
+    "process": {"actor": "process", "algo_kwargs": {"encoder": "separate"}},
+}
 
 
-def one_run(encoder: str, seed: int, out: Path, total_steps: int | None) -> dict:
+def one_run(variant: str, seed: int, out: Path, total_steps: int | None) -> dict:
     """Train, choose and drive one run (in its own process: one SUMO each)."""
     from drivevlm_sumo.atomic import write_json
     from drivevlm_sumo.evaluation.evaluate import model_info
@@ -40,7 +48,7 @@ def one_run(encoder: str, seed: int, out: Path, total_steps: int | None) -> dict
     from drivevlm_sumo.training.select import driving_scores, select_as
     from drivevlm_sumo.training.train import train
 
-    folder = out / f"{encoder}_s{seed}"
+    folder = out / f"{variant}_s{seed}"
     if (folder / "result.json").is_file():
         return json.loads((folder / "result.json").read_text())
     plan = load_quickstart(
@@ -48,7 +56,7 @@ def one_run(encoder: str, seed: int, out: Path, total_steps: int | None) -> dict
             "seed": seed,
             "total_steps": total_steps,
             "torch_threads": 1,
-            "algo_kwargs": {"encoder": encoder},
+            **VARIANTS[variant],
         }
     )
     cfg = plan.train
@@ -69,7 +77,7 @@ def one_run(encoder: str, seed: int, out: Path, total_steps: int | None) -> dict
     )
     steps, eps = run_job(job, progress=False, out=folder / "held_out")
     result = {
-        "encoder": encoder,
+        "variant": variant,
         "seed": seed,
         "total_steps": cfg.total_steps,
         "driving_score": float(driving_scores(steps, eps).mean()),
@@ -86,41 +94,45 @@ def one_run(encoder: str, seed: int, out: Path, total_steps: int | None) -> dict
     return result
 
 
-def summary(results: list[dict], encoders: list[str]) -> dict:
-    """Mean and standard deviation of the driving score per encoder; a later encoder is
-    equivalent when its mean lies within one standard deviation of the first's."""
-    out: dict = {"held_out_seed": HELD_OUT_SEED, "episodes": EPISODES, "encoders": {}}
-    for e in encoders:
-        scores = [r["driving_score"] for r in results if r["encoder"] == e]
-        rates = [r["train_env_steps_per_s"] for r in results if r["encoder"] == e]
-        out["encoders"][e] = {
+def summary(results: list[dict], variants: list[str]) -> dict:
+    """Mean and standard deviation of the driving score per variant; a later variant is
+    equivalent when its mean lies within one standard deviation of the first's, and at
+    least as good when it is no lower than the first's mean less one standard deviation."""
+    out: dict = {"held_out_seed": HELD_OUT_SEED, "episodes": EPISODES, "variants": {}}
+    for e in variants:
+        mine = [r for r in results if r.get("variant", r.get("encoder")) == e]
+        scores = [r["driving_score"] for r in mine]
+        rates = [r["train_env_steps_per_s"] for r in mine]
+        out["variants"][e] = {
             "driving_score_mean": statistics.mean(scores),
             "driving_score_std": statistics.stdev(scores) if len(scores) > 1 else 0.0,
             "per_seed": scores,
             "train_env_steps_per_s_mean": statistics.mean(rates),
         }
-    base = out["encoders"][encoders[0]]
-    for e in encoders[1:]:
-        other = out["encoders"][e]
-        other["within_one_std_of_" + encoders[0]] = (
-            abs(other["driving_score_mean"] - base["driving_score_mean"])
-            <= base["driving_score_std"]
-        )
+    base = out["variants"][variants[0]]
+    for e in variants[1:]:
+        other = out["variants"][e]
+        gap = other["driving_score_mean"] - base["driving_score_mean"]
+        other["within_one_std_of_" + variants[0]] = abs(gap) <= base["driving_score_std"]
+        other["at_least_as_good_as_" + variants[0]] = gap >= -base["driving_score_std"]
     return out
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--encoders", default="separate,shared")
+    ap.add_argument("--variants", default="separate,process", help=", ".join(VARIANTS))
     ap.add_argument("--seeds", default="0,1,2")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--total-steps", type=int, default=None, help="default: the quick start's")
     args = ap.parse_args()
-    encoders = args.encoders.split(",")
+    variants = args.variants.split(",")
+    unknown = [v for v in variants if v not in VARIANTS]
+    if unknown:
+        ap.error(f"unknown variant {unknown[0]!r}; allowed: {', '.join(VARIANTS)}")
     seeds = [int(s) for s in args.seeds.split(",")]
     args.out.mkdir(parents=True, exist_ok=True)
-    todo = [(e, s) for s in seeds for e in encoders]
+    todo = [(e, s) for s in seeds for e in variants]
     with ProcessPoolExecutor(args.jobs, mp_context=mp.get_context("spawn")) as pool:
         futures = [pool.submit(one_run, e, s, args.out, args.total_steps) for e, s in todo]
         results = []
@@ -132,7 +144,7 @@ def main() -> None:
                 f"trained at {r['train_env_steps_per_s']:.0f} env steps/s",
                 flush=True,
             )
-    table = summary(results, encoders)
+    table = summary(results, variants)
     (args.out / "results.json").write_text(json.dumps(table, indent=1) + "\n")
     print(json.dumps(table, indent=1))
 

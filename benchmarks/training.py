@@ -41,6 +41,7 @@ import torch
 from stable_baselines3.common.logger import configure
 
 import drivevlm_sumo  # noqa: F401
+from drivevlm_sumo.training.actor_process import remote_actor
 from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.train import attach_annotator, build_model, make_vec_env
 
@@ -71,17 +72,21 @@ def train_rate(cfg: TrainConfig, steps: int, policy=None) -> dict[str, float]:
         model.set_logger(configure(None, []))
         model.learn(settings["learning_starts"])  # collection only
         annotator.flush()
+        remote = remote_actor(env)
+        timer = remote if remote is not None else env  # where the env's time is counted
         env_0, train_0, ann_0, upd_0 = (
-            env.time_in_env,  # type: ignore[attr-defined]
+            timer.time_in_env,  # type: ignore[attr-defined]
             model.time_training,
             annotator.time_annotating,
             model._n_updates,
         )
         t0 = time.perf_counter()
+        wait_0 = remote.time_waiting if remote is not None else 0.0
         model.learn(steps, reset_num_timesteps=False)
         total = time.perf_counter() - t0
         annotator.close()
-    env_s = env.time_in_env - env_0  # type: ignore[attr-defined]
+        wait_s = remote.time_waiting - wait_0 if remote is not None else 0.0
+    env_s = timer.time_in_env - env_0  # type: ignore[attr-defined]
     train_s = model.time_training - train_0
     env.close()
     updates = model._n_updates - upd_0
@@ -93,6 +98,7 @@ def train_rate(cfg: TrainConfig, steps: int, policy=None) -> dict[str, float]:
         "s_per_env_step": env_s / steps,
         "s_per_gradient_step": train_s / max(updates, 1),
         "updates": float(updates),
+        "wait_share": wait_s / total,  # the learner waiting for the actor process's steps
     }
 
 
@@ -116,6 +122,17 @@ def main() -> None:
         "--encoders", default="", help="e.g. separate,shared,separate,shared: each in turn"
     )
     ap.add_argument("--train-freq", type=int, default=None, help="env steps per update")
+    ap.add_argument(
+        "--acting",
+        action="store_true",
+        help="only time acting on one observation: SB3's predict against the lean path",
+    )
+    ap.add_argument(
+        "--actors",
+        default="",
+        help="e.g. inline,process,inline,process: the CPU profile with each actor in turn "
+        "(with --threads: every actor at every thread count)",
+    )
     args = ap.parse_args()
     profiles = args.profiles.split(",")
     threads = [int(t) for t in args.threads.split(",") if t.strip()]
@@ -125,6 +142,27 @@ def main() -> None:
         f"{torch.get_num_threads()} threads; SAC, reward=drivevlm (ground truth, async), "
         "town02 regular, 1 env"
     )
+    if args.acting:
+        acting_times()
+        return
+    if args.actors:
+        runs = []
+        for n in threads or [torch.get_num_threads()]:
+            for a in args.actors.split(","):
+                torch.set_num_threads(n)
+                print(f"actor {a}, learner on {n} torch thread(s):")
+                runs.append(
+                    (f"{a}/{n}", cpu_profile(args.steps, train_freq=args.train_freq, actor=a))
+                )
+        print(
+            "env steps/s with learning by actor/threads, in turn: "
+            + ", ".join(
+                f"{k}: {v['steps_per_s']:.1f} ({1000 * v['s_per_gradient_step']:.1f} ms per "
+                f"gradient step, waiting {v['wait_share']:.0%})"
+                for k, v in runs
+            )
+        )
+        return
     if args.encoders:
         ab = [(e, cpu_profile(args.steps, encoder=e, train_freq=args.train_freq))
               for e in args.encoders.split(",")]  # fmt: skip
@@ -167,17 +205,23 @@ def main() -> None:
 
 
 def cpu_profile(
-    steps: int, policy: str | None = None, encoder: str = "separate", train_freq: int | None = None
+    steps: int,
+    policy: str | None = None,
+    encoder: str = "separate",
+    train_freq: int | None = None,
+    actor: str = "inline",
 ) -> dict[str, float]:
     options: dict = {"encoder": encoder}
     if train_freq:
         options["train_freq"] = train_freq
-    cpu = TrainConfig(profile="cpu", device="cpu", total_steps=10**7, algo_kwargs=options)
+    cpu = TrainConfig(
+        profile="cpu", device="cpu", total_steps=10**7, algo_kwargs=options, actor=actor
+    )
     s = cpu.algo_settings()
     r = train_rate(cpu, steps, policy)
     own = env_rate(cpu)
     print(
-        f"cpu profile{' with SB3s critic' if policy else ''}, {encoder} encoder "
+        f"cpu profile{' with SB3s critic' if policy else ''}, {encoder} encoder, {actor} actor "
         f"(batch {s['batch_size']}, "
         f"{s['gradient_steps']} gradient step per "
         f"{s['train_freq']} env steps, BEV {cpu.env_kwargs.bev.size} px): "
@@ -187,6 +231,39 @@ def cpu_profile(
         f"the env alone {own:.0f} steps/s: training at {r['steps_per_s'] / own:.1%} of it"
     )
     return r
+
+
+def acting_times(n: int = 1000) -> None:
+    """Acting on one observation, alternating blocks of 100: SB3's ``predict`` against the
+    actor process's lean path (training/actor_process.py ``act``), same weights, same seed."""
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecTransposeImage
+
+    from drivevlm_sumo.training.actor_process import act
+    from drivevlm_sumo.training.envs import make_env, policy_spec
+
+    cfg = TrainConfig(profile="cpu", annotation="sync")
+    venv = VecTransposeImage(DummyVecEnv([lambda: make_env(cfg, 0)]))
+    obs = venv.reset()
+    policy_class, kwargs = policy_spec(cfg)
+    policy = policy_class(venv.observation_space, venv.action_space, lambda _: 0.0, **kwargs)
+    policy.set_training_mode(False)
+    ways = {
+        "predict": lambda: policy.predict(obs, deterministic=False)[0],
+        "lean": lambda: act(policy, obs),
+    }
+    spent = dict.fromkeys(ways, 0.0)
+    for _ in range(n // 100):
+        for name, way in ways.items():
+            t0 = time.perf_counter()
+            for _ in range(100):
+                way()
+            spent[name] += time.perf_counter() - t0
+    venv.close()
+    print(
+        f"acting on one observation (torch on {torch.get_num_threads()} threads): "
+        + ", ".join(f"{k} {1000 * v / n:.3f} ms" for k, v in spent.items())
+        + f"; the lean path {spent['predict'] / spent['lean']:.2f}x faster"
+    )
 
 
 def paper_profile(n: int) -> float:
@@ -208,5 +285,5 @@ def paper_profile(n: int) -> float:
     return implied
 
 
-if __name__ == "__main__":
+if __name__ == "__main__":  # the actor process's forkserver imports this file
     main()

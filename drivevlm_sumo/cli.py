@@ -46,6 +46,7 @@ TRUST = typer.Option(
     help="also read a policy folder that holds only an SB3 model.zip (a pickle: loading it "
     "can run any code; `drivevlm-sumo convert` makes the safe form)",
 )
+ACTING_THREADS = 1  # torch threads of the commands that drive a policy
 SUMMARY = ("episode", "route", "termination_reason", "steps", "TD", "AS", "RC", "AC", "CS", "SR")
 
 
@@ -53,6 +54,15 @@ def _fail(exc: Exception) -> None:
     # one line however narrow the terminal, the message's brackets kept as written
     console.print(f"[red]error:[/red] {escape(str(exc))}", soft_wrap=True)
     raise typer.Exit(2)
+
+
+def _acting_threads() -> None:
+    """Acting on one observation at a time takes nothing from a second torch thread, and
+    torch's default (one per core) loses most of its speed beside any other busy process:
+    one thread (docs/training.md#torch-threads)."""
+    import torch
+
+    torch.set_num_threads(ACTING_THREADS)
 
 
 def _density(text: str):
@@ -159,6 +169,7 @@ def _drive(
         from drivevlm_sumo.evaluation.evaluate import model_info
 
         env_kwargs = model_info(policy)["env_kwargs"]
+        _acting_threads()
     job = DriveJob(
         policy=policy,
         town=town,
@@ -347,7 +358,14 @@ def train(
         None, help="cpu (the CPU training profile) | paper (§4.4's settings, for GPUs)"
     ),
     device: str = typer.Option(None, help="where torch runs: auto | cpu | cuda (the profile's)"),
-    torch_threads: int = typer.Option(None, help="torch threads (default: one per core)"),
+    torch_threads: int = typer.Option(
+        None, help="torch threads (default: 1 at the cpu profile, one per core at the paper's)"
+    ),
+    actor: str = typer.Option(
+        None,
+        help="SAC: process (env and acting in a subprocess beside the learner; the cpu "
+        "profile's default) | inline (SB3's loop)",
+    ),
     restarts: int = typer.Option(
         3, help="restarts from the last checkpoint when SUMO crashes the run (0: no child)"
     ),
@@ -393,6 +411,7 @@ def train(
         "profile": profile,
         "device": device,
         "torch_threads": torch_threads,
+        "actor": actor,
     }
     if algo_kwargs:  # merged into the scenario's, key by key
         overrides["algo_kwargs"] = algo_kwargs
@@ -434,6 +453,7 @@ def select(
     """Choose a run's checkpoint on random validation routes (never the test routes):
     each drives the same routes, the best by the criterion is copied to RUN/best
     (evaluate --model RUN/best)."""
+    _acting_threads()
     from drivevlm_sumo.training.select import VALIDATION_SEED, select_checkpoint
 
     seed = VALIDATION_SEED if seed is None else seed
@@ -521,6 +541,7 @@ def evaluate(
     Writes steps.parquet and episodes.parquet and prints AS, RC, TD, CS, SR and AC as
     mean ± std over the seeds.
     """
+    _acting_threads()
     from drivevlm_sumo.evaluation.evaluate import evaluate as run_evaluation
 
     if routes != "test":

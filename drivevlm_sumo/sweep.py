@@ -179,6 +179,10 @@ def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
         if cell.kind == "train":
             _train_cell(cell, out)
         else:
+            import torch
+
+            # a cell beside others acts on one thread (docs/training.md#torch-threads)
+            torch.set_num_threads(1)
             spec = dict(cell.spec)
             spec["model"] = _resolve_model(spec["model"], out)
             # episode by episode into the cell's folder; an earlier partial run resumes

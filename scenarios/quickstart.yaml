@@ -22,6 +22,12 @@ train:
   # four candidates for the checkpoint choice below
   checkpoint_every: 9000
   annotation_thread: false
+  # alone on the machine, SB3's loop on torch's own threads (one per core) is the fastest
+  # at this recipe (58.2 env steps/s against 39.4 for the CPU profile's default, the actor
+  # process with a one-thread learner, which keeps its rate beside other work:
+  # docs/training.md#training-throughput)
+  actor: inline
+  torch_threads: 0
   # SAC's warmup (learning_starts, below) driven by the autopilot instead of uniform random
   # actions: the replay buffer opens with turns taken and the policy learns to take them
   # (without it, it learnt to stop before every turning junction: docs/reports/2026-12-quickstart-recipe.md#the-autopilot-drives-the-warmup)

@@ -30,6 +30,7 @@ from stable_baselines3.common.vec_env import VecEnvWrapper
 
 from drivevlm_sumo.rewards import make_reward
 from drivevlm_sumo.rewards.base import Pending
+from drivevlm_sumo.training.actor_process import RemoteCollection
 from drivevlm_sumo.training.repeat import RepeatedPending, pending_steps
 from drivevlm_sumo.training.shared_encoder import SharedEncoderUpdates
 from drivevlm_sumo.training.warmup import GuidedWarmup
@@ -516,7 +517,7 @@ class AnnotatedRolloutBuffer(_Attached, DictRolloutBuffer):
         super().compute_returns_and_advantage(last_values, dones)
 
 
-class AnnotatedSAC(GuidedWarmup, SharedEncoderUpdates, SAC):
+class AnnotatedSAC(RemoteCollection, GuidedWarmup, SharedEncoderUpdates, SAC):
     """SAC whose gradient steps wait until ``n_warmup`` transitions are annotated
     (Algorithm 1: N_ready >= N_warmup) and that times them."""
 

@@ -15,6 +15,8 @@ from drivevlm_sumo.rewards.base import RewardConfig
 
 ALGOS = ("sac", "ppo")
 ANNOTATION_MODES = ("async", "sync")
+ACTORS = ("inline", "process")
+WARMUP_POLICIES = ("random", "autopilot")  # training/warmup.py
 DEVICES = ("auto", "cpu", "cuda")
 PROFILES = ("paper", "cpu")
 
@@ -276,10 +278,17 @@ class TrainConfig(Checked):
     profile: str = "paper"
     # where torch runs: auto | cpu | cuda (None: the profile's)
     device: str = field(default=None, metadata=TYPED_BY_CLASS)  # type: ignore[assignment]
-    # torch's intra-op threads for this run (None: torch's default, one per core); the
-    # count also changes the floating-point sums: one seed gives one run per thread count
+    # torch's intra-op threads for this run (None: 1 at the cpu profile, torch's own at the
+    # paper's; 0: torch's own, by default one per core); the count also changes the
+    # floating-point sums: one seed gives one run per thread count
     # (docs/training.md#torch-threads)
     torch_threads: int | None = None
+    # SAC: "inline" steps the env and acts between gradient steps (SB3's loop); "process"
+    # steps it and acts in a subprocess while the learner updates, acting with the weights
+    # before the update in progress (training/actor_process.py,
+    # docs/training.md#the-actor-process). None: "process" for SAC with one env at the cpu
+    # profile, "inline" otherwise
+    actor: str | None = None
     name: str | None = None  # its row in the tables (None: <reward>-<algo>[-nrac])
 
     def __post_init__(self) -> None:
@@ -299,15 +308,26 @@ class TrainConfig(Checked):
         resolve_density(self.density)  # a bad preset or count fails here
         if self.reward not in names():
             raise unknown_choice("reward", self.reward, names())
+        cpu = self.profile == "cpu"
+        if self.actor is None:
+            alone = cpu and self.algo == "sac" and self.n_envs == 1
+            object.__setattr__(self, "actor", "process" if alone else "inline")
+        if self.torch_threads is None and cpu:  # docs/training.md#torch-threads
+            object.__setattr__(self, "torch_threads", 1)
+        if self.actor not in ACTORS:
+            raise unknown_choice("actor", self.actor, ACTORS)
+        if self.actor == "process" and (self.algo != "sac" or self.n_envs != 1):
+            raise ConfigError(
+                f"TrainConfig.actor='process' runs SAC with one env (got algo {self.algo!r}, "
+                f"n_envs {self.n_envs}): use actor inline"
+            )
         if self.annotation not in ANNOTATION_MODES:
             raise unknown_choice("annotation mode", self.annotation, ANNOTATION_MODES)
-        if self.torch_threads is not None and self.torch_threads < 1:
+        if self.torch_threads is not None and self.torch_threads < 0:
             raise ConfigError(
-                f"TrainConfig.torch_threads={self.torch_threads!r} must be a positive integer "
-                "or null (torch's default)"
+                f"TrainConfig.torch_threads={self.torch_threads!r} must be a positive integer, "
+                "0 (torch's own setting, by default one per core) or null (the profile's)"
             )
-        from drivevlm_sumo.training.warmup import WARMUP_POLICIES
-
         if self.warmup_policy not in WARMUP_POLICIES:
             raise unknown_choice("warmup policy", self.warmup_policy, WARMUP_POLICIES)
         if self.warmup_policy != "random" and self.algo != "sac":
@@ -328,7 +348,6 @@ class TrainConfig(Checked):
             v = getattr(self, name)
             if not isinstance(v, int) or isinstance(v, bool) or v < 1:
                 raise ConfigError(f"TrainConfig.{name}={v!r} must be a positive integer")
-        cpu = self.profile == "cpu"
         settings = ALGO_SETTINGS[self.algo]
         if self.algo_kwargs is not None and not isinstance(self.algo_kwargs, dict | settings):
             raise ConfigError(
@@ -384,7 +403,9 @@ class TrainConfig(Checked):
     def from_record(cls, record: dict[str, Any]) -> TrainConfig:
         """The config a run's ``run.json`` records (its provenance and selection set aside)."""
         known = {f.name for f in fields(cls)}
-        return typed(cls, {k: v for k, v in record.items() if k in known}, "run.json")
+        values = {k: v for k, v in record.items() if k in known}
+        values.setdefault("actor", "inline")  # how runs trained before the actor process
+        return typed(cls, values, "run.json")
 
 
 def load_scenario(path: str | Path, **overrides: Any) -> TrainConfig:

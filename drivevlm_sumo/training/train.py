@@ -24,14 +24,12 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-import gymnasium as gym
 import numpy as np
 import pandas as pd
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.logger import KVWriter, configure, filter_excluded_keys
-from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from drivevlm_sumo.atomic import replacing, write_text
@@ -42,8 +40,8 @@ from drivevlm_sumo.evaluation.metrics import (
     step_row,
     training_metrics,
 )
-from drivevlm_sumo.networks import DriveFeatures, DriveSACPolicy
 from drivevlm_sumo.progress import PlainProgress
+from drivevlm_sumo.training.actor_process import RemoteActor
 from drivevlm_sumo.training.annotation import (
     AnnotatedPPO,
     AnnotatedReplayBuffer,
@@ -55,9 +53,8 @@ from drivevlm_sumo.training.annotation import (
 from drivevlm_sumo.training.buffer_io import load_buffer, save_buffer
 from drivevlm_sumo.training.config import POLICY_KEYS, TrainConfig
 from drivevlm_sumo.training.deploy import save_policy
+from drivevlm_sumo.training.envs import make_env, policy_spec
 from drivevlm_sumo.training.provenance import provenance
-from drivevlm_sumo.training.repeat import ActionRepeat
-from drivevlm_sumo.training.shared_encoder import SharedEncoderPolicy
 from drivevlm_sumo.training.warmup import WarmupSAC
 
 ALGO_CLASSES: dict[str, Any] = {"sac": WarmupSAC, "ppo": PPO}
@@ -66,37 +63,17 @@ BUFFER_RE = re.compile(r"model_replay_buffer_(\d+)_steps\.(npz|pkl)$")
 ROLLING = 100  # episodes in the rolling training metrics (CR, ExtCR, ...)
 
 
-def _make_env(cfg: TrainConfig, rank: int) -> gym.Env:
-    import drivevlm_sumo  # noqa: F401  (registers the id inside a subprocess)
-
-    kwargs = cfg.env_kwargs.kwargs()  # the env's config sections, as dataclasses
-    if cfg.max_episode_steps:
-        kwargs["max_steps"] = cfg.max_episode_steps
-    if cfg.asynchronous:
-        kwargs["deferred_reward"] = True
-        kwargs["disable_env_checker"] = True  # it warns on the NaN rewards
-    env = gym.make(
-        "DriveVLMSumo-v0",
-        town=cfg.town,
-        density=cfg.density,
-        reward=cfg.reward,
-        reward_config=cfg.reward_config if cfg.reward != "none" else None,
-        **kwargs,
-    )
-    if cfg.action_repeat > 1:
-        env = ActionRepeat(env, cfg.action_repeat)
-    env.reset(seed=cfg.seed * 1000 + rank)
-    # Monitor sums rewards: NaN until annotated, so only the synchronous mode has it
-    return env if cfg.asynchronous else Monitor(env)
-
-
 def make_vec_env(cfg: TrainConfig) -> VecEnv:
     """``n_envs`` envs; more than one run in subprocesses (libsumo: one SUMO per process).
     In asynchronous mode the envs defer their rewards and ``PendingRewards`` wraps them."""
-    fns: list[Any] = [partial(_make_env, cfg, rank) for rank in range(cfg.n_envs)]
-    venv: VecEnv = (
-        DummyVecEnv(fns) if cfg.n_envs == 1 else SubprocVecEnv(fns, start_method="forkserver")
-    )
+    fns: list[Any] = [partial(make_env, cfg, rank) for rank in range(cfg.n_envs)]
+    venv: VecEnv
+    if cfg.actor == "process":  # the env, and the acting policy, in a subprocess
+        venv = RemoteActor(cfg)
+    elif cfg.n_envs == 1:
+        venv = DummyVecEnv(fns)
+    else:
+        venv = SubprocVecEnv(fns, start_method="forkserver")
     return PendingRewards(venv) if cfg.asynchronous else venv
 
 
@@ -381,24 +358,19 @@ def build_model(cfg: TrainConfig, env: VecEnv, run_dir: Path, policy: Any = None
     settings = cfg.algo_settings()
     lr0 = settings.pop("learning_rate")
     schedule = settings.pop("lr_schedule")
-    policy_kwargs = {
-        **{k: settings.pop(k) for k in POLICY_KEYS if k in settings},
-        "features_extractor_class": DriveFeatures,
-        "features_extractor_kwargs": cfg.features.kwargs(),
-    }
-    if cfg.algo == "sac" and not settings.get("use_sde"):
-        policy_kwargs.pop("log_std_init", None)  # gSDE's only
+    policy, policy_kwargs = policy_spec(cfg, policy)
+    for key in POLICY_KEYS:
+        settings.pop(key, None)
     if cfg.asynchronous:
         key = "replay_buffer_class" if cfg.algo == "sac" else "rollout_buffer_class"
         settings[key] = AnnotatedReplayBuffer if cfg.algo == "sac" else AnnotatedRolloutBuffer
     if cfg.algo == "sac":
-        if settings.pop("encoder", "separate") == "shared" and policy is None:
-            policy = SharedEncoderPolicy
+        settings.pop("encoder", None)
         n_steps = settings.pop("n_steps", 1)
         if n_steps > 1:  # the annotated buffer's (SB3's own takes no dict observations)
             settings["replay_buffer_kwargs"] = {"n_steps": n_steps, "gamma": settings["gamma"]}
     model = algo_class(cfg)(
-        policy or (DriveSACPolicy if cfg.algo == "sac" else "MultiInputPolicy"),
+        policy,
         env,
         learning_rate=(lambda progress: lr0 * progress) if schedule == "linear" else lr0,
         policy_kwargs=policy_kwargs,
@@ -435,7 +407,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress: bool = True, trust: bool = 
     """Train, or resume the run in ``run_dir``; returns the model. ``run.json`` is written
     once the env and the model are built: a run that fails before leaves nothing behind.
     ``trust``: an older run's pickled replay buffer may be read on resuming."""
-    if cfg.torch_threads is not None:
+    if cfg.torch_threads:  # 0 or None: torch's own setting
         torch.set_num_threads(cfg.torch_threads)
     created = not run_dir.exists()
     saved = run_dir / "run.json"

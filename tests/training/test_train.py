@@ -358,9 +358,13 @@ def test_a_bev_too_small_for_the_cnn_and_bad_devices_are_refused_at_construction
 
 
 def test_torch_threads_are_set_for_the_run_refused_when_bad_and_free_on_resume(tmp_path):
-    for bad in (0, -2, True, "two", 1.5):
+    for bad in (-2, True, "two", 1.5):
         with pytest.raises(ConfigError, match="torch_threads"):
             TrainConfig(torch_threads=bad)
+    # the profiles' defaults: one thread at the cpu profile, torch's own at the paper's
+    assert TrainConfig(profile="cpu").torch_threads == 1
+    assert TrainConfig(profile="cpu", torch_threads=0).torch_threads == 0
+    assert TrainConfig(profile="paper").torch_threads is None
     before = torch.get_num_threads()
     cfg = TrainConfig(
         profile="cpu",
