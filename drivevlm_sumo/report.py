@@ -37,7 +37,7 @@ from drivevlm_sumo.evaluation.evaluate import run_model_name  # noqa: E402
 from drivevlm_sumo.evaluation.metrics import (  # noqa: E402
     NRAC_TRAIN_COLUMNS,
     TEST_COLUMNS,
-    TRAIN_COLUMNS,
+    TRAIN_REPORT_COLUMNS,
     format_table,
     rolling_training_metrics,
     summarize,
@@ -139,7 +139,7 @@ def training_table(root: Path, nrac: bool = False) -> pd.DataFrame:
     out = []
     for model, group in per_run.groupby("model", sort=True):
         row: dict[str, object] = {"model": model, "runs": len(group), "seeds": len(group)}
-        for c in NRAC_TRAIN_COLUMNS if nrac else TRAIN_COLUMNS:
+        for c in NRAC_TRAIN_COLUMNS if nrac else TRAIN_REPORT_COLUMNS:
             values = group[c].astype(float)
             row[c] = float(values.mean())
             row[f"{c}_std"] = float(values.std(ddof=1)) if len(values) > 1 else 0.0
@@ -230,8 +230,11 @@ def report(root: Path, out: Path | None = None) -> str:
     sections = []
     train = training_table(root)
     if len(train):
-        md = format_table(train, ("model",), TRAIN_COLUMNS)
-        sections.append(f"## Training (last 100 episodes)\n\n{md}")
+        md = format_table(train, ("model",), TRAIN_REPORT_COLUMNS)
+        sections.append(
+            "## Training (last 100 episodes; CS: impact speed per step, Table 2's caption; "
+            f"CS_events: over collision events, as the reference code logs it)\n\n{md}"
+        )
         _write(out / "training.md", md + "\n")
         _write(out / "training.csv", train.to_csv(index=False))
     nrac = training_table(root, nrac=True)

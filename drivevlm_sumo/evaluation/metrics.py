@@ -150,6 +150,9 @@ def with_collision_intervals(episodes: pd.DataFrame) -> pd.DataFrame:
 # ----------------------------------------------------------------------------- run level
 TEST_COLUMNS = ("AS", "RC", "TD", "CS", "SR", "AC")  # the paper's test tables (Tables 3, 5-7)
 TRAIN_COLUMNS = ("AS", "RC", "TD", "CS", "CR", "ICT", "DCF", "TCF")  # its training table
+# the training table as reported: Table 2's columns and the collision speed over collision
+# events beside its per-step CS (docs/fidelity.md#metrics)
+TRAIN_REPORT_COLUMNS = (*TRAIN_COLUMNS, "CS_events")
 # Table 4 (no reward after collision): CR counts vehicle collisions, ExtCR/ExtCol the rest
 NRAC_TRAIN_COLUMNS = ("AS", "RC", "TD", "CR", "ICT", "ExtCR", "ExtCol")
 ROLLING_EPISODES = 100
@@ -192,7 +195,10 @@ def run_metrics(episodes: pd.DataFrame) -> dict[str, float]:
 
     - AS, RC, TD, AC: means over the episodes (km/h, routes, metres, collisions)
     - SR: share of episodes that reached their destination
-    - CS: mean ego speed at impact over the collision events (km/h; 0 without any)
+    - CS: mean ego speed at impact over the collision events (km/h; 0 without any);
+      CS_zero_filled: the mean over episodes of each one's impact speed, 0 for an episode
+      without a collision (the reference's ``eval_plots.py`` averages the last row's
+      ``collision_speed`` over episodes)
     - CR: share of episodes with a collision; ExtCR: with one against a pedestrian,
       bicycle or motorcycle; CR_vehicle: with one against a vehicle or the kerb (the CR of
       the no-reward-after-collision tables); ExtCol: external collisions in all
@@ -214,6 +220,7 @@ def run_metrics(episodes: pd.DataFrame) -> dict[str, float]:
         "RC": float(episodes["RC"].mean()),
         "TD": float(episodes["TD"].mean()),
         "CS": impact / hits if hits else 0.0,
+        "CS_zero_filled": float(episodes["CS"].fillna(0.0).mean()),
         "SR": float(episodes["SR"].astype(float).mean()),
         "AC": float(episodes["AC"].mean()),
         "CR": float(episodes["collided"].astype(float).mean()),
@@ -235,7 +242,9 @@ def training_metrics(episodes: pd.DataFrame, window: int = ROLLING_EPISODES) -> 
       road user; with a vehicle or the kerb)
     - AS, RC, TD: per-episode means
     - CS: impact speed averaged over all their steps (km/h; steps without a collision
-      count 0), the training-time definition
+      count 0), Table 2's caption's definition; CS_events: averaged over their collision
+      events (NaN without any), what the public VLM-RL reference code logs during training.
+      Table 2's own rows fit neither alone (docs/fidelity.md#metrics)
     - TCF, DCF, ICT: the paper's (see ``run_metrics``), ICT counted across the whole log
       (the reference's steps since the previous collision, across training); and the
       pooled variants
@@ -256,6 +265,7 @@ def training_metrics(episodes: pd.DataFrame, window: int = ROLLING_EPISODES) -> 
         "RC": float(last["RC"].mean()),
         "TD": float(last["TD"].mean()),
         "CS": impact / steps if steps else math.nan,
+        "CS_events": impact / hits if (hits := int(last["AC"].sum())) else math.nan,
         **_collision_figures(last, intervals.loc[last.index]),
         "episodes": float(len(last)),
     }

@@ -43,7 +43,12 @@ def act(policy: Any, obs: Any) -> np.ndarray:
     """The policy's stochastic action for a batch of (Dict) observations, in the env's
     action space: SB3's ``predict(obs, deterministic=False)`` minus its per-step checks."""
     with torch.no_grad():
-        tensors = {k: torch.as_tensor(v, device=policy.device) for k, v in obs.items()}
+        # C-contiguous as SB3's obs_to_tensor leaves them: a transposed image's strides
+        # would take another convolution path, and other float sums
+        tensors = {
+            k: torch.as_tensor(np.ascontiguousarray(v), device=policy.device)
+            for k, v in obs.items()
+        }
         actions = policy.actor(tensors, deterministic=False).cpu().numpy()
     return policy.unscale_action(actions)  # SAC squashes its actions into [-1, 1]
 

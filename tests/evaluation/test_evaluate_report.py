@@ -252,9 +252,11 @@ def test_report_reproduces_the_expected_table_rows(tmp_path):
     train_md = (tmp_path / "report" / "training.md").read_text().splitlines()
     # 4 episodes, 400 steps, 2 collisions at 10 km/h in the first (100 steps, 100 m):
     # CR 0.25, CS 20/400 = 0.05; the paper's ICT 100 (steps to the first collision
-    # episode's end), DCF 1000/100 m = 10 per km, TCF 1000/100 steps = 10
+    # episode's end), DCF 1000/100 m = 10 per km, TCF 1000/100 steps = 10; CS_events: the
+    # two collisions' 10 km/h
+    assert train_md[0] == "| model | AS | RC | TD | CS | CR | ICT | DCF | TCF | CS_events |"
     assert train_md[2] == (
-        "| drivevlm-sac | 20.00 | 1.00 | 250.00 | 0.05 | 0.25 | 100.00 | 10.00 | 10.00 |"
+        "| drivevlm-sac | 20.00 | 1.00 | 250.00 | 0.05 | 0.25 | 100.00 | 10.00 | 10.00 | 10.00 |"
     )
     assert len(train_md) == 3  # the no-reward-after-collision run has Table 4 to itself
     nrac_md = (tmp_path / "report" / "training_nrac.md").read_text().splitlines()

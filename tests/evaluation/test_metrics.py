@@ -105,6 +105,8 @@ def test_run_metrics_with_zero_one_and_several_collisions():
     assert m["RC"] == pytest.approx(2 / 3) and m["SR"] == pytest.approx(1 / 3)
     assert m["AC"] == pytest.approx(4 / 3)
     assert m["CS"] == pytest.approx((12.0 + 3 * 6.0) / 4)  # over the 4 collision events
+    # the reference's eval_plots.py: per episode, 0 without a collision, then over episodes
+    assert m["CS_zero_filled"] == pytest.approx((0.0 + 12.0 + 6.0) / 3)
     assert m["CR"] == pytest.approx(2 / 3) and m["ExtCR"] == pytest.approx(1 / 3)
     assert m["ExtCol"] == 1 and m["CR_vehicle"] == pytest.approx(1 / 3)
     # the paper's: means over the two collision episodes of 1000/steps, 1000/m, interval
@@ -116,6 +118,7 @@ def test_run_metrics_with_zero_one_and_several_collisions():
     assert m["ICT_pooled"] == pytest.approx(1000 / 4)
     clean = run_metrics(eps.iloc[:1])
     assert clean["CS"] == 0.0 and math.isnan(clean["ICT"]) and clean["CR"] == 0.0
+    assert clean["CS_zero_filled"] == 0.0
     assert clean["TCF"] == 0.0 and clean["DCF"] == 0.0
 
 
@@ -127,12 +130,14 @@ def test_training_metrics_roll_over_the_last_100_episodes():
     m = training_metrics(log)
     assert m["CR"] == 0.0 and m["AS"] == 25.0 and m["TD"] == 1000.0 and m["RC"] == 2.0
     assert math.isnan(m["ICT"]) and m["CS"] == 0.0 and m["TCF"] == 0.0
+    assert math.isnan(m["CS_events"])  # no collision event in the window
     assert m["ExtCol"] == 50  # over the whole log, not the window
     # a window straddling both: the last 100 = 0 + ... use window 150 to see everything
     w = training_metrics(log, window=150)
     steps = 50 * 100 + 100 * 1000
     assert w["CR"] == pytest.approx(50 / 150)
     assert w["CS"] == pytest.approx(50 * 10.0 / steps)  # training CS: over all steps
+    assert w["CS_events"] == pytest.approx(10.0)  # the reference's: over collision events
     assert w["ICT"] == pytest.approx(100)  # one collision episode every 100 steps
     assert w["DCF"] == pytest.approx(1000 / 100.0)  # every collision episode: 100 m
     assert w["TCF"] == pytest.approx(1000 / 100)

@@ -91,12 +91,15 @@ def test_the_actor_process_acts_with_the_weights_it_was_handed():
             expected = act_mean(policy, view.transpose_observations(obs))
             np.testing.assert_allclose(actions, expected, atol=1e-5)
             obs = remote.step_wait()[0]
-        # and the lean path is SB3's predict
-        torch.manual_seed(3)
-        lean = act(policy, view.transpose_observations(obs))
-        torch.manual_seed(3)
-        sb3, _ = policy.predict(view.transpose_observations(obs), deterministic=False)
-        np.testing.assert_allclose(lean, sb3, atol=1e-7)
+        # and the lean path is SB3's predict, to the bit, on the transposed (strided) BEV
+        for seed in range(20):
+            seen = view.transpose_observations(obs)
+            torch.manual_seed(seed)
+            lean = act(policy, seen)
+            torch.manual_seed(seed)
+            sb3, _ = policy.predict(seen, deterministic=False)
+            np.testing.assert_array_equal(lean, sb3)
+            obs = remote.step(sb3)[0]
     finally:
         remote.close()
 
