@@ -359,7 +359,9 @@ def train(
     ),
     device: str = typer.Option(None, help="where torch runs: auto | cpu | cuda (the profile's)"),
     torch_threads: int = typer.Option(
-        None, help="torch threads (default: 1 at the cpu profile, one per core at the paper's)"
+        None,
+        help="torch threads (default: 1 at the cpu profile, torch's own at the paper's; "
+        "0: torch's own, one per core)",
     ),
     actor: str = typer.Option(
         None,
@@ -535,6 +537,11 @@ def evaluate(
     out: Path = typer.Option(Path("runs/eval"), help="output folder"),
     progress: bool = PROGRESS,
     trust: bool = TRUST,
+    start_cutoff_steps: int = typer.Option(
+        None,
+        help="end an episode as not_started at this step if the ego has not yet passed its "
+        "first route waypoint (the reference eval.py's cut-off: 150); default: none",
+    ),
 ) -> None:
     """A policy on the test routes over several seeds, with the paper's test table.
 
@@ -547,7 +554,16 @@ def evaluate(
     if routes != "test":
         raise unknown_choice("routes", routes, ["test"])
     _, eps = run_evaluation(
-        model, town, _density(density), _seeds(seeds), out, episodes, max_steps, progress, trust
+        model,
+        town,
+        _density(density),
+        _seeds(seeds),
+        out,
+        episodes,
+        max_steps,
+        progress,
+        trust,
+        start_cutoff_steps=start_cutoff_steps,
     )
     _test_table(eps)
     console.print(f"wrote {out / 'steps.parquet'} and {out / 'episodes.parquet'}")

@@ -36,6 +36,8 @@ TERMINATION_REASONS = (
     "arrived",
     "too_fast",
     "time_limit",
+    # evaluation only, with a start cut-off (runner.DriveJob.start_cutoff_steps)
+    "not_started",
 )
 # with the camera drawn: one dict per visible actor; with a reward wrapper: its terms
 OPTIONAL_INFO_KEYS = ("detections", "reward_terms")

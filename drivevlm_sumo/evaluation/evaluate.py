@@ -43,6 +43,7 @@ class EvalCell:
     episodes: int = TEST_ROUTES  # test routes 0..episodes-1 (cycling past 10)
     max_steps: int | None = 3000
     protocol: str = "test"
+    start_cutoff_steps: int | None = None  # runner.DriveJob's (the reference's eval cut-off)
 
     def key(self) -> str:
         """A file-name-safe id for the cell: slugs of its inputs, never a raw path."""
@@ -141,6 +142,7 @@ def cell_job(cell: EvalCell, trust: bool = False) -> DriveJob:
         env_kwargs=info["env_kwargs"],
         labels=labels,
         trust=trust,
+        start_cutoff_steps=cell.start_cutoff_steps,
     )
 
 
@@ -188,9 +190,11 @@ def evaluate(
     max_steps: int | None = 3000,
     progress: bool = True,
     trust: bool = False,
+    start_cutoff_steps: int | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Every seed's cell in turn; returns (steps, episodes). ``trust``: a policy folder
     with only an SB3 ``model.zip`` is read too (unpickled: it can run code).
+    ``start_cutoff_steps``: the reference's evaluation cut-off (runner.DriveJob).
 
     With ``out``, each seed's episodes are kept under ``out/cells/<cell>/`` as each one
     finishes (atomically), so a re-run after an interruption drives only the episodes not
@@ -201,7 +205,11 @@ def evaluate(
     model_info(model)  # a bad model name fails before anything runs
     # every cell's inputs checked before any file is written: a refused command changes
     # nothing in ``out``
-    cells = [EvalCell(model, town, density, s, episodes, max_steps) for s in seeds]
+    cut = start_cutoff_steps
+    cells = [
+        EvalCell(model, town, density, s, episodes, max_steps, start_cutoff_steps=cut)
+        for s in seeds
+    ]
     for cell in cells:
         validate_job(cell_job(cell, trust))
     if out is not None:

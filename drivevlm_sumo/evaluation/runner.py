@@ -46,6 +46,15 @@ class DriveJob:
     labels: dict = field(default_factory=dict)  # episode columns to set (run, algo, seed, ...)
     # read a policy folder that holds only an SB3 model.zip (unpickled: it can run code)
     trust: bool = False
+    # the public VLM-RL reference's evaluation cut-off (eval.py: 150 steps): an episode
+    # ends as "not_started" at this step when the ego is still before its route's first
+    # waypoint, here when it has driven less than START_M (None: no cut-off;
+    # docs/evaluation.md#the-reference-start-cut-off)
+    start_cutoff_steps: int | None = None
+
+
+# the reference's route waypoints lie 1 m apart: before the first = less than 1 m driven
+START_M = 1.0
 
 
 def job_inputs(job: DriveJob) -> dict[str, Any]:
@@ -66,6 +75,8 @@ def job_inputs(job: DriveJob) -> dict[str, Any]:
             model_stamp = [name, st.st_size, st.st_mtime_ns]
             break
     settings = {k: v for k, v in asdict(job).items() if k != "trust"}
+    if settings.get("start_cutoff_steps") is None:  # unset: results kept from before match
+        settings.pop("start_cutoff_steps", None)
     return {
         "job": json.loads(json.dumps(settings, sort_keys=True, default=str)),
         "town_files": digest.hexdigest(),
@@ -172,6 +183,9 @@ def validate_job(job: DriveJob) -> TrainedPolicy | None:
     ):
         raise ConfigError(f"max steps {job.max_steps!r} must be an integer >= 1")
     check_reset_seeds(job.seed, job.episodes)
+    cut = job.start_cutoff_steps
+    if cut is not None and (isinstance(cut, bool) or not isinstance(cut, int) or cut < 1):
+        raise ConfigError(f"start cut-off {cut!r} must be an integer >= 1 (steps) or None")
     if job.reward not in names():
         raise unknown_choice("reward", job.reward, names())
     settings = dict(job.env_kwargs)
@@ -182,6 +196,14 @@ def validate_job(job: DriveJob) -> TrainedPolicy | None:
     if job.policy in POLICIES:
         return None
     return TrainedPolicy(Path(job.policy), trust=job.trust)
+
+
+def not_started(job: DriveJob, info: dict[str, Any]) -> bool:
+    """The reference's evaluation cut-off (eval.py: ``step_count >= 150 and
+    current_waypoint_index == 0``): at ``start_cutoff_steps`` steps or later, the ego is
+    still before its route's first waypoint (has driven less than START_M)."""
+    cut = job.start_cutoff_steps
+    return cut is not None and info["step"] >= cut and info["distance_m"] < START_M
 
 
 def run_job(
@@ -252,6 +274,9 @@ def run_job(
                     if frames is not None and info["step"] % 25 == 0 and "bev" in obs:
                         frames.append((ep, info["step"], obs["bev"]))
                     if terminated or truncated:
+                        break
+                    if not_started(job, info):
+                        ep_rows[-1]["termination_reason"] = "not_started"
                         break
                 meta.update(episode_metrics(pd.DataFrame(ep_rows)), error=None)
             except ConfigError:  # a bad setting fails every episode alike: stop now
