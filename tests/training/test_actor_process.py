@@ -117,3 +117,19 @@ def test_an_actor_process_is_refused_where_it_cannot_run():
         TrainConfig(actor="process", algo="ppo")
     with pytest.raises(ConfigError, match="n_envs 2"):
         TrainConfig(actor="process", n_envs=2)
+
+
+def test_the_commands_that_act_use_one_torch_thread(tmp_path):
+    from typer.testing import CliRunner
+
+    from drivevlm_sumo.cli import app
+
+    before = torch.get_num_threads()
+    try:
+        torch.set_num_threads(2)
+        args = ["evaluate", "--model", "stationary", "--seeds", "0", "--episodes", "1"]
+        res = CliRunner().invoke(app, [*args, "--max-steps", "5", "--out", str(tmp_path / "e")])
+        assert res.exit_code == 0, res.output
+        assert torch.get_num_threads() == 1  # docs/training.md#torch-threads
+    finally:
+        torch.set_num_threads(before)
