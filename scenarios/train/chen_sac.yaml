@@ -5,6 +5,9 @@ train:
   # (docs/training.md#training-profiles): cpu (500 000 steps) here, paper (§4.4,
   # 1 000 000 steps) with --profile paper
   profile: cpu
+  # no "Too fast" ending (termination.too_fast_kmh unset, as for every method here): the
+  # public reference code ends every method's training episodes above 35 km/h, the paper
+  # lists three termination conditions (docs/fidelity.md#training-endings)
   algo: sac
   reward: chen
   town: town02
