@@ -176,6 +176,19 @@ def _serve(conn: Any, record: dict[str, Any]) -> None:
         conn.close()
 
 
+class ActorDied(RuntimeError):
+    """The actor process ended without answering: killed by a signal (a fault inside
+    SUMO's C++, as a crash of the training process itself would be) or exited.
+    ``train_restarting`` treats it as a crash and resumes from the newest checkpoint."""
+
+    def __init__(self, exitcode: int | None):
+        self.exitcode = exitcode
+        super().__init__(f"the actor process ended (exit code {exitcode})")
+
+    def __reduce__(self):
+        return (type(self), (self.exitcode,))
+
+
 class RemoteActor(VecEnv):
     """A one-env VecEnv whose env, and whose acting policy, live in a subprocess.
 
@@ -202,17 +215,20 @@ class RemoteActor(VecEnv):
     # -------------------------------------------------------------- messages
     def _send(self, command: str, *args: Any) -> None:
         self._settle()
-        self._conn.send((command, args))
+        try:
+            self._conn.send((command, args))
+        except (BrokenPipeError, ConnectionResetError):
+            self._proc.join(timeout=10)
+            raise ActorDied(self._proc.exitcode) from None
         self._busy = command
 
     def _receive(self) -> Any:
         t0 = time.perf_counter()
         try:
             status, value = self._conn.recv()
-        except EOFError:
-            raise RuntimeError(
-                f"the actor process ended (exit code {self._proc.exitcode})"
-            ) from None
+        except (EOFError, ConnectionResetError):
+            self._proc.join(timeout=10)
+            raise ActorDied(self._proc.exitcode) from None
         finally:
             self._busy = None
             self.time_waiting += time.perf_counter() - t0

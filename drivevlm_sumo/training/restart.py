@@ -4,7 +4,8 @@ A fault in libsumo's C++ (a segfault in SUMO's lane-change model ended a referen
 after 215 879 steps: docs/reliability.md#sumo-crashes-during-training) kills the whole
 process; Python cannot catch it. So
 ``train_restarting`` runs ``train`` in a child process and, when the child dies by a
-signal, records the crash in ``RUN/crashes.json`` and starts it again: ``train`` resumes
+signal (or the actor process it steps the env in does, training/actor_process.py),
+records the crash in ``RUN/crashes.json`` and starts it again: ``train`` resumes
 from the newest checkpoint that loads whole (docs/reliability.md#nothing-lost-on-a-kill), so
 a crash costs at
 most the steps since that checkpoint. The child enables ``faulthandler``, so the Python
@@ -52,10 +53,14 @@ def _child(
 
     _die_with(parent)
     faulthandler.enable()
+    from drivevlm_sumo.training.actor_process import ActorDied
     from drivevlm_sumo.training.train import train
 
     try:
         model = train(cfg, run_dir, progress=progress, trust=trust)
+    except ActorDied as exc:  # SUMO died in the actor process: a crash, as if here
+        conn.send(("crashed", exc.exitcode))
+        return
     except BaseException as exc:  # noqa: BLE001 (handed to the parent, raised there)
         try:
             conn.send(("error", exc))
@@ -116,16 +121,19 @@ def train_restarting(
         finally:
             child.join()
             receive.close()
+        how, exitcode = _signal_name(child.exitcode), child.exitcode
         if message is not None:
             kind, value = message
             if kind == "error":
                 raise value
-            return value
+            if kind == "done":
+                return value
+            how, exitcode = f"the actor process: {_signal_name(value)}", value  # "crashed"
         crashed += 1
         record = {
             "time": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-            "how": _signal_name(child.exitcode),
-            "exitcode": child.exitcode,
+            "how": how,
+            "exitcode": exitcode,
             "resumes_from_step": _newest_steps(run_dir),
         }
         if run_dir.exists():

@@ -700,6 +700,74 @@ def test_a_run_killed_by_a_signal_restarts_from_its_checkpoint_and_records_it(tm
         train_restarting(cfg, out, restarts=-1)
 
 
+def _descendants(pid: int) -> list[int]:
+    """Every process below ``pid``, from /proc (children first, then theirs)."""
+    parents: dict[int, int] = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    parents[int(entry)] = int(f.read().rsplit(")", 1)[1].split()[1])
+            except (FileNotFoundError, ProcessLookupError, IndexError, ValueError):
+                continue
+    found, frontier = [], [pid]
+    while frontier:
+        below = [p for p, parent in parents.items() if parent in frontier]
+        found += below
+        frontier = below
+    return found
+
+
+def _cmdline(pid: int) -> bytes:
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return f.read()
+    except (FileNotFoundError, ProcessLookupError):
+        return b""
+
+
+def test_a_crash_in_the_actor_process_restarts_the_run_from_its_checkpoint(tmp_path):
+    """With the actor process (the CPU profile's default) SUMO runs in a grandchild: its
+    crash must restart the run as a crash of the training child does."""
+    import multiprocessing
+    import threading
+
+    from drivevlm_sumo.training.restart import crashes, train_restarting
+
+    out = tmp_path / "run"
+    cfg = _small_sac_cfg(240)
+    assert cfg.actor == "process"
+    killed: list[int] = []
+
+    def kill_the_actor_after_first_checkpoint():
+        deadline = time.time() + 240
+        while time.time() < deadline:
+            found = latest_checkpoint(out) if out.exists() else None
+            children = multiprocessing.active_children()
+            if found is not None and found[1] >= 60 and children:
+                # the actor process: forked by the forkserver (its command line), a leaf
+                actors = [
+                    p
+                    for p in _descendants(children[0].pid)
+                    if not _descendants(p) and b"forkserver" in _cmdline(p)
+                ]
+                if actors:
+                    killed.append(found[1])
+                    os.kill(actors[-1], signal.SIGSEGV)
+                    return
+            time.sleep(0.2)
+
+    killer = threading.Thread(target=kill_the_actor_after_first_checkpoint)
+    killer.start()
+    steps = train_restarting(cfg, out, progress=False, restarts=1)
+    killer.join()
+    assert killed, "the run never checkpointed"
+    assert 240 <= steps < 240 + SMALL_SAC["train_freq"]
+    (crash,) = crashes(out)
+    assert crash["how"] == "the actor process: SIGSEGV"
+    assert crash["exitcode"] == -signal.SIGSEGV and crash["resumes_from_step"] >= killed[0]
+
+
 def _alive(pid: int) -> bool:
     try:
         with open(f"/proc/{pid}/status") as f:
