@@ -53,7 +53,10 @@ class EvalCell:
         )
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        out = asdict(self)
+        if out["start_cutoff_steps"] is None:  # unset: cells recorded before it still match
+            del out["start_cutoff_steps"]
+        return out
 
 
 def slug(text: str) -> str:
