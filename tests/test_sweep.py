@@ -150,6 +150,40 @@ evaluate:
     assert run["total_steps"] == 128
 
 
+def test_a_sweep_trains_sac_with_the_actor_process_in_its_worker(tmp_path):
+    """The CPU profile's SAC default steps the env in an actor process: inside a sweep's
+    worker process too."""
+    import json
+
+    scenario = SCENARIOS_DIR / "train" / "tirl_sac.yaml"
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        f"""
+name: tiny_sac
+train:
+  scenarios: [{scenario}]
+  seeds: [0]
+  overrides:
+    total_steps: 96
+    density: empty
+    max_episode_steps: 40
+    algo_kwargs: {{learning_starts: 32, batch_size: 16, buffer_size: 500, train_freq: 16}}
+evaluate:
+  models: [trained]
+  towns: [town02]
+  densities: [empty]
+  seeds: [0]
+  episodes: 1
+  max_steps: 20
+"""
+    )
+    cells = run_sweep(path, tmp_path / "out", jobs=2, progress=False)
+    assert list(cells["status"]) == ["done"] * 2, cells["error"].tolist()
+    run = json.loads((tmp_path / "out" / "train" / "tirl_sac_s0" / "run.json").read_text())
+    assert run["actor"] == "process" and run["torch_threads"] == 1
+    assert (tmp_path / "out" / "train" / "tirl_sac_s0" / "policy.safetensors").exists()
+
+
 def test_scenario_paths_fall_back_to_the_packaged_files(tmp_path, monkeypatch):
     from drivevlm_sumo.resources import scenario_path
 
