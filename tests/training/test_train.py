@@ -656,11 +656,38 @@ def test_a_bad_warmup_policy_is_named():
         TrainConfig(algo="ppo", warmup_policy="autopilot")
 
 
+def _train_killing_after_first_checkpoint(cfg, out, killed: list[int], pick) -> int:
+    """``train_restarting`` with one restart, while a thread sends SIGSEGV to
+    ``pick(training child's pid)`` (None: not yet) once the run has checkpointed at 60
+    steps or later; the checkpoint's step goes into ``killed``."""
+    import multiprocessing
+    import threading
+
+    from drivevlm_sumo.training.restart import train_restarting
+
+    def kill_after_first_checkpoint():
+        deadline = time.time() + 240
+        while time.time() < deadline:
+            found = latest_checkpoint(out) if out.exists() else None
+            children = multiprocessing.active_children()
+            if found is not None and found[1] >= 60 and children:
+                pid = pick(children[0].pid)
+                if pid is not None:
+                    killed.append(found[1])
+                    os.kill(pid, signal.SIGSEGV)
+                    return
+            time.sleep(0.2)
+
+    killer = threading.Thread(target=kill_after_first_checkpoint)
+    killer.start()
+    steps = train_restarting(cfg, out, progress=False, restarts=1)
+    killer.join()
+    return steps
+
+
 def test_a_run_killed_by_a_signal_restarts_from_its_checkpoint_and_records_it(tmp_path):
     """A crash inside SUMO kills the process; train_restarting's child is killed here with
     SIGSEGV once it has checkpointed, and the run must finish from that checkpoint."""
-    import multiprocessing
-    import threading
     from dataclasses import replace
 
     from drivevlm_sumo.training.restart import crashes, train_restarting
@@ -669,21 +696,7 @@ def test_a_run_killed_by_a_signal_restarts_from_its_checkpoint_and_records_it(tm
     cfg = _small_sac_cfg(240)
     killed: list[int] = []
 
-    def kill_after_first_checkpoint():
-        deadline = time.time() + 240
-        while time.time() < deadline:
-            found = latest_checkpoint(out) if out.exists() else None
-            children = multiprocessing.active_children()
-            if found is not None and found[1] >= 60 and children:
-                killed.append(found[1])
-                os.kill(children[0].pid, signal.SIGSEGV)
-                return
-            time.sleep(0.2)
-
-    killer = threading.Thread(target=kill_after_first_checkpoint)
-    killer.start()
-    steps = train_restarting(cfg, out, progress=False, restarts=1)
-    killer.join()
+    steps = _train_killing_after_first_checkpoint(cfg, out, killed, lambda child: child)
     assert killed, "the child never checkpointed"
     assert 240 <= steps < 240 + SMALL_SAC["train_freq"]
     (crash,) = crashes(out)
@@ -729,38 +742,20 @@ def _cmdline(pid: int) -> bytes:
 def test_a_crash_in_the_actor_process_restarts_the_run_from_its_checkpoint(tmp_path):
     """With the actor process (the CPU profile's default) SUMO runs in a grandchild: its
     crash must restart the run as a crash of the training child does."""
-    import multiprocessing
-    import threading
-
-    from drivevlm_sumo.training.restart import crashes, train_restarting
+    from drivevlm_sumo.training.restart import crashes
 
     out = tmp_path / "run"
     cfg = _small_sac_cfg(240)
     assert cfg.actor == "process"
     killed: list[int] = []
 
-    def kill_the_actor_after_first_checkpoint():
-        deadline = time.time() + 240
-        while time.time() < deadline:
-            found = latest_checkpoint(out) if out.exists() else None
-            children = multiprocessing.active_children()
-            if found is not None and found[1] >= 60 and children:
-                # the actor process: forked by the forkserver (its command line), a leaf
-                actors = [
-                    p
-                    for p in _descendants(children[0].pid)
-                    if not _descendants(p) and b"forkserver" in _cmdline(p)
-                ]
-                if actors:
-                    killed.append(found[1])
-                    os.kill(actors[-1], signal.SIGSEGV)
-                    return
-            time.sleep(0.2)
+    def the_actor(child: int) -> int | None:  # forked by the forkserver, a leaf
+        found = [
+            p for p in _descendants(child) if not _descendants(p) and b"forkserver" in _cmdline(p)
+        ]
+        return found[-1] if found else None
 
-    killer = threading.Thread(target=kill_the_actor_after_first_checkpoint)
-    killer.start()
-    steps = train_restarting(cfg, out, progress=False, restarts=1)
-    killer.join()
+    steps = _train_killing_after_first_checkpoint(cfg, out, killed, the_actor)
     assert killed, "the run never checkpointed"
     assert 240 <= steps < 240 + SMALL_SAC["train_freq"]
     (crash,) = crashes(out)
