@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields, is_dataclass
 from typing import Any, get_args, get_origin, get_type_hints
 
-from drivevlm_sumo.actors import NAMES, TRAFFIC_CLASSES
+from drivevlm_sumo.actors import MIN_DRAWN_BEV_M, NAMES, TRAFFIC_CLASSES
 from drivevlm_sumo.checked import Checked
 from drivevlm_sumo.errors import ConfigError, check_keys, unknown_choice
 
@@ -78,6 +78,7 @@ def density_label(density: str | dict[str, int] | TrafficCounts) -> str:
 # the env's observations (observations.py builds them): every key, and the default set
 OBSERVATION_KEYS = ("bev", "ego_state", "waypoints", "camera", "standing")
 DEFAULT_OBSERVATIONS = ("bev", "ego_state", "waypoints")
+BEV_MODES = ("rgb", "masks")
 
 
 def check_observation_keys(keys: Any) -> tuple[str, ...]:
@@ -145,12 +146,20 @@ class BEVConfig(Checked):
     # share of the view that lies ahead of the ego: 0.5 centres it; the VLM-RL reference
     # code's BEV has the ego 40 px above the bottom of 192 px (0.79)
     forward_view: float = 0.5
+    # "rgb": one colour per layer (the paper's rendered BEV); "masks": one 0/255 channel per
+    # layer and per actor class (render/bev.py MASK_LAYERS), as the VLM-RL reference code
+    # feeds its CNN (docs/simulation.md#observations)
+    mode: str = "rgb"
+    # actors are drawn no smaller than this (length and width, metres; drawing only)
+    min_actor_m: float = MIN_DRAWN_BEV_M
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if not isinstance(self.size, int) or not 32 <= self.size <= 2048:
             raise ConfigError(f"BEVConfig.size={self.size!r} must be an integer in 32..2048")
-        _check_positive(self, "pixels_per_m")
+        _check_positive(self, "pixels_per_m", "min_actor_m")
+        if self.mode not in BEV_MODES:
+            raise unknown_choice("BEVConfig.mode", self.mode, BEV_MODES)
         if not 0.5 <= self.forward_view < 1.0:
             raise ConfigError(f"BEVConfig.forward_view={self.forward_view!r} must lie in [0.5, 1)")
 

@@ -46,7 +46,7 @@ from drivevlm_sumo.observations import (
     standing_vector,
     waypoints_vector,
 )
-from drivevlm_sumo.render.bev import BEVRenderer
+from drivevlm_sumo.render.bev import BEVRenderer, bev_rgb
 from drivevlm_sumo.render.camera import CameraRenderer
 from drivevlm_sumo.render.frame import compose_frame
 from drivevlm_sumo.render.town_map import town_map
@@ -607,7 +607,8 @@ class DriveVLMSumoEnv(gym.Env):
         if self._last_obs is None:
             raise RuntimeError("call reset() before render()")
         camera, detections = self.camera_frame()
-        return compose_frame(self._last_bev, camera, detections, self._last_info, self._last_action)
+        bev = bev_rgb(self._last_bev)
+        return compose_frame(bev, camera, detections, self._last_info, self._last_action)
 
     def close(self) -> None:
         self.session.close()

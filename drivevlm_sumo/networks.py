@@ -80,7 +80,8 @@ class DriveFeatures(BaseFeaturesExtractor):
             raise ValueError("DriveFeatures needs the 'bev' observation")
         shape = tuple(observation_space["bev"].shape or ())
         # SB3 transposes image observations to channel-first before they reach the policy
-        c, h, w = shape if shape[0] in (1, 3, 4) else (shape[2], shape[0], shape[1])
+        # (its test: the smallest dimension first)
+        c, h, w = shape if int(np.argmin(shape)) == 0 else (shape[2], shape[0], shape[1])
         check_cnn(h, conv_channels, conv_kernels, conv_strides)
         layers: list[nn.Module] = []
         in_ch = c

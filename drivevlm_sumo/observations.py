@@ -21,6 +21,7 @@ from drivevlm_sumo.config import (
     check_observation_keys,
     typed,
 )
+from drivevlm_sumo.render.bev import MASK_LAYERS
 from drivevlm_sumo.sim.route import N_WAYPOINTS
 
 __all__ = ["DEFAULT_OBSERVATIONS", "OBSERVATION_KEYS", "check_observation_keys"]
@@ -34,9 +35,10 @@ STANDING_LIMIT_S = 90.0
 def observation_spaces(cfg: EnvConfig, keys: Sequence[str]) -> spaces.Dict:
     """The Dict space of the observations ``keys`` under ``cfg``."""
     size = cfg.bev.size
+    channels = 3 if cfg.bev.mode == "rgb" else len(MASK_LAYERS)
     cam = cfg.camera
     every: dict[str, spaces.Space] = {
-        "bev": spaces.Box(0, 255, shape=(size, size, 3), dtype=np.uint8),
+        "bev": spaces.Box(0, 255, shape=(size, size, channels), dtype=np.uint8),
         "ego_state": spaces.Box(
             np.array([-1.0, -1.0, 0.0], np.float32),
             np.array([1.0, 1.0, cfg.ego.max_speed_kmh], np.float32),

@@ -28,6 +28,7 @@ from drivevlm_sumo.evaluation.metrics import (
 )
 from drivevlm_sumo.policies import TrainedPolicy, make_policy
 from drivevlm_sumo.progress import progress_bar
+from drivevlm_sumo.render.bev import bev_rgb
 
 
 @dataclass
@@ -272,7 +273,7 @@ def run_job(
                         step_row(ep, info, float(reward) if job.reward != "none" else None)
                     )
                     if frames is not None and info["step"] % 25 == 0 and "bev" in obs:
-                        frames.append((ep, info["step"], obs["bev"]))
+                        frames.append((ep, info["step"], bev_rgb(obs["bev"])))
                     if terminated or truncated:
                         break
                     if not_started(job, info):

@@ -11,7 +11,7 @@ import numpy as np
 
 from drivevlm_sumo.actors import CLASSES
 from drivevlm_sumo.nets.geometry import RoadNetwork, road_network
-from drivevlm_sumo.nets.surfaces import SurfaceMap
+from drivevlm_sumo.nets.surfaces import CROSSWALK, ROAD, SIDEWALK, SurfaceMap
 
 PALETTE = {  # RGB, one colour per BEV layer
     "offroad": (0, 0, 0),
@@ -27,29 +27,50 @@ PALETTE = {  # RGB, one colour per BEV layer
     **{c.name: c.colour for c in CLASSES},
     "ego": (255, 255, 255),
 }
+# the town's layers of the masks BEV (render/bev.py MASK_LAYERS), one 0/255 channel each
+STATIC_MASKS = ("road", "sidewalk", "crosswalk", "lane_marking")
 LABEL_COLOURS = np.array(
     [PALETTE["offroad"], PALETTE["sidewalk"], PALETTE["road"], PALETTE["crosswalk"]], dtype=np.uint8
 )
 
 
 class TownMap(SurfaceMap):
-    """A town's surfaces with their colours: ``image`` is the static BEV layer."""
+    """A town's surfaces with their colours: ``image`` is the static BEV layer, ``masks``
+    the masks BEV's (``STATIC_MASKS``, drawn on first use)."""
 
     def __init__(self, network: RoadNetwork, ppm: float):
         super().__init__(network, ppm)
         self.image = self._colour()
+        self._masks: np.ndarray | None = None
+
+    @property
+    def masks(self) -> np.ndarray:
+        """(height, width, 4) uint8: road, sidewalk, crosswalk and lane markings, 0 or 255."""
+        if self._masks is None:
+            out = np.zeros((self.height, self.width, len(STATIC_MASKS)), np.uint8)
+            for layer, label in enumerate((ROAD, SIDEWALK, CROSSWALK)):
+                out[..., layer][self.labels == label] = 255
+            markings = np.zeros((self.height, self.width), np.uint8)
+            self._draw_lines(markings, lambda _: 255)
+            out[..., 3] = markings
+            self._masks = out
+        return self._masks
 
     def _colour(self) -> np.ndarray:
         img = LABEL_COLOURS[self.labels].copy()
-        for pts, colour, dashed in self.lines:
+        self._draw_lines(img, lambda name: PALETTE[name])
+        return img
+
+    def _draw_lines(self, img: np.ndarray, colour_of) -> None:
+        """The lane and centre lines onto ``img``, each in ``colour_of(its layer name)``."""
+        for pts, name, dashed in self.lines:
             px = np.round(self.to_px(pts) * 4).astype(np.int32)
-            rgb = PALETTE[colour]
+            colour = colour_of(name)
             if dashed:
                 for a, b in _dashes(px):
-                    cv2.line(img, tuple(a), tuple(b), rgb, 1, cv2.LINE_8, shift=2)
+                    cv2.line(img, tuple(a), tuple(b), colour, 1, cv2.LINE_8, shift=2)
             else:
-                cv2.polylines(img, [px], False, rgb, 1, cv2.LINE_8, shift=2)
-        return img
+                cv2.polylines(img, [px], False, colour, 1, cv2.LINE_8, shift=2)
 
 
 def _dashes(px: np.ndarray, on: float = 3.0 * 4 * 4, off: float = 3.0 * 4 * 4):

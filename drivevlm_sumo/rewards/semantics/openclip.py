@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.render.bev import bev_rgb
 
 
 class OpenCLIPSimilarity:
@@ -83,7 +84,7 @@ class OpenCLIPSimilarity:
     def similarity(self, view: str, ctx: Any, texts: list[str]) -> list[float]:
         """Eq. 3: cosine similarity of the view's image to each text."""
         if view == "bev":
-            image = ctx.scene.bev
+            image = bev_rgb(ctx.scene.bev)
         else:
             image = ctx.camera_window[-1] if ctx.camera_window else ctx.scene.camera()
         img = self.encode_images([image])[0]
