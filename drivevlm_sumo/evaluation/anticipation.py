@@ -14,6 +14,8 @@ static pathway's per-actor risk (the current frame) and the describer's account:
 - **recall**: the share of conflicts anticipated; **median lead** over them.
 - **precision**: of the actors described as a hazard, the share whose conflict began
   within ``LOOKBACK_S`` after their first description (or that were in conflict then).
+- per conflict, what the camera had of the actor in the lookback: its best per-frame
+  detector recall and, when the gate's detector never found it, why (``miss_cause``).
 
 Also the gate-open share and how often each reference description was chosen. Targets
 (docs/rewards.md#anticipation): recall >= 0.7, median lead >= 1 s, precision >= 0.4.
@@ -34,6 +36,7 @@ from drivevlm_sumo.atomic import replacing
 from drivevlm_sumo.config import resolve_density
 from drivevlm_sumo.evaluation.interactions import autopilot_episodes, check_positive
 from drivevlm_sumo.policies import Autopilot
+from drivevlm_sumo.rewards.semantics.groundtruth import V0, detector_recall
 from drivevlm_sumo.rewards.vocabulary import CLEAR_ROAD, REFERENCE_DESCRIPTIONS, SUBJECT
 from drivevlm_sumo.sim.intent import HORIZON_S
 
@@ -53,6 +56,21 @@ class ActorTrack:
     risk: dict[int, float] = field(default_factory=dict)
     described: list[int] = field(default_factory=list)
     seen: list[int] = field(default_factory=list)  # steps the gate's detector found it
+    # steps it was in the camera at all: (box height px, visible fraction), before the
+    # detector's recall thinned the boxes
+    in_camera: dict[int, tuple[float, float]] = field(default_factory=dict)
+
+
+def miss_cause(box_steps: list[tuple[float, float]]) -> str:
+    """Why the gate's detector never found a conflicting actor, from the boxes it had in the
+    camera over the lookback: never in the camera's view; always hidden to the point where
+    the recall model gives 0 (visible fraction at most V0); else seen, but too small or
+    occluded for the draws to find it."""
+    if not box_steps:
+        return "not_in_camera"
+    if max(v for _, v in box_steps) <= V0:
+        return "occluded"
+    return "in_camera_not_found"
 
 
 def _events(tracks: dict[str, ActorTrack], dt: float, episode: int) -> tuple[list, list]:
@@ -78,6 +96,9 @@ def _events(tracks: dict[str, ActorTrack], dt: float, episode: int) -> tuple[lis
                     # whether the detector found it at all in the lookback (a miss of the
                     # gate's detector, or of the camera's view, and not of the describer)
                     "detected_before": any(rise - look <= t < rise for t in tr.seen),
+                    # what the camera had of it: the best per-frame recall the detector's
+                    # model gives it in the lookback, and why it was missed if it was
+                    **_camera_record(tr, rise - look, rise),
                 }
             )
         if tr.described:
@@ -94,6 +115,16 @@ def _events(tracks: dict[str, ActorTrack], dt: float, episode: int) -> tuple[lis
                 }
             )
     return conflicts, described
+
+
+def _camera_record(tr: ActorTrack, lo: int, hi: int) -> dict[str, Any]:
+    boxes = [hv for t, hv in tr.in_camera.items() if lo <= t < hi]
+    found = any(lo <= t < hi for t in tr.seen)
+    return {
+        "in_camera_steps": len(boxes),
+        "best_detector_recall": max((detector_recall(*hv) for hv in boxes), default=0.0),
+        "miss_cause": None if found else miss_cause(boxes),
+    }
 
 
 def summarise(
@@ -114,6 +145,9 @@ def summarise(
         # the detector's share of the misses: conflicts it never found before the rise,
         # and the recall among those it did
         "undetected_conflicts": len(conflicts) - len(seen),
+        "undetected_causes": dict(
+            Counter(c["miss_cause"] for c in conflicts if not c["detected_before"])
+        ),
         "recall_when_detected": seen_leads / len(seen) if seen else math.nan,
         "median_lead_s": float(np.median(leads)) if leads else math.nan,
         "described_actors": len(described),
@@ -171,14 +205,21 @@ def anticipation(
             terms = info["reward_terms"]
             snap, risks, dets, account = semantics.step_record()
             seen = {d["actor_id"] for d in dets or ()}
+            # every box in the camera (the same step's frame: drawn once, cached)
+            boxes = {
+                d["actor_id"]: (d["bbox"][3] - d["bbox"][1], d["visible_fraction"])
+                for d in inner.camera_frame()[1]
+            }
             for i, aid in enumerate(snap.ids):
                 cls = snap.rows[i][5]
-                if cls in SUBJECT and (risks[i] > 0.0 or aid in seen):
+                if cls in SUBJECT and (risks[i] > 0.0 or aid in seen or aid in boxes):
                     track = tracks.setdefault(aid, ActorTrack(cls))
                     if risks[i] > 0.0:
                         track.risk[t] = risks[i]
                     if aid in seen:
                         track.seen.append(t)
+                    if aid in boxes:
+                        track.in_camera[t] = boxes[aid]
             text = terms.get("goal_dyn", "")
             if terms.get("gate"):
                 gate_steps += 1

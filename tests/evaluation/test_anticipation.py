@@ -10,7 +10,8 @@ import pytest
 from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
-from drivevlm_sumo.evaluation.anticipation import ActorTrack, _events, summarise
+from drivevlm_sumo.evaluation.anticipation import ActorTrack, _events, miss_cause, summarise
+from drivevlm_sumo.rewards.semantics.groundtruth import detector_recall
 from drivevlm_sumo.sim.snapshot import BICYCLE, MOTORCYCLE, PEDESTRIAN
 
 
@@ -30,6 +31,7 @@ def test_recall_lead_and_precision_on_a_hand_made_log():
         list(range(5, 45)),
     )
     m1 = ActorTrack(MOTORCYCLE, {100: 0.2, 101: 0.3, 102: 0.45, 103: 0.6})
+    m1.in_camera = {t: (30.0, 0.2) for t in range(90, 104)}  # in view, 20 % visible
     b1 = ActorTrack(BICYCLE, {}, [200], [199, 200])
     conflicts, described = _events({"p1": p1, "m1": m1, "b1": b1}, 0.1, episode=3)
     by_actor = {c["actor"]: c for c in conflicts}
@@ -38,6 +40,11 @@ def test_recall_lead_and_precision_on_a_hand_made_log():
     assert by_actor["p1"]["lead_s"] == pytest.approx(2.0)
     assert by_actor["p1"]["detected_before"] is True
     assert by_actor["m1"]["lead_s"] is None and by_actor["m1"]["detected_before"] is False
+    # m1 was in the camera for the 10 steps before its rise, never more than 20 % visible:
+    # the recall model gives it 0, so the detector's miss is an occlusion
+    assert by_actor["m1"]["in_camera_steps"] == 10
+    assert by_actor["m1"]["best_detector_recall"] == 0.0
+    assert by_actor["m1"]["miss_cause"] == "occluded" and by_actor["p1"]["miss_cause"] is None
     assert {d["actor"]: d["came_into_conflict"] for d in described} == {"p1": True, "b1": False}
     items = Counter(
         {
@@ -50,6 +57,7 @@ def test_recall_lead_and_precision_on_a_hand_made_log():
     assert figures["recall"] == 0.5 and figures["median_lead_s"] == pytest.approx(2.0)
     assert figures["precision"] == 0.5 and figures["gate_open_share"] == 0.05
     assert figures["undetected_conflicts"] == 1 and figures["recall_when_detected"] == 1.0
+    assert figures["undetected_causes"] == {"occluded": 1}
     assert figures["description_shares"]["A pedestrian is crossing the road ahead"] == 11 / 20
 
 
@@ -74,11 +82,23 @@ def test_the_anticipation_command_writes_its_figures_and_records(tmp_path):
     data = json.loads(out.read_text())
     assert 0 < data["steps"] <= 300
     assert data["conflicts"] == len(data["conflict_records"])
+    for c in data["conflict_records"]:  # a miss has a cause, a detection none
+        assert (c["miss_cause"] is None) == c["detected_before"]
+        assert c["in_camera_steps"] > 0 or c["miss_cause"] == "not_in_camera"
     assert data["anticipated"] == sum(c["lead_s"] is not None for c in data["conflict_records"])
     assert 0.0 < data["gate_open_share"] <= 1.0
     gated = sum(data["descriptions"].values())
     assert gated == round(data["gate_open_share"] * data["steps"])
     assert "recall" in result.output
+
+
+def test_a_detector_miss_is_put_down_to_the_camera_occlusion_or_the_draws():
+    """Boxes as (height px, visible fraction): none, all at most 25 % visible (the recall
+    model's V0: recall 0), one 60 px box fully visible (recall 0.9, missed by the draws)."""
+    assert miss_cause([]) == "not_in_camera"
+    assert miss_cause([(40.0, 0.1), (40.0, 0.25)]) == "occluded"
+    assert miss_cause([(40.0, 0.1), (60.0, 1.0)]) == "in_camera_not_found"
+    assert detector_recall(60.0, 1.0) == pytest.approx(0.9, abs=1e-4)
 
 
 def test_a_bad_episode_count_is_refused_by_name(tmp_path):

@@ -365,3 +365,20 @@ def test_the_live_env_hands_its_route_to_the_route_risk(make_env):
     assert scene.route_ahead is not None and scene.route_ahead.shape == (15, 2)
     assert np.array_equal(scene.route_ahead, inner.waypoints)
     assert 0.0 <= info["reward_terms"]["r_norm"] <= 1.0
+
+
+def test_the_detectors_draws_for_one_actor_are_independent_over_time():
+    """The recall model's draw for an actor at each 0.1 s step: over 200 motorcycles and
+    twelve 5 s windows each, at recall 0.29 every window finds its actor (independent
+    draws miss all 50 frames with probability 0.71^50, about 4e-8) and the windows' hit
+    rates spread as a binomial's, sqrt(0.29 x 0.71 / 50) = 0.064."""
+    from drivevlm_sumo.rewards.semantics.groundtruth import _uniform
+
+    rates = []
+    for i in range(200):
+        draws = np.array([_uniform(0, f"m{i}", k * 0.1) for k in range(600)])
+        rates += list((draws.reshape(12, 50) < 0.29).mean(axis=1))
+    rates_arr = np.array(rates)
+    assert rates_arr.min() > 0.0
+    assert abs(rates_arr.mean() - 0.29) < 0.01
+    assert rates_arr.std() < 0.08

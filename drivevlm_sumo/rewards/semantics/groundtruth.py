@@ -86,8 +86,8 @@ and asynchronous annotation see the same detections.
 
 from __future__ import annotations
 
+import hashlib
 import math
-import zlib
 from dataclasses import dataclass
 from typing import Any
 
@@ -154,9 +154,13 @@ def detector_recall(height_px: float, visible_fraction: float) -> float:
 
 
 def _uniform(seed: int, actor_id: str, time_s: float) -> float:
-    """A reproducible U(0, 1) draw for one actor at one simulation time."""
+    """A reproducible U(0, 1) draw for one actor at one simulation time, independent of the
+    draws at other times: a cryptographic hash of the key. (A CRC is linear in its input,
+    so the CRC-32 used before 2026-12-22 gave one actor's draws at nearby times in strongly
+    correlated runs: a box the recall model finds 29 % of the time went unfound for 5 s in
+    about 1 window in 12, where independent draws give 1 in 10^7.)"""
     key = f"{seed}:{actor_id}:{round(time_s * 1000)}".encode()
-    return zlib.crc32(key) / 2**32
+    return int.from_bytes(hashlib.blake2b(key, digest_size=8).digest(), "little") / 2**64
 
 
 @dataclass(frozen=True)
