@@ -3,7 +3,7 @@ paper profile side by side, in one run.
 
     python benchmarks/training.py [--steps 3000] [--paper-gradient-steps 8] [--sb3-critic]
                                   [--threads 1,2,1,2] [--encoders separate,shared]
-                                  [--train-freq 8]
+                                  [--train-freq 8] [--bev-modes rgb,masks]
 
 Both with reward="drivevlm" (ground-truth back end, asynchronous annotation: the reward
 worker thread, Delta = 10) on town02 at regular density, one env. Each profile first
@@ -23,7 +23,8 @@ from the measured env-step and gradient-step times.
 one run (``TrainConfig.torch_threads``, ``train --torch-threads``). ``--encoders
 separate,shared`` times the CPU profile with SB3's two encoders and with one shared
 (``sac.encoder``, training/shared_encoder.py), side by side; ``--train-freq 4`` times it at
-the quick start's one update per 4 env steps.
+the quick start's one update per 4 env steps. ``--bev-modes rgb,masks`` times it with the
+RGB BEV and the 12-channel masks BEV (``bev.mode``), in turn.
 """
 
 from __future__ import annotations
@@ -122,6 +123,7 @@ def main() -> None:
         "--encoders", default="", help="e.g. separate,shared,separate,shared: each in turn"
     )
     ap.add_argument("--train-freq", type=int, default=None, help="env steps per update")
+    ap.add_argument("--bev-modes", default="", help="e.g. rgb,masks,rgb,masks: each in turn")
     ap.add_argument(
         "--acting",
         action="store_true",
@@ -160,6 +162,18 @@ def main() -> None:
                 f"{k}: {v['steps_per_s']:.1f} ({1000 * v['s_per_gradient_step']:.1f} ms per "
                 f"gradient step, waiting {v['wait_share']:.0%})"
                 for k, v in runs
+            )
+        )
+        return
+    if args.bev_modes:
+        ab = [(m, cpu_profile(args.steps, train_freq=args.train_freq, bev_mode=m))
+              for m in args.bev_modes.split(",")]  # fmt: skip
+        print(
+            "env steps/s with learning by BEV mode, in turn: "
+            + ", ".join(
+                f"{m}: {v['steps_per_s']:.1f} ({1000 * v['s_per_gradient_step']:.1f} ms per "
+                "gradient step)"
+                for m, v in ab
             )
         )
         return
@@ -210,12 +224,18 @@ def cpu_profile(
     encoder: str = "separate",
     train_freq: int | None = None,
     actor: str = "inline",
+    bev_mode: str = "rgb",
 ) -> dict[str, float]:
     options: dict = {"encoder": encoder}
     if train_freq:
         options["train_freq"] = train_freq
     cpu = TrainConfig(
-        profile="cpu", device="cpu", total_steps=10**7, algo_kwargs=options, actor=actor
+        profile="cpu",
+        device="cpu",
+        total_steps=10**7,
+        algo_kwargs=options,
+        actor=actor,
+        env_kwargs={"bev": {"mode": bev_mode}},
     )
     s = cpu.algo_settings()
     r = train_rate(cpu, steps, policy)
@@ -224,7 +244,7 @@ def cpu_profile(
         f"cpu profile{' with SB3s critic' if policy else ''}, {encoder} encoder, {actor} actor "
         f"(batch {s['batch_size']}, "
         f"{s['gradient_steps']} gradient step per "
-        f"{s['train_freq']} env steps, BEV {cpu.env_kwargs.bev.size} px): "
+        f"{s['train_freq']} env steps, BEV {cpu.env_kwargs.bev.size} px {bev_mode}): "
         f"{r['steps_per_s']:6.1f} env steps/s with learning; env {r['env_share']:.0%}, "
         f"gradient steps {r['train_share']:.0%}, annotation {r['annotation_share']:.0%} "
         f"(worker thread); {1000 * r['s_per_gradient_step']:.1f} ms per gradient step; "

@@ -1,8 +1,11 @@
 # The intent recipe (reference/drivevlm_sac_cpu_intent.yaml) with the policy's BEV as one
 # 0/255 mask per layer and per actor class (bev.mode: masks, 12 channels) and actors drawn no
 # smaller than 1.25 m: at the CPU profile's 1.6 px/m a pedestrian was a 1.3 px colour patch,
-# now 2 px in a channel of its own (docs/simulation.md#observations). Everything else as
-# the intent recipe, its 220 000 steps included.
+# now 2 px in a channel of its own (docs/simulation.md#bev). Everything else as the intent
+# recipe, its 220 000 steps included. Not trained to its budget: on 2 cores it trains at
+# 0.4-0.5x the RGB recipe's env steps/s and its 100 000-transition replay buffer takes 9.8 GB
+# (docs/simulation.md#bev); reference/drivevlm_sac_cpu_large_actors.yaml keeps the RGB BEV
+# and takes the larger actors alone.
 paper: "DriveVLM-RL (SAC), §4.4, CPU profile, intent-aware ground truth, masks BEV"
 train:
   profile: cpu
