@@ -10,6 +10,9 @@ A sweep file::
       scenarios: [scenarios/train/drivevlm_sac.yaml]
       seeds: [0, 1, 2]
       overrides: {total_steps: 20000}      # any TrainConfig field
+      select: {episodes: 10, max_steps: 1500}  # optional: choose each run's checkpoint on
+                                     # validation routes (training/select.py); "trained"
+                                     # then evaluates the choice, <run>/best
     evaluate:
       models: [trained, autopilot]   # run folders, reference policies; "trained": the
                                      # runs of this sweep's train section
@@ -33,7 +36,7 @@ import multiprocessing
 import time
 import traceback
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from dataclasses import dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields
 from itertools import product
 from pathlib import Path
 from typing import Any
@@ -48,6 +51,7 @@ from drivevlm_sumo.evaluation.evaluate import EvalCell, cell_job, evaluate_cell
 from drivevlm_sumo.evaluation.runner import failures, job_inputs, write_parquet
 from drivevlm_sumo.progress import progress_bar
 from drivevlm_sumo.resources import scenario_path
+from drivevlm_sumo.training.select import SelectSettings
 
 BACKENDS = ("local", "ray")
 
@@ -75,6 +79,9 @@ class SweepTrain(Checked):
     scenarios: tuple[str, ...] = ()
     seeds: tuple[int, ...] = (0,)
     overrides: dict = field(default_factory=dict)  # any TrainConfig field
+    # each run's checkpoint chosen on validation routes once it is trained (None: the
+    # final model is evaluated); one rule for every run of the sweep
+    select: SelectSettings | None = None
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -139,19 +146,20 @@ def load_sweep(path: str | Path) -> Sweep:
             scenario = str(beside) if beside.is_file() else str(scenario)
             load_scenario(scenario, **data.train.overrides)  # a bad one fails now
             run = f"{Path(scenario).stem}_s{seed}"
-            cells.append(
-                Cell(
-                    f"train__{run}",
-                    "train",
-                    {"scenario": scenario, "seed": int(seed), "run": run, **data.train.overrides},
-                )
-            )
+            spec = {"scenario": scenario, "seed": int(seed), "run": run, **data.train.overrides}
+            if data.train.select is not None:
+                spec["select"] = asdict(data.train.select)
+            cells.append(Cell(f"train__{run}", "train", spec))
     if data.evaluate is not None:
         ev = data.evaluate
         models: list[str] = []
         for m in ev.models:
-            if m == "trained":  # every run this sweep trains
-                models += [f"train/{c.spec['run']}" for c in cells if c.kind == "train"]
+            if m == "trained":  # every run this sweep trains (its chosen checkpoint)
+                models += [
+                    f"train/{c.spec['run']}" + ("/best" if "select" in c.spec else "")
+                    for c in cells
+                    if c.kind == "train"
+                ]
             else:
                 models.append(str(m))
         if not models:
@@ -207,10 +215,16 @@ def _train_cell(cell: Cell, out: Path) -> None:
     from drivevlm_sumo.training.config import load_scenario
     from drivevlm_sumo.training.train import train
 
+    from drivevlm_sumo.training.select import select_as
+
     spec = dict(cell.spec)
     scenario, run = spec.pop("scenario"), spec.pop("run")
+    select = spec.pop("select", None)
     cfg = load_scenario(scenario, **spec)  # seed and overrides before the profile's defaults
-    train(cfg, out / "train" / run, progress=False)  # resumes a run that was cut off
+    folder = out / "train" / run
+    train(cfg, folder, progress=False)  # resumes a run that was cut off
+    if select is not None:  # the cell is done once its choice is written
+        select_as(folder, SelectSettings(**select), progress=False)
 
 
 def _resolve_model(model: str, out: Path) -> str:

@@ -200,3 +200,59 @@ def test_scenario_paths_fall_back_to_the_packaged_files(tmp_path, monkeypatch):
     with pytest.raises(ConfigError, match=r"'train/nope.yaml' does not exist.*quickstart.yaml"):
         scenario_path("train/nope.yaml")
     assert load_sweep("scenarios/sweeps/density.yaml").name
+
+
+def test_a_sweep_chooses_each_runs_checkpoint_and_evaluates_the_choice(tmp_path):
+    """With train.select, each training cell ends with select's choice on validation routes
+    (RUN/best, selection.csv); "trained" evaluates RUN/best, labelled with its run so the
+    training seeds stay separate replicates."""
+    import json
+
+    scenario = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        f"""
+name: tiny_select
+train:
+  scenarios: [{scenario}]
+  seeds: [0, 1]
+  overrides:
+    total_steps: 64
+    checkpoint_every: 32
+    density: empty
+    max_episode_steps: 30
+    algo_kwargs: {{n_steps: 32, batch_size: 32, n_epochs: 1, net_arch: [16, 16]}}
+  select: {{episodes: 1, max_steps: 20}}
+evaluate:
+  models: [trained]
+  towns: [town02]
+  densities: [empty]
+  seeds: [0]
+  episodes: 1
+  max_steps: 20
+"""
+    )
+    sweep = load_sweep(path)
+    evals = [c.spec["model"] for c in sweep.cells if c.kind == "evaluate"]
+    assert evals == ["train/chatscene_ppo_s0/best", "train/chatscene_ppo_s1/best"]
+    cells = run_sweep(path, tmp_path / "out", jobs=2, progress=False)
+    assert list(cells["status"]) == ["done"] * 4, cells["error"].tolist()
+    for seed in (0, 1):
+        run = tmp_path / "out" / "train" / f"chatscene_ppo_s{seed}"
+        table = pd.read_csv(run / "selection" / "selection.csv")
+        assert list(table["steps"]) == [32, 64] and table["best"].sum() == 1
+        chosen = json.loads((run / "best" / "run.json").read_text())["selected"]
+        assert chosen["steps"] == int(table.loc[table["best"], "steps"].iloc[0])
+        assert chosen["validation"] == {
+            "routes": "random",
+            "episodes": 1,
+            "max_steps": 20,
+            "seed": 900_000,
+            "min_steps": 0,
+        }
+    eps = pd.read_parquet(tmp_path / "out" / "episodes.parquet")
+    assert sorted(eps["run"]) == ["chatscene_ppo_s0", "chatscene_ppo_s1"]
+    # a bad select section is refused by name before anything runs
+    path.write_text(path.read_text().replace("episodes: 1, max_steps: 20", "episodes: 0"))
+    with pytest.raises(ConfigError, match="episodes=0"):
+        load_sweep(path)

@@ -70,8 +70,12 @@ def slug(text: str) -> str:
 
 
 def model_label(model: str) -> str:
-    """The run name of a model: a reference policy's name or a run folder's name."""
-    return model if model in POLICIES else Path(model).name
+    """The run name of a model: a reference policy's name, a run folder's name, or for a
+    run's chosen checkpoint (RUN/best) the run's name and ``_best``."""
+    if model in POLICIES:
+        return model
+    path = Path(model)
+    return f"{path.parent.name}_best" if path.name == "best" and path.parent.name else path.name
 
 
 def run_model_name(cfg: dict[str, Any]) -> str:
@@ -109,8 +113,11 @@ def model_info(model: str) -> dict[str, Any]:
         raise unknown_choice("model", model, [*POLICIES, "a policy folder (policy.json)"])
     if not isinstance(cfg, dict):
         raise ConfigError(f"{model!r}: its run description must be a JSON object")
+    # a run's chosen checkpoint (select's RUN/best) is named after its run, so that the
+    # training seeds of a model stay separate replicates
+    chosen = run.name == "best" and (run.parent / "run.json").is_file()
     return {
-        "run": run.name,
+        "run": run.parent.name if chosen else run.name,
         "model": run_model_name(cfg),
         "policy": "trained",
         "reward": cfg.get("reward"),
