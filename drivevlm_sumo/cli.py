@@ -581,6 +581,10 @@ def sweep(
     ray_address: str = typer.Option(None, help="an existing Ray cluster (default: local Ray)"),
     progress: bool = PROGRESS,
     list_cells: bool = typer.Option(False, "--list", help="list the cells and their status"),
+    runs: str = typer.Option(
+        None, help="comma-separated run names (<scenario>_s<seed>): only their training and "
+        "evaluation cells"
+    ),
 ) -> None:
     """Run a sweep's grid of training and evaluation cells, resumably."""
     from drivevlm_sumo.sweep import cell_status, load_sweep, run_sweep
@@ -591,12 +595,15 @@ def sweep(
             st = cell_status(cell, out)
             console.print(f"{cell.id}  {st['status'] if st else 'to run'}", markup=False)
         return
-    cells = run_sweep(file, out, jobs, backend, ray_address, progress)
+    names = [r.strip() for r in runs.split(",") if r.strip()] if runs else None
+    cells = run_sweep(file, out, jobs, backend, ray_address, progress, runs=names)
     done = int((cells["status"] == "done").sum())
     skipped = int(cells["skipped"].sum())
-    failed = cells[cells["status"] != "done"]
+    failed = cells[~cells["status"].isin(("done", "not run"))]
+    left = int((cells["status"] == "not run").sum())
     console.print(
-        f"{done}/{len(cells)} cells done ({skipped} finished before), {len(failed)} failed"
+        f"{done}/{len(cells)} cells done ({skipped - left} finished before), {len(failed)} "
+        f"failed" + (f", {left} not run (--runs)" if left else "")
     )
     for _, row in failed.iterrows():
         first = str(row["error"]).splitlines()[0] if row["error"] else "?"

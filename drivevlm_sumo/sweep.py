@@ -46,11 +46,12 @@ import pandas as pd
 from drivevlm_sumo.atomic import replacing, write_json
 from drivevlm_sumo.checked import Checked
 from drivevlm_sumo.config import load_file
-from drivevlm_sumo.errors import ConfigError, check_keys, unknown_choice
+from drivevlm_sumo.errors import ConfigError, check_keys, read_yaml, unknown_choice
 from drivevlm_sumo.evaluation.evaluate import EvalCell, cell_job, evaluate_cell
 from drivevlm_sumo.evaluation.runner import failures, job_inputs, write_parquet
 from drivevlm_sumo.progress import progress_bar
 from drivevlm_sumo.resources import scenario_path
+from drivevlm_sumo.training.config import ALGOS
 from drivevlm_sumo.training.select import SelectSettings
 
 BACKENDS = ("local", "ray")
@@ -79,6 +80,9 @@ class SweepTrain(Checked):
     scenarios: tuple[str, ...] = ()
     seeds: tuple[int, ...] = (0,)
     overrides: dict = field(default_factory=dict)  # any TrainConfig field
+    # per algorithm, merged into algo_kwargs of that algorithm's scenarios: one recipe for
+    # SAC and PPO methods in one sweep ({sac: {train_freq: 4}, ppo: {n_epochs: 5}})
+    algo_overrides: dict = field(default_factory=dict)
     # each run's checkpoint chosen on validation routes once it is trained (None: the
     # final model is evaluated); one rule for every run of the sweep
     select: SelectSettings | None = None
@@ -90,6 +94,21 @@ class SweepTrain(Checked):
         from drivevlm_sumo.training.config import TrainConfig
 
         check_keys(self.overrides, [f.name for f in fields(TrainConfig)], "train.overrides key")
+        check_keys(self.algo_overrides, ALGOS, "train.algo_overrides algorithm")
+        for algo, extra in self.algo_overrides.items():
+            if not isinstance(extra, dict):
+                raise ConfigError(f"train.algo_overrides.{algo} must be a mapping, got {extra!r}")
+
+    def overrides_for(self, algo: str) -> dict[str, Any]:
+        """The overrides of a scenario of ``algo``: ``algo_overrides[algo]`` merged into
+        ``overrides``' algo_kwargs."""
+        extra = self.algo_overrides.get(algo)
+        if not extra:
+            return dict(self.overrides)
+        return {
+            **self.overrides,
+            "algo_kwargs": {**(self.overrides.get("algo_kwargs") or {}), **extra},
+        }
 
 
 @dataclass(frozen=True)
@@ -97,6 +116,9 @@ class SweepEvaluate(Checked):
     """A sweep file's ``evaluate:`` section: every model on every town, density and seed."""
 
     models: tuple[str, ...] = ()  # run folders, reference policies, "trained"
+    # this section's label in the episode rows (default: the sweep's); a sweep with several
+    # evaluate sections names each cell after its section's protocol
+    protocol: str | None = None
     towns: tuple[str, ...] = ("town02",)
     densities: tuple[Any, ...] = ("regular",)
     seeds: tuple[int, ...] = (0, 1, 2)
@@ -126,14 +148,23 @@ class SweepFile(Checked):
     protocol: str | None = None
     description: str | None = None
     train: SweepTrain | None = None
-    evaluate: SweepEvaluate | None = None
+    evaluate: SweepEvaluate | None = None  # one section, or a list of them (load_sweep)
 
 
 def load_sweep(path: str | Path) -> Sweep:
     """Read and expand a sweep file, naming what is wrong in it."""
     path = scenario_path(path)  # a file, or a packaged one (scenarios/sweeps/density.yaml)
-    data = load_file(path, SweepFile, "sweep")
-    if data.train is None and data.evaluate is None:
+    raw = read_yaml(path, "sweep")
+    sections: list[SweepEvaluate] = []
+    if isinstance(raw, dict) and isinstance(raw.get("evaluate"), list):
+        sections = [
+            load_file(path, SweepEvaluate, "sweep", section) for section in raw["evaluate"]
+        ]
+        raw = {k: v for k, v in raw.items() if k != "evaluate"}
+    data = load_file(path, SweepFile, "sweep", raw)
+    if data.evaluate is not None:
+        sections = [data.evaluate]
+    if data.train is None and not sections:
         raise ConfigError(f"sweep file {str(path)!r} has neither 'train' nor 'evaluate'")
     name = data.name or path.stem
     protocol = data.protocol or name
@@ -144,31 +175,30 @@ def load_sweep(path: str | Path) -> Sweep:
         for scenario, seed in product(data.train.scenarios, data.train.seeds):
             beside = path.parent / str(scenario)  # relative to the sweep file, else the cwd
             scenario = str(beside) if beside.is_file() else str(scenario)
-            load_scenario(scenario, **data.train.overrides)  # a bad one fails now
+            algo = load_scenario(scenario, **data.train.overrides).algo  # a bad one fails now
+            overrides = data.train.overrides_for(algo)
+            load_scenario(scenario, **overrides)
             run = f"{Path(scenario).stem}_s{seed}"
-            spec = {"scenario": scenario, "seed": int(seed), "run": run, **data.train.overrides}
+            spec = {"scenario": scenario, "seed": int(seed), "run": run, **overrides}
             if data.train.select is not None:
                 spec["select"] = asdict(data.train.select)
             cells.append(Cell(f"train__{run}", "train", spec))
-    if data.evaluate is not None:
-        ev = data.evaluate
+    trained = [
+        f"train/{c.spec['run']}" + ("/best" if "select" in c.spec else "")
+        for c in cells
+        if c.kind == "train"
+    ]
+    for ev in sections:
         models: list[str] = []
         for m in ev.models:
-            if m == "trained":  # every run this sweep trains (its chosen checkpoint)
-                models += [
-                    f"train/{c.spec['run']}" + ("/best" if "select" in c.spec else "")
-                    for c in cells
-                    if c.kind == "train"
-                ]
-            else:
-                models.append(str(m))
+            models += trained if m == "trained" else [str(m)]  # "trained": this sweep's runs
         if not models:
             raise ConfigError(f"sweep {str(path)!r}: 'trained' names no run (no train section)")
+        label = ev.protocol or protocol
+        prefix = "eval__" if len(sections) == 1 else f"eval__{label}__"
         for model, town, density, seed in product(models, ev.towns, ev.densities, ev.seeds):
-            cell = EvalCell(
-                str(model), town, density, int(seed), ev.episodes, ev.max_steps, protocol
-            )
-            cells.append(Cell(f"eval__{cell.key()}", "evaluate", cell.to_dict()))
+            cell = EvalCell(str(model), town, density, int(seed), ev.episodes, ev.max_steps, label)
+            cells.append(Cell(prefix + cell.key(), "evaluate", cell.to_dict()))
     ids = [c.id for c in cells]
     if len(set(ids)) != len(ids):
         raise ConfigError(f"sweep {str(path)!r} expands to duplicate cells")
@@ -356,6 +386,24 @@ def _run_ray(
             ray.shutdown()
 
 
+def cells_of_runs(sweep: Sweep, runs: list[str] | tuple[str, ...]) -> list[Cell]:
+    """The training cells of the named runs and the evaluation cells of their models (a
+    part of a sweep: the runs one working stretch can finish)."""
+    known = [c.spec["run"] for c in sweep.cells if c.kind == "train"]
+    for run in runs:
+        if run not in known:
+            raise unknown_choice("run", run, known or ["(this sweep trains none)"])
+    keep = set(runs)
+
+    def wanted(cell: Cell) -> bool:
+        if cell.kind == "train":
+            return cell.spec["run"] in keep
+        parts = Path(cell.spec["model"]).parts
+        return len(parts) >= 2 and parts[0] == "train" and parts[1] in keep
+
+    return [c for c in sweep.cells if wanted(c)]
+
+
 def run_sweep(
     path: str | Path,
     out: Path,
@@ -363,21 +411,28 @@ def run_sweep(
     backend: str = "local",
     ray_address: str | None = None,
     progress: bool = True,
+    runs: list[str] | tuple[str, ...] | None = None,
 ) -> pd.DataFrame:
-    """Run every unfinished cell of a sweep, then gather the results; returns the cell
-    table (id, kind, status, error, seconds, skipped)."""
+    """Run every unfinished cell of a sweep (with ``runs``: of those runs only, training
+    and evaluation), then gather the results; returns the cell table (id, kind, status,
+    error, seconds, skipped)."""
     if backend not in BACKENDS:
         raise unknown_choice("backend", backend, BACKENDS)
     if jobs < 1:
         raise ConfigError(f"--jobs must be >= 1, got {jobs}")
     sweep = load_sweep(path)
+    chosen = cells_of_runs(sweep, runs) if runs else list(sweep.cells)
     out.mkdir(parents=True, exist_ok=True)
     statuses: dict[str, dict[str, Any]] = {}
+    for cell in sweep.cells:  # the cells left out keep what is on disk
+        if cell not in chosen:
+            kept = cell_status(cell, out) or {"status": "not run"}
+            statuses[cell.id] = {**kept, "skipped": True}
 
     def unfinished(kind: str) -> list[Cell]:
         """The cells of a phase still to run; the rest are marked skipped."""
         todo = []
-        for cell in (c for c in sweep.cells if c.kind == kind):
+        for cell in (c for c in chosen if c.kind == kind):
             st = cell_status(cell, out)
             if _finished(cell, st, out):
                 statuses[cell.id] = {**(st or {}), "skipped": True}
@@ -405,7 +460,7 @@ def run_sweep(
         for kind in ("train", "evaluate"):
             todo = unfinished(kind)
             if kind == "train":  # until the evaluations are known, count them all
-                rest = sum(c.kind == "evaluate" for c in sweep.cells)
+                rest = sum(c.kind == "evaluate" for c in chosen)
                 bar.update(task, total=len(todo) + rest)
             else:
                 bar.update(task, total=counts["done"] + counts["failed"] + len(todo))

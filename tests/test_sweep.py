@@ -256,3 +256,73 @@ evaluate:
     path.write_text(path.read_text().replace("episodes: 1, max_steps: 20", "episodes: 0"))
     with pytest.raises(ConfigError, match="episodes=0"):
         load_sweep(path)
+
+
+def test_one_recipe_for_sac_and_ppo_several_protocols_and_a_part_of_the_runs(tmp_path):
+    """algo_overrides reach only their algorithm's runs; each evaluate section labels its
+    cells with its protocol; --runs trains and evaluates the named runs alone, and an
+    unknown run is refused by name with the sweep's runs."""
+    import json
+
+    sac = SCENARIOS_DIR / "train" / "tirl_sac.yaml"
+    ppo = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        f"""
+name: study
+train:
+  scenarios: [{sac}, {ppo}]
+  seeds: [0, 1]
+  overrides:
+    total_steps: 32
+    density: empty
+    max_episode_steps: 20
+    algo_kwargs: {{net_arch: [16, 16]}}
+  algo_overrides:
+    sac: {{train_freq: 4, learning_starts: 16, batch_size: 8, buffer_size: 500}}
+    ppo: {{n_steps: 32, batch_size: 16, n_epochs: 1}}
+evaluate:
+  - {{protocol: test, models: [trained], towns: [town02], densities: [empty], seeds: [0],
+      episodes: 1, max_steps: 15}}
+  - {{protocol: cross_town, models: [trained], towns: [town01], densities: [empty],
+      seeds: [0], episodes: 1, max_steps: 15}}
+"""
+    )
+    sweep = load_sweep(path)
+    train = {c.spec["run"]: c.spec for c in sweep.cells if c.kind == "train"}
+    assert train["tirl_sac_s0"]["algo_kwargs"] == {
+        "net_arch": [16, 16],
+        "train_freq": 4,
+        "learning_starts": 16,
+        "batch_size": 8,
+        "buffer_size": 500,
+    }
+    assert train["chatscene_ppo_s1"]["algo_kwargs"] == {
+        "net_arch": [16, 16],
+        "n_steps": 32,
+        "batch_size": 16,
+        "n_epochs": 1,
+    }
+    evals = [c for c in sweep.cells if c.kind == "evaluate"]
+    assert len(evals) == 8
+    assert {c.spec["protocol"] for c in evals} == {"test", "cross_town"}
+    assert "eval__cross_town__tirl_sac_s0__town01__empty__s0" in {c.id for c in evals}
+    out = tmp_path / "out"
+    result = CliRunner().invoke(
+        app, ["sweep", str(path), "--out", str(out), "--runs", "chatscene_ppo_s1", "--no-progress"]
+    )
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in (out / "train").iterdir()) == ["chatscene_ppo_s1"]
+    eps = pd.read_parquet(out / "episodes.parquet")
+    assert sorted(zip(eps["protocol"], eps["town"])) == [("cross_town", "town01"), ("test", "town02")]
+    assert set(eps["run"]) == {"chatscene_ppo_s1"}
+    cells = pd.read_csv(out / "cells.csv")
+    assert int((cells["status"] == "done").sum()) == 3 and len(cells) == 12
+    run = json.loads((out / "train" / "chatscene_ppo_s1" / "run.json").read_text())
+    assert run["algo_kwargs"]["n_steps"] == 32
+    refused = CliRunner().invoke(
+        app, ["sweep", str(path), "--out", str(tmp_path / "o2"), "--runs", "lord_sac_s0"]
+    )
+    assert refused.exit_code != 0
+    assert "lord_sac_s0" in refused.output and "tirl_sac_s0" in refused.output
+    assert not (tmp_path / "o2").exists()
