@@ -79,9 +79,14 @@ class SweepTrain(Checked):
 
     scenarios: tuple[str, ...] = ()
     seeds: tuple[int, ...] = (0,)
+    # a YAML file of shared settings (overrides, algo_overrides, select), relative to the
+    # sweep file: several sweeps of one study train under one recipe; the sweep's own
+    # settings go on top of it (load_sweep)
+    recipe: str | None = None
     overrides: dict = field(default_factory=dict)  # any TrainConfig field
-    # per algorithm, merged into algo_kwargs of that algorithm's scenarios: one recipe for
-    # SAC and PPO methods in one sweep ({sac: {train_freq: 4}, ppo: {n_epochs: 5}})
+    # per algorithm, more overrides (any TrainConfig field) for that algorithm's scenarios,
+    # merged key by key onto ``overrides``: one recipe for the SAC and the PPO methods
+    # ({sac: {warmup_policy: autopilot, algo_kwargs: {train_freq: 4}}})
     algo_overrides: dict = field(default_factory=dict)
     # each run's checkpoint chosen on validation routes once it is trained (None: the
     # final model is evaluated); one rule for every run of the sweep
@@ -98,17 +103,15 @@ class SweepTrain(Checked):
         for algo, extra in self.algo_overrides.items():
             if not isinstance(extra, dict):
                 raise ConfigError(f"train.algo_overrides.{algo} must be a mapping, got {extra!r}")
+            names = [f.name for f in fields(TrainConfig)]
+            check_keys(extra, names, f"train.algo_overrides.{algo} key")
 
     def overrides_for(self, algo: str) -> dict[str, Any]:
-        """The overrides of a scenario of ``algo``: ``algo_overrides[algo]`` merged into
-        ``overrides``' algo_kwargs."""
-        extra = self.algo_overrides.get(algo)
-        if not extra:
-            return dict(self.overrides)
-        return {
-            **self.overrides,
-            "algo_kwargs": {**(self.overrides.get("algo_kwargs") or {}), **extra},
-        }
+        """The overrides of a scenario of ``algo``: ``algo_overrides[algo]`` merged key by
+        key onto ``overrides``."""
+        from drivevlm_sumo.training.config import _merge
+
+        return _merge(dict(self.overrides), self.algo_overrides.get(algo) or {})
 
 
 @dataclass(frozen=True)
@@ -155,6 +158,8 @@ def load_sweep(path: str | Path) -> Sweep:
     """Read and expand a sweep file, naming what is wrong in it."""
     path = scenario_path(path)  # a file, or a packaged one (scenarios/sweeps/density.yaml)
     raw = read_yaml(path, "sweep")
+    if isinstance(raw, dict) and isinstance(raw.get("train"), dict) and raw["train"].get("recipe"):
+        raw = {**raw, "train": _with_recipe(raw["train"], path)}
     sections: list[SweepEvaluate] = []
     if isinstance(raw, dict) and isinstance(raw.get("evaluate"), list):
         sections = [
@@ -203,6 +208,23 @@ def load_sweep(path: str | Path) -> Sweep:
     if len(set(ids)) != len(ids):
         raise ConfigError(f"sweep {str(path)!r} expands to duplicate cells")
     return Sweep(name, protocol, tuple(cells))
+
+
+RECIPE_KEYS = ("description", "overrides", "algo_overrides", "select")
+
+
+def _with_recipe(train: dict[str, Any], sweep_path: Path) -> dict[str, Any]:
+    """A sweep's ``train:`` mapping on top of its recipe file's (SweepTrain.recipe)."""
+    from drivevlm_sumo.training.config import _merge
+
+    beside = sweep_path.parent / str(train["recipe"])
+    path = beside if beside.is_file() else scenario_path(str(train["recipe"]))
+    recipe = read_yaml(path, "recipe")
+    if not isinstance(recipe, dict):
+        raise ConfigError(f"recipe file {str(path)!r} must hold a mapping, got {recipe!r}")
+    check_keys(recipe, RECIPE_KEYS, "recipe key", str(path))
+    shared = {k: v for k, v in recipe.items() if k != "description"}
+    return _merge(shared, train)
 
 
 # --------------------------------------------------------------------------- one cell

@@ -54,6 +54,70 @@ def test_the_paper_sweeps_expand_into_their_grids():
     assert nrac.protocol == "nrac" and any(c.kind == "train" for c in nrac.cells)
 
 
+def test_the_comparison_sweeps_train_every_method_under_one_recipe():
+    """scenarios/sweeps/paper/: the twelve Table 2 methods x 3 seeds, NRAC 3 x 3, the three
+    ablations x 1, each with recipe.yaml's budget, selection and update rate (SAC's
+    warm-up and train_freq for the SAC methods only), tested on their protocols."""
+    from drivevlm_sumo.training.config import load_scenario
+
+    folder = SCENARIOS_DIR / "sweeps" / "paper"
+    counts = {"table2": (36, 36 * 7), "nrac": (9, 9), "ablation": (3, 3)}
+    for name, (n_train, n_eval) in counts.items():
+        sweep = load_sweep(folder / f"{name}.yaml")
+        train = [c for c in sweep.cells if c.kind == "train"]
+        evals = [c for c in sweep.cells if c.kind == "evaluate"]
+        assert (len(train), len(evals)) == (n_train, n_eval), name
+        for cell in train:
+            spec = dict(cell.spec)
+            scenario = spec.pop("scenario")
+            spec.pop("run")
+            assert spec.pop("select") == {
+                "episodes": 10,
+                "max_steps": 1500,
+                "criterion": "driving_score",
+                "min_steps": 0,
+            }
+            cfg = load_scenario(scenario, **spec)
+            assert cfg.total_steps == 150_000 and cfg.checkpoint_every == 20_000
+            assert cfg.town == "town02" and cfg.density == "regular"
+            if cfg.algo == "sac":
+                assert cfg.warmup_policy == "autopilot"
+                assert cfg.algo_settings()["train_freq"] == 4
+            else:
+                assert cfg.warmup_policy == "random"
+        for cell in evals:
+            assert cell.spec["model"].endswith("/best") and cell.spec["seed"] == 0
+    table2 = load_sweep(folder / "table2.yaml")
+    rewards = {load_scenario(c.spec["scenario"]).reward for c in table2.cells if c.kind == "train"}
+    assert len(rewards) == 12
+    by_protocol = {}
+    for c in table2.cells:
+        if c.kind == "evaluate":
+            by_protocol.setdefault(c.spec["protocol"], set()).add((c.spec["town"], c.spec["density"]))
+    assert by_protocol == {
+        "test": {("town02", "regular")},
+        "cross_town": {(t, "regular") for t in ("town01", "town03", "town04", "town05")},
+        "density": {("town02", "empty"), ("town02", "dense")},
+    }
+
+
+def test_a_recipe_file_is_checked_and_the_sweep_goes_on_top(tmp_path):
+    (tmp_path / "recipe.yaml").write_text(
+        "overrides: {total_steps: 100, density: empty}\nselect: {episodes: 2}\n"
+    )
+    scenario = SCENARIOS_DIR / "train" / "tirl_sac.yaml"
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        f"train: {{recipe: recipe.yaml, scenarios: [{scenario}], overrides: {{total_steps: 50}}}}\n"
+    )
+    (cell,) = load_sweep(path).cells
+    assert cell.spec["total_steps"] == 50 and cell.spec["density"] == "empty"
+    assert cell.spec["select"]["episodes"] == 2
+    (tmp_path / "recipe.yaml").write_text("overides: {total_steps: 100}\n")
+    with pytest.raises(ConfigError, match=r"recipe.yaml: unknown recipe key.*'overides'"):
+        load_sweep(path)
+
+
 def test_bad_sweep_files_are_named(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("evaluate: {models: [autopilot], towns: [town9]}\n")
@@ -279,8 +343,11 @@ train:
     max_episode_steps: 20
     algo_kwargs: {{net_arch: [16, 16]}}
   algo_overrides:
-    sac: {{train_freq: 4, learning_starts: 16, batch_size: 8, buffer_size: 500}}
-    ppo: {{n_steps: 32, batch_size: 16, n_epochs: 1}}
+    sac:
+      warmup_policy: autopilot
+      algo_kwargs: {{train_freq: 4, learning_starts: 16, batch_size: 8, buffer_size: 500}}
+    ppo:
+      algo_kwargs: {{n_steps: 32, batch_size: 16, n_epochs: 1}}
 evaluate:
   - {{protocol: test, models: [trained], towns: [town02], densities: [empty], seeds: [0],
       episodes: 1, max_steps: 15}}
@@ -297,6 +364,8 @@ evaluate:
         "batch_size": 8,
         "buffer_size": 500,
     }
+    assert train["tirl_sac_s0"]["warmup_policy"] == "autopilot"
+    assert "warmup_policy" not in train["chatscene_ppo_s1"]
     assert train["chatscene_ppo_s1"]["algo_kwargs"] == {
         "net_arch": [16, 16],
         "n_steps": 32,
