@@ -16,12 +16,18 @@ not counted twice). Tables, each as Markdown and CSV:
 
 Test-table standard deviations are over replicates (a trained run or reference policy x
 an evaluation seed), as the paper's "over 3 seeds".
+
+A table compares like with like only if its runs share the env's and the rewards' code:
+each run's ``run.json`` records their hashes (``provenance.code_sha256``), and a model
+whose runs were trained with other code than most of the table's is marked ``†`` with a
+note under the table (runs that predate the record are not judged).
 """
 
 from __future__ import annotations
 
 import json
 import warnings
+from collections import Counter
 from pathlib import Path
 
 import matplotlib
@@ -109,6 +115,52 @@ def load_episodes(root: Path) -> pd.DataFrame:
     if "run" not in eps:
         eps["run"] = eps["model"]
     return eps
+
+
+CODE_MARK = " †"
+CODE_NOTE = (
+    "† trained with other env or reward code than this table's other runs "
+    "(run.json provenance.code_sha256): not a like-for-like comparison"
+)
+
+
+def run_codes(root: Path) -> dict[str, str | None]:
+    """Each training run's (folder name's) env and reward code hashes, None where its
+    run.json predates them."""
+    from drivevlm_sumo.training.provenance import read_provenance
+
+    codes: dict[str, str | None] = {}
+    for run in training_runs(root):
+        code = (read_provenance(run) or {}).get("code_sha256")
+        codes[run.name] = f"{code.get('env')}:{code.get('reward')}" if isinstance(code, dict) else None
+    return codes
+
+
+def odd_code(model_runs: dict[str, set[str]], codes: dict[str, str | None]) -> list[str]:
+    """The models whose runs were trained with other code than most of the table's runs."""
+    known = [codes[r] for runs in model_runs.values() for r in runs if codes.get(r)]
+    if len(set(known)) <= 1:
+        return []
+    common = Counter(known).most_common(1)[0][0]
+    return sorted(
+        m for m, runs in model_runs.items() if any(codes.get(r) not in (None, common) for r in runs)
+    )
+
+
+def _marked(table: pd.DataFrame, odd: list[str]) -> pd.DataFrame:
+    """The Markdown's rows: ``CODE_MARK`` after the models in ``odd``."""
+    if not odd:
+        return table
+    return table.assign(model=[f"{m}{CODE_MARK}" if m in odd else m for m in table["model"]])
+
+
+def _training_model_runs(root: Path, nrac: bool) -> dict[str, set[str]]:
+    out: dict[str, set[str]] = {}
+    for run in training_runs(root):
+        cfg = json.loads((run / "run.json").read_text())
+        if run_model_name(cfg).endswith("-nrac") == nrac:
+            out.setdefault(run_model_name(cfg), set()).add(run.name)
+    return out
 
 
 # ------------------------------------------------------------------------- tables
@@ -228,9 +280,16 @@ def report(root: Path, out: Path | None = None) -> str:
         raise FileNotFoundError(f"results folder {str(root)!r} does not exist")
     out = out or root / "report"
     sections = []
+    codes = run_codes(root)
+
+    def note(odd: list[str]) -> str:
+        return f"\n\n{CODE_NOTE}" if odd else ""
+
     train = training_table(root)
     if len(train):
-        md = format_table(train, ("model",), TRAIN_REPORT_COLUMNS)
+        odd = odd_code(_training_model_runs(root, False), codes)
+        train = train.assign(code_differs=train["model"].isin(odd))
+        md = format_table(_marked(train, odd), ("model",), TRAIN_REPORT_COLUMNS) + note(odd)
         sections.append(
             "## Training (last 100 episodes; CS: impact speed per step, Table 2's caption; "
             f"CS_events: over collision events, as the reference code logs it)\n\n{md}"
@@ -239,7 +298,9 @@ def report(root: Path, out: Path | None = None) -> str:
         _write(out / "training.csv", train.to_csv(index=False))
     nrac = training_table(root, nrac=True)
     if len(nrac):
-        md = format_table(nrac, ("model",), NRAC_TRAIN_COLUMNS)
+        odd = odd_code(_training_model_runs(root, True), codes)
+        nrac = nrac.assign(code_differs=nrac["model"].isin(odd))
+        md = format_table(_marked(nrac, odd), ("model",), NRAC_TRAIN_COLUMNS) + note(odd)
         sections.append(
             "## Training without reward after collision (last 100 episodes; CR: vehicle "
             f"collisions, ExtCR and ExtCol: pedestrians, bicycles, motorcycles)\n\n{md}"
@@ -248,8 +309,13 @@ def report(root: Path, out: Path | None = None) -> str:
         _write(out / "training_nrac.csv", nrac.to_csv(index=False))
     if len(train) or len(nrac):
         training_curves(root, out / "training_curves.png")
-    for protocol, (table, by) in test_tables(load_episodes(root)).items():
-        md = format_table(table, by, TEST_COLUMNS)
+    episodes = load_episodes(root)
+    for protocol, (table, by) in test_tables(episodes).items():
+        rows = episodes[episodes["protocol"] == protocol]
+        model_runs = {str(m): set(map(str, g["run"])) for m, g in rows.groupby("model")}
+        odd = odd_code(model_runs, codes)
+        table = table.assign(code_differs=table["model"].isin(odd))
+        md = format_table(_marked(table, odd), by, TEST_COLUMNS) + note(odd)
         sections.append(f"## {protocol}\n\n{md}")
         _write(out / f"{protocol}.md", md + "\n")
         _write(out / f"{protocol}.csv", table.to_csv(index=False))

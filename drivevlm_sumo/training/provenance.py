@@ -1,6 +1,7 @@
 """Where a run's results came from: the project's commit and version, the versions of
-SUMO, torch and Stable-Baselines3, and a hash of the run's resolved configuration, so
-two runs in one table can be checked to share their code and settings."""
+SUMO, torch and Stable-Baselines3, a hash of the run's resolved configuration and hashes of
+the env's and the rewards' source code, so two runs in one table can be checked to share
+their code and settings (``drivevlm-sumo report`` marks those that do not)."""
 
 from __future__ import annotations
 
@@ -54,6 +55,36 @@ def config_hash(config: dict[str, Any]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+# the source a run's env and rewards are made of (package-relative; folders: every file)
+ENV_CODE = (
+    "env.py",
+    "observations.py",
+    "actors.py",
+    "config.py",
+    "sim",
+    "render",
+    "nets",
+)
+REWARD_CODE = ("rewards",)
+
+
+def code_hash(parts: tuple[str, ...]) -> str:
+    """SHA-256 over the package's ``parts`` (files, and folders' ``.py`` and ``.xml``
+    files), each as its relative path and its bytes, in path order."""
+    digest = hashlib.sha256()
+    files: list[Path] = []
+    for part in parts:
+        path = PACKAGE_DIR / part
+        if path.is_dir():
+            files += [p for p in path.rglob("*") if p.suffix in (".py", ".xml")]
+        elif path.is_file():
+            files.append(path)
+    for path in sorted(files):
+        digest.update(path.relative_to(PACKAGE_DIR).as_posix().encode() + b"\0")
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
 def provenance(config: dict[str, Any]) -> dict[str, Any]:
     """The ``provenance`` record of a run's ``run.json``."""
     from drivevlm_sumo import __version__
@@ -67,6 +98,7 @@ def provenance(config: dict[str, Any]) -> dict[str, Any]:
         "python": platform.python_version(),
         "machine": f"{platform.machine()}, {platform.processor() or platform.system()}",
         "config_sha256": config_hash(config),
+        "code_sha256": {"env": code_hash(ENV_CODE), "reward": code_hash(REWARD_CODE)},
     }
 
 

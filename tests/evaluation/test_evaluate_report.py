@@ -353,3 +353,53 @@ def test_the_autopilots_warmup_episodes_are_left_out_of_the_training_figures(tmp
     assert row["TD"] == pytest.approx(20.0) and row["AS"] == pytest.approx(5.0)
     (run / "run.json").write_text(json.dumps({**cfg, "warmup_policy": "random"}))
     assert len(load_training_log(run)[1]) == 5
+
+
+def test_the_report_marks_a_model_trained_with_other_code(tmp_path):
+    """Three training runs, two with one env and reward code hash and the third (model
+    b's) with another reward code: b is marked in the training and the test table, with
+    the note; a's runs are not. A run without the record is not judged."""
+    from drivevlm_sumo.report import report
+
+    rows, codes = [], {"a_s0": "r1", "a_s1": "r1", "b_s0": "r2"}
+    for run, reward_code in codes.items():
+        folder = tmp_path / "train" / run
+        folder.mkdir(parents=True)
+        prov = {"code_sha256": {"env": "e1", "reward": reward_code}}
+        name = run.split("_")[0]
+        (folder / "run.json").write_text(json.dumps({"name": name, "provenance": prov}))
+        pd.DataFrame(
+            {"total_steps": [100, 200], "AS": [10.0, 12.0], "TD": [50.0, 60.0], "RC": [0.5, 1.0],
+             "CS": [math.nan, math.nan], "AC": [0, 0], "collided": [False, False],
+             "ExtCol": [0, 0], "steps": [100, 100]}
+        ).to_csv(folder / "training_episodes.csv", index=False)  # fmt: skip
+        rows.append(
+            {"run": run, "model": name, "policy": "trained", "seed": 0, "protocol": "test",
+             "town": "town02", "density": "regular", "AS": 10.0, "TD": 100.0, "RC": 1.0,
+             "CS": math.nan, "AC": 0, "SR": True, "collided": False, "ExtCol": 0,
+             "steps": 100}
+        )  # fmt: skip
+    old = tmp_path / "train" / "c_s0"  # no provenance: not judged
+    old.mkdir()
+    (old / "run.json").write_text(json.dumps({"name": "c"}))
+    pd.read_csv(tmp_path / "train" / "a_s0" / "training_episodes.csv").to_csv(
+        old / "training_episodes.csv", index=False
+    )
+    (tmp_path / "sweep").mkdir()
+    pd.DataFrame(rows).to_parquet(tmp_path / "sweep" / "episodes.parquet")
+    report(tmp_path)
+    for table in ("training", "test"):
+        lines = (tmp_path / "report" / f"{table}.md").read_text().splitlines()
+        models = [line.split("|")[1].strip() for line in lines[2:] if line.startswith("|")]
+        assert models == (["a", "b †", "c"] if table == "training" else ["a", "b †"]), table
+        assert lines[-1].startswith("† trained with other env or reward code")
+        csv = pd.read_csv(tmp_path / "report" / f"{table}.csv")
+        assert dict(zip(csv["model"], csv["code_differs"])) == (
+            {"a": False, "b": True, "c": False} if table == "training" else {"a": False, "b": True}
+        )
+    # the same code everywhere: no mark, no note
+    prov = {"code_sha256": {"env": "e1", "reward": "r1"}}
+    (tmp_path / "train" / "b_s0" / "run.json").write_text(json.dumps({"name": "b", "provenance": prov}))
+    report(tmp_path)
+    text = (tmp_path / "report" / "test.md").read_text()
+    assert "†" not in text

@@ -152,3 +152,18 @@ def test_the_select_command_prints_the_table_and_names_a_bad_criterion(short_run
     assert f"best: {chosen} steps" in res.output and "driving_score" in res.output
     res = CliRunner().invoke(app, [*args, "--criterion", "speed", "--no-progress"])
     assert res.exit_code == 2 and "speed" in res.output
+
+
+def test_a_runs_provenance_records_its_code_and_configuration(short_run):
+    """run.json names the commit and versions, the configuration's hash and the hashes of
+    the env's and the rewards' source as this checkout has them (what the report compares
+    within a table)."""
+    from drivevlm_sumo.training.provenance import ENV_CODE, REWARD_CODE, code_hash
+
+    prov = json.loads((short_run / "run.json").read_text())["provenance"]
+    assert prov["code_sha256"] == {"env": code_hash(ENV_CODE), "reward": code_hash(REWARD_CODE)}
+    assert prov["code_sha256"]["env"] != prov["code_sha256"]["reward"]
+    assert len(prov["config_sha256"]) == 64 and prov["torch"] and prov["sumo"]
+    # the hash covers each file's path and bytes: a subset of the sources hashes otherwise
+    assert code_hash(("rewards/drivevlm.py",)) != code_hash(REWARD_CODE)
+    assert code_hash(REWARD_CODE) == code_hash(REWARD_CODE)
