@@ -582,8 +582,9 @@ def sweep(
     progress: bool = PROGRESS,
     list_cells: bool = typer.Option(False, "--list", help="list the cells and their status"),
     runs: str = typer.Option(
-        None, help="comma-separated run names (<scenario>_s<seed>): only their training and "
-        "evaluation cells"
+        None,
+        help="comma-separated run names (<scenario>_s<seed>): only their training and "
+        "evaluation cells",
     ),
 ) -> None:
     """Run a sweep's grid of training and evaluation cells, resumably."""

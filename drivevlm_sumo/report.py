@@ -132,7 +132,9 @@ def run_codes(root: Path) -> dict[str, str | None]:
     codes: dict[str, str | None] = {}
     for run in training_runs(root):
         code = (read_provenance(run) or {}).get("code_sha256")
-        codes[run.name] = f"{code.get('env')}:{code.get('reward')}" if isinstance(code, dict) else None
+        codes[run.name] = (
+            f"{code.get('env')}:{code.get('reward')}" if isinstance(code, dict) else None
+        )
     return codes
 
 

@@ -162,9 +162,7 @@ def load_sweep(path: str | Path) -> Sweep:
         raw = {**raw, "train": _with_recipe(raw["train"], path)}
     sections: list[SweepEvaluate] = []
     if isinstance(raw, dict) and isinstance(raw.get("evaluate"), list):
-        sections = [
-            load_file(path, SweepEvaluate, "sweep", section) for section in raw["evaluate"]
-        ]
+        sections = [load_file(path, SweepEvaluate, "sweep", section) for section in raw["evaluate"]]
         raw = {k: v for k, v in raw.items() if k != "evaluate"}
     data = load_file(path, SweepFile, "sweep", raw)
     if data.evaluate is not None:
@@ -265,9 +263,8 @@ def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
 
 def _train_cell(cell: Cell, out: Path) -> None:
     from drivevlm_sumo.training.config import load_scenario
-    from drivevlm_sumo.training.train import train
-
     from drivevlm_sumo.training.select import select_as
+    from drivevlm_sumo.training.train import train
 
     spec = dict(cell.spec)
     scenario, run = spec.pop("scenario"), spec.pop("run")

@@ -93,7 +93,9 @@ def test_the_comparison_sweeps_train_every_method_under_one_recipe():
     by_protocol = {}
     for c in table2.cells:
         if c.kind == "evaluate":
-            by_protocol.setdefault(c.spec["protocol"], set()).add((c.spec["town"], c.spec["density"]))
+            by_protocol.setdefault(c.spec["protocol"], set()).add(
+                (c.spec["town"], c.spec["density"])
+            )
     assert by_protocol == {
         "test": {("town02", "regular")},
         "cross_town": {(t, "regular") for t in ("town01", "town03", "town04", "town05")},
@@ -383,7 +385,10 @@ evaluate:
     assert result.exit_code == 0, result.output
     assert sorted(p.name for p in (out / "train").iterdir()) == ["chatscene_ppo_s1"]
     eps = pd.read_parquet(out / "episodes.parquet")
-    assert sorted(zip(eps["protocol"], eps["town"])) == [("cross_town", "town01"), ("test", "town02")]
+    assert sorted(zip(eps["protocol"], eps["town"], strict=True)) == [
+        ("cross_town", "town01"),
+        ("test", "town02"),
+    ]
     assert set(eps["run"]) == {"chatscene_ppo_s1"}
     cells = pd.read_csv(out / "cells.csv")
     assert int((cells["status"] == "done").sum()) == 3 and len(cells) == 12

@@ -394,12 +394,14 @@ def test_the_report_marks_a_model_trained_with_other_code(tmp_path):
         assert models == (["a", "b †", "c"] if table == "training" else ["a", "b †"]), table
         assert lines[-1].startswith("† trained with other env or reward code")
         csv = pd.read_csv(tmp_path / "report" / f"{table}.csv")
-        assert dict(zip(csv["model"], csv["code_differs"])) == (
+        assert dict(zip(csv["model"], csv["code_differs"], strict=True)) == (
             {"a": False, "b": True, "c": False} if table == "training" else {"a": False, "b": True}
         )
     # the same code everywhere: no mark, no note
     prov = {"code_sha256": {"env": "e1", "reward": "r1"}}
-    (tmp_path / "train" / "b_s0" / "run.json").write_text(json.dumps({"name": "b", "provenance": prov}))
+    (tmp_path / "train" / "b_s0" / "run.json").write_text(
+        json.dumps({"name": "b", "provenance": prov})
+    )
     report(tmp_path)
     text = (tmp_path / "report" / "test.md").read_text()
     assert "†" not in text

@@ -204,11 +204,11 @@ def test_masks_and_rgb_bevs_show_the_same_town(make_env):
 def test_min_actor_size_draws_a_pedestrian_larger(make_env):
     """A pedestrian (0.3 m x 0.5 m) 5 m ahead is drawn as a square of min_actor_m a side:
     at 4 px/m 3.2 px with the default 0.8 m, 5 px with 1.25 m (plus the filled edge)."""
+    from helpers import snapshot
+
     from drivevlm_sumo.config import BEVConfig
     from drivevlm_sumo.render.bev import MASK_LAYERS, BEVRenderer
     from drivevlm_sumo.sim.snapshot import PEDESTRIAN
-
-    from helpers import snapshot
 
     env = make_env(town="town02", density="empty", route=0)
     env.reset(seed=0)
