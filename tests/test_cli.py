@@ -161,7 +161,7 @@ def test_quickstart_trains_evaluates_and_reports(tmp_path):
         "min_steps": 0,
     }
     trained = pd.read_parquet(out / "eval" / "trained" / "episodes.parquet")
-    assert (trained["run"] == "best").all()
+    assert (trained["run"] == "drivevlm_sac").all()  # the chosen checkpoint, named after its run
     run = json.loads((out / "train" / "drivevlm_sac" / "run.json").read_text())
     assert run["profile"] == "cpu" and run["total_steps"] == 200  # scenarios/quickstart.yaml
     assert run["warmup_policy"] == "autopilot" and run["algo_kwargs"]["learning_starts"] == 60

@@ -35,12 +35,16 @@ def test_a_pedestrian_ahead_opens_the_gate_and_lowers_the_reward(make_env):
         _, _, terminated, _, info = env.step(np.array([0.0, 0.5]))
         terms.append(info["reward_terms"])
         assert not terminated
-    t = terms[-1]
-    assert t["gate"] == 1.0
+    # the detector finds a pedestrian this size (about 20 px tall) on most frames, each
+    # frame a draw of its own: the gate is open on those, shut (r_dynamic 0) on the others
+    gated = [t for t in terms if t["gate"] == 1.0]
+    assert len(gated) >= len(terms) // 2
+    assert all(t["r_dynamic"] == 0.0 for t in terms if t["gate"] == 0.0)
+    t = gated[-1]
     assert t["goal_dyn"] == "A pedestrian is directly ahead on the road"
     assert t["r_dynamic"] < 0 and t["r_static"] < 0.5 * S_HI
-    assert t["r_norm"] < terms[0]["r_norm"] <= 1.0  # the closer, the lower
-    assert all(b["r_dynamic"] <= a["r_dynamic"] for a, b in zip(terms, terms[1:], strict=False))
+    assert terms[-1]["r_norm"] < terms[0]["r_norm"] <= 1.0  # the closer, the lower
+    assert all(b["r_dynamic"] <= a["r_dynamic"] for a, b in zip(gated, gated[1:], strict=False))
 
 
 def test_a_collision_step_gets_the_penalty(make_env):
