@@ -203,12 +203,12 @@ def anticipation(
             _, _, term, trunc, info = env.step(pilot(env))
             done = term or trunc
             terms = info["reward_terms"]
-            snap, risks, dets, account = semantics.step_record()
+            snap, risks, dets, account, in_view = semantics.step_record()
             seen = {d["actor_id"] for d in dets or ()}
-            # every box in the camera (the same step's frame: drawn once, cached)
+            # every box the detector had in view, before its recall thinned them
             boxes = {
                 d["actor_id"]: (d["bbox"][3] - d["bbox"][1], d["visible_fraction"])
-                for d in inner.camera_frame()[1]
+                for d in in_view or ()
             }
             for i, aid in enumerate(snap.ids):
                 cls = snap.rows[i][5]

@@ -428,8 +428,9 @@ class GroundTruthSemantics:
         self.oracle = oracle
         self.risk_path = risk_path
         self.rng = np.random.default_rng(seed)
-        # per snapshot: (snapshot, actor risks, detections, Described)
-        self._cache: list[Any] = [None, None, None, None]
+        # per snapshot: (snapshot, actor risks, detections, Described, the boxes in view
+        # before the detector's recall thinned them)
+        self._cache: list[Any] = [None, None, None, None, None]
 
     def _step_cache(self, ctx: RewardContext) -> list[Any]:
         snap = ctx.world.snapshot
@@ -440,7 +441,7 @@ class GroundTruthSemantics:
             else:
                 n = len(snap.ids)
                 risks = [actor_risk(ctx, i, closing, footprint, frame) for i in range(n)]
-            self._cache = [snap, risks, None, None]
+            self._cache = [snap, risks, None, None, None]
         return self._cache
 
     def _risks(self, ctx: RewardContext) -> list[float]:
@@ -452,11 +453,11 @@ class GroundTruthSemantics:
         """This step's detections, drawn once per step."""
         cache = self._step_cache(ctx)
         if cache[2] is None:
-            cache[2] = self._detect(ctx)
+            cache[4] = ctx.world.detect()
+            cache[2] = self._detect(ctx, cache[4])
         return cache[2]
 
-    def _detect(self, ctx: RewardContext) -> list[dict[str, Any]]:
-        dets = ctx.world.detect()
+    def _detect(self, ctx: RewardContext, dets: list[dict[str, Any]]) -> list[dict[str, Any]]:
         if not self.oracle:
             t = ctx.world.snapshot.time_s
             dets = [
@@ -522,12 +523,14 @@ class GroundTruthSemantics:
             return Described(CLEAR_ROAD, 0.0)
         return Described(text, max(best_r, 0.0), snap.ids[best])
 
-    def step_record(self) -> tuple[Any, list[float], list | None, Described | None]:
+    def step_record(
+        self,
+    ) -> tuple[Any, list[float], list | None, Described | None, list | None]:
         """The last step's snapshot, every actor's static risk, the detections (None when
-        not asked for) and the describer's account (None when nothing was described: the
-        gate was shut)."""
-        snap, risks, dets, account = self._cache
-        return snap, risks, dets, account
+        not asked for), the describer's account (None when nothing was described: the
+        gate was shut) and every box in view before the detector's recall thinned them."""
+        snap, risks, dets, account, in_view = self._cache
+        return snap, risks, dets, account, in_view
 
     def describe(self, ctx: RewardContext, detections) -> str:
         """The description the reward reads: the true one, or with the imperfection model
