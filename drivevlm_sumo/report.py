@@ -26,6 +26,7 @@ note under the table (runs that predate the record are not judged).
 from __future__ import annotations
 
 import json
+import math
 import warnings
 from collections import Counter
 from pathlib import Path
@@ -49,12 +50,22 @@ from drivevlm_sumo.evaluation.metrics import (  # noqa: E402
     summarize,
     training_metrics,
 )
+from drivevlm_sumo.evaluation.paper import (  # noqa: E402
+    FIGURES,
+    FULL_METHOD,
+    NRAC_FIGURE,
+    TABLES,
+    beside_paper,
+    format_beside,
+    headline_models,
+)
 
 PROTOCOL_GROUPS: dict[str, tuple[str, ...]] = {
     "test": ("model",),
     "nrac": ("model",),
     "cross_town": ("town", "model"),
     "density": ("density", "model"),
+    "ablation": ("model",),
 }
 CURVE_COLUMNS = ("CR", "ICT", "DCF", "AS", "RC", "TD")
 REPLICATE = ("run", "seed")
@@ -237,10 +248,19 @@ def model_curves(runs: list[Path], points: int = 200) -> dict[str, pd.DataFrame]
     return out
 
 
-def training_curves(root: Path, path: Path) -> Path | None:
+def _model_of(run: Path) -> str:
+    return run_model_name(json.loads((run / "run.json").read_text()))
+
+
+def training_curves(
+    root: Path, path: Path, models: tuple[str, ...] | None = None, title: str | None = None
+) -> Path | None:
     """CR, ICT, DCF, AS, RC and TD against environment steps: per model the mean over its
-    runs (seeds) with a band of one standard deviation, as the paper's figures."""
+    runs (seeds) with a band of one standard deviation, as the paper's figures; ``models``:
+    those models' runs only (None: every run)."""
     runs = training_runs(root)
+    if models is not None:
+        runs = [r for r in runs if _model_of(r) in models]
     if not runs:
         return None
     fig, axes = plt.subplots(2, 3, figsize=(13, 6.5))
@@ -262,7 +282,10 @@ def training_curves(root: Path, path: Path) -> Path | None:
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))  # 100k, not 100000 (they overlap)
         ax.grid(alpha=0.3)
     axes.flat[0].legend(fontsize=8)
-    fig.suptitle("Training curves (rolling over the last 100 episodes; mean ± std over runs)")
+    fig.suptitle(
+        (f"Training curves, {title}" if title else "Training curves")
+        + " (rolling over the last 100 episodes; mean ± std over runs)"
+    )
     fig.tight_layout()
     with replacing(path) as tmp:
         fig.savefig(tmp, dpi=110)
@@ -274,9 +297,120 @@ def _write(path: Path, text: str) -> None:
     write_text(path, text)
 
 
+def run_training_seeds(root: Path) -> dict[str, int]:
+    """Each training run's (folder name's) training seed."""
+    return {
+        run.name: int(json.loads((run / "run.json").read_text()).get("seed", 0))
+        for run in training_runs(root)
+    }
+
+
+def protocol_episodes(episodes: pd.DataFrame, protocol: str, seeds: dict[str, int]) -> pd.DataFrame:
+    """A protocol's episodes with the test protocol's where the paper's table holds them:
+    town02 in the cross-town table and the regular density in the density table (the test
+    routes, for the models the protocol tested), and in the ablation table the full
+    method's test episodes from the runs of the ablations' training seeds."""
+    rows = episodes[episodes["protocol"] == protocol]
+    test = episodes[episodes["protocol"] == "test"]
+    if protocol in ("cross_town", "density") and len(rows):
+        key = "town" if protocol == "cross_town" else "density"
+        test = test[test["model"].isin(set(rows["model"])) & ~test[key].isin(set(rows[key]))]
+    elif protocol == "ablation" and len(rows):
+        wanted = {seeds.get(str(r)) for r in rows["run"]}
+        runs_ok = test["run"].map(lambda r: seeds.get(str(r)) in wanted)
+        test = test[(test["model"] == FULL_METHOD) & runs_ok]
+    else:
+        return rows
+    return pd.concat([rows, test.assign(protocol=protocol)], ignore_index=True)
+
+
+def _sweep_cells(run: Path) -> Path | None:
+    """The ``cells/`` folder of the sweep a training run belongs to (RESULTS/train/RUN)."""
+    cells = run.parent.parent / "cells"
+    return cells if run.parent.name == "train" and cells.is_dir() else None
+
+
+def cost_table(root: Path) -> pd.DataFrame:
+    """Per training run what it cost: env steps, the training's wall time and env steps/s
+    (the progress log's last row), the sweep cell's seconds beyond training (the checkpoint
+    selection), its evaluation cells' seconds, CPU hours (each cell holds one core) and the
+    machine (run.json provenance)."""
+    rows = []
+    for run in training_runs(root):
+        cfg = json.loads((run / "run.json").read_text())
+        prov = cfg.get("provenance") or {}
+        row: dict[str, object] = {"model": run_model_name(cfg), "run": run.name}
+        try:
+            last = pd.read_csv(run / "progress.csv", on_bad_lines="skip").iloc[-1]
+            steps = float(last["time/total_timesteps"]) * int(cfg.get("action_repeat", 1))
+            train_s = float(last["time/time_elapsed"])
+        except (OSError, KeyError, IndexError, ValueError, pd.errors.EmptyDataError):
+            steps, train_s = math.nan, math.nan
+        row.update(env_steps=steps, train_s=train_s, env_steps_per_s=steps / train_s)
+        select_s = eval_s = math.nan
+        cells = _sweep_cells(run)
+        if cells is not None:
+            statuses = [json.loads(p.read_text()) for p in sorted(cells.glob("*/status.json"))]
+            done = [s for s in statuses if s.get("status") == "done" and "seconds" in s]
+            own = [s for s in done if s.get("kind") == "train" and s["spec"].get("run") == run.name]
+            if own:
+                select_s = float(own[0]["seconds"]) - train_s
+            evals = [
+                float(s["seconds"])
+                for s in done
+                if s.get("kind") == "evaluate"
+                and Path(str(s["spec"].get("model", ""))).parts[:2] == ("train", run.name)
+            ]
+            eval_s = float(sum(evals)) if evals else math.nan
+        row.update(select_s=select_s, eval_s=eval_s)
+        parts = [v for v in (train_s, select_s, eval_s) if not math.isnan(v)]
+        row["cpu_hours"] = sum(parts) / 3600 * int(cfg.get("torch_threads") or 1)
+        row["machine"] = (
+            ", ".join(str(prov[k]) for k in ("cpu", "machine") if prov.get(k)) or "unknown"
+        )
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def format_cost(cost: pd.DataFrame) -> str:
+    """Markdown of ``cost_table`` with a total row."""
+    head = [
+        "model",
+        "run",
+        "env steps",
+        "training",
+        "env steps/s",
+        "selection",
+        "tests",
+        "CPU hours",
+        "machine",
+    ]
+
+    def clock(s: float) -> str:
+        return (
+            "n/a" if pd.isna(s) else f"{int(s) // 3600}:{int(s) // 60 % 60:02d}:{int(s) % 60:02d}"
+        )
+
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for _, r in cost.iterrows():
+        lines.append(
+            f"| {r['model']} | {r['run']} | {r['env_steps']:.0f} | {clock(r['train_s'])} | "
+            f"{r['env_steps_per_s']:.1f} | {clock(r['select_s'])} | {clock(r['eval_s'])} | "
+            f"{r['cpu_hours']:.2f} | {r['machine']} |"
+        )
+    lines.append(
+        f"| **all** | {len(cost)} runs | {cost['env_steps'].sum():.0f} | "
+        f"{clock(cost['train_s'].sum())} | | {clock(cost['select_s'].sum())} | "
+        f"{clock(cost['eval_s'].sum())} | **{cost['cpu_hours'].sum():.2f}** | |"
+    )
+    return "\n".join(lines)
+
+
 def report(root: Path, out: Path | None = None) -> str:
-    """Write every table (Markdown + CSV) and the training curves under ``out``
-    (default ``root/report``); returns the Markdown of all tables."""
+    """Write every table (Markdown + CSV), each beside the paper's numbers where the paper
+    has the table (``<table>_vs_paper``), the per-run tables, the runs' cost and the
+    training curves (all runs, and grouped as the paper's figures) under ``out`` (default
+    ``root/report``); returns the Markdown of all tables."""
     root = Path(root)
     if not root.is_dir():
         raise FileNotFoundError(f"results folder {str(root)!r} does not exist")
@@ -287,33 +421,56 @@ def report(root: Path, out: Path | None = None) -> str:
     def note(odd: list[str]) -> str:
         return f"\n\n{CODE_NOTE}" if odd else ""
 
-    train = training_table(root)
-    if len(train):
-        odd = odd_code(_training_model_runs(root, False), codes)
+    def beside(table: pd.DataFrame, name: str, by: tuple[str, ...], columns: tuple[str, ...]):
+        both = beside_paper(table, name, by, columns)
+        if len(both):
+            _write(out / f"{name}_vs_paper.md", format_beside(both, by, columns) + "\n")
+            _write(out / f"{name}_vs_paper.csv", both.to_csv(index=False))
+
+    for nrac, name, columns, title in (
+        (
+            False,
+            "training",
+            TRAIN_REPORT_COLUMNS,
+            "Training (last 100 episodes; CS: impact speed per step, Table 2's caption; "
+            "CS_events: over collision events, as the reference code logs it)",
+        ),
+        (
+            True,
+            "training_nrac",
+            NRAC_TRAIN_COLUMNS,
+            "Training without reward after collision (last 100 episodes; CR: vehicle "
+            "collisions, ExtCR and ExtCol: pedestrians, bicycles, motorcycles)",
+        ),
+    ):
+        train = training_table(root, nrac=nrac)
+        if not len(train):
+            continue
+        odd = odd_code(_training_model_runs(root, nrac), codes)
         train = train.assign(code_differs=train["model"].isin(odd))
-        md = format_table(_marked(train, odd), ("model",), TRAIN_REPORT_COLUMNS) + note(odd)
-        sections.append(
-            "## Training (last 100 episodes; CS: impact speed per step, Table 2's caption; "
-            f"CS_events: over collision events, as the reference code logs it)\n\n{md}"
-        )
-        _write(out / "training.md", md + "\n")
-        _write(out / "training.csv", train.to_csv(index=False))
-    nrac = training_table(root, nrac=True)
-    if len(nrac):
-        odd = odd_code(_training_model_runs(root, True), codes)
-        nrac = nrac.assign(code_differs=nrac["model"].isin(odd))
-        md = format_table(_marked(nrac, odd), ("model",), NRAC_TRAIN_COLUMNS) + note(odd)
-        sections.append(
-            "## Training without reward after collision (last 100 episodes; CR: vehicle "
-            f"collisions, ExtCR and ExtCol: pedestrians, bicycles, motorcycles)\n\n{md}"
-        )
-        _write(out / "training_nrac.md", md + "\n")
-        _write(out / "training_nrac.csv", nrac.to_csv(index=False))
-    if len(train) or len(nrac):
+        md = format_table(_marked(train, odd), ("model",), columns) + note(odd)
+        sections.append(f"## {title}\n\n{md}")
+        _write(out / f"{name}.md", md + "\n")
+        _write(out / f"{name}.csv", train.to_csv(index=False))
+        beside(train, name, ("model",), columns)
+    if training_runs(root):
         training_curves(root, out / "training_curves.png")
+        trained = {_model_of(run) for run in training_runs(root)}
+        for figure, (caption, baselines) in (*FIGURES.items(), ("nrac", NRAC_FIGURE)):
+            full = "drivevlm-sac-nrac" if figure == "nrac" else FULL_METHOD
+            if trained & set(baselines):  # a figure of the paper's, once a baseline has run
+                training_curves(root, out / f"curves_{figure}.png", (*baselines, full), caption)
     episodes = load_episodes(root)
-    for protocol, (table, by) in test_tables(episodes).items():
-        rows = episodes[episodes["protocol"] == protocol]
+    seeds = run_training_seeds(root)
+    tables = {
+        protocol: protocol_episodes(episodes, protocol, seeds)
+        # the test table first: it picks the cross-town and density tables' models
+        for protocol in sorted(set(episodes.get("protocol", [])), key=lambda p: (p != "test", p))
+    }
+    test_summary = pd.DataFrame()
+    for protocol, rows in tables.items():
+        by = PROTOCOL_GROUPS.get(str(protocol), ("town", "density", "model"))
+        table = summarize(rows, by=by, columns=TEST_COLUMNS, replicate=REPLICATE)
         model_runs = {str(m): set(map(str, g["run"])) for m, g in rows.groupby("model")}
         odd = odd_code(model_runs, codes)
         table = table.assign(code_differs=table["model"].isin(odd))
@@ -321,6 +478,24 @@ def report(root: Path, out: Path | None = None) -> str:
         sections.append(f"## {protocol}\n\n{md}")
         _write(out / f"{protocol}.md", md + "\n")
         _write(out / f"{protocol}.csv", table.to_csv(index=False))
+        per_run = summarize(rows, by=(*by, "run"), columns=TEST_COLUMNS, replicate=("seed",))
+        _write(
+            out / f"{protocol}_per_run.md", format_table(per_run, (*by, "run"), TEST_COLUMNS) + "\n"
+        )
+        _write(out / f"{protocol}_per_run.csv", per_run.to_csv(index=False))
+        if protocol == "test":
+            test_summary = table
+        if protocol in TABLES:
+            shown = table
+            if protocol in ("cross_town", "density"):  # the paper's models (headline_models)
+                shown = table[table["model"].isin(headline_models(test_summary))]
+            beside(shown, protocol, by, TEST_COLUMNS)
+    cost = cost_table(root)
+    if len(cost):
+        md = format_cost(cost)
+        sections.append(f"## Cost (wall time per run; CPU hours: one core per cell)\n\n{md}")
+        _write(out / "cost.md", md + "\n")
+        _write(out / "cost.csv", cost.to_csv(index=False))
     if not sections:
         raise FileNotFoundError(
             f"{str(root)!r} holds no training runs and no episodes.parquet to report on"

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import platform
 import subprocess
 from importlib import metadata
@@ -85,6 +86,21 @@ def code_hash(parts: tuple[str, ...]) -> str:
     return digest.hexdigest()
 
 
+def cpu() -> str:
+    """The processor's model name (Linux's /proc/cpuinfo; else the platform's) and the
+    number of CPUs the process may use, e.g. ``AMD EPYC 7B13, 2 CPUs``."""
+    name = platform.processor()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                name = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    count = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return f"{name or 'unknown processor'}, {count} CPUs"
+
+
 def provenance(config: dict[str, Any]) -> dict[str, Any]:
     """The ``provenance`` record of a run's ``run.json``."""
     from drivevlm_sumo import __version__
@@ -97,6 +113,7 @@ def provenance(config: dict[str, Any]) -> dict[str, Any]:
         "stable_baselines3": _version("stable-baselines3"),
         "python": platform.python_version(),
         "machine": f"{platform.machine()}, {platform.processor() or platform.system()}",
+        "cpu": cpu(),
         "config_sha256": config_hash(config),
         "code_sha256": {"env": code_hash(ENV_CODE), "reward": code_hash(REWARD_CODE)},
     }

@@ -13,6 +13,7 @@ train:
   # lists three termination conditions (docs/fidelity.md#training-endings)
   algo: sac
   reward: drivevlm
+  name: drivevlm-sac-no-first-view   # its own row in Table 6 (not pooled with the full method)
   reward_config:
     semantics:
       dynamic_view: frame

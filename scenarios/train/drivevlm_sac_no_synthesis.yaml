@@ -12,6 +12,7 @@ train:
   # lists three termination conditions (docs/fidelity.md#training-endings)
   algo: sac
   reward: drivevlm
+  name: drivevlm-sac-no-synthesis   # its own row in Table 6 (not pooled with the full method)
   reward_config:
     synthesis: false
   town: town02

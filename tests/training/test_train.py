@@ -17,6 +17,7 @@ import torch
 from stable_baselines3 import PPO, SAC
 
 from drivevlm_sumo.errors import ConfigError
+from drivevlm_sumo.evaluation.evaluate import run_model_name
 from drivevlm_sumo.networks import DriveFeatures
 from drivevlm_sumo.resources import SCENARIOS_DIR
 from drivevlm_sumo.training.config import TrainConfig, load_scenario
@@ -360,6 +361,10 @@ def test_the_table6_ablations_change_one_thing_each_and_it_reaches_the_reward():
             name != "no_synthesis",
         )
         assert reward.needs_intents is (name != "no_first_view")
+        assert run_model_name(cfg.to_dict()) == "drivevlm-sac-" + name.replace("_", "-")
+    assert run_model_name(
+        load_scenario(SCENARIOS_DIR / "train" / "drivevlm_sac.yaml").to_dict()
+    ) == ("drivevlm-sac")
 
 
 def test_the_footprint_recipe_is_the_reference_with_the_narrow_corridor():
