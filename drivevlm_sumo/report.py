@@ -340,13 +340,16 @@ def cost_table(root: Path) -> pd.DataFrame:
         cfg = json.loads((run / "run.json").read_text())
         prov = cfg.get("provenance") or {}
         row: dict[str, object] = {"model": run_model_name(cfg), "run": run.name}
-        try:
-            last = pd.read_csv(run / "progress.csv", on_bad_lines="skip").iloc[-1]
-            steps = float(last["time/total_timesteps"]) * int(cfg.get("action_repeat", 1))
-            train_s = float(last["time/time_elapsed"])
+        repeat = int(cfg.get("action_repeat", 1))
+        try:  # the rate at the last row with a clock (the final row may have none)
+            log = pd.read_csv(run / "progress.csv", on_bad_lines="skip")
+            steps = float(log["time/total_timesteps"].max()) * repeat
+            timed = log.dropna(subset=["time/time_elapsed", "time/total_timesteps"]).iloc[-1]
+            rate = float(timed["time/total_timesteps"]) * repeat / float(timed["time/time_elapsed"])
         except (OSError, KeyError, IndexError, ValueError, pd.errors.EmptyDataError):
-            steps, train_s = math.nan, math.nan
-        row.update(env_steps=steps, train_s=train_s, env_steps_per_s=steps / train_s)
+            steps, rate = math.nan, math.nan
+        train_s = steps / rate if rate > 0 else math.nan
+        row.update(env_steps=steps, train_s=train_s, env_steps_per_s=rate)
         select_s = eval_s = math.nan
         cells = _sweep_cells(run)
         if cells is not None:

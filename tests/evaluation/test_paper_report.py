@@ -34,7 +34,10 @@ def _run(root: Path, run: str, cfg: dict, train_s: float = 3.0, steps: int = 150
          "RC": [0.5, 1.0, 1.5], "CS": [math.nan] * 3, "AC": [0, 0, 0],
          "collided": [False] * 3, "ExtCol": [0] * 3, "steps": [50, 50, 50]}
     ).to_csv(folder / "training_episodes.csv", index=False)  # fmt: skip
-    progress = {"time/total_timesteps": [steps / 2, steps], "time/time_elapsed": [1.0, train_s]}
+    progress = {  # SB3's last row may lack the clock: the rate is the last timed row's
+        "time/total_timesteps": [steps / 2, steps, steps],
+        "time/time_elapsed": [1.0, train_s, math.nan],
+    }
     pd.DataFrame(progress).to_csv(folder / "progress.csv", index=False)
     cell = root / "cells" / f"train__{run}"
     cell.mkdir(parents=True)
