@@ -743,7 +743,8 @@ def report(
     results: Path = typer.Argument(..., help="a folder of training runs and/or results"),
     out: Path = typer.Option(None, help="where to write (default RESULTS/report)"),
 ) -> None:
-    """The paper's tables (Markdown + CSV) and the training curves (PNG)."""
+    """The paper's tables (Markdown + CSV), each beside the paper's numbers, the per-run
+    and cost tables, and the training curves (PNG)."""
     from drivevlm_sumo.report import report as make_report
 
     try:

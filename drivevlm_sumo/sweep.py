@@ -42,6 +42,7 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
+from rich.progress import Progress
 
 from drivevlm_sumo.atomic import replacing, write_json
 from drivevlm_sumo.checked import Checked
@@ -461,12 +462,16 @@ def run_sweep(
 
     counts = {"done": 0, "failed": 0, "running": 0}
     bar = progress_bar(progress, "running {task.fields[running]}, failed {task.fields[failed]}")
+    say = bar.console.print if isinstance(bar, Progress) else print
     with bar:
         task = bar.add_task(f"sweep {sweep.name}", total=None, running=0, failed=0)
 
         def on_start(cell: Cell) -> None:
             counts["running"] += 1
             bar.update(task, running=counts["running"])
+            if progress and cell.kind == "train":  # its own progress is in its train.log
+                log = out / "train" / str(cell.spec["run"]) / "train.log"
+                say(f"started {cell.id}: progress in {log}")
 
         def on_done(cell: Cell, status: dict[str, Any]) -> None:
             counts["running"] -= 1

@@ -173,7 +173,7 @@ def test_the_ray_backend_gives_the_local_results(tmp_path):
     pd.testing.assert_frame_equal(a, b)
 
 
-def test_a_sweep_trains_its_runs_then_evaluates_them(tmp_path):
+def test_a_sweep_trains_its_runs_then_evaluates_them(tmp_path, capsys):
 
     scenario = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
     path = tmp_path / "sweep.yaml"
@@ -208,8 +208,11 @@ evaluate:
     assert list(run_sweep(path, tmp_path / "out", progress=False)["skipped"]) == [True] * 3
     # more training steps: the run resumes, and its evaluations are redone (new model.zip)
     path.write_text(path.read_text().replace("total_steps: 64", "total_steps: 128"))
-    again = run_sweep(path, tmp_path / "out", jobs=2, progress=False)
+    capsys.readouterr()
+    again = run_sweep(path, tmp_path / "out", jobs=2, progress=True)
     assert list(again["skipped"]) == [False] * 3 and list(again["status"]) == ["done"] * 3
+    log = tmp_path / "out" / "train" / "chatscene_ppo_s0" / "train.log"
+    assert f"started train__chatscene_ppo_s0: progress in {log}" in capsys.readouterr().out
     import json
 
     run = json.loads((tmp_path / "out" / "train" / "chatscene_ppo_s0" / "run.json").read_text())
