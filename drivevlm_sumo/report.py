@@ -68,6 +68,9 @@ PROTOCOL_GROUPS: dict[str, tuple[str, ...]] = {
     "ablation": ("model",),
 }
 CURVE_COLUMNS = ("CR", "ICT", "DCF", "AS", "RC", "TD")
+# the no-reward-after-collision figure's panels: vehicle collisions, the extreme collision
+# number (cumulative) and rate (pedestrians, bicycles, motorcycles), as the paper's
+NRAC_CURVE_COLUMNS = ("CR_vehicle", "ICT", "ExtCol", "ExtCR", "RC", "TD")
 REPLICATE = ("run", "seed")
 
 
@@ -224,7 +227,9 @@ def test_tables(episodes: pd.DataFrame) -> dict[str, tuple[pd.DataFrame, tuple[s
     return tables
 
 
-def model_curves(runs: list[Path], points: int = 200) -> dict[str, pd.DataFrame]:
+def model_curves(
+    runs: list[Path], points: int = 200, columns: tuple[str, ...] = CURVE_COLUMNS
+) -> dict[str, pd.DataFrame]:
     """Per model (its runs are its seeds): each curve column's mean and std over the runs
     on a common grid of env steps (up to the shortest run), ``<col>`` and ``<col>_std``."""
     grouped: dict[str, list[pd.DataFrame]] = {}
@@ -238,7 +243,7 @@ def model_curves(runs: list[Path], points: int = 200) -> dict[str, pd.DataFrame]
         end = min(float(c["total_steps"].iloc[-1]) for c in curves)
         grid = np.linspace(start, end, points) if end > start else np.array([end])
         table: dict[str, np.ndarray] = {"total_steps": grid}
-        for col in CURVE_COLUMNS:
+        for col in columns:
             ys = np.stack([np.interp(grid, c["total_steps"], c[col].astype(float)) for c in curves])
             with warnings.catch_warnings():  # NaN where no run has a value yet (ICT, DCF
                 warnings.simplefilter("ignore", RuntimeWarning)  # before the first collision)
@@ -253,11 +258,15 @@ def _model_of(run: Path) -> str:
 
 
 def training_curves(
-    root: Path, path: Path, models: tuple[str, ...] | None = None, title: str | None = None
+    root: Path,
+    path: Path,
+    models: tuple[str, ...] | None = None,
+    title: str | None = None,
+    columns: tuple[str, ...] = CURVE_COLUMNS,
 ) -> Path | None:
-    """CR, ICT, DCF, AS, RC and TD against environment steps: per model the mean over its
-    runs (seeds) with a band of one standard deviation, as the paper's figures; ``models``:
-    those models' runs only (None: every run)."""
+    """CR, ICT, DCF, AS, RC and TD (or six other ``columns``) against environment steps:
+    per model the mean over its runs (seeds) with a band of one standard deviation, as the
+    paper's figures; ``models``: those models' runs only (None: every run)."""
     runs = training_runs(root)
     if models is not None:
         runs = [r for r in runs if _model_of(r) in models]
@@ -268,15 +277,23 @@ def training_curves(
     if warmup:  # where the autopilot drove (its episodes are not the learner's: not drawn)
         for ax in axes.flat:
             ax.axvspan(0, warmup, color="0.85", lw=0, label="autopilot warmup")
-    for model, curve in sorted(model_curves(runs).items()):
+    for model, curve in sorted(model_curves(runs, columns=columns).items()):
         n = int(curve["runs"].iloc[0])
-        for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):
+        for ax, col in zip(axes.flat, columns, strict=True):
             x, y, sd = curve["total_steps"], curve[col], curve[f"{col}_std"]
             (line,) = ax.plot(x, y, lw=1.4, label=f"{model} ({n} run{'s' * (n > 1)})")
             if n > 1:
                 ax.fill_between(x, y - sd, y + sd, color=line.get_color(), alpha=0.2, lw=0)
-    units = {"AS": "km/h", "TD": "m", "ICT": "steps", "DCF": "per km"}
-    for ax, col in zip(axes.flat, CURVE_COLUMNS, strict=True):
+    units = {
+        "AS": "km/h",
+        "TD": "m",
+        "ICT": "steps",
+        "DCF": "per km",
+        "ExtCol": "pedestrians, bicycles, motorcycles hit in all",
+        "ExtCR": "episodes hitting them",
+        "CR_vehicle": "episodes hitting a vehicle",
+    }
+    for ax, col in zip(axes.flat, columns, strict=True):
         ax.set_title(f"{col} ({units[col]})" if col in units else col)
         ax.set_xlabel("environment steps")
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))  # 100k, not 100000 (they overlap)
@@ -462,7 +479,9 @@ def report(root: Path, out: Path | None = None) -> str:
         for figure, (caption, baselines) in (*FIGURES.items(), ("nrac", NRAC_FIGURE)):
             full = "drivevlm-sac-nrac" if figure == "nrac" else FULL_METHOD
             if trained & set(baselines):  # a figure of the paper's, once a baseline has run
-                training_curves(root, out / f"curves_{figure}.png", (*baselines, full), caption)
+                columns = NRAC_CURVE_COLUMNS if figure == "nrac" else CURVE_COLUMNS
+                path = out / f"curves_{figure}.png"
+                training_curves(root, path, (*baselines, full), caption, columns)
     episodes = load_episodes(root)
     seeds = run_training_seeds(root)
     tables = {

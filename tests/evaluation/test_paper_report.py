@@ -211,3 +211,24 @@ def test_the_report_rebuilds_the_studys_tables_from_the_committed_files(tmp_path
     assert test["paper_method"].notna().all()
     cost = pd.read_csv(tmp_path / "cost.csv")
     assert len(cost) == len(runs) and (cost["env_steps"] >= 150_000).all()
+
+
+def test_the_nrac_figure_counts_the_extreme_collisions_of_its_runs(tmp_path):
+    """A no-reward-after-collision run hitting 0, 1 and 2 pedestrians in its three
+    episodes: the NRAC curves' ExtCol is cumulative (3 at the end), ExtCR the share of
+    episodes with one (2/3), and the report draws the paper's NRAC figure."""
+    from drivevlm_sumo.report import NRAC_CURVE_COLUMNS, model_curves
+
+    cfg = {"reward": "vlm_rl", "algo": "sac", "reward_config": {"no_reward_after_collision": True}}
+    _run(tmp_path, "vlm_rl_sac_nrac_s0", cfg)
+    log_path = tmp_path / "train" / "vlm_rl_sac_nrac_s0" / "training_episodes.csv"
+    log = pd.read_csv(log_path).assign(ExtCol=[0, 1, 2], AC=[0, 1, 2], collided=[False, True, True])
+    log.to_csv(log_path, index=False)
+    curves = model_curves([log_path.parent], columns=NRAC_CURVE_COLUMNS)["vlm_rl-sac-nrac"]
+    assert curves["ExtCol"].iloc[-1] == pytest.approx(3.0)
+    assert curves["ExtCR"].iloc[-1] == pytest.approx(2 / 3)
+    report(tmp_path)
+    assert (tmp_path / "report" / "curves_nrac.png").is_file()
+    assert pd.read_csv(tmp_path / "report" / "training_nrac_vs_paper.csv")[
+        "paper_method"
+    ].tolist() == ["VLM-RL"]
