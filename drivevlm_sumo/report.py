@@ -227,6 +227,24 @@ def test_tables(episodes: pd.DataFrame) -> dict[str, tuple[pd.DataFrame, tuple[s
     return tables
 
 
+CURVE_POINTS = 200  # episode ends per run at which the curves are computed
+
+
+_ROLLING: dict[tuple[str, int, int], pd.DataFrame] = {}
+
+
+def _rolling(run: Path, log: pd.DataFrame) -> pd.DataFrame:
+    """A run's rolling training metrics at ``CURVE_POINTS`` episode ends, computed once per
+    version of its log (a report draws each run in several figures)."""
+    stamps = [(run / name).stat().st_mtime_ns for name in ("training_episodes.csv", "run.json")]
+    key = (str(run.resolve()), *stamps)
+    if key not in _ROLLING:
+        if len(_ROLLING) > 256:
+            _ROLLING.clear()
+        _ROLLING[key] = rolling_training_metrics(log, points=CURVE_POINTS)
+    return _ROLLING[key]
+
+
 def model_curves(
     runs: list[Path], points: int = 200, columns: tuple[str, ...] = CURVE_COLUMNS
 ) -> dict[str, pd.DataFrame]:
@@ -236,7 +254,7 @@ def model_curves(
     for run in runs:
         cfg, log = load_training_log(run)
         if len(log):
-            grouped.setdefault(run_model_name(cfg), []).append(rolling_training_metrics(log))
+            grouped.setdefault(run_model_name(cfg), []).append(_rolling(run, log))
     out = {}
     for model, curves in grouped.items():
         start = max(float(c["total_steps"].iloc[0]) for c in curves)

@@ -272,12 +272,17 @@ def training_metrics(episodes: pd.DataFrame, window: int = ROLLING_EPISODES) -> 
 
 
 def rolling_training_metrics(
-    episodes: pd.DataFrame, window: int = ROLLING_EPISODES
+    episodes: pd.DataFrame, window: int = ROLLING_EPISODES, points: int | None = None
 ) -> pd.DataFrame:
     """``training_metrics`` after every episode of a training log: the training curves.
-    Keeps the log's ``total_steps`` column (env steps at the episode's end) when present."""
+    Keeps the log's ``total_steps`` column (env steps at the episode's end) when present.
+    ``points``: after that many episodes at most, evenly spaced, the last one included (a
+    figure's resolution; each point reads the whole log up to it)."""
+    ends = range(1, len(episodes) + 1)
+    if points is not None and len(episodes) > points:
+        ends = sorted({int(round(x)) for x in np.linspace(1, len(episodes), points)})
     rows = []
-    for end in range(1, len(episodes) + 1):
+    for end in ends:
         part = episodes.iloc[:end]
         row = training_metrics(part, window)
         if "total_steps" in episodes:

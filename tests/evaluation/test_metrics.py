@@ -148,6 +148,10 @@ def test_training_metrics_roll_over_the_last_100_episodes():
     assert len(curve) == 150 and curve["CR"].iloc[49] == 1.0
     assert curve["CR"].iloc[99] == pytest.approx(0.5)  # 50 of the last 100
     assert curve["CR"].iloc[149] == 0.0 and curve["total_steps"].iloc[-1] == 150
+    # at 4 evenly spaced episode ends (1, 51, 100, 150): the full curve's values there
+    few = rolling_training_metrics(log.assign(total_steps=range(1, 151)), points=4)
+    assert list(few["total_steps"]) == [1.0, 51.0, 100.0, 150.0]
+    pd.testing.assert_frame_equal(few, curve.iloc[[0, 50, 99, 149]].reset_index(drop=True))
 
 
 def test_ict_counts_steps_since_the_previous_collision_across_the_log():
