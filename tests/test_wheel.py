@@ -62,6 +62,7 @@ def test_sdist_and_wheel_install_and_run_outside_the_source_tree(tmp_path, monke
         "drivevlm_sumo/scenarios/sweeps/density.yaml",
         "drivevlm_sumo/reference/drivevlm_sac_cpu/policy.safetensors",
         "drivevlm_sumo/reference/drivevlm_sac_cpu/policy.json",
+        "drivevlm_sumo/paper_numbers.csv",
     ):
         assert data in names, f"{data} missing from the wheel"
     for folder in ("sumo_nets", "scenarios"):
