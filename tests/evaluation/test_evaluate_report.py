@@ -245,7 +245,9 @@ def test_report_reproduces_the_expected_table_rows(tmp_path):
     )
     assert test_md[3].startswith("| b | 30.00 ± 0.00 | 1.00 ± 0.00 | 150.00 ± 70.71 | 0.00")
     cross = (tmp_path / "report" / "cross_town.md").read_text().splitlines()
-    assert cross[0].startswith("| town | model |") and len(cross) == 4
+    assert cross[0].startswith("| town | model |") and len(cross) == 5
+    # town02 is the test protocol's town: model a's test row (b has no cross-town cells)
+    assert cross[3] == "| town02 | " + test_md[2].removeprefix("| ")
     # one seed: the mean alone, no "± 0.00" spread
     assert cross[2].startswith("| town01 | a |") and "| 0.00 | 0.00 |" in cross[2]
     assert "±" not in cross[2]
