@@ -22,7 +22,8 @@ from rich.progress import (
 PLAIN_EVERY_S = 10.0  # seconds between two plain progress lines
 
 
-def _clock(seconds: float | None) -> str:
+def clock(seconds: float | None) -> str:
+    """``h:mm:ss``, ``-:--:--`` when unknown."""
     if seconds is None or seconds != seconds or seconds == float("inf"):
         return "-:--:--"
     s = int(seconds)
@@ -94,7 +95,7 @@ class PlainProgress:
         figures = self.figures.format(task=task).strip()
         return (
             f"{task.description}: {task.completed:g}/{total}, {figures}, "
-            f"elapsed {_clock(elapsed)}, ETA {_clock(eta)}"
+            f"elapsed {clock(elapsed)}, ETA {clock(eta)}"
         )
 
 

@@ -59,6 +59,7 @@ from drivevlm_sumo.evaluation.paper import (  # noqa: E402
     format_beside,
     headline_models,
 )
+from drivevlm_sumo.progress import clock  # noqa: E402
 
 PROTOCOL_GROUPS: dict[str, tuple[str, ...]] = {
     "test": ("model",),
@@ -423,11 +424,6 @@ def format_cost(cost: pd.DataFrame) -> str:
         "CPU hours",
         "machine",
     ]
-
-    def clock(s: float) -> str:
-        return (
-            "n/a" if pd.isna(s) else f"{int(s) // 3600}:{int(s) // 60 % 60:02d}:{int(s) % 60:02d}"
-        )
 
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for _, r in cost.iterrows():

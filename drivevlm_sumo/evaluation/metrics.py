@@ -333,15 +333,16 @@ def format_table(summary: pd.DataFrame, by: tuple[str, ...], columns: tuple[str,
         cells = [str(row[b]) for b in by]
         single = row.get("seeds", 2) == 1
         cells += [
-            _pm(row[c], math.nan if single else row.get(f"{c}_std", math.nan)) for c in columns
+            mean_pm(row[c], math.nan if single else row.get(f"{c}_std", math.nan)) for c in columns
         ]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
-def _pm(mean: float, std: float) -> str:
+def mean_pm(mean: float, std: float, missing: str = "n/a") -> str:
+    """``mean ± std`` as the paper's tables print it (the mean alone without a spread)."""
     if pd.isna(mean):
-        return "n/a"
+        return missing
     digits = 0 if abs(mean) >= 1000 else 2
     text = f"{mean:.{digits}f}"
     return text if pd.isna(std) else f"{text} ± {std:.{digits}f}"

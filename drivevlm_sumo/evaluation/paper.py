@@ -17,6 +17,7 @@ from functools import cache
 
 import pandas as pd
 
+from drivevlm_sumo.evaluation.metrics import mean_pm
 from drivevlm_sumo.resources import packaged
 
 PAPER_NUMBERS = packaged("paper_numbers.csv")
@@ -133,14 +134,6 @@ def beside_paper(
     return result.drop(columns="_order").reset_index(drop=True)
 
 
-def _pm(mean: float, std: float, single: bool = False) -> str:
-    if pd.isna(mean):
-        return "—"
-    digits = 0 if abs(mean) >= 1000 else 2
-    text = f"{mean:.{digits}f}"
-    return text if single or pd.isna(std) else f"{text} ± {std:.{digits}f}"
-
-
 def format_beside(table: pd.DataFrame, by: tuple[str, ...], columns: tuple[str, ...]) -> str:
     """Markdown of ``beside_paper``'s table: the keys, the paper's row, then per metric
     this testbed's value and the paper's (``—`` where the paper has none)."""
@@ -161,8 +154,8 @@ def format_beside(table: pd.DataFrame, by: tuple[str, ...], columns: tuple[str, 
             str(seeds),
         ]
         for c in columns:
-            cells.append(_pm(row[c], row.get(f"{c}_std", math.nan), single))
-            cells.append(_pm(row[f"{c}_paper"], row[f"{c}_paper_std"]))
+            cells.append(mean_pm(row[c], math.nan if single else row.get(f"{c}_std", math.nan)))
+            cells.append(mean_pm(row[f"{c}_paper"], row[f"{c}_paper_std"], missing="—"))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
