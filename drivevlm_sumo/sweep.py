@@ -507,22 +507,39 @@ def run_sweep(
             for c in sweep.cells
         ]
     )
-    gather(sweep, out)
+    without_steps = gather(sweep, out)
+    if without_steps:
+        print(
+            f"{len(without_steps)} finished cells have no steps.parquet (only their "
+            f"episodes): {out / 'steps.parquet'} not written"
+        )
     with replacing(out / "cells.csv") as tmp:
         table.to_csv(tmp, index=False)
     return table
 
 
-def gather(sweep: Sweep, out: Path) -> None:
-    """The finished evaluation cells' results, concatenated in cell order."""
-    steps, episodes = [], []
+def gather(sweep: Sweep, out: Path) -> list[str]:
+    """The finished evaluation cells' results, concatenated in cell order.
+
+    A cell's ``steps.parquet`` may be absent where its results came from elsewhere (a
+    study's committed results keep the episodes and leave the per-step logs out): then the
+    sweep's ``steps.parquet`` is not written, and removed if an older one is there, since
+    it would not match the episodes. Returns the ids of those cells."""
+    steps, episodes, without_steps = [], [], []
     for cell in sweep.cells:
         folder = out / "cells" / cell.id
         st = cell_status(cell, out)
         if cell.kind != "evaluate" or st is None or st.get("status") != "done":
             continue
-        steps.append(pd.read_parquet(folder / "steps.parquet"))
         episodes.append(pd.read_parquet(folder / "episodes.parquet"))
+        if (folder / "steps.parquet").is_file():
+            steps.append(pd.read_parquet(folder / "steps.parquet"))
+        else:
+            without_steps.append(cell.id)
     if episodes:
-        write_parquet(pd.concat(steps, ignore_index=True), out / "steps.parquet")
         write_parquet(pd.concat(episodes, ignore_index=True), out / "episodes.parquet")
+        if without_steps:
+            (out / "steps.parquet").unlink(missing_ok=True)
+        else:
+            write_parquet(pd.concat(steps, ignore_index=True), out / "steps.parquet")
+    return without_steps

@@ -160,6 +160,25 @@ def test_a_local_sweep_runs_resumes_and_records_a_failing_cell(tmp_path):
     assert [line.split()[-1] for line in listed.output.splitlines()] == ["done", "done", "failed"]
 
 
+def test_a_sweep_resumes_on_results_without_their_per_step_logs(tmp_path, capsys):
+    """A study's committed results keep each cell's episodes but not its steps.parquet: a
+    sweep resumed on them runs the missing cell, gathers every cell's episodes and writes
+    no sweep-wide steps.parquet that would miss the kept cells' steps."""
+    path = _write(tmp_path)
+    out = tmp_path / "out"
+    run_sweep(path, out, jobs=1, progress=False)
+    first = pd.read_parquet(out / "episodes.parquet")
+    (out / "cells" / "eval__autopilot__town02__empty__s0" / "steps.parquet").unlink()
+    stationary = out / "cells" / "eval__stationary__town02__empty__s0"
+    for name in ("status.json", "episodes.parquet", "steps.parquet"):
+        (stationary / name).unlink()
+    cells = run_sweep(path, out, jobs=1, progress=False)
+    assert list(cells["status"]) == ["done", "done"] and list(cells["skipped"]) == [True, False]
+    assert pd.read_parquet(out / "episodes.parquet").equals(first)
+    assert not (out / "steps.parquet").exists()
+    assert "1 finished cells have no steps.parquet" in capsys.readouterr().out
+
+
 def test_the_ray_backend_gives_the_local_results(tmp_path):
     pytest.importorskip("ray")
     path = _write(tmp_path)
