@@ -90,7 +90,7 @@ class PlainProgress:
         new = task.completed - (task.first or 0.0)
         eta = None
         if task.total is not None and new > 0:
-            eta = (task.total - task.completed) * elapsed / new
+            eta = max(task.total - task.completed, 0.0) * elapsed / new  # PPO may overshoot
         total = "?" if task.total is None else f"{task.total:g}"
         figures = self.figures.format(task=task).strip()
         return (

@@ -188,3 +188,18 @@ def test_progress_reaches_a_log_as_plain_lines(tmp_path):
     assert res.exit_code == 0, res.output
     line = next(x for x in res.output.splitlines() if x.startswith("autopilot on town02: 2/2"))
     assert "steps/s" in line and "elapsed" in line and "ETA" in line
+
+
+def test_a_task_past_its_total_shows_no_negative_eta():
+    """PPO's last rollout overshoots the run's total (150 528 of 150 000): ETA 0:00:00."""
+    import io
+
+    from drivevlm_sumo.progress import PlainProgress
+
+    stream = io.StringIO()
+    bar = PlainProgress("", every_s=0.0, stream=stream)
+    task = bar.add_task("training", total=150_000)
+    bar.update(task, completed=0)
+    bar.tasks[task].start -= 1_000.0  # 1 000 s of training: the overshoot's 3.5 s
+    bar.update(task, completed=150_528)
+    assert stream.getvalue().splitlines()[-1].endswith("ETA 0:00:00")
