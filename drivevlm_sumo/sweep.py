@@ -509,7 +509,7 @@ def run_sweep(
     )
     without_steps = gather(sweep, out)
     if without_steps:
-        print(
+        say(
             f"{len(without_steps)} finished cells have no steps.parquet (only their "
             f"episodes): {out / 'steps.parquet'} not written"
         )
