@@ -1,7 +1,9 @@
 """The paper's tables and training curves from a results folder (``drivevlm-sumo report``).
 
-A results folder holds any mix of training runs (folders with ``run.json`` and
-``training_episodes.csv``, written by ``train``) and evaluation results
+A results folder holds any mix of training runs (folders with ``run.json``,
+``training_episodes.csv`` and, once training has ended, ``policy.json``, written by
+``train``; a run without its ``policy.json`` is named in the report and left out of its
+tables) and evaluation results
 (``episodes.parquet`` from ``evaluate`` or ``sweep``; per-cell copies under ``cells/`` are
 not counted twice). Tables, each as Markdown and CSV:
 
@@ -76,11 +78,24 @@ REPLICATE = ("run", "seed")
 
 
 # ------------------------------------------------------------------------- loading
-def training_runs(root: Path) -> list[Path]:
-    """Training run folders under ``root`` (``run.json`` + ``training_episodes.csv``)."""
+def _started_runs(root: Path) -> list[Path]:
+    """Folders under ``root`` with ``run.json`` and ``training_episodes.csv``."""
     return sorted(
         p.parent for p in root.rglob("run.json") if (p.parent / "training_episodes.csv").is_file()
     )
+
+
+def training_runs(root: Path) -> list[Path]:
+    """Finished training run folders under ``root``: ``run.json``,
+    ``training_episodes.csv`` and the deployment ``policy.json``, which training writes
+    last (training/train.py). A run still training, or stopped before its end, is left out
+    of every table (``unfinished_runs``): its last 100 episodes are not the run's."""
+    return [run for run in _started_runs(root) if (run / "policy.json").is_file()]
+
+
+def unfinished_runs(root: Path) -> list[Path]:
+    """Training run folders under ``root`` without their final ``policy.json``."""
+    return [run for run in _started_runs(root) if not (run / "policy.json").is_file()]
 
 
 def warmup_env_steps(cfg: dict) -> int:
@@ -532,6 +547,13 @@ def report(root: Path, out: Path | None = None) -> str:
         sections.append(f"## Cost (wall time per run; CPU hours: one core per cell)\n\n{md}")
         _write(out / "cost.md", md + "\n")
         _write(out / "cost.csv", cost.to_csv(index=False))
+    unfinished = unfinished_runs(root)
+    if unfinished:
+        names = ", ".join(str(run.relative_to(root)) for run in unfinished)
+        sections.append(
+            "## Left out: runs without their final policy.json\n\n"
+            f"Still training or stopped before their end, in no table: {names}"
+        )
     if not sections:
         raise FileNotFoundError(
             f"{str(root)!r} holds no training runs and no episodes.parquet to report on"

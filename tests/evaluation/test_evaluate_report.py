@@ -25,6 +25,13 @@ ANALYSIS = Path(__file__).parents[2] / "analysis"
 SMALL_PPO = {"n_steps": 64, "batch_size": 32, "n_epochs": 1, "net_arch": [32, 32]}
 
 
+def write_run(folder: Path, cfg: dict) -> None:
+    """A finished run's ``run.json`` and the ``policy.json`` training writes last."""
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "run.json").write_text(json.dumps(cfg))
+    (folder / "policy.json").write_text("{}")
+
+
 def test_evaluate_writes_labelled_results_for_each_seed(tmp_path):
     steps, eps = evaluate(
         "autopilot",
@@ -170,7 +177,7 @@ def _hand_made_results(root: Path) -> None:
     pd.DataFrame(rows).to_parquet(root / "sweep" / "episodes.parquet")
     run = root / "train" / "drivevlm_sac_s0"
     run.mkdir(parents=True)
-    (run / "run.json").write_text(json.dumps({"reward": "drivevlm", "algo": "sac", "seed": 0}))
+    write_run(run, {"reward": "drivevlm", "algo": "sac", "seed": 0})
     log = pd.DataFrame(
         {
             "total_steps": [100, 200, 300, 400],
@@ -192,10 +199,31 @@ def _hand_made_results(root: Path) -> None:
         "algo": "sac",
         "reward_config": {"no_reward_after_collision": True},
     }
-    (nrac / "run.json").write_text(json.dumps(cfg))
+    write_run(nrac, cfg)
     log.assign(AC=0, collided=False, CS=math.nan).to_csv(
         nrac / "training_episodes.csv", index=False
     )
+
+
+def test_a_run_still_training_is_named_and_left_out_of_every_table(tmp_path):
+    _hand_made_results(tmp_path)
+    before = report(tmp_path)
+    # a second seed part-way through training: run.json and episodes, no policy.json yet
+    late = tmp_path / "train" / "drivevlm_sac_s1"
+    late.mkdir(parents=True)
+    (late / "run.json").write_text(json.dumps({"reward": "drivevlm", "algo": "sac", "seed": 1}))
+    src = tmp_path / "train" / "drivevlm_sac_s0" / "training_episodes.csv"
+    pd.read_csv(src).assign(AS=99.0).to_csv(late / "training_episodes.csv", index=False)
+    text = report(tmp_path)
+    training = (tmp_path / "report" / "training.md").read_text()
+    assert "99.00" not in training and "| drivevlm-sac | 20.00 |" in training
+    assert int(pd.read_csv(tmp_path / "report" / "training.csv")["runs"].iloc[0]) == 1
+    assert "drivevlm_sac_s1" not in (tmp_path / "report" / "cost.md").read_text()
+    assert text.startswith(before.rstrip("\n"))  # every table as it was, then the note
+    assert text.rstrip().endswith("in no table: train/drivevlm_sac_s1")
+    (late / "policy.json").write_text("{}")  # its training ends: it counts
+    report(tmp_path)
+    assert int(pd.read_csv(tmp_path / "report" / "training.csv")["runs"].iloc[0]) == 2
 
 
 def test_curves_of_a_model_average_its_runs(tmp_path):
@@ -204,7 +232,7 @@ def test_curves_of_a_model_average_its_runs(tmp_path):
     _hand_made_results(tmp_path)
     seed1 = tmp_path / "train" / "drivevlm_sac_s1"  # a second seed: no collisions at all
     seed1.mkdir()
-    (seed1 / "run.json").write_text(json.dumps({"reward": "drivevlm", "algo": "sac", "seed": 1}))
+    write_run(seed1, {"reward": "drivevlm", "algo": "sac", "seed": 1})
     src = tmp_path / "train" / "drivevlm_sac_s0" / "training_episodes.csv"
     pd.read_csv(src).assign(AC=0, collided=False).to_csv(seed1 / "training_episodes.csv")
     curves = model_curves(training_runs(tmp_path), points=4)
@@ -296,7 +324,7 @@ def test_a_runs_termination_settings_stay_with_its_training(tmp_path):
     run.mkdir()
     (run / "model.zip").write_bytes(b"")
     env_kwargs = {"bev": {"size": 64}, "termination": {"stuck_time_s": 15.0}}
-    (run / "run.json").write_text(json.dumps({"algo": "sac", "env_kwargs": env_kwargs}))
+    write_run(run, {"algo": "sac", "env_kwargs": env_kwargs})
     assert model_info(str(run))["env_kwargs"] == {"bev": {"size": 64}}
 
 
@@ -313,7 +341,7 @@ def test_curves_are_nan_without_a_warning_where_no_run_has_collided_yet(tmp_path
     late.to_csv(src, index=False)
     seed1 = tmp_path / "train" / "drivevlm_sac_s1"
     seed1.mkdir()
-    (seed1 / "run.json").write_text(json.dumps({"reward": "drivevlm", "algo": "sac", "seed": 1}))
+    write_run(seed1, {"reward": "drivevlm", "algo": "sac", "seed": 1})
     late.to_csv(seed1 / "training_episodes.csv", index=False)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -329,7 +357,7 @@ def test_the_autopilots_warmup_episodes_are_left_out_of_the_training_figures(tmp
     run.mkdir(parents=True)
     cfg = {"reward": "drivevlm", "algo": "sac", "profile": "cpu", "warmup_policy": "autopilot"}
     cfg["algo_kwargs"] = {"learning_starts": 300}
-    (run / "run.json").write_text(json.dumps(cfg))
+    write_run(run, cfg)
     # the autopilot's two episodes (steps 0-300), one begun at 250 under it, two of the learner's
     log = pd.DataFrame(
         {
@@ -369,7 +397,7 @@ def test_the_report_marks_a_model_trained_with_other_code(tmp_path):
         folder.mkdir(parents=True)
         prov = {"code_sha256": {"env": "e1", "reward": reward_code}}
         name = run.split("_")[0]
-        (folder / "run.json").write_text(json.dumps({"name": name, "provenance": prov}))
+        write_run(folder, {"name": name, "provenance": prov})
         pd.DataFrame(
             {"total_steps": [100, 200], "AS": [10.0, 12.0], "TD": [50.0, 60.0], "RC": [0.5, 1.0],
              "CS": [math.nan, math.nan], "AC": [0, 0], "collided": [False, False],
@@ -383,7 +411,7 @@ def test_the_report_marks_a_model_trained_with_other_code(tmp_path):
         )  # fmt: skip
     old = tmp_path / "train" / "c_s0"  # no provenance: not judged
     old.mkdir()
-    (old / "run.json").write_text(json.dumps({"name": "c"}))
+    write_run(old, {"name": "c"})
     pd.read_csv(tmp_path / "train" / "a_s0" / "training_episodes.csv").to_csv(
         old / "training_episodes.csv", index=False
     )

@@ -24,11 +24,12 @@ RESULTS = PACKAGE_DIR.parent / "results" / "paper"
 
 
 def _run(root: Path, run: str, cfg: dict, train_s: float = 3.0, steps: int = 150) -> None:
-    """A finished sweep run: run.json, a training log, a progress log and the cell's
+    """A finished sweep run: run.json, policy.json, a training log, a progress log and the cell's
     status (its seconds: training plus 7 s of selection)."""
     folder = root / "train" / run
     folder.mkdir(parents=True)
     (folder / "run.json").write_text(json.dumps({**cfg, "provenance": {"cpu": "Test CPU, 2 CPUs"}}))
+    (folder / "policy.json").write_text("{}")  # training writes it last
     pd.DataFrame(
         {"total_steps": [50, 100, 150], "AS": [10.0, 12.0, 14.0], "TD": [50.0, 60.0, 70.0],
          "RC": [0.5, 1.0, 1.5], "CS": [math.nan] * 3, "AC": [0, 0, 0],
@@ -192,7 +193,8 @@ def test_the_report_rebuilds_the_studys_tables_from_the_committed_files(tmp_path
     is a row of the training table (its seeds counted), every run with committed test
     episodes a replicate in the test table, each row beside its paper row."""
     report(RESULTS, tmp_path)
-    runs = sorted(p.parent for p in RESULTS.glob("*/train/*/run.json"))
+    # finished runs (training writes policy.json last): a run still training is left out
+    runs = sorted(p.parent for p in RESULTS.glob("*/train/*/policy.json"))
     models: dict[str, int] = {}
     for run in runs:
         cfg = json.loads((run / "run.json").read_text())
