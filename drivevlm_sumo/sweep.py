@@ -464,7 +464,9 @@ def run_sweep(
     bar = progress_bar(progress, "running {task.fields[running]}, failed {task.fields[failed]}")
     say = bar.console.print if isinstance(bar, Progress) else print
     with bar:
-        task = bar.add_task(f"sweep {sweep.name}", total=None, running=0, failed=0)
+        # one task per phase: its ETA is from cells of one kind (an hour-long training
+        # cell does not time the evaluations, nor they it)
+        task = bar.add_task(f"sweep {sweep.name} training", total=None, running=0, failed=0)
 
         def on_start(cell: Cell) -> None:
             counts["running"] += 1
@@ -483,11 +485,12 @@ def run_sweep(
         # over (a retrained run's evaluations are redone)
         for kind in ("train", "evaluate"):
             todo = unfinished(kind)
-            if kind == "train":  # until the evaluations are known, count them all
-                rest = sum(c.kind == "evaluate" for c in chosen)
-                bar.update(task, total=len(todo) + rest)
-            else:
-                bar.update(task, total=counts["done"] + counts["failed"] + len(todo))
+            if kind == "evaluate":
+                counts.update(done=0, failed=0)
+                task = bar.add_task(
+                    f"sweep {sweep.name} evaluation", total=None, running=0, failed=0
+                )
+            bar.update(task, total=len(todo))
             if not todo:
                 continue
             if backend == "ray":

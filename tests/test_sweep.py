@@ -231,7 +231,12 @@ evaluate:
     again = run_sweep(path, tmp_path / "out", jobs=2, progress=True)
     assert list(again["skipped"]) == [False] * 3 and list(again["status"]) == ["done"] * 3
     log = tmp_path / "out" / "train" / "chatscene_ppo_s0" / "train.log"
-    assert f"started train__chatscene_ppo_s0: progress in {log}" in capsys.readouterr().out
+    printed = capsys.readouterr().out
+    assert f"started train__chatscene_ppo_s0: progress in {log}" in printed
+    # one progress line per phase, its ETA from cells of its own kind
+    lines = printed.splitlines()
+    assert any(line.startswith("sweep tiny_train training: 1/1, ") for line in lines)
+    assert any(line.startswith("sweep tiny_train evaluation: 2/2, ") for line in lines)
     import json
 
     run = json.loads((tmp_path / "out" / "train" / "chatscene_ppo_s0" / "run.json").read_text())
