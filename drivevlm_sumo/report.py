@@ -397,7 +397,14 @@ def cost_table(root: Path) -> pd.DataFrame:
             steps = float(log["time/total_timesteps"].max()) * repeat
             timed = log.dropna(subset=["time/time_elapsed", "time/total_timesteps"]).iloc[-1]
             rate = float(timed["time/total_timesteps"]) * repeat / float(timed["time/time_elapsed"])
-        except (OSError, KeyError, IndexError, ValueError, pd.errors.EmptyDataError):
+        except (
+            OSError,
+            KeyError,
+            IndexError,
+            ValueError,
+            ZeroDivisionError,
+            pd.errors.EmptyDataError,
+        ):  # ZeroDivisionError: a run shorter than a second logs time_elapsed 0
             steps, rate = math.nan, math.nan
         train_s = steps / rate if rate > 0 else math.nan
         row.update(env_steps=steps, train_s=train_s, env_steps_per_s=rate)
