@@ -444,10 +444,6 @@ def run_sweep(
     chosen = cells_of_runs(sweep, runs) if runs else list(sweep.cells)
     out.mkdir(parents=True, exist_ok=True)
     statuses: dict[str, dict[str, Any]] = {}
-    for cell in sweep.cells:  # the cells left out keep what is on disk
-        if cell not in chosen:
-            kept = cell_status(cell, out) or {"status": "not run"}
-            statuses[cell.id] = {**kept, "skipped": True}
 
     def unfinished(kind: str) -> list[Cell]:
         """The cells of a phase still to run; the rest are marked skipped."""
@@ -497,6 +493,12 @@ def run_sweep(
                 _run_ray(todo, out, jobs, ray_address, on_start, on_done)
             else:
                 _run_local(todo, out, jobs, on_start, on_done)
+    # the cells left out are read from disk now, at the end: a second sweep on the same
+    # folder may have finished some of them while this one ran
+    for cell in sweep.cells:
+        if cell not in chosen:
+            kept = cell_status(cell, out) or {"status": "not run"}
+            statuses[cell.id] = {**kept, "skipped": True}
     table = pd.DataFrame(
         [
             {

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -427,3 +428,53 @@ evaluate:
     assert refused.exit_code != 0
     assert "lord_sac_s0" in refused.output and "tirl_sac_s0" in refused.output
     assert not (tmp_path / "o2").exists()
+
+
+def test_two_sweeps_on_one_folder_each_keep_the_others_cells(tmp_path):
+    """A second sweep on the same --out may finish cells while the first runs: the first,
+    finishing last, lists them as done in cells.csv and gathers their episodes."""
+    import shutil
+    import threading
+
+    ppo = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        f"""
+name: pair
+train:
+  scenarios: [{ppo}]
+  seeds: [0, 1]
+  overrides:
+    total_steps: 32
+    density: empty
+    max_episode_steps: 20
+    algo_kwargs: {{net_arch: [16, 16], n_steps: 32, batch_size: 16, n_epochs: 1}}
+evaluate:
+  - {{protocol: test, models: [trained], towns: [town02], densities: [empty], seeds: [0],
+      episodes: 1, max_steps: 15}}
+"""
+    )
+    other, out = tmp_path / "other", tmp_path / "out"
+    run_sweep(path, other, progress=False, runs=["chatscene_ppo_s1"])
+    finished = [p for p in (other / "cells").iterdir() if "chatscene_ppo_s1" in p.name]
+    assert len(finished) == 2  # its training and its evaluation
+
+    def the_other_sweep_finishes() -> None:  # while this one trains its own run
+        while not (out / "train" / "chatscene_ppo_s0").is_dir():
+            time.sleep(0.01)
+        shutil.copytree(other / "train" / "chatscene_ppo_s1", out / "train" / "chatscene_ppo_s1")
+        for folder in finished:
+            shutil.copytree(folder, out / "cells" / folder.name)
+
+    beside = threading.Thread(target=the_other_sweep_finishes)
+    beside.start()
+    table = run_sweep(path, out, progress=False, runs=["chatscene_ppo_s0"])
+    beside.join()
+    assert list(table["status"]) == ["done"] * 4
+    cells = pd.read_csv(out / "cells.csv").set_index("id")
+    assert cells.loc["train__chatscene_ppo_s1", "status"] == "done"
+    assert bool(cells.loc["train__chatscene_ppo_s1", "skipped"])
+    assert set(pd.read_parquet(out / "episodes.parquet")["run"]) == {
+        "chatscene_ppo_s0",
+        "chatscene_ppo_s1",
+    }
