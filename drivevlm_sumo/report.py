@@ -384,8 +384,8 @@ def _sweep_cells(run: Path) -> Path | None:
 def cost_table(root: Path) -> pd.DataFrame:
     """Per training run what it cost: env steps, the training's wall time and env steps/s
     (the progress log's last row), the sweep cell's seconds beyond training (the checkpoint
-    selection), its evaluation cells' seconds, CPU hours (each cell holds one core) and the
-    machine (run.json provenance)."""
+    selection), its evaluation cells' seconds, CPU hours (each cell holds one core), the
+    crashes it survived (crashes.json) and the machine (run.json provenance)."""
     rows = []
     for run in training_runs(root):
         cfg = json.loads((run / "run.json").read_text())
@@ -395,8 +395,8 @@ def cost_table(root: Path) -> pd.DataFrame:
         try:  # the rate at the last row with a clock (the final row may have none)
             log = pd.read_csv(run / "progress.csv", on_bad_lines="skip")
             steps = float(log["time/total_timesteps"].max()) * repeat
-            timed = log.dropna(subset=["time/time_elapsed", "time/total_timesteps"]).iloc[-1]
-            rate = float(timed["time/total_timesteps"]) * repeat / float(timed["time/time_elapsed"])
+            timed = log.dropna(subset=["time/time_elapsed", "time/total_timesteps"])
+            rate = float(timed["time/total_timesteps"].iloc[-1]) * repeat / _elapsed(timed)
         except (
             OSError,
             KeyError,
@@ -426,11 +426,28 @@ def cost_table(root: Path) -> pd.DataFrame:
         row.update(select_s=select_s, eval_s=eval_s)
         parts = [v for v in (train_s, select_s, eval_s) if not math.isnan(v)]
         row["cpu_hours"] = sum(parts) / 3600 * int(cfg.get("torch_threads") or 1)
+        row["crashes"] = _crash_count(run)
         row["machine"] = (
             ", ".join(str(prov[k]) for k in ("cpu", "machine") if prov.get(k)) or "unknown"
         )
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def _elapsed(timed: pd.DataFrame) -> float:
+    """The training's seconds from its progress log: a run resumed after a crash or a kill
+    starts its clock again at 0, so each stretch counts up to its last row."""
+    clock = timed["time/time_elapsed"].astype(float).reset_index(drop=True)
+    ends = clock[(clock.shift(-1) < clock) | (clock.index == len(clock) - 1)]
+    return float(ends.sum())
+
+
+def _crash_count(run: Path) -> int:
+    """The crashes the run survived (its crashes.json, training/restart.py)."""
+    try:
+        return len(json.loads((run / "crashes.json").read_text()))
+    except (OSError, ValueError, TypeError):
+        return 0
 
 
 def format_cost(cost: pd.DataFrame) -> str:
@@ -444,6 +461,7 @@ def format_cost(cost: pd.DataFrame) -> str:
         "selection",
         "tests",
         "CPU hours",
+        "crashes",
         "machine",
     ]
 
@@ -452,12 +470,13 @@ def format_cost(cost: pd.DataFrame) -> str:
         lines.append(
             f"| {r['model']} | {r['run']} | {r['env_steps']:.0f} | {clock(r['train_s'])} | "
             f"{r['env_steps_per_s']:.1f} | {clock(r['select_s'])} | {clock(r['eval_s'])} | "
-            f"{r['cpu_hours']:.2f} | {r['machine']} |"
+            f"{r['cpu_hours']:.2f} | {r['crashes']} | {r['machine']} |"
         )
     lines.append(
         f"| **all** | {len(cost)} runs | {cost['env_steps'].sum():.0f} | "
         f"{clock(cost['train_s'].sum())} | | {clock(cost['select_s'].sum())} | "
-        f"{clock(cost['eval_s'].sum())} | **{cost['cpu_hours'].sum():.2f}** | |"
+        f"{clock(cost['eval_s'].sum())} | **{cost['cpu_hours'].sum():.2f}** | "
+        f"{cost['crashes'].sum()} | |"
     )
     return "\n".join(lines)
 

@@ -26,7 +26,9 @@ Relative run folders are looked up under the sweep's output folder first (where 
 training cells write ``train/<scenario>_s<seed>``), then from the working directory.
 Output: ``cells/<id>/`` per cell (``steps.parquet``, ``episodes.parquet``, ``status.json``
 written last), then ``steps.parquet``, ``episodes.parquet`` and ``cells.csv`` for the whole
-sweep. A cell that raises is recorded (status ``failed`` with its error); the others go on.
+sweep. A cell that raises, or whose process dies (a crash inside SUMO), is recorded (status
+``failed`` with its error); the others go on. A training cell survives a SUMO crash by
+resuming from its newest checkpoint (training/restart.py).
 """
 
 from __future__ import annotations
@@ -35,9 +37,9 @@ import json
 import multiprocessing
 import time
 import traceback
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass, field, fields
 from itertools import product
+from multiprocessing.connection import wait as mp_wait
 from pathlib import Path
 from typing import Any
 
@@ -53,6 +55,7 @@ from drivevlm_sumo.evaluation.runner import failures, job_inputs, write_parquet
 from drivevlm_sumo.progress import progress_bar
 from drivevlm_sumo.resources import scenario_path
 from drivevlm_sumo.training.config import ALGOS
+from drivevlm_sumo.training.restart import exit_name
 from drivevlm_sumo.training.select import SelectSettings
 
 BACKENDS = ("local", "ray")
@@ -264,15 +267,18 @@ def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
 
 def _train_cell(cell: Cell, out: Path) -> None:
     from drivevlm_sumo.training.config import load_scenario
+    from drivevlm_sumo.training.restart import train_restarting
     from drivevlm_sumo.training.select import select_as
-    from drivevlm_sumo.training.train import train
 
     spec = dict(cell.spec)
     scenario, run = spec.pop("scenario"), spec.pop("run")
     select = spec.pop("select", None)
     cfg = load_scenario(scenario, **spec)  # seed and overrides before the profile's defaults
     folder = out / "train" / run
-    train(cfg, folder, progress=False)  # resumes a run that was cut off
+    # in a child that restarts from the newest checkpoint when SUMO crashes it, each crash
+    # recorded in the run's crashes.json (docs/reliability.md#sumo-crashes-during-training);
+    # a run that was cut off resumes the same way
+    train_restarting(cfg, folder, progress=False)
     if select is not None:  # the cell is done once its choice is written
         select_as(folder, SelectSettings(**select), progress=False)
 
@@ -359,20 +365,62 @@ def _schedule(
 
 
 def _run_local(cells: list[Cell], out: Path, jobs: int, on_start, on_done) -> None:
-    """Each cell in a fresh process (libsumo: one simulation per process)."""
+    """Each cell in a fresh process of its own (libsumo: one simulation per process). A
+    process that dies (a segfault inside SUMO) fails its own cell alone: the cells beside
+    it and after it run on (a process pool would break, and fail them all)."""
     ctx = multiprocessing.get_context("forkserver")
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx, max_tasks_per_child=1) as pool:
-        _schedule(
-            cells,
-            out,
-            jobs,
-            submit=lambda cell: pool.submit(run_cell, cell, out),
-            wait_one=lambda handles: wait(handles, return_when=FIRST_COMPLETED)[0],
-            result=lambda fut: fut.result(),
-            failed="worker process failed",
-            on_start=on_start,
-            on_done=on_done,
-        )
+
+    def submit(cell: Cell) -> tuple[Any, Any]:
+        receive, send = ctx.Pipe(duplex=False)
+        process = ctx.Process(target=_cell_process, args=(cell, out, send), name=cell.id)
+        process.start()
+        send.close()  # the child's end: the parent's copy would hide the child's death
+        return process, receive
+
+    def ended(handle: tuple[Any, Any]) -> bool:
+        process, receive = handle
+        return receive.poll() or not process.is_alive()
+
+    def wait_one(handles: list[tuple[Any, Any]]) -> list[tuple[Any, Any]]:
+        while True:  # polled: a sentinel alone may stay open while a sibling holds it
+            done = [h for h in handles if ended(h)]
+            if done:
+                return done
+            mp_wait([p.sentinel for p, _ in handles] + [r for _, r in handles], timeout=1.0)
+
+    def result(handle: tuple[Any, Any]) -> dict[str, Any]:
+        process, receive = handle
+        try:
+            status = receive.recv() if receive.poll(1.0) else None
+        except EOFError:
+            status = None
+        finally:
+            receive.close()
+        process.join()
+        if status is None:
+            raise RuntimeError(f"it died ({exit_name(process.exitcode)})")
+        return status
+
+    _schedule(
+        cells,
+        out,
+        jobs,
+        submit=submit,
+        wait_one=wait_one,
+        result=result,
+        failed="worker process failed",
+        on_start=on_start,
+        on_done=on_done,
+    )
+
+
+def _cell_process(cell: Cell, out: Path, send) -> None:
+    """A local worker: one cell, its status sent back to the sweep."""
+    import faulthandler
+
+    faulthandler.enable()  # a crash in SUMO prints its Python stack to the sweep's stderr
+    send.send(run_cell(cell, out))
+    send.close()
 
 
 def _run_ray(

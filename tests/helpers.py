@@ -1,10 +1,11 @@
-"""Helpers shared by the tests: scenes (real SUMO actors placed by libsumo) and a local
-OpenAI-compatible chat server."""
+"""Helpers shared by the tests: scenes (real SUMO actors placed by libsumo), a local
+OpenAI-compatible chat server, and the processes below a process (from /proc)."""
 
 from __future__ import annotations
 
 import json
 import math
+import os
 import threading
 import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -174,3 +175,29 @@ class ChatServer:
 
     def close(self):
         self.httpd.shutdown()
+
+
+def descendants(pid: int) -> list[int]:
+    """Every process below ``pid``, from /proc (children first, then theirs)."""
+    parents: dict[int, int] = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    parents[int(entry)] = int(f.read().rsplit(")", 1)[1].split()[1])
+            except (FileNotFoundError, ProcessLookupError, IndexError, ValueError):
+                continue
+    found, frontier = [], [pid]
+    while frontier:
+        below = [p for p, parent in parents.items() if parent in frontier]
+        found += below
+        frontier = below
+    return found
+
+
+def cmdline(pid: int) -> bytes:
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return f.read()
+    except (FileNotFoundError, ProcessLookupError):
+        return b""

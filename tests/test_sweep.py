@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+import multiprocessing
+import os
+import signal
+import threading
 import time
 from pathlib import Path
 
 import pandas as pd
 import pytest
+from helpers import cmdline, descendants
 from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
@@ -434,7 +439,6 @@ def test_two_sweeps_on_one_folder_each_keep_the_others_cells(tmp_path):
     """A second sweep on the same --out may finish cells while the first runs: the first,
     finishing last, lists them as done in cells.csv and gathers their episodes."""
     import shutil
-    import threading
 
     ppo = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
     path = tmp_path / "sweep.yaml"
@@ -478,3 +482,86 @@ evaluate:
         "chatscene_ppo_s0",
         "chatscene_ppo_s1",
     }
+
+
+def _kill_when(find, deadline_s: float = 120) -> threading.Thread:
+    """A thread sending SIGSEGV (what a crash inside SUMO ends a process with) to the first
+    pid ``find()`` returns; the pid goes into the thread's ``killed`` list."""
+
+    def run() -> None:
+        deadline = time.time() + deadline_s
+        while time.time() < deadline:
+            pid = find()
+            if pid is not None:
+                os.kill(pid, signal.SIGSEGV)
+                killer.killed.append(pid)
+                return
+            time.sleep(0.05)
+
+    killer = threading.Thread(target=run)
+    killer.killed = []
+    killer.start()
+    return killer
+
+
+def _cell_process(prefix: str) -> int | None:
+    found = [p.pid for p in multiprocessing.active_children() if p.name.startswith(prefix)]
+    return found[0] if found else None
+
+
+def test_a_cell_whose_process_dies_fails_alone_and_the_sweep_goes_on(tmp_path):
+    """A segfault inside SUMO kills a cell's process: that cell is recorded as failed with
+    the signal, and the cell beside it and the one after it still run."""
+    path = _write(tmp_path, "[autopilot, stationary, random]")
+    out = tmp_path / "out"
+    killer = _kill_when(lambda: _cell_process("eval__autopilot"))
+    cells = run_sweep(path, out, jobs=2, progress=False).set_index("id")
+    killer.join()
+    assert killer.killed, "the autopilot's cell never started"
+    died = cells.loc["eval__autopilot__town02__empty__s0"]
+    assert died["status"] == "failed" and "SIGSEGV" in died["error"]
+    assert list(cells["status"].iloc[1:]) == ["done", "done"]
+    assert list(pd.read_parquet(out / "episodes.parquet")["model"]) == ["stationary", "random"]
+
+
+def test_a_training_cell_survives_a_crash_of_its_training_process(tmp_path):
+    """A sweep's training cell trains in a child that restarts when SUMO crashes it (as
+    `drivevlm-sumo train` does): the crash is recorded in the run's crashes.json and the
+    run finishes, then is evaluated."""
+    from drivevlm_sumo.training.restart import crashes
+
+    ppo = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
+    path = tmp_path / "sweep.yaml"
+    path.write_text(
+        f"""
+name: crash
+train:
+  scenarios: [{ppo}]
+  seeds: [0]
+  overrides:
+    total_steps: 64
+    density: empty
+    max_episode_steps: 20
+    algo_kwargs: {{net_arch: [16, 16], n_steps: 32, batch_size: 16, n_epochs: 1}}
+evaluate:
+  - {{protocol: test, models: [trained], towns: [town02], densities: [empty], seeds: [0],
+      episodes: 1, max_steps: 15}}
+"""
+    )
+    out = tmp_path / "out"
+
+    def the_training_child() -> int | None:
+        cell = _cell_process("train__chatscene_ppo_s0")
+        below = [p for p in descendants(cell) if b"spawn" in cmdline(p)] if cell else []
+        return below[0] if below and (out / "train" / "chatscene_ppo_s0").is_dir() else None
+
+    killer = _kill_when(the_training_child)
+    cells = run_sweep(path, out, progress=False)
+    killer.join()
+    assert killer.killed, "the training child never started"
+    assert list(cells["status"]) == ["done", "done"]
+    (crash,) = crashes(out / "train" / "chatscene_ppo_s0")
+    assert crash["how"] == "SIGSEGV"
+    progress = pd.read_csv(out / "train" / "chatscene_ppo_s0" / "progress.csv")
+    assert progress["time/total_timesteps"].iloc[-1] == 64
+    assert set(pd.read_parquet(out / "episodes.parquet")["run"]) == {"chatscene_ppo_s0"}

@@ -70,7 +70,8 @@ def _child(
     conn.send(("done", int(model.num_timesteps)))
 
 
-def _signal_name(exitcode: int | None) -> str:
+def exit_name(exitcode: int | None) -> str:
+    """How a process ended, from its exit code: the signal's name (SIGSEGV) or its status."""
     if exitcode is None or exitcode >= 0:
         return f"exit status {exitcode}"
     try:
@@ -121,14 +122,14 @@ def train_restarting(
         finally:
             child.join()
             receive.close()
-        how, exitcode = _signal_name(child.exitcode), child.exitcode
+        how, exitcode = exit_name(child.exitcode), child.exitcode
         if message is not None:
             kind, value = message
             if kind == "error":
                 raise value
             if kind == "done":
                 return value
-            how, exitcode = f"the actor process: {_signal_name(value)}", value  # "crashed"
+            how, exitcode = f"the actor process: {exit_name(value)}", value  # "crashed"
         crashed += 1
         record = {
             "time": time.strftime("%Y-%m-%dT%H:%M:%S%z"),

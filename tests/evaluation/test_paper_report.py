@@ -158,8 +158,15 @@ def test_the_report_puts_each_table_beside_the_papers(tmp_path):
 
 def test_the_cost_table_sums_training_selection_and_tests(tmp_path):
     """Chen-SAC seed 0: 150 env steps in 3 s of training (50 env steps/s), 7 s more in its
-    cell (the selection), 2 + 3 s of tests; CPU hours are the sum over one core."""
+    cell (the selection), 2 + 3 s of tests; CPU hours are the sum over one core. Seed 1
+    crashed once and resumed at step 100, its clock starting again: 2 s, then 1.5 s more."""
     _hand_made(tmp_path)
+    resumed = tmp_path / "train" / "chen_sac_s1"
+    pd.DataFrame(
+        {"time/total_timesteps": [50, 100, 150], "time/time_elapsed": [1.0, 2.0, 1.5]}
+    ).to_csv(resumed / "progress.csv", index=False)
+    crash = [{"how": "SIGSEGV", "resumes_from_step": 100}]
+    (resumed / "crashes.json").write_text(json.dumps(crash))
     report(tmp_path)
     cost = pd.read_csv(tmp_path / "report" / "cost.csv").set_index("run")
     row = cost.loc["chen_sac_s0"]
@@ -168,8 +175,11 @@ def test_the_cost_table_sums_training_selection_and_tests(tmp_path):
     assert row["cpu_hours"] == pytest.approx(15.0 / 3600)
     assert row["machine"] == "Test CPU, 2 CPUs"
     assert math.isnan(cost.loc["chen_sac_s1", "eval_s"])  # no test cell of its own
+    assert cost.loc["chen_sac_s1", "train_s"] == pytest.approx(3.5)
+    assert cost.loc["chen_sac_s1", "env_steps_per_s"] == pytest.approx(150 / 3.5)
+    assert list(cost["crashes"]) == [0, 1, 0, 0, 0]
     md = (tmp_path / "report" / "cost.md").read_text()
-    assert "| **all** | 5 runs | 750 |" in md
+    assert "| **all** | 5 runs | 750 |" in md and "| 1 | |" in md
 
 
 def test_the_cross_town_models_are_the_method_vlm_rl_and_the_two_best_baselines():

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
+from helpers import cmdline, descendants
 from stable_baselines3 import PPO, SAC
 
 from drivevlm_sumo.errors import ConfigError
@@ -753,32 +754,6 @@ def test_a_run_killed_by_a_signal_restarts_from_its_checkpoint_and_records_it(tm
         train_restarting(cfg, out, restarts=-1)
 
 
-def _descendants(pid: int) -> list[int]:
-    """Every process below ``pid``, from /proc (children first, then theirs)."""
-    parents: dict[int, int] = {}
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                with open(f"/proc/{entry}/stat") as f:
-                    parents[int(entry)] = int(f.read().rsplit(")", 1)[1].split()[1])
-            except (FileNotFoundError, ProcessLookupError, IndexError, ValueError):
-                continue
-    found, frontier = [], [pid]
-    while frontier:
-        below = [p for p, parent in parents.items() if parent in frontier]
-        found += below
-        frontier = below
-    return found
-
-
-def _cmdline(pid: int) -> bytes:
-    try:
-        with open(f"/proc/{pid}/cmdline", "rb") as f:
-            return f.read()
-    except (FileNotFoundError, ProcessLookupError):
-        return b""
-
-
 def test_a_crash_in_the_actor_process_restarts_the_run_from_its_checkpoint(tmp_path):
     """With the actor process (the CPU profile's default) SUMO runs in a grandchild: its
     crash must restart the run as a crash of the training child does."""
@@ -791,7 +766,7 @@ def test_a_crash_in_the_actor_process_restarts_the_run_from_its_checkpoint(tmp_p
 
     def the_actor(child: int) -> int | None:  # forked by the forkserver, a leaf
         found = [
-            p for p in _descendants(child) if not _descendants(p) and b"forkserver" in _cmdline(p)
+            p for p in descendants(child) if not descendants(p) and b"forkserver" in cmdline(p)
         ]
         return found[-1] if found else None
 
