@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import json
 import multiprocessing
+import os
 import time
 import traceback
 from dataclasses import asdict, dataclass, field, fields
@@ -55,7 +56,7 @@ from drivevlm_sumo.evaluation.runner import failures, job_inputs, write_parquet
 from drivevlm_sumo.progress import progress_bar
 from drivevlm_sumo.resources import scenario_path
 from drivevlm_sumo.training.config import ALGOS
-from drivevlm_sumo.training.restart import exit_name
+from drivevlm_sumo.training.restart import die_with, exit_name
 from drivevlm_sumo.training.select import SelectSettings
 
 BACKENDS = ("local", "ray")
@@ -367,12 +368,14 @@ def _schedule(
 def _run_local(cells: list[Cell], out: Path, jobs: int, on_start, on_done) -> None:
     """Each cell in a fresh process of its own (libsumo: one simulation per process). A
     process that dies (a segfault inside SUMO) fails its own cell alone: the cells beside
-    it and after it run on (a process pool would break, and fail them all)."""
-    ctx = multiprocessing.get_context("forkserver")
+    it and after it run on (a process pool would break, and fail them all). The processes
+    are the sweep's own children and end with it, however it ends."""
+    ctx = multiprocessing.get_context("spawn")  # children of this process (not a forkserver's)
+    sweep = os.getpid()
 
     def submit(cell: Cell) -> tuple[Any, Any]:
         receive, send = ctx.Pipe(duplex=False)
-        process = ctx.Process(target=_cell_process, args=(cell, out, send), name=cell.id)
+        process = ctx.Process(target=_cell_process, args=(cell, out, send, sweep), name=cell.id)
         process.start()
         send.close()  # the child's end: the parent's copy would hide the child's death
         return process, receive
@@ -414,10 +417,12 @@ def _run_local(cells: list[Cell], out: Path, jobs: int, on_start, on_done) -> No
     )
 
 
-def _cell_process(cell: Cell, out: Path, send) -> None:
-    """A local worker: one cell, its status sent back to the sweep."""
+def _cell_process(cell: Cell, out: Path, send, sweep: int) -> None:
+    """A local worker: one cell, its status sent back to the sweep. It ends when the sweep
+    does (killed outright included): an orphan would write cells beside the next sweep."""
     import faulthandler
 
+    die_with(sweep)
     faulthandler.enable()  # a crash in SUMO prints its Python stack to the sweep's stderr
     send.send(run_cell(cell, out))
     send.close()

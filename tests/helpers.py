@@ -201,3 +201,11 @@ def cmdline(pid: int) -> bytes:
             return f.read()
     except (FileNotFoundError, ProcessLookupError):
         return b""
+
+
+def alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            return "\nState:\tZ" not in f.read()  # a zombie has ended
+    except FileNotFoundError:
+        return False

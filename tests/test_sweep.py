@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import signal
+import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
 
 import pandas as pd
 import pytest
-from helpers import cmdline, descendants
+from helpers import alive, cmdline, descendants
 from typer.testing import CliRunner
 
 from drivevlm_sumo.cli import app
@@ -565,3 +568,32 @@ evaluate:
     progress = pd.read_csv(out / "train" / "chatscene_ppo_s0" / "progress.csv")
     assert progress["time/total_timesteps"].iloc[-1] == 64
     assert set(pd.read_parquet(out / "episodes.parquet")["run"]) == {"chatscene_ppo_s0"}
+
+
+def test_a_sweep_killed_outright_takes_its_cells_with_it(tmp_path):
+    """A sweep killed with SIGKILL (no chance to clean up) leaves no cell running: an orphan
+    would go on writing the sweep's folder beside the next command's."""
+    path = tmp_path / "sweep.yaml"
+    long = SWEEP.format(models="[autopilot, stationary]").replace(
+        "max_steps: 60", "max_steps: 3000"
+    )
+    path.write_text(long.replace("episodes: 1", "episodes: 30"))  # minutes, were they let run
+    command = [sys.executable, "-m", "drivevlm_sumo.cli", "sweep", str(path), "--out",
+               str(tmp_path / "out"), "--jobs", "2", "--no-progress"]  # fmt: skip
+    proc = subprocess.Popen(command, start_new_session=True)
+    try:
+        deadline = time.time() + 120
+        cells: list[int] = []
+        while len(cells) < 2:
+            assert time.time() < deadline and proc.poll() is None, "the cells never started"
+            cells = [p for p in descendants(proc.pid) if b"spawn_main" in cmdline(p)]
+            time.sleep(0.1)
+        os.kill(proc.pid, signal.SIGKILL)  # the sweep only, not its process group
+        proc.wait()
+        deadline = time.time() + 10
+        while any(alive(pid) for pid in cells) and time.time() < deadline:
+            time.sleep(0.2)
+        assert not any(alive(pid) for pid in cells), "a cell outlived its sweep"
+    finally:
+        with contextlib.suppress(ProcessLookupError):  # nothing of the group left
+            os.killpg(proc.pid, signal.SIGKILL)

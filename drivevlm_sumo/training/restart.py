@@ -32,7 +32,7 @@ class TrainingCrashed(RuntimeError):
     """The training process died by a signal more often than the restarts allowed."""
 
 
-def _die_with(parent: int) -> None:
+def die_with(parent: int) -> None:
     """End this child when its parent ends, however it ends (SIGKILL included): an
     orphaned child would go on writing the run folder beside the next command's."""
     try:
@@ -51,7 +51,7 @@ def _child(
 ) -> None:
     import faulthandler
 
-    _die_with(parent)
+    die_with(parent)
     faulthandler.enable()
     from drivevlm_sumo.training.actor_process import ActorDied
     from drivevlm_sumo.training.train import train

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
-from helpers import cmdline, descendants
+from helpers import alive, cmdline, descendants
 from stable_baselines3 import PPO, SAC
 
 from drivevlm_sumo.errors import ConfigError
@@ -778,14 +778,6 @@ def test_a_crash_in_the_actor_process_restarts_the_run_from_its_checkpoint(tmp_p
     assert crash["exitcode"] == -signal.SIGSEGV and crash["resumes_from_step"] >= killed[0]
 
 
-def _alive(pid: int) -> bool:
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            return "\nState:\tZ" not in f.read()  # a zombie has ended
-    except FileNotFoundError:
-        return False
-
-
 def test_the_training_child_ends_with_the_command_that_started_it(tmp_path):
     """`train` trains in a child process; when the command is killed outright (SIGKILL, no
     chance to clean up) its child must end too, not train on beside the next command."""
@@ -801,11 +793,11 @@ def test_the_training_child_ends_with_the_command_that_started_it(tmp_path):
             time.sleep(0.5)
         with open(f"/proc/{proc.pid}/task/{proc.pid}/children") as f:
             children = [int(pid) for pid in f.read().split()]
-        assert children and all(_alive(pid) for pid in children)
+        assert children and all(alive(pid) for pid in children)
         os.kill(proc.pid, signal.SIGKILL)  # the command only, not its process group
         proc.wait()
         deadline = time.time() + 30
-        while any(_alive(pid) for pid in children):
+        while any(alive(pid) for pid in children):
             assert time.time() < deadline, "the training child outlived its command"
             time.sleep(0.2)
     finally:
