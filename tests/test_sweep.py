@@ -438,21 +438,18 @@ evaluate:
     assert not (tmp_path / "o2").exists()
 
 
-def test_two_sweeps_on_one_folder_each_keep_the_others_cells(tmp_path):
-    """A second sweep on the same --out may finish cells while the first runs: the first,
-    finishing last, lists them as done in cells.csv and gathers their episodes."""
-    import shutil
-
+def _tiny_ppo_sweep(tmp_path, seeds: list[int], total_steps: int) -> Path:
+    """A sweep training ChatScene-PPO for a few steps per seed, each run tested on one route."""
     ppo = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
     path = tmp_path / "sweep.yaml"
     path.write_text(
         f"""
-name: pair
+name: tiny_ppo
 train:
   scenarios: [{ppo}]
-  seeds: [0, 1]
+  seeds: {seeds}
   overrides:
-    total_steps: 32
+    total_steps: {total_steps}
     density: empty
     max_episode_steps: 20
     algo_kwargs: {{net_arch: [16, 16], n_steps: 32, batch_size: 16, n_epochs: 1}}
@@ -461,6 +458,15 @@ evaluate:
       episodes: 1, max_steps: 15}}
 """
     )
+    return path
+
+
+def test_two_sweeps_on_one_folder_each_keep_the_others_cells(tmp_path):
+    """A second sweep on the same --out may finish cells while the first runs: the first,
+    finishing last, lists them as done in cells.csv and gathers their episodes."""
+    import shutil
+
+    path = _tiny_ppo_sweep(tmp_path, seeds=[0, 1], total_steps=32)
     other, out = tmp_path / "other", tmp_path / "out"
     run_sweep(path, other, progress=False, runs=["chatscene_ppo_s1"])
     finished = [p for p in (other / "cells").iterdir() if "chatscene_ppo_s1" in p.name]
@@ -533,24 +539,7 @@ def test_a_training_cell_survives_a_crash_of_its_training_process(tmp_path):
     run finishes, then is evaluated."""
     from drivevlm_sumo.training.restart import crashes
 
-    ppo = SCENARIOS_DIR / "train" / "chatscene_ppo.yaml"
-    path = tmp_path / "sweep.yaml"
-    path.write_text(
-        f"""
-name: crash
-train:
-  scenarios: [{ppo}]
-  seeds: [0]
-  overrides:
-    total_steps: 64
-    density: empty
-    max_episode_steps: 20
-    algo_kwargs: {{net_arch: [16, 16], n_steps: 32, batch_size: 16, n_epochs: 1}}
-evaluate:
-  - {{protocol: test, models: [trained], towns: [town02], densities: [empty], seeds: [0],
-      episodes: 1, max_steps: 15}}
-"""
-    )
+    path = _tiny_ppo_sweep(tmp_path, seeds=[0], total_steps=64)
     out = tmp_path / "out"
 
     def the_training_child() -> int | None:
