@@ -159,8 +159,12 @@ def test_the_report_puts_each_table_beside_the_papers(tmp_path):
 def test_the_cost_table_sums_training_selection_and_tests(tmp_path):
     """Chen-SAC seed 0: 150 env steps in 3 s of training (50 env steps/s), 7 s more in its
     cell (the selection), 2 + 3 s of tests; CPU hours are the sum over one core. Seed 1
-    crashed once and resumed at step 100, its clock starting again: 2 s, then 1.5 s more."""
+    crashed once and resumed at step 100, its clock starting again: 2 s, then 1.5 s more.
+    DriveVLM-RL seed 0's sweep was stopped in its selection and run again: the cell's 2 s
+    are its last attempt, the selection alone (less than its 3 s of training)."""
     _hand_made(tmp_path)
+    rerun = tmp_path / "cells" / "train__drivevlm_sac_s0" / "status.json"
+    rerun.write_text(json.dumps({**json.loads(rerun.read_text()), "seconds": 2.0}))
     resumed = tmp_path / "train" / "chen_sac_s1"
     pd.DataFrame(
         {"time/total_timesteps": [50, 100, 150], "time/time_elapsed": [1.0, 2.0, 1.5]}
@@ -177,6 +181,8 @@ def test_the_cost_table_sums_training_selection_and_tests(tmp_path):
     assert math.isnan(cost.loc["chen_sac_s1", "eval_s"])  # no test cell of its own
     assert cost.loc["chen_sac_s1", "train_s"] == pytest.approx(3.5)
     assert cost.loc["chen_sac_s1", "env_steps_per_s"] == pytest.approx(150 / 3.5)
+    assert cost.loc["drivevlm_sac_s0", "select_s"] == 2.0
+    assert cost.loc["drivevlm_sac_s1", "select_s"] == 7.0
     assert list(cost["crashes"]) == [0, 1, 0, 0, 0]
     md = (tmp_path / "report" / "cost.md").read_text()
     assert "| **all** | 5 runs | 750 |" in md and "| 1 | |" in md
