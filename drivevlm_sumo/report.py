@@ -383,8 +383,9 @@ def _sweep_cells(run: Path) -> Path | None:
 
 def cost_table(root: Path) -> pd.DataFrame:
     """Per training run what it cost: env steps, the training's wall time and env steps/s
-    (the progress log's last row), the sweep cell's seconds beyond training (the checkpoint
-    selection; the whole cell where its last attempt began after training), its evaluation
+    (the progress log's last row), the checkpoint selection's seconds as its sweep cell
+    timed them (a cell older than that timing: its seconds beyond training, the whole cell
+    where its last attempt began after training), its evaluation
     cells' seconds, CPU hours (each cell holds one core), the crashes it survived
     (crashes.json) and the machine (run.json provenance)."""
     rows = []
@@ -415,8 +416,11 @@ def cost_table(root: Path) -> pd.DataFrame:
             statuses = [json.loads(p.read_text()) for p in sorted(cells.glob("*/status.json"))]
             done = [s for s in statuses if s.get("status") == "done" and "seconds" in s]
             own = [s for s in done if s.get("kind") == "train" and s["spec"].get("run") == run.name]
-            if own:  # a cell started again after its training ended (a stopped sweep
-                # run again) counts that last attempt only: all of it is the selection
+            if own and "select_seconds" in own[0]:  # the cell timed its own selection
+                select_s = float(own[0]["select_seconds"])
+            elif own:  # an older cell, its whole time only: a cell started again after
+                # its training ended (a stopped sweep run again) counts that last attempt
+                # only, all of it the selection
                 seconds = float(own[0]["seconds"])
                 select_s = seconds - train_s if seconds > train_s else seconds
             evals = [

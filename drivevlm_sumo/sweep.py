@@ -240,7 +240,7 @@ def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
     status: dict[str, Any] = {"id": cell.id, "kind": cell.kind, "spec": cell.spec}
     try:
         if cell.kind == "train":
-            _train_cell(cell, out)
+            status.update(_train_cell(cell, out))
         else:
             import torch
 
@@ -266,7 +266,10 @@ def run_cell(cell: Cell, out: Path) -> dict[str, Any]:
     return status
 
 
-def _train_cell(cell: Cell, out: Path) -> None:
+def _train_cell(cell: Cell, out: Path) -> dict[str, float]:
+    """Train (or resume) the cell's run, then choose its checkpoint; returns the seconds
+    this attempt spent in each, so the cost table need not guess which part a resumed
+    attempt repeated."""
     from drivevlm_sumo.training.config import load_scenario
     from drivevlm_sumo.training.restart import train_restarting
     from drivevlm_sumo.training.select import select_as
@@ -279,9 +282,14 @@ def _train_cell(cell: Cell, out: Path) -> None:
     # in a child that restarts from the newest checkpoint when SUMO crashes it, each crash
     # recorded in the run's crashes.json (docs/reliability.md#sumo-crashes-during-training);
     # a run that was cut off resumes the same way
+    t0 = time.time()
     train_restarting(cfg, folder, progress=False)
+    seconds = {"train_seconds": round(time.time() - t0, 3)}
     if select is not None:  # the cell is done once its choice is written
+        t0 = time.time()
         select_as(folder, SelectSettings(**select), progress=False)
+        seconds["select_seconds"] = round(time.time() - t0, 3)
+    return seconds
 
 
 def _resolve_model(model: str, out: Path) -> str:

@@ -352,6 +352,11 @@ evaluate:
             "seed": 900_000,
             "min_steps": 0,
         }
+        # the cell timed its two parts, which add up to less than the whole cell
+        cell = tmp_path / "out" / "cells" / f"train__chatscene_ppo_s{seed}"
+        status = json.loads((cell / "status.json").read_text())
+        assert 0 < status["select_seconds"] and 0 < status["train_seconds"]
+        assert status["train_seconds"] + status["select_seconds"] <= status["seconds"] + 0.01
     eps = pd.read_parquet(tmp_path / "out" / "episodes.parquet")
     assert sorted(eps["run"]) == ["chatscene_ppo_s0", "chatscene_ppo_s1"]
     # a bad select section is refused by name before anything runs

@@ -161,10 +161,14 @@ def test_the_cost_table_sums_training_selection_and_tests(tmp_path):
     cell (the selection), 2 + 3 s of tests; CPU hours are the sum over one core. Seed 1
     crashed once and resumed at step 100, its clock starting again: 2 s, then 1.5 s more.
     DriveVLM-RL seed 0's sweep was stopped in its selection and run again: the cell's 2 s
-    are its last attempt, the selection alone (less than its 3 s of training)."""
+    are its last attempt, the selection alone (less than its 3 s of training). The
+    ablation run's cell timed its own selection: 4 s, whatever its whole cell took."""
     _hand_made(tmp_path)
     rerun = tmp_path / "cells" / "train__drivevlm_sac_s0" / "status.json"
     rerun.write_text(json.dumps({**json.loads(rerun.read_text()), "seconds": 2.0}))
+    timed = tmp_path / "cells" / "train__drivevlm_sac_no_gating_s0" / "status.json"
+    kept = json.loads(timed.read_text())
+    timed.write_text(json.dumps({**kept, "train_seconds": 3.0, "select_seconds": 4.0}))
     resumed = tmp_path / "train" / "chen_sac_s1"
     pd.DataFrame(
         {"time/total_timesteps": [50, 100, 150], "time/time_elapsed": [1.0, 2.0, 1.5]}
@@ -183,6 +187,7 @@ def test_the_cost_table_sums_training_selection_and_tests(tmp_path):
     assert cost.loc["chen_sac_s1", "env_steps_per_s"] == pytest.approx(150 / 3.5)
     assert cost.loc["drivevlm_sac_s0", "select_s"] == 2.0
     assert cost.loc["drivevlm_sac_s1", "select_s"] == 7.0
+    assert cost.loc["drivevlm_sac_no_gating_s0", "select_s"] == 4.0
     assert list(cost["crashes"]) == [0, 1, 0, 0, 0]
     md = (tmp_path / "report" / "cost.md").read_text()
     assert "| **all** | 5 runs | 750 |" in md and "| 1 | |" in md
