@@ -101,6 +101,18 @@ def cpu() -> str:
     return f"{name or 'unknown processor'}, {count} CPUs"
 
 
+def kernels() -> dict[str, str | None]:
+    """The instruction set torch's CPU kernels use (``AVX2``, ``AVX512``...) and the cap on
+    oneDNN's (``ONEDNN_MAX_CPU_ISA``, None when unset): a run replays to the digit only
+    with the kernels it was made with (docs/reliability.md#the-same-run-on-another-cpu)."""
+    import torch
+
+    return {
+        "cpu_capability": torch.backends.cpu.get_cpu_capability(),
+        "onednn_max_cpu_isa": os.environ.get("ONEDNN_MAX_CPU_ISA"),
+    }
+
+
 def provenance(config: dict[str, Any]) -> dict[str, Any]:
     """The ``provenance`` record of a run's ``run.json``."""
     from drivevlm_sumo import __version__
@@ -114,6 +126,7 @@ def provenance(config: dict[str, Any]) -> dict[str, Any]:
         "python": platform.python_version(),
         "machine": f"{platform.machine()}, {platform.processor() or platform.system()}",
         "cpu": cpu(),
+        **kernels(),
         "config_sha256": config_hash(config),
         "code_sha256": {"env": code_hash(ENV_CODE), "reward": code_hash(REWARD_CODE)},
     }

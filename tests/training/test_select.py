@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 
 import pandas as pd
 import pytest
@@ -164,6 +165,9 @@ def test_a_runs_provenance_records_its_code_and_configuration(short_run):
     assert prov["code_sha256"] == {"env": code_hash(ENV_CODE), "reward": code_hash(REWARD_CODE)}
     assert prov["code_sha256"]["env"] != prov["code_sha256"]["reward"]
     assert len(prov["config_sha256"]) == 64 and prov["torch"] and prov["sumo"]
+    # the kernels' instruction set, and the oneDNN cap tests/conftest.py sets
+    assert prov["cpu_capability"] in ("DEFAULT", "AVX2", "AVX512", "ZVECTOR", "VSX", "SVE256")
+    assert prov["onednn_max_cpu_isa"] == os.environ["ONEDNN_MAX_CPU_ISA"]
     # the hash covers each file's path and bytes: a subset of the sources hashes otherwise
     assert code_hash(("rewards/drivevlm.py",)) != code_hash(REWARD_CODE)
     assert code_hash(REWARD_CODE) == code_hash(REWARD_CODE)
