@@ -323,7 +323,7 @@ def training_curves(
         "TD": "m",
         "ICT": "steps",
         "DCF": "per km",
-        "ExtCol": "pedestrians, bicycles, motorcycles hit in all",
+        "ExtCol": "vulnerable road users hit, in all",
         "ExtCR": "episodes hitting them",
         "CR_vehicle": "episodes hitting a vehicle",
     }
