@@ -469,7 +469,7 @@ def _run_ray(
 
 def cells_of_runs(sweep: Sweep, runs: list[str] | tuple[str, ...]) -> list[Cell]:
     """The training cells of the named runs and the evaluation cells of their models (a
-    part of a sweep: the runs one working stretch can finish)."""
+    part of a sweep, such as one pair of runs to finish and commit at a time)."""
     known = [c.spec["run"] for c in sweep.cells if c.kind == "train"]
     for run in runs:
         if run not in known:
