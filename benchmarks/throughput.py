@@ -32,29 +32,29 @@ from drivevlm_sumo.config import SimConfig, resolve_density
 from drivevlm_sumo.nets.geometry import road_network
 from drivevlm_sumo.nets.registry import town_files
 from drivevlm_sumo.policies import Autopilot
-from drivevlm_sumo.sim.session import SumoSession
+from drivevlm_sumo.sim.simulation import SumoSimulation
 from drivevlm_sumo.sim.traffic import TrafficManager
 
 
 def raw_sumo_rate(town: str, density: str, steps: int, seed: int) -> float:
     files = town_files(town)
     network = road_network(files.net)
-    session = SumoSession(files.net, SimConfig())
-    session.load(seed)
+    simulation = SumoSimulation(files.net, SimConfig())
+    simulation.load(seed)
     traffic = TrafficManager(network, resolve_density(density), np.random.default_rng(seed))
     xmin, ymin, xmax, ymax = network.net.getBoundary()
     focus = np.array([(xmin + xmax) / 2, (ymin + ymax) / 2])
     for k in range(50):
         traffic.maintain(focus, anywhere=k == 0)
         traffic.roam(focus)
-        session.step()
+        simulation.step()
     t0 = time.perf_counter()
     for _ in range(steps):
         traffic.maintain(focus)
         traffic.roam(focus)
-        session.step()
+        simulation.step()
     rate = steps / (time.perf_counter() - t0)
-    session.close()
+    simulation.close()
     return rate
 
 
@@ -115,7 +115,7 @@ def replay_rate(town: str, density: str, episodes: list[tuple[int, list]]) -> fl
             env.ego.apply(float(steer), float(throttle), dt)
             env.traffic.maintain(env.ego.state.xy, others=1)
             env.traffic.roam(env.ego.state.xy)  # the traffic's own trips, as in the env
-            env.session.step()
+            env.simulation.step()
         spent += time.perf_counter() - t0
         steps += len(actions)
     env.close()

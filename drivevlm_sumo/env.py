@@ -56,7 +56,7 @@ from drivevlm_sumo.sim.ego import EgoState, EgoVehicle, bicycle_step, validate_a
 from drivevlm_sumo.sim.intent import CRITICAL_ACTORS, HORIZON_S, INTENT_RANGE_M, IntentReader
 from drivevlm_sumo.sim.longtail import LongTailEvents
 from drivevlm_sumo.sim.route import RoutePlanner, RouteTracker, lane_index
-from drivevlm_sumo.sim.session import SumoSession
+from drivevlm_sumo.sim.simulation import SumoSimulation
 from drivevlm_sumo.sim.snapshot import (
     EGO_ID,
     PREFIX_CLASS,
@@ -177,7 +177,7 @@ class DriveVLMSumoEnv(gym.Env):
         self._detect_cache: tuple[int, list] | None = None
         self._last_action = (0.0, 0.0)
         self.tls_ids = tuple(sorted(t.getID() for t in self.network.net.getTrafficLights()))
-        self.session = SumoSession(self.files.net, self.cfg.sim)
+        self.simulation = SumoSimulation(self.files.net, self.cfg.sim)
         self.planner = RoutePlanner(self.network, self.points)
         self.ego = EgoVehicle(self.cfg.ego)
         self.yielding = EgoYielding(self.cfg.sim)
@@ -193,7 +193,7 @@ class DriveVLMSumoEnv(gym.Env):
         super().reset(seed=seed)
         rng = self.np_random
         sumo_seed = int(rng.integers(1, 2**31 - 1))
-        self.session.load(sumo_seed)
+        self.simulation.load(sumo_seed)
         self.traffic = TrafficManager(
             self.network,
             self.counts,
@@ -225,7 +225,7 @@ class DriveVLMSumoEnv(gym.Env):
         state = EgoState(sp.x, sp.y, math.radians(90.0 - sp.angle), 0.0)
         self.ego.insert(state, list(first.edges), lane_index(sp.lane), sp.pos)
         subscribe_around_ego(self.cfg.sim.snapshot_radius_m)
-        self.session.step()  # the ego takes its place before any traffic is inserted
+        self.simulation.step()  # the ego takes its place before any traffic is inserted
         self.step_count = 0
         self.distance_m = 0.0
         self.routes_done = 0
@@ -240,9 +240,9 @@ class DriveVLMSumoEnv(gym.Env):
             self.traffic.maintain(ego_xy, others=1, anywhere=k == 0)
             self.traffic.roam(ego_xy)
             self.ego.sync()
-            self.session.step()
+            self.simulation.step()
         self.traffic.drop_pending()
-        self.time0 = self.session.time_s
+        self.time0 = self.simulation.time_s
         self.snapshot = read_snapshot(self.tls_ids)
         self._ego_missing = False
         self._read_ego_z()
@@ -285,7 +285,7 @@ class DriveVLMSumoEnv(gym.Env):
             nxt = self.tracker.next
             edges = [*self.tracker.route.edges, *(nxt.edges if nxt is not None else ())]
             self.longtail.step(before, self.ego.state, travelled, edges, dt)
-        self.session.step()
+        self.simulation.step()
         t2 = time.perf_counter()
         background = self._background_collisions()
         self.snapshot = snap = read_snapshot(self.tls_ids)
@@ -501,7 +501,7 @@ class DriveVLMSumoEnv(gym.Env):
         frac = min(max(self.s_now / max(self.tracker.route_len, 1e-6), 0.0), 1.0)
         info: dict[str, Any] = {
             "step": self.step_count,
-            "time_s": round(self.session.time_s - self.time0, 6),
+            "time_s": round(self.simulation.time_s - self.time0, 6),
             "speed_kmh": st.speed * 3.6,
             "distance_m": self.distance_m,
             "routes_completed": self.routes_done + (0.0 if reason == "arrived" else frac),
@@ -611,7 +611,7 @@ class DriveVLMSumoEnv(gym.Env):
         return compose_frame(bev, camera, detections, self._last_info, self._last_action)
 
     def close(self) -> None:
-        self.session.close()
+        self.simulation.close()
         self.snapshot = None
 
 

@@ -198,7 +198,7 @@ def _corner_speeds(net_path, route: list[str], corner_xy, seconds: float = 60.0)
     corner ``corner_xy``."""
     import libsumo
 
-    from drivevlm_sumo.sim.session import VTYPES
+    from drivevlm_sumo.sim.simulation import VTYPES
 
     libsumo.start(
         [

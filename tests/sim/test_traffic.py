@@ -200,23 +200,23 @@ def test_roaming_routes_grow_only_by_what_is_driven():
     from drivevlm_sumo.config import SimConfig
     from drivevlm_sumo.nets.geometry import road_network
     from drivevlm_sumo.nets.registry import town_files
-    from drivevlm_sumo.sim.session import SumoSession
+    from drivevlm_sumo.sim.simulation import SumoSimulation
     from drivevlm_sumo.sim.traffic import TrafficManager
 
     files = town_files("town02")
-    session = SumoSession(files.net, SimConfig())
-    session.load(7)
+    simulation = SumoSimulation(files.net, SimConfig())
+    simulation.load(7)
     try:
         rng = np.random.default_rng(1)
         tm = TrafficManager(road_network(files.net), resolve_density("regular"), rng, None, 70.0)
         for k in range(2000):
             tm.maintain((100.0, 100.0), anywhere=k == 0)
             tm.roam((100.0, 100.0))
-            session.step()
+            simulation.step()
         ids = libsumo.vehicle.getIDList()
         lengths = [len(libsumo.vehicle.getRoute(v)) for v in ids]
         left = [n - libsumo.vehicle.getRouteIndex(v) for v, n in zip(ids, lengths, strict=True)]
         assert len(ids) == 60 and max(lengths) < 60
         assert min(left) >= 1 and np.mean(left) > 2  # every trip still goes somewhere
     finally:
-        session.close()
+        simulation.close()

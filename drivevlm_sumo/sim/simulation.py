@@ -1,4 +1,4 @@
-"""The libsumo session: one simulation per process, reloaded (not restarted) on reset."""
+"""The libsumo simulation: one per process, reloaded (not restarted) on reset."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from drivevlm_sumo.config import SimConfig
 from drivevlm_sumo.errors import ConfigError
 
 VTYPES = Path(__file__).with_name("vtypes.add.xml")
-_active: SumoSession | None = None
+_active: SumoSimulation | None = None
 
 
 def sumo_args(net: Path, seed: int, sim: SimConfig) -> list[str]:
@@ -52,10 +52,10 @@ def sumo_args(net: Path, seed: int, sim: SimConfig) -> list[str]:
     ]
 
 
-class SumoSession:
+class SumoSimulation:
     """Owns the process's libsumo simulation.
 
-    libsumo allows one simulation per process: a second session is refused while the first
+    libsumo allows one simulation per process: a second one is refused while the first
     is open; parallel environments run in subprocesses.
     """
 
@@ -66,7 +66,7 @@ class SumoSession:
 
     def load(self, seed: int) -> None:
         """Start, or reload for a new episode, with ``seed``; clears all actors. Refused
-        while another session of this process still holds the simulation."""
+        while another SumoSimulation of this process still holds the simulation."""
         global _active
         args = sumo_args(self.net, seed, self.sim)
         if _active is not None and _active is not self and _active.running:
