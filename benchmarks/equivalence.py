@@ -10,7 +10,9 @@ choice (training/select.py) nor by the test protocol (seed x 1000 + route).
 Variants (``VARIANTS``): ``separate``, SB3's SAC loop with an encoder each for actor and
 critic (the recipe as it was until 2026-12-22); ``shared``, one encoder
 (``sac.encoder: shared``); ``process``, the actor process (``actor: process``,
-training/actor_process.py). Each run trains on one torch thread (two side by side on the
+training/actor_process.py); ``autopilot20k``, the autopilot driving the first 20 000 steps
+instead of 6 000, then the quick start's 30 000 learning steps (a candidate recipe, not a
+speed-up). Each run trains on one torch thread (two side by side on the
 two cores) and is resumable: the same command again skips finished runs and resumes
 cut-off ones. Writes per run ``<variant>_s<seed>/result.json`` (driving score and the other
 figures on the held-out routes, wall time, env steps/s of its training) and
@@ -36,6 +38,15 @@ VARIANTS = {  # the training settings each variant sets over the quick start's
     "separate": {"actor": "inline", "algo_kwargs": {"encoder": "separate"}},
     "shared": {"actor": "inline", "algo_kwargs": {"encoder": "shared"}},
     "process": {"actor": "process", "algo_kwargs": {"encoder": "separate"}},
+    # the autopilot drives the first 20 000 steps instead of 6 000, then the same 30 000
+    # learning steps (7 500 updates) as the quick start: more demonstrations for about a
+    # minute more of wall time (the warmup does no updates)
+    "autopilot20k": {
+        "actor": "inline",
+        "algo_kwargs": {"encoder": "separate", "learning_starts": 20_000},
+        "total_steps": 50_000,
+        "checkpoint_every": 10_000,
+    },
 }
 
 
