@@ -781,8 +781,9 @@ def quickstart(
     reference policy and the autopilot on the test routes (all configured in
     scenarios/quickstart.yaml); writes the tables and the training curves.
     """
-    from drivevlm_sumo.quickstart import load_quickstart, run_quickstart
+    from drivevlm_sumo.quickstart import cap_kernels, load_quickstart, run_quickstart
 
+    cap_kernels()  # before the first convolution: the README's table on any x86 CPU
     plan = load_quickstart(
         train={
             "total_steps": total_steps,

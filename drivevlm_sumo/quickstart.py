@@ -4,6 +4,7 @@ committed reference policy and the autopilot on the test routes, and write the r
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -19,6 +20,18 @@ from drivevlm_sumo.training.config import TrainConfig, load_scenario
 from drivevlm_sumo.training.select import SelectSettings
 
 QUICKSTART_SCENARIO = SCENARIOS_DIR / "quickstart.yaml"
+# The README's quick-start table was made with oneDNN's AVX2 convolutions; an AVX-512 CPU
+# picks wider kernels that sum in another order and train another policy. Capped, the
+# quick start prints that table on either kind of x86 CPU, at the same speed (A/B of
+# 2026-12-25: docs/reliability.md#the-same-run-on-another-cpu).
+QUICKSTART_KERNELS = "AVX2"
+
+
+def cap_kernels(isa: str = QUICKSTART_KERNELS) -> str:
+    """Cap oneDNN's kernels at ``isa`` unless ``ONEDNN_MAX_CPU_ISA`` is set already
+    (``ALL``: the CPU's widest); returns the cap in force. oneDNN reads it at its first
+    convolution, so call this before anything in the process runs one."""
+    return os.environ.setdefault("ONEDNN_MAX_CPU_ISA", isa)
 
 
 @dataclass(frozen=True)

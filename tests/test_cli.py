@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 
 import pandas as pd
 import pytest
@@ -10,7 +11,7 @@ from typer.testing import CliRunner
 
 from drivevlm_sumo import schema
 from drivevlm_sumo.cli import app
-from drivevlm_sumo.quickstart import QUICKSTART_SCENARIO
+from drivevlm_sumo.quickstart import QUICKSTART_SCENARIO, cap_kernels
 from drivevlm_sumo.training.config import load_scenario
 
 STEP_COLUMNS = set(schema.STEP_COLUMNS)
@@ -138,6 +139,15 @@ def test_drive_with_a_reward_logs_it_and_its_terms(tmp_path):
         app, ["plot-rewards", str(tmp_path / "steps.parquet"), "--episode", "5", "--out", str(out)]
     )
     assert res.exit_code == 2 and "episode 5 is not in the table" in res.output
+
+
+def test_the_quick_start_caps_onednn_unless_a_cap_is_set(monkeypatch):
+    """The README's table was made with AVX2 convolutions: the quick start caps oneDNN
+    there, and leaves a user's own cap (ALL: the CPU's widest) alone."""
+    monkeypatch.delenv("ONEDNN_MAX_CPU_ISA", raising=False)
+    assert cap_kernels() == "AVX2" and os.environ["ONEDNN_MAX_CPU_ISA"] == "AVX2"
+    monkeypatch.setenv("ONEDNN_MAX_CPU_ISA", "ALL")
+    assert cap_kernels() == "ALL" and os.environ["ONEDNN_MAX_CPU_ISA"] == "ALL"
 
 
 @pytest.mark.slow
