@@ -13,6 +13,7 @@ A sweep file::
       select: {episodes: 10, max_steps: 1500}  # optional: choose each run's checkpoint on
                                      # validation routes (training/select.py); "trained"
                                      # then evaluates the choice, <run>/best
+      keep_replay_buffers: false     # optional: free each SAC run's buffers once chosen
     evaluate:
       models: [trained, autopilot]   # run folders, reference policies; "trained": the
                                      # runs of this sweep's train section
@@ -96,6 +97,10 @@ class SweepTrain(Checked):
     # each run's checkpoint chosen on validation routes once it is trained (None: the
     # final model is evaluated); one rule for every run of the sweep
     select: SelectSettings | None = None
+    # false: each run's replay buffers are removed once it is trained and chosen (about
+    # 2 GB per SAC run at the CPU profile); its checkpoints, choice and evaluations stay,
+    # but it can no longer be resumed or extended to a larger total_steps
+    keep_replay_buffers: bool = True
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -190,6 +195,8 @@ def load_sweep(path: str | Path) -> Sweep:
             spec = {"scenario": scenario, "seed": int(seed), "run": run, **overrides}
             if data.train.select is not None:
                 spec["select"] = asdict(data.train.select)
+            if not data.train.keep_replay_buffers:
+                spec[DROP_BUFFERS] = True
             cells.append(Cell(f"train__{run}", "train", spec))
     trained = [
         f"train/{c.spec['run']}" + ("/best" if "select" in c.spec else "")
@@ -213,7 +220,9 @@ def load_sweep(path: str | Path) -> Sweep:
     return Sweep(name, protocol, tuple(cells))
 
 
-RECIPE_KEYS = ("description", "overrides", "algo_overrides", "select")
+RECIPE_KEYS = ("description", "overrides", "algo_overrides", "select", "keep_replay_buffers")
+# a training cell's housekeeping, not its result: a run done with or without it is done
+DROP_BUFFERS = "drop_replay_buffers"
 
 
 def _with_recipe(train: dict[str, Any], sweep_path: Path) -> dict[str, Any]:
@@ -273,10 +282,12 @@ def _train_cell(cell: Cell, out: Path) -> dict[str, float]:
     from drivevlm_sumo.training.config import load_scenario
     from drivevlm_sumo.training.restart import train_restarting
     from drivevlm_sumo.training.select import select_as
+    from drivevlm_sumo.training.train import drop_replay_buffers
 
     spec = dict(cell.spec)
     scenario, run = spec.pop("scenario"), spec.pop("run")
     select = spec.pop("select", None)
+    drop = spec.pop(DROP_BUFFERS, False)
     cfg = load_scenario(scenario, **spec)  # seed and overrides before the profile's defaults
     folder = out / "train" / run
     # in a child that restarts from the newest checkpoint when SUMO crashes it, each crash
@@ -289,6 +300,8 @@ def _train_cell(cell: Cell, out: Path) -> dict[str, float]:
         t0 = time.time()
         select_as(folder, SelectSettings(**select), progress=False)
         seconds["select_seconds"] = round(time.time() - t0, 3)
+    if drop:  # SweepTrain.keep_replay_buffers: false, once nothing needs them
+        seconds["replay_buffer_bytes_freed"] = drop_replay_buffers(folder)
     return seconds
 
 
@@ -309,9 +322,7 @@ def _finished(cell: Cell, status: dict[str, Any] | None, out: Path) -> bool:
     """Done with the same settings (and, for an evaluation, the same model file)."""
     if status is None or status.get("status") != "done":
         return False
-    if json.dumps(status.get("spec"), sort_keys=True, default=str) != json.dumps(
-        cell.spec, sort_keys=True, default=str
-    ):
+    if _settings(status.get("spec")) != _settings(cell.spec):
         return False
     if cell.kind == "evaluate":  # the same inputs: town files, model file, version
         spec = {**cell.spec, "model": _resolve_model(cell.spec["model"], out)}
@@ -322,6 +333,12 @@ def _finished(cell: Cell, status: dict[str, Any] | None, out: Path) -> bool:
         except (OSError, json.JSONDecodeError, ConfigError):
             return False
     return True
+
+
+def _settings(spec: dict[str, Any] | None) -> str:
+    """A cell's settings as compared across runs of its sweep, housekeeping left out."""
+    kept = {k: v for k, v in (spec or {}).items() if k != DROP_BUFFERS}
+    return json.dumps(kept, sort_keys=True, default=str)
 
 
 def _record_failure(cell: Cell, out: Path, error: str) -> dict[str, Any]:
@@ -513,6 +530,10 @@ def run_sweep(
             st = cell_status(cell, out)
             if _finished(cell, st, out):
                 statuses[cell.id] = {**(st or {}), "skipped": True}
+                if cell.spec.get(DROP_BUFFERS):  # a run trained before the sweep said so
+                    from drivevlm_sumo.training.train import drop_replay_buffers
+
+                    drop_replay_buffers(out / "train" / str(cell.spec["run"]))
             else:
                 todo.append(cell)
         return todo

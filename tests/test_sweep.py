@@ -286,6 +286,64 @@ evaluate:
     assert (tmp_path / "out" / "train" / "tirl_sac_s0" / "policy.safetensors").exists()
 
 
+def test_a_sweep_can_drop_each_runs_replay_buffers_once_it_is_chosen(tmp_path):
+    """train.keep_replay_buffers: false frees a SAC run's replay buffers once it is chosen
+    (about 2 GB per finished run at the CPU profile); its models and choice stay, a run
+    finished before the setting is not retrained but freed as well, and resuming a run
+    without buffers is refused by name, leaving its folder as it was."""
+    import json
+
+    from drivevlm_sumo.training.config import load_scenario
+    from drivevlm_sumo.training.train import train
+
+    scenario = SCENARIOS_DIR / "train" / "tirl_sac.yaml"
+    text = f"""
+name: tiny_buffers
+train:
+  scenarios: [{scenario}]
+  seeds: [0]
+  overrides:
+    total_steps: 96
+    checkpoint_every: 48
+    density: empty
+    max_episode_steps: 40
+    actor: inline
+    algo_kwargs: {{learning_starts: 32, batch_size: 16, buffer_size: 500, train_freq: 16}}
+  select: {{episodes: 1, max_steps: 10}}
+"""
+    path, out = tmp_path / "sweep.yaml", tmp_path / "out"
+    path.write_text(text)
+    assert list(run_sweep(path, out, progress=False)["status"]) == ["done"]
+    first = out / "train" / "tirl_sac_s0"
+    assert len(list((first / "checkpoints").glob("model_replay_buffer_*"))) == 2  # the default
+    path.write_text(text + "  keep_replay_buffers: false\n")
+    cells = run_sweep(path, out, progress=False)
+    assert list(cells["skipped"]) == [True]  # the same run: not trained again
+    assert not list((first / "checkpoints").glob("model_replay_buffer_*"))
+    assert sorted(p.name for p in (first / "checkpoints").glob("model_*_steps.zip")) == [
+        "model_48_steps.zip",
+        "model_96_steps.zip",
+    ]
+    assert (first / "best" / "policy.safetensors").exists()
+    # a run trained under the setting frees its own once its checkpoint is chosen
+    path.write_text(text.replace("seeds: [0]", "seeds: [0, 1]") + "  keep_replay_buffers: false\n")
+    cells = run_sweep(path, out, progress=False)
+    assert list(cells["skipped"]) == [True, False] and list(cells["status"]) == ["done"] * 2
+    status = json.loads((out / "cells" / "train__tirl_sac_s1" / "status.json").read_text())
+    assert status["replay_buffer_bytes_freed"] > 0
+    second = out / "train" / "tirl_sac_s1"
+    assert not list((second / "checkpoints").glob("model_replay_buffer_*"))
+    assert (second / "best" / "run.json").exists()
+    # extending it is refused by name, and its run.json stays as it was
+    spec = {k: v for k, v in status["spec"].items() if k not in ("scenario", "run", "select")}
+    spec.pop("drop_replay_buffers")
+    cfg = load_scenario(str(scenario), **{**spec, "total_steps": 144})
+    before = (second / "run.json").read_bytes()
+    with pytest.raises(ConfigError, match="no replay buffer left.*cannot be resumed or extended"):
+        train(cfg, second, progress=False)
+    assert (second / "run.json").read_bytes() == before
+
+
 def test_scenario_paths_fall_back_to_the_packaged_files(tmp_path, monkeypatch):
     from drivevlm_sumo.resources import scenario_path
 

@@ -135,11 +135,31 @@ def buffer_file(run_dir: Path, steps: int, trust: bool = False) -> Path | None:
     return None
 
 
+def drop_replay_buffers(run_dir: Path) -> int:
+    """Remove a run's replay buffers (``checkpoints/model_replay_buffer_*``), about 2 GB
+    for a finished SAC run at the CPU profile; returns the bytes freed. Its checkpoints,
+    choice, evaluations and report need none; only resuming or extending it does, and it
+    then cannot be (``resume`` says so)."""
+    freed = 0
+    for path in (run_dir / "checkpoints").glob("model_replay_buffer_*_steps.*"):
+        if BUFFER_RE.search(path.name):
+            freed += path.stat().st_size
+            path.unlink(missing_ok=True)
+    return freed
+
+
 def resume(algo, cfg: TrainConfig, env, run_dir: Path, trust: bool = False):
     """The model of the newest checkpoint that loads whole (SAC: with its replay buffer),
     and its step; a corrupt or incomplete newer one is passed over with a warning naming
     the file. None when the run has no checkpoint yet."""
     found = checkpoint_files(run_dir)
+    buffers = (run_dir / "checkpoints").glob("model_replay_buffer_*_steps.*")
+    if cfg.algo == "sac" and found and not any(BUFFER_RE.search(p.name) for p in buffers):
+        raise ConfigError(
+            f"{run_dir} has checkpoints but no replay buffer left (removed: "
+            "drop_replay_buffers, a sweep's train.keep_replay_buffers: false): it cannot be "
+            "resumed or extended; train it again in another folder"
+        )
     for path, steps in found:
         buffer = buffer_file(run_dir, steps, trust) if cfg.algo == "sac" else None
         if cfg.algo == "sac" and buffer is None:
