@@ -11,11 +11,13 @@ Variants (``VARIANTS``): ``separate``, SB3's SAC loop with an encoder each for a
 critic (the recipe as it was until 2026-12-22); ``shared``, one encoder
 (``sac.encoder: shared``); ``process``, the actor process (``actor: process``,
 training/actor_process.py); ``autopilot20k``, the autopilot driving the first 20 000 steps
-instead of 6 000, then the quick start's 30 000 learning steps (a candidate recipe, not a
-speed-up). Each run trains on one torch thread (two side by side on the
-two cores) and is resumable: the same command again skips finished runs and resumes
-cut-off ones. Writes per run ``<variant>_s<seed>/result.json`` (driving score and the other
-figures on the held-out routes, wall time, env steps/s of its training) and
+instead of 6 000, then the quick start's 30 000 learning steps; ``tf8``, one update per 8
+env steps over 66 000 steps (the same 7 500 updates on twice the driving). The last two are
+candidate recipes for the quick start, not speed-ups. Each run trains on one torch thread
+(two side by side on the two cores) and is resumable: the same command again skips
+finished runs and resumes cut-off ones. Writes per run ``<variant>_s<seed>/result.json``
+(driving score and the other figures on the held-out routes, wall time, env steps/s of its
+training) and
 ``results.json`` with the mean and standard deviation per variant, and whether each later
 variant's mean lies within one standard deviation of the first's.
 """
@@ -46,6 +48,14 @@ VARIANTS = {  # the training settings each variant sets over the quick start's
         "algo_kwargs": {"encoder": "separate", "learning_starts": 20_000},
         "total_steps": 50_000,
         "checkpoint_every": 10_000,
+    },
+    # one update per 8 env steps instead of 4 over 66 000 steps: the recipe's 7 500 updates
+    # on twice the driving, for about a minute more of wall time
+    "tf8": {
+        "actor": "inline",
+        "algo_kwargs": {"encoder": "separate", "train_freq": 8},
+        "total_steps": 66_000,
+        "checkpoint_every": 16_500,
     },
 }
 
