@@ -26,7 +26,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from drivevlm_sumo.networks import DriveFeatures
-from drivevlm_sumo.training.config import CPU_PROFILE
+from drivevlm_sumo.training.config import TrainConfig
 from drivevlm_sumo.training.provenance import cpu
 
 BATCH, SIZE = 64, 64
@@ -57,16 +57,8 @@ def profile_cnn() -> nn.Module:
             "ego_state": gym.spaces.Box(-1, 1, (3,), np.float32),
         }
     )
-    f = CPU_PROFILE["features"]
-    features = DriveFeatures(
-        space,
-        bev_dim=f["bev_dim"],
-        vector_dim=f["vector_dim"],
-        conv_channels=f["conv_channels"],
-        conv_kernels=f["conv_kernels"],
-        conv_strides=f["conv_strides"],
-    )
-    return features.cnn
+    features = TrainConfig(profile="cpu").features.kwargs()
+    return DriveFeatures(space, **features).cnn
 
 
 def unfolded(cnn: nn.Module) -> nn.Module:

@@ -93,6 +93,16 @@ def checkpoint_files(run_dir: Path) -> list[tuple[Path, int]]:
     return [(path, steps) for steps, path in sorted(found, reverse=True)]
 
 
+def buffer_files(folder: Path) -> list[tuple[Path, int]]:
+    """The replay buffers in a run's ``checkpoints`` folder (file, env steps), oldest first."""
+    found = []
+    for p in folder.glob("model_replay_buffer_*_steps.*"):
+        m = BUFFER_RE.search(p.name)
+        if m:
+            found.append((int(m.group(1)), p))
+    return [(path, steps) for steps, path in sorted(found)]
+
+
 def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
     found = checkpoint_files(run_dir)
     return found[0] if found else None
@@ -141,10 +151,9 @@ def drop_replay_buffers(run_dir: Path) -> int:
     choice, evaluations and report need none; only resuming or extending it does, and it
     then cannot be (``resume`` says so)."""
     freed = 0
-    for path in (run_dir / "checkpoints").glob("model_replay_buffer_*_steps.*"):
-        if BUFFER_RE.search(path.name):
-            freed += path.stat().st_size
-            path.unlink(missing_ok=True)
+    for path, _ in buffer_files(run_dir / "checkpoints"):
+        freed += path.stat().st_size
+        path.unlink(missing_ok=True)
     return freed
 
 
@@ -153,8 +162,7 @@ def resume(algo, cfg: TrainConfig, env, run_dir: Path, trust: bool = False):
     and its step; a corrupt or incomplete newer one is passed over with a warning naming
     the file. None when the run has no checkpoint yet."""
     found = checkpoint_files(run_dir)
-    buffers = (run_dir / "checkpoints").glob("model_replay_buffer_*_steps.*")
-    if cfg.algo == "sac" and found and not any(BUFFER_RE.search(p.name) for p in buffers):
+    if cfg.algo == "sac" and found and not buffer_files(run_dir / "checkpoints"):
         raise ConfigError(
             f"{run_dir} has checkpoints but no replay buffer left (removed: "
             "drop_replay_buffers, a sweep's train.keep_replay_buffers: false): it cannot be "
@@ -274,12 +282,7 @@ class AtomicCheckpoint(BaseCallback):
     def _prune_buffers(self) -> None:
         """Keep the replay buffers of the newest ``KEEP_BUFFERS`` checkpoints only: each is
         up to the whole buffer (1.2 GB at the CPU profile), models are a few MB and stay."""
-        found = sorted(
-            (int(m.group(1)), p)
-            for p in self.folder.glob("model_replay_buffer_*_steps.*")
-            if (m := BUFFER_RE.search(p.name))
-        )
-        for _, path in found[: -self.KEEP_BUFFERS]:
+        for path, _ in buffer_files(self.folder)[: -self.KEEP_BUFFERS]:
             path.unlink(missing_ok=True)
 
     KEEP_BUFFERS = 2
