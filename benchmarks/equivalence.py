@@ -70,8 +70,14 @@ def one_run(variant: str, seed: int, out: Path, total_steps: int | None) -> dict
     from drivevlm_sumo.training.train import train
 
     folder = out / f"{variant}_s{seed}"
-    if (folder / "result.json").is_file():
-        return json.loads((folder / "result.json").read_text())
+    if (folder / "result.json").is_file():  # done here, or copied from another machine
+        done = json.loads((folder / "result.json").read_text())
+        if total_steps is not None and done["total_steps"] != total_steps:
+            raise SystemExit(
+                f"error: {folder / 'result.json'} was trained for {done['total_steps']} "
+                f"steps, not --total-steps {total_steps}"
+            )
+        return done
     plan = load_quickstart(
         train={
             "seed": seed,
