@@ -15,7 +15,9 @@ instead of 6 000, then the quick start's 30 000 learning steps; ``tf8``, one upd
 env steps over 66 000 steps (the same 7 500 updates on twice the driving). The last two are
 candidate recipes for the quick start, not speed-ups. Each run trains on one torch thread
 (two side by side on the two cores) and is resumable: the same command again skips
-finished runs and resumes cut-off ones. Writes per run ``<variant>_s<seed>/result.json``
+finished runs and resumes cut-off ones; a run's ``result.json`` copied into
+``<out>/<variant>_s<seed>/`` from another machine counts as finished (one trained for another
+``--total-steps`` is refused). Writes per run ``<variant>_s<seed>/result.json``
 (driving score and the other figures on the held-out routes, wall time, env steps/s of its
 training) and
 ``results.json`` with the mean and standard deviation per variant, and whether each later
