@@ -18,8 +18,8 @@ candidate recipes for the quick start, not speed-ups. Each run trains on one tor
 finished runs and resumes cut-off ones; a run's ``result.json`` copied into
 ``<out>/<variant>_s<seed>/`` from another machine counts as finished (one trained for another
 ``--total-steps`` is refused). Writes per run ``<variant>_s<seed>/result.json``
-(driving score and the other figures on the held-out routes, wall time, env steps/s of its
-training) and
+(driving score and the other figures on the held-out routes; wall time and env steps/s of
+the training steps it ran, from ``resumed_from_step`` where a cut-off run resumed) and
 ``results.json`` with the mean and standard deviation per variant, and whether each later
 variant's mean lies within one standard deviation of the first's.
 """
@@ -69,7 +69,7 @@ def one_run(variant: str, seed: int, out: Path, total_steps: int | None) -> dict
     from drivevlm_sumo.evaluation.runner import DriveJob, run_job
     from drivevlm_sumo.quickstart import load_quickstart
     from drivevlm_sumo.training.select import driving_scores, select_as
-    from drivevlm_sumo.training.train import train
+    from drivevlm_sumo.training.train import latest_checkpoint, train
 
     folder = out / f"{variant}_s{seed}"
     if (folder / "result.json").is_file():  # done here, or copied from another machine
@@ -89,6 +89,8 @@ def one_run(variant: str, seed: int, out: Path, total_steps: int | None) -> dict
         }
     )
     cfg = plan.train
+    found = latest_checkpoint(folder / "train") if (folder / "train").is_dir() else None
+    start_step = 0 if found is None else found[1]  # a cut-off run resumes from here
     t0 = time.time()
     train(cfg, folder / "train", progress=False)
     train_s = time.time() - t0
@@ -115,8 +117,14 @@ def one_run(variant: str, seed: int, out: Path, total_steps: int | None) -> dict
         "RC": float(eps["RC"].mean()),
         "collisions": int(eps["collided"].sum()),
         "arrived": int((eps["termination_reason"] == "arrived").sum()),
+        # wall time and rate of the steps this call trained (a resumed run: its last part)
+        "resumed_from_step": start_step,
         "train_wall_s": round(train_s, 1),
-        "train_env_steps_per_s": round(cfg.total_steps / train_s, 1),
+        "train_env_steps_per_s": (
+            round((cfg.total_steps - start_step) / train_s, 1)
+            if cfg.total_steps > start_step
+            else None
+        ),
         "machine": f"{platform.machine()}, {platform.processor() or platform.system()}",
     }
     write_json(folder / "result.json", result)
@@ -131,12 +139,12 @@ def summary(results: list[dict], variants: list[str]) -> dict:
     for e in variants:
         mine = [r for r in results if r.get("variant", r.get("encoder")) == e]
         scores = [r["driving_score"] for r in mine]
-        rates = [r["train_env_steps_per_s"] for r in mine]
+        rates = [r["train_env_steps_per_s"] for r in mine if r["train_env_steps_per_s"]]
         out["variants"][e] = {
             "driving_score_mean": statistics.mean(scores),
             "driving_score_std": statistics.stdev(scores) if len(scores) > 1 else 0.0,
             "per_seed": scores,
-            "train_env_steps_per_s_mean": statistics.mean(rates),
+            "train_env_steps_per_s_mean": statistics.mean(rates) if rates else None,
         }
     base = out["variants"][variants[0]]
     for e in variants[1:]:
@@ -170,7 +178,7 @@ def main() -> None:
             results.append(r)
             print(
                 f"{e} seed {s}: driving score {r['driving_score']:.3f}, TD {r['TD']:.0f} m, "
-                f"trained at {r['train_env_steps_per_s']:.0f} env steps/s",
+                f"trained at {r['train_env_steps_per_s'] or 0:.0f} env steps/s",
                 flush=True,
             )
     table = summary(results, variants)
