@@ -73,13 +73,7 @@ def one_run(variant: str, seed: int, out: Path, total_steps: int | None) -> dict
 
     folder = out / f"{variant}_s{seed}"
     if (folder / "result.json").is_file():  # done here, or copied from another machine
-        done = json.loads((folder / "result.json").read_text())
-        if total_steps is not None and done["total_steps"] != total_steps:
-            raise SystemExit(
-                f"error: {folder / 'result.json'} was trained for {done['total_steps']} "
-                f"steps, not --total-steps {total_steps}"
-            )
-        return done
+        return json.loads((folder / "result.json").read_text())
     plan = load_quickstart(
         train={
             "seed": seed,
@@ -89,7 +83,7 @@ def one_run(variant: str, seed: int, out: Path, total_steps: int | None) -> dict
         }
     )
     cfg = plan.train
-    found = latest_checkpoint(folder / "train") if (folder / "train").is_dir() else None
+    found = latest_checkpoint(folder / "train")
     start_step = 0 if found is None else found[1]  # a cut-off run resumes from here
     t0 = time.time()
     train(cfg, folder / "train", progress=False)
@@ -168,8 +162,15 @@ def main() -> None:
     if unknown:
         ap.error(f"unknown variant {unknown[0]!r}; allowed: {', '.join(VARIANTS)}")
     seeds = [int(s) for s in args.seeds.split(",")]
-    args.out.mkdir(parents=True, exist_ok=True)
     todo = [(e, s) for s in seeds for e in variants]
+    for e, s in todo:  # a copied result.json of another budget is refused before any training
+        done = args.out / f"{e}_s{s}" / "result.json"
+        steps = json.loads(done.read_text())["total_steps"] if done.is_file() else None
+        if args.total_steps is not None and steps not in (None, args.total_steps):
+            raise SystemExit(
+                f"error: {done} was trained for {steps} steps, not --total-steps {args.total_steps}"
+            )
+    args.out.mkdir(parents=True, exist_ok=True)
     with ProcessPoolExecutor(args.jobs, mp_context=mp.get_context("spawn")) as pool:
         futures = [pool.submit(one_run, e, s, args.out, args.total_steps) for e, s in todo]
         results = []
@@ -178,7 +179,7 @@ def main() -> None:
             results.append(r)
             print(
                 f"{e} seed {s}: driving score {r['driving_score']:.3f}, TD {r['TD']:.0f} m, "
-                f"trained at {r['train_env_steps_per_s'] or 0:.0f} env steps/s",
+                f"trained at {r['train_env_steps_per_s']} env steps/s",
                 flush=True,
             )
     table = summary(results, variants)
